@@ -1,0 +1,37 @@
+// meshfree: GSPH and RBF meshfree solvers, one subcommand per case of SPEC §6.
+// Exit codes: 0 success, 2 bad input (the message names the parameter), 3 the run failed.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "core/errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "meshfree: generalised SPH and RBF derivative operators on scattered nodes, and the cases "
+      "of the paper built on them. Run 'meshfree <case> --help' for a case's options."};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print the options of every subcommand");
+  std::vector<meshfree::cli::Runner> runners{meshfree::cli::add_derivative_study(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    for (auto& run : runners) run();
+  } catch (const meshfree::InputError& e) {
+    std::fprintf(stderr, "meshfree: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "meshfree: run failed: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

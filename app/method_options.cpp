@@ -1,0 +1,65 @@
+#include "app/method_options.hpp"
+
+#include <omp.h>
+
+#include "core/errors.hpp"
+
+namespace meshfree::cli {
+
+void MethodOptions::add_to(CLI::App& app, bool with_method) {
+  if (with_method) {
+    app.add_option("--method", params.method, "Derivative estimator: gsph | sph | rbf | rbf-fd")
+        ->capture_default_str();
+    app.add_option("--kernel", kernel, "GSPH/SPH kernel: W3 | W4 | W5")->capture_default_str();
+    app.add_option("--rbf-support", params.mq.support_factor,
+                   "MQ-RBF stencil radius in units of dx (paper: 2 or 3)")
+        ->capture_default_str();
+  }
+  app.add_option("--kappa", params.gsph.kappa,
+                 "GSPH/SPH smoothing length h = kappa*dx; 0 = stable default (2D: W3 1.1, W4 1.25, W5 1.0; 3D: W3 1.05, W4 1.05, W5 0.95)")
+      ->capture_default_str();
+  app.add_option("--gsph-form", form, "GSPH system: joint (gradient+Hessian) | sequential (paper eqs 2-3)")
+      ->capture_default_str();
+  app.add_option("--grad-h", grad_h, "GSPH/SPH grad-h term of paper eq 11: auto (on when h varies) | on | off")
+      ->capture_default_str();
+  app.add_option("--rbf-q", params.mq.q, "MQ exponent q in (r^2+c^2)^q")->capture_default_str();
+  app.add_option("--rbf-c", params.mq.c_factor, "MQ shape parameter c in units of dx")
+      ->capture_default_str();
+  app.add_option("--rbf-fd-power", params.rbf_fd.phs_power, "RBF-FD polyharmonic power k (odd)")
+      ->capture_default_str();
+  app.add_option("--rbf-fd-degree", params.rbf_fd.poly_degree, "RBF-FD polynomial degree m")
+      ->capture_default_str();
+  app.add_option("--rbf-fd-support", params.rbf_fd.support_factor,
+                 "RBF-FD stencil radius in units of dx")
+      ->capture_default_str();
+  app.add_option("--rbf-fd-min-size", params.rbf_fd.min_size_factor,
+                 "RBF-FD minimum stencil size in multiples of the monomial count")
+      ->capture_default_str();
+}
+
+MethodParams MethodOptions::resolve() const {
+  MethodParams p = params;
+  p.gsph.kernel = Kernel::from_name(kernel).type();
+  if (form == "joint") p.gsph.form = GsphForm::Joint;
+  else if (form == "sequential") p.gsph.form = GsphForm::Sequential;
+  else throw InputError("invalid parameter --gsph-form = " + form + ": must be joint or sequential");
+  if (grad_h == "auto") p.gsph.grad_h = GradHMode::Auto;
+  else if (grad_h == "on") p.gsph.grad_h = GradHMode::On;
+  else if (grad_h == "off") p.gsph.grad_h = GradHMode::Off;
+  else throw InputError("invalid parameter --grad-h = " + grad_h + ": must be auto, on or off");
+  p.validate();
+  return p;
+}
+
+void add_common_options(CLI::App& app, std::filesystem::path& out, int& threads) {
+  app.add_option("--out", out, "Output directory (created if needed)")->capture_default_str();
+  app.add_option("--threads", threads, "OpenMP threads; 0 = OpenMP default (OMP_NUM_THREADS or all cores)")
+      ->capture_default_str();
+}
+
+void apply_threads(int threads) {
+  require_param(threads >= 0 && threads <= 1024, "--threads", threads, "an integer in [0, 1024]");
+  if (threads > 0) omp_set_num_threads(threads);
+}
+
+}  // namespace meshfree::cli

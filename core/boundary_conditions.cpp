@@ -1,0 +1,106 @@
+#include "core/boundary_conditions.hpp"
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+SparseMatrix normal_derivative_rows(const NodeSet& nodes, const Operators& ops,
+                                    const std::vector<Index>& rows) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const Index i = rows[r];
+    const Eigen::Vector3d& nrm = nodes.tag(i).normal;
+    for (int a = 0; a < nodes.dim(); ++a) {
+      if (nrm[a] == 0.0) continue;
+      const SparseMatrix& d = ops.get(first_derivative(a));
+      for (SparseMatrix::InnerIterator it(d, i); it; ++it)
+        t.emplace_back(static_cast<int>(r), it.col(), nrm[a] * it.value());
+    }
+  }
+  SparseMatrix m(static_cast<Index>(rows.size()), nodes.size());
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
+BoundaryInsertion::BoundaryInsertion(const NodeSet& nodes, const Operators& ops)
+    : nodes_(nodes),
+      version_(nodes.version()),
+      dirichlet_(nodes.nodes_of_kind(BoundaryKind::Dirichlet)),
+      neumann_(nodes.nodes_of_kind(BoundaryKind::Neumann)),
+      tag_values_(Eigen::VectorXd::Zero(nodes.size())) {
+  for (Index i = 0; i < nodes.size(); ++i) tag_values_[i] = nodes.tag(i).value;
+  if (neumann_.empty()) return;
+  for (Index i : neumann_)
+    if (nodes.tag(i).normal.squaredNorm() < 0.5)
+      throw InputError("Neumann node " + std::to_string(i) + " has no outward normal");
+  const SparseMatrix rows = normal_derivative_rows(nodes, ops, neumann_);
+  std::vector<Index> col_of(nodes.size(), -1);
+  for (std::size_t k = 0; k < neumann_.size(); ++k) col_of[neumann_[k]] = static_cast<Index>(k);
+  std::vector<Eigen::Triplet<double>> nn, rest;
+  for (Index r = 0; r < rows.rows(); ++r)
+    for (SparseMatrix::InnerIterator it(rows, r); it; ++it) {
+      if (col_of[it.col()] >= 0)
+        nn.emplace_back(r, col_of[it.col()], it.value());
+      else
+        rest.emplace_back(r, it.col(), it.value());
+    }
+  Eigen::SparseMatrix<double> b(rows.rows(), rows.rows());
+  b.setFromTriplets(nn.begin(), nn.end());
+  coupling_.resize(rows.rows(), nodes.size());
+  coupling_.setFromTriplets(rest.begin(), rest.end());
+  neumann_lu_.compute(b);
+  if (neumann_lu_.info() != Eigen::Success)
+    throw RunError("BoundaryInsertion: the Neumann rows are singular (no node value reproduces "
+                   "the prescribed normal derivative)");
+  rhs_.resize(rows.rows());
+  fn_.resize(rows.rows());
+}
+
+void BoundaryInsertion::apply(Eigen::Ref<Eigen::VectorXd> f) { apply(f, tag_values_); }
+
+void BoundaryInsertion::apply(Eigen::Ref<Eigen::VectorXd> f,
+                              const Eigen::Ref<const Eigen::VectorXd>& values) {
+  if (nodes_.version() != version_)
+    throw RunError("BoundaryInsertion: the node set changed; rebuild the boundary insertion");
+  for (Index i : dirichlet_) f[i] = values[i];
+  if (neumann_.empty()) return;
+  for (std::size_t k = 0; k < neumann_.size(); ++k) rhs_[k] = values[neumann_[k]];
+  rhs_.noalias() -= coupling_ * f;
+  fn_ = neumann_lu_.solve(rhs_);
+  for (std::size_t k = 0; k < neumann_.size(); ++k) f[neumann_[k]] = fn_[k];
+}
+
+SparseMatrix with_boundary_rows(const SparseMatrix& op, const NodeSet& nodes, const Operators& ops) {
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(op.nonZeros());
+  const std::vector<Index> neumann = nodes.nodes_of_kind(BoundaryKind::Neumann);
+  const SparseMatrix nrows = normal_derivative_rows(nodes, ops, neumann);
+  std::vector<Index> neumann_row(nodes.size(), -1);
+  for (std::size_t k = 0; k < neumann.size(); ++k) neumann_row[neumann[k]] = static_cast<Index>(k);
+  for (Index i = 0; i < op.rows(); ++i) {
+    switch (nodes.tag(i).kind) {
+      case BoundaryKind::Interior:
+        for (SparseMatrix::InnerIterator it(op, i); it; ++it) t.emplace_back(i, it.col(), it.value());
+        break;
+      case BoundaryKind::Dirichlet:
+        t.emplace_back(i, i, 1.0);
+        break;
+      case BoundaryKind::Neumann:
+        for (SparseMatrix::InnerIterator it(nrows, neumann_row[i]); it; ++it)
+          t.emplace_back(i, it.col(), it.value());
+        break;
+    }
+  }
+  SparseMatrix m(op.rows(), op.cols());
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
+Eigen::VectorXd boundary_rhs(const Eigen::Ref<const Eigen::VectorXd>& rhs, const NodeSet& nodes) {
+  Eigen::VectorXd out = rhs;
+  for (Index i = 0; i < nodes.size(); ++i)
+    if (nodes.is_boundary(i)) out[i] = nodes.tag(i).value;
+  return out;
+}
+
+}  // namespace meshfree

@@ -1,0 +1,48 @@
+// Direct insertion of boundary conditions (paper, GSPH section; SPEC §3). Dirichlet nodes take
+// their value; at Neumann nodes the prescribed normal derivative replaces the estimated one and
+// the node values are those that make the normal-gradient rows match it,
+// f_i = (g_n - sum_{j != i} w_ij f_j) / w_ii, solved jointly for all Neumann nodes because
+// neighbouring Neumann nodes appear in each other's rows. Works with every engine's operators.
+#pragma once
+
+#include <Eigen/SparseLU>
+#include <vector>
+
+#include "core/operators.hpp"
+
+namespace meshfree {
+
+// The row of n.grad at node i (outward normal from its tag) as a sparse matrix over all nodes,
+// one row per listed node.
+SparseMatrix normal_derivative_rows(const NodeSet& nodes, const Operators& ops,
+                                    const std::vector<Index>& rows);
+
+class BoundaryInsertion {
+ public:
+  BoundaryInsertion(const NodeSet& nodes, const Operators& ops);
+
+  // Boundary values from the node tags.
+  void apply(Eigen::Ref<Eigen::VectorXd> f);
+  // Boundary values per node (entries at interior nodes are ignored): u for Dirichlet nodes,
+  // du/dn for Neumann nodes. For time-dependent boundary data.
+  void apply(Eigen::Ref<Eigen::VectorXd> f, const Eigen::Ref<const Eigen::VectorXd>& values);
+
+  const std::vector<Index>& dirichlet() const { return dirichlet_; }
+  const std::vector<Index>& neumann() const { return neumann_; }
+
+ private:
+  const NodeSet& nodes_;
+  std::uint64_t version_;
+  std::vector<Index> dirichlet_, neumann_;
+  SparseMatrix coupling_;  // Neumann rows restricted to the non-Neumann columns
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> neumann_lu_;  // Neumann rows, Neumann columns
+  Eigen::VectorXd tag_values_, rhs_, fn_;
+};
+
+// For implicit solves: a copy of op whose boundary rows are replaced by the identity (Dirichlet)
+// or by n.grad (Neumann); pair it with boundary_rhs.
+SparseMatrix with_boundary_rows(const SparseMatrix& op, const NodeSet& nodes, const Operators& ops);
+// rhs with its boundary entries replaced by the tag values.
+Eigen::VectorXd boundary_rhs(const Eigen::Ref<const Eigen::VectorXd>& rhs, const NodeSet& nodes);
+
+}  // namespace meshfree

@@ -1,0 +1,204 @@
+#include "core/gsph_weights.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/stencils.hpp"
+
+namespace meshfree {
+
+double default_kappa(KernelType kernel, int dim) {
+  if (dim >= 3) {
+    switch (kernel) {
+      case KernelType::W3: return 1.05;
+      case KernelType::W4: return 1.05;
+      case KernelType::W5: return 0.95;
+    }
+  }
+  switch (kernel) {
+    case KernelType::W3: return 1.1;
+    case KernelType::W4: return 1.25;
+    case KernelType::W5: return 1.0;
+  }
+  return 1.1;
+}
+
+double GsphParams::effective_kappa(int dim) const {
+  return kappa > 0.0 ? kappa : default_kappa(kernel, dim);
+}
+
+void GsphParams::validate() const {
+  require_param(kappa == 0.0 || (kappa > 0.0 && kappa <= 5.0), "--kappa", kappa,
+                "in (0, 5] (0 selects the kernel's default)");
+}
+
+void kernel_gradient(const Kernel& kernel, int dim, const double* r, double h,
+                     const double* grad_h, double* out) {
+  double rho2 = 0.0;
+  for (int a = 0; a < dim; ++a) rho2 += r[a] * r[a];
+  const double rho = std::sqrt(rho2);
+  // d/dx_i W(|x_i - x_j|) = W'(rho) (x_i - x_j)/rho = -W'(rho) r/rho.
+  const double radial = rho > 0.0 ? -kernel.dw_dr(rho, h, dim) / rho : 0.0;
+  const double dh = grad_h ? kernel.dw_dh(rho, h, dim) : 0.0;
+  for (int a = 0; a < dim; ++a) out[a] = radial * r[a] + (grad_h ? dh * grad_h[a] : 0.0);
+}
+
+namespace {
+
+using Eigen::MatrixXd;
+
+// The local moment systems of node i, in coordinates scaled by h:
+// psi (m x n): the weighting functions times V_j at each stencil node (zero at the node itself);
+// basis (n x m): the Taylor monomials r/h, (r_a/h)^2/2, r_a r_b/h^2 at each stencil node.
+struct LocalMoments {
+  MatrixXd psi, basis;
+  Eigen::Index self = -1;
+};
+
+LocalMoments local_moments(const NodeSet& nodes, Index i, std::span<const Index> stencil,
+                           const Kernel& kernel, double h, const double* grad_h) {
+  const int d = nodes.dim();
+  const auto pairs = second_derivative_pairs(d);
+  const int p = static_cast<int>(pairs.size());
+  const Eigen::Index n = static_cast<Eigen::Index>(stencil.size());
+  LocalMoments lm{MatrixXd::Zero(d + p, n), MatrixXd::Zero(n, d + p)};
+  double r[3], e[3], g[3];
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Index j = stencil[k];
+    if (j == i) {
+      lm.self = k;
+      continue;
+    }
+    double rho2 = 0.0;
+    for (int a = 0; a < d; ++a) {
+      r[a] = nodes.coord(j, a) - nodes.coord(i, a);
+      rho2 += r[a] * r[a];
+    }
+    const double rho = std::sqrt(rho2);
+    for (int a = 0; a < d; ++a) e[a] = r[a] / rho;
+    const double vj = nodes.volume(j);
+    kernel_gradient(kernel, d, r, h, grad_h, g);
+    const double w1 = kernel.dw_dr(rho, h, d), w2 = kernel.d2w_dr2(rho, h, d);
+    for (int a = 0; a < d; ++a) {
+      lm.psi(a, k) = g[a] * vj;
+      lm.basis(k, a) = r[a] / h;
+    }
+    for (int l = 0; l < p; ++l) {
+      const int a = pairs[l][0], b = pairs[l][1];
+      // d2/dx_a dx_b W(rho) = W'' e_a e_b + W'/rho (delta_ab - e_a e_b)
+      const double delta = a == b ? 1.0 : 0.0;
+      lm.psi(d + l, k) = (w2 * e[a] * e[b] + w1 / rho * (delta - e[a] * e[b])) * vj;
+      lm.basis(k, d + l) = (a == b ? 0.5 : 1.0) * r[a] * r[b] / (h * h);
+    }
+  }
+  return lm;
+}
+
+// Solves A X = B for a small moment matrix, or throws StencilError.
+MatrixXd solve_moments(const MatrixXd& A, const MatrixXd& B, Index node, const char* which) {
+  Eigen::PartialPivLU<MatrixXd> lu(A);
+  const double rc = lu.rcond();
+  if (!(rc > 1e-13)) {
+    std::ostringstream msg;
+    msg << "GSPH " << which << " moment matrix singular (rcond " << rc << ")";
+    throw StencilError{node, msg.str()};
+  }
+  return lu.solve(B);
+}
+
+// Turns weights on delta f_j = f_j - f_i into weights on f: the node's own weight is minus the
+// sum of the others.
+void close_differences(MatrixXd& w, Eigen::Index self) {
+  if (self < 0) return;
+  w.col(self).setZero();
+  w.col(self) = -w.rowwise().sum();
+}
+
+}  // namespace
+
+SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
+                                            const Kernel& kernel, double kappa) {
+  const Index n = nodes.size();
+  const int d = nodes.dim();
+  SmoothingLengthField f;
+  f.version = nodes.version();
+  f.h = kappa * nodes.spacings();
+  f.grad = MatrixXd::Zero(d, n);
+  const double mean = f.h.mean();
+  f.variable = n > 0 && (f.h.array() - mean).abs().maxCoeff() > 1e-12 * mean;
+  if (!f.variable) return f;
+  Index bad = -1;
+#pragma omp parallel for schedule(dynamic, 128)
+  for (Index i = 0; i < n; ++i) {
+    const auto st = stencils.of(i);
+    try {
+      LocalMoments lm = local_moments(nodes, i, st, kernel, f.h[i], nullptr);
+      MatrixXd A = lm.psi.topRows(d) * lm.basis.leftCols(d);
+      MatrixXd w = solve_moments(A, lm.psi.topRows(d), i, "gradient");
+      close_differences(w, lm.self);
+      for (std::size_t k = 0; k < st.size(); ++k) f.grad.col(i) += w.col(k) / f.h[i] * f.h[st[k]];
+    } catch (const StencilError&) {
+#pragma omp critical(grad_h_error)
+      bad = i;
+    }
+  }
+  if (bad >= 0) throw StencilError{bad, "GSPH gradient of h: moment matrix singular"};
+  return f;
+}
+
+GsphWeights::GsphWeights(const GsphParams& params, int dim)
+    : params_(params), kernel_(params.kernel), kappa_(params.effective_kappa(dim)) {
+  params_.validate();
+}
+
+std::string GsphWeights::name() const {
+  return "gsph-" + kernel_.name() + (params_.form == GsphForm::Sequential ? "-sequential" : "");
+}
+
+StencilRule GsphWeights::stencil_rule(const NodeSet& nodes, Index i) const {
+  const int d = nodes.dim();
+  const int m = params_.form == GsphForm::Joint ? d + d * (d + 1) / 2 : d * (d + 1) / 2;
+  return {kernel_.support() * kappa_ * nodes.spacing(i), 0, m + 1};
+}
+
+void GsphWeights::prepare(const NodeSet& nodes, const Stencils& stencils) {
+  h_field_ = smoothing_length_field(nodes, stencils, kernel_, kappa_);
+  use_grad_h_ = params_.grad_h == GradHMode::On ||
+                (params_.grad_h == GradHMode::Auto && h_field_.variable);
+}
+
+void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
+                          Eigen::Ref<Eigen::MatrixXd> out) const {
+  if (h_field_.version != nodes.version())
+    throw RunError("GsphWeights: prepare() was not called for this node-set version");
+  const int d = nodes.dim();
+  const double h = kappa_ * nodes.spacing(i);
+  const double* gh = use_grad_h_ ? h_field_.grad.col(i).data() : nullptr;
+  const LocalMoments lm = local_moments(nodes, i, stencil, kernel_, h, gh);
+  const auto pairs = second_derivative_pairs(d);
+  const int p = static_cast<int>(pairs.size());
+  MatrixXd w;  // (d + p) x n: rows of g*h, then H*h^2
+  if (params_.form == GsphForm::Joint) {
+    w = solve_moments(lm.psi * lm.basis, lm.psi, i, "joint gradient-Hessian");
+  } else {
+    // Paper eq 2: gradient alone; eq 3: Hessian from the residual delta f - r.g.
+    const MatrixXd g = solve_moments(lm.psi.topRows(d) * lm.basis.leftCols(d),
+                                     lm.psi.topRows(d), i, "gradient");
+    const MatrixXd psi2 = lm.psi.bottomRows(p);
+    const MatrixXd rhs2 = psi2 - (psi2 * lm.basis.leftCols(d)) * g;
+    w.resize(d + p, lm.psi.cols());
+    w.topRows(d) = g;
+    w.bottomRows(p) = solve_moments(psi2 * lm.basis.rightCols(p), rhs2, i, "Hessian");
+  }
+  close_differences(w, lm.self);
+  for (int a = 0; a < d; ++a) out.row(op_index(first_derivative(a))) = w.row(a) / h;
+  for (int l = 0; l < p; ++l) {
+    const int a = pairs[l][0], b = pairs[l][1];
+    out.row(op_index(second_derivative(a, b))) = w.row(d + l) / (h * h);
+    if (a == b) out.row(op_index(Op::Laplacian)) += w.row(d + l) / (h * h);
+  }
+}
+
+}  // namespace meshfree

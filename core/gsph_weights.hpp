@@ -1,0 +1,76 @@
+// GsphWeights: generalised SPH of Chen & Beraun (2000), paper eqs (1)-(3) and SPEC §3. Kernel
+// derivatives act as weighting functions on the Taylor series about node i; the joint form
+// solves gradient and Hessian together (exact for quadratics on any stencil, the default), the
+// sequential form is the paper's (gradient first, eq 2, then Hessian, eq 3). With a variable
+// smoothing length h(x) the gradient weighting gains dW/dh * grad h (paper eq 11).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/kernels.hpp"
+#include "core/weight_engine.hpp"
+
+namespace meshfree {
+
+enum class GsphForm { Joint, Sequential };
+enum class GradHMode { Auto, On, Off };  // Auto: on when h varies over the node set
+
+struct GsphParams {
+  KernelType kernel = KernelType::W4;
+  double kappa = 0.0;  // h = kappa * dx; 0 selects default_kappa(kernel, dim)
+  GsphForm form = GsphForm::Joint;
+  GradHMode grad_h = GradHMode::Auto;
+
+  double effective_kappa(int dim) const;
+  void validate() const;  // throws InputError naming --kappa
+};
+
+// The smoothing-length ratios for which the joint-form GSPH Laplacian with Dirichlet
+// boundaries has its whole spectrum in the left half plane on uniform nodes (SPEC §5; checked
+// by tests/core/test_stability.cpp). Measured on 9^2..41^2 and 9^3, 11^3 nodes: in 2D W3 is
+// stable up to kappa 1.2, W4 at 1.0-1.05 and 1.25 (not 1.1-1.2, nor 1.3 on 9^2 and 12^2 nodes),
+// W5 up to 1.0; in 3D only W3 1.05, W4 1.0-1.05 and W5 0.95, just above the smallest kappa at
+// which corner stencils are solvable. On randomly perturbed nodes no kappa was stable.
+double default_kappa(KernelType kernel, int dim);
+
+// h_i = kappa dx_i and its gradient computed with the GSPH gradient operator itself (without a
+// grad-h term). variable is false when h is constant to rounding.
+struct SmoothingLengthField {
+  std::uint64_t version = 0;
+  Eigen::VectorXd h;
+  Eigen::MatrixXd grad;  // dim x N
+  bool variable = false;
+};
+SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
+                                            const Kernel& kernel, double kappa);
+
+// Kernel gradient with respect to x_i of W(x_i - x_j, h_i), gather form, for r = x_j - x_i;
+// adds dW/dh * grad_h when grad_h is given (paper eq 11).
+void kernel_gradient(const Kernel& kernel, int dim, const double* r, double h,
+                     const double* grad_h, double* out);
+
+class GsphWeights final : public WeightEngine {
+ public:
+  GsphWeights(const GsphParams& params, int dim);
+
+  std::string name() const override;
+  std::string radius_parameter() const override { return "--kappa"; }
+  double radius_parameter_value() const override { return kappa_; }
+  StencilRule stencil_rule(const NodeSet& nodes, Index i) const override;
+  bool provides(Op) const override { return true; }
+  void prepare(const NodeSet& nodes, const Stencils& stencils) override;
+  void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
+               Eigen::Ref<Eigen::MatrixXd> out) const override;
+
+  bool grad_h_active() const { return use_grad_h_; }
+  const GsphParams& params() const { return params_; }
+
+ private:
+  GsphParams params_;
+  Kernel kernel_;
+  double kappa_;
+  SmoothingLengthField h_field_;
+  bool use_grad_h_ = false;
+};
+
+}  // namespace meshfree

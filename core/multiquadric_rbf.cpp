@@ -1,0 +1,85 @@
+#include "core/multiquadric_rbf.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+void MultiquadricParams::validate() const {
+  require_param(q > 0.0 && q < 10.0 && std::abs(q - std::round(q)) > 1e-12, "--rbf-q", q,
+                "in (0, 10) and not an integer (an integer q makes phi a polynomial)");
+  require_param(c_factor > 0.0 && c_factor <= 100.0, "--rbf-c", c_factor, "in (0, 100] (units of dx)");
+  require_param(support_factor > 0.0 && support_factor <= 10.0, "--rbf-support", support_factor,
+                "in (0, 10] (units of dx)");
+}
+
+MultiquadricRbf::MultiquadricRbf(const MultiquadricParams& params) : params_(params) {
+  params_.validate();
+}
+
+std::string MultiquadricRbf::name() const {
+  std::ostringstream s;
+  s << "rbf-" << params_.support_factor << "dx";
+  return s.str();
+}
+
+StencilRule MultiquadricRbf::stencil_rule(const NodeSet& nodes, Index i) const {
+  return {params_.support_factor * nodes.spacing(i), 0, 2};
+}
+
+void MultiquadricRbf::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
+                              Eigen::Ref<Eigen::MatrixXd> out) const {
+  const int d = nodes.dim();
+  const Eigen::Index n = static_cast<Eigen::Index>(stencil.size());
+  // Work in coordinates scaled by s = dx_i: phi scales by s^(2q), a k-th derivative by s^-k.
+  const double s = nodes.spacing(i);
+  const double c2 = std::pow(params_.c_factor, 2);  // (c / s)^2
+  const double q = params_.q;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  for (Eigen::Index a = 0; a < n; ++a) {
+    for (Eigen::Index b = a; b < n; ++b) {
+      double r2 = 0.0;
+      for (int k = 0; k < d; ++k) {
+        const double dx = (nodes.coord(stencil[a], k) - nodes.coord(stencil[b], k)) / s;
+        r2 += dx * dx;
+      }
+      M(a, b) = M(b, a) = std::pow(r2 + c2, q);
+    }
+    M(a, n) = M(n, a) = 1.0;
+  }
+  const auto ops = ops_for_dim(d);
+  const auto pairs = second_derivative_pairs(d);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + 1, kOpCount);  // L 1 = 0 in the last row
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double y[3], r2 = 0.0;
+    for (int k = 0; k < d; ++k) {
+      y[k] = (nodes.coord(i, k) - nodes.coord(stencil[j], k)) / s;
+      r2 += y[k] * y[k];
+    }
+    const double t = r2 + c2;
+    const double p1 = 2.0 * q * std::pow(t, q - 1.0);              // 2q t^(q-1)
+    const double p2 = 4.0 * q * (q - 1.0) * std::pow(t, q - 2.0);  // 4q(q-1) t^(q-2)
+    for (int a = 0; a < d; ++a) rhs(j, op_index(first_derivative(a))) = p1 * y[a];
+    for (const auto& p : pairs)
+      rhs(j, op_index(second_derivative(p[0], p[1]))) =
+          (p[0] == p[1] ? p1 : 0.0) + p2 * y[p[0]] * y[p[1]];
+    rhs(j, op_index(Op::Laplacian)) = d * p1 + p2 * r2;
+  }
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+  const double rc = lu.rcond();
+  if (!(rc > 1e-16)) {
+    std::ostringstream msg;
+    msg << "multiquadric local system singular (rcond " << rc << ", " << n << " nodes)";
+    throw StencilError{i, msg.str()};
+  }
+  const Eigen::MatrixXd w = lu.solve(rhs);
+  for (Op op : ops) {
+    const int order = op_index(op) <= op_index(Op::Dz) ? 1 : 2;
+    out.row(op_index(op)) = w.col(op_index(op)).head(n).transpose() / std::pow(s, order);
+  }
+}
+
+}  // namespace meshfree

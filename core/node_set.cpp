@@ -1,0 +1,71 @@
+#include "core/node_set.hpp"
+
+#include <algorithm>
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+NodeSet::NodeSet(int dim) : dim_(dim) {
+  require_param(dim >= 1 && dim <= 3, "dim", dim, "1, 2 or 3");
+}
+
+Index NodeSet::add(const Eigen::Ref<const Eigen::VectorXd>& x, double dx, double volume,
+                   const BoundaryTag& tag) {
+  if (x.size() != dim_) throw InputError("NodeSet::add: point has the wrong dimension");
+  require_param(dx > 0.0, "node spacing dx", dx, "> 0");
+  require_param(volume > 0.0, "node volume", volume, "> 0");
+  const Index n = size();
+  for (int a = 0; a < dim_; ++a) x_.push_back(x[a]);
+  dx_.push_back(dx);
+  volume_.push_back(volume);
+  tags_.push_back(tag);
+  touch();
+  return n;
+}
+
+void NodeSet::reserve(Index n) {
+  x_.reserve(static_cast<std::size_t>(n) * dim_);
+  dx_.reserve(n);
+  volume_.reserve(n);
+  tags_.reserve(n);
+}
+
+void NodeSet::set_tag(Index i, const BoundaryTag& tag) {
+  tags_.at(i) = tag;
+  touch();
+}
+
+void NodeSet::set_point(Index i, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (x.size() != dim_) throw InputError("NodeSet::set_point: point has the wrong dimension");
+  for (int a = 0; a < dim_; ++a) x_[static_cast<std::size_t>(i) * dim_ + a] = x[a];
+  touch();
+}
+
+void NodeSet::set_spacing(Index i, double dx) {
+  require_param(dx > 0.0, "node spacing dx", dx, "> 0");
+  dx_[i] = dx;
+  touch();
+}
+
+void NodeSet::set_volume(Index i, double volume) {
+  require_param(volume > 0.0, "node volume", volume, "> 0");
+  volume_[i] = volume;
+  touch();
+}
+
+std::vector<Index> NodeSet::nodes_of_kind(BoundaryKind kind) const {
+  std::vector<Index> out;
+  for (Index i = 0; i < size(); ++i)
+    if (tags_[i].kind == kind) out.push_back(i);
+  return out;
+}
+
+double NodeSet::min_spacing() const {
+  return dx_.empty() ? 0.0 : *std::min_element(dx_.begin(), dx_.end());
+}
+double NodeSet::max_spacing() const {
+  return dx_.empty() ? 0.0 : *std::max_element(dx_.begin(), dx_.end());
+}
+
+}  // namespace meshfree

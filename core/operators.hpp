@@ -1,0 +1,50 @@
+// Operators: the sparse derivative matrices of one node set (SPEC §1), Eigen row-major, all
+// sharing the stencil sparsity pattern; (D f)_i = sum_j w_ij f_j is one matrix-vector product.
+// Invariant: an Operators object refuses to be used once its node set has changed.
+#pragma once
+
+#include <Eigen/SparseCore>
+#include <array>
+#include <optional>
+#include <span>
+
+#include "core/derivative_ops.hpp"
+#include "core/stencils.hpp"
+
+namespace meshfree {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+class Operators {
+ public:
+  Operators() = default;
+  Operators(const NodeSet& nodes, std::array<std::optional<SparseMatrix>, kOpCount> mats);
+
+  bool has(Op op) const { return mats_[op_index(op)].has_value(); }
+  // The matrix of op; throws if it was not built or the node set has changed since.
+  const SparseMatrix& get(Op op) const;
+  const SparseMatrix& operator[](Op op) const { return get(op); }
+  std::uint64_t version() const { return version_; }
+  Index rows() const;
+
+ private:
+  const NodeSet* nodes_ = nullptr;
+  std::uint64_t version_ = 0;
+  std::array<std::optional<SparseMatrix>, kOpCount> mats_;
+};
+
+// Wall-clock split of an operator build, in seconds.
+struct BuildTimings {
+  double search = 0.0;   // KD-tree and stencils
+  double weights = 0.0;  // engine pre-pass (grad h), local systems and assembly
+};
+
+// Assembles the requested operators (default: all of this dimension) in parallel with OpenMP.
+Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, WeightEngine& engine,
+                             std::span<const Op> ops = {});
+
+// Search, stencils, prepare and assembly in one call, with timings.
+Operators build_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops = {},
+                          BuildTimings* timings = nullptr, Stencils* stencils_out = nullptr);
+
+}  // namespace meshfree

@@ -1,0 +1,110 @@
+#include "core/rbf_fd_weights.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+void RbfFdParams::validate() const {
+  require_param(phs_power >= 1 && phs_power <= 9 && phs_power % 2 == 1, "--rbf-fd-power",
+                phs_power, "an odd integer in [1, 9]");
+  require_param(poly_degree >= std::max(1, (phs_power - 1) / 2) && poly_degree <= 6,
+                "--rbf-fd-degree", poly_degree, "an integer in [max(1, (k-1)/2), 6]");
+  require_param(support_factor > 0.0 && support_factor <= 10.0, "--rbf-fd-support",
+                support_factor, "in (0, 10] (units of dx)");
+  require_param(min_size_factor >= 1.0 && min_size_factor <= 5.0, "--rbf-fd-min-size",
+                min_size_factor, "in [1, 5] (multiples of the monomial count)");
+}
+
+std::vector<std::array<int, 3>> monomial_exponents(int dim, int degree) {
+  std::vector<std::array<int, 3>> out;
+  for (int total = 0; total <= degree; ++total)
+    for (int a = total; a >= 0; --a)
+      for (int b = (dim >= 2 ? total - a : 0); b >= 0; --b) {
+        const int c = total - a - b;
+        if ((dim < 2 && b != 0) || (dim < 3 && c != 0)) continue;
+        out.push_back({a, b, c});
+      }
+  return out;
+}
+
+RbfFdWeights::RbfFdWeights(const RbfFdParams& params) : params_(params) { params_.validate(); }
+
+StencilRule RbfFdWeights::stencil_rule(const NodeSet& nodes, Index i) const {
+  const Index np = static_cast<Index>(monomial_exponents(nodes.dim(), params_.poly_degree).size());
+  return {params_.support_factor * nodes.spacing(i),
+          static_cast<Index>(std::ceil(params_.min_size_factor * np)), np + 1};
+}
+
+void RbfFdWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
+                           Eigen::Ref<Eigen::MatrixXd> out) const {
+  const int d = nodes.dim();
+  const int k = params_.phs_power;
+  const auto mono = monomial_exponents(d, params_.poly_degree);
+  const Eigen::Index n = static_cast<Eigen::Index>(stencil.size());
+  const Eigen::Index np = static_cast<Eigen::Index>(mono.size());
+  const double s = nodes.spacing(i);  // coordinates centred at x_i and scaled by dx_i
+  Eigen::MatrixXd y(d, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (int a = 0; a < d; ++a) y(a, j) = (nodes.coord(stencil[j], a) - nodes.coord(i, a)) / s;
+
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + np, n + np);
+  for (Eigen::Index a = 0; a < n; ++a) {
+    for (Eigen::Index b = a + 1; b < n; ++b)
+      M(a, b) = M(b, a) = std::pow((y.col(a) - y.col(b)).norm(), k);
+    for (Eigen::Index l = 0; l < np; ++l) {
+      double v = 1.0;
+      for (int c = 0; c < d; ++c) v *= std::pow(y(c, a), mono[l][c]);
+      M(a, n + l) = M(n + l, a) = v;
+    }
+  }
+  // Right-hand sides: L applied to r^k(|x - x_j|) at x = x_i (z = x_i - x_j = -y_j), and to
+  // the monomials at the origin (only the monomial matching the derivative survives).
+  const auto pairs = second_derivative_pairs(d);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + np, kOpCount);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double r = y.col(j).norm();
+    if (r == 0.0) continue;  // all first and second derivatives of r^k vanish at r = 0 (k >= 3)
+    const double rk2 = std::pow(r, k - 2), rk4 = std::pow(r, k - 4);
+    for (int a = 0; a < d; ++a) rhs(j, op_index(first_derivative(a))) = -k * rk2 * y(a, j);
+    for (const auto& p : pairs)
+      rhs(j, op_index(second_derivative(p[0], p[1]))) =
+          k * ((p[0] == p[1] ? rk2 : 0.0) + (k - 2) * rk4 * y(p[0], j) * y(p[1], j));
+    rhs(j, op_index(Op::Laplacian)) = k * (d + k - 2) * rk2;
+  }
+  for (Eigen::Index l = 0; l < np; ++l) {
+    const auto& e = mono[l];
+    const int deg = e[0] + e[1] + e[2];
+    if (deg == 1)
+      for (int a = 0; a < d; ++a)
+        if (e[a] == 1) rhs(n + l, op_index(first_derivative(a))) = 1.0;
+    if (deg == 2) {
+      for (const auto& p : pairs) {
+        std::array<int, 3> want{0, 0, 0};
+        ++want[p[0]];
+        ++want[p[1]];
+        if (want == e) rhs(n + l, op_index(second_derivative(p[0], p[1]))) = p[0] == p[1] ? 2.0 : 1.0;
+      }
+      for (int a = 0; a < d; ++a)
+        if (e[a] == 2) rhs(n + l, op_index(Op::Laplacian)) = 2.0;
+    }
+  }
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+  const double rc = lu.rcond();
+  if (!(rc > 1e-15)) {
+    std::ostringstream msg;
+    msg << "RBF-FD local system singular (rcond " << rc << ", " << n << " nodes, " << np
+        << " monomials): the stencil is not unisolvent";
+    throw StencilError{i, msg.str()};
+  }
+  const Eigen::MatrixXd w = lu.solve(rhs);
+  for (Op op : ops_for_dim(d)) {
+    const int order = op_index(op) <= op_index(Op::Dz) ? 1 : 2;
+    out.row(op_index(op)) = w.col(op_index(op)).head(n).transpose() / std::pow(s, order);
+  }
+}
+
+}  // namespace meshfree

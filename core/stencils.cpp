@@ -1,0 +1,69 @@
+#include "core/stencils.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+void WeightEngine::prepare(const NodeSet&, const Stencils&) {}
+
+Index Stencils::min_size() const {
+  Index m = size() ? offsets[1] - offsets[0] : 0;
+  for (Index i = 0; i < size(); ++i) m = std::min<Index>(m, offsets[i + 1] - offsets[i]);
+  return m;
+}
+
+Index Stencils::max_size() const {
+  Index m = 0;
+  for (Index i = 0; i < size(); ++i) m = std::max<Index>(m, offsets[i + 1] - offsets[i]);
+  return m;
+}
+
+double Stencils::mean_size() const {
+  return size() ? static_cast<double>(indices.size()) / size() : 0.0;
+}
+
+Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
+                        const WeightEngine& engine) {
+  if (&search.nodes() != &nodes) throw RunError("build_stencils: search built on another node set");
+  const Index n = nodes.size();
+  std::vector<std::vector<Index>> rows(n);
+  Index bad_node = -1;
+  Index bad_count = 0, bad_required = 0;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    const StencilRule rule = engine.stencil_rule(nodes, i);
+    std::vector<Index> row = search.within(nodes.point_data(i), rule.radius);
+    if (rule.min_nodes > 0 && static_cast<Index>(row.size()) < rule.min_nodes)
+      row = search.nearest(nodes.point_data(i), rule.min_nodes);
+    std::sort(row.begin(), row.end());
+    if (static_cast<Index>(row.size()) < rule.required_nodes) {
+#pragma omp critical(stencil_error)
+      if (bad_node < 0 || i < bad_node) {
+        bad_node = i;
+        bad_count = static_cast<Index>(row.size());
+        bad_required = rule.required_nodes;
+      }
+    }
+    rows[i] = std::move(row);
+  }
+  if (bad_node >= 0) {
+    std::ostringstream msg;
+    msg << "invalid parameter " << engine.radius_parameter() << " = "
+        << engine.radius_parameter_value() << ": support radius too small for " << engine.name()
+        << " (node " << bad_node << " has " << bad_count << " stencil node(s), needs at least "
+        << bad_required << "); increase " << engine.radius_parameter();
+    throw InputError(msg.str());
+  }
+  Stencils s;
+  s.version = nodes.version();
+  s.offsets.resize(n + 1, 0);
+  for (Index i = 0; i < n; ++i) s.offsets[i + 1] = s.offsets[i] + static_cast<int>(rows[i].size());
+  s.indices.resize(s.offsets[n]);
+  for (Index i = 0; i < n; ++i) std::copy(rows[i].begin(), rows[i].end(), s.indices.begin() + s.offsets[i]);
+  return s;
+}
+
+}  // namespace meshfree

@@ -1,0 +1,54 @@
+// WeightEngine: the one interface through which a derivative estimator (GSPH, MQ-RBF, RBF-FD,
+// standard SPH) turns a node's stencil into weights, (D f)_i = sum_j w_ij f_j (SPEC §1).
+// Invariant: compute() depends only on the node set, the stencil and what prepare() derived
+// from the same node-set version; adding a method is one new engine plus a registry line.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "core/derivative_ops.hpp"
+#include "core/node_set.hpp"
+
+namespace meshfree {
+
+struct Stencils;
+
+// What the stencil builder needs to know from an engine.
+struct StencilRule {
+  double radius = 0.0;     // support radius of this node
+  Index min_nodes = 0;     // if the radius finds fewer, take this many nearest instead (0: never)
+  Index required_nodes = 1;  // fewer than this cannot give a solvable local system
+};
+
+class WeightEngine {
+ public:
+  virtual ~WeightEngine() = default;
+
+  virtual std::string name() const = 0;
+  // The option that sets the support radius, named in errors ("--kappa", "--rbf-support").
+  virtual std::string radius_parameter() const = 0;
+  virtual double radius_parameter_value() const = 0;
+  virtual StencilRule stencil_rule(const NodeSet& nodes, Index i) const = 0;
+  virtual bool provides(Op op) const = 0;
+
+  // Derive per-node data that needs the stencils of every node (GSPH's grad h). Default: none.
+  virtual void prepare(const NodeSet& nodes, const Stencils& stencils);
+
+  // Weights for node i: out(op_index(op), k) multiplies f at stencil[k], for every op provided
+  // in this dimension. out has kOpCount rows and stencil.size() columns, zero on entry.
+  // Throws StencilError when the local system is singular.
+  virtual void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
+                       Eigen::Ref<Eigen::MatrixXd> out) const = 0;
+};
+
+// A local system that could not be solved; the assembler turns it into an InputError that
+// names the radius parameter.
+struct StencilError {
+  Index node;
+  std::string what;
+};
+
+}  // namespace meshfree

@@ -1,0 +1,46 @@
+#include "output/atomic_file.hpp"
+
+#include <fstream>
+#include <unistd.h>
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+namespace fs = std::filesystem;
+
+fs::path temporary_sibling(const fs::path& target) {
+  return target.parent_path() /
+         (".tmp-" + std::to_string(::getpid()) + "-" + target.filename().string());
+}
+
+void write_atomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
+  const fs::path tmp = temporary_sibling(target);
+  try {
+    write(tmp);
+    fs::rename(tmp, target);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+}
+
+void write_text_atomically(const fs::path& target, const std::string& text) {
+  write_atomically(target, [&](const fs::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw RunError("cannot write " + tmp.string());
+  });
+}
+
+void ensure_output_directory(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError("invalid parameter --out = " + dir.string() +
+                     ": must be a directory that can be created and written (" + ec.message() + ")");
+}
+
+}  // namespace meshfree

@@ -1,0 +1,40 @@
+// VtkSeriesWriter: fields on a node set as a ParaView time series, one .vtu per output time
+// (written with VTK's XML writer) and a .pvd collection naming them with their times. Every
+// file is written atomically and the .pvd is rewritten after each frame, so the series on disk
+// is always complete up to the last frame written.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/node_set.hpp"
+
+namespace meshfree {
+
+struct PointFields {
+  std::vector<std::pair<std::string, Eigen::VectorXd>> scalars;
+  std::vector<std::pair<std::string, Eigen::MatrixXd>> vectors;  // dim x N, padded to 3 components
+};
+
+class VtkSeriesWriter {
+ public:
+  VtkSeriesWriter(std::filesystem::path dir, std::string case_name);
+
+  // Writes <case>_<k>.vtu with the node points, the fields, and the node tags (boundary kind,
+  // dx); then rewrites <case>.pvd. Returns the .vtu path.
+  std::filesystem::path write(double time, const NodeSet& nodes, const PointFields& fields);
+
+  std::filesystem::path pvd_path() const { return dir_ / (case_ + ".pvd"); }
+  std::size_t frames() const { return frames_.size(); }
+
+ private:
+  void write_pvd() const;
+  std::filesystem::path dir_;
+  std::string case_;
+  std::vector<std::pair<double, std::string>> frames_;
+};
+
+}  // namespace meshfree

@@ -1,0 +1,170 @@
+#include "problems/derivative_study.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <omp.h>
+
+#include "core/errors.hpp"
+#include "core/node_generators.hpp"
+#include "core/operators.hpp"
+#include "output/atomic_file.hpp"
+#include "output/csv_writer.hpp"
+#include "output/vtk_series_writer.hpp"
+#include "problems/error_norms.hpp"
+#include "problems/method_label.hpp"
+
+namespace meshfree {
+
+double DerivativeStudyField::u(double x, double y) { return std::sin(x) * std::cos(y * y); }
+double DerivativeStudyField::dudx(double x, double y) { return std::cos(x) * std::cos(y * y); }
+double DerivativeStudyField::laplacian(double x, double y) {
+  const double s = std::sin(x), y2 = y * y;
+  // u_xx = -sin x cos y^2;  u_yy = -2 sin x sin y^2 - 4 y^2 sin x cos y^2
+  return -s * std::cos(y2) - 2.0 * s * std::sin(y2) - 4.0 * y2 * s * std::cos(y2);
+}
+
+void DerivativeStudyParams::validate() const {
+  if (n.empty()) throw InputError("invalid parameter --n: give at least one node count");
+  for (int k : n) require_param(k >= 3 && k <= 2001, "--n", k, "an integer in [3, 2001]");
+  if (methods.empty()) throw InputError("invalid parameter --methods: give at least one method");
+  for (const auto& m : methods) parse_method_label(m, base);
+}
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+double seconds_since(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+Json method_parameters(const MethodParams& p, const WeightEngine& engine) {
+  Json j;
+  j["engine"] = engine.name();
+  j["method"] = p.method;
+  if (p.method == "gsph" || p.method == "sph") {
+    j["kernel"] = Kernel(p.gsph.kernel).name();
+    j["kappa"] = engine.radius_parameter_value();
+    j["support_radius_dx"] = Kernel(p.gsph.kernel).support() * engine.radius_parameter_value();
+    j["gsph_form"] = p.gsph.form == GsphForm::Joint ? "joint" : "sequential";
+    j["grad_h"] = p.gsph.grad_h == GradHMode::Auto ? "auto" : p.gsph.grad_h == GradHMode::On ? "on" : "off";
+  } else if (p.method == "rbf") {
+    j["q"] = p.mq.q;
+    j["c_dx"] = p.mq.c_factor;
+    j["support_radius_dx"] = p.mq.support_factor;
+    j["polynomial"] = "constant";
+  } else if (p.method == "rbf-fd") {
+    j["phs_power"] = p.rbf_fd.phs_power;
+    j["poly_degree"] = p.rbf_fd.poly_degree;
+    j["support_radius_dx"] = p.rbf_fd.support_factor;
+    j["min_stencil_factor"] = p.rbf_fd.min_size_factor;
+  }
+  return j;
+}
+
+}  // namespace
+
+DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) {
+  const auto t_start = clock_type::now();
+  params.validate();
+  ensure_output_directory(params.out);
+
+  DerivativeStudyResult result;
+  Json methods_json = Json::object();
+  std::map<std::string, std::vector<double>> h_of, err_dx, err_lap, err_dx_all, err_lap_all;
+  double t_build = 0.0, t_eval = 0.0, t_setup = 0.0;
+  VtkSeriesWriter vtk(params.out, "derivative-study");
+
+  std::printf("derivative-study: u = sin(x) cos(y^2) on [0,1]^2, %zu method(s), %zu size(s), %d thread(s)\n",
+              params.methods.size(), params.n.size(), omp_get_max_threads());
+  std::printf("%-12s %5s %10s %11s %11s %11s %11s %9s\n", "method", "n", "h", "dx max int",
+              "dx max all", "lap max int", "lap max all", "build s");
+  for (int n : params.n) {
+    auto t0 = clock_type::now();
+    const NodeSet nodes = uniform_grid(2, n);
+    Eigen::VectorXd u(nodes.size()), dudx(nodes.size()), lap(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i) {
+      const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
+      u[i] = DerivativeStudyField::u(x, y);
+      dudx[i] = DerivativeStudyField::dudx(x, y);
+      lap[i] = DerivativeStudyField::laplacian(x, y);
+    }
+    PointFields fields;
+    fields.scalars = {{"u", u}, {"dudx_exact", dudx}, {"laplacian_exact", lap}};
+    t_setup += seconds_since(t0);
+    for (const auto& label : params.methods) {
+      const MethodParams mp = parse_method_label(label, params.base);
+      auto engine = make_engine(mp, 2);
+      methods_json[label] = method_parameters(mp, *engine);
+      const Op ops[] = {Op::Dx, Op::Laplacian};
+      t0 = clock_type::now();
+      Stencils stencils;
+      const Operators D = build_operators(nodes, *engine, ops, nullptr, &stencils);
+      const double build = seconds_since(t0);
+      t_build += build;
+      t0 = clock_type::now();
+      const Eigen::VectorXd dx_num = D[Op::Dx] * u;
+      const Eigen::VectorXd lap_num = D[Op::Laplacian] * u;
+      const ErrorNorms e_dx = error_norms(nodes, dx_num, dudx);
+      const ErrorNorms e_lap = error_norms(nodes, lap_num, lap);
+      t_eval += seconds_since(t0);
+      const double h = 1.0 / (n - 1);
+      for (const auto& [opname, e] : {std::pair{"dx", e_dx}, std::pair{"laplacian", e_lap}})
+        result.rows.push_back({label, opname, n, h, e.max_all, e.rms_all, e.max_interior,
+                               e.rms_interior, build, stencils.mean_size()});
+      h_of[label].push_back(h);
+      err_dx[label].push_back(e_dx.max_interior);
+      err_lap[label].push_back(e_lap.max_interior);
+      err_dx_all[label].push_back(e_dx.max_all);
+      err_lap_all[label].push_back(e_lap.max_all);
+      fields.scalars.emplace_back("dudx_" + label, dx_num);
+      fields.scalars.emplace_back("laplacian_" + label, lap_num);
+      std::printf("%-12s %5d %10.4g %11.3e %11.3e %11.3e %11.3e %9.3f\n", label.c_str(), n, h,
+                  e_dx.max_interior, e_dx.max_all, e_lap.max_interior, e_lap.max_all, build);
+      std::fflush(stdout);
+    }
+    if (params.write_vtk) vtk.write(static_cast<double>(n), nodes, fields);
+  }
+
+  CsvTable csv({"method", "n", "h", "operator", "max_all", "rms_all", "max_interior",
+                "rms_interior", "build_seconds", "mean_stencil_size"},
+               {"meshfree derivative-study: errors of du/dx and of the Laplacian of "
+                "u = sin(x)cos(y^2) on [0,1]^2 (SPEC 6.1); interior = nodes not on the boundary"});
+  for (const auto& r : result.rows)
+    csv.add_row({r.method, static_cast<long long>(r.n), r.h, r.op, r.max_all, r.rms_all,
+                 r.max_interior, r.rms_interior, r.build_seconds, r.mean_stencil});
+  csv.write(params.out / "errors.csv");
+
+  Json orders = Json::object();
+  for (const auto& label : params.methods)
+    orders[label] = {{"dx_max_interior", observed_order(h_of[label], err_dx[label])},
+                     {"dx_max_all", observed_order(h_of[label], err_dx_all[label])},
+                     {"laplacian_max_interior", observed_order(h_of[label], err_lap[label])},
+                     {"laplacian_max_all", observed_order(h_of[label], err_lap_all[label])}};
+  Json table = Json::array();
+  for (const auto& r : result.rows)
+    table.push_back({{"method", r.method}, {"n", r.n}, {"h", r.h}, {"operator", r.op},
+                     {"max_all", r.max_all}, {"rms_all", r.rms_all},
+                     {"max_interior", r.max_interior}, {"rms_interior", r.rms_interior},
+                     {"build_seconds", r.build_seconds}});
+  Json& s = result.summary;
+  s["case"] = "derivative-study";
+  s["parameters"] = {{"field", "u = sin(x) cos(y^2)"},
+                     {"domain", "[0,1]^2"},
+                     {"n", params.n},
+                     {"methods", methods_json},
+                     {"threads", omp_get_max_threads()},
+                     {"out", params.out.string()},
+                     {"vtk", params.write_vtk}};
+  s["metrics"] = {{"errors", table}, {"observed_order", orders}};
+  s["timings"] = {{"setup", t_setup}, {"operator_build", t_build}, {"solve", t_eval},
+                  {"total", seconds_since(t_start)}};
+  s["files"] = {"errors.csv", "summary.json"};
+  if (params.write_vtk) s["files"].push_back(vtk.pvd_path().filename().string());
+  write_json(params.out / "summary.json", s);
+  std::printf("wrote %s\n", (params.out / "errors.csv").c_str());
+  return result;
+}
+
+}  // namespace meshfree

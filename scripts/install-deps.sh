@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs meshfree's build and test dependencies from Debian 12's archive (run as root).
+# Everything the project links against comes from here: no downloads from anywhere else.
+set -euo pipefail
+packages=(
+  build-essential cmake
+  libeigen3-dev libnanoflann-dev libcgal-dev libvtk9-dev
+  catch2 libcli11-dev nlohmann-json3-dev
+  python3-numpy python3-matplotlib
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: installed ${missing[*]}"

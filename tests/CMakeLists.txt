@@ -1,0 +1,38 @@
+add_executable(meshfree_tests
+  test_main.cpp
+  core/test_kernels.cpp
+  core/test_node_set.cpp
+  core/test_neighbour_search.cpp
+  core/test_gsph_exactness.cpp
+  core/test_rbf.cpp
+  core/test_stability.cpp
+  core/test_variable_h.cpp
+  core/test_boundary_conditions.cpp
+  output/test_vtk_writer.cpp
+  problems/test_derivative_study.cpp
+)
+target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_include_directories(meshfree_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(meshfree_tests PRIVATE
+  MESHFREE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MESHFREE_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+include(Catch)
+catch_discover_tests(meshfree_tests)
+
+# Command-line contract: bad input exits with code 2 and a message naming the parameter.
+function(meshfree_cli_test name code regex)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:meshfree> -DCODE=${code} "-DREGEX=${regex}"
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_${name} "-DARGS=${ARGN}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+endfunction()
+meshfree_cli_test(zero_n 2 "--n = 0" derivative-study --n 0)
+meshfree_cli_test(negative_n 2 "--n = -5" derivative-study --n -5)
+meshfree_cli_test(small_kappa 2 "--kappa = 0.5.*support radius too small" derivative-study --n 11 --methods gsph-W4 --kappa 0.5)
+meshfree_cli_test(small_rbf_support 2 "support radius too small" derivative-study --n 11 --methods rbf-0.5dx)
+meshfree_cli_test(unknown_kernel 2 "--methods entry gsph-W7" derivative-study --n 11 --methods gsph-W7)
+meshfree_cli_test(unknown_form 2 "--gsph-form = diagonal" derivative-study --n 11 --gsph-form diagonal)
+meshfree_cli_test(not_a_number 2 "--n" derivative-study --n eleven)
+meshfree_cli_test(help 0 "derivative-study" --help)
+meshfree_cli_test(case_help 0 "--methods.*--kappa.*--out" derivative-study --help)

@@ -1,0 +1,104 @@
+// Boundary conditions inserted directly (SPEC §3): explicit insertion recovers Neumann node
+// values exactly where the gradient is exact, and the boundary-row system (Dirichlet identity
+// rows, Neumann n.grad rows) solves a mixed Poisson problem with a falling error.
+#include <Eigen/SparseLU>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/boundary_conditions.hpp"
+#include "core/engine_registry.hpp"
+#include "core/node_generators.hpp"
+#include "problems/error_norms.hpp"
+#include "support/polynomial_fields.hpp"
+
+using namespace meshfree;
+
+namespace {
+
+// Neumann on y = 1 (outward normal +y) except at the corners, Dirichlet elsewhere on the box.
+void tag_mixed(NodeSet& nodes, const std::function<double(const double*)>& u,
+               const std::function<double(const double*)>& dudy) {
+  for (Index i = 0; i < nodes.size(); ++i) {
+    if (!nodes.is_boundary(i)) continue;
+    BoundaryTag t = nodes.tag(i);
+    const bool top = t.on_side(1, true);
+    const bool side = t.on_side(0, false) || t.on_side(0, true);
+    if (top && !side) {
+      t.kind = BoundaryKind::Neumann;
+      t.normal = Eigen::Vector3d(0, 1, 0);
+      t.value = dudy(nodes.point_data(i));
+    } else {
+      t.kind = BoundaryKind::Dirichlet;
+      t.value = u(nodes.point_data(i));
+    }
+    nodes.set_tag(i, t);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("explicit Neumann insertion recovers exact node values", "[core][boundary]") {
+  const test::PolynomialField quad(2, 2, 31), cubic(2, 3, 32);
+  for (const char* method : {"gsph", "rbf-fd"}) {
+    const test::PolynomialField& f = std::string(method) == "gsph" ? quad : cubic;
+    NodeSet nodes = uniform_grid(2, 11);
+    tag_mixed(nodes, [&](const double* x) { return f.value(x); },
+              [&](const double* x) { return f.of(Op::Dy, x); });
+    MethodParams p;
+    p.method = method;
+    auto engine = make_engine(p, 2);
+    const Operators D = build_operators(nodes, *engine);
+    BoundaryInsertion bc(nodes, D);
+    REQUIRE(bc.neumann().size() == 9);
+    Eigen::VectorXd u = f.sample(nodes);
+    const Eigen::VectorXd exact = u;
+    for (Index i = 0; i < nodes.size(); ++i)
+      if (nodes.is_boundary(i)) u[i] = 100.0;  // wrong boundary values
+    bc.apply(u);
+    INFO(method);
+    CHECK((u - exact).cwiseAbs().maxCoeff() < 1e-9);
+  }
+}
+
+TEST_CASE("mixed Dirichlet-Neumann Poisson problem converges", "[core][boundary]") {
+  // u = sin(pi x) cosh(y) + x y^2: -lap u = f; Neumann du/dy on y = 1.
+  auto u = [](const double* x) { return std::sin(M_PI * x[0]) * std::cosh(x[1]) + x[0] * x[1] * x[1]; };
+  auto dudy = [](const double* x) { return std::sin(M_PI * x[0]) * std::sinh(x[1]) + 2 * x[0] * x[1]; };
+  auto lap = [](const double* x) {
+    return (1.0 - M_PI * M_PI) * std::sin(M_PI * x[0]) * std::cosh(x[1]) + 2 * x[0];
+  };
+  for (const char* method : {"gsph", "rbf", "rbf-fd"}) {
+    std::vector<double> h, err;
+    for (int n : {11, 21, 41}) {
+      NodeSet nodes = uniform_grid(2, n);
+      tag_mixed(nodes, u, dudy);
+      MethodParams p;
+      p.method = method;
+      auto engine = make_engine(p, 2);
+      const Operators D = build_operators(nodes, *engine);
+      const SparseMatrix A = with_boundary_rows(D[Op::Laplacian], nodes, D);
+      Eigen::VectorXd rhs(nodes.size()), exact(nodes.size());
+      for (Index i = 0; i < nodes.size(); ++i) {
+        rhs[i] = lap(nodes.point_data(i));
+        exact[i] = u(nodes.point_data(i));
+      }
+      const Eigen::SparseMatrix<double> Ac = A;
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(Ac);
+      REQUIRE(lu.info() == Eigen::Success);
+      const Eigen::VectorXd sol = lu.solve(boundary_rhs(rhs, nodes));
+      h.push_back(1.0 / (n - 1));
+      err.push_back((sol - exact).cwiseAbs().maxCoeff());
+    }
+    INFO(method << " errors " << err[0] << " " << err[1] << " " << err[2]);
+    // Measured max errors at n = 11, 21, 41: gsph 3.7e-2 4.5e-3 1.2e-3; rbf-fd 6.0e-2 1.2e-2
+    // 3.0e-3 (its Laplacian is O(h^2) at the one-sided boundary rows); MQ-RBF 0.15 0.026 0.040,
+    // saturated like its Laplacian (SPEC §4).
+    if (std::string(method) == "rbf") {
+      CHECK(err.back() < 0.06);
+      CHECK(err.back() > 0.5 * err[1]);  // no longer falling
+    } else {
+      CHECK(observed_order(h, err) > 1.9);
+      CHECK(err.back() < (std::string(method) == "gsph" ? 2e-3 : 5e-3));
+    }
+  }
+}

@@ -1,0 +1,114 @@
+// RBF engines (SPEC §4). The paper's MQ-RBF is exact for constants and, with its parameters
+// (q = 1.03, c = dx, 3dx support, constant term), its errors saturate: recorded here as the
+// paper's method gives them. RBF-FD (PHS r^3 + cubics) is exact for polynomials up to degree 3
+// at every node, corners included, and its du/dx error falls at third order.
+#include <catch2/catch.hpp>
+
+#include "core/engine_registry.hpp"
+#include "core/node_generators.hpp"
+#include "core/operators.hpp"
+#include "problems/derivative_study.hpp"
+#include "problems/error_norms.hpp"
+#include "support/polynomial_fields.hpp"
+
+using namespace meshfree;
+using test::PolynomialField;
+
+namespace {
+
+struct SmoothFieldErrors {
+  ErrorNorms dx, lap;
+};
+
+SmoothFieldErrors smooth_field_errors(const MethodParams& p, int n) {
+  const NodeSet nodes = uniform_grid(2, n);
+  auto engine = make_engine(p, 2);
+  const Operators D = build_operators(nodes, *engine);
+  Eigen::VectorXd u(nodes.size()), dudx(nodes.size()), lap(nodes.size());
+  for (Index i = 0; i < nodes.size(); ++i) {
+    const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
+    u[i] = DerivativeStudyField::u(x, y);
+    dudx[i] = DerivativeStudyField::dudx(x, y);
+    lap[i] = DerivativeStudyField::laplacian(x, y);
+  }
+  return {error_norms(nodes, D[Op::Dx] * u, dudx), error_norms(nodes, D[Op::Laplacian] * u, lap)};
+}
+
+}  // namespace
+
+TEST_CASE("MQ-RBF derivative weights are exact for constants", "[core][rbf]") {
+  for (int dim = 1; dim <= 3; ++dim) {
+    NodeSet nodes = uniform_grid(dim, dim == 3 ? 7 : 11);
+    perturb_interior(nodes, 0.2, 3);
+    for (double support : {2.0, 3.0}) {
+      MethodParams p;
+      p.method = "rbf";
+      p.mq.support_factor = support;
+      auto engine = make_engine(p, dim);
+      const Operators D = build_operators(nodes, *engine);
+      const Eigen::VectorXd one = Eigen::VectorXd::Ones(nodes.size());
+      const double scale = 1.0 / std::pow(nodes.min_spacing(), 2);
+      for (Op op : ops_for_dim(dim)) {
+        INFO("dim " << dim << " support " << support << " op " << op_name(op));
+        CHECK((D[op] * one).cwiseAbs().maxCoeff() < 1e-9 * scale);
+      }
+    }
+  }
+}
+
+TEST_CASE("MQ-RBF with the paper's parameters saturates", "[core][rbf]") {
+  MethodParams p;
+  p.method = "rbf";
+  const SmoothFieldErrors e21 = smooth_field_errors(p, 21);
+  const SmoothFieldErrors e41 = smooth_field_errors(p, 41);
+  const SmoothFieldErrors e81 = smooth_field_errors(p, 81);
+  // Measured (3dx support): du/dx interior max 3.96e-3, 2.45e-3, 1.95e-3; boundary ~1e-2;
+  // Laplacian interior max 0.52, 0.48, 0.36 (SPEC §4: ~1e-3 inside, ~1e-2 at the boundary,
+  // Laplacian 0.2-0.5 not falling).
+  CHECK(e81.dx.max_interior > 1e-3);
+  CHECK(e81.dx.max_interior < 3e-3);
+  CHECK(e81.dx.max_all > 5e-3);
+  CHECK(e41.dx.max_interior / e81.dx.max_interior < 1.5);  // far from second order (4x)
+  for (const auto& e : {e21, e41, e81}) {
+    CHECK(e.lap.max_interior > 0.2);
+    CHECK(e.lap.max_interior < 0.6);
+  }
+}
+
+TEST_CASE("RBF-FD is exact for polynomials up to its degree at corners too", "[core][rbf-fd]") {
+  const int sizes[] = {0, 15, 9, 6};
+  for (int dim = 1; dim <= 3; ++dim) {
+    for (double perturbation : {0.0, 0.25}) {
+      NodeSet nodes = uniform_grid(dim, sizes[dim]);
+      if (perturbation > 0) perturb_interior(nodes, perturbation, 5 + dim);
+      MethodParams p;
+      p.method = "rbf-fd";
+      auto engine = make_engine(p, dim);
+      const Operators D = build_operators(nodes, *engine);
+      const PolynomialField cubic(dim, 3, 21 + dim);
+      const Eigen::VectorXd f = cubic.sample(nodes);
+      for (Op op : ops_for_dim(dim)) {
+        INFO("dim " << dim << " perturbation " << perturbation << " op " << op_name(op));
+        const Eigen::VectorXd err = D[op] * f - cubic.exact(nodes, op);
+        CHECK(err.cwiseAbs().maxCoeff() < 1e-7);
+      }
+    }
+  }
+}
+
+TEST_CASE("RBF-FD error falls at the expected order", "[core][rbf-fd]") {
+  MethodParams p;
+  p.method = "rbf-fd";
+  std::vector<double> h, dx_err, lap_err;
+  for (int n : {21, 41, 81}) {
+    const SmoothFieldErrors e = smooth_field_errors(p, n);
+    h.push_back(1.0 / (n - 1));
+    dx_err.push_back(e.dx.max_all);
+    lap_err.push_back(e.lap.max_all);
+  }
+  // Cubic reproduction: O(h^3) for first derivatives, O(h^2) for second ones (measured 2.9 and
+  // 1.8 over all nodes, the boundary rows being one-sided).
+  CHECK(observed_order(h, dx_err) > 2.6);
+  CHECK(observed_order(h, lap_err) > 1.6);
+  CHECK(dx_err.back() < 1e-5);  // n = 81: SPEC §4 measured 4e-6
+}

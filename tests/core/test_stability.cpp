@@ -1,0 +1,71 @@
+// Stability of the default operators (SPEC §5): the Laplacian with Dirichlet boundaries (the
+// interior-interior block) must have no eigenvalue with positive real part, for every method
+// with its default parameters, in 1D, 2D and 3D on small uniform node sets. The check itself is
+// shown to fail for a setting SPEC §5 records as unstable (W4, kappa = 1.2).
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+
+#include "core/engine_registry.hpp"
+#include "core/node_generators.hpp"
+#include "core/operators.hpp"
+
+using namespace meshfree;
+
+namespace {
+
+// Largest real part of the eigenvalues of the interior block, times dx^2.
+double max_real_eigenvalue(const NodeSet& nodes, const MethodParams& p) {
+  auto engine = make_engine(p, nodes.dim());
+  const Op ops[] = {Op::Laplacian};
+  const Operators D = build_operators(nodes, *engine, ops);
+  std::vector<Index> inner;
+  for (Index i = 0; i < nodes.size(); ++i)
+    if (!nodes.is_boundary(i)) inner.push_back(i);
+  const Eigen::MatrixXd full = Eigen::MatrixXd(D[Op::Laplacian]);
+  Eigen::MatrixXd a(inner.size(), inner.size());
+  for (std::size_t r = 0; r < inner.size(); ++r)
+    for (std::size_t c = 0; c < inner.size(); ++c) a(r, c) = full(inner[r], inner[c]);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(a, false);
+  return es.eigenvalues().real().maxCoeff() * std::pow(nodes.min_spacing(), 2);
+}
+
+std::vector<std::pair<std::string, MethodParams>> default_methods() {
+  std::vector<std::pair<std::string, MethodParams>> out;
+  for (const char* k : {"W3", "W4", "W5"}) {
+    MethodParams p;
+    p.gsph.kernel = Kernel::from_name(k).type();
+    out.emplace_back(std::string("gsph-") + k, p);
+  }
+  for (const char* m : {"rbf", "rbf-fd"}) {
+    MethodParams p;
+    p.method = m;
+    out.emplace_back(m, p);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("default Laplacians with Dirichlet boundaries are stable", "[core][stability]") {
+  const std::vector<std::pair<int, int>> sets = {{1, 41}, {2, 9}, {2, 12}, {2, 17}, {3, 9}};
+  for (const auto& [dim, n] : sets) {
+    const NodeSet nodes = uniform_grid(dim, n);
+    // The continuous operator's slowest mode, -d pi^2, bounds the physical part of the spectrum.
+    for (const auto& [name, p] : default_methods()) {
+      INFO(name << " dim " << dim << " n " << n);
+      CHECK(max_real_eigenvalue(nodes, p) < 0.0);
+    }
+  }
+}
+
+TEST_CASE("the stability check catches SPEC's unstable setting", "[core][stability]") {
+  MethodParams p;
+  p.gsph.kernel = KernelType::W4;
+  p.gsph.kappa = 1.2;
+  CHECK(max_real_eigenvalue(uniform_grid(2, 17), p) > 0.1);
+  p.gsph.kappa = 0.0;  // the default, 1.25 in 2D
+  CHECK(max_real_eigenvalue(uniform_grid(2, 17), p) < 0.0);
+  p.gsph.kernel = KernelType::W3;
+  p.gsph.kappa = 1.1;  // stable in 2D, but not in 3D: hence the 3D default 1.05
+  CHECK(max_real_eigenvalue(uniform_grid(3, 9), p) > 0.1);
+}
