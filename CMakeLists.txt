@@ -11,6 +11,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MESHFREE_BUILD_TESTS "Build the Catch2 test suite" ON)
+# The dense local solves (RBF stencils of ~100 nodes in 3D) run 2-3x faster with AVX; the
+# binary is built where it runs, so tune for this machine unless told otherwise.
+option(MESHFREE_NATIVE "Compile with -march=native" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
@@ -20,6 +23,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(MESHFREE_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(output)

@@ -1,1 +1,3 @@
-
+add_executable(bench_operators bench_operators.cpp)
+target_link_libraries(bench_operators PRIVATE meshfree_core CLI11::CLI11)
+set_target_properties(bench_operators PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -60,7 +60,7 @@ class GsphWeights final : public WeightEngine {
   bool provides(Op) const override { return true; }
   void prepare(const NodeSet& nodes, const Stencils& stencils) override;
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-               Eigen::Ref<Eigen::MatrixXd> out) const override;
+               Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
 
   bool grad_h_active() const { return use_grad_h_; }
   const GsphParams& params() const { return params_; }

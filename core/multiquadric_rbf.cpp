@@ -31,52 +31,57 @@ StencilRule MultiquadricRbf::stencil_rule(const NodeSet& nodes, Index i) const {
 }
 
 void MultiquadricRbf::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-                              Eigen::Ref<Eigen::MatrixXd> out) const {
+                              Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const {
   const int d = nodes.dim();
   const Eigen::Index n = static_cast<Eigen::Index>(stencil.size());
   // Work in coordinates scaled by s = dx_i: phi scales by s^(2q), a k-th derivative by s^-k.
   const double s = nodes.spacing(i);
-  const double c2 = std::pow(params_.c_factor, 2);  // (c / s)^2
+  const double c2 = params_.c_factor * params_.c_factor;  // (c / s)^2
   const double q = params_.q;
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  for (Eigen::Index a = 0; a < n; ++a) {
-    for (Eigen::Index b = a; b < n; ++b) {
+  // Scaled offsets x_j - x_i, one column per stencil node.
+  Eigen::Block<Eigen::MatrixXd> y = LocalWorkspace::block(ws.coords, d, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (int k = 0; k < d; ++k) y(k, j) = (nodes.coord(stencil[j], k) - nodes.coord(i, k)) / s;
+
+  Eigen::Block<Eigen::MatrixXd> M = LocalWorkspace::block(ws.system, n + 1, n + 1);
+  // Squared distances, then phi = exp(q log(r^2 + c^2)) vectorised over each column.
+  for (Eigen::Index b = 0; b < n; ++b) {
+    for (Eigen::Index a = 0; a < n; ++a) {
       double r2 = 0.0;
-      for (int k = 0; k < d; ++k) {
-        const double dx = (nodes.coord(stencil[a], k) - nodes.coord(stencil[b], k)) / s;
-        r2 += dx * dx;
-      }
-      M(a, b) = M(b, a) = std::pow(r2 + c2, q);
+      for (int k = 0; k < d; ++k) r2 += (y(k, a) - y(k, b)) * (y(k, a) - y(k, b));
+      M(a, b) = r2 + c2;
     }
-    M(a, n) = M(n, a) = 1.0;
+    M.col(b).head(n) = (q * M.col(b).head(n).array().log()).exp().matrix();
+    M(n, b) = M(b, n) = 1.0;
   }
-  const auto ops = ops_for_dim(d);
+  M(n, n) = 0.0;
   const auto pairs = second_derivative_pairs(d);
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + 1, kOpCount);  // L 1 = 0 in the last row
+  Eigen::Block<Eigen::MatrixXd> rhs = LocalWorkspace::block(ws.rhs, n + 1, kOpCount);
+  rhs.setZero();  // L 1 = 0 in the last row
   for (Eigen::Index j = 0; j < n; ++j) {
-    double y[3], r2 = 0.0;
-    for (int k = 0; k < d; ++k) {
-      y[k] = (nodes.coord(i, k) - nodes.coord(stencil[j], k)) / s;
-      r2 += y[k] * y[k];
-    }
+    // z = x_i - x_j = -y_j
+    double r2 = 0.0;
+    for (int k = 0; k < d; ++k) r2 += y(k, j) * y(k, j);
     const double t = r2 + c2;
-    const double p1 = 2.0 * q * std::pow(t, q - 1.0);              // 2q t^(q-1)
-    const double p2 = 4.0 * q * (q - 1.0) * std::pow(t, q - 2.0);  // 4q(q-1) t^(q-2)
-    for (int a = 0; a < d; ++a) rhs(j, op_index(first_derivative(a))) = p1 * y[a];
+    const double tq1 = std::exp((q - 1.0) * std::log(t));
+    const double p1 = 2.0 * q * tq1;                  // 2q t^(q-1)
+    const double p2 = 4.0 * q * (q - 1.0) * tq1 / t;  // 4q(q-1) t^(q-2)
+    for (int a = 0; a < d; ++a) rhs(j, op_index(first_derivative(a))) = -p1 * y(a, j);
     for (const auto& p : pairs)
       rhs(j, op_index(second_derivative(p[0], p[1]))) =
-          (p[0] == p[1] ? p1 : 0.0) + p2 * y[p[0]] * y[p[1]];
+          (p[0] == p[1] ? p1 : 0.0) + p2 * y(p[0], j) * y(p[1], j);
     rhs(j, op_index(Op::Laplacian)) = d * p1 + p2 * r2;
   }
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+  Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu(M);  // in place, no allocation
   const double rc = lu.rcond();
   if (!(rc > 1e-16)) {
     std::ostringstream msg;
     msg << "multiquadric local system singular (rcond " << rc << ", " << n << " nodes)";
     throw StencilError{i, msg.str()};
   }
-  const Eigen::MatrixXd w = lu.solve(rhs);
-  for (Op op : ops) {
+  Eigen::Block<Eigen::MatrixXd> w = LocalWorkspace::block(ws.solution, n + 1, kOpCount);
+  w = lu.solve(rhs);
+  for (Op op : ops_for_dim(d)) {
     const int order = op_index(op) <= op_index(Op::Dz) ? 1 : 2;
     out.row(op_index(op)) = w.col(op_index(op)).head(n).transpose() / std::pow(s, order);
   }

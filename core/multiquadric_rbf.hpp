@@ -25,7 +25,7 @@ class MultiquadricRbf final : public WeightEngine {
   StencilRule stencil_rule(const NodeSet& nodes, Index i) const override;
   bool provides(Op) const override { return true; }
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-               Eigen::Ref<Eigen::MatrixXd> out) const override;
+               Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
 
  private:
   MultiquadricParams params_;

@@ -7,7 +7,7 @@
 
 namespace meshfree {
 
-Operators::Operators(const NodeSet& nodes, std::array<std::optional<SparseMatrix>, kOpCount> mats)
+Operators::Operators(const NodeSet& nodes, Matrices mats)
     : nodes_(&nodes), version_(nodes.version()), mats_(std::move(mats)) {}
 
 const SparseMatrix& Operators::get(Op op) const {
@@ -34,18 +34,30 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
   engine.prepare(nodes, stencils);
   const Index n = nodes.size();
   const std::size_t nnz = stencils.indices.size();
-  std::vector<std::vector<double>> values(ops.size(), std::vector<double>(nnz, 0.0));
+  // Every operator shares the stencil pattern: lay it out once per matrix and let the threads
+  // write the weights straight into the value arrays.
+  std::vector<std::shared_ptr<SparseMatrix>> built(ops.size());
+  std::vector<double*> values(ops.size());
+  for (std::size_t o = 0; o < ops.size(); ++o) {
+    built[o] = std::make_shared<SparseMatrix>(n, n);
+    SparseMatrix& m = *built[o];
+    m.resizeNonZeros(static_cast<Index>(nnz));
+    std::copy(stencils.offsets.begin(), stencils.offsets.end(), m.outerIndexPtr());
+    std::copy(stencils.indices.begin(), stencils.indices.end(), m.innerIndexPtr());
+    values[o] = m.valuePtr();
+  }
   Index bad_node = -1;
   std::string bad_what;
 #pragma omp parallel
   {
     Eigen::MatrixXd w;
+    LocalWorkspace ws;
 #pragma omp for schedule(dynamic, 64)
     for (Index i = 0; i < n; ++i) {
       const auto st = stencils.of(i);
       w.setZero(kOpCount, static_cast<Eigen::Index>(st.size()));
       try {
-        engine.compute(nodes, i, st, w);
+        engine.compute(nodes, i, st, w, ws);
       } catch (const StencilError& e) {
 #pragma omp critical(assembly_error)
         if (bad_node < 0 || e.node < bad_node) {
@@ -70,13 +82,8 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
         << "; increase " << engine.radius_parameter();
     throw InputError(msg.str());
   }
-  std::array<std::optional<SparseMatrix>, kOpCount> mats;
-  for (std::size_t o = 0; o < ops.size(); ++o) {
-    const Eigen::Map<const SparseMatrix> view(n, n, static_cast<Index>(nnz), stencils.offsets.data(),
-                                              stencils.indices.data(), values[o].data());
-    mats[op_index(ops[o])] = SparseMatrix(view);
-    std::vector<double>().swap(values[o]);
-  }
+  Operators::Matrices mats;
+  for (std::size_t o = 0; o < ops.size(); ++o) mats[op_index(ops[o])] = std::move(built[o]);
   return Operators(nodes, std::move(mats));
 }
 

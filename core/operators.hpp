@@ -1,11 +1,13 @@
 // Operators: the sparse derivative matrices of one node set (SPEC §1), Eigen row-major, all
 // sharing the stencil sparsity pattern; (D f)_i = sum_j w_ij f_j is one matrix-vector product.
-// Invariant: an Operators object refuses to be used once its node set has changed.
+// Invariant: an Operators object refuses to be used once its node set has changed. The
+// matrices are immutable and shared (Eigen 3.4's SparseMatrix has no move constructor, so
+// holding them by pointer keeps returns and copies free).
 #pragma once
 
 #include <Eigen/SparseCore>
 #include <array>
-#include <optional>
+#include <memory>
 #include <span>
 
 #include "core/derivative_ops.hpp"
@@ -18,9 +20,10 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 class Operators {
  public:
   Operators() = default;
-  Operators(const NodeSet& nodes, std::array<std::optional<SparseMatrix>, kOpCount> mats);
+  using Matrices = std::array<std::shared_ptr<const SparseMatrix>, kOpCount>;
+  Operators(const NodeSet& nodes, Matrices mats);
 
-  bool has(Op op) const { return mats_[op_index(op)].has_value(); }
+  bool has(Op op) const { return mats_[op_index(op)] != nullptr; }
   // The matrix of op; throws if it was not built or the node set has changed since.
   const SparseMatrix& get(Op op) const;
   const SparseMatrix& operator[](Op op) const { return get(op); }
@@ -30,7 +33,7 @@ class Operators {
  private:
   const NodeSet* nodes_ = nullptr;
   std::uint64_t version_ = 0;
-  std::array<std::optional<SparseMatrix>, kOpCount> mats_;
+  Matrices mats_;
 };
 
 // Wall-clock split of an operator build, in seconds.

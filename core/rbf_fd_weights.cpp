@@ -39,36 +39,53 @@ StencilRule RbfFdWeights::stencil_rule(const NodeSet& nodes, Index i) const {
           static_cast<Index>(std::ceil(params_.min_size_factor * np)), np + 1};
 }
 
+namespace {
+
+double int_pow(double x, int k) {
+  double r = 1.0;
+  for (int e = 0; e < k; ++e) r *= x;
+  return r;
+}
+
+}  // namespace
+
 void RbfFdWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-                           Eigen::Ref<Eigen::MatrixXd> out) const {
+                           Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const {
   const int d = nodes.dim();
   const int k = params_.phs_power;
   const auto mono = monomial_exponents(d, params_.poly_degree);
   const Eigen::Index n = static_cast<Eigen::Index>(stencil.size());
   const Eigen::Index np = static_cast<Eigen::Index>(mono.size());
   const double s = nodes.spacing(i);  // coordinates centred at x_i and scaled by dx_i
-  Eigen::MatrixXd y(d, n);
+  Eigen::Block<Eigen::MatrixXd> y = LocalWorkspace::block(ws.coords, d, n);
   for (Eigen::Index j = 0; j < n; ++j)
     for (int a = 0; a < d; ++a) y(a, j) = (nodes.coord(stencil[j], a) - nodes.coord(i, a)) / s;
 
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + np, n + np);
-  for (Eigen::Index a = 0; a < n; ++a) {
-    for (Eigen::Index b = a + 1; b < n; ++b)
-      M(a, b) = M(b, a) = std::pow((y.col(a) - y.col(b)).norm(), k);
+  Eigen::Block<Eigen::MatrixXd> M = LocalWorkspace::block(ws.system, n + np, n + np);
+  M.bottomRightCorner(np, np).setZero();
+  for (Eigen::Index b = 0; b < n; ++b) {
+    M(b, b) = 0.0;
+    for (Eigen::Index a = b + 1; a < n; ++a) {
+      double r2 = 0.0;
+      for (int c = 0; c < d; ++c) r2 += (y(c, a) - y(c, b)) * (y(c, a) - y(c, b));
+      M(a, b) = M(b, a) = int_pow(std::sqrt(r2), k);
+    }
     for (Eigen::Index l = 0; l < np; ++l) {
       double v = 1.0;
-      for (int c = 0; c < d; ++c) v *= std::pow(y(c, a), mono[l][c]);
-      M(a, n + l) = M(n + l, a) = v;
+      for (int c = 0; c < d; ++c) v *= int_pow(y(c, b), mono[l][c]);
+      M(b, n + l) = M(n + l, b) = v;
     }
   }
   // Right-hand sides: L applied to r^k(|x - x_j|) at x = x_i (z = x_i - x_j = -y_j), and to
   // the monomials at the origin (only the monomial matching the derivative survives).
   const auto pairs = second_derivative_pairs(d);
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + np, kOpCount);
+  Eigen::Block<Eigen::MatrixXd> rhs = LocalWorkspace::block(ws.rhs, n + np, kOpCount);
+  rhs.setZero();
   for (Eigen::Index j = 0; j < n; ++j) {
     const double r = y.col(j).norm();
     if (r == 0.0) continue;  // all first and second derivatives of r^k vanish at r = 0 (k >= 3)
-    const double rk2 = std::pow(r, k - 2), rk4 = std::pow(r, k - 4);
+    const double rk2 = k >= 2 ? int_pow(r, k - 2) : 1.0 / r;
+    const double rk4 = rk2 / (r * r);
     for (int a = 0; a < d; ++a) rhs(j, op_index(first_derivative(a))) = -k * rk2 * y(a, j);
     for (const auto& p : pairs)
       rhs(j, op_index(second_derivative(p[0], p[1]))) =
@@ -92,7 +109,7 @@ void RbfFdWeights::compute(const NodeSet& nodes, Index i, std::span<const Index>
         if (e[a] == 2) rhs(n + l, op_index(Op::Laplacian)) = 2.0;
     }
   }
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+  Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu(M);  // in place, no allocation
   const double rc = lu.rcond();
   if (!(rc > 1e-15)) {
     std::ostringstream msg;
@@ -100,7 +117,8 @@ void RbfFdWeights::compute(const NodeSet& nodes, Index i, std::span<const Index>
         << " monomials): the stencil is not unisolvent";
     throw StencilError{i, msg.str()};
   }
-  const Eigen::MatrixXd w = lu.solve(rhs);
+  Eigen::Block<Eigen::MatrixXd> w = LocalWorkspace::block(ws.solution, n + np, kOpCount);
+  w = lu.solve(rhs);
   for (Op op : ops_for_dim(d)) {
     const int order = op_index(op) <= op_index(Op::Dz) ? 1 : 2;
     out.row(op_index(op)) = w.col(op_index(op)).head(n).transpose() / std::pow(s, order);

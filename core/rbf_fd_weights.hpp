@@ -32,7 +32,7 @@ class RbfFdWeights final : public WeightEngine {
   StencilRule stencil_rule(const NodeSet& nodes, Index i) const override;
   bool provides(Op) const override { return true; }
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-               Eigen::Ref<Eigen::MatrixXd> out) const override;
+               Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
 
  private:
   RbfFdParams params_;

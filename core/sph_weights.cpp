@@ -26,7 +26,7 @@ void SphWeights::prepare(const NodeSet& nodes, const Stencils& stencils) {
 }
 
 void SphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-                         Eigen::Ref<Eigen::MatrixXd> out) const {
+                         Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace&) const {
   if (h_field_.version != nodes.version())
     throw RunError("SphWeights: prepare() was not called for this node-set version");
   const int d = nodes.dim();

@@ -20,7 +20,7 @@ class SphWeights final : public WeightEngine {
   bool provides(Op op) const override;
   void prepare(const NodeSet& nodes, const Stencils& stencils) override;
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-               Eigen::Ref<Eigen::MatrixXd> out) const override;
+               Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
 
  private:
   GsphParams params_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -15,6 +16,18 @@
 namespace meshfree {
 
 struct Stencils;
+
+// Per-thread scratch storage for the local systems, reused from node to node so that building
+// the operators does not allocate per node. Matrices only grow.
+struct LocalWorkspace {
+  Eigen::MatrixXd system, rhs, solution, coords;
+  // Top-left rows x cols block of m, growing m if needed (contents undefined).
+  static Eigen::Block<Eigen::MatrixXd> block(Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols) {
+    if (m.rows() < rows || m.cols() < cols)
+      m.resize(std::max(rows, m.rows()), std::max(cols, m.cols()));
+    return m.topLeftCorner(rows, cols);
+  }
+};
 
 // What the stencil builder needs to know from an engine.
 struct StencilRule {
@@ -41,7 +54,7 @@ class WeightEngine {
   // in this dimension. out has kOpCount rows and stencil.size() columns, zero on entry.
   // Throws StencilError when the local system is singular.
   virtual void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-                       Eigen::Ref<Eigen::MatrixXd> out) const = 0;
+                       Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const = 0;
 };
 
 // A local system that could not be solved; the assembler turns it into an InputError that
