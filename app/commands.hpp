@@ -10,5 +10,7 @@ namespace meshfree::cli {
 using Runner = std::function<void()>;
 
 Runner add_derivative_study(CLI::App& app);
+Runner add_heat(CLI::App& app);
+Runner add_burgers3d(CLI::App& app);
 
 }  // namespace meshfree::cli

@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
       "of the paper built on them. Run 'meshfree <case> --help' for a case's options."};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print the options of every subcommand");
-  std::vector<meshfree::cli::Runner> runners{meshfree::cli::add_derivative_study(app)};
+  std::vector<meshfree::cli::Runner> runners{meshfree::cli::add_derivative_study(app),
+                                            meshfree::cli::add_heat(app),
+                                            meshfree::cli::add_burgers3d(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

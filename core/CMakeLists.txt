@@ -11,6 +11,9 @@ add_library(meshfree_core
   engine_registry.cpp
   operator_assembly.cpp
   boundary_conditions.cpp
+  fields.cpp
+  time_integrator.cpp
+  time_loop.cpp
 )
 target_include_directories(meshfree_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE nanoflann::nanoflann)

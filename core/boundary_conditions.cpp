@@ -56,9 +56,9 @@ BoundaryInsertion::BoundaryInsertion(const NodeSet& nodes, const Operators& ops)
   fn_.resize(rows.rows());
 }
 
-void BoundaryInsertion::apply(Eigen::Ref<Eigen::VectorXd> f) { apply(f, tag_values_); }
+void BoundaryInsertion::apply(StridedVector f) { apply(f, tag_values_); }
 
-void BoundaryInsertion::apply(Eigen::Ref<Eigen::VectorXd> f,
+void BoundaryInsertion::apply(StridedVector f,
                               const Eigen::Ref<const Eigen::VectorXd>& values) {
   if (nodes_.version() != version_)
     throw RunError("BoundaryInsertion: the node set changed; rebuild the boundary insertion");

@@ -19,13 +19,15 @@ SparseMatrix normal_derivative_rows(const NodeSet& nodes, const Operators& ops,
 
 class BoundaryInsertion {
  public:
+  // One field, possibly a column of a multi-field state (strided).
+  using StridedVector = Eigen::Ref<Eigen::VectorXd, 0, Eigen::InnerStride<>>;
   BoundaryInsertion(const NodeSet& nodes, const Operators& ops);
 
   // Boundary values from the node tags.
-  void apply(Eigen::Ref<Eigen::VectorXd> f);
+  void apply(StridedVector f);
   // Boundary values per node (entries at interior nodes are ignored): u for Dirichlet nodes,
   // du/dn for Neumann nodes. For time-dependent boundary data.
-  void apply(Eigen::Ref<Eigen::VectorXd> f, const Eigen::Ref<const Eigen::VectorXd>& values);
+  void apply(StridedVector f, const Eigen::Ref<const Eigen::VectorXd>& values);
 
   const std::vector<Index>& dirichlet() const { return dirichlet_; }
   const std::vector<Index>& neumann() const { return neumann_; }

@@ -1,5 +1,6 @@
 #include "core/engine_registry.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <utility>
 
@@ -28,6 +29,12 @@ std::vector<std::string> method_names() {
   std::vector<std::string> names;
   for (const auto& e : registry()) names.push_back(e.first);
   return names;
+}
+
+MethodParams neumann_row_method(const MethodParams& p) {
+  MethodParams q = p;
+  if (q.method == "rbf-fd") q.rbf_fd.poly_degree = std::min(q.rbf_fd.poly_degree, 2);
+  return q;
 }
 
 void MethodParams::validate() const {

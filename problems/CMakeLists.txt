@@ -2,6 +2,10 @@ add_library(meshfree_problems
   derivative_study.cpp
   error_norms.cpp
   method_label.cpp
+  run_record.cpp
+  line_profile.cpp
+  heat_conduction.cpp
+  burgers3d.cpp
 )
 target_include_directories(meshfree_problems PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_problems PUBLIC meshfree_core meshfree_output)

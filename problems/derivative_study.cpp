@@ -14,6 +14,7 @@
 #include "output/vtk_series_writer.hpp"
 #include "problems/error_norms.hpp"
 #include "problems/method_label.hpp"
+#include "problems/run_record.hpp"
 
 namespace meshfree {
 
@@ -37,30 +38,6 @@ namespace {
 using clock_type = std::chrono::steady_clock;
 double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
-}
-
-Json method_parameters(const MethodParams& p, const WeightEngine& engine) {
-  Json j;
-  j["engine"] = engine.name();
-  j["method"] = p.method;
-  if (p.method == "gsph" || p.method == "sph") {
-    j["kernel"] = Kernel(p.gsph.kernel).name();
-    j["kappa"] = engine.radius_parameter_value();
-    j["support_radius_dx"] = Kernel(p.gsph.kernel).support() * engine.radius_parameter_value();
-    j["gsph_form"] = p.gsph.form == GsphForm::Joint ? "joint" : "sequential";
-    j["grad_h"] = p.gsph.grad_h == GradHMode::Auto ? "auto" : p.gsph.grad_h == GradHMode::On ? "on" : "off";
-  } else if (p.method == "rbf") {
-    j["q"] = p.mq.q;
-    j["c_dx"] = p.mq.c_factor;
-    j["support_radius_dx"] = p.mq.support_factor;
-    j["polynomial"] = "constant";
-  } else if (p.method == "rbf-fd") {
-    j["phs_power"] = p.rbf_fd.phs_power;
-    j["poly_degree"] = p.rbf_fd.poly_degree;
-    j["support_radius_dx"] = p.rbf_fd.support_factor;
-    j["min_stencil_factor"] = p.rbf_fd.min_size_factor;
-  }
-  return j;
 }
 
 }  // namespace
@@ -96,7 +73,7 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
     for (const auto& label : params.methods) {
       const MethodParams mp = parse_method_label(label, params.base);
       auto engine = make_engine(mp, 2);
-      methods_json[label] = method_parameters(mp, *engine);
+      methods_json[label] = method_json(mp, *engine);
       const Op ops[] = {Op::Dx, Op::Laplacian};
       t0 = clock_type::now();
       Stencils stencils;

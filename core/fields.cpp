@@ -1,0 +1,82 @@
+#include "core/fields.hpp"
+
+#include <cmath>
+
+namespace meshfree {
+
+void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
+  const Index n = static_cast<Index>(a.rows());
+  const Eigen::Index m = x.cols();
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* val = a.valuePtr();
+  const double* xd = x.data();
+  double* yd = y.data();
+  if (m == 1) {
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      double s = 0.0;
+      for (int k = outer[i]; k < outer[i + 1]; ++k) s += val[k] * xd[inner[k]];
+      yd[i] = s;
+    }
+    return;
+  }
+  if (m == 3) {
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+      for (int k = outer[i]; k < outer[i + 1]; ++k) {
+        const double* xr = xd + 3 * static_cast<std::size_t>(inner[k]);
+        s0 += val[k] * xr[0];
+        s1 += val[k] * xr[1];
+        s2 += val[k] * xr[2];
+      }
+      yd[3 * static_cast<std::size_t>(i)] = s0;
+      yd[3 * static_cast<std::size_t>(i) + 1] = s1;
+      yd[3 * static_cast<std::size_t>(i) + 2] = s2;
+    }
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    double* yr = yd + m * static_cast<std::size_t>(i);
+    for (Eigen::Index c = 0; c < m; ++c) yr[c] = 0.0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k) {
+      const double* xr = xd + m * static_cast<std::size_t>(inner[k]);
+      for (Eigen::Index c = 0; c < m; ++c) yr[c] += val[k] * xr[c];
+    }
+  }
+}
+
+double spectral_radius_estimate(const SparseMatrix& a, int iterations) {
+  return spectral_radius_estimate([&](const Fields& x, Fields& y) { apply(a, x, y); },
+                                  static_cast<Index>(a.rows()), iterations);
+}
+
+double spectral_radius_estimate(const std::function<void(const Fields&, Fields&)>& a, Index n,
+                                int iterations) {
+  if (n == 0) return 0.0;
+  Fields x(n, 1), y(n, 1);
+  for (Index i = 0; i < n; ++i) x(i, 0) = 1.0 + 0.5 * std::sin(1.7 * i + 0.3);  // not an eigenvector
+  x /= x.norm();
+  double best = 0.0;
+  for (int it = 0; it < iterations; ++it) {
+    a(x, y);
+    const double norm = y.norm();
+    if (norm == 0.0) return 0.0;
+    // A complex pair makes single-step ratios oscillate below |lambda|: keep the largest seen
+    // over the last half of the iterations.
+    if (it >= iterations / 2) best = std::max(best, norm);
+    x = y / norm;
+  }
+  return best;
+}
+
+SparseMatrix without_rows(const SparseMatrix& a, const std::vector<Index>& rows) {
+  SparseMatrix out = a;
+  for (Index r : rows)
+    for (SparseMatrix::InnerIterator it(out, r); it; ++it) it.valueRef() = 0.0;
+  return out;
+}
+
+}  // namespace meshfree

@@ -1,0 +1,100 @@
+#include "core/time_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+void TimeLoopParams::validate() const {
+  require_param(dt >= 0.0 && std::isfinite(dt), "--dt", dt, ">= 0 (0 = from the stability limit)");
+  require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
+  require_param(bound > 0.0, "--bound", bound, "> 0");
+  if (output_times.empty()) throw InputError("invalid parameter --times: give at least one output time");
+  double prev = 0.0;
+  for (double t : output_times) {
+    require_param(t > prev && std::isfinite(t), "--times entry", t, "> 0 and increasing");
+    prev = t;
+  }
+}
+
+double stable_time_step(TimeScheme scheme, const StabilityRadii& r, double safety) {
+  const double re = real_axis_limit(scheme), im = imaginary_axis_limit(scheme);
+  if (r.advection > 0.0 && im == 0.0)
+    throw InputError("invalid parameter --scheme = euler for an advection term: forward Euler is "
+                     "unstable on the imaginary axis (SPEC §5); use rk3 or rk4, or give --dt");
+  // dt such that (dt * diffusion / re)^2 + (dt * advection / im)^2 <= 1
+  const double a = r.diffusion / re, b = im > 0.0 ? r.advection / im : 0.0;
+  const double inv = std::sqrt(a * a + b * b);
+  if (inv == 0.0) throw RunError("stable_time_step: the operators have no spectrum");
+  return safety / inv;
+}
+
+void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
+                  long step, double t, double bound) {
+  const double* d = u.data();
+  const Eigen::Index size = u.size();
+  bool bad = false;
+  for (Eigen::Index k = 0; k < size; ++k)
+    bad |= !(std::abs(d[k]) <= bound);  // catches NaN too
+  if (!bad) return;
+  for (Eigen::Index i = 0; i < u.rows(); ++i)
+    for (Eigen::Index c = 0; c < u.cols(); ++c) {
+      const double v = u(i, c);
+      if (std::abs(v) <= bound) continue;
+      std::ostringstream msg;
+      msg << "run diverged at step " << step << ", t = " << t << ": field "
+          << (c < static_cast<Eigen::Index>(names.size()) ? names[c] : std::to_string(c))
+          << " at node " << i << " (x =";
+      for (int a = 0; a < nodes.dim(); ++a) msg << ' ' << nodes.coord(static_cast<Index>(i), a);
+      msg << ") is " << v << (std::isfinite(v) ? " beyond the bound " + std::to_string(bound) : "")
+          << "; reduce --dt (or --safety)";
+      throw RunError(msg.str());
+    }
+}
+
+TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitIntegrator& integrator,
+                            Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
+                            const std::function<void(double t, bool is_output)>& on_stop) {
+  params.validate();
+  require_param(dt > 0.0, "dt", dt, "> 0");
+  // Output and sample times merged: one stop per distinct time, an output if either says so.
+  std::vector<std::pair<double, bool>> stops;
+  for (double t : params.output_times) stops.emplace_back(t, true);
+  for (double t : params.sample_times)
+    if (t > 0.0 && t < params.output_times.back()) stops.emplace_back(t, false);
+  std::sort(stops.begin(), stops.end());
+  std::vector<std::pair<double, bool>> merged;
+  for (const auto& st : stops) {
+    if (!merged.empty() && st.first - merged.back().first < 1e-12 * std::max(1.0, st.first))
+      merged.back().second = merged.back().second || st.second;
+    else
+      merged.push_back(st);
+  }
+  TimeLoopStats stats;
+  stats.dt = dt;
+  double t = 0.0;
+  for (const auto& [target, output] : merged) {
+    while (t < target) {
+      const double remaining = target - t;
+      // Land on the stop exactly; avoid a sliver step by splitting the last two evenly.
+      double h = dt;
+      if (remaining <= dt * (1.0 + 1e-12)) h = remaining;
+      else if (remaining < 2.0 * dt) h = 0.5 * remaining;
+      integrator.step(t, h, u);
+      t = (h == remaining) ? target : t + h;
+      ++stats.steps;
+      check_fields(u, nodes, names, stats.steps, t, params.bound);
+      if (stats.steps >= params.max_steps)
+        throw RunError("run stopped after --max-steps = " + std::to_string(params.max_steps) +
+                       " steps at t = " + std::to_string(t));
+    }
+    on_stop(target, output);
+  }
+  stats.t_end = t;
+  return stats;
+}
+
+}  // namespace meshfree

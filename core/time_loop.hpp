@@ -1,0 +1,55 @@
+// The explicit time loop shared by every time-dependent case: a step size from the operators'
+// own stability limits (SPEC §5), stops exactly at the output and sampling times, and a check
+// of every field after every step that ends a diverging run with the step, time, node and
+// field. Invariant: the loop allocates nothing per step.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/node_set.hpp"
+#include "core/time_integrator.hpp"
+
+namespace meshfree {
+
+struct TimeLoopParams {
+  TimeScheme scheme = TimeScheme::SspRk3;
+  double dt = 0.0;       // 0: from the stability limits
+  double safety = 0.8;   // fraction of the stability limit used when dt = 0
+  double bound = 1e6;    // |value| beyond this counts as divergence
+  std::vector<double> output_times;  // increasing, > 0
+  std::vector<double> sample_times;  // extra stops for time histories (no field output)
+  long max_steps = 50'000'000;
+  void validate() const;
+};
+
+// Spectral radii that set the explicit step: diffusion = largest |lambda| of the diffusion
+// operator (e.g. nu * Laplacian), advection = |v|max times that of the first derivatives.
+struct StabilityRadii {
+  double diffusion = 0.0;
+  double advection = 0.0;
+};
+
+// The largest stable dt for the scheme with the given radii, times safety: the stability
+// region treated as the ellipse through the real- and imaginary-axis limits.
+double stable_time_step(TimeScheme scheme, const StabilityRadii& radii, double safety);
+
+struct TimeLoopStats {
+  long steps = 0;
+  double dt = 0.0;
+  double t_end = 0.0;
+};
+
+// Checks every value of u; throws RunError naming the step, time, node (with position), field
+// and value when one is NaN/Inf or beyond bound.
+void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
+                  long step, double t, double bound);
+
+// Advances u from t = 0 to the last output time with step dt (shortened to land on every output
+// and sample time). on_stop(t, is_output) runs at each such time.
+TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitIntegrator& integrator,
+                            Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
+                            const std::function<void(double t, bool is_output)>& on_stop);
+
+}  // namespace meshfree

@@ -1,0 +1,145 @@
+#include "problems/burgers3d.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.hpp"
+#include "core/node_generators.hpp"
+#include "output/atomic_file.hpp"
+#include "output/csv_writer.hpp"
+#include "output/vtk_series_writer.hpp"
+#include "problems/line_profile.hpp"
+#include "problems/run_record.hpp"
+
+namespace meshfree {
+
+double Burgers3dExact::velocity(double x, double y, double z, double t, double nu) {
+  const double arg = (x + y + z - 1.5 * t) / (2.0 * nu);
+  return arg > 700.0 ? 0.0 : 1.0 / (1.0 + std::exp(arg));
+}
+
+void Burgers3dParams::validate() const {
+  require_param(n >= 5 && n <= 201, "--n", n, "an integer in [5, 201]");
+  require_param(nu > 0.0 && nu <= 10.0, "--nu", nu, "in (0, 10]");
+  require_param(sample_interval > 0.0, "--sample-interval", sample_interval, "> 0");
+  method.validate();
+  time.validate();
+}
+
+Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
+  RunRecord record("burgers3d", params.out);
+  params.validate();
+  ensure_output_directory(params.out);
+  Burgers3dResult result;
+  const double nu = params.nu;
+
+  // 1. Nodes: every face node is Dirichlet with the exact solution (values set per stage).
+  const NodeSet nodes = uniform_grid(3, params.n);
+  const std::vector<Index> boundary = nodes.nodes_of_kind(BoundaryKind::Dirichlet);
+  auto exact_at = [&](Index i, double t) {
+    return Burgers3dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), nodes.coord(i, 2), t, nu);
+  };
+  record.lap("setup");
+
+  // 2. Operators, restricted to the interior rows, and the explicit step.
+  auto engine = make_engine(params.method, 3);
+  const Op ops[] = {Op::Dx, Op::Dy, Op::Dz, Op::Laplacian};
+  const Operators D = build_operators(nodes, *engine, ops);
+  const SparseMatrix dx = without_rows(D[Op::Dx], boundary);
+  const SparseMatrix dy = without_rows(D[Op::Dy], boundary);
+  const SparseMatrix dz = without_rows(D[Op::Dz], boundary);
+  const SparseMatrix lap = without_rows(D[Op::Laplacian], boundary);
+  const double rho_lap = spectral_radius_estimate(lap);
+  const double rho_grad = spectral_radius_estimate(dx) + spectral_radius_estimate(dy) +
+                          spectral_radius_estimate(dz);
+  const StabilityRadii radii{nu * rho_lap, 1.0 * rho_grad};  // |v| <= 1 for this solution
+  const double dt = params.time.dt > 0.0 ? params.time.dt
+                                         : stable_time_step(params.time.scheme, radii, params.time.safety);
+  record.lap("operator_build");
+
+  // 3. State (N x 3: u, v, w) and the semi-discrete right-hand side, all storage made once.
+  const Index n = nodes.size();
+  Fields V(n, 3), gx(n, 3), gy(n, 3), gz(n, 3), lv(n, 3);
+  for (Index i = 0; i < n; ++i) V.row(i).setConstant(exact_at(i, 0.0));
+  auto rhs = [&](double, const Fields& u, Fields& dudt) {
+    apply(dx, u, gx);
+    apply(dy, u, gy);
+    apply(dz, u, gz);
+    apply(lap, u, lv);
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c)
+        dudt(i, c) = nu * lv(i, c) - (u(i, 0) * gx(i, c) + u(i, 1) * gy(i, c) + u(i, 2) * gz(i, c));
+  };
+  auto constrain = [&](double t, Fields& u) {
+    for (Index i : boundary) u.row(i).setConstant(exact_at(i, t));
+  };
+  ExplicitIntegrator integrator(params.time.scheme, n, 3, rhs, constrain);
+
+  // 4. Outputs: L1 errors at every sample time, fields and diagonal profiles at output times.
+  VtkSeriesWriter vtk(params.out, "burgers3d");
+  const std::vector<Index> diagonal = diagonal_nodes(nodes);
+  CsvTable l1_csv({"t", "l1_u", "l1_v", "l1_w"},
+                  {"meshfree burgers3d: L1 error = mean |v_c - v_exact| over all nodes (SPEC 6.3)"});
+  CsvTable diag_csv({"t", "s", "u", "v", "w", "u_exact"},
+                    {"meshfree burgers3d: velocity along the diagonal x = y = z = s"});
+  Eigen::VectorXd exact(n);
+  Json l1_json = Json::array();
+  auto sample = [&](double t, bool output) {
+    for (Index i = 0; i < n; ++i) exact[i] = exact_at(i, t);
+    Burgers3dL1 e{t, 0, 0, 0};
+    for (Index i = 0; i < n; ++i) {
+      e.u += std::abs(V(i, 0) - exact[i]);
+      e.v += std::abs(V(i, 1) - exact[i]);
+      e.w += std::abs(V(i, 2) - exact[i]);
+    }
+    e.u /= n;
+    e.v /= n;
+    e.w /= n;
+    result.l1.push_back(e);
+    l1_csv.add_row({t, e.u, e.v, e.w});
+    if (!output) return;
+    result.l1_out.push_back(e);
+    l1_json.push_back({{"t", t}, {"l1_u", e.u}, {"l1_v", e.v}, {"l1_w", e.w}});
+    for (Index i : diagonal)
+      diag_csv.add_row({t, nodes.coord(i, 0), V(i, 0), V(i, 1), V(i, 2), exact[i]});
+    if (params.write_vtk) {
+      PointFields f;
+      Eigen::MatrixXd vel = V.transpose(), vel_exact(3, n);
+      for (Index i = 0; i < n; ++i) vel_exact.col(i).setConstant(exact[i]);
+      f.vectors = {{"velocity", vel}, {"velocity_exact", vel_exact}};
+      f.scalars = {{"u", V.col(0)}, {"u_exact", exact}};
+      vtk.write(t, nodes, f);
+    }
+    l1_csv.write(params.out / "l1_error.csv");
+    diag_csv.write(params.out / "diagonal_profiles.csv");
+    std::printf("burgers3d: t = %-6.4g L1 error u %.3e v %.3e w %.3e\n", t, e.u, e.v, e.w);
+    std::fflush(stdout);
+  };
+
+  TimeLoopParams time = params.time;
+  for (double t = params.sample_interval; t < time.output_times.back(); t += params.sample_interval)
+    time.sample_times.push_back(t);
+  Json& s = record.summary();
+  s["parameters"] = {{"n", params.n},
+                     {"nodes", n},
+                     {"nu", nu},
+                     {"method", method_json(params.method, *engine)},
+                     {"time", time_json(params.time, dt)},
+                     {"sample_interval", params.sample_interval},
+                     {"out", params.out.string()}};
+  s["metrics"]["spectral_radius"] = {{"laplacian", rho_lap}, {"gradient_sum", rho_grad}};
+  sample(0.0, true);
+  const TimeLoopStats stats = record.run([&] {
+    return run_time_loop(time, dt, integrator, V, nodes, {"u", "v", "w"}, sample);
+  });
+  s["metrics"]["l1_error"] = l1_json;
+  s["metrics"]["steps"] = stats.steps;
+  s["metrics"]["node_steps_per_second"] =
+      static_cast<double>(stats.steps) * n / std::max(1e-9, s["timings"]["solve"].get<double>());
+  record.finish();
+  result.summary = s;
+  return result;
+}
+
+}  // namespace meshfree

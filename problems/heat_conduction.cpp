@@ -1,0 +1,182 @@
+#include "problems/heat_conduction.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <omp.h>
+
+#include "core/boundary_conditions.hpp"
+#include "core/errors.hpp"
+#include "core/node_generators.hpp"
+#include "output/atomic_file.hpp"
+#include "output/csv_writer.hpp"
+#include "output/vtk_series_writer.hpp"
+#include "problems/error_norms.hpp"
+#include "problems/line_profile.hpp"
+#include "problems/run_record.hpp"
+
+namespace meshfree {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// sum over odd m of sin(m pi x) exp(-pi^2 m^2 t) / m
+double series_x(double x, double t) {
+  double s = 0.0;
+  for (int m = 1;; m += 2) {
+    const double decay = std::exp(-pi * pi * m * m * t) / m;
+    if (decay < 1e-17) break;
+    s += std::sin(m * pi * x) * decay;
+  }
+  return s;
+}
+
+// sum over n >= 0 of sin((2n+1) pi y / 2) exp(-pi^2 (2n+1)^2 t / 4) / (2n+1)
+double series_y(double y, double t) {
+  double s = 0.0;
+  for (int k = 1;; k += 2) {
+    const double decay = std::exp(-pi * pi * k * k * t / 4.0) / k;
+    if (decay < 1e-17) break;
+    s += std::sin(k * pi * y / 2.0) * decay;
+  }
+  return s;
+}
+
+// SPEC §6.2 boundary tags: Dirichlet T = 1 on x = 0, x = 1, y = 0 (corners included), Neumann
+// dT/dy = 0 with outward normal +y on the rest of y = 1.
+void tag_heat_boundaries(NodeSet& nodes) {
+  for (Index i = 0; i < nodes.size(); ++i) {
+    if (!nodes.is_boundary(i)) continue;
+    BoundaryTag t = nodes.tag(i);
+    if (t.on_side(0, false) || t.on_side(0, true) || t.on_side(1, false)) {
+      t.kind = BoundaryKind::Dirichlet;
+      t.value = 1.0;
+    } else {
+      t.kind = BoundaryKind::Neumann;
+      t.value = 0.0;
+      t.normal = Eigen::Vector3d(0.0, 1.0, 0.0);
+    }
+    nodes.set_tag(i, t);
+  }
+}
+
+}  // namespace
+
+double HeatExact::temperature(double x, double y, double t) {
+  if (t <= 0.0) return (x <= 0.0 || x >= 1.0 || y <= 0.0) ? 1.0 : -1.0;
+  return 1.0 - 32.0 / (pi * pi) * series_x(x, t) * series_y(y, t);
+}
+
+void HeatParams::validate() const {
+  require_param(n >= 5 && n <= 1001, "--n", n, "an integer in [5, 1001]");
+  method.validate();
+  time.validate();
+}
+
+HeatResult run_heat(const HeatParams& params) {
+  RunRecord record("heat", params.out);
+  params.validate();
+  ensure_output_directory(params.out);
+  HeatResult result;
+
+  // 1. Nodes and boundary conditions.
+  NodeSet nodes = uniform_grid(2, params.n);
+  tag_heat_boundaries(nodes);
+  record.lap("setup");
+
+  // 2. Operators: the Laplacian for the interior, the gradient for the Neumann rows.
+  auto engine = make_engine(params.method, 2);
+  const Op lap_op[] = {Op::Laplacian}, grad_ops[] = {Op::Dx, Op::Dy};
+  const Operators D = build_operators(nodes, *engine, lap_op);
+  const MethodParams neumann_method = neumann_row_method(params.method);
+  auto neumann_engine = make_engine(neumann_method, 2);
+  const Operators G = build_operators(nodes, *neumann_engine, grad_ops);
+  BoundaryInsertion bc(nodes, G);
+  std::vector<Index> boundary = bc.dirichlet();
+  boundary.insert(boundary.end(), bc.neumann().begin(), bc.neumann().end());
+  const SparseMatrix lap = without_rows(D[Op::Laplacian], boundary);
+  // The step limit of the operator the loop really applies: the Laplacian after the boundary
+  // values are eliminated (homogeneous data), whose spectrum the Neumann rows change.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nodes.size());
+  Fields work(nodes.size(), 1);
+  const StabilityRadii radii{spectral_radius_estimate(
+                                 [&](const Fields& x, Fields& y) {
+                                   work = x;
+                                   bc.apply(work.col(0), zero);
+                                   apply(lap, work, y);
+                                 },
+                                 nodes.size()),
+                             0.0};
+  const double dt = params.time.dt > 0.0 ? params.time.dt
+                                         : stable_time_step(params.time.scheme, radii, params.time.safety);
+  record.lap("operator_build");
+
+  // 3. Initial state with the boundary values inserted.
+  Fields T = Fields::Constant(nodes.size(), 1, -1.0);
+  bc.apply(T.col(0));
+  ExplicitIntegrator integrator(
+      params.time.scheme, nodes.size(), 1,
+      [&](double, const Fields& u, Fields& dudt) { apply(lap, u, dudt); },
+      [&](double, Fields& u) { bc.apply(u.col(0)); });
+
+  // 4. Outputs at each output time.
+  VtkSeriesWriter vtk(params.out, "heat");
+  const LineProfile along_y = grid_line_profile(nodes, 0, 0.5);  // x = 0.5
+  const LineProfile along_x = grid_line_profile(nodes, 1, 0.5);  // y = 0.5
+  CsvTable profiles({"t", "line", "s", "T", "T_exact"},
+                    {"meshfree heat: temperature profiles along x = 0.5 (s = y) and y = 0.5 (s = x)"});
+  CsvTable errors_csv({"t", "max_all", "rms_all", "max_interior", "rms_interior"},
+                      {"meshfree heat: error against the series solution (SPEC 6.2)"});
+  Eigen::VectorXd exact(nodes.size());
+  Json errors_json = Json::array();
+  auto write_frame = [&](double t) {
+    for (Index i = 0; i < nodes.size(); ++i)
+      exact[i] = HeatExact::temperature(nodes.coord(i, 0), nodes.coord(i, 1), t);
+    const ErrorNorms e = error_norms(nodes, T.col(0), exact);
+    result.errors.push_back({t, e.max_all, e.rms_all, e.max_interior, e.rms_interior});
+    errors_csv.add_row({t, e.max_all, e.rms_all, e.max_interior, e.rms_interior});
+    errors_json.push_back({{"t", t}, {"max_all", e.max_all}, {"rms_all", e.rms_all},
+                           {"max_interior", e.max_interior}, {"rms_interior", e.rms_interior}});
+    for (const auto* line : {&along_y, &along_x}) {
+      const std::vector<double> num = line->sample(T.col(0)), ex = line->sample(exact);
+      const std::string name = line->axis == 0 ? "x=0.5" : "y=0.5";
+      for (std::size_t k = 0; k < num.size(); ++k) profiles.add_row({t, name, line->s[k], num[k], ex[k]});
+    }
+    if (params.write_vtk) {
+      PointFields f;
+      f.scalars = {{"T", T.col(0)}, {"T_exact", exact}, {"T_error", T.col(0) - exact}};
+      vtk.write(t, nodes, f);
+    }
+    profiles.write(params.out / "profiles.csv");
+    errors_csv.write(params.out / "errors.csv");
+    std::printf("heat: t = %-8.4g max error %.3e  rms %.3e\n", t, e.max_all, e.rms_all);
+    std::fflush(stdout);
+  };
+
+  Json& s = record.summary();
+  s["parameters"] = {{"n", params.n},
+                     {"nodes", nodes.size()},
+                     {"method", method_json(params.method, *engine)},
+                     {"neumann_rows", method_json(neumann_method, *neumann_engine)},
+                     {"time", time_json(params.time, dt)},
+                     {"diffusivity", 1.0},
+                     {"initial_T", -1.0},
+                     {"boundary", "T = 1 on x = 0, x = 1, y = 0; dT/dy = 0 on y = 1"},
+                     {"out", params.out.string()}};
+  s["metrics"]["laplacian_spectral_radius"] = radii.diffusion;
+  write_frame(0.0);
+  const TimeLoopStats stats = record.run([&] {
+    return run_time_loop(params.time, dt, integrator, T, nodes, {"T"},
+                         [&](double t, bool output) { if (output) write_frame(t); });
+  });
+  s["metrics"]["errors"] = errors_json;
+  s["metrics"]["steps"] = stats.steps;
+  s["metrics"]["rhs_evaluations"] = integrator.evaluations();
+  record.finish();
+  result.summary = s;
+  return result;
+}
+
+}  // namespace meshfree

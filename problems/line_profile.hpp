@@ -1,0 +1,32 @@
+// Profiles of nodal fields along a grid line of a tensor-product node set (e.g. x = 0.5 in the
+// unit square): the nodes on the line, or linear interpolation between the two grid lines that
+// bracket it when no line of nodes passes through the value.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/node_set.hpp"
+
+namespace meshfree {
+
+struct LineProfile {
+  int axis = 0;          // the fixed coordinate's axis
+  double value = 0.0;    // its value
+  int along = 1;         // the axis the profile runs along (2D)
+  std::vector<double> s;  // coordinate along the line, increasing
+  // Interpolation: sample k = (1 - w_k) f[lo_k] + w_k f[hi_k]
+  std::vector<Index> lo, hi;
+  std::vector<double> w;
+
+  std::vector<double> sample(const Eigen::Ref<const Eigen::VectorXd>& f) const;
+};
+
+// The line {x_axis = value} of a 2D tensor grid, running along the other axis. Throws
+// InputError when value lies outside the grid.
+LineProfile grid_line_profile(const NodeSet& nodes, int axis, double value);
+
+// Nodes on the diagonal x = y (= z) of a uniform box grid, ordered by x.
+std::vector<Index> diagonal_nodes(const NodeSet& nodes);
+
+}  // namespace meshfree

@@ -1,0 +1,72 @@
+#include "problems/run_record.hpp"
+
+#include <omp.h>
+
+#include "core/kernels.hpp"
+
+namespace meshfree {
+
+RunRecord::RunRecord(std::string case_name, std::filesystem::path out)
+    : out_(std::move(out)), start_(clock::now()), last_(start_) {
+  summary_["case"] = case_name;
+  summary_["status"] = "running";
+  summary_["threads"] = omp_get_max_threads();
+  summary_["parameters"] = Json::object();
+  summary_["metrics"] = Json::object();
+  summary_["timings"] = {{"setup", 0.0}, {"operator_build", 0.0}, {"solve", 0.0}, {"total", 0.0}};
+}
+
+void RunRecord::lap(const std::string& name) {
+  const auto now = clock::now();
+  const double dt = std::chrono::duration<double>(now - last_).count();
+  last_ = now;
+  double prev = summary_["timings"].contains(name) ? summary_["timings"][name].get<double>() : 0.0;
+  summary_["timings"][name] = prev + dt;
+}
+
+void RunRecord::write() {
+  summary_["timings"]["total"] = std::chrono::duration<double>(clock::now() - start_).count();
+  write_json(out_ / "summary.json", summary_);
+}
+
+void RunRecord::fail(const std::string& message) {
+  summary_["status"] = "failed";
+  summary_["error"] = message;
+  write();
+}
+
+void RunRecord::finish() {
+  summary_["status"] = "ok";
+  write();
+}
+
+Json method_json(const MethodParams& p, const WeightEngine& engine) {
+  Json j;
+  j["engine"] = engine.name();
+  j["method"] = p.method;
+  if (p.method == "gsph" || p.method == "sph") {
+    j["kernel"] = Kernel(p.gsph.kernel).name();
+    j["kappa"] = engine.radius_parameter_value();
+    j["support_radius_dx"] = Kernel(p.gsph.kernel).support() * engine.radius_parameter_value();
+    j["gsph_form"] = p.gsph.form == GsphForm::Joint ? "joint" : "sequential";
+    j["grad_h"] = p.gsph.grad_h == GradHMode::Auto ? "auto" : p.gsph.grad_h == GradHMode::On ? "on" : "off";
+  } else if (p.method == "rbf") {
+    j["q"] = p.mq.q;
+    j["c_dx"] = p.mq.c_factor;
+    j["support_radius_dx"] = p.mq.support_factor;
+    j["polynomial"] = "constant";
+  } else if (p.method == "rbf-fd") {
+    j["phs_power"] = p.rbf_fd.phs_power;
+    j["poly_degree"] = p.rbf_fd.poly_degree;
+    j["support_radius_dx"] = p.rbf_fd.support_factor;
+    j["min_stencil_factor"] = p.rbf_fd.min_size_factor;
+  }
+  return j;
+}
+
+Json time_json(const TimeLoopParams& p, double dt) {
+  return {{"scheme", time_scheme_name(p.scheme)}, {"dt", dt}, {"dt_given", p.dt > 0.0},
+          {"safety", p.safety}, {"bound", p.bound}, {"output_times", p.output_times}};
+}
+
+}  // namespace meshfree

@@ -1,0 +1,55 @@
+// RunRecord: the summary.json of one run (output contract, issue 2) — case, parameters,
+// metrics, timings (setup, operator_build, solve, total) and status. A run that fails inside
+// run() still writes its summary (status "failed" with the message) before the error goes on,
+// so the output written so far stays valid and says how the run ended.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+#include "core/engine_registry.hpp"
+#include "core/errors.hpp"
+#include "core/time_loop.hpp"
+#include "output/json_summary.hpp"
+
+namespace meshfree {
+
+class RunRecord {
+ public:
+  RunRecord(std::string case_name, std::filesystem::path out);
+
+  Json& summary() { return summary_; }
+  // Adds the time since the previous lap (or the start) to timings[name].
+  void lap(const std::string& name);
+
+  // Runs the solve phase, timed as "solve"; on a RunError writes the summary with status
+  // "failed" and rethrows.
+  template <class F>
+  auto run(F&& solve) -> decltype(solve()) {
+    try {
+      auto r = solve();
+      lap("solve");
+      return r;
+    } catch (const RunError& e) {
+      lap("solve");
+      fail(e.what());
+      throw;
+    }
+  }
+  void finish();  // status "ok", total time, writes summary.json
+
+ private:
+  void fail(const std::string& message);
+  void write();
+  using clock = std::chrono::steady_clock;
+  std::filesystem::path out_;
+  Json summary_;
+  clock::time_point start_, last_;
+};
+
+// The effective parameters of a method as the engine uses them.
+Json method_json(const MethodParams& p, const WeightEngine& engine);
+Json time_json(const TimeLoopParams& p, double dt);
+
+}  // namespace meshfree
