@@ -1,6 +1,9 @@
 #include "core/fields.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/errors.hpp"
 
 namespace meshfree {
 
@@ -45,6 +48,21 @@ void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
       const double* xr = xd + m * static_cast<std::size_t>(inner[k]);
       for (Eigen::Index c = 0; c < m; ++c) yr[c] += val[k] * xr[c];
     }
+  }
+}
+
+OperatorBundle::OperatorBundle(const std::vector<const SparseMatrix*>& ops) {
+  if (ops.empty()) return;
+  const SparseMatrix& first = *ops.front();
+  rows_ = static_cast<Index>(first.rows());
+  outer_.assign(first.outerIndexPtr(), first.outerIndexPtr() + first.outerSize() + 1);
+  inner_.assign(first.innerIndexPtr(), first.innerIndexPtr() + first.nonZeros());
+  for (const SparseMatrix* m : ops) {
+    if (!m->isCompressed() || m->rows() != first.rows() || m->nonZeros() != first.nonZeros() ||
+        !std::equal(inner_.begin(), inner_.end(), m->innerIndexPtr()) ||
+        !std::equal(outer_.begin(), outer_.end(), m->outerIndexPtr()))
+      throw RunError("OperatorBundle: the operators do not share one sparsity pattern");
+    values_.emplace_back(m->valuePtr(), m->valuePtr() + m->nonZeros());
   }
 }
 

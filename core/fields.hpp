@@ -16,6 +16,24 @@ using Fields = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
 // all m fields.
 void apply(const SparseMatrix& a, const Fields& x, Fields& y);
 
+// Operators that share one sparsity pattern (all operators built from the same stencils do):
+// one index array, one value array per operator, so a single pass over the indices applies all
+// of them. Built from matrices whose patterns are identical (checked).
+class OperatorBundle {
+ public:
+  explicit OperatorBundle(const std::vector<const SparseMatrix*>& ops);
+  std::size_t size() const { return values_.size(); }
+  Index rows() const { return rows_; }
+  const int* outer() const { return outer_.data(); }
+  const int* inner() const { return inner_.data(); }
+  const double* values(std::size_t k) const { return values_[k].data(); }
+
+ private:
+  Index rows_ = 0;
+  std::vector<int> outer_, inner_;
+  std::vector<std::vector<double>> values_;
+};
+
 // Largest |eigenvalue| of a by power iteration (deterministic start vector); used for the
 // explicit time-step limits. Returns 0 for a zero matrix.
 double spectral_radius_estimate(const SparseMatrix& a, int iterations = 80);

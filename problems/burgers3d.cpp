@@ -1,5 +1,6 @@
 #include "problems/burgers3d.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -57,19 +58,36 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
                                          : stable_time_step(params.time.scheme, radii, params.time.safety);
   record.lap("operator_build");
 
-  // 3. State (N x 3: u, v, w) and the semi-discrete right-hand side, all storage made once.
+  // 3. State (N x 3: u, v, w) and the semi-discrete right-hand side. The four operators share
+  // the stencil pattern, so one pass over it gives grad and lap of all three components (the
+  // loop is memory-bound: this reads the indices once instead of four times).
   const Index n = nodes.size();
-  Fields V(n, 3), gx(n, 3), gy(n, 3), gz(n, 3), lv(n, 3);
+  Fields V(n, 3);
   for (Index i = 0; i < n; ++i) V.row(i).setConstant(exact_at(i, 0.0));
+  const OperatorBundle bundle({&dx, &dy, &dz, &lap});
   auto rhs = [&](double, const Fields& u, Fields& dudt) {
-    apply(dx, u, gx);
-    apply(dy, u, gy);
-    apply(dz, u, gz);
-    apply(lap, u, lv);
+    const int* outer = bundle.outer();
+    const int* inner = bundle.inner();
+    const double *wx = bundle.values(0), *wy = bundle.values(1), *wz = bundle.values(2),
+                 *wl = bundle.values(3);
+    const double* ud = u.data();
+    double* out = dudt.data();
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i)
+    for (Index i = 0; i < n; ++i) {
+      double gx[3] = {0, 0, 0}, gy[3] = {0, 0, 0}, gz[3] = {0, 0, 0}, lv[3] = {0, 0, 0};
+      for (int k = outer[i]; k < outer[i + 1]; ++k) {
+        const double* uj = ud + 3 * static_cast<std::size_t>(inner[k]);
+        for (int c = 0; c < 3; ++c) {
+          gx[c] += wx[k] * uj[c];
+          gy[c] += wy[k] * uj[c];
+          gz[c] += wz[k] * uj[c];
+          lv[c] += wl[k] * uj[c];
+        }
+      }
+      const double* ui = ud + 3 * static_cast<std::size_t>(i);
       for (int c = 0; c < 3; ++c)
-        dudt(i, c) = nu * lv(i, c) - (u(i, 0) * gx(i, c) + u(i, 1) * gy(i, c) + u(i, 2) * gz(i, c));
+        out[3 * static_cast<std::size_t>(i) + c] = nu * lv[c] - (ui[0] * gx[c] + ui[1] * gy[c] + ui[2] * gz[c]);
+    }
   };
   auto constrain = [&](double t, Fields& u) {
     for (Index i : boundary) u.row(i).setConstant(exact_at(i, t));
@@ -117,16 +135,17 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
     std::fflush(stdout);
   };
 
+  // Sampling stops must not shorten the step: sample no more often than once per step.
   TimeLoopParams time = params.time;
-  for (double t = params.sample_interval; t < time.output_times.back(); t += params.sample_interval)
-    time.sample_times.push_back(t);
+  const double interval = std::max(params.sample_interval, dt);
+  for (double t = interval; t < time.output_times.back(); t += interval) time.sample_times.push_back(t);
   Json& s = record.summary();
   s["parameters"] = {{"n", params.n},
                      {"nodes", n},
                      {"nu", nu},
                      {"method", method_json(params.method, *engine)},
                      {"time", time_json(params.time, dt)},
-                     {"sample_interval", params.sample_interval},
+                     {"sample_interval", interval},
                      {"out", params.out.string()}};
   s["metrics"]["spectral_radius"] = {{"laplacian", rho_lap}, {"gradient_sum", rho_grad}};
   sample(0.0, true);

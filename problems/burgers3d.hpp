@@ -15,7 +15,7 @@ namespace meshfree {
 struct Burgers3dParams {
   int n = 41;
   double nu = 0.05;
-  double sample_interval = 0.01;  // time between rows of l1_error.csv
+  double sample_interval = 0.01;  // time between rows of l1_error.csv (at least one step)
   MethodParams method;
   TimeLoopParams time;  // output times default to 0.5, 1.0, 1.5
   std::filesystem::path out = "runs/burgers3d";

@@ -8,8 +8,11 @@ add_executable(meshfree_tests
   core/test_stability.cpp
   core/test_variable_h.cpp
   core/test_boundary_conditions.cpp
+  core/test_time_integrator.cpp
   output/test_vtk_writer.cpp
   problems/test_derivative_study.cpp
+  problems/test_heat.cpp
+  problems/test_burgers3d.cpp
 )
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -36,3 +39,18 @@ meshfree_cli_test(unknown_form 2 "--gsph-form = diagonal" derivative-study --n 1
 meshfree_cli_test(not_a_number 2 "--n" derivative-study --n eleven)
 meshfree_cli_test(help 0 "derivative-study" --help)
 meshfree_cli_test(case_help 0 "--methods.*--kappa.*--out" derivative-study --help)
+meshfree_cli_test(heat_zero_n 2 "--n = 0" heat --n 0)
+meshfree_cli_test(heat_bad_scheme 2 "--scheme = rk9" heat --n 11 --scheme rk9)
+meshfree_cli_test(heat_bad_times 2 "--times entry" heat --n 11 --times 0.05,0.01)
+meshfree_cli_test(burgers_bad_nu 2 "--nu = -1" burgers3d --n 11 --nu -1)
+meshfree_cli_test(burgers_euler 2 "--scheme = euler" burgers3d --n 7 --scheme euler)
+
+# A diverging run (dt far beyond the stability limit) stops with exit code 3 and keeps its output.
+function(meshfree_diverge_test case)
+  add_test(NAME cli.${case}_diverges
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:meshfree> -DCASE=${case}
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scratch/diverge_${case} "-DARGS=${case};${ARGN}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_diverged.cmake)
+endfunction()
+meshfree_diverge_test(heat --n 11 --dt 0.05 --times 0.05,0.5,1)
+meshfree_diverge_test(burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10)

@@ -1,0 +1,67 @@
+// Heat conduction (SPEC §6.2) end to end at n = 21 and 41 against the series solution, for
+// GSPH, the paper's MQ-RBF and RBF-FD; and the series solution itself against the PDE and its
+// boundary conditions.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+
+#include "problems/error_norms.hpp"
+#include "problems/heat_conduction.hpp"
+
+using namespace meshfree;
+namespace fs = std::filesystem;
+
+TEST_CASE("heat series solution satisfies the PDE and the boundary conditions", "[problems][heat]") {
+  const double t = 0.03, e = 1e-4;
+  for (double x : {0.13, 0.5, 0.77})
+    for (double y : {0.21, 0.5, 0.9}) {
+      const double T = HeatExact::temperature(x, y, t);
+      const double Tt = (HeatExact::temperature(x, y, t + e) - HeatExact::temperature(x, y, t - e)) / (2 * e);
+      const double lap = (HeatExact::temperature(x + e, y, t) + HeatExact::temperature(x - e, y, t) +
+                          HeatExact::temperature(x, y + e, t) + HeatExact::temperature(x, y - e, t) - 4 * T) /
+                         (e * e);
+      CHECK(Tt == Approx(lap).epsilon(1e-4));
+    }
+  for (double s : {0.1, 0.4, 0.8}) {
+    CHECK(HeatExact::temperature(0.0, s, t) == Approx(1.0).margin(1e-14));
+    CHECK(HeatExact::temperature(1.0, s, t) == Approx(1.0).margin(1e-12));
+    CHECK(HeatExact::temperature(s, 0.0, t) == Approx(1.0).margin(1e-14));
+    const double dTdy = (HeatExact::temperature(s, 1.0 + e, t) - HeatExact::temperature(s, 1.0 - e, t)) / (2 * e);
+    CHECK(std::abs(dTdy) < 1e-8);
+  }
+  // The series at t -> 0+ reproduces the initial state (-1) inside.
+  CHECK(HeatExact::temperature(0.5, 0.5, 1e-5) == Approx(-1.0).margin(1e-9));
+}
+
+TEST_CASE("heat conduction errors at t = 0.08 fall with n", "[problems][heat]") {
+  struct Case {
+    const char* method;
+    double bound41;  // max error allowed at n = 41, t = 0.08
+  };
+  // Bounds: GSPH and RBF-FD are second order in space (exact Laplacian for quadratics) and the
+  // error at n = 41 measured 7.7e-4 and 9.7e-4; the paper's MQ-RBF Laplacian saturates at an
+  // O(0.3) error (SPEC §4), which leaves 5.6e-2 at n = 21 and 6.1e-2 at n = 41.
+  const Case cases[] = {{"gsph", 1.5e-3}, {"rbf-fd", 2e-3}, {"rbf", 0.1}};
+  for (const auto& c : cases) {
+    std::vector<double> h, err;
+    for (int n : {21, 41}) {
+      HeatParams p;
+      p.n = n;
+      p.method.method = c.method;
+      p.time.output_times = {0.08};
+      p.write_vtk = n == 21;
+      p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("heat_" + std::string(c.method) + std::to_string(n));
+      fs::remove_all(p.out);
+      const HeatResult r = run_heat(p);
+      REQUIRE(r.errors.size() == 2);  // t = 0 and t = 0.08
+      REQUIRE(r.errors.back().t == 0.08);
+      h.push_back(1.0 / (n - 1));
+      err.push_back(r.errors.back().max_all);
+      CHECK(fs::exists(p.out / "profiles.csv"));
+      CHECK(fs::exists(p.out / "summary.json"));
+    }
+    INFO(c.method << " errors " << err[0] << " " << err[1] << " order " << observed_order(h, err));
+    CHECK(err[1] < c.bound41);
+    if (std::string(c.method) != "rbf") CHECK(observed_order(h, err) > 1.8);
+  }
+}
