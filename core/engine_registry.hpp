@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/gsph_weights.hpp"
+#include "core/gsph_engine.hpp"
 #include "core/multiquadric_rbf.hpp"
 #include "core/rbf_fd_weights.hpp"
 

@@ -1,3 +1,4 @@
+#include "core/gsph_engine.hpp"
 #include "core/gsph_weights.hpp"
 
 #include <Eigen/LU>
@@ -148,39 +149,25 @@ SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils
   return f;
 }
 
-GsphWeights::GsphWeights(const GsphParams& params, int dim)
-    : params_(params), kernel_(params.kernel), kappa_(params.effective_kappa(dim)) {
-  params_.validate();
-}
-
 std::string GsphWeights::name() const {
-  return "gsph-" + kernel_.name() + (params_.form == GsphForm::Sequential ? "-sequential" : "");
+  return "gsph-" + kernel().name() + (params().form == GsphForm::Sequential ? "-sequential" : "");
 }
 
 StencilRule GsphWeights::stencil_rule(const NodeSet& nodes, Index i) const {
   const int d = nodes.dim();
-  const int m = params_.form == GsphForm::Joint ? d + d * (d + 1) / 2 : d * (d + 1) / 2;
-  return {kernel_.support() * kappa_ * nodes.spacing(i), 0, m + 1};
-}
-
-void GsphWeights::prepare(const NodeSet& nodes, const Stencils& stencils) {
-  h_field_ = smoothing_length_field(nodes, stencils, kernel_, kappa_);
-  use_grad_h_ = params_.grad_h == GradHMode::On ||
-                (params_.grad_h == GradHMode::Auto && h_field_.variable);
+  const int m = params().form == GsphForm::Joint ? d + d * (d + 1) / 2 : d * (d + 1) / 2;
+  return {kernel().support() * smoothing_length(nodes, i), 0, m + 1};
 }
 
 void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                           Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace&) const {
-  if (h_field_.version != nodes.version())
-    throw RunError("GsphWeights: prepare() was not called for this node-set version");
   const int d = nodes.dim();
-  const double h = kappa_ * nodes.spacing(i);
-  const double* gh = use_grad_h_ ? h_field_.grad.col(i).data() : nullptr;
-  const LocalMoments lm = local_moments(nodes, i, stencil, kernel_, h, gh);
+  const double h = smoothing_length(nodes, i);
+  const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, grad_h(nodes, i));
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
   MatrixXd w;  // (d + p) x n: rows of g*h, then H*h^2
-  if (params_.form == GsphForm::Joint) {
+  if (params().form == GsphForm::Joint) {
     w = solve_moments(lm.psi * lm.basis, lm.psi, i, "joint gradient-Hessian");
   } else {
     // Paper eq 2: gradient alone; eq 3: Hessian from the residual delta f - r.g.

@@ -1,8 +1,6 @@
-// GsphWeights: generalised SPH of Chen & Beraun (2000), paper eqs (1)-(3) and SPEC §3. Kernel
-// derivatives act as weighting functions on the Taylor series about node i; the joint form
-// solves gradient and Hessian together (exact for quadratics on any stencil, the default), the
-// sequential form is the paper's (gradient first, eq 2, then Hessian, eq 3). With a variable
-// smoothing length h(x) the gradient weighting gains dW/dh * grad h (paper eq 11).
+// Parameters and building blocks of the kernel-based engines (GSPH, SPEC §3; standard SPH):
+// the smoothing-length choice with its stable defaults, the field h(x) with its gradient, and
+// the gather-form kernel gradient with the dW/dh * grad h term of paper eq 11.
 #pragma once
 
 #include <Eigen/Core>
@@ -49,28 +47,6 @@ SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils
 void kernel_gradient(const Kernel& kernel, int dim, const double* r, double h,
                      const double* grad_h, double* out);
 
-class GsphWeights final : public WeightEngine {
- public:
-  GsphWeights(const GsphParams& params, int dim);
 
-  std::string name() const override;
-  std::string radius_parameter() const override { return "--kappa"; }
-  double radius_parameter_value() const override { return kappa_; }
-  StencilRule stencil_rule(const NodeSet& nodes, Index i) const override;
-  bool provides(Op) const override { return true; }
-  void prepare(const NodeSet& nodes, const Stencils& stencils) override;
-  void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-               Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
-
-  bool grad_h_active() const { return use_grad_h_; }
-  const GsphParams& params() const { return params_; }
-
- private:
-  GsphParams params_;
-  Kernel kernel_;
-  double kappa_;
-  SmoothingLengthField h_field_;
-  bool use_grad_h_ = false;
-};
 
 }  // namespace meshfree

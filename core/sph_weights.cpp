@@ -6,32 +6,19 @@
 
 namespace meshfree {
 
-SphWeights::SphWeights(const GsphParams& params, int dim)
-    : params_(params), kernel_(params.kernel), kappa_(params.effective_kappa(dim)) {
-  params_.validate();
-}
-
 StencilRule SphWeights::stencil_rule(const NodeSet& nodes, Index i) const {
-  return {kernel_.support() * kappa_ * nodes.spacing(i), 0, 2};
+  return {kernel().support() * smoothing_length(nodes, i), 0, 2};
 }
 
 bool SphWeights::provides(Op op) const {
   return op == Op::Dx || op == Op::Dy || op == Op::Dz || op == Op::Laplacian;
 }
 
-void SphWeights::prepare(const NodeSet& nodes, const Stencils& stencils) {
-  h_field_ = smoothing_length_field(nodes, stencils, kernel_, kappa_);
-  use_grad_h_ = params_.grad_h == GradHMode::On ||
-                (params_.grad_h == GradHMode::Auto && h_field_.variable);
-}
-
 void SphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                          Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace&) const {
-  if (h_field_.version != nodes.version())
-    throw RunError("SphWeights: prepare() was not called for this node-set version");
   const int d = nodes.dim();
-  const double h = kappa_ * nodes.spacing(i);
-  const double* gh = use_grad_h_ ? h_field_.grad.col(i).data() : nullptr;
+  const double h = smoothing_length(nodes, i);
+  const double* gh = grad_h(nodes, i);
   double r[3], g[3];
   Eigen::Index self = -1;
   for (std::size_t k = 0; k < stencil.size(); ++k) {
@@ -47,10 +34,10 @@ void SphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> s
     }
     const double rho = std::sqrt(rho2);
     const double vj = nodes.volume(j);
-    kernel_gradient(kernel_, d, r, h, gh, g);
+    kernel_gradient(kernel(), d, r, h, gh, g);
     for (int a = 0; a < d; ++a) out(op_index(first_derivative(a)), k) = vj * g[a];
     // (x_i - x_j).grad_i W / rho^2 = W'(rho)/rho (the radial part only, as in Brookshaw).
-    out(op_index(Op::Laplacian), k) = -2.0 * vj * kernel_.dw_dr(rho, h, d) / rho;
+    out(op_index(Op::Laplacian), k) = -2.0 * vj * kernel().dw_dr(rho, h, d) / rho;
   }
   if (self >= 0) out.col(self) = -out.rowwise().sum();
 }

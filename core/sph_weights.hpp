@@ -5,29 +5,19 @@
 // Laplacian only.
 #pragma once
 
-#include "core/gsph_weights.hpp"
+#include "core/kernel_engine_base.hpp"
 
 namespace meshfree {
 
-class SphWeights final : public WeightEngine {
+class SphWeights final : public KernelEngineBase {
  public:
-  SphWeights(const GsphParams& params, int dim);  // kernel, kappa and grad_h are used
+  using KernelEngineBase::KernelEngineBase;  // kernel, kappa and grad_h of GsphParams are used
 
-  std::string name() const override { return "sph-" + kernel_.name(); }
-  std::string radius_parameter() const override { return "--kappa"; }
-  double radius_parameter_value() const override { return kappa_; }
+  std::string name() const override { return "sph-" + kernel().name(); }
   StencilRule stencil_rule(const NodeSet& nodes, Index i) const override;
   bool provides(Op op) const override;
-  void prepare(const NodeSet& nodes, const Stencils& stencils) override;
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
-
- private:
-  GsphParams params_;
-  Kernel kernel_;
-  double kappa_;
-  SmoothingLengthField h_field_;
-  bool use_grad_h_ = false;
 };
 
 }  // namespace meshfree

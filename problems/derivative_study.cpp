@@ -26,6 +26,17 @@ double DerivativeStudyField::laplacian(double x, double y) {
   return -s * std::cos(y2) - 2.0 * s * std::sin(y2) - 4.0 * y2 * s * std::cos(y2);
 }
 
+DerivativeStudyField::Samples DerivativeStudyField::sample(const NodeSet& nodes) {
+  Samples s{Eigen::VectorXd(nodes.size()), Eigen::VectorXd(nodes.size()), Eigen::VectorXd(nodes.size())};
+  for (Index i = 0; i < nodes.size(); ++i) {
+    const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
+    s.u[i] = u(x, y);
+    s.dudx[i] = dudx(x, y);
+    s.laplacian[i] = laplacian(x, y);
+  }
+  return s;
+}
+
 void DerivativeStudyParams::validate() const {
   if (n.empty()) throw InputError("invalid parameter --n: give at least one node count");
   for (int k : n) require_param(k >= 3 && k <= 2001, "--n", k, "an integer in [3, 2001]");
@@ -60,13 +71,10 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
   for (int n : params.n) {
     auto t0 = clock_type::now();
     const NodeSet nodes = uniform_grid(2, n);
-    Eigen::VectorXd u(nodes.size()), dudx(nodes.size()), lap(nodes.size());
-    for (Index i = 0; i < nodes.size(); ++i) {
-      const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
-      u[i] = DerivativeStudyField::u(x, y);
-      dudx[i] = DerivativeStudyField::dudx(x, y);
-      lap[i] = DerivativeStudyField::laplacian(x, y);
-    }
+    const DerivativeStudyField::Samples field = DerivativeStudyField::sample(nodes);
+    const Eigen::VectorXd& u = field.u;
+    const Eigen::VectorXd& dudx = field.dudx;
+    const Eigen::VectorXd& lap = field.laplacian;
     PointFields fields;
     fields.scalars = {{"u", u}, {"dudx_exact", dudx}, {"laplacian_exact", lap}};
     t_setup += seconds_since(t0);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/engine_registry.hpp"
 #include "output/json_summary.hpp"
 
@@ -27,6 +29,11 @@ struct DerivativeStudyField {
   static double u(double x, double y);
   static double dudx(double x, double y);
   static double laplacian(double x, double y);
+  // u, du/dx and lap u at every node of a 2D node set.
+  struct Samples {
+    Eigen::VectorXd u, dudx, laplacian;
+  };
+  static Samples sample(const NodeSet& nodes);
 };
 
 struct DerivativeStudyRow {

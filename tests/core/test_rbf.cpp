@@ -24,14 +24,9 @@ SmoothFieldErrors smooth_field_errors(const MethodParams& p, int n) {
   const NodeSet nodes = uniform_grid(2, n);
   auto engine = make_engine(p, 2);
   const Operators D = build_operators(nodes, *engine);
-  Eigen::VectorXd u(nodes.size()), dudx(nodes.size()), lap(nodes.size());
-  for (Index i = 0; i < nodes.size(); ++i) {
-    const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
-    u[i] = DerivativeStudyField::u(x, y);
-    dudx[i] = DerivativeStudyField::dudx(x, y);
-    lap[i] = DerivativeStudyField::laplacian(x, y);
-  }
-  return {error_norms(nodes, D[Op::Dx] * u, dudx), error_norms(nodes, D[Op::Laplacian] * u, lap)};
+  const DerivativeStudyField::Samples f = DerivativeStudyField::sample(nodes);
+  return {error_norms(nodes, D[Op::Dx] * f.u, f.dudx),
+          error_norms(nodes, D[Op::Laplacian] * f.u, f.laplacian)};
 }
 
 }  // namespace

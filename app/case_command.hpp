@@ -1,0 +1,40 @@
+// add_case: registers one subcommand of a case with the options every case shares (the method
+// and its parameters, the time loop for time-dependent cases, --threads, --out) plus its own,
+// and returns the runner that resolves them and calls the case's run function.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "app/commands.hpp"
+#include "app/method_options.hpp"
+#include "app/time_options.hpp"
+
+namespace meshfree::cli {
+
+// Params must have members method (MethodParams), out and, when Time is true, time.
+template <class Params, bool Time, class AddOwn, class Run>
+Runner add_case(CLI::App& app, const std::string& name, const std::string& description,
+                AddOwn add_own, Run run) {
+  auto* sub = app.add_subcommand(name, description);
+  struct State {
+    Params params;
+    MethodOptions method;
+    TimeOptions time;
+    int threads = 0;
+  };
+  auto st = std::make_shared<State>();
+  add_own(*sub, st->params);
+  st->method.add_to(*sub, true);
+  if constexpr (Time) st->time.add_to(*sub, st->params.time);
+  add_common_options(*sub, st->params.out, st->threads);
+  return [sub, st, run]() {
+    if (!sub->parsed()) return;
+    apply_threads(st->threads);
+    st->params.method = st->method.resolve();
+    if constexpr (Time) st->time.resolve(st->params.time);
+    run(st->params);
+  };
+}
+
+}  // namespace meshfree::cli
