@@ -30,8 +30,8 @@ std::vector<Op> ops_for_dim(int dim) {
 }
 
 namespace {
-constexpr const char* kNames[kOpCount] = {"dx",  "dy",  "dz",  "dxx", "dyy",
-                                          "dzz", "dxy", "dxz", "dyz", "laplacian"};
+constexpr const char* kNames[kOpCount] = {"dx",  "dy",  "dz",  "dxx",       "dyy",  "dzz",
+                                          "dxy", "dxz", "dyz", "laplacian", "value"};
 }
 
 std::string op_name(Op op) { return kNames[op_index(op)]; }
@@ -40,7 +40,7 @@ Op op_from_name(const std::string& name) {
   for (int k = 0; k < kOpCount; ++k)
     if (name == kNames[k]) return static_cast<Op>(k);
   throw InputError("invalid operator name " + name +
-                   ": must be one of dx dy dz dxx dyy dzz dxy dxz dyz laplacian");
+                   ": must be one of dx dy dz dxx dyy dzz dxy dxz dyz laplacian value");
 }
 
 }  // namespace meshfree

@@ -9,7 +9,9 @@
 
 namespace meshfree {
 
-enum class Op : int { Dx, Dy, Dz, Dxx, Dyy, Dzz, Dxy, Dxz, Dyz, Laplacian, Count };
+// Value is the method's estimate of f itself (GSPH eq 1, SPH interpolation; the identity for
+// the interpolating RBF methods); it is built only when asked for.
+enum class Op : int { Dx, Dy, Dz, Dxx, Dyy, Dzz, Dxy, Dxz, Dyz, Laplacian, Value, Count };
 constexpr int kOpCount = static_cast<int>(Op::Count);
 
 inline int op_index(Op op) { return static_cast<int>(op); }
@@ -22,7 +24,7 @@ std::vector<std::array<int, 2>> second_derivative_pairs(int dim);
 // Op of the second derivative d^2/dx_a dx_b.
 Op second_derivative(int a, int b);
 
-// Every operator that exists in dimension dim (e.g. 2D: Dx Dy Dxx Dyy Dxy Laplacian).
+// Every derivative operator that exists in dimension dim (2D: Dx Dy Dxx Dyy Dxy Laplacian).
 std::vector<Op> ops_for_dim(int dim);
 std::string op_name(Op op);  // "dx", "dxx", "laplacian", ...
 Op op_from_name(const std::string& name);

@@ -180,6 +180,15 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
     w.bottomRows(p) = solve_moments(psi2 * lm.basis.rightCols(p), rhs2, i, "Hessian");
   }
   close_differences(w, lm.self);
+  // Paper eq 1: f_i = sum_j f_j W_ij V_j / sum_j W_ij V_j (the node itself included).
+  double wsum = 0.0;
+  for (std::size_t k = 0; k < stencil.size(); ++k) {
+    double rho2 = 0.0;
+    for (int a = 0; a < d; ++a) rho2 += std::pow(nodes.coord(stencil[k], a) - nodes.coord(i, a), 2);
+    out(op_index(Op::Value), static_cast<Eigen::Index>(k)) = kernel().w(std::sqrt(rho2), h, d) * nodes.volume(stencil[k]);
+    wsum += out(op_index(Op::Value), static_cast<Eigen::Index>(k));
+  }
+  out.row(op_index(Op::Value)) /= wsum;
   for (int a = 0; a < d; ++a) out.row(op_index(first_derivative(a))) = w.row(a) / h;
   for (int l = 0; l < p; ++l) {
     const int a = pairs[l][0], b = pairs[l][1];

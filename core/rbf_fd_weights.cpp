@@ -123,6 +123,9 @@ void RbfFdWeights::compute(const NodeSet& nodes, Index i, std::span<const Index>
     const int order = op_index(op) <= op_index(Op::Dz) ? 1 : 2;
     out.row(op_index(op)) = w.col(op_index(op)).head(n).transpose() / std::pow(s, order);
   }
+  // Interpolating: the value estimate is the node's own value.
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (stencil[j] == i) out(op_index(Op::Value), j) = 1.0;
 }
 
 }  // namespace meshfree

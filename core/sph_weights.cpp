@@ -11,7 +11,7 @@ StencilRule SphWeights::stencil_rule(const NodeSet& nodes, Index i) const {
 }
 
 bool SphWeights::provides(Op op) const {
-  return op == Op::Dx || op == Op::Dy || op == Op::Dz || op == Op::Laplacian;
+  return op == Op::Dx || op == Op::Dy || op == Op::Dz || op == Op::Laplacian || op == Op::Value;
 }
 
 void SphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
@@ -40,6 +40,12 @@ void SphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> s
     out(op_index(Op::Laplacian), k) = -2.0 * vj * kernel().dw_dr(rho, h, d) / rho;
   }
   if (self >= 0) out.col(self) = -out.rowwise().sum();
+  // Standard SPH interpolation (not normalised): f_i = sum_j f_j W_ij V_j.
+  for (std::size_t k = 0; k < stencil.size(); ++k) {
+    double rho2 = 0.0;
+    for (int a = 0; a < d; ++a) rho2 += std::pow(nodes.coord(stencil[k], a) - nodes.coord(i, a), 2);
+    out(op_index(Op::Value), static_cast<Eigen::Index>(k)) = kernel().w(std::sqrt(rho2), h, d) * nodes.volume(stencil[k]);
+  }
 }
 
 }  // namespace meshfree

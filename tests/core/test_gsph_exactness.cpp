@@ -77,3 +77,28 @@ TEST_CASE("GSPH sequential form (paper eqs 2-3) is exact inside but not at the b
   CHECK(deep < 1e-8);
   CHECK(boundary > 1e-2);  // the gradient's O(h) error at one-sided stencils, divided by h
 }
+
+TEST_CASE("GSPH value estimate (paper eq 1) and the interpolating RBF values", "[core][gsph]") {
+  NodeSet nodes = uniform_grid(2, 11);
+  const Op ops[] = {Op::Value};
+  MethodParams p;
+  auto gsph = make_engine(p, 2);
+  const Operators G = build_operators(nodes, *gsph, ops);
+  const Eigen::VectorXd one = Eigen::VectorXd::Ones(nodes.size());
+  CHECK((G[Op::Value] * one - one).cwiseAbs().maxCoeff() < 1e-14);  // normalised: constants exact
+  // A kernel average: exact for linears only where the stencil is symmetric (away from walls).
+  const PolynomialField linear(2, 1, 5);
+  const Eigen::VectorXd err = G[Op::Value] * linear.sample(nodes) - linear.sample(nodes);
+  double inside = 0.0, boundary = 0.0;
+  for (Index i = 0; i < nodes.size(); ++i) {
+    const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
+    if (std::min({x, y, 1 - x, 1 - y}) > 0.35) inside = std::max(inside, std::abs(err[i]));
+    if (nodes.is_boundary(i)) boundary = std::max(boundary, std::abs(err[i]));
+  }
+  CHECK(inside < 1e-14);
+  CHECK(boundary > 1e-3);
+  p.method = "rbf-fd";
+  auto fd = make_engine(p, 2);
+  const Operators F = build_operators(nodes, *fd, ops);
+  CHECK((F[Op::Value] * linear.sample(nodes) - linear.sample(nodes)).cwiseAbs().maxCoeff() == 0.0);
+}
