@@ -29,6 +29,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(output)
+add_subdirectory(adapt)
 add_subdirectory(problems)
 add_subdirectory(app)
 add_subdirectory(benchmarks)

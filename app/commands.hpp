@@ -12,5 +12,6 @@ using Runner = std::function<void()>;
 Runner add_derivative_study(CLI::App& app);
 Runner add_heat(CLI::App& app);
 Runner add_burgers3d(CLI::App& app);
+Runner add_burgers1d_adaptive(CLI::App& app);
 
 }  // namespace meshfree::cli

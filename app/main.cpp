@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Print the options of every subcommand");
   std::vector<meshfree::cli::Runner> runners{meshfree::cli::add_derivative_study(app),
                                             meshfree::cli::add_heat(app),
-                                            meshfree::cli::add_burgers3d(app)};
+                                            meshfree::cli::add_burgers3d(app),
+                                            meshfree::cli::add_burgers1d_adaptive(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,6 +13,7 @@ add_library(meshfree_core
   operator_assembly.cpp
   boundary_conditions.cpp
   fields.cpp
+  rbf_interpolation.cpp
   time_integrator.cpp
   time_loop.cpp
 )

@@ -13,7 +13,7 @@ void TimeLoopParams::validate() const {
   require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
   require_param(bound > 0.0, "--bound", bound, "> 0");
   if (output_times.empty()) throw InputError("invalid parameter --times: give at least one output time");
-  double prev = 0.0;
+  double prev = start_time;
   for (double t : output_times) {
     require_param(t > prev && std::isfinite(t), "--times entry", t, "> 0 and increasing");
     prev = t;
@@ -64,7 +64,7 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitInt
   std::vector<std::pair<double, bool>> stops;
   for (double t : params.output_times) stops.emplace_back(t, true);
   for (double t : params.sample_times)
-    if (t > 0.0 && t < params.output_times.back()) stops.emplace_back(t, false);
+    if (t > params.start_time && t < params.output_times.back()) stops.emplace_back(t, false);
   std::sort(stops.begin(), stops.end());
   std::vector<std::pair<double, bool>> merged;
   for (const auto& st : stops) {
@@ -75,7 +75,7 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitInt
   }
   TimeLoopStats stats;
   stats.dt = dt;
-  double t = 0.0;
+  double t = params.start_time;
   for (const auto& [target, output] : merged) {
     while (t < target) {
       const double remaining = target - t;

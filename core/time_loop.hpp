@@ -18,7 +18,8 @@ struct TimeLoopParams {
   double dt = 0.0;       // 0: from the stability limits
   double safety = 0.8;   // fraction of the stability limit used when dt = 0
   double bound = 1e6;    // |value| beyond this counts as divergence
-  std::vector<double> output_times;  // increasing, > 0
+  double start_time = 0.0;
+  std::vector<double> output_times;  // increasing, > start_time
   std::vector<double> sample_times;  // extra stops for time histories (no field output)
   long max_steps = 50'000'000;
   void validate() const;
@@ -46,7 +47,7 @@ struct TimeLoopStats {
 void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
                   long step, double t, double bound);
 
-// Advances u from t = 0 to the last output time with step dt (shortened to land on every output
+// Advances u from start_time to the last output time with step dt (shortened to land on every output
 // and sample time). on_stop(t, is_output) runs at each such time.
 TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitIntegrator& integrator,
                             Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,

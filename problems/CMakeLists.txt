@@ -6,6 +6,7 @@ add_library(meshfree_problems
   line_profile.cpp
   heat_conduction.cpp
   burgers3d.cpp
+  burgers1d_adaptive.cpp
 )
 target_include_directories(meshfree_problems PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(meshfree_problems PUBLIC meshfree_core meshfree_output)
+target_link_libraries(meshfree_problems PUBLIC meshfree_core meshfree_adapt meshfree_output)

@@ -13,6 +13,8 @@ add_executable(meshfree_tests
   problems/test_derivative_study.cpp
   problems/test_heat.cpp
   problems/test_burgers3d.cpp
+  problems/test_burgers1d.cpp
+  adapt/test_dyadic_line.cpp
 )
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

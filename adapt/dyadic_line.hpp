@@ -1,0 +1,51 @@
+// DyadicLine: an adaptive 1D node layout on [a, b] whose nodes sit on the dyadic grid of the
+// finest level (SPEC §6.7): refining an interval inserts its midpoint (the 1D insertion rule),
+// coarsening removes a midpoint whose two half-intervals are both marked smooth. Invariants:
+// both end nodes stay; no two nodes coincide; neighbouring intervals differ by at most a factor
+// 2; no interval is finer than level max_levels or coarser than the initial spacing.
+#pragma once
+
+#include <vector>
+
+#include "core/node_set.hpp"
+
+namespace meshfree {
+
+struct AdaptParams {
+  double threshold = 20.0;       // refine where the indicator exceeds this (paper: 20)
+  double coarsen_fraction = 0.25;  // coarsen where it is below threshold * this (hysteresis)
+  int max_levels = 6;            // halvings of the initial spacing at most
+  void validate() const;
+};
+
+class DyadicLine {
+ public:
+  DyadicLine(double a, double b, int initial_nodes, int max_levels);
+
+  std::vector<double> positions() const;
+  Index size() const { return static_cast<Index>(k_.size()); }
+  double finest_spacing() const { return unit_; }
+  double initial_spacing() const { return unit_ * coarse_; }
+  // Refinement level of the interval [node i, node i+1]: 0 initial, 1 halved once, ...
+  int level(Index i) const;
+
+  struct Change {
+    int inserted = 0, removed = 0;
+  };
+  // One marking pass with the indicator at the current nodes: refine intervals with an end
+  // above threshold, coarsen midpoints where the node and both neighbours are below
+  // threshold * coarsen_fraction, then restore the 2:1 grading.
+  Change adapt(const Eigen::Ref<const Eigen::VectorXd>& indicator, const AdaptParams& params);
+
+ private:
+  bool graded() const;
+  double a_, unit_;
+  long long coarse_;        // initial spacing in finest units
+  int max_levels_;
+  std::vector<long long> k_;  // node positions in finest units, increasing
+};
+
+// A 1D node set with the DyadicLine's positions, Dirichlet(0) tags at both ends.
+NodeSet line_node_set(const DyadicLine& line);
+
+}  // namespace meshfree

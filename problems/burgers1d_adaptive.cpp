@@ -1,0 +1,221 @@
+#include "problems/burgers1d_adaptive.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "adapt/refinement_indicator.hpp"
+#include "adapt/solution_transfer.hpp"
+#include "core/errors.hpp"
+#include "core/node_generators.hpp"
+#include "output/atomic_file.hpp"
+#include "output/csv_writer.hpp"
+#include "output/vtk_series_writer.hpp"
+#include "problems/run_record.hpp"
+
+namespace meshfree {
+
+namespace {
+constexpr double pi = std::numbers::pi;
+}
+
+double Burgers1dExact::velocity(double x, double t, double nu) {
+  if (t <= 0.0) return -std::sin(pi * x);
+  // Exponent of f(x - e) G(e); the f factor spans exp(+-1/(2 pi nu)), so G must decay past that.
+  auto exponent = [&](double e) { return -std::cos(pi * (x - e)) / (2.0 * pi * nu) - e * e / (4.0 * nu * t); };
+  const double reach = std::sqrt(4.0 * nu * t * (1.0 / (pi * nu) + 50.0));
+  const double width = std::min(std::sqrt(2.0 * nu * t), std::sqrt(2.0 * nu / pi));
+  const int n = static_cast<int>(std::ceil(2.0 * reach / (width / 16.0)));
+  const double h = 2.0 * reach / n;
+  double emax = -1e300;
+  for (int k = 0; k <= n; ++k) emax = std::max(emax, exponent(-reach + k * h));
+  double num = 0.0, den = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double e = -reach + k * h;
+    const double w = std::exp(exponent(e) - emax) * (k == 0 || k == n ? 0.5 : 1.0);
+    num += std::sin(pi * (x - e)) * w;
+    den += w;
+  }
+  return -num / den;
+}
+
+Burgers1dParams::Burgers1dParams() {
+  method.method = "rbf-fd";
+  for (int k = 1; k <= 6; ++k) time.output_times.push_back(0.5 * k / pi);
+}
+
+void Burgers1dParams::validate() const {
+  require_param(nu > 0.0 && nu <= 10.0, "--nu", nu, "in (0, 10]");
+  require_param(n0 >= 5 && n0 <= 100001, "--n0", n0, "an integer in [5, 100001]");
+  require_param(adapt_interval > 0.0, "--adapt-interval", adapt_interval, "> 0");
+  adapt.validate();
+  method.validate();
+  time.validate();
+}
+
+namespace {
+
+// Everything that depends on the node set, rebuilt together after each change.
+struct Discretisation {
+  std::unique_ptr<NodeSet> nodes;
+  Operators ops;
+  SparseMatrix dx, dxx;  // boundary rows zeroed
+  double rho_dx = 0.0, rho_dxx = 0.0;
+  Index origin = -1;     // the node at x = 0, if any
+
+  Discretisation(const DyadicLine& line, const MethodParams& method) : nodes(std::make_unique<NodeSet>(line_node_set(line))) {
+    auto engine = make_engine(method, 1);
+    const Op want[] = {Op::Dx, Op::Dxx};
+    ops = build_operators(*nodes, *engine, want);
+    const std::vector<Index> ends = {0, nodes->size() - 1};
+    dx = without_rows(ops[Op::Dx], ends);
+    dxx = without_rows(ops[Op::Dxx], ends);
+    rho_dx = spectral_radius_estimate(dx);
+    rho_dxx = spectral_radius_estimate(dxx);
+    for (Index i = 0; i < nodes->size(); ++i)
+      if (std::abs(nodes->coord(i, 0)) < 1e-12) origin = i;
+  }
+};
+
+}  // namespace
+
+Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
+  RunRecord record("burgers1d-adaptive", params.out);
+  params.validate();
+  ensure_output_directory(params.out);
+  Burgers1dResult result;
+  const double nu = params.nu;
+
+  // 1. Initial uniform nodes on the dyadic line, u = -sin(pi x).
+  DyadicLine line(-1.0, 1.0, params.n0, params.adaptive ? params.adapt.max_levels : 0);
+  auto disc = std::make_unique<Discretisation>(line, params.method);
+  Fields u(disc->nodes->size(), 1);
+  for (Index i = 0; i < disc->nodes->size(); ++i) u(i, 0) = -std::sin(pi * disc->nodes->coord(i, 0));
+  const SecondDerivativeIndicator indicator;
+  record.lap("setup");
+
+  VtkSeriesWriter vtk(params.out, "burgers1d-adaptive");
+  CsvTable nodes_csv({"t", "x"}, {"meshfree burgers1d-adaptive: node positions at every adaptation pass"});
+  CsvTable snap_csv({"t", "x", "u", "u_exact"}, {"meshfree burgers1d-adaptive: solution at the output times"});
+  Json error_json = Json::array(), count_json = Json::array(), slope_json = Json::array();
+  long steps = 0;
+  int passes = 0, inserted = 0, removed = 0;
+  double t_adapt = 0.0;
+
+  auto record_nodes = [&](double t) {
+    const NodeSet& nodes = *disc->nodes;
+    for (Index i = 0; i < nodes.size(); ++i) nodes_csv.add_row({t, nodes.coord(i, 0)});
+    count_json.push_back({t, nodes.size()});
+    if (disc->origin >= 0) {
+      const Eigen::VectorXd ux = disc->ops[Op::Dx] * u.col(0);
+      slope_json.push_back({t, ux[disc->origin]});
+    }
+    result.max_nodes = std::max(result.max_nodes, nodes.size());
+  };
+  auto write_output = [&](double t) {
+    const NodeSet& nodes = *disc->nodes;
+    Eigen::VectorXd exact(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i) exact[i] = Burgers1dExact::velocity(nodes.coord(i, 0), t, nu);
+    const double err = (u.col(0) - exact).cwiseAbs().maxCoeff();
+    const double umax = exact.cwiseAbs().maxCoeff();
+    result.snapshots.push_back({t, err, umax, nodes.size()});
+    error_json.push_back({{"t", t}, {"max_error", err}, {"max_abs_u", umax}, {"relative", err / umax},
+                          {"nodes", nodes.size()}});
+    for (Index i = 0; i < nodes.size(); ++i) snap_csv.add_row({t, nodes.coord(i, 0), u(i, 0), exact[i]});
+    if (params.write_vtk) {
+      PointFields f;
+      f.scalars = {{"u", u.col(0)}, {"u_exact", exact}};  // dx is written for every frame
+      vtk.write(t, nodes, f);
+    }
+    nodes_csv.write(params.out / "nodes.csv");
+    snap_csv.write(params.out / "snapshots.csv");
+    std::printf("burgers1d-adaptive: t = %.4f  nodes %4d  max error %.3e (%.2f%% of max|u|)\n", t,
+                nodes.size(), err, 100.0 * err / umax);
+    std::fflush(stdout);
+  };
+
+  Json& s = record.summary();
+  s["parameters"] = {{"nu", nu},
+                     {"n0", params.n0},
+                     {"adaptive", params.adaptive},
+                     {"threshold", params.adapt.threshold},
+                     {"coarsen_fraction", params.adapt.coarsen_fraction},
+                     {"max_levels", params.adapt.max_levels},
+                     {"finest_spacing", line.finest_spacing()},
+                     {"adapt_interval", params.adapt_interval},
+                     {"indicator", indicator.name()},
+                     {"method", method_json(params.method, *make_engine(params.method, 1))},
+                     {"time", time_json(params.time, params.time.dt)},
+                     {"out", params.out.string()}};
+
+  // 2. March segment by segment: each ends at an output or adaptation time.
+  std::vector<double> stops = params.time.output_times;
+  if (params.adaptive)
+    for (double t = params.adapt_interval; t < params.time.output_times.back(); t += params.adapt_interval)
+      stops.push_back(t);
+  std::sort(stops.begin(), stops.end());
+  record_nodes(0.0);
+  write_output(0.0);
+  double t = 0.0;
+  record.run([&] {
+    for (double stop : stops) {
+      if (stop - t < 1e-12) continue;
+      const NodeSet& nodes = *disc->nodes;
+      const Index n = nodes.size();
+      const double umax = std::max(1e-12, u.cwiseAbs().maxCoeff());
+      const double dt = params.time.dt > 0.0
+                            ? params.time.dt
+                            : stable_time_step(params.time.scheme, {nu * disc->rho_dxx, umax * disc->rho_dx},
+                                               params.time.safety);
+      Fields ux(n, 1), uxx(n, 1);
+      ExplicitIntegrator integ(
+          params.time.scheme, n, 1,
+          [&](double, const Fields& v, Fields& dvdt) {
+            apply(disc->dx, v, ux);
+            apply(disc->dxx, v, uxx);
+            dvdt = nu * uxx - v.cwiseProduct(ux);
+          },
+          [&](double, Fields& v) {
+            v(0, 0) = 0.0;
+            v(n - 1, 0) = 0.0;
+          });
+      TimeLoopParams seg = params.time;
+      seg.start_time = t;
+      seg.output_times = {stop};
+      seg.sample_times.clear();
+      steps += run_time_loop(seg, dt, integ, u, nodes, {"u"}, [](double, bool) {}).steps;
+      t = stop;
+      const bool output = std::any_of(params.time.output_times.begin(), params.time.output_times.end(),
+                                      [&](double o) { return std::abs(o - stop) < 1e-12; });
+      if (params.adaptive && stop >= t_adapt + params.adapt_interval - 1e-12) {
+        t_adapt = stop;
+        ++passes;
+        const Eigen::VectorXd ind = indicator.evaluate(nodes, disc->ops, u.col(0));
+        const DyadicLine::Change c = line.adapt(ind, params.adapt);
+        if (c.inserted + c.removed > 0) {
+          inserted += c.inserted;
+          removed += c.removed;
+          auto next = std::make_unique<Discretisation>(line, params.method);
+          const Eigen::VectorXd moved = transfer_field(nodes, u.col(0), *next->nodes);
+          disc = std::move(next);
+          u = moved;
+        }
+        record_nodes(stop);
+      }
+      if (output) write_output(stop);
+    }
+    return 0;
+  });
+  s["metrics"]["errors"] = error_json;
+  s["metrics"]["node_count"] = count_json;
+  s["metrics"]["ux_at_origin"] = slope_json;
+  s["metrics"]["max_nodes"] = result.max_nodes;
+  s["metrics"]["steps"] = steps;
+  s["metrics"]["adaptation"] = {{"passes", passes}, {"inserted", inserted}, {"removed", removed}};
+  record.finish();
+  result.summary = s;
+  return result;
+}
+
+}  // namespace meshfree
