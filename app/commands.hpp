@@ -13,5 +13,6 @@ Runner add_derivative_study(CLI::App& app);
 Runner add_heat(CLI::App& app);
 Runner add_burgers3d(CLI::App& app);
 Runner add_burgers1d_adaptive(CLI::App& app);
+Runner add_poiseuille(CLI::App& app);
 
 }  // namespace meshfree::cli

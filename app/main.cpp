@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
   std::vector<meshfree::cli::Runner> runners{meshfree::cli::add_derivative_study(app),
                                             meshfree::cli::add_heat(app),
                                             meshfree::cli::add_burgers3d(app),
-                                            meshfree::cli::add_burgers1d_adaptive(app)};
+                                            meshfree::cli::add_burgers1d_adaptive(app),
+                                            meshfree::cli::add_poiseuille(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -25,6 +26,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return 2;
+  } catch (const meshfree::InputError& e) {
+    std::fprintf(stderr, "meshfree: error: %s\n", e.what());
     return 2;
   }
   try {

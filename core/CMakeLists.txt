@@ -13,6 +13,9 @@ add_library(meshfree_core
   operator_assembly.cpp
   boundary_conditions.cpp
   fields.cpp
+  incompressible_flow.cpp
+  pressure_projection.cpp
+  periodic_operators.cpp
   rbf_interpolation.cpp
   time_integrator.cpp
   time_loop.cpp

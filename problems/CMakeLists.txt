@@ -7,6 +7,7 @@ add_library(meshfree_problems
   heat_conduction.cpp
   burgers3d.cpp
   burgers1d_adaptive.cpp
+  poiseuille.cpp
 )
 target_include_directories(meshfree_problems PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_problems PUBLIC meshfree_core meshfree_adapt meshfree_output)

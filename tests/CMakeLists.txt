@@ -9,11 +9,13 @@ add_executable(meshfree_tests
   core/test_variable_h.cpp
   core/test_boundary_conditions.cpp
   core/test_time_integrator.cpp
+  core/test_pressure_projection.cpp
   output/test_vtk_writer.cpp
   problems/test_derivative_study.cpp
   problems/test_heat.cpp
   problems/test_burgers3d.cpp
   problems/test_burgers1d.cpp
+  problems/test_poiseuille.cpp
   adapt/test_dyadic_line.cpp
 )
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2

@@ -1,0 +1,62 @@
+// Incompressible Navier-Stokes on collocated nodes (paper eq 8, SPEC §5) with the shared
+// operators of any engine: an explicit Runge-Kutta predictor for advection, diffusion, body
+// force and the old pressure gradient, then the pressure correction (incremental projection,
+// direct sparse solve by default, the paper's iteration as the alternative). Pressure is
+// carried as p/rho. Invariant: after step() the velocity is divergence-free at the non-wall
+// nodes (to solver accuracy, or to the iteration's tolerance).
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "core/pressure_projection.hpp"
+#include "core/time_integrator.hpp"
+
+namespace meshfree {
+
+enum class PressureMode { Direct, Iterate };
+
+struct FlowParams {
+  double nu = 1.0;
+  Eigen::Vector2d body_force = Eigen::Vector2d::Zero();  // uniform F
+  TimeScheme scheme = TimeScheme::SspRk3;
+  PressureMode pressure = PressureMode::Direct;
+  double gamma = 0.0;        // iterate: 0 selects dx^2 / (4 dt) (the paper's bound)
+  double div_tol = 1e-8;     // iterate: stop when max |div v| falls below
+  int max_iterations = 100000;
+  double stabilization = 0.0;  // direct: beta of PressureProjection (0 = exact projection)
+  void validate() const;
+};
+
+class IncompressibleFlow {
+ public:
+  // walls: nodes with prescribed velocity (wall_velocity(i) gives it; used for every stage).
+  IncompressibleFlow(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
+                     std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params);
+
+  // One time step; returns the pressure iterations used (0 for the direct solve).
+  int step(double t, double dt);
+  // The step limit from the operators' spectral radii for velocities up to vmax.
+  double stable_dt(double safety, double vmax) const;
+
+  Fields& velocity() { return v_; }
+  const Fields& velocity() const { return v_; }
+  const Eigen::VectorXd& pressure() const { return p_; }  // p / rho
+  double max_divergence() const { return projection_.max_divergence(v_); }
+  const std::vector<Index>& walls() const { return walls_; }
+
+ private:
+  void impose_walls(Fields& v) const;
+  const NodeSet& nodes_;
+  const Operators& ops_;
+  std::vector<Index> walls_;
+  std::function<Eigen::Vector2d(Index)> wall_velocity_;
+  FlowParams params_;
+  PressureProjection projection_;
+  std::unique_ptr<ExplicitIntegrator> integrator_;
+  Fields v_, gx_, gy_, lap_;
+  Eigen::VectorXd p_, px_, py_;
+  double rho_lap_ = 0.0, rho_grad_ = 0.0, rho_div_grad_ = 0.0, min_dx_ = 0.0;
+};
+
+}  // namespace meshfree

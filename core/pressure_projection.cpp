@@ -1,0 +1,101 @@
+#include "core/pressure_projection.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& ops,
+                                       const std::vector<Index>& walls, Index pin, double beta)
+    : ops_(ops), wall_(nodes.size(), 0), pin_(pin) {
+  if (nodes.dim() != 2) throw InputError("PressureProjection: 2D node sets only");
+  for (Index w : walls) wall_[w] = 1;
+  const SparseMatrix& gx = ops.get(Op::Dx);
+  const SparseMatrix& gy = ops.get(Op::Dy);
+  // P G: gradient rows kept at non-wall nodes only.
+  SparseMatrix pgx = gx, pgy = gy;
+  for (Index i = 0; i < nodes.size(); ++i)
+    if (wall_[i]) {
+      for (SparseMatrix::InnerIterator it(pgx, i); it; ++it) it.valueRef() = 0.0;
+      for (SparseMatrix::InnerIterator it(pgy, i); it; ++it) it.valueRef() = 0.0;
+    }
+  const SparseMatrix dg = SparseMatrix(gx * pgx) + SparseMatrix(gy * pgy);
+  const SparseMatrix a = beta == 0.0 ? dg : SparseMatrix((1.0 - beta) * dg + beta * ops.get(Op::Laplacian));
+  std::vector<Eigen::Triplet<double>> t;
+  for (Index i = 0; i < a.rows(); ++i) {
+    if (i == pin) {
+      t.emplace_back(i, i, 1.0);
+    } else if (wall_[i]) {
+      const Eigen::Vector3d& n = nodes.tag(i).normal;
+      for (SparseMatrix::InnerIterator it(gx, i); it; ++it) t.emplace_back(i, it.col(), n[0] * it.value());
+      for (SparseMatrix::InnerIterator it(gy, i); it; ++it) t.emplace_back(i, it.col(), n[1] * it.value());
+    } else {
+      for (SparseMatrix::InnerIterator it(a, i); it; ++it) t.emplace_back(i, it.col(), it.value());
+    }
+  }
+  Eigen::SparseMatrix<double> m(a.rows(), a.cols());
+  m.setFromTriplets(t.begin(), t.end());
+  m.makeCompressed();
+  lu_.analyzePattern(m);
+  lu_.factorize(m);
+  if (lu_.info() != Eigen::Success)
+    throw RunError("PressureProjection: the pressure matrix D.P.G is singular (" + lu_.lastErrorMessage() + ")");
+  div_.resize(nodes.size());
+  gx_.resize(nodes.size());
+  gy_.resize(nodes.size());
+}
+
+void PressureProjection::divergence(const Fields& v) {
+  div_.noalias() = ops_.get(Op::Dx) * v.col(0);
+  div_.noalias() += ops_.get(Op::Dy) * v.col(1);
+}
+
+double PressureProjection::max_divergence(const Fields& v) const {
+  const Eigen::VectorXd d = ops_.get(Op::Dx) * v.col(0) + ops_.get(Op::Dy) * v.col(1);
+  double m = 0.0;
+  for (Index i = 0; i < d.size(); ++i)
+    if (!wall_[i]) m = std::max(m, std::abs(d[i]));
+  return m;
+}
+
+const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt) {
+  divergence(v);
+  for (Index i = 0; i < div_.size(); ++i) div_[i] = (wall_[i] || i == pin_) ? 0.0 : div_[i] / dt;
+  phi_ = lu_.solve(div_);
+  gx_.noalias() = ops_.get(Op::Dx) * phi_;
+  gy_.noalias() = ops_.get(Op::Dy) * phi_;
+  for (Index i = 0; i < div_.size(); ++i)
+    if (!wall_[i]) {
+      v(i, 0) -= dt * gx_[i];
+      v(i, 1) -= dt * gy_[i];
+    }
+  return phi_;
+}
+
+int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double gamma, double tol,
+                                int max_iterations) {
+  for (int k = 0; k < max_iterations; ++k) {
+    divergence(v);
+    double m = 0.0;
+    for (Index i = 0; i < div_.size(); ++i) {
+      if (wall_[i]) div_[i] = 0.0;
+      m = std::max(m, std::abs(div_[i]));
+    }
+    if (m < tol) return k;
+    // dp = -gamma div;  u <- u - dt grad(dp);  p <- p + dp  (SPEC §5: minus sign in step 2)
+    phi_ = -gamma * div_;
+    gx_.noalias() = ops_.get(Op::Dx) * phi_;
+    gy_.noalias() = ops_.get(Op::Dy) * phi_;
+    for (Index i = 0; i < div_.size(); ++i)
+      if (!wall_[i]) {
+        v(i, 0) -= dt * gx_[i];
+        v(i, 1) -= dt * gy_[i];
+      }
+    p += phi_;
+  }
+  throw RunError("pressure iteration did not reach max|div v| < " + std::to_string(tol) + " in " +
+                 std::to_string(max_iterations) + " iterations; lower --gamma or raise --div-tol");
+}
+
+}  // namespace meshfree

@@ -1,0 +1,46 @@
+// The discrete pressure projection of SPEC §5: A = D.P.G (divergence of the gradient, the
+// velocity corrected at non-wall nodes only), closed with zero-normal-derivative rows at the
+// wall nodes and one pinned node, factorised once with a sparse LU while the nodes do not
+// change. With phi = A^-1 (D.u*/dt), u = u* - dt P G phi is divergence-free at every non-wall
+// node to solver accuracy; the paper's iteration (Dp = -gamma D.u, u -= dt G Dp) converges to
+// the same phi, and is kept as the selectable alternative.
+#pragma once
+
+#include <Eigen/SparseLU>
+#include <vector>
+
+#include "core/fields.hpp"
+
+namespace meshfree {
+
+class PressureProjection {
+ public:
+  // walls: nodes whose velocity is prescribed (their rows become n.grad phi = 0, with the
+  // tag's outward normal); pin: the node whose phi is fixed at zero.
+  // stabilization beta: the pressure matrix is D.P.G + beta (lap - D.P.G). beta = 0 is the
+  // exact projection; beta = 1 the compact-Laplacian shortcut (SPEC §5: no spurious modes but
+  // not a projection). A small beta damps the near-null pressure modes D.P.G has on a periodic
+  // channel (measured: re-projecting a projected field gave |phi| = 5.4 instead of ~0 with GSPH
+  // at 21^2) at the price of a divergence error of order beta.
+  PressureProjection(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls, Index pin,
+                     double stabilization = 0.0);
+
+  // Projects the N x 2 velocity in place (non-wall nodes) and returns the pressure increment
+  // phi (to be added to p / rho, i.e. p += rho * phi).
+  const Eigen::VectorXd& project(Fields& velocity, double dt);
+  // The paper's iteration on the same operators: repeats dp = -gamma div, u -= dt G dp until
+  // max |div| < tol; returns the iterations used. Throws RunError if max_iterations is reached.
+  int iterate(Fields& velocity, Eigen::VectorXd& p_over_rho, double dt, double gamma, double tol,
+              int max_iterations);
+  double max_divergence(const Fields& velocity) const;  // over non-wall nodes
+
+ private:
+  void divergence(const Fields& velocity);
+  const Operators& ops_;
+  std::vector<char> wall_;
+  Index pin_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
+  Eigen::VectorXd div_, phi_, gx_, gy_;
+};
+
+}  // namespace meshfree

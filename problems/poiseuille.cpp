@@ -1,0 +1,173 @@
+#include "problems/poiseuille.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "core/errors.hpp"
+#include "core/node_generators.hpp"
+#include "core/periodic_operators.hpp"
+#include "core/time_loop.hpp"
+#include "output/atomic_file.hpp"
+#include "output/csv_writer.hpp"
+#include "output/vtk_series_writer.hpp"
+#include "problems/run_record.hpp"
+
+namespace meshfree {
+
+namespace {
+constexpr double pi = std::numbers::pi;
+}
+
+double PoiseuilleParams::nu() const { return std::sqrt(force * length * length * length / (8.0 * re)); }
+double PoiseuilleParams::u_max() const { return force * length * length / (8.0 * nu()); }
+
+void PoiseuilleParams::validate() const {
+  require_param(re > 0.0 && re <= 1000.0, "--re", re, "in (0, 1000]");
+  require_param(n >= 7 && n <= 401, "--n", n, "an integer in [7, 401]");
+  require_param(steady_tol > 0.0 && steady_tol < 1.0, "--steady-tol", steady_tol, "in (0, 1)");
+  require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
+  require_param(outputs >= 1 && outputs <= 1000, "--outputs", outputs, "in [1, 1000]");
+  method.validate();
+  flow.validate();
+}
+
+double PoiseuilleExact::velocity(double y, double t, double nu, double f, double l) {
+  if (t <= 0.0) return 0.0;
+  double u = f / (2.0 * nu) * y * (l - y);
+  for (int k = 1; k < 2000001; k += 2) {
+    const double decay = std::exp(-k * k * pi * pi * nu * t / (l * l));
+    const double amp = 4.0 * f * l * l / (nu * pi * pi * pi * k * k * k) * decay;
+    if (amp < 1e-17 * f * l * l / nu) break;
+    u -= amp * std::sin(k * pi * y / l);
+  }
+  return u;
+}
+
+PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
+  RunRecord record("poiseuille", params.out);
+  params.validate();
+  ensure_output_directory(params.out);
+  PoiseuilleResult result;
+  const double L = params.length, nu = params.nu(), umax = params.u_max(), tau = L * L / nu;
+
+  // 1. Nodes: n columns on the period [0, L), n rows from wall to wall. Only the walls are
+  // boundary nodes; x is periodic.
+  std::vector<double> xs(params.n);
+  for (int k = 0; k < params.n; ++k) xs[k] = L * k / params.n;
+  NodeSet nodes = tensor_grid({xs, uniform_axis(0.0, L, params.n)});
+  std::vector<Index> walls;
+  for (Index i = 0; i < nodes.size(); ++i) {
+    BoundaryTag t = nodes.tag(i);
+    const bool low = t.on_side(1, false), high = t.on_side(1, true);
+    t.sides &= 0b1100;
+    if (low || high) {
+      t.kind = BoundaryKind::Dirichlet;
+      t.value = 0.0;
+      t.normal = Eigen::Vector3d(0.0, high ? 1.0 : -1.0, 0.0);
+      walls.push_back(i);
+    } else {
+      t = BoundaryTag{};
+    }
+    nodes.set_tag(i, t);
+  }
+  record.lap("setup");
+
+  // 2. Periodic operators and the flow solver.
+  auto engine = make_engine(params.method, 2);
+  const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  const Operators D = build_periodic_operators(nodes, *engine, ops_wanted, {0, 0.0, L});
+  FlowParams fp = params.flow;
+  fp.nu = nu;
+  fp.body_force = Eigen::Vector2d(params.force, 0.0);
+  IncompressibleFlow flow(nodes, D, walls, [](Index) { return Eigen::Vector2d::Zero(); }, fp);
+  const double dt = flow.stable_dt(params.safety, umax);
+  record.lap("operator_build");
+
+  // 3. March to steady state, then as long again; check against the series every step.
+  std::vector<Index> column;  // the nodes at x = 0, by y
+  for (Index i = 0; i < nodes.size(); ++i)
+    if (nodes.coord(i, 0) == 0.0) column.push_back(i);
+  VtkSeriesWriter vtk(params.out, "poiseuille");
+  CsvTable profiles({"t", "y", "u", "u_exact"},
+                    {"meshfree poiseuille: u(y) at x = 0 with the series solution (SPEC 6.4), SI units"});
+  Eigen::VectorXd exact(nodes.size());
+  // Exact values by row: the nodes of row r share y.
+  std::vector<std::vector<Index>> rows(column.size());
+  for (Index i = 0; i < nodes.size(); ++i) rows[static_cast<std::size_t>(i / params.n)].push_back(i);
+  auto relative_error = [&](double t) {
+    double e = 0.0;
+    for (const auto& r : rows) {
+      const double ue = PoiseuilleExact::velocity(nodes.coord(r[0], 1), t, nu, params.force, L);
+      for (Index i : r) {
+        exact[i] = ue;
+        e = std::max(e, std::abs(flow.velocity()(i, 0) - ue));
+        e = std::max(e, std::abs(flow.velocity()(i, 1)));
+      }
+    }
+    return e / umax;
+  };
+  Json outputs_json = Json::array();
+  auto write_output = [&](double t) {
+    const double err = relative_error(t);
+    for (Index c : column) profiles.add_row({t, nodes.coord(c, 1), flow.velocity()(c, 0), exact[c]});
+    outputs_json.push_back({{"t", t}, {"t_over_tau", t / tau}, {"max_relative_error", err}});
+    if (params.write_vtk) {
+      PointFields f;
+      f.scalars = {{"u", flow.velocity().col(0)}, {"u_exact", exact}, {"p", params.rho * flow.pressure()}};
+      Eigen::MatrixXd vel = flow.velocity().transpose();
+      f.vectors = {{"velocity", vel}};
+      vtk.write(t, nodes, f);
+    }
+    profiles.write(params.out / "profiles.csv");
+    std::printf("poiseuille: t = %.4g s (%.3f L^2/nu)  max |u - u_exact| / u_max = %.3e\n", t, t / tau, err);
+    std::fflush(stdout);
+  };
+  Json& s = record.summary();
+  s["parameters"] = {{"re", params.re}, {"n", params.n}, {"nodes", nodes.size()},
+                     {"L", L}, {"nu", nu}, {"F", params.force}, {"rho", params.rho}, {"u_max", umax},
+                     {"viscous_time", tau}, {"dt", dt}, {"steady_tol", params.steady_tol},
+                     {"scheme", time_scheme_name(fp.scheme)},
+                     {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
+                     {"method", method_json(params.method, *engine)}, {"out", params.out.string()}};
+  write_output(0.0);
+  // Outputs every tau/outputs until the end is known, then at the end.
+  const double spacing = tau / params.outputs;
+  double next_output = spacing, end_time = 20.0 * tau, t = 0.0;
+  Fields previous = flow.velocity();
+  record.run([&] {
+    while (t < end_time - 1e-12 * tau) {
+      const double target = std::min(next_output, end_time);
+      const double h = std::min(dt, target - t);
+      previous = flow.velocity();
+      flow.step(t, h);
+      t = (h == target - t) ? target : t + h;
+      ++result.steps;
+      check_fields(flow.velocity(), nodes, {"u", "v"}, result.steps, t, 1e3 * umax);
+      result.max_relative_error = std::max(result.max_relative_error, relative_error(t));
+      const double rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / h * tau / umax;
+      if (result.steady_time == 0.0 && rate < params.steady_tol) {
+        result.steady_time = t;
+        end_time = 2.0 * t;
+      }
+      if (t >= target - 1e-12 * tau) {
+        write_output(t);
+        next_output += spacing;
+      }
+    }
+    if (result.steady_time == 0.0)
+      throw RunError("poiseuille: no steady state within 20 L^2/nu (max relative change rate still above --steady-tol)");
+    return 0;
+  });
+  result.end_time = t;
+  result.final_relative_error = relative_error(t);
+  s["metrics"] = {{"steady_time", result.steady_time}, {"end_time", result.end_time},
+                  {"steps", result.steps}, {"max_relative_error_over_run", result.max_relative_error},
+                  {"final_relative_error", result.final_relative_error},
+                  {"max_divergence", flow.max_divergence()}, {"outputs", outputs_json}};
+  record.finish();
+  result.summary = s;
+  return result;
+}
+
+}  // namespace meshfree
