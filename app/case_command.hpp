@@ -25,6 +25,7 @@ Runner add_case(CLI::App& app, const std::string& name, const std::string& descr
   };
   auto st = std::make_shared<State>();
   add_own(*sub, st->params);
+  st->method.init_from(st->params.method);
   st->method.add_to(*sub, true);
   if constexpr (Time) st->time.add_to(*sub, st->params.time);
   add_common_options(*sub, st->params.out, st->threads);

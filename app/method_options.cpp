@@ -6,6 +6,13 @@
 
 namespace meshfree::cli {
 
+void MethodOptions::init_from(const MethodParams& defaults) {
+  params = defaults;
+  kernel = Kernel(defaults.gsph.kernel).name();
+  form = defaults.gsph.form == GsphForm::Joint ? "joint" : "sequential";
+  grad_h = defaults.gsph.grad_h == GradHMode::Auto ? "auto" : defaults.gsph.grad_h == GradHMode::On ? "on" : "off";
+}
+
 void MethodOptions::add_to(CLI::App& app, bool with_method) {
   if (with_method) {
     app.add_option("--method", params.method, "Derivative estimator: gsph | sph | rbf | rbf-fd")

@@ -14,6 +14,8 @@ namespace meshfree::cli {
 struct MethodOptions {
   MethodParams params;
   std::string kernel = "W4", form = "joint", grad_h = "auto";
+  // Starts from a case's own defaults (e.g. rbf-fd for the cavity).
+  void init_from(const MethodParams& defaults);
   void add_to(CLI::App& app, bool with_method);
   MethodParams resolve() const;  // InputError on bad names or ranges
 };

@@ -79,7 +79,9 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
         << bad_node << " (at";
     for (int a = 0; a < nodes.dim(); ++a) msg << ' ' << nodes.coord(bad_node, a);
     msg << ", " << stencils.of(bad_node).size() << " stencil nodes): " << bad_what
-        << "; increase " << engine.radius_parameter();
+        << "; a larger " << engine.radius_parameter()
+        << " helps when the stencil is too small, a smaller one (or a smaller MQ --rbf-c) when the "
+           "local system is ill-conditioned";
     throw InputError(msg.str());
   }
   Operators::Matrices mats;

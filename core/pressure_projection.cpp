@@ -59,10 +59,7 @@ double PressureProjection::max_divergence(const Fields& v) const {
   return m;
 }
 
-const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt) {
-  divergence(v);
-  for (Index i = 0; i < div_.size(); ++i) div_[i] = (wall_[i] || i == pin_) ? 0.0 : div_[i] / dt;
-  phi_ = lu_.solve(div_);
+void PressureProjection::correct_velocity(Fields& v, double dt) {
   gx_.noalias() = ops_.get(Op::Dx) * phi_;
   gy_.noalias() = ops_.get(Op::Dy) * phi_;
   for (Index i = 0; i < div_.size(); ++i)
@@ -70,6 +67,13 @@ const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt) {
       v(i, 0) -= dt * gx_[i];
       v(i, 1) -= dt * gy_[i];
     }
+}
+
+const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt) {
+  divergence(v);
+  for (Index i = 0; i < div_.size(); ++i) div_[i] = (wall_[i] || i == pin_) ? 0.0 : div_[i] / dt;
+  phi_ = lu_.solve(div_);
+  correct_velocity(v, dt);
   return phi_;
 }
 
@@ -85,13 +89,7 @@ int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double
     if (m < tol) return k;
     // dp = -gamma div;  u <- u - dt grad(dp);  p <- p + dp  (SPEC §5: minus sign in step 2)
     phi_ = -gamma * div_;
-    gx_.noalias() = ops_.get(Op::Dx) * phi_;
-    gy_.noalias() = ops_.get(Op::Dy) * phi_;
-    for (Index i = 0; i < div_.size(); ++i)
-      if (!wall_[i]) {
-        v(i, 0) -= dt * gx_[i];
-        v(i, 1) -= dt * gy_[i];
-      }
+    correct_velocity(v, dt);
     p += phi_;
   }
   throw RunError("pressure iteration did not reach max|div v| < " + std::to_string(tol) + " in " +

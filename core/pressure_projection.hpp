@@ -36,6 +36,7 @@ class PressureProjection {
 
  private:
   void divergence(const Fields& velocity);
+  void correct_velocity(Fields& velocity, double dt);  // v -= dt G phi at non-wall nodes
   const Operators& ops_;
   std::vector<char> wall_;
   Index pin_;

@@ -8,6 +8,9 @@ add_library(meshfree_problems
   burgers3d.cpp
   burgers1d_adaptive.cpp
   poiseuille.cpp
+  reference_table.cpp
+  cavity.cpp
 )
 target_include_directories(meshfree_problems PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_problems PUBLIC meshfree_core meshfree_adapt meshfree_output)
+target_compile_definitions(meshfree_problems PRIVATE MESHFREE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")

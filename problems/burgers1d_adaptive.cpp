@@ -196,7 +196,13 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
         if (c.inserted + c.removed > 0) {
           inserted += c.inserted;
           removed += c.removed;
-          auto next = std::make_unique<Discretisation>(line, params.method);
+          std::unique_ptr<Discretisation> next;
+          try {
+            next = std::make_unique<Discretisation>(line, params.method);
+          } catch (const InputError& e) {
+            throw RunError("rebuilding the operators after adaptation at t = " + std::to_string(stop) +
+                           " (" + std::to_string(line.size()) + " nodes) failed: " + e.what());
+          }
           const Eigen::VectorXd moved = transfer_field(nodes, u.col(0), *next->nodes);
           disc = std::move(next);
           u = moved;

@@ -16,6 +16,7 @@ add_executable(meshfree_tests
   problems/test_burgers3d.cpp
   problems/test_burgers1d.cpp
   problems/test_poiseuille.cpp
+  problems/test_cavity.cpp
   adapt/test_dyadic_line.cpp
 )
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2

@@ -1,0 +1,201 @@
+#include "problems/cavity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.hpp"
+#include "core/node_generators.hpp"
+#include "core/rbf_interpolation.hpp"
+#include "core/time_loop.hpp"
+#include "output/atomic_file.hpp"
+#include "output/csv_writer.hpp"
+#include "output/vtk_series_writer.hpp"
+#include "problems/line_profile.hpp"
+#include "problems/reference_table.hpp"
+#include "problems/run_record.hpp"
+
+namespace meshfree {
+
+void CavityParams::validate() const {
+  require_param(re > 0.0 && re <= 20000.0, "--re", re, "in (0, 20000]");
+  require_param(n >= 9 && n <= 1025, "--n", n, "an integer in [9, 1025]");
+  require_param(lid_velocity != 0.0 && std::isfinite(lid_velocity), "--lid-velocity", lid_velocity, "non-zero");
+  require_param(steady_tol > 0.0, "--steady-tol", steady_tol, "> 0");
+  require_param(max_time > 0.0, "--max-time", max_time, "> 0");
+  require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
+  require_param(vtk_interval > 0.0, "--vtk-interval", vtk_interval, "> 0");
+  method.validate();
+  flow.validate();
+}
+
+namespace {
+
+// Values of a profile (s_k, f_k) at the points q by local cubic RBF interpolation along the line.
+std::vector<double> interpolate_profile(const std::vector<double>& s, const std::vector<double>& f,
+                                        const std::vector<double>& q) {
+  NodeSet line = tensor_grid({s});
+  Eigen::MatrixXd pts(1, static_cast<Eigen::Index>(q.size()));
+  for (std::size_t k = 0; k < q.size(); ++k) pts(0, static_cast<Eigen::Index>(k)) = q[k];
+  const Eigen::VectorXd fv = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
+  const Eigen::VectorXd r = rbf_interpolation_matrix(line, pts, 3) * fv;
+  return {r.data(), r.data() + r.size()};
+}
+
+// Extremum of a sampled profile refined by the parabola through the best sample and its
+// neighbours.
+std::pair<double, double> extremum(const std::vector<double>& s, const std::vector<double>& f, bool maximum) {
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < f.size(); ++i)
+    if (maximum ? f[i] > f[k] : f[i] < f[k]) k = i;
+  if (k == 0 || k + 1 == f.size()) return {s[k], f[k]};
+  const double h0 = s[k] - s[k - 1], h1 = s[k + 1] - s[k];
+  const double d0 = (f[k] - f[k - 1]) / h0, d1 = (f[k + 1] - f[k]) / h1;
+  const double c = (d1 - d0) / (h0 + h1);  // f'' / 2
+  if (c == 0.0) return {s[k], f[k]};
+  const double b = d0 + c * h0;            // f'(s_k) ... from the parabola through the 3 points
+  const double ds = -b / (2.0 * c);
+  return {s[k] + ds, f[k] + b * ds + c * ds * ds};
+}
+
+}  // namespace
+
+CavityResult run_cavity(const CavityParams& params) {
+  RunRecord record("cavity", params.out);
+  params.validate();
+  ensure_output_directory(params.out);
+  CavityResult result;
+  const double U = params.lid_velocity, speed = std::abs(U), nu = speed / params.re;
+
+  // 1. Nodes: every boundary node is a wall; the lid (y = 1, corners excluded) moves with U.
+  const NodeSet nodes = uniform_grid(2, params.n);
+  const std::vector<Index> walls = nodes.nodes_of_kind(BoundaryKind::Dirichlet);
+  auto wall_velocity = [&](Index i) {
+    const BoundaryTag& t = nodes.tag(i);
+    const bool lid = t.on_side(1, true) && !t.on_side(0, false) && !t.on_side(0, true);
+    return Eigen::Vector2d(lid ? U : 0.0, 0.0);
+  };
+  const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
+  std::vector<CenterlineTable> refs;
+  if (std::abs(params.re - 100.0) < 1e-9) refs.push_back(read_centerline_table(ref_dir / "ghia1982_re100.csv"));
+  if (std::abs(params.re - 1000.0) < 1e-9) {
+    refs.push_back(read_centerline_table(ref_dir / "ghia1982_re1000.csv"));
+    refs.push_back(read_centerline_table(ref_dir / "erturk2005_re1000.csv"));
+  }
+  record.lap("setup");
+
+  // 2. Operators, the flow solver (pressure matrix factorised once) and the step.
+  auto engine = make_engine(params.method, 2);
+  const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  const Operators D = build_operators(nodes, *engine, ops_wanted);
+  FlowParams fp = params.flow;
+  fp.nu = nu;
+  IncompressibleFlow flow(nodes, D, walls, wall_velocity, fp);
+  const double dt = flow.stable_dt(params.safety, speed);
+  record.lap("operator_build");
+
+  // 3. March to steady state.
+  const LineProfile vertical = grid_line_profile(nodes, 0, 0.5);    // x = 0.5: u(y)
+  const LineProfile horizontal = grid_line_profile(nodes, 1, 0.5);  // y = 0.5: v(x)
+  VtkSeriesWriter vtk(params.out, "cavity");
+  auto write_vtk = [&](double t) {
+    if (!params.write_vtk) return;
+    const Fields& v = flow.velocity();
+    PointFields f;
+    const Eigen::VectorXd vort = D[Op::Dx] * v.col(1) - D[Op::Dy] * v.col(0);
+    f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"p", flow.pressure()}, {"vorticity", vort}};
+    Eigen::MatrixXd vel = v.transpose();
+    f.vectors = {{"velocity", vel}};
+    vtk.write(t, nodes, f);
+  };
+  double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
+  const double time_unit = 1.0 / speed;  // L / U
+  Fields previous = flow.velocity();
+  int pressure_iterations = 0;
+  write_vtk(0.0);
+  record.run([&] {
+    while (t < params.max_time * time_unit) {
+      previous = flow.velocity();
+      pressure_iterations += flow.step(t, dt);
+      t += dt;
+      ++result.steps;
+      check_fields(flow.velocity(), nodes, {"u", "v"}, result.steps, t, 1e3 * speed);
+      rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / (dt * speed * speed);
+      if (t >= next_report) {
+        std::printf("cavity: t = %7.2f  step %7ld  max|dv/dt| %.3e  max|div v| %.2e\n", t / time_unit,
+                    result.steps, rate, flow.max_divergence());
+        std::fflush(stdout);
+        next_report += 5.0 * time_unit;
+      }
+      if (t >= next_vtk * time_unit) {
+        write_vtk(t);
+        next_vtk += params.vtk_interval;
+      }
+      if (rate < params.steady_tol) {
+        result.steady = true;
+        break;
+      }
+    }
+    return 0;
+  });
+  result.time = t / time_unit;
+  write_vtk(t);
+
+  // 4. Centrelines in the +x convention (mirror x for a lid moving in -x), deviations, extrema.
+  const double sign = U > 0 ? 1.0 : -1.0;
+  std::vector<double> uy = vertical.sample(flow.velocity().col(0)), vx = horizontal.sample(flow.velocity().col(1));
+  std::vector<double> xs = horizontal.s;
+  for (double& val : uy) val *= sign / speed;
+  for (double& val : vx) val /= speed;
+  if (U < 0) {
+    std::reverse(vx.begin(), vx.end());
+    for (double& x : xs) x = 1.0 - x;
+    std::reverse(xs.begin(), xs.end());
+  }
+  CsvTable cu({"y", "u"}, {"meshfree cavity: u/U on x = 0.5 (lid moving in +x convention)"});
+  for (std::size_t k = 0; k < uy.size(); ++k) cu.add_row({vertical.s[k], uy[k]});
+  CsvTable cv({"x", "v"}, {"meshfree cavity: v/U on y = 0.5 (lid moving in +x convention)"});
+  for (std::size_t k = 0; k < vx.size(); ++k) cv.add_row({xs[k], vx[k]});
+  cu.write(params.out / "centerline_u.csv");
+  cv.write(params.out / "centerline_v.csv");
+  Json dev = Json::array();
+  for (const auto& ref : refs) {
+    const std::vector<double> ui = interpolate_profile(vertical.s, uy, ref.y);
+    const std::vector<double> vi = interpolate_profile(xs, vx, ref.x);
+    ProfileDeviation d{ref.source, 0.0, 0.0};
+    for (std::size_t k = 0; k < ui.size(); ++k) d.max_u = std::max(d.max_u, std::abs(ui[k] - ref.u[k]));
+    for (std::size_t k = 0; k < vi.size(); ++k) d.max_v = std::max(d.max_v, std::abs(vi[k] - ref.v[k]));
+    result.deviations.push_back(d);
+    dev.push_back({{"source", d.source}, {"max_abs_u", d.max_u}, {"max_abs_v", d.max_v}, {"points", ref.y.size()}});
+  }
+  const auto umin = extremum(vertical.s, uy, false), vmax = extremum(xs, vx, true), vmin = extremum(xs, vx, false);
+  result.y_u_min = umin.first;
+  result.u_min = umin.second;
+  result.x_v_max = vmax.first;
+  result.v_max = vmax.second;
+  result.x_v_min = vmin.first;
+  result.v_min = vmin.second;
+
+  Json& s = record.summary();
+  s["parameters"] = {{"re", params.re}, {"n", params.n}, {"nodes", nodes.size()}, {"lid_velocity", U},
+                     {"nu", nu}, {"dt", dt}, {"steady_tol", params.steady_tol}, {"max_time", params.max_time},
+                     {"scheme", time_scheme_name(fp.scheme)},
+                     {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
+                     {"method", method_json(params.method, *engine)}, {"out", params.out.string()}};
+  s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
+                  {"final_rate", rate}, {"max_divergence", flow.max_divergence()},
+                  {"pressure_iterations", pressure_iterations}, {"deviation", dev},
+                  {"u_min", result.u_min}, {"y_u_min", result.y_u_min},
+                  {"v_max", result.v_max}, {"x_v_max", result.x_v_max},
+                  {"v_min", result.v_min}, {"x_v_min", result.x_v_min}};
+  for (const auto& d : result.deviations)
+    std::printf("cavity: deviation from %s: max |u| %.4f, max |v| %.4f\n", d.source.c_str(), d.max_u, d.max_v);
+  if (!result.steady) {
+    record.summary()["status_note"] = "max_time reached before steady state";
+  }
+  record.finish();
+  result.summary = s;
+  return result;
+}
+
+}  // namespace meshfree

@@ -1,0 +1,52 @@
+// Lid-driven cavity (paper Figures 6-7, SPEC §6.5): unit square, lid at y = 1 moving with
+// --lid-velocity (+1: the published tables' +x convention; the paper's lid moves in -x and is
+// compared after mirroring), no slip elsewhere, Re = |U| L / nu, marched to steady state.
+// Centreline profiles are interpolated on the lines and compared with Ghia et al. (1982) and,
+// at Re = 1000, Erturk et al. (2005) at their points.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "core/engine_registry.hpp"
+#include "core/incompressible_flow.hpp"
+#include "output/json_summary.hpp"
+
+namespace meshfree {
+
+struct CavityParams {
+  double re = 1000.0;
+  int n = 129;
+  double lid_velocity = 1.0;
+  double steady_tol = 1e-5;   // steady when max|dv/dt| L / U^2 falls below
+  double max_time = 300.0;    // in units of L / U
+  double safety = 0.8;
+  double vtk_interval = 25.0; // time between VTK frames (L / U units)
+  MethodParams method;
+  FlowParams flow;
+  std::filesystem::path reference_dir;  // empty: the project's problems/reference
+  std::filesystem::path out = "runs/cavity";
+  bool write_vtk = true;
+  // RBF-FD by default: with the direct D.P.G projection it is the method that runs stably here;
+  // GSPH-W4 and the paper's MQ-RBF blew up within a few steps next to a corner even at Re = 1.
+  CavityParams() { method.method = "rbf-fd"; }
+  void validate() const;
+};
+
+struct ProfileDeviation {
+  std::string source;
+  double max_u = 0.0, max_v = 0.0;
+};
+
+struct CavityResult {
+  bool steady = false;
+  double time = 0.0;
+  long steps = 0;
+  std::vector<ProfileDeviation> deviations;
+  double u_min = 0.0, y_u_min = 0.0, v_max = 0.0, x_v_max = 0.0, v_min = 0.0, x_v_min = 0.0;
+  Json summary;
+};
+
+CavityResult run_cavity(const CavityParams& params);
+
+}  // namespace meshfree
