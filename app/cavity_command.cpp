@@ -2,39 +2,27 @@
 //   meshfree cavity --re 1000 --n 129                    (GSPH-W4, direct pressure solve)
 //   meshfree cavity --re 100 --n 33 --method rbf-fd --out runs/cavity100
 #include "app/case_command.hpp"
-#include "core/errors.hpp"
+#include "app/flow_options.hpp"
 #include "problems/cavity.hpp"
 
 namespace meshfree::cli {
 
 Runner add_cavity(CLI::App& app) {
-  auto pressure = std::make_shared<std::string>("direct");
-  auto scheme = std::make_shared<std::string>("rk3");
   return add_case<CavityParams, false>(
       app, "cavity",
       "Lid-driven cavity to steady state (paper Figures 6-7). Writes cavity.pvd (u, v, p, "
       "vorticity), centerline_u.csv, centerline_v.csv and summary.json with the deviation from "
       "Ghia et al. (Re 100, 1000) and Erturk et al. (Re 1000).",
-      [pressure, scheme](CLI::App& sub, CavityParams& p) {
+      [](CLI::App& sub, CavityParams& p) {
         sub.add_option("--re", p.re, "Reynolds number U L / nu")->capture_default_str();
         sub.add_option("--n", p.n, "Nodes per side")->capture_default_str();
         sub.add_option("--lid-velocity", p.lid_velocity, "Lid speed U (+1: the tables' +x; the paper's lid is -1)")->capture_default_str();
-        sub.add_option("--pressure", *pressure, "direct (sparse LU of D.P.G) | iterate (the paper's)")->capture_default_str();
-        sub.add_option("--gamma", p.flow.gamma, "iterate: gamma; 0 = min(dx^2/(4dt), 1/(dt rho(D.G)))")->capture_default_str();
-        sub.add_option("--div-tol", p.flow.div_tol, "iterate: stop at max|div v| below this")->capture_default_str();
-        sub.add_option("--scheme", *scheme, "Time integrator: euler | rk3 | rk4")->capture_default_str();
-        sub.add_option("--safety", p.safety, "Fraction of the stability limit used for dt")->capture_default_str();
-        sub.add_option("--steady-tol", p.steady_tol, "Steady when max|dv/dt| L/U^2 is below this")->capture_default_str();
+        add_flow_options(sub, p.flow, p.safety, p.steady_tol, "Steady when max|dv/dt| L/U^2 is below this",
+                         "direct", "direct (sparse LU of D.P.G) | iterate (the paper's)");
         sub.add_option("--max-time", p.max_time, "Stop after this time (units of L/U)")->capture_default_str();
         sub.add_option("--vtk-interval", p.vtk_interval, "Time between VTK frames (units of L/U)")->capture_default_str();
         sub.add_option("--reference-dir", p.reference_dir, "Directory of the reference tables (default: the project's)");
         sub.add_flag("!--no-vtk", p.write_vtk, "Do not write the VTK series");
-        sub.callback([pressure, scheme, &p]() {
-          if (*pressure == "direct") p.flow.pressure = PressureMode::Direct;
-          else if (*pressure == "iterate") p.flow.pressure = PressureMode::Iterate;
-          else throw InputError("invalid parameter --pressure = " + *pressure + ": must be direct or iterate");
-          p.flow.scheme = time_scheme_from_name(*scheme);
-        });
       },
       [](const CavityParams& p) { run_cavity(p); });
 }

@@ -2,7 +2,7 @@
 //   meshfree poiseuille --re 0.0125                     (GSPH-W4, 51 x 51 nodes)
 //   meshfree poiseuille --re 100 --method rbf --pressure iterate
 #include "app/case_command.hpp"
-#include "core/errors.hpp"
+#include "app/flow_options.hpp"
 #include "problems/poiseuille.hpp"
 
 namespace meshfree::cli {
@@ -11,29 +11,19 @@ Runner add_poiseuille(CLI::App& app) {
   // Default: the paper's iteration. The direct D.P.G solve is near-singular on the periodic
   // channel (x-checkerboard pressure modes; re-projecting a projected field gave |phi| = 5 at
   // 21^2 with GSPH instead of ~0) and its run diverges; on walled domains it is exact.
-  auto pressure = std::make_shared<std::string>("iterate");
-  auto scheme = std::make_shared<std::string>("rk3");
   return add_case<PoiseuilleParams, false>(
       app, "poiseuille",
       "2D Poiseuille start-up flow between walls, periodic in x (paper Figure 5), to twice the "
       "steady-state time. Writes poiseuille.pvd (u, u_exact, p), profiles.csv and summary.json.",
-      [pressure, scheme](CLI::App& sub, PoiseuilleParams& p) {
+      [](CLI::App& sub, PoiseuilleParams& p) {
         sub.add_option("--re", p.re, "Reynolds number u_max L / nu (paper: 0.0125, 5, 10, 100)")->capture_default_str();
         sub.add_option("--n", p.n, "Nodes across the channel (and periodic columns)")->capture_default_str();
-        sub.add_option("--pressure", *pressure, "iterate (the paper's, default here) | direct (sparse LU of D.P.G; near-singular on this periodic channel)")->capture_default_str();
-        sub.add_option("--gamma", p.flow.gamma, "iterate: gamma; 0 = min(dx^2/(4dt), 1/(dt rho(D.G)))")->capture_default_str();
-        sub.add_option("--div-tol", p.flow.div_tol, "iterate: stop at max|div v| below this")->capture_default_str();
-        sub.add_option("--scheme", *scheme, "Time integrator: euler | rk3 | rk4")->capture_default_str();
-        sub.add_option("--safety", p.safety, "Fraction of the stability limit used for dt")->capture_default_str();
-        sub.add_option("--steady-tol", p.steady_tol, "Steady when max|du/dt| L^2/(nu u_max) is below this")->capture_default_str();
+        add_flow_options(sub, p.flow, p.safety, p.steady_tol,
+                         "Steady when max|du/dt| L^2/(nu u_max) is below this", "iterate",
+                         "iterate (the paper's, default here) | direct (sparse LU of D.P.G; "
+                         "near-singular on this periodic channel)");
         sub.add_option("--outputs", p.outputs, "Outputs per viscous time L^2/nu")->capture_default_str();
         sub.add_flag("!--no-vtk", p.write_vtk, "Do not write the VTK series");
-        sub.callback([pressure, scheme, &p]() {
-          if (*pressure == "direct") p.flow.pressure = PressureMode::Direct;
-          else if (*pressure == "iterate") p.flow.pressure = PressureMode::Iterate;
-          else throw InputError("invalid parameter --pressure = " + *pressure + ": must be direct or iterate");
-          p.flow.scheme = time_scheme_from_name(*scheme);
-        });
       },
       [](const PoiseuilleParams& p) { run_poiseuille(p); });
 }

@@ -51,6 +51,9 @@ meshfree_cli_test(heat_bad_scheme 2 "--scheme = rk9" heat --n 11 --scheme rk9)
 meshfree_cli_test(heat_bad_times 2 "--times entry" heat --n 11 --times 0.05,0.01)
 meshfree_cli_test(burgers_bad_nu 2 "--nu = -1" burgers3d --n 11 --nu -1)
 meshfree_cli_test(burgers_euler 2 "--scheme = euler" burgers3d --n 7 --scheme euler)
+meshfree_cli_test(poiseuille_bad_pressure 2 "--pressure = bogus" poiseuille --n 11 --pressure bogus)
+meshfree_cli_test(cavity_bad_re 2 "--re = -5" cavity --re -5)
+meshfree_cli_test(burgers1d_bad_levels 2 "--max-levels = 30" burgers1d-adaptive --max-levels 30)
 
 # A diverging run (dt far beyond the stability limit) stops with exit code 3 and keeps its output.
 function(meshfree_diverge_test case)

@@ -1,0 +1,33 @@
+// Command-line options of the incompressible-flow cases (poiseuille, cavity): the pressure
+// coupling, the paper's iteration parameters, the time integrator, dt safety and steady tol.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+
+#include "core/errors.hpp"
+#include "core/incompressible_flow.hpp"
+
+namespace meshfree::cli {
+
+inline void add_flow_options(CLI::App& sub, FlowParams& flow, double& safety, double& steady_tol,
+                             const std::string& steady_help, const std::string& pressure_default,
+                             const std::string& pressure_help) {
+  auto pressure = std::make_shared<std::string>(pressure_default);
+  auto scheme = std::make_shared<std::string>("rk3");
+  sub.add_option("--pressure", *pressure, pressure_help)->capture_default_str();
+  sub.add_option("--gamma", flow.gamma, "iterate: gamma; 0 = min(dx^2/(4dt), 1/(dt rho(D.G)))")->capture_default_str();
+  sub.add_option("--div-tol", flow.div_tol, "iterate: stop at max|div v| below this")->capture_default_str();
+  sub.add_option("--scheme", *scheme, "Time integrator: euler | rk3 | rk4")->capture_default_str();
+  sub.add_option("--safety", safety, "Fraction of the stability limit used for dt")->capture_default_str();
+  sub.add_option("--steady-tol", steady_tol, steady_help)->capture_default_str();
+  sub.callback([pressure, scheme, &flow]() {
+    if (*pressure == "direct") flow.pressure = PressureMode::Direct;
+    else if (*pressure == "iterate") flow.pressure = PressureMode::Iterate;
+    else throw InputError("invalid parameter --pressure = " + *pressure + ": must be direct or iterate");
+    flow.scheme = time_scheme_from_name(*scheme);
+  });
+}
+
+}  // namespace meshfree::cli
