@@ -27,9 +27,11 @@ struct CavityParams {
   std::filesystem::path reference_dir;  // empty: the project's problems/reference
   std::filesystem::path out = "runs/cavity";
   bool write_vtk = true;
-  // RBF-FD by default: with the direct D.P.G projection it is the method that runs stably here;
-  // GSPH-W4 and the paper's MQ-RBF blew up within a few steps next to a corner even at Re = 1.
-  CavityParams() { method.method = "rbf-fd"; }
+  // GSPH-W3 by default. Measured at Re = 100 on 33^2 with the direct D.P.G projection:
+  // GSPH-W3 (kappa 1.1) 0.0046/0.0061 from Ghia's u/v, GSPH-W4 at kappa 1.05 0.0042/0.0050,
+  // GSPH-W5 0.025/0.037, RBF-FD 0.041/0.034; GSPH-W4 at its default kappa 1.25 and the paper's
+  // MQ-RBF blew up within a few steps next to a corner, even at Re = 1.
+  CavityParams() { method.gsph.kernel = KernelType::W3; }
   void validate() const;
 };
 
