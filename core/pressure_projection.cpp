@@ -1,6 +1,7 @@
 #include "core/pressure_projection.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "core/errors.hpp"
 
@@ -92,8 +93,10 @@ int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double
     correct_velocity(v, dt);
     p += phi_;
   }
-  throw RunError("pressure iteration did not reach max|div v| < " + std::to_string(tol) + " in " +
-                 std::to_string(max_iterations) + " iterations; lower --gamma or raise --div-tol");
+  std::ostringstream msg;
+  msg << "pressure iteration did not reach max|div v| < " << tol << " in " << max_iterations
+      << " iterations (gamma = " << gamma << "); lower --gamma or raise --div-tol";
+  throw RunError(msg.str());
 }
 
 }  // namespace meshfree
