@@ -1,10 +1,8 @@
 #include "problems/heat_conduction.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <omp.h>
 
 #include "core/boundary_conditions.hpp"
 #include "core/errors.hpp"
