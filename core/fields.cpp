@@ -8,6 +8,8 @@
 namespace meshfree {
 
 void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
+  // Small operators (1D, coarse 2D) stay on one thread: a parallel region per product costs
+  // more than it saves there, and far more when test processes share the cores.
   const Index n = static_cast<Index>(a.rows());
   const Eigen::Index m = x.cols();
   const int* outer = a.outerIndexPtr();
@@ -16,7 +18,7 @@ void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
   const double* xd = x.data();
   double* yd = y.data();
   if (m == 1) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
     for (Index i = 0; i < n; ++i) {
       double s = 0.0;
       for (int k = outer[i]; k < outer[i + 1]; ++k) s += val[k] * xd[inner[k]];
@@ -25,7 +27,7 @@ void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
     return;
   }
   if (m == 3) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
     for (Index i = 0; i < n; ++i) {
       double s0 = 0.0, s1 = 0.0, s2 = 0.0;
       for (int k = outer[i]; k < outer[i + 1]; ++k) {
@@ -40,7 +42,7 @@ void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
     }
     return;
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
   for (Index i = 0; i < n; ++i) {
     double* yr = yd + m * static_cast<std::size_t>(i);
     for (Eigen::Index c = 0; c < m; ++c) yr[c] = 0.0;

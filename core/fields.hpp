@@ -12,6 +12,9 @@ namespace meshfree {
 
 using Fields = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// Row count from which the per-step loops run in parallel.
+constexpr Index kParallelRows = 8192;
+
 // Y = A X for every column of X at once (OpenMP over rows): one pass over A's indices serves
 // all m fields.
 void apply(const SparseMatrix& a, const Fields& x, Fields& y);

@@ -60,7 +60,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
         apply(ops_.get(Op::Dy), v, gy_);
         apply(ops_.get(Op::Laplacian), v, lap_);
         const Index m = v.rows();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m >= kParallelRows)
         for (Index i = 0; i < m; ++i) {
           const double u0 = v(i, 0), u1 = v(i, 1);
           dvdt(i, 0) = params_.nu * lap_(i, 0) - (u0 * gx_(i, 0) + u1 * gy_(i, 0)) + params_.body_force[0] - px_[i];

@@ -72,7 +72,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
                  *wl = bundle.values(3);
     const double* ud = u.data();
     double* out = dudt.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
     for (Index i = 0; i < n; ++i) {
       double gx[3] = {0, 0, 0}, gy[3] = {0, 0, 0}, gz[3] = {0, 0, 0}, lv[3] = {0, 0, 0};
       for (int k = outer[i]; k < outer[i + 1]; ++k) {
