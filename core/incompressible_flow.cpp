@@ -22,7 +22,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       walls_(walls),
       wall_velocity_(std::move(wall_velocity)),
       params_(params),
-      projection_(nodes, ops, walls, walls.empty() ? 0 : walls.front(), params.stabilization),
+      projection_(nodes, ops, walls, walls.empty() ? 0 : walls.front()),
       v_(Fields::Zero(nodes.size(), 2)),
       gx_(nodes.size(), 2),
       gy_(nodes.size(), 2),

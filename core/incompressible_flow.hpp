@@ -24,7 +24,6 @@ struct FlowParams {
   double gamma = 0.0;        // iterate: 0 selects dx^2 / (4 dt) (the paper's bound)
   double div_tol = 1e-8;     // iterate: stop when max |div v| falls below
   int max_iterations = 100000;
-  double stabilization = 0.0;  // direct: beta of PressureProjection (0 = exact projection)
   void validate() const;
 };
 

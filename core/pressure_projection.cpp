@@ -8,7 +8,7 @@
 namespace meshfree {
 
 PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& ops,
-                                       const std::vector<Index>& walls, Index pin, double beta)
+                                       const std::vector<Index>& walls, Index pin)
     : ops_(ops), wall_(nodes.size(), 0), pin_(pin) {
   if (nodes.dim() != 2) throw InputError("PressureProjection: 2D node sets only");
   for (Index w : walls) wall_[w] = 1;
@@ -21,8 +21,7 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
       for (SparseMatrix::InnerIterator it(pgx, i); it; ++it) it.valueRef() = 0.0;
       for (SparseMatrix::InnerIterator it(pgy, i); it; ++it) it.valueRef() = 0.0;
     }
-  const SparseMatrix dg = SparseMatrix(gx * pgx) + SparseMatrix(gy * pgy);
-  const SparseMatrix a = beta == 0.0 ? dg : SparseMatrix((1.0 - beta) * dg + beta * ops.get(Op::Laplacian));
+  const SparseMatrix a = SparseMatrix(gx * pgx) + SparseMatrix(gy * pgy);
   std::vector<Eigen::Triplet<double>> t;
   for (Index i = 0; i < a.rows(); ++i) {
     if (i == pin) {

@@ -17,13 +17,7 @@ class PressureProjection {
  public:
   // walls: nodes whose velocity is prescribed (their rows become n.grad phi = 0, with the
   // tag's outward normal); pin: the node whose phi is fixed at zero.
-  // stabilization beta: the pressure matrix is D.P.G + beta (lap - D.P.G). beta = 0 is the
-  // exact projection; beta = 1 the compact-Laplacian shortcut (SPEC §5: no spurious modes but
-  // not a projection). A small beta damps the near-null pressure modes D.P.G has on a periodic
-  // channel (measured: re-projecting a projected field gave |phi| = 5.4 instead of ~0 with GSPH
-  // at 21^2) at the price of a divergence error of order beta.
-  PressureProjection(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls, Index pin,
-                     double stabilization = 0.0);
+  PressureProjection(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls, Index pin);
 
   // Projects the N x 2 velocity in place (non-wall nodes) and returns the pressure increment
   // phi (to be added to p / rho, i.e. p += rho * phi).
