@@ -43,28 +43,31 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   record.lap("setup");
 
   // 2. Operators, restricted to the interior rows, and the explicit step.
+  // The four operators share the stencil pattern, so one pass over it gives grad and lap of all
+  // three components (the loop is memory-bound: this reads the indices once instead of four
+  // times). Only the bundle outlives this block: the matrices themselves are dropped.
   auto engine = make_engine(params.method, 3);
-  const Op ops[] = {Op::Dx, Op::Dy, Op::Dz, Op::Laplacian};
-  const Operators D = build_operators(nodes, *engine, ops);
-  const SparseMatrix dx = without_rows(D[Op::Dx], boundary);
-  const SparseMatrix dy = without_rows(D[Op::Dy], boundary);
-  const SparseMatrix dz = without_rows(D[Op::Dz], boundary);
-  const SparseMatrix lap = without_rows(D[Op::Laplacian], boundary);
-  const double rho_lap = spectral_radius_estimate(lap);
-  const double rho_grad = spectral_radius_estimate(dx) + spectral_radius_estimate(dy) +
-                          spectral_radius_estimate(dz);
+  double rho_lap = 0.0, rho_grad = 0.0;
+  const OperatorBundle bundle = [&] {
+    const Op ops[] = {Op::Dx, Op::Dy, Op::Dz, Op::Laplacian};
+    const Operators D = build_operators(nodes, *engine, ops);
+    const SparseMatrix dx = without_rows(D[Op::Dx], boundary);
+    const SparseMatrix dy = without_rows(D[Op::Dy], boundary);
+    const SparseMatrix dz = without_rows(D[Op::Dz], boundary);
+    const SparseMatrix lap = without_rows(D[Op::Laplacian], boundary);
+    rho_lap = spectral_radius_estimate(lap);
+    rho_grad = spectral_radius_estimate(dx) + spectral_radius_estimate(dy) + spectral_radius_estimate(dz);
+    return OperatorBundle({&dx, &dy, &dz, &lap});
+  }();
   const StabilityRadii radii{nu * rho_lap, 1.0 * rho_grad};  // |v| <= 1 for this solution
   const double dt = params.time.dt > 0.0 ? params.time.dt
                                          : stable_time_step(params.time.scheme, radii, params.time.safety);
   record.lap("operator_build");
 
-  // 3. State (N x 3: u, v, w) and the semi-discrete right-hand side. The four operators share
-  // the stencil pattern, so one pass over it gives grad and lap of all three components (the
-  // loop is memory-bound: this reads the indices once instead of four times).
+  // 3. State (N x 3: u, v, w) and the semi-discrete right-hand side.
   const Index n = nodes.size();
   Fields V(n, 3);
   for (Index i = 0; i < n; ++i) V.row(i).setConstant(exact_at(i, 0.0));
-  const OperatorBundle bundle({&dx, &dy, &dz, &lap});
   auto rhs = [&](double, const Fields& u, Fields& dudt) {
     const int* outer = bundle.outer();
     const int* inner = bundle.inner();
