@@ -1,8 +1,10 @@
 // meshfree cavity: paper Figures 6-7. Sample runs:
-//   meshfree cavity --re 1000 --n 129                    (GSPH-W4, direct pressure solve)
+//   meshfree cavity --re 1000 --n 129                    (GSPH-W3, direct pressure solve)
+//   meshfree cavity --re 1000 --n 129 --grading chebyshev --method rbf-fd   (paper Figure 9)
 //   meshfree cavity --re 100 --n 33 --method rbf-fd --out runs/cavity100
 #include "app/case_command.hpp"
 #include "app/flow_options.hpp"
+#include "app/grading_option.hpp"
 #include "problems/cavity.hpp"
 
 namespace meshfree::cli {
@@ -16,6 +18,7 @@ Runner add_cavity(CLI::App& app) {
       [](CLI::App& sub, CavityParams& p) {
         sub.add_option("--re", p.re, "Reynolds number U L / nu")->capture_default_str();
         sub.add_option("--n", p.n, "Nodes per side")->capture_default_str();
+        add_grading_option(sub, p.grading);
         sub.add_option("--lid-velocity", p.lid_velocity, "Lid speed U (+1: the tables' +x; the paper's lid is -1)")->capture_default_str();
         add_flow_options(sub, p.flow, p.safety, p.steady_tol, "Steady when max|dv/dt| L/U^2 is below this",
                          "direct", "direct (sparse LU of D.P.G) | iterate (the paper's)");

@@ -15,5 +15,6 @@ Runner add_burgers3d(CLI::App& app);
 Runner add_burgers1d_adaptive(CLI::App& app);
 Runner add_poiseuille(CLI::App& app);
 Runner add_cavity(CLI::App& app);
+Runner add_natconv(CLI::App& app);
 
 }  // namespace meshfree::cli

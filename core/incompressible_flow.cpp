@@ -16,26 +16,49 @@ void FlowParams::validate() const {
 IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& ops,
                                        const std::vector<Index>& walls,
                                        std::function<Eigen::Vector2d(Index)> wall_velocity,
-                                       const FlowParams& params)
+                                       const FlowParams& params, const ActiveScalar* scalar)
     : nodes_(nodes),
       ops_(ops),
       walls_(walls),
       wall_velocity_(std::move(wall_velocity)),
       params_(params),
+      has_scalar_(scalar != nullptr),
+      scalar_(scalar ? *scalar : ActiveScalar{}),
       projection_(nodes, ops, walls, walls.empty() ? 0 : walls.front()),
-      v_(Fields::Zero(nodes.size(), 2)),
-      gx_(nodes.size(), 2),
-      gy_(nodes.size(), 2),
-      lap_(nodes.size(), 2),
+      v_(Fields::Zero(nodes.size(), scalar ? 3 : 2)),
+      gx_(nodes.size(), scalar ? 3 : 2),
+      gy_(nodes.size(), scalar ? 3 : 2),
+      lap_(nodes.size(), scalar ? 3 : 2),
       p_(Eigen::VectorXd::Zero(nodes.size())),
       px_(nodes.size()),
       py_(nodes.size()) {
   params_.validate();
+  if (has_scalar_) {
+    if (scalar_.bc == nullptr) throw InputError("IncompressibleFlow: the active scalar needs its boundary insertion");
+    require_param(scalar_.diffusivity > 0.0 && std::isfinite(scalar_.diffusivity), "scalar diffusivity",
+                  scalar_.diffusivity, "> 0");
+  }
   const SparseMatrix lap = without_rows(ops.get(Op::Laplacian), walls);
   rho_lap_ = spectral_radius_estimate(lap);
   rho_grad_ = spectral_radius_estimate(without_rows(ops.get(Op::Dx), walls)) +
               spectral_radius_estimate(without_rows(ops.get(Op::Dy), walls));
   min_dx_ = nodes.min_spacing();
+  if (has_scalar_) {
+    // The scalar's diffusion limit from the Laplacian it really sees: boundary values
+    // eliminated (homogeneous data), which the Neumann rows change.
+    std::vector<Index> fixed = scalar_.bc->dirichlet();
+    fixed.insert(fixed.end(), scalar_.bc->neumann().begin(), scalar_.bc->neumann().end());
+    const SparseMatrix lap_t = without_rows(ops.get(Op::Laplacian), fixed);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nodes.size());
+    Fields work(nodes.size(), 1);
+    rho_scalar_ = spectral_radius_estimate(
+        [&](const Fields& x, Fields& y) {
+          work = x;
+          scalar_.bc->apply(work.col(0), zero);
+          apply(lap_t, work, y);
+        },
+        nodes.size());
+  }
   if (params_.pressure == PressureMode::Iterate) {
     // The iteration multiplies the divergence by (1 + dt gamma D.G): it converges only for
     // gamma < 2 / (dt rho(D.G)), which for the meshfree operators is below the paper's
@@ -54,7 +77,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   impose_walls(v_);
   const Index n = nodes.size();
   integrator_ = std::make_unique<ExplicitIntegrator>(
-      params_.scheme, n, 2,
+      params_.scheme, n, v_.cols(),
       [this](double, const Fields& v, Fields& dvdt) {
         apply(ops_.get(Op::Dx), v, gx_);
         apply(ops_.get(Op::Dy), v, gy_);
@@ -66,6 +89,16 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
           dvdt(i, 0) = params_.nu * lap_(i, 0) - (u0 * gx_(i, 0) + u1 * gy_(i, 0)) + params_.body_force[0] - px_[i];
           dvdt(i, 1) = params_.nu * lap_(i, 1) - (u0 * gx_(i, 1) + u1 * gy_(i, 1)) + params_.body_force[1] - py_[i];
         }
+        if (!has_scalar_) return;
+        const double kappa = scalar_.diffusivity, bx = scalar_.buoyancy[0], by = scalar_.buoyancy[1];
+        const double tref = scalar_.reference;
+#pragma omp parallel for schedule(static) if (m >= kParallelRows)
+        for (Index i = 0; i < m; ++i) {
+          const double u0 = v(i, 0), u1 = v(i, 1), dT = v(i, 2) - tref;
+          dvdt(i, 0) += bx * dT;
+          dvdt(i, 1) += by * dT;
+          dvdt(i, 2) = kappa * lap_(i, 2) - (u0 * gx_(i, 2) + u1 * gy_(i, 2));
+        }
       },
       [this](double, Fields& v) { impose_walls(v); });
 }
@@ -76,10 +109,12 @@ void IncompressibleFlow::impose_walls(Fields& v) const {
     v(i, 0) = w[0];
     v(i, 1) = w[1];
   }
+  if (has_scalar_) scalar_.bc->apply(v.col(2));
 }
 
 double IncompressibleFlow::stable_dt(double safety, double vmax) const {
-  return stable_time_step(params_.scheme, {params_.nu * rho_lap_, vmax * rho_grad_}, safety);
+  const double diffusion = std::max(params_.nu * rho_lap_, has_scalar_ ? scalar_.diffusivity * rho_scalar_ : 0.0);
+  return stable_time_step(params_.scheme, {diffusion, vmax * rho_grad_}, safety);
 }
 
 int IncompressibleFlow::step(double t, double dt) {

@@ -2,13 +2,16 @@
 // operators of any engine: an explicit Runge-Kutta predictor for advection, diffusion, body
 // force and the old pressure gradient, then the pressure correction (incremental projection,
 // direct sparse solve by default, the paper's iteration as the alternative). Pressure is
-// carried as p/rho. Invariant: after step() the velocity is divergence-free at the non-wall
-// nodes (to solver accuracy, or to the iteration's tolerance).
+// carried as p/rho. Optionally one active scalar (temperature) is advected and diffused in the
+// same Runge-Kutta stages and drives a Boussinesq body force b (T - T_ref) (paper eqs 9-10).
+// Invariant: after step() the velocity is divergence-free at the non-wall nodes (to solver
+// accuracy, or to the iteration's tolerance).
 #pragma once
 
 #include <functional>
 #include <memory>
 
+#include "core/boundary_conditions.hpp"
 #include "core/pressure_projection.hpp"
 #include "core/time_integrator.hpp"
 
@@ -27,19 +30,33 @@ struct FlowParams {
   void validate() const;
 };
 
+// An active scalar T carried by the flow: dT/dt + v.grad T = diffusivity lap T, boundary values
+// inserted by bc (Dirichlet and Neumann rows from the node tags), and a body force
+// buoyancy (T - reference) on the momentum.
+struct ActiveScalar {
+  double diffusivity = 1.0;
+  Eigen::Vector2d buoyancy = Eigen::Vector2d::Zero();
+  double reference = 0.0;
+  BoundaryInsertion* bc = nullptr;  // required; must outlive the flow
+};
+
 class IncompressibleFlow {
  public:
   // walls: nodes with prescribed velocity (wall_velocity(i) gives it; used for every stage).
+  // scalar: optional active scalar; the state then has a third column T.
   IncompressibleFlow(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
-                     std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params);
+                     std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
+                     const ActiveScalar* scalar = nullptr);
 
   // One time step; returns the pressure iterations used (0 for the direct solve).
   int step(double t, double dt);
   // The step limit from the operators' spectral radii for velocities up to vmax.
   double stable_dt(double safety, double vmax) const;
 
+  // The state: columns u, v and, with an active scalar, T (N x 2 or N x 3).
   Fields& velocity() { return v_; }
   const Fields& velocity() const { return v_; }
+  bool has_scalar() const { return has_scalar_; }
   const Eigen::VectorXd& pressure() const { return p_; }  // p / rho
   double max_divergence() const { return projection_.max_divergence(v_); }
   const std::vector<Index>& walls() const { return walls_; }
@@ -51,11 +68,13 @@ class IncompressibleFlow {
   std::vector<Index> walls_;
   std::function<Eigen::Vector2d(Index)> wall_velocity_;
   FlowParams params_;
+  bool has_scalar_ = false;
+  ActiveScalar scalar_;
   PressureProjection projection_;
   std::unique_ptr<ExplicitIntegrator> integrator_;
   Fields v_, gx_, gy_, lap_;
   Eigen::VectorXd p_, px_, py_;
-  double rho_lap_ = 0.0, rho_grad_ = 0.0, rho_div_grad_ = 0.0, min_dx_ = 0.0;
+  double rho_lap_ = 0.0, rho_scalar_ = 0.0, rho_grad_ = 0.0, rho_div_grad_ = 0.0, min_dx_ = 0.0;
 };
 
 }  // namespace meshfree

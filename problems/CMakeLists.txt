@@ -10,6 +10,7 @@ add_library(meshfree_problems
   poiseuille.cpp
   reference_table.cpp
   cavity.cpp
+  natural_convection.cpp
 )
 target_include_directories(meshfree_problems PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_problems PUBLIC meshfree_core meshfree_adapt meshfree_output)

@@ -5,8 +5,6 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
-#include "core/node_generators.hpp"
-#include "core/rbf_interpolation.hpp"
 #include "core/time_loop.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
@@ -20,6 +18,7 @@ namespace meshfree {
 void CavityParams::validate() const {
   require_param(re > 0.0 && re <= 20000.0, "--re", re, "in (0, 20000]");
   require_param(n >= 9 && n <= 1025, "--n", n, "an integer in [9, 1025]");
+  require_param(grading == Grading::Uniform || n % 2 == 1, "--n", n, "odd with --grading chebyshev (x = 0.5 must be a node line)");
   require_param(lid_velocity != 0.0 && std::isfinite(lid_velocity), "--lid-velocity", lid_velocity, "non-zero");
   require_param(steady_tol > 0.0, "--steady-tol", steady_tol, "> 0");
   require_param(max_time > 0.0, "--max-time", max_time, "> 0");
@@ -29,36 +28,6 @@ void CavityParams::validate() const {
   flow.validate();
 }
 
-namespace {
-
-// Values of a profile (s_k, f_k) at the points q by local cubic RBF interpolation along the line.
-std::vector<double> interpolate_profile(const std::vector<double>& s, const std::vector<double>& f,
-                                        const std::vector<double>& q) {
-  NodeSet line = tensor_grid({s});
-  Eigen::MatrixXd pts(1, static_cast<Eigen::Index>(q.size()));
-  for (std::size_t k = 0; k < q.size(); ++k) pts(0, static_cast<Eigen::Index>(k)) = q[k];
-  const Eigen::VectorXd fv = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
-  const Eigen::VectorXd r = rbf_interpolation_matrix(line, pts, 3) * fv;
-  return {r.data(), r.data() + r.size()};
-}
-
-// Extremum of a sampled profile refined by the parabola through the best sample and its
-// neighbours.
-std::pair<double, double> extremum(const std::vector<double>& s, const std::vector<double>& f, bool maximum) {
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < f.size(); ++i)
-    if (maximum ? f[i] > f[k] : f[i] < f[k]) k = i;
-  if (k == 0 || k + 1 == f.size()) return {s[k], f[k]};
-  const double h0 = s[k] - s[k - 1], h1 = s[k + 1] - s[k];
-  const double d0 = (f[k] - f[k - 1]) / h0, d1 = (f[k + 1] - f[k]) / h1;
-  const double c = (d1 - d0) / (h0 + h1);  // f'' / 2
-  if (c == 0.0) return {s[k], f[k]};
-  const double b = d0 + c * h0;            // f'(s_k) ... from the parabola through the 3 points
-  const double ds = -b / (2.0 * c);
-  return {s[k] + ds, f[k] + b * ds + c * ds * ds};
-}
-
-}  // namespace
 
 CavityResult run_cavity(const CavityParams& params) {
   RunRecord record("cavity", params.out);
@@ -68,7 +37,7 @@ CavityResult run_cavity(const CavityParams& params) {
   const double U = params.lid_velocity, speed = std::abs(U), nu = speed / params.re;
 
   // 1. Nodes: every boundary node is a wall; the lid (y = 1, corners excluded) moves with U.
-  const NodeSet nodes = uniform_grid(2, params.n);
+  const NodeSet nodes = graded_grid(params.grading, 2, params.n);
   const std::vector<Index> walls = nodes.nodes_of_kind(BoundaryKind::Dirichlet);
   auto wall_velocity = [&](Index i) {
     const BoundaryTag& t = nodes.tag(i);
@@ -168,16 +137,17 @@ CavityResult run_cavity(const CavityParams& params) {
     result.deviations.push_back(d);
     dev.push_back({{"source", d.source}, {"max_abs_u", d.max_u}, {"max_abs_v", d.max_v}, {"points", ref.y.size()}});
   }
-  const auto umin = extremum(vertical.s, uy, false), vmax = extremum(xs, vx, true), vmin = extremum(xs, vx, false);
-  result.y_u_min = umin.first;
-  result.u_min = umin.second;
-  result.x_v_max = vmax.first;
-  result.v_max = vmax.second;
-  result.x_v_min = vmin.first;
-  result.v_min = vmin.second;
+  const ProfileExtremum umin = profile_extremum(vertical.s, uy, false), vmax = profile_extremum(xs, vx, true),
+                        vmin = profile_extremum(xs, vx, false);
+  result.y_u_min = umin.s;
+  result.u_min = umin.value;
+  result.x_v_max = vmax.s;
+  result.v_max = vmax.value;
+  result.x_v_min = vmin.s;
+  result.v_min = vmin.value;
 
   Json& s = record.summary();
-  s["parameters"] = {{"re", params.re}, {"n", params.n}, {"nodes", nodes.size()}, {"lid_velocity", U},
+  s["parameters"] = {{"re", params.re}, {"n", params.n}, {"grading", grading_name(params.grading)}, {"nodes", nodes.size()}, {"lid_velocity", U},
                      {"nu", nu}, {"dt", dt}, {"steady_tol", params.steady_tol}, {"max_time", params.max_time},
                      {"scheme", time_scheme_name(fp.scheme)},
                      {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},

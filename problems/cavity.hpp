@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "adapt/graded_layouts.hpp"
 #include "core/engine_registry.hpp"
 #include "core/incompressible_flow.hpp"
 #include "output/json_summary.hpp"
@@ -17,6 +18,7 @@ namespace meshfree {
 struct CavityParams {
   double re = 1000.0;
   int n = 129;
+  Grading grading = Grading::Uniform;  // chebyshev: paper eq 12 (Figure 9)
   double lid_velocity = 1.0;
   double steady_tol = 1e-5;   // steady when max|dv/dt| L / U^2 falls below
   double max_time = 300.0;    // in units of L / U

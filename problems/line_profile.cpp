@@ -5,6 +5,8 @@
 #include <map>
 
 #include "core/errors.hpp"
+#include "core/node_generators.hpp"
+#include "core/rbf_interpolation.hpp"
 
 namespace meshfree {
 
@@ -43,6 +45,45 @@ LineProfile grid_line_profile(const NodeSet& nodes, int axis, double value) {
     p.w.push_back(weight);
   }
   return p;
+}
+
+std::vector<double> interpolate_profile(const std::vector<double>& s, const std::vector<double>& f,
+                                        const std::vector<double>& q) {
+  if (s.size() != f.size() || s.size() < 2) throw InputError("interpolate_profile: needs matching samples (>= 2)");
+  NodeSet line = tensor_grid({s});
+  Eigen::MatrixXd pts(1, static_cast<Eigen::Index>(q.size()));
+  for (std::size_t k = 0; k < q.size(); ++k) pts(0, static_cast<Eigen::Index>(k)) = q[k];
+  const Eigen::VectorXd fv = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
+  const Eigen::VectorXd r = rbf_interpolation_matrix(line, pts, 3) * fv;
+  return {r.data(), r.data() + r.size()};
+}
+
+namespace {
+
+std::size_t best_sample(const std::vector<double>& f, bool maximum) {
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < f.size(); ++i)
+    if (maximum ? f[i] > f[k] : f[i] < f[k]) k = i;
+  return k;
+}
+
+}  // namespace
+
+ProfileExtremum profile_extremum(const std::vector<double>& s, const std::vector<double>& f, bool maximum) {
+  const std::size_t k = best_sample(f, maximum);
+  if (k == 0 || k + 1 == f.size()) return {s[k], f[k]};
+  constexpr int fine = 200;
+  std::vector<double> q(fine + 1);
+  for (int j = 0; j <= fine; ++j) q[j] = s[k - 1] + (s[k + 1] - s[k - 1]) * j / fine;
+  const std::vector<double> g = interpolate_profile(s, f, q);
+  const std::size_t m = best_sample(g, maximum);
+  if (m == 0 || m == static_cast<std::size_t>(fine)) return {q[m], g[m]};
+  // Parabola through three equally spaced fine samples.
+  const double h = q[1] - q[0];
+  const double d = 0.5 * (g[m + 1] - g[m - 1]) / h, c = 0.5 * (g[m + 1] - 2.0 * g[m] + g[m - 1]) / (h * h);
+  if (c == 0.0) return {q[m], g[m]};
+  const double ds = std::clamp(-d / (2.0 * c), -h, h);
+  return {q[m] + ds, g[m] + d * ds + c * ds * ds};
 }
 
 std::vector<Index> diagonal_nodes(const NodeSet& nodes) {

@@ -26,6 +26,19 @@ struct LineProfile {
 // InputError when value lies outside the grid.
 LineProfile grid_line_profile(const NodeSet& nodes, int axis, double value);
 
+// Values of a sampled profile (s_k, f_k), s increasing, at the points q by local cubic RBF
+// interpolation along the line (the project's own interpolation, core/rbf_interpolation).
+std::vector<double> interpolate_profile(const std::vector<double>& s, const std::vector<double>& f,
+                                        const std::vector<double>& q);
+
+// Location and value of the largest (or smallest) value of the interpolated profile: the best
+// sample, the interpolant on a fine line over its two neighbouring intervals, then the parabola
+// through the best fine sample and its neighbours.
+struct ProfileExtremum {
+  double s = 0.0, value = 0.0;
+};
+ProfileExtremum profile_extremum(const std::vector<double>& s, const std::vector<double>& f, bool maximum);
+
 // Nodes on the diagonal x = y (= z) of a uniform box grid, ordered by x.
 std::vector<Index> diagonal_nodes(const NodeSet& nodes);
 

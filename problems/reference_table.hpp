@@ -15,6 +15,19 @@ struct CenterlineTable {
 
 CenterlineTable read_centerline_table(const std::filesystem::path& path);
 
+// A published table as named columns of text cells (the first comment line is its source), for
+// tables keyed by several columns such as de Vahl Davis (1983) and the paper's Table 1.
+struct ReferenceRows {
+  std::string source;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  // Column index by name; throws RunError naming the file's source when absent.
+  std::size_t column(const std::string& name) const;
+  double number(std::size_t row, const std::string& name) const;
+};
+
+ReferenceRows read_reference_rows(const std::filesystem::path& path);
+
 // The directory of the reference tables shipped with the project.
 std::filesystem::path reference_directory();
 

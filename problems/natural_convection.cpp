@@ -1,0 +1,249 @@
+#include "problems/natural_convection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/boundary_conditions.hpp"
+#include "core/errors.hpp"
+#include "core/time_loop.hpp"
+#include "output/atomic_file.hpp"
+#include "output/csv_writer.hpp"
+#include "output/vtk_series_writer.hpp"
+#include "problems/line_profile.hpp"
+#include "problems/reference_table.hpp"
+#include "problems/run_record.hpp"
+
+namespace meshfree {
+
+void NatconvParams::validate() const {
+  require_param(ra >= 1e2 && ra <= 1e8, "--ra", ra, "in [1e2, 1e8]");
+  require_param(pr > 0.0 && std::isfinite(pr), "--pr", pr, "> 0");
+  require_param(n >= 9 && n <= 1025 && n % 2 == 1, "--n", n, "an odd integer in [9, 1025] (x = 0.5 must be a node line)");
+  require_param(steady_tol > 0.0, "--steady-tol", steady_tol, "> 0");
+  require_param(max_time > 0.0, "--max-time", max_time, "> 0");
+  require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
+  require_param(vtk_interval > 0.0, "--vtk-interval", vtk_interval, "> 0");
+  method.validate();
+  flow.validate();
+}
+
+namespace {
+
+// SPEC §6.6 temperature conditions: Dirichlet 1 on x = 0 and 0 on x = 1 (corners included),
+// adiabatic (Neumann 0, normal -y / +y) on the rest of y = 0 and y = 1. Every boundary node is
+// a no-slip wall; its tag's normal (used by the pressure rows) is kept.
+std::vector<Index> tag_natconv_boundaries(NodeSet& nodes) {
+  std::vector<Index> walls;
+  for (Index i = 0; i < nodes.size(); ++i) {
+    if (!nodes.is_boundary(i)) continue;
+    walls.push_back(i);
+    BoundaryTag t = nodes.tag(i);
+    if (t.on_side(0, false) || t.on_side(0, true)) {
+      t.kind = BoundaryKind::Dirichlet;
+      t.value = t.on_side(0, false) ? 1.0 : 0.0;
+    } else {
+      t.kind = BoundaryKind::Neumann;
+      t.value = 0.0;
+      t.normal = Eigen::Vector3d(0.0, t.on_side(1, true) ? 1.0 : -1.0, 0.0);
+    }
+    nodes.set_tag(i, t);
+  }
+  return walls;
+}
+
+// Trapezoidal mean over [0, 1] of samples f(s_k).
+double line_mean(const std::vector<double>& s, const std::vector<double>& f) {
+  double sum = 0.0;
+  for (std::size_t k = 1; k < s.size(); ++k) sum += 0.5 * (f[k] + f[k - 1]) * (s[k] - s[k - 1]);
+  return sum / (s.back() - s.front());
+}
+
+struct PublishedRow {
+  std::string source;
+  double u_max = NAN, y_umax = NAN, v_max = NAN, x_vmax = NAN, nu = NAN;
+};
+
+// The rows of de Vahl Davis (1983) and of the paper's Table 1 at this Ra (none off the table).
+std::vector<PublishedRow> published_rows(const std::filesystem::path& dir, double ra) {
+  std::vector<PublishedRow> out;
+  auto same_ra = [&](const std::string& cell) { return std::abs(std::stod(cell) - ra) <= 1e-9 * ra; };
+  const ReferenceRows dvd = read_reference_rows(dir / "devahldavis1983.csv");
+  for (std::size_t r = 0; r < dvd.rows.size(); ++r)
+    if (same_ra(dvd.rows[r][dvd.column("Ra")]))
+      out.push_back({"devahldavis1983", dvd.number(r, "u_max"), dvd.number(r, "y_umax"), dvd.number(r, "v_max"),
+                     dvd.number(r, "x_vmax"), dvd.number(r, "Nu_avg")});
+  const ReferenceRows paper = read_reference_rows(dir / "paper_table1.csv");
+  for (std::size_t r = 0; r < paper.rows.size(); ++r) {
+    const std::string src = paper.rows[r][paper.column("source")];
+    if (same_ra(paper.rows[r][paper.column("Ra")]) && src != "devahldavis1983")
+      out.push_back({src == "leal1999" ? src : "paper_" + src, paper.number(r, "u_max"), paper.number(r, "y_umax"),
+                     paper.number(r, "v_max"), paper.number(r, "x_vmax"), NAN});
+  }
+  return out;
+}
+
+Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+}  // namespace
+
+NatconvResult run_natconv(const NatconvParams& params) {
+  RunRecord record("natconv", params.out);
+  params.validate();
+  ensure_output_directory(params.out);
+  NatconvResult result;
+  const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
+  const std::vector<PublishedRow> published = published_rows(ref_dir, params.ra);
+
+  // 1. Nodes (uniform or the eq-12 grading) and boundary conditions.
+  NodeSet nodes = graded_grid(params.grading, 2, params.n);
+  const std::vector<Index> walls = tag_natconv_boundaries(nodes);
+  record.lap("setup");
+
+  // 2. Operators, temperature boundary insertion (Neumann rows of neumann_row_method), flow.
+  auto engine = make_engine(params.method, 2);
+  const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  const Operators D = build_operators(nodes, *engine, ops_wanted);
+  auto neumann_engine = make_engine(neumann_row_method(params.method), 2);
+  const Op grad_ops[] = {Op::Dx, Op::Dy};
+  const Operators G = build_operators(nodes, *neumann_engine, grad_ops);
+  BoundaryInsertion t_bc(nodes, G);
+  ActiveScalar temperature;
+  temperature.diffusivity = 1.0;
+  temperature.buoyancy = Eigen::Vector2d(0.0, params.ra * params.pr);
+  temperature.reference = 0.5;
+  temperature.bc = &t_bc;
+  FlowParams fp = params.flow;
+  fp.nu = params.pr;
+  IncompressibleFlow flow(nodes, D, walls, [](Index) { return Eigen::Vector2d::Zero(); }, fp, &temperature);
+  Fields& state = flow.velocity();
+  state.col(2).setConstant(0.5);
+  t_bc.apply(state.col(2));
+  // The velocity scale for the advective limit: de Vahl Davis's v_max is 0.2-0.22 sqrt(Ra) Pr-free
+  // for Ra 1e4-1e6; the step is re-chosen whenever the flow gets faster than assumed.
+  double v_scale = 0.3 * std::sqrt(params.ra);
+  double dt = flow.stable_dt(params.safety, v_scale);
+  record.lap("operator_build");
+
+  // 3. March to steady state.
+  const LineProfile vertical = grid_line_profile(nodes, 0, 0.5);    // x = 0.5: u(y)
+  const LineProfile horizontal = grid_line_profile(nodes, 1, 0.5);  // y = 0.5: v(x)
+  const LineProfile hot = grid_line_profile(nodes, 0, 0.0), cold = grid_line_profile(nodes, 0, 1.0);
+  VtkSeriesWriter vtk(params.out, "natconv");
+  auto write_vtk = [&](double t) {
+    if (!params.write_vtk) return;
+    PointFields f;
+    f.scalars = {{"u", state.col(0)}, {"v", state.col(1)}, {"T", state.col(2)}, {"p", flow.pressure()}};
+    Eigen::MatrixXd vel = state.leftCols(2).transpose();
+    f.vectors = {{"velocity", vel}};
+    vtk.write(t, nodes, f);
+  };
+  double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
+  Fields previous = state;
+  int pressure_iterations = 0;
+  write_vtk(0.0);
+  record.run([&] {
+    while (t < params.max_time) {
+      previous = state;
+      pressure_iterations += flow.step(t, dt);
+      t += dt;
+      ++result.steps;
+      check_fields(state, nodes, {"u", "v", "T"}, result.steps, t, 1e3 * v_scale);
+      double dv = 0.0, dT = 0.0, vmax = 0.0;
+      for (Index i = 0; i < state.rows(); ++i) {
+        dv = std::max({dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});
+        dT = std::max(dT, std::abs(state(i, 2) - previous(i, 2)));
+        vmax = std::max({vmax, std::abs(state(i, 0)), std::abs(state(i, 1))});
+      }
+      rate = std::max(dv / std::max(vmax, 1.0), dT) / dt;
+      if (vmax > v_scale) {
+        v_scale = 1.25 * vmax;
+        dt = flow.stable_dt(params.safety, v_scale);
+      }
+      if (t >= next_report) {
+        std::printf("natconv: t = %8.4f  step %7ld  max|v| %8.3f  rate %.3e  max|div v| %.2e\n", t, result.steps,
+                    vmax, rate, flow.max_divergence());
+        std::fflush(stdout);
+        next_report += 0.05;
+      }
+      if (t >= next_vtk) {
+        write_vtk(t);
+        next_vtk += params.vtk_interval;
+      }
+      if (rate < params.steady_tol) {
+        result.steady = true;
+        break;
+      }
+    }
+    return 0;
+  });
+  result.time = t;
+  write_vtk(t);
+
+  // 4. Centreline extrema (interpolated on the lines) and Nusselt numbers.
+  const std::vector<double> uy = vertical.sample(state.col(0)), vx = horizontal.sample(state.col(1));
+  const ProfileExtremum umax = profile_extremum(vertical.s, uy, true), vmax = profile_extremum(horizontal.s, vx, true);
+  result.u_max = umax.value;
+  result.y_umax = umax.s;
+  result.v_max = vmax.value;
+  result.x_vmax = vmax.s;
+  const Eigen::VectorXd dTdx = D[Op::Dx] * state.col(2);
+  const Eigen::VectorXd flux = (state.col(0).array() * state.col(2).array()).matrix() - dTdx;  // u T - dT/dx
+  std::vector<double> nu_hot = hot.sample(-dTdx), nu_cold = cold.sample(-dTdx), nu_mid = vertical.sample(flux);
+  result.nu_hot = line_mean(hot.s, nu_hot);
+  result.nu_cold = line_mean(cold.s, nu_cold);
+  result.nu_mid = line_mean(vertical.s, nu_mid);
+
+  CsvTable cu({"y", "u"}, {"meshfree natconv: u on x = 0.5 (velocity unit alpha/L)"});
+  for (std::size_t k = 0; k < uy.size(); ++k) cu.add_row({vertical.s[k], uy[k]});
+  CsvTable cv({"x", "v"}, {"meshfree natconv: v on y = 0.5 (velocity unit alpha/L)"});
+  for (std::size_t k = 0; k < vx.size(); ++k) cv.add_row({horizontal.s[k], vx[k]});
+  CsvTable cn({"y", "Nu_hot", "Nu_cold"}, {"meshfree natconv: local Nusselt number -dT/dx on x = 0 and x = 1"});
+  for (std::size_t k = 0; k < hot.s.size(); ++k) cn.add_row({hot.s[k], nu_hot[k], nu_cold[k]});
+  const Json method = method_json(params.method, *engine);
+  const std::string label = method.contains("kernel") ? params.method.method + "-" + method["kernel"].get<std::string>()
+                                                      : params.method.method;
+  CsvTable table({"Ra", "source", "u_max", "y_umax", "v_max", "x_vmax", "Nu_avg"},
+                 {"meshfree natconv: our result beside de Vahl Davis (1983) and the paper's Table 1 (NaN: not published)"});
+  table.add_row({params.ra, std::string("meshfree_") + label, result.u_max, result.y_umax, result.v_max, result.x_vmax,
+                 result.nu_hot});
+  Json pub = Json::array();
+  for (const auto& row : published) {
+    table.add_row({params.ra, row.source, row.u_max, row.y_umax, row.v_max, row.x_vmax, row.nu});
+    Json r = {{"source", row.source}, {"u_max", row.u_max}, {"y_umax", row.y_umax}, {"v_max", row.v_max},
+              {"x_vmax", row.x_vmax}, {"nu_avg", number_or_null(row.nu)},
+              {"rel_dev_u_max", (result.u_max - row.u_max) / row.u_max},
+              {"rel_dev_v_max", (result.v_max - row.v_max) / row.v_max}};
+    if (std::isfinite(row.nu)) r["rel_dev_nu_avg"] = (result.nu_hot - row.nu) / row.nu;
+    pub.push_back(r);
+  }
+  cu.write(params.out / "centerline_u.csv");
+  cv.write(params.out / "centerline_v.csv");
+  cn.write(params.out / "nusselt.csv");
+  table.write(params.out / "table1.csv");
+
+  Json& s = record.summary();
+  s["parameters"] = {{"ra", params.ra}, {"pr", params.pr}, {"n", params.n}, {"nodes", nodes.size()},
+                     {"grading", grading_name(params.grading)}, {"dt_final", dt}, {"steady_tol", params.steady_tol},
+                     {"max_time", params.max_time}, {"scheme", time_scheme_name(fp.scheme)},
+                     {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
+                     {"method", method}, {"out", params.out.string()}};
+  s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps}, {"final_rate", rate},
+                  {"max_divergence", flow.max_divergence()}, {"pressure_iterations", pressure_iterations},
+                  {"u_max", result.u_max}, {"y_umax", result.y_umax}, {"v_max", result.v_max},
+                  {"x_vmax", result.x_vmax}, {"nu_avg_hot", result.nu_hot}, {"nu_avg_cold", result.nu_cold},
+                  {"nu_avg_mid", result.nu_mid}, {"published", pub}};
+  std::printf("natconv: Ra %.0e  u_max %.3f at y %.4f  v_max %.3f at x %.4f  Nu hot %.3f cold %.3f mid %.3f\n",
+              params.ra, result.u_max, result.y_umax, result.v_max, result.x_vmax, result.nu_hot, result.nu_cold,
+              result.nu_mid);
+  for (const auto& row : published)
+    std::printf("natconv:   %-16s u_max %.3f (%+.2f%%)  v_max %.3f (%+.2f%%)\n", row.source.c_str(), row.u_max,
+                100.0 * (result.u_max - row.u_max) / row.u_max, row.v_max,
+                100.0 * (result.v_max - row.v_max) / row.v_max);
+  if (!result.steady) s["status_note"] = "max_time reached before steady state";
+  record.finish();
+  result.summary = s;
+  return result;
+}
+
+}  // namespace meshfree
