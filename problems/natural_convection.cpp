@@ -122,6 +122,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
   // The velocity scale for the advective limit: de Vahl Davis's v_max is 0.2-0.22 sqrt(Ra) Pr-free
   // for Ra 1e4-1e6; the step is re-chosen whenever the flow gets faster than assumed.
   double v_scale = 0.3 * std::sqrt(params.ra);
+  const double bound = 100.0 * v_scale;  // |u|, |v| or |T| beyond this: diverged
   double dt = flow.stable_dt(params.safety, v_scale);
   record.lap("operator_build");
 
@@ -148,7 +149,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
       pressure_iterations += flow.step(t, dt);
       t += dt;
       ++result.steps;
-      check_fields(state, nodes, {"u", "v", "T"}, result.steps, t, 1e3 * v_scale);
+      check_fields(state, nodes, {"u", "v", "T"}, result.steps, t, bound);
       double dv = 0.0, dT = 0.0, vmax = 0.0;
       for (Index i = 0; i < state.rows(); ++i) {
         dv = std::max({dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});

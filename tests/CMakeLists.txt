@@ -17,7 +17,9 @@ add_executable(meshfree_tests
   problems/test_burgers1d.cpp
   problems/test_poiseuille.cpp
   problems/test_cavity.cpp
+  problems/test_natural_convection.cpp
   adapt/test_dyadic_line.cpp
+  adapt/test_graded_layouts.cpp
 )
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -53,6 +55,9 @@ meshfree_cli_test(burgers_bad_nu 2 "--nu = -1" burgers3d --n 11 --nu -1)
 meshfree_cli_test(burgers_euler 2 "--scheme = euler" burgers3d --n 7 --scheme euler)
 meshfree_cli_test(poiseuille_bad_pressure 2 "--pressure = bogus" poiseuille --n 11 --pressure bogus)
 meshfree_cli_test(cavity_bad_re 2 "--re = -5" cavity --re -5)
+meshfree_cli_test(natconv_bad_ra 2 "--ra = 0" natconv --ra 0)
+meshfree_cli_test(natconv_even_n 2 "--n = 32.*odd" natconv --n 32)
+meshfree_cli_test(natconv_bad_grading 2 "--grading" natconv --grading tanh)
 meshfree_cli_test(burgers1d_bad_levels 2 "--max-levels = 30" burgers1d-adaptive --max-levels 30)
 
 # A diverging run (dt far beyond the stability limit) stops with exit code 3 and keeps its output.
@@ -64,3 +69,5 @@ function(meshfree_diverge_test case)
 endfunction()
 meshfree_diverge_test(heat --n 11 --dt 0.05 --times 0.05,0.5,1)
 meshfree_diverge_test(burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10)
+# GSPH-W4 at its default kappa 1.25 is unstable next to the corners (SPEC §5): a real divergence.
+meshfree_diverge_test(natconv --n 17 --kernel W4 --vtk-interval 0.01)
