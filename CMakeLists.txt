@@ -26,6 +26,11 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
 if(MESHFREE_NATIVE)
   add_compile_options(-march=native)
 endif()
+# Our own loops are parallel where it pays (per-step loops from 8192 rows, stencil assembly).
+# Eigen's internal OpenMP (dense products inside the sparse LU's supernodal solves) opens a
+# parallel region per small block: measured on natconv 33^2 graded RBF-FD, 3.8 s alone and
+# 33 s when another process shared the two cores (threads spinning at the barriers).
+add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 
 add_subdirectory(core)
 add_subdirectory(output)
