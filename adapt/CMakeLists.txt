@@ -1,8 +1,10 @@
 add_library(meshfree_adapt
   refinement_indicator.cpp
   dyadic_line.cpp
+  delaunay_nodes.cpp
   solution_transfer.cpp
   graded_layouts.cpp
 )
 target_include_directories(meshfree_adapt PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(meshfree_adapt PUBLIC meshfree_core)
+# CGAL stays inside adapt's .cpp files (CONVENTIONS): linked privately.
+target_link_libraries(meshfree_adapt PUBLIC meshfree_core PRIVATE CGAL::CGAL)

@@ -42,6 +42,9 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
   app.add_option("--rbf-fd-min-size", params.rbf_fd.min_size_factor,
                  "RBF-FD minimum stencil size in multiples of the monomial count")
       ->capture_default_str();
+  app.add_option("--rbf-fd-max-size", params.rbf_fd.max_size_factor,
+                 "RBF-FD maximum stencil size in multiples of the monomial count (the nearest are kept)")
+      ->capture_default_str();
 }
 
 MethodParams MethodOptions::resolve() const {

@@ -156,7 +156,7 @@ std::string GsphWeights::name() const {
 StencilRule GsphWeights::stencil_rule(const NodeSet& nodes, Index i) const {
   const int d = nodes.dim();
   const int m = params().form == GsphForm::Joint ? d + d * (d + 1) / 2 : d * (d + 1) / 2;
-  return {kernel().support() * smoothing_length(nodes, i), 0, m + 1};
+  return {kernel().support() * smoothing_length(nodes, i), 0, 0, m + 1};
 }
 
 void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,

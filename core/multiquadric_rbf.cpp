@@ -27,7 +27,7 @@ std::string MultiquadricRbf::name() const {
 }
 
 StencilRule MultiquadricRbf::stencil_rule(const NodeSet& nodes, Index i) const {
-  return {params_.support_factor * nodes.spacing(i), 0, 2};
+  return {params_.support_factor * nodes.spacing(i), 0, 0, 2};
 }
 
 void MultiquadricRbf::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,

@@ -17,6 +17,8 @@ void RbfFdParams::validate() const {
                 support_factor, "in (0, 10] (units of dx)");
   require_param(min_size_factor >= 1.0 && min_size_factor <= 5.0, "--rbf-fd-min-size",
                 min_size_factor, "in [1, 5] (multiples of the monomial count)");
+  require_param(max_size_factor >= min_size_factor && max_size_factor <= 50.0, "--rbf-fd-max-size",
+                max_size_factor, "in [--rbf-fd-min-size, 50] (multiples of the monomial count)");
 }
 
 std::vector<std::array<int, 3>> monomial_exponents(int dim, int degree) {
@@ -35,8 +37,8 @@ RbfFdWeights::RbfFdWeights(const RbfFdParams& params) : params_(params) { params
 
 StencilRule RbfFdWeights::stencil_rule(const NodeSet& nodes, Index i) const {
   const Index np = static_cast<Index>(monomial_exponents(nodes.dim(), params_.poly_degree).size());
-  return {params_.support_factor * nodes.spacing(i),
-          static_cast<Index>(std::ceil(params_.min_size_factor * np)), np + 1};
+  return {params_.support_factor * nodes.spacing(i), static_cast<Index>(std::ceil(params_.min_size_factor * np)),
+          static_cast<Index>(std::ceil(params_.max_size_factor * np)), np + 1};
 }
 
 namespace {

@@ -16,6 +16,10 @@ struct RbfFdParams {
   int poly_degree = 3;          // m
   double support_factor = 3.0;  // stencil radius in units of dx_i
   double min_size_factor = 2.0; // at least this many times the monomial count (nearest nodes)
+  // At most this many times the monomial count (the nearest): on graded and adaptive node sets a
+  // coarse node's radius can reach hundreds of nodes of a finer neighbour region (measured: 377
+  // at a 3-level transition); uniform stencils (2D 29, 3D 123 nodes at radius 3 dx) stay under it.
+  double max_size_factor = 8.0;
   void validate() const;
 };
 

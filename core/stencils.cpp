@@ -38,6 +38,8 @@ Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
     std::vector<Index> row = search.within(nodes.point_data(i), rule.radius);
     if (rule.min_nodes > 0 && static_cast<Index>(row.size()) < rule.min_nodes)
       row = search.nearest(nodes.point_data(i), rule.min_nodes);
+    else if (rule.max_nodes > 0 && static_cast<Index>(row.size()) > rule.max_nodes)
+      row = search.nearest(nodes.point_data(i), rule.max_nodes);
     std::sort(row.begin(), row.end());
     if (static_cast<Index>(row.size()) < rule.required_nodes) {
 #pragma omp critical(stencil_error)

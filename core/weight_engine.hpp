@@ -33,6 +33,7 @@ struct LocalWorkspace {
 struct StencilRule {
   double radius = 0.0;     // support radius of this node
   Index min_nodes = 0;     // if the radius finds fewer, take this many nearest instead (0: never)
+  Index max_nodes = 0;     // if the radius finds more, keep this many nearest (0: no cap)
   Index required_nodes = 1;  // fewer than this cannot give a solvable local system
 };
 

@@ -7,6 +7,7 @@ add_library(meshfree_problems
   heat_conduction.cpp
   burgers3d.cpp
   burgers1d_adaptive.cpp
+  burgers2d_adaptive.cpp
   poiseuille.cpp
   reference_table.cpp
   cavity.cpp

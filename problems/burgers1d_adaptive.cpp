@@ -12,6 +12,7 @@
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/adaptive_schedule.hpp"
 #include "problems/run_record.hpp"
 
 namespace meshfree {
@@ -150,11 +151,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
                      {"out", params.out.string()}};
 
   // 2. March segment by segment: each ends at an output or adaptation time.
-  std::vector<double> stops = params.time.output_times;
-  if (params.adaptive)
-    for (double t = params.adapt_interval; t < params.time.output_times.back(); t += params.adapt_interval)
-      stops.push_back(t);
-  std::sort(stops.begin(), stops.end());
+  const std::vector<double> stops = adaptive_stops(params.time.output_times, params.adapt_interval, params.adaptive);
   record_nodes(0.0);
   write_output(0.0);
   double t = 0.0;
@@ -186,8 +183,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
       seg.sample_times.clear();
       steps += run_time_loop(seg, dt, integ, u, nodes, {"u"}, [](double, bool) {}).steps;
       t = stop;
-      const bool output = std::any_of(params.time.output_times.begin(), params.time.output_times.end(),
-                                      [&](double o) { return std::abs(o - stop) < 1e-12; });
+      const bool output = is_output_time(params.time.output_times, stop);
       if (params.adaptive && stop >= t_adapt + params.adapt_interval - 1e-12) {
         t_adapt = stop;
         ++passes;

@@ -60,6 +60,7 @@ Json method_json(const MethodParams& p, const WeightEngine& engine) {
     j["poly_degree"] = p.rbf_fd.poly_degree;
     j["support_radius_dx"] = p.rbf_fd.support_factor;
     j["min_stencil_factor"] = p.rbf_fd.min_size_factor;
+    j["max_stencil_factor"] = p.rbf_fd.max_size_factor;
   }
   return j;
 }

@@ -18,8 +18,10 @@ add_executable(meshfree_tests
   problems/test_poiseuille.cpp
   problems/test_cavity.cpp
   problems/test_natural_convection.cpp
+  problems/test_burgers2d.cpp
   adapt/test_dyadic_line.cpp
   adapt/test_graded_layouts.cpp
+  adapt/test_delaunay_nodes.cpp
 )
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -59,6 +61,8 @@ meshfree_cli_test(natconv_bad_ra 2 "--ra = 0" natconv --ra 0)
 meshfree_cli_test(natconv_even_n 2 "--n = 32.*odd" natconv --n 32)
 meshfree_cli_test(natconv_bad_grading 2 "--grading" natconv --grading tanh)
 meshfree_cli_test(burgers1d_bad_levels 2 "--max-levels = 30" burgers1d-adaptive --max-levels 30)
+meshfree_cli_test(burgers2d_bad_levels 2 "--max-levels = 9" burgers2d-adaptive --max-levels 9)
+meshfree_cli_test(rbf_fd_bad_max_size 2 "--rbf-fd-max-size = 1" cavity --method rbf-fd --rbf-fd-max-size 1)
 
 # A diverging run (dt far beyond the stability limit) stops with exit code 3 and keeps its output.
 function(meshfree_diverge_test case)

@@ -1,0 +1,54 @@
+// Adaptive 2D Burgers (issue 5, the 2D analogue of paper Figure 8): v_t + (v.grad) v = nu lap v
+// on the unit square with the exact travelling front u = v = 1/(1 + exp((x + y - t)/(2 nu))) as
+// initial and Dirichlet data (substituting u = v = f(x + y - c t) gives c = 1). The nodes live in
+// a CGAL Delaunay triangulation (adapt/delaunay_nodes.hpp): refined where max |second
+// derivative of u| exceeds the threshold and coarsened behind the front; after every change the
+// operators are rebuilt and (u, v) move to the new nodes by local RBF interpolation.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "adapt/dyadic_line.hpp"
+#include "core/engine_registry.hpp"
+#include "core/time_loop.hpp"
+#include "output/json_summary.hpp"
+
+namespace meshfree {
+
+struct Burgers2dParams {
+  double nu = 0.005;
+  int n0 = 33;                   // initial lattice n0 x n0
+  AdaptParams adapt;             // threshold 5, coarsen below 1.25, 3 levels (finest h0/8)
+  double adapt_interval = 0.01;  // time between adaptation passes
+  bool adaptive = true;          // false: the uniform n0 x n0 lattice throughout
+  MethodParams method;           // RBF-FD, >= 25 nodes: GSPH has no stable kappa on non-uniform nodes (SPEC §5)
+  TimeLoopParams time;           // output times default to 0.25, 0.5, ..., 1.5
+  std::filesystem::path out = "runs/burgers2d-adaptive";
+  bool write_vtk = true;
+  Burgers2dParams();
+  void validate() const;
+};
+
+struct Burgers2dExact {
+  static double velocity(double x, double y, double t, double nu);  // u = v
+};
+
+struct Burgers2dSnapshot {
+  // Over both components: max over the nodes, mean over the nodes, and the area-weighted mean
+  // sum V_i |e_i| / sum V_i (the node mean weights refined regions by their node count).
+  double t, max_error, l1_error, l1_area_error;
+  Index nodes;
+};
+
+struct Burgers2dResult {
+  std::vector<Burgers2dSnapshot> snapshots;  // at t = 0 and the output times
+  Index max_nodes = 0;
+  double max_error = 0.0;  // over the output times
+  int inserted = 0, removed = 0;
+  Json summary;
+};
+
+Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params);
+
+}  // namespace meshfree

@@ -1,0 +1,107 @@
+// The CGAL-backed adaptive 2D node set: refinement where the indicator exceeds the threshold,
+// removal when it falls, level and grading bounds, no duplicates, boundary tags on the sides,
+// dual-area volumes that tile the square, and RBF transfer to the new nodes exact on linears.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <set>
+
+#include "adapt/delaunay_nodes.hpp"
+#include "adapt/solution_transfer.hpp"
+
+using namespace meshfree;
+
+namespace {
+
+// Indicator 100 inside a disc of radius r about (0.3, 0.4), 0 elsewhere.
+Eigen::VectorXd disc_indicator(const NodeSet& nodes, double r) {
+  Eigen::VectorXd ind(nodes.size());
+  for (Index i = 0; i < nodes.size(); ++i)
+    ind[i] = std::hypot(nodes.coord(i, 0) - 0.3, nodes.coord(i, 1) - 0.4) < r ? 100.0 : 0.0;
+  return ind;
+}
+
+double min_distance(const NodeSet& nodes) {
+  double d = 1e300;
+  for (Index i = 0; i < nodes.size(); ++i)
+    for (Index j = i + 1; j < nodes.size(); ++j) d = std::min(d, (nodes.point(i) - nodes.point(j)).norm());
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("Delaunay node set refines inside the marked disc and coarsens back", "[adapt][delaunay]") {
+  AdaptParams p;
+  p.max_levels = 3;
+  DelaunayNodes2d mesh(9, 0.0, 1.0, 3);
+  REQUIRE(mesh.size() == 81);
+  NodeSet nodes = mesh.node_set();
+  CHECK(nodes.volumes().sum() == Approx(1.0).epsilon(1e-12));
+
+  for (int pass = 0; pass < 4; ++pass) mesh.adapt(disc_indicator(nodes = mesh.node_set(), 0.15), p);
+  nodes = mesh.node_set();
+  const std::vector<int> lv = mesh.levels();
+  INFO("nodes after refinement: " << nodes.size());
+  CHECK(nodes.size() > 81 + 50);
+  // The finest level sits inside the disc (up to the grading halo), none is finer than max_levels.
+  int finest_inside = 0;
+  for (Index i = 0; i < nodes.size(); ++i) {
+    CHECK(lv[i] <= 3);
+    const double r = std::hypot(nodes.coord(i, 0) - 0.3, nodes.coord(i, 1) - 0.4);
+    if (lv[i] == 3) {
+      CHECK(r < 0.15 + 2.0 * mesh.initial_spacing());
+      if (r < 0.1) ++finest_inside;
+    }
+    if (r > 0.15 + 4.0 * mesh.initial_spacing()) CHECK(lv[i] == 0);
+  }
+  CHECK(finest_inside > 20);
+  CHECK(min_distance(nodes) >= mesh.finest_spacing() * (1.0 - 1e-12));
+  CHECK(nodes.volumes().sum() == Approx(1.0).epsilon(1e-12));
+  // Grading: the lattice levels of triangulation neighbours differ by at most 2 (a coarse
+  // lattice node keeps level 0 inside a refined patch; its desired level is graded instead).
+  const auto nb = mesh.neighbours();
+  for (Index i = 0; i < nodes.size(); ++i)
+    for (Index j : nb[i]) {
+      const double ratio = nodes.spacing(i) / nodes.spacing(j);
+      CHECK(ratio < 4.0);
+    }
+  // Boundary nodes lie on their sides and carry the outward normal.
+  for (Index i = 0; i < nodes.size(); ++i) {
+    const BoundaryTag& tag = nodes.tag(i);
+    const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
+    const bool on = x == 0.0 || y == 0.0 || x == 1.0 || y == 1.0;
+    CHECK((tag.kind == BoundaryKind::Dirichlet) == on);
+    if (tag.on_side(0, false)) CHECK(x == 0.0);
+    if (tag.on_side(1, true)) CHECK(y == 1.0);
+    if (on && tag.sides == 1u) CHECK(tag.normal.x() == -1.0);
+  }
+
+  // Transfer to the refined nodes is exact on a linear field.
+  const NodeSet coarse = DelaunayNodes2d(9, 0.0, 1.0, 3).node_set();
+  Eigen::VectorXd lin(coarse.size());
+  for (Index i = 0; i < coarse.size(); ++i) lin[i] = 1.0 + 2.0 * coarse.coord(i, 0) - 3.0 * coarse.coord(i, 1);
+  const Eigen::VectorXd moved = transfer_field(coarse, lin, nodes);
+  double err = 0.0;
+  for (Index i = 0; i < nodes.size(); ++i)
+    err = std::max(err, std::abs(moved[i] - (1.0 + 2.0 * nodes.coord(i, 0) - 3.0 * nodes.coord(i, 1))));
+  CHECK(err < 1e-10);
+
+  // The indicator falls everywhere: one level per pass comes back, ending at the lattice.
+  for (int pass = 0; pass < 4; ++pass) {
+    const DelaunayNodes2d::Change c = mesh.adapt(Eigen::VectorXd::Zero(mesh.size()), p);
+    CHECK(c.inserted == 0);
+  }
+  CHECK(mesh.size() == 81);
+}
+
+TEST_CASE("Delaunay node set respects the level bound of the pass", "[adapt][delaunay]") {
+  AdaptParams p;
+  p.max_levels = 1;
+  DelaunayNodes2d mesh(5, 0.0, 1.0, 4);
+  for (int pass = 0; pass < 3; ++pass) mesh.adapt(Eigen::VectorXd::Constant(mesh.size(), 1e3), p);
+  // Everywhere marked, one level allowed: the 9 x 9 lattice.
+  CHECK(mesh.size() == 81);
+  const NodeSet nodes = mesh.node_set();
+  for (Index i = 0; i < nodes.size(); ++i)
+    if (!nodes.is_boundary(i)) CHECK(nodes.spacing(i) == Approx(0.125).epsilon(1e-12));
+  CHECK(nodes.volumes().sum() == Approx(1.0).epsilon(1e-12));
+}

@@ -1,0 +1,44 @@
+// Adaptive 2D Burgers front (issue 5): the CGAL-adapted run against the exact travelling front,
+// and against a uniform lattice with four times its largest node count. Measured (nu = 0.01,
+// 17^2 lattice, 3 levels, t = 0.25): adaptive 1517 nodes, max error 1.08e-3; uniform 78^2 =
+// 6084 nodes, max error 4.98e-3.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+
+#include "problems/burgers2d_adaptive.hpp"
+
+using namespace meshfree;
+namespace fs = std::filesystem;
+
+namespace {
+
+Burgers2dResult front(int n0, bool adaptive) {
+  Burgers2dParams p;
+  p.nu = 0.01;
+  p.n0 = n0;
+  p.adaptive = adaptive;
+  p.time.output_times = {0.25};
+  p.write_vtk = false;
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("burgers2d_" + std::to_string(n0) + (adaptive ? "a" : "u"));
+  fs::remove_all(p.out);
+  return run_burgers2d_adaptive(p);
+}
+
+}  // namespace
+
+TEST_CASE("adaptive 2D Burgers front beats a uniform grid with four times the nodes", "[problems][burgers2d]") {
+  const Burgers2dResult a = front(17, true);
+  REQUIRE(a.snapshots.size() == 2);
+  const int n_uniform = static_cast<int>(std::ceil(std::sqrt(4.0 * a.max_nodes)));
+  const Burgers2dResult u = front(n_uniform, false);
+  INFO("adaptive: " << a.max_nodes << " nodes, max error " << a.max_error << ", L1(area) "
+                    << a.snapshots.back().l1_area_error << "; uniform " << n_uniform << "^2: max error "
+                    << u.max_error << ", L1(area) " << u.snapshots.back().l1_area_error);
+  CHECK(a.inserted > 0);
+  CHECK(a.removed > 0);  // the lattice behind the front coarsens again
+  CHECK(a.max_nodes < 17 * 17 * 8);
+  CHECK(a.max_error < 2e-3);
+  CHECK(a.max_error <= u.max_error);
+  CHECK(a.snapshots.back().l1_area_error <= u.snapshots.back().l1_area_error);
+}
