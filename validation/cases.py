@@ -1,0 +1,336 @@
+"""The validation cases of SPEC §6: what each runs (paper sizes, or reduced with --quick), what it
+checks against which exact solution or published table, and the figure it draws beside the
+published data. Each case function returns (checks, figure files, a paragraph for results.md)."""
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from runner import Check  # noqa: E402
+from tables import read_csv, read_summary, reference, select  # noqa: E402
+
+
+def _save(fig, figdir, name):
+    path = os.path.join(figdir, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def derivative_study(r, figdir):
+    """Figure 1: errors of du/dx of sin(x)cos(y^2) against h; convergence orders."""
+    n = "11,21,41" if r.quick else "11,21,41,81"
+    d = r.run("fig1_derivatives", ["derivative-study", "--n", n, "--no-vtk"])
+    if d is None:
+        return [Check("derivatives", "run", float("nan"), 0.0)], [], ""
+    s = read_summary(d)
+    order = s["metrics"]["observed_order"]
+    checks = []
+    # GSPH is second order for the gradient (exact on quadratics), RBF-FD third (cubic
+    # polynomials); the paper's MQ-RBF saturates (SPEC §4), so its order is reported only.
+    bars = {"gsph-W3": 1.8, "gsph-W4": 1.8, "gsph-W5": 1.8, "rbf-fd": 2.7, "rbf-2dx": None, "rbf-3dx": None}
+    for m, bar in bars.items():
+        checks.append(Check("derivatives", f"{m} order of max interior du/dx error", order[m]["dx_max_interior"],
+                            bar, ">=", "exact derivative"))
+    e = read_csv(os.path.join(d, "errors.csv"))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for m in bars:
+        sel = select(e, method=m, operator="dx")
+        ax.loglog(sel["h"], sel["max_interior"], "o-", label=m)
+    h = sorted(set(e["h"]))
+    ax.loglog(h, [0.5 * x**2 for x in h], "k--", lw=0.8, label="h^2")
+    ax.loglog(h, [0.5 * x**3 for x in h], "k:", lw=0.8, label="h^3")
+    ax.set_xlabel("h")
+    ax.set_ylabel("max interior |du/dx error|")
+    ax.set_title("Figure 1: du/dx of sin(x)cos(y^2)")
+    ax.legend(fontsize=8)
+    text = ("The paper finds GSPH second order and the MQ-RBF more accurate on coarse nodes but "
+            "saturating. Orders fitted here: " +
+            ", ".join(f"{m} {order[m]['dx_max_interior']:.2f}" for m in bars) + ".")
+    return checks, [_save(fig, figdir, "fig1_derivatives.png")], text
+
+
+def heat(r, figdir):
+    """Figure 2: temperature profiles at t = 0.08 against the series solution."""
+    n = "21" if r.quick else "41"
+    checks, runs = [], {}
+    for label, args in [("gsph-W4", ["--method", "gsph", "--kernel", "W4"]), ("rbf", ["--method", "rbf"]),
+                        ("rbf-fd", ["--method", "rbf-fd"])]:
+        d = r.run(f"fig2_heat_{label}", ["heat", "--n", n, "--no-vtk"] + args)
+        if d is None:
+            checks.append(Check("heat", f"{label} run", float("nan"), 0.0))
+            continue
+        runs[label] = d
+        err = [x for x in read_summary(d)["metrics"]["errors"] if abs(x["t"] - 0.08) < 1e-9][0]
+        # The paper's MQ-RBF saturates near 6e-2 at every n (SPEC §4, README): reported, no bar.
+        checks.append(Check("heat", f"{label} max interior |T - T_exact| at t = 0.08, n = {n}",
+                            err["max_interior"], None if label == "rbf" else 0.01, "<=", "series solution (SPEC 6.2)"))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for k, (label, d) in enumerate(runs.items()):
+        p = select(read_csv(os.path.join(d, "profiles.csv")), t=0.08, line="x=0.5")
+        ax.plot(p["s"], p["T"], "o", ms=3, label=f"{label}, x = 0.5")
+        if k == 0:
+            ax.plot(p["s"], p["T_exact"], "k-", lw=1, label="series solution")
+    ax.set_xlabel("y")
+    ax.set_ylabel("T")
+    ax.set_title("Figure 2: heat conduction, t = 0.08")
+    ax.legend(fontsize=8)
+    text = ("Explicit heat conduction with Dirichlet and Neumann sides against the double series; "
+            "max interior error at t = 0.08: " + ", ".join(f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + ".")
+    return checks, [_save(fig, figdir, "fig2_heat.png")], text
+
+
+def burgers3d(r, figdir):
+    """Figures 3-4: 3D Burgers diagonal profiles and L1 error against time."""
+    n = "15" if r.quick else "41"
+    checks, runs = [], {}
+    for nu in ["0.25", "0.05"]:
+        for label, args in [("gsph-W4", ["--method", "gsph", "--kernel", "W4"]), ("rbf-fd", ["--method", "rbf-fd"])]:
+            key = f"nu{nu}_{label}"
+            d = r.run(f"fig3_burgers3d_{key}", ["burgers3d", "--n", n, "--nu", nu, "--no-vtk"] + args)
+            if d is None:
+                checks.append(Check("burgers3d", f"{key} run", float("nan"), 0.0))
+                continue
+            runs[key] = d
+            l1 = read_summary(d)["metrics"]["l1_error"]
+            worst = max(max(x["l1_u"], x["l1_v"], x["l1_w"]) for x in l1)
+            # The front spans u in [0, 1]: 1% of that in the mean over the nodes at the paper's size.
+            bar = 0.03 if r.quick else 0.01
+            checks.append(Check("burgers3d", f"{key} max L1 error over t <= 1.5, n = {n}", worst, bar, "<=",
+                                "exact front (SPEC 6.3)"))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for key, d in runs.items():
+        p = select(read_csv(os.path.join(d, "diagonal_profiles.csv")), t=1.5)
+        axes[0].plot(p["s"], p["u"], "o", ms=3, label=key)
+        if key.endswith("gsph-W4"):
+            axes[0].plot(p["s"], p["u_exact"], "k-", lw=1)
+        l1 = read_csv(os.path.join(d, "l1_error.csv"))
+        axes[1].semilogy(l1["t"][1:], l1["l1_u"][1:], label=key)
+    axes[0].set_xlabel("s (x = y = z = s), t = 1.5")
+    axes[0].set_ylabel("u (lines: exact)")
+    axes[0].set_title("Figure 3: diagonal profiles")
+    axes[1].set_xlabel("t")
+    axes[1].set_ylabel("L1 error of u")
+    axes[1].set_title("Figure 4: L1 error")
+    for a in axes:
+        a.legend(fontsize=7)
+    text = "3D Burgers with the exact travelling front: worst L1 errors " + ", ".join(
+        f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + "."
+    return checks, [_save(fig, figdir, "fig3_4_burgers3d.png")], text
+
+
+def poiseuille(r, figdir):
+    """Figure 5: start-up Poiseuille flow against the series solution, four Reynolds numbers."""
+    n = "21" if r.quick else "51"
+    checks, runs = [], {}
+    for re in ["0.0125", "5", "10", "100"]:
+        d = r.run(f"fig5_poiseuille_re{re}", ["poiseuille", "--re", re, "--n", n, "--no-vtk"])
+        if d is None:
+            checks.append(Check("poiseuille", f"Re {re} run", float("nan"), 0.0))
+            continue
+        runs[re] = d
+        m = read_summary(d)["metrics"]
+        checks.append(Check("poiseuille", f"Re {re} max |u - u_exact|/u_max over the run, n = {n}",
+                            m["max_relative_error_over_run"], 0.01, "<=", "series solution (SPEC 6.4)"))
+    fig, axes = plt.subplots(1, len(runs), figsize=(3.2 * max(1, len(runs)), 3.5), squeeze=False)
+    for ax, (re, d) in zip(axes[0], runs.items()):
+        p = read_csv(os.path.join(d, "profiles.csv"))
+        for t in sorted(set(p["t"]))[1::2]:
+            q = select(p, t=t)
+            ax.plot(q["u"], q["y"], "o", ms=2)
+            ax.plot(q["u_exact"], q["y"], "k-", lw=0.8)
+        ax.set_title(f"Re = {re}")
+        ax.set_xlabel("u [m/s]")
+    axes[0][0].set_ylabel("y [m] (lines: series)")
+    text = "Start-up channel flow, periodic in x, run to twice the steady time: " + ", ".join(
+        f"{c.what.split(' max')[0]} {100 * c.value:.2f}%" for c in checks) + " of u_max at worst."
+    return checks, [_save(fig, figdir, "fig5_poiseuille.png")], text
+
+
+def _centerline_figure(runs, figdir, name, title, tables):
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
+    for label, d in runs.items():
+        u = read_csv(os.path.join(d, "centerline_u.csv"))
+        v = read_csv(os.path.join(d, "centerline_v.csv"))
+        axes[0].plot(u["u"], u["y"], "-", lw=1, label=label)
+        axes[1].plot(v["x"], v["v"], "-", lw=1, label=label)
+    for (label, t), mk in zip(tables.items(), ["ks", "r^"]):
+        axes[0].plot(t["u"], t["y"], mk, ms=4, mfc="none", label=label)
+        axes[1].plot(t["x"], t["v"], mk, ms=4, mfc="none", label=label)
+    axes[0].set_xlabel("u(0.5, y)")
+    axes[0].set_ylabel("y")
+    axes[1].set_xlabel("x")
+    axes[1].set_ylabel("v(x, 0.5)")
+    axes[0].set_title(title)
+    for a in axes:
+        a.legend(fontsize=7)
+    return _save(fig, figdir, name)
+
+
+def _deviation(d, source):
+    for x in read_summary(d)["metrics"]["deviation"]:
+        if x["source"].startswith(source):
+            return max(x["max_abs_u"], x["max_abs_v"])
+    return float("nan")
+
+
+def cavity(r, figdir):
+    """Figures 6-7: lid-driven cavity centrelines for GSPH W3/W4/W5 and the RBFs."""
+    checks, runs = [], {}
+    if r.quick:
+        re, n, methods = "100", "33", [("gsph-W3", ["--method", "gsph", "--kernel", "W3"]),
+                                       ("rbf-fd", ["--method", "rbf-fd"])]
+        tables = {"Ghia et al. 1982": reference("ghia1982_re100.csv")}
+    else:
+        re, n = "1000", "129"
+        methods = [(f"gsph-{k}", ["--method", "gsph", "--kernel", k]) for k in ["W3", "W4", "W5"]]
+        methods += [("rbf", ["--method", "rbf"]), ("rbf-fd", ["--method", "rbf-fd"])]
+        tables = {"Ghia et al. 1982": reference("ghia1982_re1000.csv"),
+                  "Erturk et al. 2005": reference("erturk2005_re1000.csv")}
+    for label, args in methods:
+        d = r.run(f"fig6_cavity_re{re}_{label}", ["cavity", "--re", re, "--n", n, "--no-vtk"] + args)
+        if d is None:
+            checks.append(Check("cavity", f"Re {re} {label} run", float("nan"), 0.0))
+            continue
+        runs[label] = d
+        if r.quick:
+            checks.append(Check("cavity", f"Re 100 {label} max centreline deviation from Ghia, n = 33",
+                                _deviation(d, "Ghia"), 0.02, "<=", "Ghia et al. (1982) Re 100"))
+        else:
+            bar = 0.01 if label in ("gsph-W4", "rbf-fd") else None  # the issue's bar; others reported
+            checks.append(Check("cavity", f"Re 1000 {label} max centreline deviation from Erturk, n = 129",
+                                _deviation(d, "Erturk"), bar, "<=", "Erturk et al. (2005)"))
+            checks.append(Check("cavity", f"Re 1000 {label} max centreline deviation from Ghia, n = 129",
+                                _deviation(d, "Ghia"), None, "<=", "Ghia et al. (1982)"))
+    path = _centerline_figure(runs, figdir, "fig6_7_cavity.png", f"Figures 6-7: cavity Re = {re}, {n}^2", tables)
+    text = (f"Lid-driven cavity at Re = {re} on {n}^2 nodes, direct pressure solve, to steady state. "
+            "Ghia's v differs from later spectral results by up to about 0.02, so Erturk is the bar at Re 1000.")
+    return checks, [path], text
+
+
+def graded_cavity(r, figdir):
+    """Figure 9: the cavity on the eq-12 graded grid against the uniform grid with as many nodes."""
+    re, n = ("100", "33") if r.quick else ("1000", "129")
+    source = "ghia1982_re100.csv" if r.quick else "ghia1982_re1000.csv"
+    checks, runs, dev = [], {}, {}
+    for grading in ["uniform", "chebyshev"]:
+        label = f"rbf-fd {grading}"
+        d = r.run(f"fig9_cavity_re{re}_{grading}",
+                  ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--no-vtk"])
+        if d is None:
+            checks.append(Check("graded cavity", f"{label} run", float("nan"), 0.0))
+            continue
+        runs[label] = d
+        dev[grading] = _deviation(d, "Ghia")
+        checks.append(Check("graded cavity", f"Re {re} {label} max deviation from Ghia, n = {n}", dev[grading], None,
+                            "<=", "Ghia et al. (1982)"))
+    if len(dev) == 2:
+        # Figure 9's claim: graded nodes get closer to Ghia than uniform ones with the same count.
+        checks.append(Check("graded cavity", f"Re {re} graded minus uniform deviation from Ghia", dev["chebyshev"] -
+                            dev["uniform"], 0.0, "<=", "Ghia et al. (1982)"))
+    path = _centerline_figure(runs, figdir, "fig9_graded_cavity.png", f"Figure 9: graded cavity Re = {re}, {n}^2",
+                              {"Ghia et al. 1982": reference(source)})
+    return checks, [path], "The cavity on the Chebyshev-like grid of paper eq 12 against the uniform grid."
+
+
+def natconv(r, figdir):
+    """Table 1: natural convection beside de Vahl Davis and the paper's GSPH and RBF."""
+    if r.quick:
+        runs_spec = [("1e4", "33", "gsph"), ("1e4", "33", "rbf-fd")]
+        bar = 0.02
+    else:
+        runs_spec = [("1e4", "65", "gsph"), ("1e5", "129", "gsph"), ("1e6", "129", "gsph"),
+                     ("1e4", "65", "rbf-fd"), ("1e5", "65", "rbf-fd")]
+        bar = 0.01
+    checks, rows = [], []
+    for ra, n, method in runs_spec:
+        d = r.run(f"table1_natconv_ra{ra}_{method}_n{n}", ["natconv", "--ra", ra, "--n", n, "--method", method,
+                                                            "--vtk-interval", "100"])
+        if d is None:
+            checks.append(Check("natconv", f"Ra {ra} {method} run", float("nan"), 0.0))
+            continue
+        m = read_summary(d)["metrics"]
+        dvd = [p for p in m["published"] if p["source"] == "devahldavis1983"][0]
+        rows.append((ra, f"{method} {n}^2", m["u_max"], m["y_umax"], m["v_max"], m["x_vmax"], m["nu_avg_hot"]))
+        for q in ["u_max", "v_max"]:
+            checks.append(Check("natconv", f"Ra {ra} {method} {n}^2 |{q} / dVD - 1|", abs(dvd[f"rel_dev_{q}"]), bar,
+                                "<=", "de Vahl Davis (1983)"))
+    paper = reference("paper_table1.csv")
+    dvd_table = reference("devahldavis1983.csv")
+    for i, ra in enumerate(paper["Ra"]):
+        rows.append((f"{ra:g}", f"paper: {paper['source'][i]}", paper["u_max"][i], paper["y_umax"][i],
+                     paper["v_max"][i], paper["x_vmax"][i], float("nan")))
+    for i, ra in enumerate(dvd_table["Ra"]):
+        if ra >= 1e4:
+            rows.append((f"{ra:g}", "de Vahl Davis 1983", dvd_table["u_max"][i], dvd_table["y_umax"][i],
+                         dvd_table["v_max"][i], dvd_table["x_vmax"][i], dvd_table["Nu_avg"][i]))
+    rows.sort(key=lambda x: float(x[0]))
+    lines = ["| Ra | source | u_max | y | v_max | x | Nu |", "|---|---|---|---|---|---|---|"]
+    for row in rows:
+        lines.append("| " + " | ".join([row[0], row[1]] + [("" if (isinstance(v, float) and math.isnan(v)) else f"{v:.4g}")
+                                                             for v in row[2:]]) + " |")
+    text = ("Natural convection, Pr = 0.71, to steady state; u_max on x = 0.5 and v_max on y = 0.5 "
+            "interpolated on the lines.\n\n" + "\n".join(lines))
+    return checks, [], text
+
+
+def burgers1d(r, figdir):
+    """Figure 8: adaptive 1D Burgers solution and node positions against time."""
+    d = r.run("fig8_burgers1d_adaptive", ["burgers1d-adaptive", "--no-vtk"])
+    if d is None:
+        return [Check("burgers1d", "run", float("nan"), 0.0)], [], ""
+    m = read_summary(d)["metrics"]
+    worst = max(e["relative"] for e in m["errors"])
+    checks = [Check("burgers1d", "max error / max|u| over the output times (adaptive)", worst, 0.01, "<=",
+                    "Hopf-Cole solution (SPEC 6.7)"),
+              Check("burgers1d", "largest node count", m["max_nodes"], None)]
+    snaps = read_csv(os.path.join(d, "snapshots.csv"))
+    nodes = read_csv(os.path.join(d, "nodes.csv"))
+    fig, axes = plt.subplots(2, 1, figsize=(6, 7))
+    axes[0].plot(nodes["x"], nodes["t"], "k.", ms=0.5)
+    axes[0].set_ylabel("t")
+    axes[0].set_title("Figure 8: node positions against time")
+    for t in sorted(set(snaps["t"]))[1::2]:
+        q = select(snaps, t=t)
+        axes[1].plot(q["x"], q["u"], "o", ms=2, label=f"t = {t:.3f}")
+        axes[1].plot(q["x"], q["u_exact"], "k-", lw=0.7)
+    axes[1].set_xlabel("x")
+    axes[1].set_ylabel("u (lines: Hopf-Cole)")
+    axes[1].legend(fontsize=7)
+    text = f"Adaptive 1D Burgers, nu = 0.01/pi: worst error {100 * worst:.3f}% of max|u| with at most {m['max_nodes']} nodes."
+    return checks, [_save(fig, figdir, "fig8_burgers1d_adaptive.png")], text
+
+
+def burgers2d(r, figdir):
+    """The 2D adaptive front against a uniform lattice with four times the nodes."""
+    if r.quick:
+        base = ["burgers2d-adaptive", "--nu", "0.01", "--times", "0.25", "--no-vtk"]
+        a = r.run("burgers2d_adaptive", base + ["--n0", "17"])
+    else:
+        base = ["burgers2d-adaptive", "--no-vtk"]
+        a = r.run("burgers2d_adaptive", base)
+    if a is None:
+        return [Check("burgers2d", "run", float("nan"), 0.0)], [], ""
+    ma = read_summary(a)["metrics"]
+    n_uniform = math.ceil(math.sqrt(4 * ma["max_nodes"]))
+    u = r.run("burgers2d_uniform", base + ["--uniform", "--n0", str(n_uniform)])
+    checks = [Check("burgers2d", "adaptive largest node count", ma["max_nodes"], None)]
+    if u is None:
+        return checks + [Check("burgers2d", "uniform run", float("nan"), 0.0)], [], ""
+    mu = read_summary(u)["metrics"]
+    checks.append(Check("burgers2d", f"adaptive max error minus uniform {n_uniform}^2 max error",
+                        ma["max_error"] - mu["max_error"], 0.0, "<=", "exact front"))
+    text = (f"Adaptive front: {ma['max_nodes']} nodes at most, max error {ma['max_error']:.2e}; uniform "
+            f"{n_uniform}^2 = {n_uniform ** 2} nodes: {mu['max_error']:.2e}.")
+    return checks, [], text
+
+
+CASES = [("Figure 1: derivative accuracy", derivative_study), ("Figure 2: heat conduction", heat),
+         ("Figures 3-4: 3D Burgers", burgers3d), ("Figure 5: Poiseuille flow", poiseuille),
+         ("Figures 6-7: lid-driven cavity", cavity), ("Table 1: natural convection", natconv),
+         ("Figure 8: adaptive 1D Burgers", burgers1d), ("Figure 9: graded cavity", graded_cavity),
+         ("Adaptive 2D Burgers front", burgers2d)]
