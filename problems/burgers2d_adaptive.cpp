@@ -28,6 +28,10 @@ Burgers2dParams::Burgers2dParams() {
   // Measured at nu = 0.005 (t = 0.5): threshold 20 leaves the front's tails on the h0 lattice
   // (max error 4.8e-3 with 6276 nodes), threshold 5 resolves them (1.4e-3 with 7210 nodes).
   adapt.threshold = 5.0;
+  // Coarsen only below threshold / 20: with / 4 nodes ahead of the front flapped between passes
+  // and each re-insertion interpolated again; the max error grew from 1.1e-3 (t = 0.25) to
+  // 3.2e-3 (t = 1); with / 20 it stays at 1.1-1.2e-3 to t = 1 (and the run is 20% faster).
+  adapt.coarsen_fraction = 0.05;
   adapt.max_levels = 3;
   // 25 nearest nodes at least: with 20 a boundary node beside a finer strip along the wall had
   // a stencil of three columns whose cubic system was singular (rcond 1e-20).

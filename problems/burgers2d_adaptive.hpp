@@ -19,7 +19,7 @@ namespace meshfree {
 struct Burgers2dParams {
   double nu = 0.005;
   int n0 = 33;                   // initial lattice n0 x n0
-  AdaptParams adapt;             // threshold 5, coarsen below 1.25, 3 levels (finest h0/8)
+  AdaptParams adapt;             // threshold 5, coarsen below 0.25, 3 levels (finest h0/8)
   double adapt_interval = 0.01;  // time between adaptation passes
   bool adaptive = true;          // false: the uniform n0 x n0 lattice throughout
   MethodParams method;           // RBF-FD, >= 25 nodes: GSPH has no stable kappa on non-uniform nodes (SPEC §5)

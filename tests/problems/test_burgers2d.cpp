@@ -1,7 +1,7 @@
 // Adaptive 2D Burgers front (issue 5): the CGAL-adapted run against the exact travelling front,
 // and against a uniform lattice with four times its largest node count. Measured (nu = 0.01,
-// 17^2 lattice, 3 levels, t = 0.25): adaptive 1517 nodes, max error 1.08e-3; uniform 78^2 =
-// 6084 nodes, max error 4.98e-3.
+// 17^2 lattice, 3 levels, t = 0.25): adaptive 1559 nodes, max error 1.38e-3, area-weighted L1
+// 4.2e-5; uniform 79^2 = 6241 nodes, max error 4.66e-3, L1 5.2e-5.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
