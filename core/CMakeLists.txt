@@ -19,6 +19,7 @@ add_library(meshfree_core
   rbf_interpolation.cpp
   time_integrator.cpp
   time_loop.cpp
+  progress_display.cpp
 )
 target_include_directories(meshfree_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE nanoflann::nanoflann)

@@ -1,5 +1,9 @@
 #include "core/time_loop.hpp"
 
+#include <optional>
+
+#include "core/progress_display.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -76,6 +80,8 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitInt
   TimeLoopStats stats;
   stats.dt = dt;
   double t = params.start_time;
+  std::optional<ProgressDisplay> progress;
+  if (params.progress) progress.emplace("meshfree", params.start_time, params.output_times.back());
   for (const auto& [target, output] : merged) {
     while (t < target) {
       const double remaining = target - t;
@@ -87,6 +93,7 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitInt
       t = (h == remaining) ? target : t + h;
       ++stats.steps;
       check_fields(u, nodes, names, stats.steps, t, params.bound);
+      if (progress) progress->update(t, stats.steps);
       if (stats.steps >= params.max_steps)
         throw RunError("run stopped after --max-steps = " + std::to_string(params.max_steps) +
                        " steps at t = " + std::to_string(t));

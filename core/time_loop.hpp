@@ -22,6 +22,7 @@ struct TimeLoopParams {
   std::vector<double> output_times;  // increasing, > start_time
   std::vector<double> sample_times;  // extra stops for time histories (no field output)
   long max_steps = 50'000'000;
+  bool progress = true;  // the terminal status line (core/progress_display.hpp); drivers that march in segments draw their own
   void validate() const;
 };
 

@@ -8,6 +8,7 @@
 #include "adapt/refinement_indicator.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
+#include "core/progress_display.hpp"
 #include "core/node_generators.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
@@ -156,8 +157,10 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   write_output(0.0);
   double t = 0.0;
   record.run([&] {
+    ProgressDisplay progress("burgers1d-adaptive", 0.0, params.time.output_times.back());
     for (double stop : stops) {
       if (stop - t < 1e-12) continue;
+      progress.update(t, steps);
       const NodeSet& nodes = *disc->nodes;
       const Index n = nodes.size();
       const double umax = std::max(1e-12, u.cwiseAbs().maxCoeff());
@@ -181,6 +184,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
       seg.start_time = t;
       seg.output_times = {stop};
       seg.sample_times.clear();
+      seg.progress = false;
       steps += run_time_loop(seg, dt, integ, u, nodes, {"u"}, [](double, bool) {}).steps;
       t = stop;
       const bool output = is_output_time(params.time.output_times, stop);
@@ -205,7 +209,10 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
         }
         record_nodes(stop);
       }
-      if (output) write_output(stop);
+      if (output) {
+        progress.clear();
+        write_output(stop);
+      }
     }
     return 0;
   });

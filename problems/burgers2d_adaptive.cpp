@@ -10,6 +10,7 @@
 #include "adapt/refinement_indicator.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
+#include "core/progress_display.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
@@ -177,8 +178,10 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   long steps = 0;
   double t = 0.0, t_adapt = 0.0, adapt_seconds = 0.0;
   record.run([&] {
+    ProgressDisplay progress("burgers2d-adaptive", 0.0, params.time.output_times.back());
     for (double stop : stops) {
       if (stop - t < 1e-12) continue;
+      progress.update(t, steps);
       const NodeSet& nodes = disc->nodes;
       const Index n = nodes.size();
       const double vmax = std::max(1e-12, V.cwiseAbs().maxCoeff());
@@ -204,6 +207,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
       seg.start_time = t;
       seg.output_times = {stop};
       seg.sample_times.clear();
+      seg.progress = false;
       steps += run_time_loop(seg, dt, integ, V, nodes, {"u", "v"}, [](double, bool) {}).steps;
       t = stop;
       const bool output = is_output_time(params.time.output_times, stop);
@@ -224,7 +228,10 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
         adapt_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         record_nodes(stop);
       }
-      if (output) write_output(stop);
+      if (output) {
+        progress.clear();
+        write_output(stop);
+      }
     }
     return 0;
   });

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
+#include "core/progress_display.hpp"
 #include "core/time_loop.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
@@ -83,6 +84,7 @@ CavityResult run_cavity(const CavityParams& params) {
   int pressure_iterations = 0;
   write_vtk(0.0);
   record.run([&] {
+    ProgressDisplay progress("cavity", 0.0, params.max_time, params.steady_tol);
     while (t < params.max_time * time_unit) {
       previous = flow.velocity();
       pressure_iterations += flow.step(t, dt);
@@ -90,7 +92,9 @@ CavityResult run_cavity(const CavityParams& params) {
       ++result.steps;
       check_fields(flow.velocity(), nodes, {"u", "v"}, result.steps, t, 1e3 * speed);
       rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / (dt * speed * speed);
+      progress.update(t / time_unit, result.steps, rate);
       if (t >= next_report) {
+        progress.clear();
         std::printf("cavity: t = %7.2f  step %7ld  max|dv/dt| %.3e  max|div v| %.2e\n", t / time_unit,
                     result.steps, rate, flow.max_divergence());
         std::fflush(stdout);

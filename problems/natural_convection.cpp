@@ -6,6 +6,7 @@
 
 #include "core/boundary_conditions.hpp"
 #include "core/errors.hpp"
+#include "core/progress_display.hpp"
 #include "core/time_loop.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
@@ -144,6 +145,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
   int pressure_iterations = 0;
   write_vtk(0.0);
   record.run([&] {
+    ProgressDisplay progress("natconv", 0.0, params.max_time, params.steady_tol);
     while (t < params.max_time) {
       previous = state;
       pressure_iterations += flow.step(t, dt);
@@ -157,11 +159,13 @@ NatconvResult run_natconv(const NatconvParams& params) {
         vmax = std::max({vmax, std::abs(state(i, 0)), std::abs(state(i, 1))});
       }
       rate = std::max(dv / std::max(vmax, 1.0), dT) / dt;
+      progress.update(t, result.steps, rate);
       if (vmax > v_scale) {
         v_scale = 1.25 * vmax;
         dt = flow.stable_dt(params.safety, v_scale);
       }
       if (t >= next_report) {
+        progress.clear();
         std::printf("natconv: t = %8.4f  step %7ld  max|v| %8.3f  rate %.3e  max|div v| %.2e\n", t, result.steps,
                     vmax, rate, flow.max_divergence());
         std::fflush(stdout);
