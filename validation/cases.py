@@ -219,8 +219,11 @@ def graded_cavity(r, figdir):
     checks, runs, dev = [], {}, {}
     for grading in ["uniform", "chebyshev"]:
         label = f"rbf-fd {grading}"
+        # --quick caps the time: the graded RBF-FD run at 33^2 does not settle (an oscillation
+        # next to the side walls), and 300 time units of it only repeat that.
+        cap = ["--max-time", "60"] if r.quick else []
         d = r.run(f"fig9_cavity_re{re}_{grading}",
-                  ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--no-vtk"])
+                  ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--no-vtk"] + cap)
         if d is None:
             checks.append(Check("graded cavity", f"{label} run", float("nan"), 0.0))
             continue
