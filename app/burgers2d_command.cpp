@@ -27,6 +27,8 @@ Runner add_burgers2d_adaptive(CLI::App& app) {
         sub.add_option("--adapt-interval", p.adapt_interval, "Time between adaptation passes")
             ->capture_default_str();
         sub.add_flag("!--uniform", p.adaptive, "No adaptation: the uniform n0 x n0 lattice (comparison run)");
+        sub.add_flag("!--full-rebuild", p.incremental_rebuild,
+                     "Recompute every operator row after a change (default: copy the rows whose stencils did not change)");
         sub.add_flag("!--no-vtk", p.write_vtk, "Do not write the VTK series");
       },
       [](const Burgers2dParams& p) { run_burgers2d_adaptive(p); });

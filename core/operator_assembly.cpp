@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -21,8 +23,61 @@ const SparseMatrix& Operators::get(Op op) const {
 
 Index Operators::rows() const { return nodes_ ? nodes_->size() : 0; }
 
+namespace {
+
+// For each node, the row of the previous build it can copy (-1: compute it): the same position
+// and spacing (to 1e-12 of dx), a stencil of the same size whose members all sit where members
+// of the old stencil sat with the same spacings. old_of[k] maps new stencil entries to old
+// column indices for the copy.
+std::vector<Index> reusable_rows(const NodeSet& nodes, const Stencils& stencils, const PreviousBuild& prev,
+                                 std::vector<Index>& old_of) {
+  const NodeSet& old = *prev.nodes;
+  const Index n = nodes.size();
+  std::vector<Index> match(n, -1), row(n, -1);
+  const NeighbourSearch search(old);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const std::vector<Index> nn = search.nearest(nodes.point_data(i), 1);
+    if (!nn.empty() && (old.point(nn[0]) - nodes.point(i)).norm() <= 1e-12 * nodes.spacing(i) &&
+        std::abs(old.spacing(nn[0]) - nodes.spacing(i)) <= 1e-12 * nodes.spacing(i))
+      match[i] = nn[0];
+  }
+  old_of.assign(stencils.indices.size(), -1);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    const Index j = match[i];
+    if (j < 0) continue;
+    const auto st = stencils.of(i);
+    const auto old_st = prev.stencils->of(j);
+    if (st.size() != old_st.size()) continue;
+    std::vector<Index> mapped(st.size());
+    bool ok = true;
+    for (std::size_t k = 0; k < st.size() && ok; ++k) {
+      mapped[k] = match[st[k]];
+      ok = mapped[k] >= 0;
+    }
+    if (!ok) continue;
+    std::vector<Index> sorted = mapped;
+    std::sort(sorted.begin(), sorted.end());
+    if (!std::equal(sorted.begin(), sorted.end(), old_st.begin())) continue;
+    std::copy(mapped.begin(), mapped.end(), old_of.begin() + stencils.offsets[i]);
+    row[i] = j;
+  }
+  return row;
+}
+
+// The weight of old column c in row j of an old CSR matrix (columns ascending).
+double old_weight(const SparseMatrix& m, Index j, Index c) {
+  const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[j];
+  const int* end = m.innerIndexPtr() + m.outerIndexPtr()[j + 1];
+  const int* at = std::lower_bound(begin, end, c);
+  return (at != end && *at == c) ? m.valuePtr()[at - m.innerIndexPtr()] : 0.0;
+}
+
+}  // namespace
+
 Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, WeightEngine& engine,
-                             std::span<const Op> requested) {
+                             std::span<const Op> requested, const PreviousBuild* previous, ReuseStats* reuse) {
   if (stencils.version != nodes.version() || stencils.size() != nodes.size())
     throw RunError("assemble_operators: stencils were built for another node-set version");
   std::vector<Op> ops(requested.begin(), requested.end());
@@ -46,15 +101,30 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
     std::copy(stencils.indices.begin(), stencils.indices.end(), m.innerIndexPtr());
     values[o] = m.valuePtr();
   }
+  std::vector<Index> copy_row, old_of;
+  std::vector<const SparseMatrix*> old_mats;
+  if (previous && previous->nodes && engine.weights_are_local()) {
+    for (Op op : ops) old_mats.push_back(&previous->ops->get(op));
+    copy_row = reusable_rows(nodes, stencils, *previous, old_of);
+  }
+  Index copied = 0;
   Index bad_node = -1;
   std::string bad_what;
 #pragma omp parallel
   {
     Eigen::MatrixXd w;
     LocalWorkspace ws;
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(dynamic, 64) reduction(+ : copied)
     for (Index i = 0; i < n; ++i) {
       const auto st = stencils.of(i);
+      const std::size_t start = static_cast<std::size_t>(stencils.offsets[i]);
+      if (!copy_row.empty() && copy_row[i] >= 0) {
+        for (std::size_t o = 0; o < ops.size(); ++o)
+          for (std::size_t k = 0; k < st.size(); ++k)
+            values[o][start + k] = old_weight(*old_mats[o], copy_row[i], old_of[start + k]);
+        ++copied;
+        continue;
+      }
       w.setZero(kOpCount, static_cast<Eigen::Index>(st.size()));
       try {
         engine.compute(nodes, i, st, w, ws);
@@ -66,7 +136,6 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
         }
         continue;
       }
-      const std::size_t start = static_cast<std::size_t>(stencils.offsets[i]);
       for (std::size_t o = 0; o < ops.size(); ++o)
         for (std::size_t k = 0; k < st.size(); ++k)
           values[o][start + k] = w(op_index(ops[o]), static_cast<Eigen::Index>(k));
@@ -84,19 +153,21 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
            "local system is ill-conditioned";
     throw InputError(msg.str());
   }
+  if (reuse) *reuse = {copied, n - copied};
   Operators::Matrices mats;
   for (std::size_t o = 0; o < ops.size(); ++o) mats[op_index(ops[o])] = std::move(built[o]);
   return Operators(nodes, std::move(mats));
 }
 
 Operators build_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
-                          BuildTimings* timings, Stencils* stencils_out) {
+                          BuildTimings* timings, Stencils* stencils_out, const PreviousBuild* previous,
+                          ReuseStats* reuse) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   const NeighbourSearch search(nodes);
   Stencils stencils = build_stencils(nodes, search, engine);
   const auto t1 = clock::now();
-  Operators result = assemble_operators(nodes, stencils, engine, ops);
+  Operators result = assemble_operators(nodes, stencils, engine, ops, previous, reuse);
   const auto t2 = clock::now();
   if (timings) {
     timings->search = std::chrono::duration<double>(t1 - t0).count();

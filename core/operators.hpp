@@ -42,12 +42,28 @@ struct BuildTimings {
   double weights = 0.0;  // engine pre-pass (grad h), local systems and assembly
 };
 
+// A previous build of the same operators on an earlier node set (after adaptation): rows whose
+// node, stencil members and spacings are unchanged are copied from it instead of recomputed,
+// when the engine's weights are local (WeightEngine::weights_are_local). The previous node set,
+// its stencils and operators (built for it, with every op requested now) must be alive and unchanged.
+struct PreviousBuild {
+  const NodeSet* nodes = nullptr;
+  const Stencils* stencils = nullptr;
+  const Operators* ops = nullptr;
+};
+
+struct ReuseStats {
+  Index copied = 0, computed = 0;
+};
+
 // Assembles the requested operators (default: all of this dimension) in parallel with OpenMP.
 Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, WeightEngine& engine,
-                             std::span<const Op> ops = {});
+                             std::span<const Op> ops = {}, const PreviousBuild* previous = nullptr,
+                             ReuseStats* reuse = nullptr);
 
 // Search, stencils, prepare and assembly in one call, with timings.
 Operators build_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops = {},
-                          BuildTimings* timings = nullptr, Stencils* stencils_out = nullptr);
+                          BuildTimings* timings = nullptr, Stencils* stencils_out = nullptr,
+                          const PreviousBuild* previous = nullptr, ReuseStats* reuse = nullptr);
 
 }  // namespace meshfree

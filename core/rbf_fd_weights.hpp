@@ -35,6 +35,7 @@ class RbfFdWeights final : public WeightEngine {
   double radius_parameter_value() const override { return params_.support_factor; }
   StencilRule stencil_rule(const NodeSet& nodes, Index i) const override;
   bool provides(Op) const override { return true; }
+  bool weights_are_local() const override { return true; }
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
 

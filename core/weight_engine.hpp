@@ -48,6 +48,11 @@ class WeightEngine {
   virtual StencilRule stencil_rule(const NodeSet& nodes, Index i) const = 0;
   virtual bool provides(Op op) const = 0;
 
+  // True when node i's weights depend only on the positions of its stencil and its own spacing
+  // (RBF-FD, MQ-RBF), so that a rebuild may copy the row of an unchanged stencil; false when
+  // they also depend on neighbours' data (GSPH's h_j and grad h).
+  virtual bool weights_are_local() const { return false; }
+
   // Derive per-node data that needs the stencils of every node (GSPH's grad h). Default: none.
   virtual void prepare(const NodeSet& nodes, const Stencils& stencils);
 

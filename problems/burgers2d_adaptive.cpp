@@ -55,15 +55,21 @@ namespace {
 // Everything that depends on the node set, rebuilt together after each change.
 struct Discretisation {
   NodeSet nodes;
+  Stencils stencils;
   Operators ops;
   SparseMatrix dx, dy, lap;  // boundary rows zeroed
   std::vector<Index> boundary;
   double rho_grad = 0.0, rho_lap = 0.0;
 
-  Discretisation(const DelaunayNodes2d& mesh, const MethodParams& method) : nodes(mesh.node_set()) {
+  // previous: the discretisation before the change, whose unchanged rows are copied (or null).
+  Discretisation(const DelaunayNodes2d& mesh, const MethodParams& method, const Discretisation* previous,
+                 ReuseStats& reuse)
+      : nodes(mesh.node_set()) {
     auto engine = make_engine(method, 2);
     const Op want[] = {Op::Dx, Op::Dy, Op::Dxx, Op::Dyy, Op::Dxy, Op::Laplacian};
-    ops = build_operators(nodes, *engine, want);
+    PreviousBuild prev;
+    if (previous) prev = {&previous->nodes, &previous->stencils, &previous->ops};
+    ops = build_operators(nodes, *engine, want, nullptr, &stencils, previous ? &prev : nullptr, &reuse);
     boundary = nodes.nodes_of_kind(BoundaryKind::Dirichlet);
     dx = without_rows(ops[Op::Dx], boundary);
     dy = without_rows(ops[Op::Dy], boundary);
@@ -73,9 +79,14 @@ struct Discretisation {
   }
 };
 
-std::unique_ptr<Discretisation> rebuild(const DelaunayNodes2d& mesh, const MethodParams& method, double t) {
+std::unique_ptr<Discretisation> rebuild(const DelaunayNodes2d& mesh, const MethodParams& method, double t,
+                                        const Discretisation* previous, ReuseStats& total) {
   try {
-    return std::make_unique<Discretisation>(mesh, method);
+    ReuseStats reuse;
+    auto d = std::make_unique<Discretisation>(mesh, method, previous, reuse);
+    total.copied += reuse.copied;
+    total.computed += reuse.computed;
+    return d;
   } catch (const InputError& e) {
     throw RunError("building the operators at t = " + std::to_string(t) + " (" + std::to_string(mesh.size()) +
                    " nodes) failed: " + e.what());
@@ -102,7 +113,8 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   // 1. The lattice, refined to the initial front: adaptation passes on the exact initial data
   //    until the node set stops changing (at most one level per pass).
   DelaunayNodes2d mesh(params.n0, 0.0, 1.0, levels);
-  auto disc = rebuild(mesh, params.method, 0.0);
+  ReuseStats rows;
+  auto disc = rebuild(mesh, params.method, 0.0, nullptr, rows);
   int passes = 0;
   for (int pass = 0; params.adaptive && pass <= levels; ++pass) {
     const Fields v0 = exact_fields(disc->nodes, 0.0);
@@ -111,7 +123,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
     result.inserted += c.inserted;
     result.removed += c.removed;
     ++passes;
-    disc = rebuild(mesh, params.method, 0.0);
+    disc = rebuild(mesh, params.method, 0.0, params.incremental_rebuild ? disc.get() : nullptr, rows);
   }
   Fields V = exact_fields(disc->nodes, 0.0);
   record.lap("setup");
@@ -219,7 +231,8 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
         if (c.inserted + c.removed > 0) {
           result.inserted += c.inserted;
           result.removed += c.removed;
-          std::unique_ptr<Discretisation> next = rebuild(mesh, params.method, stop);
+          std::unique_ptr<Discretisation> next =
+              rebuild(mesh, params.method, stop, params.incremental_rebuild ? disc.get() : nullptr, rows);
           Fields moved(next->nodes.size(), 2);
           for (int k = 0; k < 2; ++k) moved.col(k) = transfer_field(nodes, V.col(k), next->nodes);
           disc = std::move(next);
@@ -238,13 +251,18 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   count_csv.write(params.out / "node_count.csv");
   s["metrics"]["errors"] = error_json;
   s["metrics"]["max_error"] = result.max_error;
+  result.rows_copied = rows.copied;
+  result.rows_computed = rows.computed;
   s["metrics"]["max_nodes"] = result.max_nodes;
   s["metrics"]["steps"] = steps;
   // seconds: marking, CGAL insertion/removal, operators and transfer, inside the solve time.
   s["metrics"]["adaptation"] = {{"passes", passes},
                                 {"inserted", result.inserted},
                                 {"removed", result.removed},
-                                {"seconds", adapt_seconds}};
+                                {"seconds", adapt_seconds},
+                                {"incremental_rebuild", params.incremental_rebuild},
+                                {"rows_copied", rows.copied},
+                                {"rows_computed", rows.computed}};
   record.finish();
   result.summary = s;
   return result;

@@ -22,6 +22,7 @@ struct Burgers2dParams {
   AdaptParams adapt;             // threshold 5, coarsen below 0.25, 3 levels (finest h0/8)
   double adapt_interval = 0.01;  // time between adaptation passes
   bool adaptive = true;          // false: the uniform n0 x n0 lattice throughout
+  bool incremental_rebuild = true;  // copy the operator rows whose stencils did not change
   MethodParams method;           // RBF-FD, >= 25 nodes: GSPH has no stable kappa on non-uniform nodes (SPEC §5)
   TimeLoopParams time;           // output times default to 0.25, 0.5, ..., 1.5
   std::filesystem::path out = "runs/burgers2d-adaptive";
@@ -46,6 +47,7 @@ struct Burgers2dResult {
   Index max_nodes = 0;
   double max_error = 0.0;  // over the output times
   int inserted = 0, removed = 0;
+  Index rows_copied = 0, rows_computed = 0;  // over every operator build of the run
   Json summary;
 };
 

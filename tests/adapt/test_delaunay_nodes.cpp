@@ -4,9 +4,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
+#include <string>
 
 #include "adapt/delaunay_nodes.hpp"
 #include "adapt/solution_transfer.hpp"
+#include "core/engine_registry.hpp"
+#include "core/operators.hpp"
 
 using namespace meshfree;
 
@@ -104,4 +107,40 @@ TEST_CASE("Delaunay node set respects the level bound of the pass", "[adapt][del
   for (Index i = 0; i < nodes.size(); ++i)
     if (!nodes.is_boundary(i)) CHECK(nodes.spacing(i) == Approx(0.125).epsilon(1e-12));
   CHECK(nodes.volumes().sum() == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("incremental operator rebuild after a refinement pass equals a full rebuild", "[adapt][delaunay]") {
+  const Op want[] = {Op::Dx, Op::Dy, Op::Dxx, Op::Dyy, Op::Dxy, Op::Laplacian};
+  for (const std::string method : {"rbf-fd", "rbf", "gsph"}) {
+    MethodParams mp;
+    mp.method = method;
+    DelaunayNodes2d mesh(17, 0.0, 1.0, 2);
+    const NodeSet before = mesh.node_set();
+    auto engine = make_engine(mp, 2);
+    Stencils old_stencils;
+    const Operators old_ops = build_operators(before, *engine, want, nullptr, &old_stencils);
+    AdaptParams p;
+    p.max_levels = 2;
+    mesh.adapt(disc_indicator(before, 0.15), p);
+    const NodeSet after = mesh.node_set();
+    const Operators full = build_operators(after, *engine, want);
+    const PreviousBuild prev{&before, &old_stencils, &old_ops};
+    ReuseStats reuse;
+    const Operators incremental = build_operators(after, *engine, want, nullptr, nullptr, &prev, &reuse);
+    INFO(method << ": " << reuse.copied << " rows copied, " << reuse.computed << " computed of " << after.size());
+    CHECK(reuse.copied + reuse.computed == after.size());
+    if (method == "gsph") {
+      CHECK(reuse.copied == 0);  // h_j and grad h of the neighbours enter the weights
+    } else {
+      CHECK(reuse.copied > after.size() / 4);
+      CHECK(reuse.computed > 0);
+    }
+    for (Op op : want) {
+      const SparseMatrix diff = full[op] - incremental[op];
+      const double scale = Eigen::Map<const Eigen::VectorXd>(full[op].valuePtr(), full[op].nonZeros()).cwiseAbs().maxCoeff();
+      double worst = 0.0;
+      for (int k = 0; k < diff.nonZeros(); ++k) worst = std::max(worst, std::abs(diff.valuePtr()[k]));
+      CHECK(worst <= 1e-10 * scale);
+    }
+  }
 }
