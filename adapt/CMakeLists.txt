@@ -2,6 +2,8 @@ add_library(meshfree_adapt
   refinement_indicator.cpp
   dyadic_line.cpp
   delaunay_nodes.cpp
+  box_nodes.cpp
+  spacing_layout.cpp
   solution_transfer.cpp
   graded_layouts.cpp
 )

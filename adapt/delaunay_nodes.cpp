@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "adapt/box_nodes.hpp"
 #include "core/errors.hpp"
 
 namespace meshfree {
@@ -134,29 +135,11 @@ NodeSet DelaunayNodes2d::node_set() const {
     const double a = std::abs(m.dt.triangle(f).area()) * unit * unit / 3.0;
     for (int k = 0; k < 3; ++k) area[f->vertex(k)->info().index] += a;
   }
-  NodeSet nodes(2);
-  nodes.reserve(size());
-  Eigen::Vector2d x;
-  for (Vertex v : m.order) {
-    const double px = v->point().x(), py = v->point().y(), e = static_cast<double>(m.extent);
-    BoundaryTag tag;
-    const bool side[4] = {px == 0.0, px == e, py == 0.0, py == e};
-    for (int s = 0; s < 4; ++s)
-      if (side[s]) {
-        tag.sides |= static_cast<std::uint8_t>(1u << s);
-        tag.normal[s / 2] += (s % 2 == 0) ? -1.0 : 1.0;
-      }
-    int count = 0;
-    if (tag.sides != 0) {
-      tag.kind = BoundaryKind::Dirichlet;
-      tag.normal.normalize();
-      count = side[0] + side[1] + side[2] + side[3];
-    }
-    const double a = area[v->info().index];
-    x << lo_ + px * unit, lo_ + py * unit;
-    nodes.add(x, std::sqrt(a * (count == 0 ? 1.0 : count == 1 ? 2.0 : 4.0)), a, tag);
-  }
-  return nodes;
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(m.order.size());
+  for (Vertex v : m.order) points.emplace_back(lo_ + v->point().x() * unit, lo_ + v->point().y() * unit);
+  // Lattice coordinates are exact, so the sides are recognised exactly.
+  return box_node_set(points, area, lo_, lo_ + static_cast<double>(m.extent) * unit);
 }
 
 std::vector<int> DelaunayNodes2d::levels() const {

@@ -22,6 +22,7 @@ add_executable(meshfree_tests
   adapt/test_dyadic_line.cpp
   adapt/test_graded_layouts.cpp
   adapt/test_delaunay_nodes.cpp
+  adapt/test_spacing_layout.cpp
 )
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
