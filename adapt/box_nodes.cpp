@@ -4,27 +4,29 @@
 
 namespace meshfree {
 
-NodeSet box_node_set(const std::vector<Eigen::Vector2d>& points, const std::vector<double>& areas, double lo,
+NodeSet box_node_set(const Eigen::Ref<const Eigen::MatrixXd>& points, const std::vector<double>& volumes, double lo,
                      double hi, double side_tolerance) {
-  NodeSet nodes(2);
-  nodes.reserve(static_cast<Index>(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector2d& p = points[i];
+  const int dim = static_cast<int>(points.rows());
+  NodeSet nodes(dim);
+  nodes.reserve(static_cast<Index>(points.cols()));
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
     BoundaryTag tag;
-    const bool side[4] = {p.x() - lo <= side_tolerance, hi - p.x() <= side_tolerance, p.y() - lo <= side_tolerance,
-                          hi - p.y() <= side_tolerance};
     int count = 0;
-    for (int s = 0; s < 4; ++s)
-      if (side[s]) {
-        tag.sides |= static_cast<std::uint8_t>(1u << s);
-        tag.normal[s / 2] += (s % 2 == 0) ? -1.0 : 1.0;
-        ++count;
+    for (int a = 0; a < dim; ++a)
+      for (int high = 0; high < 2; ++high) {
+        const double gap = high ? hi - points(a, i) : points(a, i) - lo;
+        if (gap <= side_tolerance) {
+          tag.sides |= static_cast<std::uint8_t>(1u << (2 * a + high));
+          tag.normal[a] += high ? 1.0 : -1.0;
+          ++count;
+        }
       }
     if (count > 0) {
       tag.kind = BoundaryKind::Dirichlet;
       tag.normal.normalize();
     }
-    nodes.add(p, std::sqrt(areas[i] * (count == 0 ? 1.0 : count == 1 ? 2.0 : 4.0)), areas[i], tag);
+    const double v = volumes[static_cast<std::size_t>(i)];
+    nodes.add(points.col(i), std::pow(v * static_cast<double>(1 << count), 1.0 / dim), v, tag);
   }
   return nodes;
 }

@@ -1,11 +1,16 @@
 #include "adapt/delaunay_nodes.hpp"
 
 #include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "adapt/box_nodes.hpp"
@@ -22,11 +27,66 @@ struct VertexInfo {
 };
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;
-using Tds = CGAL::Triangulation_data_structure_2<VertexBase>;
-using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
-using Vertex = Delaunay::Vertex_handle;
-using Point = Kernel::Point_2;
+
+// What differs between the 2D and the 3D triangulation: its types, the ends of its edges, a
+// vertex's neighbours and the simplices with their measures.
+template <int Dim>
+struct Cgal;
+
+template <>
+struct Cgal<2> {
+  using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;
+  using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<VertexBase>>;
+  using Vertex = Triangulation::Vertex_handle;
+  using Point = Kernel::Point_2;
+  static Point point(const std::array<double, 3>& k) { return Point(k[0], k[1]); }
+  template <class F>
+  static void for_each_edge(const Triangulation& t, F&& f) {
+    for (auto e = t.finite_edges_begin(); e != t.finite_edges_end(); ++e)
+      f(e->first->vertex(Triangulation::cw(e->second)), e->first->vertex(Triangulation::ccw(e->second)));
+  }
+  template <class F>
+  static void for_each_neighbour(const Triangulation& t, Vertex v, F&& f) {
+    auto c = t.incident_vertices(v), done = c;
+    if (c == nullptr) return;
+    do {
+      if (!t.is_infinite(c)) f(Vertex(c));
+    } while (++c != done);
+  }
+  template <class F>
+  static void for_each_simplex(const Triangulation& t, F&& f) {
+    for (auto s = t.finite_faces_begin(); s != t.finite_faces_end(); ++s)
+      f(std::abs(t.triangle(s).area()), std::array<Vertex, 3>{s->vertex(0), s->vertex(1), s->vertex(2)});
+  }
+};
+
+template <>
+struct Cgal<3> {
+  using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<VertexInfo, Kernel>;
+  using CellBase = CGAL::Delaunay_triangulation_cell_base_3<Kernel>;
+  using Triangulation =
+      CGAL::Delaunay_triangulation_3<Kernel, CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
+  using Vertex = Triangulation::Vertex_handle;
+  using Point = Kernel::Point_3;
+  static Point point(const std::array<double, 3>& k) { return Point(k[0], k[1], k[2]); }
+  template <class F>
+  static void for_each_edge(const Triangulation& t, F&& f) {
+    for (auto e = t.finite_edges_begin(); e != t.finite_edges_end(); ++e)
+      f(e->first->vertex(e->second), e->first->vertex(e->third));
+  }
+  template <class F>
+  static void for_each_neighbour(const Triangulation& t, Vertex v, F&& f) {
+    std::vector<Vertex> around;
+    t.finite_adjacent_vertices(v, std::back_inserter(around));
+    for (Vertex w : around) f(w);
+  }
+  template <class F>
+  static void for_each_simplex(const Triangulation& t, F&& f) {
+    for (auto s = t.finite_cells_begin(); s != t.finite_cells_end(); ++s)
+      f(std::abs(t.tetrahedron(s).volume()),
+        std::array<Vertex, 4>{s->vertex(0), s->vertex(1), s->vertex(2), s->vertex(3)});
+  }
+};
 
 // Coordinates are integers in units of the finest spacing, held exactly in doubles, so that
 // midpoints and lattice levels are exact.
@@ -42,36 +102,36 @@ int axis_level(long long k, int max_levels) {
 
 }  // namespace
 
-struct DelaunayNodes2d::Impl {
-  Delaunay dt;
-  long long extent = 0;  // the square is [0, extent]^2 in finest units
+template <int Dim>
+struct DelaunayNodes<Dim>::Impl {
+  using C = Cgal<Dim>;
+  using Vertex = typename C::Vertex;
+  using Point = typename C::Point;
+  typename C::Triangulation dt;
+  long long extent = 0;  // the box is [0, extent]^Dim in finest units
   int max_levels = 0;
   std::vector<Vertex> order;  // node_set() order
 
   int level(const Point& p) const {
-    return std::max(axis_level(std::llround(p.x()), max_levels), axis_level(std::llround(p.y()), max_levels));
-  }
-  bool on_boundary(const Point& p) const {
-    return p.x() == 0.0 || p.y() == 0.0 || p.x() == static_cast<double>(extent) ||
-           p.y() == static_cast<double>(extent);
+    int l = 0;
+    for (int a = 0; a < Dim; ++a) l = std::max(l, axis_level(std::llround(p[a]), max_levels));
+    return l;
   }
 
   void reorder() {
     order.clear();
     for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) order.push_back(v);
     std::sort(order.begin(), order.end(), [](Vertex a, Vertex b) {
-      return a->point().y() < b->point().y() || (a->point().y() == b->point().y() && a->point().x() < b->point().x());
+      for (int k = Dim - 1; k >= 0; --k)
+        if (a->point()[k] != b->point()[k]) return a->point()[k] < b->point()[k];
+      return false;
     });
     for (std::size_t i = 0; i < order.size(); ++i) order[i]->info().index = static_cast<Index>(i);
   }
 
   template <class F>
   void for_each_neighbour(Vertex v, F&& f) const {
-    auto c = dt.incident_vertices(v), done = c;
-    if (c == nullptr) return;
-    do {
-      if (!dt.is_infinite(c)) f(Vertex(c));
-    } while (++c != done);
+    C::for_each_neighbour(dt, v, f);
   }
 
   // graded = desired raised until neighbours differ by at most one.
@@ -93,76 +153,95 @@ struct DelaunayNodes2d::Impl {
   // Midpoints of the edges that the graded levels ask to split.
   std::vector<Point> split_points() const {
     std::vector<Point> out;
-    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-      const Vertex a = e->first->vertex(Delaunay::cw(e->second));
-      const Vertex b = e->first->vertex(Delaunay::ccw(e->second));
-      const long long sx = std::llround(a->point().x() + b->point().x());
-      const long long sy = std::llround(a->point().y() + b->point().y());
-      if ((sx & 1LL) || (sy & 1LL)) continue;  // finer than the finest lattice
-      const Point m(static_cast<double>(sx / 2), static_cast<double>(sy / 2));
-      if (level(m) <= std::max(a->info().graded, b->info().graded)) out.push_back(m);
-    }
+    C::for_each_edge(dt, [&](Vertex a, Vertex b) {
+      std::array<double, 3> m{0.0, 0.0, 0.0};
+      for (int k = 0; k < Dim; ++k) {
+        const long long s = std::llround(a->point()[k] + b->point()[k]);
+        if (s & 1LL) return;  // finer than the finest lattice
+        m[k] = static_cast<double>(s / 2);
+      }
+      const Point p = C::point(m);
+      if (level(p) <= std::max(a->info().graded, b->info().graded)) out.push_back(p);
+    });
     return out;
   }
 };
 
-DelaunayNodes2d::DelaunayNodes2d(int n, double lo, double hi, int max_levels)
+template <int Dim>
+DelaunayNodes<Dim>::DelaunayNodes(int n, double lo, double hi, int max_levels)
     : impl_(std::make_unique<Impl>()), lo_(lo), h0_((hi - lo) / (n - 1)), max_levels_(max_levels) {
-  require_param(n >= 3 && n <= 4097, "--n0", n, "an integer in [3, 4097]");
+  require_param(n >= 3 && n <= (Dim == 2 ? 4097 : 257), "--n0", n, Dim == 2 ? "an integer in [3, 4097]" : "an integer in [3, 257]");
   require_param(max_levels >= 0 && max_levels <= 20, "--max-levels", max_levels, "an integer in [0, 20]");
   require_param(hi > lo, "domain upper bound", hi, "> the lower bound");
   impl_->max_levels = max_levels;
   const long long step = 1LL << max_levels;
   impl_->extent = step * (n - 1);
-  std::vector<std::pair<Point, VertexInfo>> pts;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) pts.push_back({Point(static_cast<double>(i * step), static_cast<double>(j * step)), {}});
+  std::vector<std::pair<typename Impl::Point, VertexInfo>> pts;
+  const int nz = Dim == 3 ? n : 1;
+  for (int l = 0; l < nz; ++l)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        pts.push_back({Cgal<Dim>::point({static_cast<double>(i * step), static_cast<double>(j * step),
+                                         static_cast<double>(l * step)}),
+                       {}});
   impl_->dt.insert(pts.begin(), pts.end());
   impl_->reorder();
 }
 
-DelaunayNodes2d::~DelaunayNodes2d() = default;
+template <int Dim>
+DelaunayNodes<Dim>::~DelaunayNodes() = default;
 
-Index DelaunayNodes2d::size() const { return static_cast<Index>(impl_->order.size()); }
-
-double DelaunayNodes2d::finest_spacing() const { return h0_ / static_cast<double>(1LL << max_levels_); }
-
-NodeSet DelaunayNodes2d::node_set() const {
-  const Impl& m = *impl_;
-  const double unit = finest_spacing();
-  std::vector<double> area(m.order.size(), 0.0);
-  for (auto f = m.dt.finite_faces_begin(); f != m.dt.finite_faces_end(); ++f) {
-    const double a = std::abs(m.dt.triangle(f).area()) * unit * unit / 3.0;
-    for (int k = 0; k < 3; ++k) area[f->vertex(k)->info().index] += a;
-  }
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(m.order.size());
-  for (Vertex v : m.order) points.emplace_back(lo_ + v->point().x() * unit, lo_ + v->point().y() * unit);
-  // Lattice coordinates are exact, so the sides are recognised exactly.
-  return box_node_set(points, area, lo_, lo_ + static_cast<double>(m.extent) * unit);
+template <int Dim>
+Index DelaunayNodes<Dim>::size() const {
+  return static_cast<Index>(impl_->order.size());
 }
 
-std::vector<int> DelaunayNodes2d::levels() const {
+template <int Dim>
+double DelaunayNodes<Dim>::finest_spacing() const {
+  return h0_ / static_cast<double>(1LL << max_levels_);
+}
+
+template <int Dim>
+NodeSet DelaunayNodes<Dim>::node_set() const {
+  const Impl& m = *impl_;
+  const double unit = finest_spacing();
+  std::vector<double> volume(m.order.size(), 0.0);
+  Cgal<Dim>::for_each_simplex(m.dt, [&](double measure, const auto& corners) {
+    const double share = measure * std::pow(unit, Dim) / (Dim + 1);
+    for (const auto& v : corners) volume[v->info().index] += share;
+  });
+  Eigen::MatrixXd points(Dim, static_cast<Eigen::Index>(m.order.size()));
+  for (std::size_t i = 0; i < m.order.size(); ++i)
+    for (int a = 0; a < Dim; ++a) points(a, static_cast<Eigen::Index>(i)) = lo_ + m.order[i]->point()[a] * unit;
+  // Lattice coordinates are exact, so the sides are recognised exactly.
+  return box_node_set(points, volume, lo_, lo_ + static_cast<double>(m.extent) * unit);
+}
+
+template <int Dim>
+std::vector<int> DelaunayNodes<Dim>::levels() const {
   std::vector<int> out;
-  for (Vertex v : impl_->order) out.push_back(impl_->level(v->point()));
+  for (const auto& v : impl_->order) out.push_back(impl_->level(v->point()));
   return out;
 }
 
-std::vector<std::vector<Index>> DelaunayNodes2d::neighbours() const {
+template <int Dim>
+std::vector<std::vector<Index>> DelaunayNodes<Dim>::neighbours() const {
   std::vector<std::vector<Index>> out(impl_->order.size());
-  for (Vertex v : impl_->order)
-    impl_->for_each_neighbour(v, [&](Vertex w) { out[v->info().index].push_back(w->info().index); });
+  for (const auto& v : impl_->order)
+    impl_->for_each_neighbour(v, [&](const auto& w) { out[v->info().index].push_back(w->info().index); });
   for (auto& row : out) std::sort(row.begin(), row.end());
   return out;
 }
 
-DelaunayNodes2d::Change DelaunayNodes2d::adapt(const Eigen::Ref<const Eigen::VectorXd>& indicator,
-                                               const AdaptParams& params) {
+template <int Dim>
+typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(const Eigen::Ref<const Eigen::VectorXd>& indicator,
+                                                              const AdaptParams& params) {
+  using Vertex = typename Impl::Vertex;
   params.validate();
   Impl& m = *impl_;
   if (indicator.size() != size())
-    throw InputError("DelaunayNodes2d::adapt: indicator has " + std::to_string(indicator.size()) +
-                     " values for " + std::to_string(size()) + " nodes");
+    throw InputError("DelaunayNodes::adapt: indicator has " + std::to_string(indicator.size()) + " values for " +
+                     std::to_string(size()) + " nodes");
   Change change;
   // 1. Desired levels from the indicator, graded.
   for (Vertex v : m.order) {
@@ -189,14 +268,13 @@ DelaunayNodes2d::Change DelaunayNodes2d::adapt(const Eigen::Ref<const Eigen::Vec
   //    of bounded level, so this ends).
   for (int round = 0; round < 4 * (max_levels_ + 1); ++round) {
     m.grade();
-    const std::vector<Point> pts = m.split_points();
+    const auto pts = m.split_points();
     if (pts.empty()) break;
-    for (const Point& p : pts) {
+    for (const auto& p : pts) {
       const std::size_t before = m.dt.number_of_vertices();
       const Vertex v = m.dt.insert(p);
       if (m.dt.number_of_vertices() == before)
-        throw RunError("DelaunayNodes2d::adapt: midpoint (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
-                       ") coincides with an existing node");
+        throw RunError("DelaunayNodes::adapt: a midpoint coincides with an existing node");
       v->info().desired = m.level(p);
       ++change.inserted;
     }
@@ -204,5 +282,8 @@ DelaunayNodes2d::Change DelaunayNodes2d::adapt(const Eigen::Ref<const Eigen::Vec
   m.reorder();
   return change;
 }
+
+template class DelaunayNodes<2>;
+template class DelaunayNodes<3>;
 
 }  // namespace meshfree

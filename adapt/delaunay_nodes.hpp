@@ -1,7 +1,7 @@
-// DelaunayNodes2d: an adaptive 2D node set on a square, kept as a CGAL Delaunay triangulation
-// (SPEC §6.7 in 2D; issue: CGAL insertion). Refinement inserts the midpoints of triangulation
-// edges, coarsening removes vertices through the triangulation, and node volumes are the
-// triangles' barycentric dual areas. Every node lies on the dyadic lattice of the finest level,
+// DelaunayNodes<Dim>: an adaptive node set on a square (Dim 2) or cube (Dim 3), kept as a CGAL
+// Delaunay triangulation (SPEC §6.7 beyond 1D; issue: CGAL insertion). Refinement inserts the
+// midpoints of triangulation edges, coarsening removes vertices through the triangulation, and
+// node volumes are the simplices' barycentric dual volumes. Every node lies on the dyadic lattice of the finest level,
 // so a node's level is a property of its position (the coarsest lattice h0 / 2^c holding it).
 // Invariants: the initial lattice and the boundary stay (new side nodes are tagged with their
 // side); no two nodes coincide; neighbouring desired levels differ by at most one; no node is
@@ -16,22 +16,22 @@
 
 namespace meshfree {
 
-class DelaunayNodes2d {
+template <int Dim>
+class DelaunayNodes {
  public:
-  // The n x n uniform lattice on [lo, hi]^2 (level 0).
-  DelaunayNodes2d(int n, double lo, double hi, int max_levels);
-  ~DelaunayNodes2d();
-  DelaunayNodes2d(const DelaunayNodes2d&) = delete;
-  DelaunayNodes2d& operator=(const DelaunayNodes2d&) = delete;
+  // The n^Dim uniform lattice on [lo, hi]^Dim (level 0).
+  DelaunayNodes(int n, double lo, double hi, int max_levels);
+  ~DelaunayNodes();
+  DelaunayNodes(const DelaunayNodes&) = delete;
+  DelaunayNodes& operator=(const DelaunayNodes&) = delete;
 
   Index size() const;
   double initial_spacing() const { return h0_; }
   double finest_spacing() const;
   int max_levels() const { return max_levels_; }
 
-  // The nodes in a fixed order (by y, then x): dx_i = sqrt of the dual area scaled by the
-  // fraction of the full angle the domain occupies at the node (1 inside, 2 on a side, 4 at a
-  // corner), V_i = the dual area (the V_i sum to the square's area), every box-side node
+  // The nodes in a fixed order (by the last coordinate, then the previous ones): V_i = the dual
+  // volume (the V_i sum to the box's), dx_i from it (adapt/box_nodes.hpp), every node on the box
   // Dirichlet(0) with its sides and outward normal. Indicators passed to adapt() follow this order.
   NodeSet node_set() const;
   // Lattice level of each node, in node_set() order.
@@ -56,5 +56,8 @@ class DelaunayNodes2d {
   double lo_, h0_;
   int max_levels_;
 };
+
+using DelaunayNodes2d = DelaunayNodes<2>;
+using DelaunayNodes3d = DelaunayNodes<3>;
 
 }  // namespace meshfree

@@ -109,7 +109,9 @@ NodeSet spacing_function_layout(const SpacingFunction& h, double lo, double hi) 
     const double a = std::abs(dt.triangle(f).area()) / 3.0;
     for (int k = 0; k < 3; ++k) area[f->vertex(k)->info()] += a;
   }
-  return box_node_set(points, area, lo, hi, 1e-12 * width);
+  Eigen::MatrixXd xy(2, static_cast<Eigen::Index>(points.size()));
+  for (std::size_t k = 0; k < points.size(); ++k) xy.col(static_cast<Eigen::Index>(k)) = points[k];
+  return box_node_set(xy, area, lo, hi, 1e-12 * width);
 }
 
 }  // namespace meshfree

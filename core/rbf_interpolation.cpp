@@ -24,33 +24,40 @@ SparseMatrix rbf_interpolation_matrix(const NodeSet& from, const Eigen::Ref<cons
 #pragma omp parallel for schedule(dynamic, 64)
   for (Index p = 0; p < m; ++p) {
     const Eigen::VectorXd x = points.col(p);
-    const std::vector<Index> st = search.nearest(x.data(), k);
-    const Eigen::Index n = static_cast<Eigen::Index>(st.size());
-    double s = 0.0;  // scale: distance to the farthest stencil node
-    for (Index j : st) s = std::max(s, (from.point(j) - x).norm());
-    if (s == 0.0) s = 1.0;
-    Eigen::MatrixXd y(d, n);
-    for (Eigen::Index j = 0; j < n; ++j) y.col(j) = (from.point(st[j]) - x) / s;
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + np, n + np);
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + np);
-    for (Eigen::Index a = 0; a < n; ++a) {
-      for (Eigen::Index b = a + 1; b < n; ++b) M(a, b) = M(b, a) = std::pow((y.col(a) - y.col(b)).norm(), 3);
-      for (Eigen::Index l = 0; l < np; ++l) {
-        double v = 1.0;
-        for (int c = 0; c < d; ++c) v *= std::pow(y(c, a), mono[l][c]);
-        M(a, n + l) = M(n + l, a) = v;
+    // 2 np + 1 nearest nodes; where they are not unisolvent for the polynomials (a corner of a
+    // coarse lattice in 3D leaves three planes of nodes for a cubic), 4 np, then 8 np.
+    bool solved = false;
+    for (Index k_try = k; !solved; k_try = std::min<Index>(from.size(), 2 * k_try)) {
+      const std::vector<Index> st = search.nearest(x.data(), k_try);
+      const Eigen::Index n = static_cast<Eigen::Index>(st.size());
+      double s = 0.0;  // scale: distance to the farthest stencil node
+      for (Index j : st) s = std::max(s, (from.point(j) - x).norm());
+      if (s == 0.0) s = 1.0;
+      Eigen::MatrixXd y(d, n);
+      for (Eigen::Index j = 0; j < n; ++j) y.col(j) = (from.point(st[j]) - x) / s;
+      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + np, n + np);
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + np);
+      for (Eigen::Index a = 0; a < n; ++a) {
+        for (Eigen::Index b = a + 1; b < n; ++b) M(a, b) = M(b, a) = std::pow((y.col(a) - y.col(b)).norm(), 3);
+        for (Eigen::Index l = 0; l < np; ++l) {
+          double v = 1.0;
+          for (int c = 0; c < d; ++c) v *= std::pow(y(c, a), mono[l][c]);
+          M(a, n + l) = M(n + l, a) = v;
+        }
+        rhs[a] = std::pow(y.col(a).norm(), 3);
       }
-      rhs[a] = std::pow(y.col(a).norm(), 3);
-    }
-    rhs[n] = 1.0;  // the constant monomial at the point (all others vanish at the origin)
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
-    if (!(lu.rcond() > 1e-15)) {
+      rhs[n] = 1.0;  // the constant monomial at the point (all others vanish at the origin)
+      Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+      if (lu.rcond() > 1e-15) {
+        const Eigen::VectorXd w = lu.solve(rhs);
+        for (Eigen::Index j = 0; j < n; ++j) rows[p].emplace_back(p, st[j], w[j]);
+        solved = true;
+      } else if (k_try >= from.size() || k_try >= 8 * np) {
 #pragma omp critical(interp_error)
-      bad = p;
-      continue;
+        bad = p;
+        break;
+      }
     }
-    const Eigen::VectorXd w = lu.solve(rhs);
-    for (Eigen::Index j = 0; j < n; ++j) rows[p].emplace_back(p, st[j], w[j]);
   }
   if (bad >= 0) throw RunError("rbf interpolation: singular local system at target point " + std::to_string(bad));
   std::vector<Eigen::Triplet<double>> all;

@@ -144,3 +144,53 @@ TEST_CASE("incremental operator rebuild after a refinement pass equals a full re
     }
   }
 }
+
+TEST_CASE("3D Delaunay node set refines inside a marked ball and coarsens back", "[adapt][delaunay]") {
+  AdaptParams p;
+  p.max_levels = 2;
+  DelaunayNodes3d mesh(5, 0.0, 1.0, 2);
+  REQUIRE(mesh.size() == 125);
+  auto ball = [](const NodeSet& nodes) {
+    Eigen::VectorXd ind(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i)
+      ind[i] = (nodes.point(i) - Eigen::Vector3d(0.5, 0.5, 0.25)).norm() < 0.3 ? 100.0 : 0.0;
+    return ind;
+  };
+  NodeSet nodes = mesh.node_set();
+  CHECK(nodes.volumes().sum() == Approx(1.0).epsilon(1e-12));
+  for (int pass = 0; pass < 3; ++pass) {
+    nodes = mesh.node_set();
+    mesh.adapt(ball(nodes), p);
+  }
+  nodes = mesh.node_set();
+  const std::vector<int> lv = mesh.levels();
+  INFO("nodes after refinement: " << nodes.size());
+  CHECK(nodes.size() > 125 + 100);
+  int finest = 0;
+  for (Index i = 0; i < nodes.size(); ++i) {
+    CHECK(lv[i] <= 2);
+    const double r = (nodes.point(i) - Eigen::Vector3d(0.5, 0.5, 0.25)).norm();
+    if (lv[i] == 2) {
+      ++finest;
+      CHECK(r < 0.3 + 2.0 * mesh.initial_spacing());
+    }
+    if (r > 0.3 + 3.0 * mesh.initial_spacing()) CHECK(lv[i] == 0);
+    // Tags: on the cube's faces exactly when the node is.
+    const bool on = nodes.point(i).minCoeff() == 0.0 || nodes.point(i).maxCoeff() == 1.0;
+    CHECK(nodes.is_boundary(i) == on);
+  }
+  CHECK(finest > 20);
+  CHECK(min_distance(nodes) >= mesh.finest_spacing() * (1.0 - 1e-12));
+  CHECK(nodes.volumes().sum() == Approx(1.0).epsilon(1e-12));
+  // Transfer to the refined nodes is exact on a linear field.
+  const NodeSet coarse = DelaunayNodes3d(5, 0.0, 1.0, 2).node_set();
+  Eigen::VectorXd lin(coarse.size());
+  for (Index i = 0; i < coarse.size(); ++i) lin[i] = 1.0 + coarse.coord(i, 0) - 2.0 * coarse.coord(i, 2);
+  const Eigen::VectorXd moved = transfer_field(coarse, lin, nodes);
+  double err = 0.0;
+  for (Index i = 0; i < nodes.size(); ++i)
+    err = std::max(err, std::abs(moved[i] - (1.0 + nodes.coord(i, 0) - 2.0 * nodes.coord(i, 2))));
+  CHECK(err < 1e-10);
+  for (int pass = 0; pass < 3; ++pass) CHECK(mesh.adapt(Eigen::VectorXd::Zero(mesh.size()), p).inserted == 0);
+  CHECK(mesh.size() == 125);
+}
