@@ -68,11 +68,12 @@ struct Discretisation {
 
   Discretisation(const DyadicLine& line, const MethodParams& method) : nodes(std::make_unique<NodeSet>(line_node_set(line))) {
     auto engine = make_engine(method, 1);
-    const Op want[] = {Op::Dx, Op::Dxx};
+    // The Laplacian is u_xx in 1D, and standard SPH (the grad-h baseline) provides only it.
+    const Op want[] = {Op::Dx, Op::Laplacian};
     ops = build_operators(*nodes, *engine, want);
     const std::vector<Index> ends = {0, nodes->size() - 1};
     dx = without_rows(ops[Op::Dx], ends);
-    dxx = without_rows(ops[Op::Dxx], ends);
+    dxx = without_rows(ops[Op::Laplacian], ends);
     rho_dx = spectral_radius_estimate(dx);
     rho_dxx = spectral_radius_estimate(dxx);
     for (Index i = 0; i < nodes->size(); ++i)
