@@ -103,7 +103,9 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
   }
   std::vector<Index> copy_row, old_of;
   std::vector<const SparseMatrix*> old_mats;
-  if (previous && previous->nodes && engine.weights_are_local()) {
+  if (previous && (!previous->nodes || !previous->stencils || !previous->ops))
+    throw RunError("assemble_operators: a previous build needs its node set, stencils and operators");
+  if (previous && engine.weights_are_local()) {
     for (Op op : ops) old_mats.push_back(&previous->ops->get(op));
     copy_row = reusable_rows(nodes, stencils, *previous, old_of);
   }
