@@ -48,8 +48,16 @@ def derivative_study(r, figdir):
     ax.set_ylabel("max interior |du/dx error|")
     ax.set_title("Figure 1: du/dx of sin(x)cos(y^2)")
     ax.legend(fontsize=8)
-    text = ("The paper finds GSPH second order and the MQ-RBF more accurate on coarse nodes but "
-            "saturating. Orders fitted here: " +
+    def err_at(m, h):
+        sel = select(e, method=m, operator="dx", h=h)
+        return sel["max_interior"][0]
+    h0, h1 = max(h), min(h)
+    text = ("The paper finds a 3h support a good choice for its MQ-RBF and the RBF more accurate than GSPH "
+            "for this function, at more cost. Here, max interior error at h = "
+            f"{h0:g} and {h1:g}: MQ-RBF 3h {err_at('rbf-3dx', h0):.2e} and {err_at('rbf-3dx', h1):.2e}, GSPH-W4 "
+            f"{err_at('gsph-W4', h0):.2e} and {err_at('gsph-W4', h1):.2e}, RBF-FD {err_at('rbf-fd', h0):.2e} and "
+            f"{err_at('rbf-fd', h1):.2e}. The MQ-RBF (q = 1.03, c = h, plus a constant) saturates (SPEC §4), so "
+            "GSPH overtakes it as h falls; RBF-FD converges at third order. Fitted orders: " +
             ", ".join(f"{m} {order[m]['dx_max_interior']:.2f}" for m in bars) + ".")
     return checks, [_save(fig, figdir, "fig1_derivatives.png")], text
 
@@ -79,8 +87,9 @@ def heat(r, figdir):
     ax.set_ylabel("T")
     ax.set_title("Figure 2: heat conduction, t = 0.08")
     ax.legend(fontsize=8)
-    text = ("Explicit heat conduction with Dirichlet and Neumann sides against the double series; "
-            "max interior error at t = 0.08: " + ", ".join(f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + ".")
+    text = ("The paper shows GSPH and RBF profiles at t = 0.08 that look identical to Jeong et al.'s SPH. "
+            "Here against the double series (Dirichlet on three sides, Neumann on y = 1), max interior error "
+            "at t = 0.08: " + ", ".join(f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + ".")
     return checks, [_save(fig, figdir, "fig2_heat.png")], text
 
 
@@ -118,7 +127,8 @@ def burgers3d(r, figdir):
     axes[1].set_title("Figure 4: L1 error")
     for a in axes:
         a.legend(fontsize=7)
-    text = "3D Burgers with the exact travelling front: worst L1 errors " + ", ".join(
+    text = ("The paper finds GSPH and RBF L1 errors similar at 41^3 for nu = 0.05. Here, against the exact "
+            "travelling front, worst L1 errors over t <= 1.5: ") + ", ".join(
         f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + "."
     return checks, [_save(fig, figdir, "fig3_4_burgers3d.png")], text
 
@@ -146,7 +156,8 @@ def poiseuille(r, figdir):
         ax.set_title(f"Re = {re}")
         ax.set_xlabel("u [m/s]")
     axes[0][0].set_ylabel("y [m] (lines: series)")
-    text = "Start-up channel flow, periodic in x, run to twice the steady time: " + ", ".join(
+    text = ("The paper's GSPH and RBF match the series solution on 51^2 for all four Re, with no instability "
+            "(an SPH run of Sigalotti et al. went unstable). Here, run to twice the steady time: ") + ", ".join(
         f"{c.what.split(' max')[0]} {100 * c.value:.2f}%" for c in checks) + " of u_max at worst."
     return checks, [_save(fig, figdir, "fig5_poiseuille.png")], text
 
@@ -207,8 +218,10 @@ def cavity(r, figdir):
             checks.append(Check("cavity", f"Re 1000 {label} max centreline deviation from Ghia, n = 129",
                                 _deviation(d, "Ghia"), None, "<=", "Ghia et al. (1982)"))
     path = _centerline_figure(runs, figdir, "fig6_7_cavity.png", f"Figures 6-7: cavity Re = {re}, {n}^2", tables)
-    text = (f"Lid-driven cavity at Re = {re} on {n}^2 nodes, direct pressure solve, to steady state. "
-            "Ghia's v differs from later spectral results by up to about 0.02, so Erturk is the bar at Re 1000.")
+    text = (f"The paper's GSPH (W3, W4, W5) and RBF at Re 1000 on 129^2 compare well with Ghia, Botella & Peyret "
+            f"and Erturk. Here Re = {re} on {n}^2 nodes, direct pressure solve, to steady state; Ghia's v differs "
+            "from later spectral results by up to about 0.02, so Erturk is the bar at Re 1000. RBF-FD here is "
+            "limited by the lid-corner velocity jump inside its wider stencils (first-order convergence at Re 100).")
     return checks, [path], text
 
 
@@ -237,7 +250,9 @@ def graded_cavity(r, figdir):
                             dev["uniform"], 0.0, "<=", "Ghia et al. (1982)"))
     path = _centerline_figure(runs, figdir, "fig9_graded_cavity.png", f"Figure 9: graded cavity Re = {re}, {n}^2",
                               {"Ghia et al. 1982": reference(source)})
-    return checks, [path], "The cavity on the Chebyshev-like grid of paper eq 12 against the uniform grid."
+    return checks, [path], ("The paper's RBF on the eq-12 graded grid lands much closer to the published results than "
+                            "on uniform nodes. Here RBF-FD on the graded grid does not settle at 33^2 (an oscillation "
+                            "next to the side walls), so the claim is not reproduced yet.")
 
 
 def natconv(r, figdir):
@@ -276,8 +291,9 @@ def natconv(r, figdir):
     for row in rows:
         lines.append("| " + " | ".join([row[0], row[1]] + [("" if (isinstance(v, float) and math.isnan(v)) else f"{v:.4g}")
                                                              for v in row[2:]]) + " |")
-    text = ("Natural convection, Pr = 0.71, to steady state; u_max on x = 0.5 and v_max on y = 0.5 "
-            "interpolated on the lines.\n\n" + "\n".join(lines))
+    text = ("The paper's Table 1 puts its GSPH and RBF within a few percent of de Vahl Davis and Leal et al. "
+            "Here Pr = 0.71 to steady state, u_max on x = 0.5 and v_max on y = 0.5 interpolated on the lines, "
+            "Nu the mean on the hot wall.\n\n" + "\n".join(lines))
     return checks, [], text
 
 
@@ -304,7 +320,8 @@ def burgers1d(r, figdir):
     axes[1].set_xlabel("x")
     axes[1].set_ylabel("u (lines: Hopf-Cole)")
     axes[1].legend(fontsize=7)
-    text = f"Adaptive 1D Burgers, nu = 0.01/pi: worst error {100 * worst:.3f}% of max|u| with at most {m['max_nodes']} nodes."
+    text = (f"The paper halves the spacing where u_xx > 20 and shows its RBF solution on the analytical one. Here "
+            f"(RBF-FD, nu = 0.01/pi) the worst error is {100 * worst:.3f}% of max|u| with at most {m['max_nodes']} nodes.")
     return checks, [_save(fig, figdir, "fig8_burgers1d_adaptive.png")], text
 
 

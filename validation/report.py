@@ -33,7 +33,8 @@ def write_report(path, sections, runner, wall, quick):
         for c in checks:
             bar = "" if c.limit is None else f"{c.relation} {c.limit:.3g}"
             value = "nan" if c.value is None else f"{c.value:.4g}"
-            lines.append(f"| {c.status} | {c.what} | {value} | {bar} | {c.against} |")
+            what = c.what.replace("|", "\\|")  # absolute-value bars would split the table cell
+            lines.append(f"| {c.status} | {what} | {value} | {bar} | {c.against} |")
         lines.append("")
     lines += ["## Runs", "", "| run | command | wall s |", "|---|---|---|"]
     for label, (cmd, secs) in runner.wall.items():
