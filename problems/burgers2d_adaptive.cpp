@@ -165,6 +165,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   };
   auto record_nodes = [&](double t) {
     count_csv.add_row({t, static_cast<double>(disc->nodes.size()), disc->nodes.min_spacing()});
+    count_csv.write(params.out / "node_count.csv");  // kept current, so a failed run still has it
     result.max_nodes = std::max(result.max_nodes, disc->nodes.size());
   };
 
@@ -248,7 +249,6 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
     }
     return 0;
   });
-  count_csv.write(params.out / "node_count.csv");
   s["metrics"]["errors"] = error_json;
   s["metrics"]["max_error"] = result.max_error;
   result.rows_copied = rows.copied;
