@@ -21,6 +21,18 @@ std::string clock_text(double seconds) {
 
 }  // namespace
 
+double progress_eta(double wall, double t_start, double t, double t_end, double residual, double previous_residual,
+                    double interval, double tol) {
+  const double done = (t - t_start) / std::max(1e-300, t_end - t_start);
+  double eta = done > 0.0 ? wall * (1.0 - done) / done : -1.0;
+  if (tol > 0.0 && residual > 0.0 && previous_residual > residual && interval > 0.0) {
+    const double decay = std::log(previous_residual / residual) / interval;  // per wall second
+    const double to_tol = std::max(0.0, std::log(residual / tol) / decay);
+    eta = eta < 0.0 ? to_tol : std::min(eta, to_tol);
+  }
+  return eta;
+}
+
 ProgressDisplay::ProgressDisplay(std::string label, double t_start, double t_end, double steady_tol)
     : label_(std::move(label)), t_start_(t_start), t_end_(t_end), tol_(steady_tol),
       active_(isatty(STDERR_FILENO) == 1), start_(clock::now()), last_draw_(start_) {}
@@ -40,12 +52,7 @@ void ProgressDisplay::update(double t, long step, double residual) {
   if (now - last_draw_ < std::chrono::milliseconds(500)) return;
   last_draw_ = now;
   const double wall = std::chrono::duration<double>(now - start_).count();
-  const double done = (t - t_start_) / std::max(1e-300, t_end_ - t_start_);
-  double eta = done > 0.0 ? wall * (1.0 - done) / done : -1.0;
-  if (tol_ > 0.0 && residual > 0.0 && last_residual_ > residual && wall > last_wall_) {
-    const double decay = std::log(last_residual_ / residual) / (wall - last_wall_);  // per second
-    eta = std::min(eta, std::max(0.0, std::log(residual / tol_) / decay));
-  }
+  const double eta = progress_eta(wall, t_start_, t, t_end_, residual, last_residual_, wall - last_wall_, tol_);
   if (residual > 0.0) {
     last_residual_ = residual;
     last_wall_ = wall;

@@ -10,6 +10,12 @@
 
 namespace meshfree {
 
+// Seconds left: the simulated time left at the pace so far (wall seconds for t_start..t), or for a
+// run to steady state, if sooner, the time for the residual to decay from `residual` to `tol` at
+// the rate it fell from `previous_residual` over `interval` wall seconds. Negative: unknown.
+double progress_eta(double wall, double t_start, double t, double t_end, double residual = -1.0,
+                    double previous_residual = -1.0, double interval = 0.0, double tol = 0.0);
+
 class ProgressDisplay {
  public:
   // t_end: the last simulated time; steady_tol > 0: the residual at which the run ends.
