@@ -22,6 +22,12 @@ Runner add_cavity(CLI::App& app) {
         sub.add_option("--lid-velocity", p.lid_velocity, "Lid speed U (+1: the tables' +x; the paper's lid is -1)")->capture_default_str();
         add_flow_options(sub, p.flow, p.safety, p.steady_tol, "Steady when max|dv/dt| L/U^2 is below this",
                          "direct", "direct (sparse LU of D.P.G) | iterate (the paper's)");
+        auto corner = std::make_shared<std::string>("subtract");
+        sub.add_option("--corner-singularity", *corner,
+                       "subtract (the lid corners' Stokes solution, Botella & Peyret 1998) | none")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"subtract", "none"}))
+            ->each([&p](const std::string& v) { p.subtract_corner_singularity = v == "subtract"; });
         sub.add_option("--max-time", p.max_time, "Stop after this time (units of L/U)")->capture_default_str();
         sub.add_option("--vtk-interval", p.vtk_interval, "Time between VTK frames (units of L/U)")->capture_default_str();
         sub.add_option("--reference-dir", p.reference_dir, "Directory of the reference tables (default: the project's)");

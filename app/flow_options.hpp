@@ -16,13 +16,20 @@ inline void add_flow_options(CLI::App& sub, FlowParams& flow, double& safety, do
                              const std::string& pressure_help) {
   auto pressure = std::make_shared<std::string>(pressure_default);
   auto scheme = std::make_shared<std::string>("rk3");
+  auto wall_pressure = std::make_shared<std::string>(flow.wall_pressure == WallPressure::Momentum ? "momentum" : "zero");
   sub.add_option("--pressure", *pressure, pressure_help)->capture_default_str();
+  sub.add_option("--wall-pressure", *wall_pressure,
+                 "Pressure condition at walls: momentum (n.grad p from the normal momentum equation) | zero (n.grad p = 0)")
+      ->capture_default_str();
   sub.add_option("--gamma", flow.gamma, "iterate: gamma; 0 = min(dx^2/(4dt), 1/(dt rho(D.G)))")->capture_default_str();
   sub.add_option("--div-tol", flow.div_tol, "iterate: stop at max|div v| below this")->capture_default_str();
   sub.add_option("--scheme", *scheme, "Time integrator: euler | rk3 | rk4")->capture_default_str();
   sub.add_option("--safety", safety, "Fraction of the stability limit used for dt")->capture_default_str();
   sub.add_option("--steady-tol", steady_tol, steady_help)->capture_default_str();
-  sub.callback([pressure, scheme, &flow]() {
+  sub.callback([pressure, scheme, wall_pressure, &flow]() {
+    if (*wall_pressure == "momentum") flow.wall_pressure = WallPressure::Momentum;
+    else if (*wall_pressure == "zero") flow.wall_pressure = WallPressure::Zero;
+    else throw InputError("invalid parameter --wall-pressure = " + *wall_pressure + ": must be momentum or zero");
     if (*pressure == "direct") flow.pressure = PressureMode::Direct;
     else if (*pressure == "iterate") flow.pressure = PressureMode::Iterate;
     else throw InputError("invalid parameter --pressure = " + *pressure + ": must be direct or iterate");

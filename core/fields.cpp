@@ -99,4 +99,13 @@ SparseMatrix without_rows(const SparseMatrix& a, const std::vector<Index>& rows)
   return out;
 }
 
+SparseMatrix select_rows(const SparseMatrix& a, const std::vector<Index>& rows) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    for (SparseMatrix::InnerIterator it(a, rows[k]); it; ++it) t.emplace_back(Index(k), it.col(), it.value());
+  SparseMatrix out(Index(rows.size()), a.cols());
+  out.setFromTriplets(t.begin(), t.end());
+  return out;
+}
+
 }  // namespace meshfree

@@ -48,5 +48,7 @@ double spectral_radius_estimate(const std::function<void(const Fields&, Fields&)
 // A copy of a with the rows of the listed nodes set to zero (for operators that must not act
 // on boundary nodes, whose values are imposed).
 SparseMatrix without_rows(const SparseMatrix& a, const std::vector<Index>& rows);
+// The listed rows of a, in order, as a rows.size() x a.cols() matrix.
+SparseMatrix select_rows(const SparseMatrix& a, const std::vector<Index>& rows);
 
 }  // namespace meshfree

@@ -1,5 +1,6 @@
 #include "core/incompressible_flow.hpp"
 
+#include <bit>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -16,7 +17,8 @@ void FlowParams::validate() const {
 IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& ops,
                                        const std::vector<Index>& walls,
                                        std::function<Eigen::Vector2d(Index)> wall_velocity,
-                                       const FlowParams& params, const ActiveScalar* scalar)
+                                       const FlowParams& params, const ActiveScalar* scalar,
+                                       const BackgroundFlow* background)
     : nodes_(nodes),
       ops_(ops),
       walls_(walls),
@@ -24,6 +26,8 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       params_(params),
       has_scalar_(scalar != nullptr),
       scalar_(scalar ? *scalar : ActiveScalar{}),
+      has_background_(background != nullptr),
+      background_(background ? *background : BackgroundFlow{}),
       projection_(nodes, ops, walls, walls.empty() ? 0 : walls.front()),
       v_(Fields::Zero(nodes.size(), scalar ? 3 : 2)),
       gx_(nodes.size(), scalar ? 3 : 2),
@@ -37,6 +41,14 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
     if (scalar_.bc == nullptr) throw InputError("IncompressibleFlow: the active scalar needs its boundary insertion");
     require_param(scalar_.diffusivity > 0.0 && std::isfinite(scalar_.diffusivity), "scalar diffusivity",
                   scalar_.diffusivity, "> 0");
+  }
+  if (has_background_) {
+    if (background_.velocity.rows() != nodes.size() || background_.velocity.cols() != 2 ||
+        background_.gradient.rows() != nodes.size() || background_.gradient.cols() != 4)
+      throw InputError("IncompressibleFlow: the background flow must be N x 2 (velocity) and N x 4 (gradient)");
+    // Values may be infinite at a singular corner (a wall node, whose rows are imposed).
+    background_.velocity = background_.velocity.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
+    background_.gradient = background_.gradient.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
   }
   const SparseMatrix lap = without_rows(ops.get(Op::Laplacian), walls);
   rho_lap_ = spectral_radius_estimate(lap);
@@ -74,6 +86,17 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
         },
         nodes.size());
   }
+  if (params_.wall_pressure == WallPressure::Momentum) {
+    wall_dx_ = select_rows(ops.get(Op::Dx), walls_);
+    wall_dy_ = select_rows(ops.get(Op::Dy), walls_);
+    const Index w = Index(walls_.size());
+    wall_gx_.resize(w, v_.cols());
+    wall_gy_.resize(w, v_.cols());
+    wall_vx_.resize(w);
+    wall_vy_.resize(w);
+    vort_.resize(nodes.size());
+    wall_gn_ = Eigen::VectorXd::Zero(nodes.size());
+  }
   impose_walls(v_);
   const Index n = nodes.size();
   integrator_ = std::make_unique<ExplicitIntegrator>(
@@ -83,11 +106,24 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
         apply(ops_.get(Op::Dy), v, gy_);
         apply(ops_.get(Op::Laplacian), v, lap_);
         const Index m = v.rows();
+        if (has_background_) {
+          const Fields& bv = background_.velocity;
+          const Fields& bg = background_.gradient;
 #pragma omp parallel for schedule(static) if (m >= kParallelRows)
-        for (Index i = 0; i < m; ++i) {
-          const double u0 = v(i, 0), u1 = v(i, 1);
-          dvdt(i, 0) = params_.nu * lap_(i, 0) - (u0 * gx_(i, 0) + u1 * gy_(i, 0)) + params_.body_force[0] - px_[i];
-          dvdt(i, 1) = params_.nu * lap_(i, 1) - (u0 * gx_(i, 1) + u1 * gy_(i, 1)) + params_.body_force[1] - py_[i];
+          for (Index i = 0; i < m; ++i) {
+            const double u0 = v(i, 0) + bv(i, 0), u1 = v(i, 1) + bv(i, 1);
+            dvdt(i, 0) = params_.nu * lap_(i, 0) - (u0 * (gx_(i, 0) + bg(i, 0)) + u1 * (gy_(i, 0) + bg(i, 1))) +
+                         params_.body_force[0] - px_[i];
+            dvdt(i, 1) = params_.nu * lap_(i, 1) - (u0 * (gx_(i, 1) + bg(i, 2)) + u1 * (gy_(i, 1) + bg(i, 3))) +
+                         params_.body_force[1] - py_[i];
+          }
+        } else {
+#pragma omp parallel for schedule(static) if (m >= kParallelRows)
+          for (Index i = 0; i < m; ++i) {
+            const double u0 = v(i, 0), u1 = v(i, 1);
+            dvdt(i, 0) = params_.nu * lap_(i, 0) - (u0 * gx_(i, 0) + u1 * gy_(i, 0)) + params_.body_force[0] - px_[i];
+            dvdt(i, 1) = params_.nu * lap_(i, 1) - (u0 * gx_(i, 1) + u1 * gy_(i, 1)) + params_.body_force[1] - py_[i];
+          }
         }
         if (!has_scalar_) return;
         const double kappa = scalar_.diffusivity, bx = scalar_.buoyancy[0], by = scalar_.buoyancy[1];
@@ -112,6 +148,40 @@ void IncompressibleFlow::impose_walls(Fields& v) const {
   if (has_scalar_) scalar_.bc->apply(v.col(2));
 }
 
+void IncompressibleFlow::wall_normal_gradient() {
+  // n.grad(phi) = n.(nu lap v - v.grad v + f - grad p_old) at each wall node, so that the new
+  // p = p_old + phi meets the normal momentum equation there. The viscous term is taken in its
+  // rotational form lap v = -curl curl v = (-d(omega)/dy, d(omega)/dx), which drops the
+  // divergence part grad(div v) that the wall rows do not control (with it the coupling is
+  // unstable).
+  vort_.noalias() = ops_.get(Op::Dx) * v_.col(1);
+  vort_.noalias() -= ops_.get(Op::Dy) * v_.col(0);
+  apply(wall_dx_, v_, wall_gx_);
+  apply(wall_dy_, v_, wall_gy_);
+  wall_vx_.noalias() = wall_dx_ * vort_;
+  wall_vy_.noalias() = wall_dy_ * vort_;
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const Index i = walls_[k];
+    const BoundaryTag& tag = nodes_.tag(i);
+    if (std::popcount(unsigned(tag.sides)) > 1) {  // a corner: no normal, zero by convention
+      wall_gn_[i] = 0.0;
+      continue;
+    }
+    double u0 = v_(i, 0), u1 = v_(i, 1);
+    Eigen::Vector4d g(wall_gx_(k, 0), wall_gy_(k, 0), wall_gx_(k, 1), wall_gy_(k, 1));
+    if (has_background_) {
+      u0 += background_.velocity(i, 0);
+      u1 += background_.velocity(i, 1);
+      g += background_.gradient.row(i).transpose();
+    }
+    Eigen::Vector2d a(-params_.nu * wall_vy_[k] - (u0 * g[0] + u1 * g[1]) - px_[i],
+                      params_.nu * wall_vx_[k] - (u0 * g[2] + u1 * g[3]) - py_[i]);
+    a += params_.body_force;
+    if (has_scalar_) a += scalar_.buoyancy * (v_(i, 2) - scalar_.reference);
+    wall_gn_[i] = tag.normal[0] * a[0] + tag.normal[1] * a[1];
+  }
+}
+
 double IncompressibleFlow::stable_dt(double safety, double vmax) const {
   const double diffusion = std::max(params_.nu * rho_lap_, has_scalar_ ? scalar_.diffusivity * rho_scalar_ : 0.0);
   return stable_time_step(params_.scheme, {diffusion, vmax * rho_grad_}, safety);
@@ -121,14 +191,20 @@ int IncompressibleFlow::step(double t, double dt) {
   // Predictor with the old pressure gradient (incremental pressure correction, SPEC §5).
   px_.noalias() = ops_.get(Op::Dx) * p_;
   py_.noalias() = ops_.get(Op::Dy) * p_;
+  if (params_.wall_pressure == WallPressure::Momentum) wall_normal_gradient();
   integrator_->step(t, dt, v_);
   if (params_.pressure == PressureMode::Direct) {
-    p_ += projection_.project(v_, dt);
+    if (params_.wall_pressure == WallPressure::Momentum) {
+      p_ += projection_.project(v_, dt, &wall_gn_);
+    } else {
+      p_ += projection_.project(v_, dt);
+    }
     return 0;
   }
   const double gamma = params_.gamma > 0.0 ? params_.gamma
                                            : std::min(min_dx_ * min_dx_ / (4.0 * dt), 1.0 / (dt * rho_div_grad_));
-  return projection_.iterate(v_, p_, dt, gamma, params_.div_tol, params_.max_iterations);
+  return projection_.iterate(v_, p_, dt, gamma, params_.div_tol, params_.max_iterations,
+                             params_.wall_pressure == WallPressure::Momentum ? &wall_gn_ : nullptr);
 }
 
 }  // namespace meshfree

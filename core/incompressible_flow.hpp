@@ -18,12 +18,17 @@
 namespace meshfree {
 
 enum class PressureMode { Direct, Iterate };
+// The pressure's wall condition: Zero imposes n.grad p = 0; Momentum imposes the normal
+// component of the momentum equation at the wall node, n.grad p = n.(nu lap v - v.grad v + f)
+// with the wall's own (one-sided) operators — the condition the exact pressure satisfies.
+enum class WallPressure { Zero, Momentum };
 
 struct FlowParams {
   double nu = 1.0;
   Eigen::Vector2d body_force = Eigen::Vector2d::Zero();  // uniform F
   TimeScheme scheme = TimeScheme::SspRk3;
   PressureMode pressure = PressureMode::Direct;
+  WallPressure wall_pressure = WallPressure::Momentum;
   double gamma = 0.0;        // iterate: 0 selects dx^2 / (4 dt) (the paper's bound)
   double div_tol = 1e-8;     // iterate: stop when max |div v| falls below
   int max_iterations = 100000;
@@ -40,20 +45,33 @@ struct ActiveScalar {
   BoundaryInsertion* bc = nullptr;  // required; must outlive the flow
 };
 
+// A steady, divergence-free field V with nu lap V = grad P exactly (a Stokes solution known in
+// closed form, e.g. a corner singularity) that the solver's state is measured from: the state
+// is w = v - V, the convection uses the whole v = V + w and its gradient (V's exact one plus
+// the operators' on w), and the viscous and pressure terms act on w (V balances its own).
+// V may be singular at wall nodes (its value there is never used: the wall rows of w are
+// imposed).
+struct BackgroundFlow {
+  Fields velocity;  // N x 2
+  Fields gradient;  // N x 4: du/dx, du/dy, dv/dx, dv/dy
+};
+
 class IncompressibleFlow {
  public:
   // walls: nodes with prescribed velocity (wall_velocity(i) gives it; used for every stage).
   // scalar: optional active scalar; the state then has a third column T.
+  // background: optional; wall_velocity then gives the walls' w = v - V.
   IncompressibleFlow(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
                      std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
-                     const ActiveScalar* scalar = nullptr);
+                     const ActiveScalar* scalar = nullptr, const BackgroundFlow* background = nullptr);
 
   // One time step; returns the pressure iterations used (0 for the direct solve).
   int step(double t, double dt);
   // The step limit from the operators' spectral radii for velocities up to vmax.
   double stable_dt(double safety, double vmax) const;
 
-  // The state: columns u, v and, with an active scalar, T (N x 2 or N x 3).
+  // The state: columns u, v and, with an active scalar, T (N x 2 or N x 3); with a background
+  // flow, u and v are w = v - V.
   Fields& velocity() { return v_; }
   const Fields& velocity() const { return v_; }
   bool has_scalar() const { return has_scalar_; }
@@ -63,6 +81,7 @@ class IncompressibleFlow {
 
  private:
   void impose_walls(Fields& v) const;
+  void wall_normal_gradient();  // wall_gn_ from the momentum rows at the wall nodes
   const NodeSet& nodes_;
   const Operators& ops_;
   std::vector<Index> walls_;
@@ -70,10 +89,15 @@ class IncompressibleFlow {
   FlowParams params_;
   bool has_scalar_ = false;
   ActiveScalar scalar_;
+  bool has_background_ = false;
+  BackgroundFlow background_;
   PressureProjection projection_;
   std::unique_ptr<ExplicitIntegrator> integrator_;
   Fields v_, gx_, gy_, lap_;
   Eigen::VectorXd p_, px_, py_;
+  SparseMatrix wall_dx_, wall_dy_;  // the gradient's rows at the wall nodes
+  Fields wall_gx_, wall_gy_;
+  Eigen::VectorXd vort_, wall_vx_, wall_vy_, wall_gn_;
   double rho_lap_ = 0.0, rho_scalar_ = 0.0, rho_grad_ = 0.0, rho_div_grad_ = 0.0, min_dx_ = 0.0;
 };
 

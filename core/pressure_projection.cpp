@@ -1,6 +1,7 @@
 #include "core/pressure_projection.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -9,7 +10,7 @@ namespace meshfree {
 
 PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& ops,
                                        const std::vector<Index>& walls, Index pin)
-    : ops_(ops), wall_(nodes.size(), 0), pin_(pin) {
+    : ops_(ops), wall_(nodes.size(), 0), pin_(pin), walls_(walls) {
   if (nodes.dim() != 2) throw InputError("PressureProjection: 2D node sets only");
   for (Index w : walls) wall_[w] = 1;
   const SparseMatrix& gx = ops.get(Op::Dx);
@@ -36,6 +37,21 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
   }
   Eigen::SparseMatrix<double> m(a.rows(), a.cols());
   m.setFromTriplets(t.begin(), t.end());
+  {
+    std::vector<Eigen::Triplet<double>> w;
+    wall_self_.assign(walls_.size(), 0.0);
+    for (std::size_t k = 0; k < walls_.size(); ++k) {
+      const Index i = walls_[k];
+      const Eigen::Vector3d& n = nodes.tag(i).normal;
+      for (int c = 0; c < 2; ++c)
+        for (SparseMatrix::InnerIterator it(c == 0 ? gx : gy, i); it; ++it) {
+          if (it.col() == i) wall_self_[k] += n[c] * it.value();
+          else w.emplace_back(Index(k), it.col(), n[c] * it.value());
+        }
+    }
+    wall_rows_.resize(Index(walls_.size()), a.cols());
+    wall_rows_.setFromTriplets(w.begin(), w.end());
+  }
   m.makeCompressed();
   lu_.analyzePattern(m);
   lu_.factorize(m);
@@ -69,16 +85,33 @@ void PressureProjection::correct_velocity(Fields& v, double dt) {
     }
 }
 
-const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt) {
+const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt, const Eigen::VectorXd* wall_normal_gradient) {
   divergence(v);
-  for (Index i = 0; i < div_.size(); ++i) div_[i] = (wall_[i] || i == pin_) ? 0.0 : div_[i] / dt;
+  for (Index i = 0; i < div_.size(); ++i) {
+    if (i == pin_) div_[i] = 0.0;
+    else if (wall_[i]) div_[i] = wall_normal_gradient ? (*wall_normal_gradient)[i] : 0.0;
+    else div_[i] /= dt;
+  }
   phi_ = lu_.solve(div_);
   correct_velocity(v, dt);
   return phi_;
 }
 
+void PressureProjection::wall_values(const Eigen::VectorXd* target) {
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const Index i = walls_[k];
+    if (i == pin_ || wall_self_[k] == 0.0) {
+      phi_[i] = 0.0;
+      continue;
+    }
+    double rest = 0.0;
+    for (SparseMatrix::InnerIterator it(wall_rows_, Index(k)); it; ++it) rest += it.value() * phi_[it.col()];
+    phi_[i] = ((target ? (*target)[i] : 0.0) - rest) / wall_self_[k];
+  }
+}
+
 int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double gamma, double tol,
-                                int max_iterations) {
+                                int max_iterations, const Eigen::VectorXd* wall_normal_gradient) {
   for (int k = 0; k < max_iterations; ++k) {
     divergence(v);
     double m = 0.0;
@@ -87,8 +120,10 @@ int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double
       m = std::max(m, std::abs(div_[i]));
     }
     if (m < tol) return k;
+
     // dp = -gamma div;  u <- u - dt grad(dp);  p <- p + dp  (SPEC §5: minus sign in step 2)
     phi_ = -gamma * div_;
+    wall_values(k == 0 ? wall_normal_gradient : nullptr);
     correct_velocity(v, dt);
     p += phi_;
   }

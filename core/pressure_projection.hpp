@@ -20,20 +20,28 @@ class PressureProjection {
   PressureProjection(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls, Index pin);
 
   // Projects the N x 2 velocity in place (non-wall nodes) and returns the pressure increment
-  // phi (to be added to p / rho, i.e. p += rho * phi).
-  const Eigen::VectorXd& project(Fields& velocity, double dt);
-  // The paper's iteration on the same operators: repeats dp = -gamma div, u -= dt G dp until
-  // max |div| < tol; returns the iterations used. Throws RunError if max_iterations is reached.
+  // phi (to be added to p / rho, i.e. p += rho * phi). wall_normal_gradient, when given (size
+  // N, read at wall nodes), is the n.grad phi each wall row imposes; otherwise zero.
+  const Eigen::VectorXd& project(Fields& velocity, double dt, const Eigen::VectorXd* wall_normal_gradient = nullptr);
+  // The paper's iteration on the same operators: repeats dp = -gamma div at the non-wall
+  // nodes, wall values of dp from the direct solve's wall rows (n.grad dp = the given normal
+  // gradient, or 0), u -= dt G dp, until max |div| < tol; so its fixed point is the direct
+  // solve's. Returns the iterations used; throws RunError if max_iterations is reached.
   int iterate(Fields& velocity, Eigen::VectorXd& p_over_rho, double dt, double gamma, double tol,
-              int max_iterations);
+              int max_iterations, const Eigen::VectorXd* wall_normal_gradient = nullptr);
   double max_divergence(const Fields& velocity) const;  // over non-wall nodes
 
  private:
   void divergence(const Fields& velocity);
   void correct_velocity(Fields& velocity, double dt);  // v -= dt G phi at non-wall nodes
+  // phi at the wall nodes from their rows n.G phi = target (one node at a time, latest values).
+  void wall_values(const Eigen::VectorXd* wall_normal_gradient);
   const Operators& ops_;
   std::vector<char> wall_;
   Index pin_;
+  std::vector<Index> walls_;
+  SparseMatrix wall_rows_;  // n.G at the wall nodes (walls_.size() x N)
+  std::vector<double> wall_self_;  // the row's own coefficient
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
   Eigen::VectorXd div_, phi_, gx_, gy_;
 };

@@ -10,6 +10,7 @@ add_library(meshfree_problems
   burgers2d_adaptive.cpp
   poiseuille.cpp
   reference_table.cpp
+  corner_stokes_flow.cpp
   cavity.cpp
   natural_convection.cpp
 )

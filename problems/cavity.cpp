@@ -10,6 +10,7 @@
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/corner_stokes_flow.hpp"
 #include "problems/line_profile.hpp"
 #include "problems/reference_table.hpp"
 #include "problems/run_record.hpp"
@@ -40,10 +41,64 @@ CavityResult run_cavity(const CavityParams& params) {
   // 1. Nodes: every boundary node is a wall; the lid (y = 1, corners excluded) moves with U.
   const NodeSet nodes = graded_grid(params.grading, 2, params.n);
   const std::vector<Index> walls = nodes.nodes_of_kind(BoundaryKind::Dirichlet);
-  auto wall_velocity = [&](Index i) {
+  auto physical_wall_velocity = [&](Index i) {
     const BoundaryTag& t = nodes.tag(i);
     const bool lid = t.on_side(1, true) && !t.on_side(0, false) && !t.on_side(0, true);
     return Eigen::Vector2d(lid ? U : 0.0, 0.0);
+  };
+  // The lid-corner singularities (Stokes flow in a right-angled corner with the lid sliding)
+  // and the background field V they make; the solver then carries w = v - V, whose wall values
+  // are the physical ones minus V (at a corner node its own part is taken as the physical
+  // value, so that w is continuous there).
+  const CornerStokesFlow corners[2] = {CornerStokesFlow({0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, U),
+                                       CornerStokesFlow({1.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}, -U)};
+  const Eigen::Vector2d apex[2] = {{0.0, 1.0}, {1.0, 1.0}};
+  auto background_velocity = [&](Index i) {
+    const Eigen::Vector2d x(nodes.coord(i, 0), nodes.coord(i, 1));
+    Eigen::Vector2d v = Eigen::Vector2d::Zero();
+    for (int c = 0; c < 2; ++c) v += (x - apex[c]).norm() < 1e-12 ? physical_wall_velocity(i) : corners[c].velocity(x);
+    return v;
+  };
+  BackgroundFlow background;
+  if (params.subtract_corner_singularity) {
+    background.velocity.resize(nodes.size(), 2);
+    background.gradient.resize(nodes.size(), 4);
+    for (Index i = 0; i < nodes.size(); ++i) {
+      const Eigen::Vector2d x(nodes.coord(i, 0), nodes.coord(i, 1));
+      const Eigen::Vector2d u = background_velocity(i);
+      background.velocity(i, 0) = u[0];
+      background.velocity(i, 1) = u[1];
+      const Eigen::Matrix2d g = corners[0].gradient(x) + corners[1].gradient(x);
+      background.gradient.row(i) << g(0, 0), g(0, 1), g(1, 0), g(1, 1);
+    }
+    // The gradient is infinite at the apexes (wall nodes, never used there).
+    background.gradient = background.gradient.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
+  }
+  auto wall_velocity = [&](Index i) -> Eigen::Vector2d {
+    if (!params.subtract_corner_singularity) return physical_wall_velocity(i);
+    return physical_wall_velocity(i) - background_velocity(i);
+  };
+  // The physical velocity and pressure from the solver's state.
+  auto total_velocity = [&](const Fields& w) {
+    Fields v = w;
+    if (!params.subtract_corner_singularity) return v;
+    v += background.velocity;
+    for (Index i : walls) {
+      const Eigen::Vector2d u = physical_wall_velocity(i);
+      v(i, 0) = u[0];
+      v(i, 1) = u[1];
+    }
+    return v;
+  };
+  auto total_pressure = [&](const Eigen::VectorXd& p) {
+    Eigen::VectorXd out = p;
+    if (!params.subtract_corner_singularity) return out;
+    for (Index i = 0; i < nodes.size(); ++i) {
+      const Eigen::Vector2d x(nodes.coord(i, 0), nodes.coord(i, 1));
+      const double ps = corners[0].pressure(x, nu) + corners[1].pressure(x, nu);
+      if (std::isfinite(ps)) out[i] += ps;
+    }
+    return out;
   };
   const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
   std::vector<CenterlineTable> refs;
@@ -60,7 +115,8 @@ CavityResult run_cavity(const CavityParams& params) {
   const Operators D = build_operators(nodes, *engine, ops_wanted);
   FlowParams fp = params.flow;
   fp.nu = nu;
-  IncompressibleFlow flow(nodes, D, walls, wall_velocity, fp);
+  IncompressibleFlow flow(nodes, D, walls, wall_velocity, fp, nullptr,
+                          params.subtract_corner_singularity ? &background : nullptr);
   const double dt = flow.stable_dt(params.safety, speed);
   record.lap("operator_build");
 
@@ -70,10 +126,12 @@ CavityResult run_cavity(const CavityParams& params) {
   VtkSeriesWriter vtk(params.out, "cavity");
   auto write_vtk = [&](double t) {
     if (!params.write_vtk) return;
-    const Fields& v = flow.velocity();
+    const Fields v = total_velocity(flow.velocity());
     PointFields f;
-    const Eigen::VectorXd vort = D[Op::Dx] * v.col(1) - D[Op::Dy] * v.col(0);
-    f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"p", flow.pressure()}, {"vorticity", vort}};
+    // Vorticity of the regular part from the operators plus the singular part's exact one.
+    Eigen::VectorXd vort = D[Op::Dx] * flow.velocity().col(1) - D[Op::Dy] * flow.velocity().col(0);
+    if (params.subtract_corner_singularity) vort += background.gradient.col(2) - background.gradient.col(1);
+    f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"p", total_pressure(flow.pressure())}, {"vorticity", vort}};
     Eigen::MatrixXd vel = v.transpose();
     f.vectors = {{"velocity", vel}};
     vtk.write(t, nodes, f);
@@ -116,7 +174,8 @@ CavityResult run_cavity(const CavityParams& params) {
 
   // 4. Centrelines in the +x convention (mirror x for a lid moving in -x), deviations, extrema.
   const double sign = U > 0 ? 1.0 : -1.0;
-  std::vector<double> uy = vertical.sample(flow.velocity().col(0)), vx = horizontal.sample(flow.velocity().col(1));
+  const Fields final_velocity = total_velocity(flow.velocity());
+  std::vector<double> uy = vertical.sample(final_velocity.col(0)), vx = horizontal.sample(final_velocity.col(1));
   std::vector<double> xs = horizontal.s;
   for (double& val : uy) val *= sign / speed;
   for (double& val : vx) val /= speed;
@@ -155,6 +214,8 @@ CavityResult run_cavity(const CavityParams& params) {
                      {"nu", nu}, {"dt", dt}, {"steady_tol", params.steady_tol}, {"max_time", params.max_time},
                      {"scheme", time_scheme_name(fp.scheme)},
                      {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
+                     {"wall_pressure", fp.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
+                     {"corner_singularity", params.subtract_corner_singularity ? "subtract" : "none"},
                      {"method", method_json(params.method, *engine)}, {"out", params.out.string()}};
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
                   {"final_rate", rate}, {"max_divergence", flow.max_divergence()},

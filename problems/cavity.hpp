@@ -24,6 +24,10 @@ struct CavityParams {
   double max_time = 300.0;    // in units of L / U
   double safety = 0.8;
   double vtk_interval = 25.0; // time between VTK frames (L / U units)
+  // Subtract the Stokes corner solution at both lid corners (Botella & Peyret 1998) and solve
+  // for the smoother remainder; without it the velocity jump at the corners limits the
+  // centreline error to first order in dx.
+  bool subtract_corner_singularity = true;
   MethodParams method;
   FlowParams flow;
   std::filesystem::path reference_dir;  // empty: the project's problems/reference

@@ -18,6 +18,7 @@ add_executable(meshfree_tests
   problems/test_burgers1d.cpp
   problems/test_poiseuille.cpp
   problems/test_cavity.cpp
+  problems/test_corner_stokes_flow.cpp
   problems/test_natural_convection.cpp
   problems/test_burgers2d.cpp
   adapt/test_dyadic_line.cpp

@@ -1,8 +1,10 @@
 // Lid-driven cavity at Re = 100 on coarse grids against Ghia et al. (1982), Table I-II
 // (tests/data/ghia1982_re100.csv, copied from the shared reference folder): RBF-FD with the
-// direct D.P.G projection reaches a steady, divergence-free state whose centreline deviation
-// from Ghia's falls with n (measured 0.088/0.090 at 17^2, 0.041/0.034 at 33^2, 0.020/0.014 at
-// 65^2); the default GSPH-W3 is within 0.01 of Ghia already at 33^2 (measured 0.0046/0.0061).
+// direct D.P.G projection and the lid corners' Stokes singularity subtracted reaches a steady,
+// divergence-free state whose centreline deviation from Ghia's falls with n (measured
+// 0.013/0.011 at 17^2, 0.0039/0.0082 at 33^2); without the subtraction the corners hold it to
+// first order (0.088/0.089 at 17^2, 0.041/0.034 at 33^2, 0.020/0.014 at 65^2). GSPH-W3 is
+// within 0.01 of Ghia at 33^2 (measured 0.0028/0.0067).
 #include <catch2/catch.hpp>
 #include <filesystem>
 
@@ -13,14 +15,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-CavityResult cavity100(int n, const std::string& method) {
+CavityResult cavity100(int n, const std::string& method, bool subtract = true) {
   CavityParams p;
+  p.subtract_corner_singularity = subtract;
   p.re = 100.0;
   p.method.method = method;
   p.n = n;
   p.write_vtk = false;
   p.reference_dir = MESHFREE_TEST_DATA;
-  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("cavity100_" + method + std::to_string(n));
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("cavity100_" + method + std::to_string(n) + (subtract ? "" : "_plain"));
   fs::remove_all(p.out);
   return run_cavity(p);
 }
@@ -35,13 +38,26 @@ TEST_CASE("cavity Re = 100 approaches Ghia's centrelines", "[problems][cavity]")
   CHECK(fine.summary["metrics"]["max_divergence"].get<double>() < 1e-8);
   INFO("deviation u " << coarse.deviations[0].max_u << " -> " << fine.deviations[0].max_u << ", v "
                       << coarse.deviations[0].max_v << " -> " << fine.deviations[0].max_v);
-  CHECK(fine.deviations[0].max_u < 0.06);
-  CHECK(fine.deviations[0].max_v < 0.05);
+  CHECK(fine.deviations[0].max_u < 0.006);
+  CHECK(fine.deviations[0].max_v < 0.012);
   CHECK(fine.deviations[0].max_u < coarse.deviations[0].max_u);
   CHECK(fine.deviations[0].max_v < coarse.deviations[0].max_v);
   // Primary-vortex centreline minimum: Ghia -0.2109 at y = 0.4531.
-  CHECK(fine.u_min < -0.15);
-  CHECK(fine.y_u_min == Approx(0.45).margin(0.03));
+  CHECK(fine.u_min == Approx(-0.2109).margin(0.005));
+  CHECK(fine.y_u_min == Approx(0.4531).margin(0.02));
+}
+
+TEST_CASE("cavity: subtracting the corner singularity removes the first-order corner error", "[problems][cavity]") {
+  const CavityResult plain = cavity100(17, "rbf-fd", false), subtracted = cavity100(17, "rbf-fd", true);
+  REQUIRE(plain.steady);
+  REQUIRE(subtracted.steady);
+  INFO("plain " << plain.deviations[0].max_u << "/" << plain.deviations[0].max_v << ", subtracted "
+                << subtracted.deviations[0].max_u << "/" << subtracted.deviations[0].max_v);
+  CHECK(subtracted.deviations[0].max_u < 0.25 * plain.deviations[0].max_u);
+  CHECK(subtracted.deviations[0].max_v < 0.25 * plain.deviations[0].max_v);
+  CHECK(subtracted.deviations[0].max_u < 0.02);
+  // The written profile is the physical velocity: the lid value at y = 1, rest at y = 0.
+  CHECK(subtracted.summary["metrics"]["max_divergence"].get<double>() < 1e-8);
 }
 
 TEST_CASE("cavity Re = 100 with GSPH-W3 within 0.01 of Ghia at 33^2", "[problems][cavity]") {
