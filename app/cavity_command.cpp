@@ -14,7 +14,9 @@ Runner add_cavity(CLI::App& app) {
       app, "cavity",
       "Lid-driven cavity to steady state (paper Figures 6-7). Writes cavity.pvd (u, v, p, "
       "vorticity), centerline_u.csv, centerline_v.csv and summary.json with the deviation from "
-      "Ghia et al. (Re 100, 1000) and Erturk et al. (Re 1000).",
+      "Ghia et al. (Re 100, 1000) and Erturk et al. (Re 1000). The lid corners' Stokes singularity "
+      "is subtracted by default; GSPH-W4 takes kappa 1.05 when --kappa is 0 (1.1-1.4 diverge "
+      "here) and the MQ-RBF support defaults to 2 dx.",
       [](CLI::App& sub, CavityParams& p) {
         sub.add_option("--re", p.re, "Reynolds number U L / nu")->capture_default_str();
         sub.add_option("--n", p.n, "Nodes per side")->capture_default_str();

@@ -55,6 +55,17 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   rho_grad_ = spectral_radius_estimate(without_rows(ops.get(Op::Dx), walls)) +
               spectral_radius_estimate(without_rows(ops.get(Op::Dy), walls));
   min_dx_ = nodes.min_spacing();
+  if (has_background_) {
+    // The convection w.grad V acts on w like a local rate |grad V| (large near a singular
+    // corner, above all on graded nodes): it joins the advection radius of the step limit.
+    std::vector<char> wall(nodes.size(), 0);
+    for (Index i : walls_) wall[i] = 1;
+    for (Index i = 0; i < nodes.size(); ++i)
+      if (!wall[i]) {
+        const Eigen::Matrix2d g = Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(&background_.gradient(i, 0));
+        background_rate_ = std::max(background_rate_, g.norm());
+      }
+  }
   if (has_scalar_) {
     // The scalar's diffusion limit from the Laplacian it really sees: boundary values
     // eliminated (homogeneous data), which the Neumann rows change.
@@ -184,7 +195,7 @@ void IncompressibleFlow::wall_normal_gradient() {
 
 double IncompressibleFlow::stable_dt(double safety, double vmax) const {
   const double diffusion = std::max(params_.nu * rho_lap_, has_scalar_ ? scalar_.diffusivity * rho_scalar_ : 0.0);
-  return stable_time_step(params_.scheme, {diffusion, vmax * rho_grad_}, safety);
+  return stable_time_step(params_.scheme, {diffusion, vmax * rho_grad_ + background_rate_}, safety);
 }
 
 int IncompressibleFlow::step(double t, double dt) {

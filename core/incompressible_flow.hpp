@@ -98,6 +98,7 @@ class IncompressibleFlow {
   SparseMatrix wall_dx_, wall_dy_;  // the gradient's rows at the wall nodes
   Fields wall_gx_, wall_gy_;
   Eigen::VectorXd vort_, wall_vx_, wall_vy_, wall_gn_;
+  double background_rate_ = 0.0;  // max |grad V| (Frobenius) over non-wall nodes
   double rho_lap_ = 0.0, rho_scalar_ = 0.0, rho_grad_ = 0.0, rho_div_grad_ = 0.0, min_dx_ = 0.0;
 };
 

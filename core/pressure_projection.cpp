@@ -38,21 +38,33 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
   Eigen::SparseMatrix<double> m(a.rows(), a.cols());
   m.setFromTriplets(t.begin(), t.end());
   {
-    std::vector<Eigen::Triplet<double>> w;
-    wall_self_.assign(walls_.size(), 0.0);
+    // The wall rows split into the wall-wall block (pin row: identity), factorised for the
+    // iteration's exact elimination of the wall values, and the wall-to-interior part.
+    std::vector<Index> slot(nodes.size(), -1);
+    for (std::size_t k = 0; k < walls_.size(); ++k) slot[walls_[k]] = Index(k);
+    std::vector<Eigen::Triplet<double>> ww, wi;
     for (std::size_t k = 0; k < walls_.size(); ++k) {
       const Index i = walls_[k];
+      if (i == pin) {
+        ww.emplace_back(Index(k), Index(k), 1.0);
+        continue;
+      }
       const Eigen::Vector3d& n = nodes.tag(i).normal;
       for (int c = 0; c < 2; ++c)
         for (SparseMatrix::InnerIterator it(c == 0 ? gx : gy, i); it; ++it) {
-          if (it.col() == i) wall_self_[k] += n[c] * it.value();
-          else w.emplace_back(Index(k), it.col(), n[c] * it.value());
+          if (slot[it.col()] >= 0) ww.emplace_back(Index(k), slot[it.col()], n[c] * it.value());
+          else wi.emplace_back(Index(k), it.col(), n[c] * it.value());
         }
     }
+    Eigen::SparseMatrix<double> mww(Index(walls_.size()), Index(walls_.size()));
+    mww.setFromTriplets(ww.begin(), ww.end());
+    mww.makeCompressed();
+    wall_lu_.compute(mww);
+    if (wall_lu_.info() != Eigen::Success) throw RunError("PressureProjection: the wall rows' block is singular");
     wall_rows_.resize(Index(walls_.size()), a.cols());
-    wall_rows_.setFromTriplets(w.begin(), w.end());
+    wall_rows_.setFromTriplets(wi.begin(), wi.end());
+    wall_rhs_.resize(Index(walls_.size()));
   }
-  m.makeCompressed();
   lu_.analyzePattern(m);
   lu_.factorize(m);
   if (lu_.info() != Eigen::Success)
@@ -98,16 +110,14 @@ const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt, const E
 }
 
 void PressureProjection::wall_values(const Eigen::VectorXd* target) {
+  wall_rhs_.noalias() = -(wall_rows_ * phi_);
   for (std::size_t k = 0; k < walls_.size(); ++k) {
     const Index i = walls_[k];
-    if (i == pin_ || wall_self_[k] == 0.0) {
-      phi_[i] = 0.0;
-      continue;
-    }
-    double rest = 0.0;
-    for (SparseMatrix::InnerIterator it(wall_rows_, Index(k)); it; ++it) rest += it.value() * phi_[it.col()];
-    phi_[i] = ((target ? (*target)[i] : 0.0) - rest) / wall_self_[k];
+    if (i == pin_) wall_rhs_[Index(k)] = 0.0;
+    else if (target) wall_rhs_[Index(k)] += (*target)[i];
   }
+  wall_phi_ = wall_lu_.solve(wall_rhs_);
+  for (std::size_t k = 0; k < walls_.size(); ++k) phi_[walls_[k]] = wall_phi_[Index(k)];
 }
 
 int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double gamma, double tol,

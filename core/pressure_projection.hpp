@@ -34,14 +34,15 @@ class PressureProjection {
  private:
   void divergence(const Fields& velocity);
   void correct_velocity(Fields& velocity, double dt);  // v -= dt G phi at non-wall nodes
-  // phi at the wall nodes from their rows n.G phi = target (one node at a time, latest values).
+  // phi at the wall nodes from their rows n.G phi = target, given the interior phi.
   void wall_values(const Eigen::VectorXd* wall_normal_gradient);
   const Operators& ops_;
   std::vector<char> wall_;
   Index pin_;
   std::vector<Index> walls_;
-  SparseMatrix wall_rows_;  // n.G at the wall nodes (walls_.size() x N)
-  std::vector<double> wall_self_;  // the row's own coefficient
+  SparseMatrix wall_rows_;  // n.G at the wall nodes, interior columns (walls_.size() x N)
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> wall_lu_;  // their wall-wall block
+  Eigen::VectorXd wall_rhs_, wall_phi_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
   Eigen::VectorXd div_, phi_, gx_, gy_;
 };

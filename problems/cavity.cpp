@@ -110,7 +110,13 @@ CavityResult run_cavity(const CavityParams& params) {
   record.lap("setup");
 
   // 2. Operators, the flow solver (pressure matrix factorised once) and the step.
-  auto engine = make_engine(params.method, 2);
+  // GSPH-W4's default kappa 1.25 keeps the Laplacian stable but not the cavity: measured at
+  // Re 100, 33^2, kappa 1.1, 1.25, 1.3 and 1.4 all diverged within 0.1-2 time units at a node
+  // beside a bottom corner, whatever dt; kappa 1.05 (the other stable window of SPEC §3's
+  // spectrum scan) runs. So the cavity's W4 default is 1.05.
+  MethodParams method = params.method;
+  if (method.method == "gsph" && method.gsph.kernel == KernelType::W4 && method.gsph.kappa == 0.0) method.gsph.kappa = 1.05;
+  auto engine = make_engine(method, 2);
   const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
   const Operators D = build_operators(nodes, *engine, ops_wanted);
   FlowParams fp = params.flow;
@@ -216,7 +222,7 @@ CavityResult run_cavity(const CavityParams& params) {
                      {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
                      {"wall_pressure", fp.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
                      {"corner_singularity", params.subtract_corner_singularity ? "subtract" : "none"},
-                     {"method", method_json(params.method, *engine)}, {"out", params.out.string()}};
+                     {"method", method_json(method, *engine)}, {"out", params.out.string()}};
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
                   {"final_rate", rate}, {"max_divergence", flow.max_divergence()},
                   {"pressure_iterations", pressure_iterations}, {"deviation", dev},

@@ -37,7 +37,13 @@ struct CavityParams {
   // GSPH-W3 (kappa 1.1) 0.0046/0.0061 from Ghia's u/v, GSPH-W4 at kappa 1.05 0.0042/0.0050,
   // GSPH-W5 0.025/0.037, RBF-FD 0.041/0.034; GSPH-W4 at its default kappa 1.25 and the paper's
   // MQ-RBF blew up within a few steps next to a corner, even at Re = 1.
-  CavityParams() { method.gsph.kernel = KernelType::W3; }
+  // The paper's MQ-RBF runs with a 2 dx support (its other choice): with 3 dx it diverged at a
+  // node beside the (0, 0) corner within 0.3 time units (Re 100, 33^2). GSPH-W4 with kappa 0
+  // takes 1.05 here (see run_cavity).
+  CavityParams() {
+    method.gsph.kernel = KernelType::W3;
+    method.mq.support_factor = 2.0;
+  }
   void validate() const;
 };
 

@@ -15,15 +15,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-CavityResult cavity100(int n, const std::string& method, bool subtract = true) {
+CavityResult cavity100(int n, const std::string& method, bool subtract = true, KernelType kernel = KernelType::W3,
+                       Grading grading = Grading::Uniform) {
   CavityParams p;
   p.subtract_corner_singularity = subtract;
+  p.method.gsph.kernel = kernel;
+  p.grading = grading;
   p.re = 100.0;
   p.method.method = method;
   p.n = n;
   p.write_vtk = false;
   p.reference_dir = MESHFREE_TEST_DATA;
-  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("cavity100_" + method + std::to_string(n) + (subtract ? "" : "_plain"));
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("cavity100_" + method + std::to_string(n) + (subtract ? "" : "_plain") +
+                                             Kernel(kernel).name() + grading_name(grading));
   fs::remove_all(p.out);
   return run_cavity(p);
 }
@@ -70,4 +74,21 @@ TEST_CASE("cavity Re = 100 with GSPH-W3 within 0.01 of Ghia at 33^2", "[problems
   CHECK(r.v_max == Approx(0.1753).margin(0.01));
   CHECK(r.v_min == Approx(-0.2453).margin(0.01));
   CHECK(r.x_v_min == Approx(0.8047).margin(0.02));
+}
+
+TEST_CASE("cavity Re = 100 with GSPH-W4 at its cavity kappa within 0.01 of Ghia at 33^2", "[problems][cavity]") {
+  const CavityResult r = cavity100(33, "gsph", true, KernelType::W4);
+  REQUIRE(r.steady);
+  CHECK(r.summary["parameters"]["method"]["kappa"].get<double>() == Approx(1.05));
+  CHECK(r.deviations[0].max_u < 0.01);  // measured 0.0051 / 0.0074
+  CHECK(r.deviations[0].max_v < 0.01);
+}
+
+TEST_CASE("graded cavity: RBF-FD on the Chebyshev grid settles near Ghia's Re = 100 centrelines", "[problems][cavity]") {
+  // Measured 0.0053 / 0.0125 at 33^2 (uniform 33^2: 0.0039 / 0.0082).
+  const CavityResult r = cavity100(33, "rbf-fd", true, KernelType::W3, Grading::Chebyshev);
+  REQUIRE(r.steady);
+  CHECK(r.deviations[0].max_u < 0.01);
+  CHECK(r.deviations[0].max_v < 0.02);
+  CHECK(r.u_min == Approx(-0.2109).margin(0.01));
 }
