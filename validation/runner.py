@@ -3,6 +3,7 @@
 A Check compares one measured figure with a tolerance taken from the exact solution, a
 published table or the issue's acceptance bar; informational figures (no bar) are Checks with
 limit None and never fail."""
+import concurrent.futures
 import dataclasses
 import os
 import subprocess
@@ -33,15 +34,44 @@ class Check:
 
 
 class Runner:
-    """Runs `meshfree <args> --out <out>/<label>`; shows which case runs, and its wall time."""
+    """Runs `meshfree <args> --out <out>/<label>`; shows which case runs, and its wall time.
 
-    def __init__(self, binary, out, quick):
-        self.binary, self.out, self.quick = binary, out, quick
+    With jobs > 1 the cases are first walked in a planning pass (run() only records the
+    command), the distinct commands then run `jobs` at a time, costliest first, each with
+    OMP_NUM_THREADS = cores / jobs, and a second pass of the cases reads their outputs."""
+
+    def __init__(self, binary, out, quick, jobs=1):
+        self.binary, self.out, self.quick, self.jobs = binary, out, quick, jobs
         self.wall = {}
         self.failures = {}
         self.tty = sys.stdout.isatty()
+        self.planning = False
+        self.planned = {}  # label -> (args, cost)
+        self.done = set()
 
-    def run(self, label, args):
+    def run(self, label, args, cost=0.1):
+        """cost: a rough relative wall time, used to start the longest runs first."""
+        if self.planning:
+            if label in self.planned and self.planned[label][0] != args:
+                raise ValueError(f"validate: run label {label} used for two different commands")
+            self.planned[label] = (args, cost)
+            return None
+        run_dir = os.path.join(self.out, label)
+        if label in self.done:
+            return None if label in self.failures else run_dir
+        self._execute(label, args)
+        return None if label in self.failures else run_dir
+
+    def run_planned(self):
+        """Runs every planned command, `jobs` at a time (costliest first)."""
+        order = sorted(self.planned.items(), key=lambda kv: -kv[1][1])
+        threads = max(1, (os.cpu_count() or 1) // self.jobs)
+        env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+        print(f"[validate] {len(order)} runs, {self.jobs} at a time, {threads} thread(s) each", flush=True)
+        with concurrent.futures.ThreadPoolExecutor(max_workers=self.jobs) as pool:
+            list(pool.map(lambda kv: self._execute(kv[0], kv[1][0], env, quiet=True), order))
+
+    def _execute(self, label, args, env=None, quiet=False):
         run_dir = os.path.join(self.out, label)
         cmd = [self.binary] + args + ["--out", run_dir]
         shown = " ".join(["meshfree"] + args)
@@ -50,20 +80,20 @@ class Runner:
         log_path = run_dir + ".log"
         os.makedirs(self.out, exist_ok=True)
         with open(log_path, "w") as log:
-            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
             while proc.poll() is None:
                 time.sleep(0.5)
-                if self.tty:
+                if self.tty and not quiet:
                     print(f"\r[validate]   {label}: {time.monotonic() - start:7.1f} s", end="", flush=True)
         elapsed = time.monotonic() - start
-        if self.tty:
+        if self.tty and not quiet:
             print("\r", end="")
         self.wall[label] = (shown, elapsed)
+        self.done.add(label)
         if proc.returncode != 0:
             with open(log_path) as f:
                 tail = f.read().strip().splitlines()[-1:] or [""]
             self.failures[label] = f"exit {proc.returncode}: {tail[0]}"
             print(f"[validate]   {label} FAILED after {elapsed:.1f} s ({self.failures[label]})", flush=True)
-            return None
+            return
         print(f"[validate]   {label} done in {elapsed:.1f} s", flush=True)
-        return run_dir

@@ -5,12 +5,16 @@ and regenerates docs/results.md (docs/results-quick.md with --quick). Exits 1 if
 
   /usr/bin/python3 validation/validate.py --quick        (reduced sizes, a few minutes)
   /usr/bin/python3 validation/validate.py                (the paper's sizes)
+  /usr/bin/python3 validation/validate.py --jobs 2       (two runs at a time, one thread each)
   /usr/bin/python3 validation/validate.py --only cavity,natconv --build build
 
 Needs Debian's python3 with matplotlib (scripts/install-deps.sh installs it)."""
 import argparse
+import contextlib
+import io
 import os
 import sys
+import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -27,6 +31,7 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build directory holding meshfree")
     ap.add_argument("--out", default=None, help="run directory (default runs/validation[-quick])")
     ap.add_argument("--only", default="", help="comma-separated case functions, e.g. cavity,natconv")
+    ap.add_argument("--jobs", type=int, default=1, help="runs at a time (each with cores/jobs OpenMP threads)")
     args = ap.parse_args()
 
     binary = os.path.join(args.build, "meshfree")
@@ -41,12 +46,25 @@ def main():
     if only - known:
         sys.exit(f"validate: unknown case(s) {sorted(only - known)} for --only; valid: {sorted(known)}")
 
-    runner = Runner(binary, out, args.quick)
+    if args.jobs < 1:
+        sys.exit(f"validate: --jobs = {args.jobs}: must be at least 1")
+    runner = Runner(binary, out, args.quick, args.jobs)
+    cases = [(title, fn) for title, fn in CASES if not only or fn.__name__ in only]
     start = time.monotonic()
+    if args.jobs > 1:
+        # Planning pass: the cases only name their runs (their figures go to a scratch folder).
+        runner.planning = True
+        with tempfile.TemporaryDirectory() as scratch:
+            for _, fn in cases:
+                with contextlib.redirect_stdout(io.StringIO()):
+                    try:
+                        fn(runner, scratch)
+                    except Exception:  # noqa: BLE001 - a case without its data may fail to plot
+                        pass
+        runner.planning = False
+        runner.run_planned()
     sections = []
-    for title, fn in CASES:
-        if only and fn.__name__ not in only:
-            continue
+    for title, fn in cases:
         print(f"[validate] == {title}", flush=True)
         checks, figures, text = fn(runner, figdir)
         sections.append((title, checks, figures, text))
