@@ -1,29 +1,39 @@
 #!/usr/bin/env bash
 # Benchmark of issue 4: `meshfree cavity --re 1000 --n 129` to steady state with the direct
-# pressure solve, for the given methods (default: GSPH-W3, the cavity's default, then RBF-FD),
-# with operator build / stepping split, steps, and the deviation from Erturk et al.
-# Usage: benchmarks/cavity.sh [build-dir] [method ...]
+# pressure solve, for the given runs (default: GSPH-W4 and RBF-FD, the issue's pair), with the
+# wall time of each command, its split (operator build / Runge-Kutta predictor / pressure
+# projection), steps, and the deviation from Erturk et al. The ratio column is each run's wall
+# time over the first run's, measured in the same invocation.
+# Usage: benchmarks/cavity.sh [build-dir] [run ...]   runs: gsph-W3 | gsph-W4 | gsph-W5 | rbf | rbf-fd
 set -euo pipefail
 build=${1:-build}
 shift || true
-methods=("${@:-gsph rbf-fd}")
+runs=("${@:-gsph-W4 rbf-fd}")
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-for m in ${methods[@]}; do
+for r in ${runs[@]}; do
+  case "$r" in
+    gsph-W3|gsph-W4|gsph-W5) args=(--method gsph --kernel "${r#gsph-}") ;;
+    rbf|rbf-fd) args=(--method "$r") ;;
+    *) echo "cavity.sh: unknown run $r (gsph-W3 | gsph-W4 | gsph-W5 | rbf | rbf-fd)" >&2; exit 2 ;;
+  esac
   start=$(date +%s%N)
-  "$build/meshfree" cavity --re 1000 --n 129 --method "$m" --kernel W3 --no-vtk --out "$out/$m" > "$out/$m.log"
+  "$build/meshfree" cavity --re 1000 --n 129 "${args[@]}" --no-vtk --out "$out/$r" > "$out/$r.log"
   end=$(date +%s%N)
-  echo "$m $(( (end - start) / 1000000 ))e-3" >> "$out/wall.txt"
+  echo "$r $(( (end - start) / 1000000 ))e-3" >> "$out/wall.txt"
 done
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
 out = sys.argv[1]
-wall = dict(line.split() for line in open(os.path.join(out, "wall.txt")))
-print(f"{'method':8} {'wall s':>8} {'build s':>8} {'step s':>8} {'steps':>7} {'t_steady':>9} {'dev u':>7} {'dev v':>7}")
-for m, w in wall.items():
-    s = json.load(open(os.path.join(out, m, "summary.json")))
+wall = [line.split() for line in open(os.path.join(out, "wall.txt"))]
+base = float(wall[0][1])
+print(f"{'run':8} {'wall s':>8} {'ratio':>6} {'build s':>8} {'RK s':>8} {'proj s':>8} {'steps':>7} {'t_steady':>9} "
+      f"{'Erturk u':>8} {'Erturk v':>8}")
+for r, w in wall:
+    s = json.load(open(os.path.join(out, r, "summary.json")))
     t, k = s["timings"], s["metrics"]
     erturk = [d for d in k["deviation"] if d["source"].startswith("Erturk")][0]
-    print(f"{m:8} {float(w):8.1f} {t['operator_build']:8.2f} {t['solve']:8.1f} {k['steps']:7d} "
-          f"{k['time']:9.1f} {erturk['max_abs_u']:7.4f} {erturk['max_abs_v']:7.4f}")
+    print(f"{r:8} {float(w):8.1f} {float(w) / base:6.2f} {t['operator_build']:8.2f} {k['predictor_seconds']:8.1f} "
+          f"{k['projection_seconds']:8.1f} {k['steps']:7d} {k['time']:9.1f} {erturk['max_abs_u']:8.4f} "
+          f"{erturk['max_abs_v']:8.4f}")
 PY

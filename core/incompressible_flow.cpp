@@ -1,6 +1,7 @@
 #include "core/incompressible_flow.hpp"
 
 #include <bit>
+#include <chrono>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -199,23 +200,26 @@ double IncompressibleFlow::stable_dt(double safety, double vmax) const {
 }
 
 int IncompressibleFlow::step(double t, double dt) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
   // Predictor with the old pressure gradient (incremental pressure correction, SPEC §5).
   px_.noalias() = ops_.get(Op::Dx) * p_;
   py_.noalias() = ops_.get(Op::Dy) * p_;
   if (params_.wall_pressure == WallPressure::Momentum) wall_normal_gradient();
   integrator_->step(t, dt, v_);
+  const Clock::time_point predicted = Clock::now();
+  int iterations = 0;
   if (params_.pressure == PressureMode::Direct) {
-    if (params_.wall_pressure == WallPressure::Momentum) {
-      p_ += projection_.project(v_, dt, &wall_gn_);
-    } else {
-      p_ += projection_.project(v_, dt);
-    }
-    return 0;
+    p_ += projection_.project(v_, dt, params_.wall_pressure == WallPressure::Momentum ? &wall_gn_ : nullptr);
+  } else {
+    const double gamma = params_.gamma > 0.0 ? params_.gamma
+                                             : std::min(min_dx_ * min_dx_ / (4.0 * dt), 1.0 / (dt * rho_div_grad_));
+    iterations = projection_.iterate(v_, p_, dt, gamma, params_.div_tol, params_.max_iterations,
+                                     params_.wall_pressure == WallPressure::Momentum ? &wall_gn_ : nullptr);
   }
-  const double gamma = params_.gamma > 0.0 ? params_.gamma
-                                           : std::min(min_dx_ * min_dx_ / (4.0 * dt), 1.0 / (dt * rho_div_grad_));
-  return projection_.iterate(v_, p_, dt, gamma, params_.div_tol, params_.max_iterations,
-                             params_.wall_pressure == WallPressure::Momentum ? &wall_gn_ : nullptr);
+  timings_.predictor += std::chrono::duration<double>(predicted - start).count();
+  timings_.projection += std::chrono::duration<double>(Clock::now() - predicted).count();
+  return iterations;
 }
 
 }  // namespace meshfree

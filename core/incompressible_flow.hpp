@@ -56,6 +56,11 @@ struct BackgroundFlow {
   Fields gradient;  // N x 4: du/dx, du/dy, dv/dx, dv/dy
 };
 
+// Wall time spent in step(): the Runge-Kutta predictor and the pressure projection.
+struct FlowTimings {
+  double predictor = 0.0, projection = 0.0;  // seconds
+};
+
 class IncompressibleFlow {
  public:
   // walls: nodes with prescribed velocity (wall_velocity(i) gives it; used for every stage).
@@ -78,6 +83,7 @@ class IncompressibleFlow {
   const Eigen::VectorXd& pressure() const { return p_; }  // p / rho
   double max_divergence() const { return projection_.max_divergence(v_); }
   const std::vector<Index>& walls() const { return walls_; }
+  const FlowTimings& timings() const { return timings_; }
 
  private:
   void impose_walls(Fields& v) const;
@@ -98,6 +104,7 @@ class IncompressibleFlow {
   SparseMatrix wall_dx_, wall_dy_;  // the gradient's rows at the wall nodes
   Fields wall_gx_, wall_gy_;
   Eigen::VectorXd vort_, wall_vx_, wall_vy_, wall_gn_;
+  FlowTimings timings_;
   double background_rate_ = 0.0;  // max |grad V| (Frobenius) over non-wall nodes
   double rho_lap_ = 0.0, rho_scalar_ = 0.0, rho_grad_ = 0.0, rho_div_grad_ = 0.0, min_dx_ = 0.0;
 };

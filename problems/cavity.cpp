@@ -226,6 +226,7 @@ CavityResult run_cavity(const CavityParams& params) {
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
                   {"final_rate", rate}, {"max_divergence", flow.max_divergence()},
                   {"pressure_iterations", pressure_iterations}, {"deviation", dev},
+                  {"predictor_seconds", flow.timings().predictor}, {"projection_seconds", flow.timings().projection},
                   {"u_min", result.u_min}, {"y_u_min", result.y_u_min},
                   {"v_max", result.v_max}, {"x_v_max", result.x_v_max},
                   {"v_min", result.v_min}, {"x_v_min", result.x_v_min}};

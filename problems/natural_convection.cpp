@@ -235,6 +235,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
                      {"method", method}, {"out", params.out.string()}};
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps}, {"final_rate", rate},
                   {"max_divergence", flow.max_divergence()}, {"pressure_iterations", pressure_iterations},
+                  {"predictor_seconds", flow.timings().predictor}, {"projection_seconds", flow.timings().projection},
                   {"u_max", result.u_max}, {"y_umax", result.y_umax}, {"v_max", result.v_max},
                   {"x_vmax", result.x_vmax}, {"nu_avg_hot", result.nu_hot}, {"nu_avg_cold", result.nu_cold},
                   {"nu_avg_mid", result.nu_mid}, {"published", pub}};

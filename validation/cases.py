@@ -229,19 +229,24 @@ def cavity(r, figdir):
 
 
 def graded_cavity(r, figdir):
-    """Figure 9: the cavity on the eq-12 graded grid against the uniform grid with as many nodes."""
-    re, n = ("100", "33") if r.quick else ("1000", "129")
+    """Figure 9: the cavity on the eq-12 graded grid against the uniform grid with as many nodes.
+
+    The full mode compares at Re 1000 on 65^2, not the paper's 129^2: on the 129^2 graded grid RBF-FD
+    needs a 4 dx support (with 3 dx the stencils beside the side walls, whose cells are twice as long
+    as wide, make the projection amplify velocities 100-fold and the run diverges in two steps), and
+    with it the run to steady state takes about 60000 steps (over two hours here)."""
+    re, n = ("100", "33") if r.quick else ("1000", "65")
     source = "ghia1982_re100.csv" if r.quick else "ghia1982_re1000.csv"
     checks, runs, dev = [], {}, {}
     for grading in ["uniform", "chebyshev"]:
         label = f"rbf-fd {grading}"
-        if grading == "uniform":  # the same run as Figures 6-7's RBF-FD one
+        if grading == "uniform" and r.quick:  # the same run as Figures 6-7's RBF-FD one
             d = r.run(f"fig6_cavity_re{re}_rbf-fd", ["cavity", "--re", re, "--n", n, "--no-vtk", "--method", "rbf-fd"],
-                      cost=0.5 if r.quick else 30)
+                      cost=0.5)
         else:
-            d = r.run(f"fig9_cavity_re{re}_{grading}",
+            d = r.run(f"fig9_cavity_re{re}_{grading}_n{n}",
                       ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--no-vtk"],
-                      cost=0.5 if r.quick else 45)
+                      cost=0.5 if r.quick else 6)
         if d is None:
             checks.append(Check("graded cavity", f"{label} run", float("nan"), 0.0))
             continue

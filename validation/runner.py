@@ -5,6 +5,7 @@ published table or the issue's acceptance bar; informational figures (no bar) ar
 limit None and never fail."""
 import concurrent.futures
 import dataclasses
+import json
 import os
 import subprocess
 import sys
@@ -40,14 +41,15 @@ class Runner:
     command), the distinct commands then run `jobs` at a time, costliest first, each with
     OMP_NUM_THREADS = cores / jobs, and a second pass of the cases reads their outputs."""
 
-    def __init__(self, binary, out, quick, jobs=1):
-        self.binary, self.out, self.quick, self.jobs = binary, out, quick, jobs
+    def __init__(self, binary, out, quick, jobs=1, reuse=False):
+        self.binary, self.out, self.quick, self.jobs, self.reuse = binary, out, quick, jobs, reuse
         self.wall = {}
         self.failures = {}
         self.tty = sys.stdout.isatty()
         self.planning = False
         self.planned = {}  # label -> (args, cost)
         self.done = set()
+        self.kept = set()  # runs taken over from an earlier invocation (--reuse)
 
     def run(self, label, args, cost=0.1):
         """cost: a rough relative wall time, used to start the longest runs first."""
@@ -71,10 +73,27 @@ class Runner:
         with concurrent.futures.ThreadPoolExecutor(max_workers=self.jobs) as pool:
             list(pool.map(lambda kv: self._execute(kv[0], kv[1][0], env, quiet=True), order))
 
+    def _reused(self, label, shown):
+        """With --reuse: a finished run of the same command (its <label>.done record) is kept."""
+        done = os.path.join(self.out, label + ".done")
+        if not self.reuse or not os.path.exists(done):
+            return False
+        with open(done) as f:
+            record = json.load(f)
+        if record.get("command") != shown or not os.path.exists(os.path.join(self.out, label, "summary.json")):
+            return False
+        self.wall[label] = (shown, record["wall"])
+        self.done.add(label)
+        self.kept.add(label)
+        print(f"[validate]   {label}: kept from an earlier run ({record['wall']:.1f} s)", flush=True)
+        return True
+
     def _execute(self, label, args, env=None, quiet=False):
         run_dir = os.path.join(self.out, label)
         cmd = [self.binary] + args + ["--out", run_dir]
         shown = " ".join(["meshfree"] + args)
+        if self._reused(label, shown):
+            return
         print(f"[validate] running {label}: {shown}", flush=True)
         start = time.monotonic()
         log_path = run_dir + ".log"
@@ -96,4 +115,6 @@ class Runner:
             self.failures[label] = f"exit {proc.returncode}: {tail[0]}"
             print(f"[validate]   {label} FAILED after {elapsed:.1f} s ({self.failures[label]})", flush=True)
             return
+        with open(os.path.join(self.out, label + ".done"), "w") as f:
+            json.dump({"command": shown, "wall": elapsed}, f)
         print(f"[validate]   {label} done in {elapsed:.1f} s", flush=True)

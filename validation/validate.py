@@ -32,6 +32,8 @@ def main():
     ap.add_argument("--out", default=None, help="run directory (default runs/validation[-quick])")
     ap.add_argument("--only", default="", help="comma-separated case functions, e.g. cavity,natconv")
     ap.add_argument("--jobs", type=int, default=1, help="runs at a time (each with cores/jobs OpenMP threads)")
+    ap.add_argument("--reuse", action="store_true",
+                    help="keep runs that finished earlier with the same command (their <out>/<run>.done record)")
     args = ap.parse_args()
 
     binary = os.path.join(args.build, "meshfree")
@@ -48,7 +50,7 @@ def main():
 
     if args.jobs < 1:
         sys.exit(f"validate: --jobs = {args.jobs}: must be at least 1")
-    runner = Runner(binary, out, args.quick, args.jobs)
+    runner = Runner(binary, out, args.quick, args.jobs, args.reuse)
     cases = [(title, fn) for title, fn in CASES if not only or fn.__name__ in only]
     start = time.monotonic()
     if args.jobs > 1:

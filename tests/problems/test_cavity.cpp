@@ -6,7 +6,10 @@
 // first order (0.088/0.089 at 17^2, 0.041/0.034 at 33^2, 0.020/0.014 at 65^2). GSPH-W3 is
 // within 0.01 of Ghia at 33^2 (measured 0.0028/0.0067).
 #include <catch2/catch.hpp>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "problems/cavity.hpp"
 
@@ -91,4 +94,54 @@ TEST_CASE("graded cavity: RBF-FD on the Chebyshev grid settles near Ghia's Re = 
   CHECK(r.deviations[0].max_u < 0.01);
   CHECK(r.deviations[0].max_v < 0.02);
   CHECK(r.u_min == Approx(-0.2109).margin(0.01));
+}
+
+namespace {
+
+std::vector<double> profile_column(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::vector<double> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || !(std::isdigit(line[0]) || line[0] == '-')) continue;
+    out.push_back(std::stod(line.substr(line.find(',') + 1)));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("cavity: the paper's iteration and the direct solve reach the same steady state", "[problems][cavity]") {
+  // RBF-FD on 11^2 at Re = 100 (measured: both steady after 579 steps, centrelines 4e-8 apart;
+  // 17^2: 3e-7). GSPH's iteration stalls instead (max|div v| ~4e-5 beside the pinned corner at 17^2).
+  CavityResult r[2];
+  for (int k = 0; k < 2; ++k) {
+    CavityParams p;
+    p.re = 100.0;
+    p.n = 11;
+    p.method.method = "rbf-fd";
+    p.flow.pressure = k == 0 ? PressureMode::Direct : PressureMode::Iterate;
+    p.write_vtk = false;
+    p.reference_dir = MESHFREE_TEST_DATA;
+    p.out = fs::path(MESHFREE_TEST_SCRATCH) / (k == 0 ? "cavity_direct" : "cavity_iterate");
+    fs::remove_all(p.out);
+    r[k] = run_cavity(p);
+    REQUIRE(r[k].steady);
+  }
+  CHECK(r[1].summary["metrics"]["pressure_iterations"].get<long>() > 1000);
+  CHECK(r[1].summary["metrics"]["max_divergence"].get<double>() < 1e-8);
+  for (const char* f : {"centerline_u.csv", "centerline_v.csv"}) {
+    const std::vector<double> a = profile_column(fs::path(MESHFREE_TEST_SCRATCH) / "cavity_direct" / f),
+                              b = profile_column(fs::path(MESHFREE_TEST_SCRATCH) / "cavity_iterate" / f);
+    REQUIRE(a.size() == 11);
+    REQUIRE(b.size() == a.size());
+    double diff = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      diff = std::max(diff, std::abs(a[i] - b[i]));
+      scale = std::max(scale, std::abs(a[i]));
+    }
+    INFO(f << ": max difference " << diff);
+    CHECK(diff < 1e-6);
+    CHECK(scale > 0.1);  // a real flow, not two zero profiles
+  }
 }
