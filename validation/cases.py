@@ -231,10 +231,12 @@ def cavity(r, figdir):
 def graded_cavity(r, figdir):
     """Figure 9: the cavity on the eq-12 graded grid against the uniform grid with as many nodes.
 
-    The full mode compares at Re 1000 on 65^2, not the paper's 129^2: on the 129^2 graded grid RBF-FD
-    needs a 4 dx support (with 3 dx the stencils beside the side walls, whose cells are twice as long
-    as wide, make the projection amplify velocities 100-fold and the run diverges in two steps), and
-    with it the run to steady state takes about 60000 steps (over two hours here)."""
+    Each grid runs RBF-FD with the support that works on it: 3 dx on the uniform grid (4 dx diverges
+    there beside the (0, 0) corner, 33^2 and 65^2), 4 dx on the graded one (with 3 dx the stencils
+    beside its side walls, cells twice as long as wide, are poor: at Re 1000 on 65^2 the run settles
+    0.18 from Ghia, at 97^2 and 129^2 the projection amplifies velocities 100-fold and it diverges in
+    two steps). The full mode compares at Re 1000 on 65^2, not the paper's 129^2: the 129^2 graded run
+    to steady state takes about 60000 steps (over two hours here)."""
     re, n = ("100", "33") if r.quick else ("1000", "65")
     source = "ghia1982_re100.csv" if r.quick else "ghia1982_re1000.csv"
     checks, runs, dev = [], {}, {}
@@ -243,10 +245,13 @@ def graded_cavity(r, figdir):
         if grading == "uniform" and r.quick:  # the same run as Figures 6-7's RBF-FD one
             d = r.run(f"fig6_cavity_re{re}_rbf-fd", ["cavity", "--re", re, "--n", n, "--no-vtk", "--method", "rbf-fd"],
                       cost=0.5)
+        elif grading == "uniform":
+            d = r.run(f"fig9_cavity_re{re}_uniform_n{n}",
+                      ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--no-vtk"], cost=6)
         else:
-            d = r.run(f"fig9_cavity_re{re}_{grading}_n{n}",
-                      ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--no-vtk"],
-                      cost=0.5 if r.quick else 6)
+            d = r.run(f"fig9_cavity_re{re}_{grading}_n{n}_s4",
+                      ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--rbf-fd-support", "4",
+                       "--no-vtk"], cost=0.5 if r.quick else 8)
         if d is None:
             checks.append(Check("graded cavity", f"{label} run", float("nan"), 0.0))
             continue
@@ -262,9 +267,11 @@ def graded_cavity(r, figdir):
     path = _centerline_figure(runs, figdir, "fig9_graded_cavity.png", f"Figure 9: graded cavity Re = {re}, {n}^2",
                               {"Ghia et al. 1982": reference(source)})
     text = ("The paper's RBF on the eq-12 graded grid lands much closer to the published results than on uniform "
-            f"nodes. Here RBF-FD on both grids at Re {re}, {n}^2 nodes; deviation from Ghia: uniform "
-            f"{dev.get('uniform', float('nan')):.4f}, graded {dev.get('chebyshev', float('nan')):.4f}. GSPH diverges on "
-            "the graded grid for every kappa tried (SPEC §5: no stable kappa on non-uniform nodes).")
+            f"nodes. Here RBF-FD at Re {re}, {n}^2 nodes (uniform: 3 dx support; graded: 4 dx, see the runs)" +
+            f"; max deviation from Ghia: uniform {dev.get('uniform', float('nan')):.4f}, graded "
+            f"{dev.get('chebyshev', float('nan')):.4f}. At Re 1000 Ghia's v is itself up to 0.02 off the spectral "
+            "results. GSPH diverges on the graded grid for every kappa tried (SPEC §5: no stable kappa on "
+            "non-uniform nodes); standard SPH runs on it (see the README's grad-h table).")
     return checks, [path], text
 
 
