@@ -5,6 +5,7 @@
 # projection), steps, and the deviation from Erturk et al. The ratio column is each run's wall
 # time over the first run's, measured in the same invocation.
 # Usage: benchmarks/cavity.sh [build-dir] [run ...]   runs: gsph-W3 | gsph-W4 | gsph-W5 | rbf | rbf-fd
+# CAVITY_N=33 (and CAVITY_RE=100) select another size for a quick check of the script.
 set -euo pipefail
 build=${1:-build}
 shift || true
@@ -18,7 +19,7 @@ for r in ${runs[@]}; do
     *) echo "cavity.sh: unknown run $r (gsph-W3 | gsph-W4 | gsph-W5 | rbf | rbf-fd)" >&2; exit 2 ;;
   esac
   start=$(date +%s%N)
-  "$build/meshfree" cavity --re 1000 --n 129 "${args[@]}" --no-vtk --out "$out/$r" > "$out/$r.log"
+  "$build/meshfree" cavity --re "${CAVITY_RE:-1000}" --n "${CAVITY_N:-129}" "${args[@]}" --no-vtk --out "$out/$r" > "$out/$r.log"
   end=$(date +%s%N)
   echo "$r $(( (end - start) / 1000000 ))e-3" >> "$out/wall.txt"
 done
@@ -32,7 +33,8 @@ print(f"{'run':8} {'wall s':>8} {'ratio':>6} {'build s':>8} {'RK s':>8} {'proj s
 for r, w in wall:
     s = json.load(open(os.path.join(out, r, "summary.json")))
     t, k = s["timings"], s["metrics"]
-    erturk = [d for d in k["deviation"] if d["source"].startswith("Erturk")][0]
+    erturk = ([d for d in k["deviation"] if d["source"].startswith("Erturk")] or
+              [{"max_abs_u": float("nan"), "max_abs_v": float("nan")}])[0]
     print(f"{r:8} {float(w):8.1f} {float(w) / base:6.2f} {t['operator_build']:8.2f} {k['predictor_seconds']:8.1f} "
           f"{k['projection_seconds']:8.1f} {k['steps']:7d} {k['time']:9.1f} {erturk['max_abs_u']:8.4f} "
           f"{erturk['max_abs_v']:8.4f}")
