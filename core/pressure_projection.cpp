@@ -1,7 +1,6 @@
 #include "core/pressure_projection.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -65,6 +64,7 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
     wall_rows_.setFromTriplets(wi.begin(), wi.end());
     wall_rhs_.resize(Index(walls_.size()));
   }
+  m.makeCompressed();
   lu_.analyzePattern(m);
   lu_.factorize(m);
   if (lu_.info() != Eigen::Success)
