@@ -31,6 +31,12 @@ Runner add_cavity(CLI::App& app) {
             ->check(CLI::IsMember({"subtract", "none"}))
             ->each([&p](const std::string& v) { p.subtract_corner_singularity = v == "subtract"; });
         sub.add_option("--max-time", p.max_time, "Stop after this time (units of L/U)")->capture_default_str();
+        sub.add_option("--extrapolation-interval", p.extrapolation.interval,
+                       "Steady-state extrapolation (RRE) from snapshots this far apart (units of L/U); 0 = off")
+            ->capture_default_str();
+        sub.add_option("--extrapolation-window", p.extrapolation.window,
+                       "Snapshot differences combined per extrapolation (removes window - 1 slow modes)")
+            ->capture_default_str();
         sub.add_option("--vtk-interval", p.vtk_interval, "Time between VTK frames (units of L/U)")->capture_default_str();
         sub.add_option("--reference-dir", p.reference_dir, "Directory of the reference tables (default: the project's)");
         sub.add_flag("!--no-vtk", p.write_vtk, "Do not write the VTK series");

@@ -15,6 +15,7 @@ add_library(meshfree_core
   fields.cpp
   incompressible_flow.cpp
   pressure_projection.cpp
+  steady_state_extrapolation.cpp
   periodic_operators.cpp
   rbf_interpolation.cpp
   time_integrator.cpp

@@ -81,6 +81,7 @@ class IncompressibleFlow {
   const Fields& velocity() const { return v_; }
   bool has_scalar() const { return has_scalar_; }
   const Eigen::VectorXd& pressure() const { return p_; }  // p / rho
+  Eigen::VectorXd& pressure() { return p_; }
   double max_divergence() const { return projection_.max_divergence(v_); }
   const std::vector<Index>& walls() const { return walls_; }
   const FlowTimings& timings() const { return timings_; }

@@ -28,6 +28,7 @@ void CavityParams::validate() const {
   require_param(vtk_interval > 0.0, "--vtk-interval", vtk_interval, "> 0");
   method.validate();
   flow.validate();
+  extrapolation.validate();
 }
 
 
@@ -146,6 +147,10 @@ CavityResult run_cavity(const CavityParams& params) {
   const double time_unit = 1.0 / speed;  // L / U
   Fields previous = flow.velocity();
   int pressure_iterations = 0;
+  // Steady-state extrapolation works on the whole state: velocity (w) and pressure.
+  const Index nv = flow.velocity().size(), np = flow.pressure().size();
+  SteadyStateExtrapolation extrapolation(nv + np, params.extrapolation);
+  Eigen::VectorXd state(nv + np);
   write_vtk(0.0);
   record.run([&] {
     ProgressDisplay progress("cavity", 0.0, params.max_time, params.steady_tol);
@@ -171,6 +176,23 @@ CavityResult run_cavity(const CavityParams& params) {
       if (rate < params.steady_tol) {
         result.steady = true;
         break;
+      }
+      if (extrapolation.due(t / time_unit)) {
+        state.head(nv) = Eigen::Map<const Eigen::VectorXd>(flow.velocity().data(), nv);
+        state.tail(np) = flow.pressure();
+        const auto action = extrapolation.offer(t / time_unit, state, rate);
+        if (action != SteadyStateExtrapolation::Action::None) {
+          Eigen::Map<Eigen::VectorXd>(flow.velocity().data(), nv) = state.head(nv);
+          flow.pressure() = state.tail(np);
+          progress.clear();
+          if (action == SteadyStateExtrapolation::Action::Jumped)
+            std::printf("cavity: t = %7.2f  extrapolated towards the steady state (RRE over %d snapshots, residual %.3f)\n",
+                        t / time_unit, params.extrapolation.window + 1, extrapolation.last_residual());
+          else
+            std::printf("cavity: t = %7.2f  the last extrapolation raised max|dv/dt|: undone, extrapolation off\n",
+                        t / time_unit);
+          std::fflush(stdout);
+        }
       }
     }
     return 0;
@@ -218,6 +240,7 @@ CavityResult run_cavity(const CavityParams& params) {
   Json& s = record.summary();
   s["parameters"] = {{"re", params.re}, {"n", params.n}, {"grading", grading_name(params.grading)}, {"nodes", nodes.size()}, {"lid_velocity", U},
                      {"nu", nu}, {"dt", dt}, {"steady_tol", params.steady_tol}, {"max_time", params.max_time},
+                     {"extrapolation_interval", params.extrapolation.interval},
                      {"scheme", time_scheme_name(fp.scheme)},
                      {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
                      {"wall_pressure", fp.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
@@ -225,7 +248,8 @@ CavityResult run_cavity(const CavityParams& params) {
                      {"method", method_json(method, *engine)}, {"out", params.out.string()}};
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
                   {"final_rate", rate}, {"max_divergence", flow.max_divergence()},
-                  {"pressure_iterations", pressure_iterations}, {"deviation", dev},
+                  {"pressure_iterations", pressure_iterations},
+                  {"extrapolations", extrapolation.jumps()}, {"deviation", dev},
                   {"predictor_seconds", flow.timings().predictor}, {"projection_seconds", flow.timings().projection},
                   {"u_min", result.u_min}, {"y_u_min", result.y_u_min},
                   {"v_max", result.v_max}, {"x_v_max", result.x_v_max},

@@ -145,3 +145,28 @@ TEST_CASE("cavity: the paper's iteration and the direct solve reach the same ste
     CHECK(scale > 0.1);  // a real flow, not two zero profiles
   }
 }
+
+TEST_CASE("cavity: steady-state extrapolation reaches the same steady state in fewer steps", "[problems][cavity]") {
+  // RBF-FD at Re = 400 on 17^2 (measured: 2255 steps plain, 1341 with one RRE jump at t = 24;
+  // centreline extrema 2e-5 apart, within what the steady tolerance 1e-5 leaves undecided).
+  // (Re = 1000 diverges on 17^2.)
+  CavityResult r[2];
+  for (int k = 0; k < 2; ++k) {
+    CavityParams p;
+    p.re = 400.0;
+    p.n = 17;
+    p.method.method = "rbf-fd";
+    p.extrapolation.interval = k == 0 ? 0.0 : 3.0;
+    p.write_vtk = false;
+    p.out = fs::path(MESHFREE_TEST_SCRATCH) / (k == 0 ? "cavity400_plain" : "cavity400_extrapolated");
+    fs::remove_all(p.out);
+    r[k] = run_cavity(p);
+    REQUIRE(r[k].steady);
+  }
+  CHECK(r[0].summary["metrics"]["extrapolations"].get<int>() == 0);
+  CHECK(r[1].summary["metrics"]["extrapolations"].get<int>() >= 1);
+  CHECK(r[1].steps < 0.7 * r[0].steps);
+  CHECK(std::abs(r[1].u_min - r[0].u_min) < 2e-4);
+  CHECK(std::abs(r[1].v_max - r[0].v_max) < 2e-4);
+  CHECK(std::abs(r[1].v_min - r[0].v_min) < 2e-4);
+}

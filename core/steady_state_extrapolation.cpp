@@ -1,0 +1,70 @@
+#include "core/steady_state_extrapolation.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+void ExtrapolationParams::validate() const {
+  require_param(interval >= 0.0 && std::isfinite(interval), "--extrapolation-interval", interval, ">= 0 (0: off)");
+  require_param(window >= 2 && window <= 20, "--extrapolation-window", window, "an integer in [2, 20]");
+  require_param(max_residual > 0.0 && max_residual < 1.0, "extrapolation max residual", max_residual, "in (0, 1)");
+  require_param(max_weight > 1.0, "extrapolation max weight", max_weight, "> 1");
+}
+
+SteadyStateExtrapolation::SteadyStateExtrapolation(Eigen::Index size, const ExtrapolationParams& params)
+    : params_(params), next_(params.interval) {
+  params_.validate();
+  before_jump_.resize(size);
+}
+
+SteadyStateExtrapolation::Action SteadyStateExtrapolation::offer(double t, Eigen::VectorXd& state, double rate) {
+  next_ = t + params_.interval;
+  if (checking_) {
+    checking_ = false;
+    if (!(rate < rate_at_jump_)) {
+      state = before_jump_;
+      off_ = true;
+      snapshots_.clear();
+      return Action::Undone;
+    }
+  }
+  snapshots_.push_back(state);
+  const std::size_t k = std::size_t(params_.window);
+  if (snapshots_.size() > k + 1) snapshots_.pop_front();
+  if (snapshots_.size() < k + 1) return Action::None;
+  // d_j = u_(j+1) - u_j, j = 0..k-1; minimise |D g| subject to sum g = 1. With
+  // g_(k-1) = 1 - sum of the others: min |d_(k-1) + E h|, E_j = d_j - d_(k-1), solved by a
+  // complete orthogonal decomposition (minimum-norm h when the modes are fewer than k - 1).
+  const Eigen::Index n = state.size(), kk = Eigen::Index(k);
+  Eigen::MatrixXd d(n, kk);
+  for (std::size_t j = 0; j < k; ++j) d.col(Eigen::Index(j)) = snapshots_[j + 1] - snapshots_[j];
+  const double last = d.col(kk - 1).norm();
+  if (!(last > 0.0)) return Action::None;
+  const Eigen::MatrixXd e = d.leftCols(kk - 1).colwise() - d.col(kk - 1);
+  const Eigen::VectorXd h = e.completeOrthogonalDecomposition().solve(-d.col(kk - 1));
+  Eigen::VectorXd g(kk);
+  g.head(kk - 1) = h;
+  g[kk - 1] = 1.0 - h.sum();
+  const Eigen::VectorXd dg = d * g;
+  residual_ = dg.norm() / last;
+  if (!(residual_ <= params_.max_residual) || g.cwiseAbs().sum() > params_.max_weight) return Action::None;
+  // s = sum_j g_j u_(j+1) = u_0 + sum_j (sum_(i>j) g_i) d_j + D g.
+  before_jump_ = state;
+  rate_at_jump_ = rate;
+  checking_ = true;
+  state = snapshots_[0];
+  double tail = 1.0;
+  for (std::size_t j = 0; j < k; ++j) {
+    tail -= g[Eigen::Index(j)];
+    state += tail * d.col(Eigen::Index(j));
+  }
+  state += dg;  // one snapshot further: sum_j g_j u_(j+1)
+  ++jumps_;
+  snapshots_.clear();
+  snapshots_.push_back(state);
+  return Action::Jumped;
+}
+
+}  // namespace meshfree
