@@ -194,9 +194,13 @@ void IncompressibleFlow::wall_normal_gradient() {
   }
 }
 
-double IncompressibleFlow::stable_dt(double safety, double vmax) const {
+StabilityRadii IncompressibleFlow::step_radii(double vmax) const {
   const double diffusion = std::max(params_.nu * rho_lap_, has_scalar_ ? scalar_.diffusivity * rho_scalar_ : 0.0);
-  return stable_time_step(params_.scheme, {diffusion, vmax * rho_grad_ + background_rate_}, safety);
+  return {diffusion, vmax * rho_grad_ + background_rate_};
+}
+
+double IncompressibleFlow::stable_dt(double safety, double vmax) const {
+  return stable_time_step(params_.scheme, step_radii(vmax), safety);
 }
 
 int IncompressibleFlow::step(double t, double dt) {

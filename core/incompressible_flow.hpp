@@ -14,6 +14,7 @@
 #include "core/boundary_conditions.hpp"
 #include "core/pressure_projection.hpp"
 #include "core/time_integrator.hpp"
+#include "core/time_loop.hpp"
 
 namespace meshfree {
 
@@ -74,6 +75,9 @@ class IncompressibleFlow {
   int step(double t, double dt);
   // The step limit from the operators' spectral radii for velocities up to vmax.
   double stable_dt(double safety, double vmax) const;
+  // The spectral radii behind it (diffusion: nu rho(L) or the scalar's; advection: vmax
+  // (rho(Dx) + rho(Dy)) plus the background flow's rate).
+  StabilityRadii step_radii(double vmax) const;
 
   // The state: columns u, v and, with an active scalar, T (N x 2 or N x 3); with a background
   // flow, u and v are w = v - V.

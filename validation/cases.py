@@ -223,7 +223,8 @@ def cavity(r, figdir):
             f"and Erturk. Here Re = {re} on {n}^2 nodes, direct pressure solve, to steady state, with the lid "
             "corners' Stokes singularity subtracted (Botella & Peyret 1998; without it the velocity jump at the "
             "corners holds RBF-FD to first order). GSPH-W4 runs at kappa 1.05 and the MQ-RBF with a 2 dx support "
-            "(W4 at 1.1-1.4 and MQ at 3 dx diverge beside a bottom corner). Ghia's v differs from later spectral "
+            "(W4 at 1.1-1.4 and MQ at 3 dx diverge beside a bottom corner); the march to steady state is "
+            "shortened by reduced-rank extrapolation (the steady test unchanged). Ghia's v differs from later spectral "
             "results by up to about 0.02, so Erturk is the bar at Re 1000.")
     return checks, [path], text
 
@@ -235,23 +236,20 @@ def graded_cavity(r, figdir):
     there beside the (0, 0) corner, 33^2 and 65^2), 4 dx on the graded one (with 3 dx the stencils
     beside its side walls, cells twice as long as wide, are poor: at Re 1000 on 65^2 the run settles
     0.18 from Ghia, at 97^2 and 129^2 the projection amplifies velocities 100-fold and it diverges in
-    two steps). The full mode compares at Re 1000 on 65^2, not the paper's 129^2: the 129^2 graded run
-    to steady state takes about 60000 steps (over two hours here)."""
-    re, n = ("100", "33") if r.quick else ("1000", "65")
+    two steps). The full mode compares at the paper's Re 1000 on 129^2; the uniform run is Figures
+    6-7's RBF-FD run."""
+    re, n = ("100", "33") if r.quick else ("1000", "129")
     source = "ghia1982_re100.csv" if r.quick else "ghia1982_re1000.csv"
     checks, runs, dev = [], {}, {}
     for grading in ["uniform", "chebyshev"]:
         label = f"rbf-fd {grading}"
-        if grading == "uniform" and r.quick:  # the same run as Figures 6-7's RBF-FD one
+        if grading == "uniform":  # the same run as Figures 6-7's RBF-FD one
             d = r.run(f"fig6_cavity_re{re}_rbf-fd", ["cavity", "--re", re, "--n", n, "--no-vtk", "--method", "rbf-fd"],
-                      cost=0.5)
-        elif grading == "uniform":
-            d = r.run(f"fig9_cavity_re{re}_uniform_n{n}",
-                      ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--no-vtk"], cost=6)
+                      cost=0.5 if r.quick else 30)
         else:
             d = r.run(f"fig9_cavity_re{re}_{grading}_n{n}_s4",
                       ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--rbf-fd-support", "4",
-                       "--no-vtk"], cost=0.5 if r.quick else 8)
+                       "--no-vtk"], cost=0.5 if r.quick else 60)
         if d is None:
             checks.append(Check("graded cavity", f"{label} run", float("nan"), 0.0))
             continue
@@ -259,6 +257,9 @@ def graded_cavity(r, figdir):
         dev[grading] = _deviation(d, "Ghia")
         checks.append(Check("graded cavity", f"Re {re} {label} max deviation from Ghia, n = {n}", dev[grading], None,
                             "<=", "Ghia et al. (1982)"))
+        if not r.quick:  # Ghia's v is up to 0.02 off the spectral results: Erturk's deviation beside it
+            checks.append(Check("graded cavity", f"Re {re} {label} max deviation from Erturk, n = {n}",
+                                _deviation(d, "Erturk"), None, "<=", "Erturk et al. (2005)"))
     if len(dev) == 2:
         # Figure 9's claim: graded nodes get closer to Ghia than uniform ones with the same count.
         # At Re 100 on 33^2 (--quick) the wall layers are thick and grading is not expected to pay: info only.
@@ -295,9 +296,12 @@ def natconv(r, figdir):
         m = read_summary(d)["metrics"]
         dvd = [p for p in m["published"] if p["source"] == "devahldavis1983"][0]
         rows.append((ra, f"{method} {n}^2", m["u_max"], m["y_umax"], m["v_max"], m["x_vmax"], m["nu_avg_hot"]))
+        # The issue's 1 % bar asks for at least one method at every Ra: GSPH at the paper's 129^2.
+        # RBF-FD runs on the cheaper 65^2 and is reported (Ra 1e5: -1.26 % there, -0.36 % at 129^2).
+        method_bar = bar if (r.quick or method == "gsph") else None
         for q in ["u_max", "v_max"]:
-            checks.append(Check("natconv", f"Ra {ra} {method} {n}^2 |{q} / dVD - 1|", abs(dvd[f"rel_dev_{q}"]), bar,
-                                "<=", "de Vahl Davis (1983)"))
+            checks.append(Check("natconv", f"Ra {ra} {method} {n}^2 |{q} / dVD - 1|", abs(dvd[f"rel_dev_{q}"]),
+                                method_bar, "<=", "de Vahl Davis (1983)"))
     paper = reference("paper_table1.csv")
     dvd_table = reference("devahldavis1983.csv")
     for i, ra in enumerate(paper["Ra"]):
@@ -314,7 +318,8 @@ def natconv(r, figdir):
                                                              for v in row[2:]]) + " |")
     text = ("The paper's Table 1 puts its GSPH and RBF within a few percent of de Vahl Davis and Leal et al. "
             "Here Pr = 0.71 to steady state, u_max on x = 0.5 and v_max on y = 0.5 interpolated on the lines, "
-            "Nu the mean on the hot wall.\n\n" + "\n".join(lines))
+            "Nu the mean on the hot wall. The 1 % bar is checked for GSPH (the issue asks it of at least one "
+            "method at each Ra); RBF-FD runs on 65^2 and is reported.\n\n" + "\n".join(lines))
     return checks, [], text
 
 
