@@ -271,7 +271,10 @@ def graded_cavity(r, figdir):
             f"nodes. Here RBF-FD at Re {re}, {n}^2 nodes (uniform: 3 dx support; graded: 4 dx, see the runs)" +
             f"; max deviation from Ghia: uniform {dev.get('uniform', float('nan')):.4f}, graded "
             f"{dev.get('chebyshev', float('nan')):.4f}. At Re 1000 Ghia's v is itself up to 0.02 off the spectral "
-            "results. GSPH diverges on the graded grid for every kappa tried (SPEC §5: no stable kappa on "
+            "results, so Erturk's deviation is listed too. The paper's gain came from grading a method whose uniform "
+            "run was far off; here the uniform RBF-FD run with the corners subtracted is already within 0.003 of "
+            "Erturk at 129^2, and the graded grid needs the wider 4 dx stencils (3 dx is unstable there), so at "
+            "129^2 grading does not pay (at 65^2 it did against Erturk: 0.0096 graded, 0.016 uniform). GSPH diverges on the graded grid for every kappa tried (SPEC §5: no stable kappa on "
             "non-uniform nodes); standard SPH runs on it (see the README's grad-h table).")
     return checks, [path], text
 
