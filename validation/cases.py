@@ -286,7 +286,7 @@ def natconv(r, figdir):
         bar = 0.02
     else:
         runs_spec = [("1e4", "65", "gsph"), ("1e5", "129", "gsph"), ("1e6", "129", "gsph"),
-                     ("1e4", "65", "rbf-fd"), ("1e5", "65", "rbf-fd")]
+                     ("1e4", "65", "rbf-fd"), ("1e5", "65", "rbf-fd"), ("1e6", "65", "rbf-fd")]
         bar = 0.01
     checks, rows = [], []
     for ra, n, method in runs_spec:
@@ -298,7 +298,7 @@ def natconv(r, figdir):
             continue
         m = read_summary(d)["metrics"]
         dvd = [p for p in m["published"] if p["source"] == "devahldavis1983"][0]
-        rows.append((ra, f"{method} {n}^2", m["u_max"], m["y_umax"], m["v_max"], m["x_vmax"], m["nu_avg_hot"]))
+        rows.append((f"{float(ra):g}", f"{method} {n}^2", m["u_max"], m["y_umax"], m["v_max"], m["x_vmax"], m["nu_avg_hot"]))
         # The 1 % bar asks for at least one method at every Ra: GSPH at the paper's 129^2.
         # RBF-FD runs on the cheaper 65^2 and is reported (Ra 1e5: -1.26 % there, -0.36 % at 129^2).
         method_bar = bar if (r.quick or method == "gsph") else None
