@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "problems/cavity.hpp"
 
@@ -109,25 +110,33 @@ std::vector<double> profile_column(const fs::path& csv) {
   return out;
 }
 
+// A steady RBF-FD cavity run into the scratch folder `name`, with `tweak` applied to the parameters.
+CavityResult steady_rbf_fd_cavity(double re, int n, const std::string& name,
+                                  const std::function<void(CavityParams&)>& tweak) {
+  CavityParams p;
+  p.re = re;
+  p.n = n;
+  p.method.method = "rbf-fd";
+  p.write_vtk = false;
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / name;
+  tweak(p);
+  fs::remove_all(p.out);
+  CavityResult r = run_cavity(p);
+  REQUIRE(r.steady);
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("cavity: the paper's iteration and the direct solve reach the same steady state", "[problems][cavity]") {
   // RBF-FD on 11^2 at Re = 100 (measured: both steady after 579 steps, centrelines 4e-8 apart;
   // 17^2: 3e-7). GSPH's iteration stalls instead (max|div v| ~4e-5 beside the pinned corner at 17^2).
   CavityResult r[2];
-  for (int k = 0; k < 2; ++k) {
-    CavityParams p;
-    p.re = 100.0;
-    p.n = 11;
-    p.method.method = "rbf-fd";
-    p.flow.pressure = k == 0 ? PressureMode::Direct : PressureMode::Iterate;
-    p.write_vtk = false;
-    p.reference_dir = MESHFREE_TEST_DATA;
-    p.out = fs::path(MESHFREE_TEST_SCRATCH) / (k == 0 ? "cavity_direct" : "cavity_iterate");
-    fs::remove_all(p.out);
-    r[k] = run_cavity(p);
-    REQUIRE(r[k].steady);
-  }
+  for (int k = 0; k < 2; ++k)
+    r[k] = steady_rbf_fd_cavity(100.0, 11, k == 0 ? "cavity_direct" : "cavity_iterate", [k](CavityParams& p) {
+      p.flow.pressure = k == 0 ? PressureMode::Direct : PressureMode::Iterate;
+      p.reference_dir = MESHFREE_TEST_DATA;
+    });
   CHECK(r[1].summary["metrics"]["pressure_iterations"].get<long>() > 1000);
   CHECK(r[1].summary["metrics"]["max_divergence"].get<double>() < 1e-8);
   for (const char* f : {"centerline_u.csv", "centerline_v.csv"}) {
@@ -151,18 +160,9 @@ TEST_CASE("cavity: steady-state extrapolation reaches the same steady state in f
   // centreline extrema 2e-5 apart, within what the steady tolerance 1e-5 leaves undecided).
   // (Re = 1000 diverges on 17^2.)
   CavityResult r[2];
-  for (int k = 0; k < 2; ++k) {
-    CavityParams p;
-    p.re = 400.0;
-    p.n = 17;
-    p.method.method = "rbf-fd";
-    p.extrapolation.interval = k == 0 ? 0.0 : 3.0;
-    p.write_vtk = false;
-    p.out = fs::path(MESHFREE_TEST_SCRATCH) / (k == 0 ? "cavity400_plain" : "cavity400_extrapolated");
-    fs::remove_all(p.out);
-    r[k] = run_cavity(p);
-    REQUIRE(r[k].steady);
-  }
+  for (int k = 0; k < 2; ++k)
+    r[k] = steady_rbf_fd_cavity(400.0, 17, k == 0 ? "cavity400_plain" : "cavity400_extrapolated",
+                                [k](CavityParams& p) { p.extrapolation.interval = k == 0 ? 0.0 : 3.0; });
   CHECK(r[0].summary["metrics"]["extrapolations"].get<int>() == 0);
   CHECK(r[1].summary["metrics"]["extrapolations"].get<int>() >= 1);
   CHECK(r[1].steps < 0.7 * r[0].steps);
