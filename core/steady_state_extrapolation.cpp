@@ -13,10 +13,9 @@ void ExtrapolationParams::validate() const {
   require_param(max_weight > 1.0, "extrapolation max weight", max_weight, "> 1");
 }
 
-SteadyStateExtrapolation::SteadyStateExtrapolation(Eigen::Index size, const ExtrapolationParams& params)
+SteadyStateExtrapolation::SteadyStateExtrapolation(const ExtrapolationParams& params)
     : params_(params), next_(params.interval) {
   params_.validate();
-  before_jump_.resize(size);
 }
 
 SteadyStateExtrapolation::Action SteadyStateExtrapolation::offer(double t, Eigen::VectorXd& state, double rate) {

@@ -3,12 +3,12 @@
 // linear, u_k - u_inf = sum_m a_m r_m^k phi_m for snapshots u_k taken T apart, so a
 // combination s = sum_j g_j u_j with sum_j g_j = 1 that annihilates the differences
 // d_j = u_(j+1) - u_j removes the slowest modes: g minimises |sum_j g_j d_j| over the last
-// `window` differences (which removes window - 1 modes). The jump is taken only when that minimised residual is a small
-// fraction of the latest difference (the modes are captured); the march then continues from
-// the extrapolated state, so the steady-state test, and the state a run ends on, are
-// unchanged: extrapolation only shortens the way there. A jump after which the march's rate
-// of change is higher one interval later than at the jump is undone and extrapolation is
-// switched off for the rest of the run.
+// `window` differences (which removes window - 1 modes). The jump is taken only when that
+// minimised residual is a small fraction of the latest difference (the modes are captured);
+// the march then continues from the extrapolated state, so the steady-state test, and the
+// state a run ends on, are unchanged: extrapolation only shortens the way there. A jump after
+// which the march's rate of change is higher one interval later than at the jump is undone
+// and extrapolation is switched off for the rest of the run.
 #pragma once
 
 #include <Eigen/Dense>
@@ -19,14 +19,14 @@ namespace meshfree {
 struct ExtrapolationParams {
   double interval = 0.0;          // time between snapshots; 0 = off
   int window = 6;                 // differences combined: removes window - 1 slow modes at once
-  double max_residual = 0.05;    // accept when |sum g_j d_j| <= this * |d_last|
+  double max_residual = 0.05;     // accept when |sum g_j d_j| <= this * |d_last|
   double max_weight = 1e3;        // and sum |g_j| below this (snapshot rounding amplified at most so much)
   void validate() const;
 };
 
 class SteadyStateExtrapolation {
  public:
-  SteadyStateExtrapolation(Eigen::Index size, const ExtrapolationParams& params);
+  explicit SteadyStateExtrapolation(const ExtrapolationParams& params);
 
   bool enabled() const { return params_.interval > 0.0 && !off_; }
   // True when t has reached the next snapshot time.
@@ -36,8 +36,6 @@ class SteadyStateExtrapolation {
   // Jumped: state now holds the extrapolated state (the history restarts from it); Undone:
   // the previous jump made things worse, state holds the state from before it.
   Action offer(double t, Eigen::VectorXd& state, double rate);
-  // Forgets the history (e.g. after a rejected jump); the next snapshot starts a new one.
-  void restart() { snapshots_.clear(); }
   int jumps() const { return jumps_; }
   double last_residual() const { return residual_; }  // |sum g_j d_j| / |d_last| of the last try
 

@@ -149,7 +149,7 @@ CavityResult run_cavity(const CavityParams& params) {
   int pressure_iterations = 0;
   // Steady-state extrapolation works on the whole state: velocity (w) and pressure.
   const Index nv = flow.velocity().size(), np = flow.pressure().size();
-  SteadyStateExtrapolation extrapolation(nv + np, params.extrapolation);
+  SteadyStateExtrapolation extrapolation(params.extrapolation);
   Eigen::VectorXd state(nv + np);
   write_vtk(0.0);
   record.run([&] {

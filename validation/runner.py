@@ -41,8 +41,9 @@ class Runner:
     command), the distinct commands then run `jobs` at a time, costliest first, each with
     OMP_NUM_THREADS = cores / jobs, and a second pass of the cases reads their outputs."""
 
-    def __init__(self, binary, out, quick, jobs=1, reuse=False):
+    def __init__(self, binary, out, quick, jobs=1, reuse=False, commit="unknown"):
         self.binary, self.out, self.quick, self.jobs, self.reuse = binary, out, quick, jobs, reuse
+        self.commit = commit  # of the working tree the runs are made from, recorded with each run
         self.wall = {}
         self.failures = {}
         self.tty = sys.stdout.isatty()
@@ -50,6 +51,7 @@ class Runner:
         self.planned = {}  # label -> (args, cost)
         self.done = set()
         self.kept = set()  # runs taken over from an earlier invocation (--reuse)
+        self.commits = {}  # label -> commit of the code a run was made with (from its .done record)
 
     def run(self, label, args, cost=0.1):
         """cost: a rough relative wall time, used to start the longest runs first."""
@@ -83,6 +85,7 @@ class Runner:
         if record.get("command") != shown or not os.path.exists(os.path.join(self.out, label, "summary.json")):
             return False
         self.wall[label] = (shown, record["wall"])
+        self.commits[label] = record.get("commit", "unrecorded")
         self.done.add(label)
         self.kept.add(label)
         print(f"[validate]   {label}: kept from an earlier run ({record['wall']:.1f} s)", flush=True)
@@ -115,6 +118,7 @@ class Runner:
             self.failures[label] = f"exit {proc.returncode}: {tail[0]}"
             print(f"[validate]   {label} FAILED after {elapsed:.1f} s ({self.failures[label]})", flush=True)
             return
+        self.commits[label] = self.commit
         with open(os.path.join(self.out, label + ".done"), "w") as f:
-            json.dump({"command": shown, "wall": elapsed}, f)
+            json.dump({"command": shown, "wall": elapsed, "commit": self.commit}, f)
         print(f"[validate]   {label} done in {elapsed:.1f} s", flush=True)

@@ -20,7 +20,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from cases import CASES  # noqa: E402
-from report import write_report  # noqa: E402
+from report import current_commit, write_report  # noqa: E402
 from runner import Runner  # noqa: E402
 from tables import ROOT  # noqa: E402
 
@@ -50,7 +50,7 @@ def main():
 
     if args.jobs < 1:
         sys.exit(f"validate: --jobs = {args.jobs}: must be at least 1")
-    runner = Runner(binary, out, args.quick, args.jobs, args.reuse)
+    runner = Runner(binary, out, args.quick, args.jobs, args.reuse, current_commit())
     cases = [(title, fn) for title, fn in CASES if not only or fn.__name__ in only]
     start = time.monotonic()
     if args.jobs > 1:

@@ -38,7 +38,7 @@ TEST_CASE("RRE extrapolation with the window matching the slow modes lands on th
   ExtrapolationParams p;
   p.interval = 1.0;
   p.window = 4;  // three modes need four differences
-  SteadyStateExtrapolation ex(n, p);
+  SteadyStateExtrapolation ex(p);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
   double t = 0.0;
   int offered = 0;
@@ -62,7 +62,7 @@ TEST_CASE("RRE extrapolation with too small a window waits for the slowest mode 
   ExtrapolationParams p;
   p.interval = 1.0;
   p.window = 2;  // two differences cancel one mode: held back until the slowest dominates
-  SteadyStateExtrapolation ex(n, p);
+  SteadyStateExtrapolation ex(p);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
   int k = 0;
   bool jumped = false;
@@ -84,7 +84,7 @@ TEST_CASE("RRE extrapolation never jumps on a sequence that is not a linear deca
   ExtrapolationParams p;
   p.interval = 0.5;
   p.window = 4;
-  SteadyStateExtrapolation ex(n, p);
+  SteadyStateExtrapolation ex(p);
   std::mt19937 rng(11);
   std::normal_distribution<double> g;
   for (int k = 1; k <= 50; ++k) {
@@ -104,7 +104,7 @@ TEST_CASE("A jump after which the rate of change grows is undone and extrapolati
   ExtrapolationParams p;
   p.interval = 1.0;
   p.window = 4;
-  SteadyStateExtrapolation ex(n, p);
+  SteadyStateExtrapolation ex(p);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
   int k = 0;
   for (; k < 20; ++k) {
