@@ -29,7 +29,8 @@ Runner add_cavity(CLI::App& app) {
                        "subtract (the lid corners' Stokes solution, Botella & Peyret 1998) | none")
             ->capture_default_str()
             ->check(CLI::IsMember({"subtract", "none"}))
-            ->each([&p](const std::string& v) { p.subtract_corner_singularity = v == "subtract"; });
+            ->each([&p, corner](const std::string& v) { p.subtract_corner_singularity = v == "subtract"; });
+        add_step_limit_option(sub, p.step_limit, "lid", "one dt, the lid speed in both directions at every node");
         sub.add_option("--max-time", p.max_time, "Stop after this time (units of L/U)")->capture_default_str();
         sub.add_option("--extrapolation-interval", p.extrapolation.interval,
                        "Steady-state extrapolation (RRE) from snapshots this far apart (units of L/U); 0 = off")

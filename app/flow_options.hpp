@@ -1,5 +1,6 @@
-// Command-line options of the incompressible-flow cases (poiseuille, cavity): the pressure
-// coupling, the paper's iteration parameters, the time integrator, dt safety and steady tol.
+// Command-line options of the incompressible-flow cases (poiseuille, cavity, natconv): the
+// pressure coupling, the paper's iteration parameters, the time integrator, dt safety and
+// steady tol, and the step limit's velocity (local or a bound).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -15,7 +16,7 @@ inline void add_flow_options(CLI::App& sub, FlowParams& flow, double& safety, do
                              const std::string& steady_help, const std::string& pressure_default,
                              const std::string& pressure_help) {
   auto pressure = std::make_shared<std::string>(pressure_default);
-  auto scheme = std::make_shared<std::string>("rk3");
+  auto scheme = std::make_shared<std::string>(time_scheme_name(flow.scheme));
   auto wall_pressure = std::make_shared<std::string>(flow.wall_pressure == WallPressure::Momentum ? "momentum" : "zero");
   sub.add_option("--pressure", *pressure, pressure_help)->capture_default_str();
   sub.add_option("--wall-pressure", *wall_pressure,
@@ -35,6 +36,18 @@ inline void add_flow_options(CLI::App& sub, FlowParams& flow, double& safety, do
     else throw InputError("invalid parameter --pressure = " + *pressure + ": must be direct or iterate");
     flow.scheme = time_scheme_from_name(*scheme);
   });
+}
+
+// --step-limit: auto | local (dt re-chosen every step from each node's velocity, the
+// directional CFL radius max |u| rho(Dx) + |v| rho(Dy)) | the case's speed bound.
+inline void add_step_limit_option(CLI::App& sub, StepLimit& limit, const std::string& bound_name,
+                                  const std::string& bound_help) {
+  auto name = std::make_shared<std::string>(step_limit_name(limit, bound_name));
+  sub.add_option("--step-limit", *name,
+                 "auto (local on uniform nodes, " + bound_name + " on graded ones) | local (dt re-chosen each step "
+                 "from each node's velocity) | " + bound_name + " (" + bound_help + ")")
+      ->capture_default_str()
+      ->each([&limit, name, bound_name](const std::string& v) { limit = step_limit_from_name(v, bound_name); });
 }
 
 }  // namespace meshfree::cli

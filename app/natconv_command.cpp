@@ -23,6 +23,8 @@ Runner add_natconv(CLI::App& app) {
         add_flow_options(sub, p.flow, p.safety, p.steady_tol,
                          "Steady when the relative change of v and of T per unit time is below this",
                          "direct", "direct (sparse LU of D.P.G) | iterate (the paper's)");
+        add_step_limit_option(sub, p.step_limit, "speed-bound",
+                              "one speed bound in both directions, 0.3 sqrt(Ra), raised when the flow exceeds it");
         sub.add_option("--max-time", p.max_time, "Stop after this time (units of L^2/alpha)")->capture_default_str();
         sub.add_option("--vtk-interval", p.vtk_interval, "Time between VTK frames (units of L^2/alpha)")->capture_default_str();
         sub.add_option("--reference-dir", p.reference_dir, "Directory of the reference tables (default: the project's)");

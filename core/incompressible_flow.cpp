@@ -9,6 +9,17 @@
 
 namespace meshfree {
 
+StepLimit step_limit_from_name(const std::string& name, const std::string& bound_name) {
+  if (name == "auto") return StepLimit::Auto;
+  if (name == "local") return StepLimit::Local;
+  if (name == bound_name) return StepLimit::Bound;
+  throw InputError("invalid parameter --step-limit = " + name + ": must be auto, local or " + bound_name);
+}
+
+std::string step_limit_name(StepLimit s, const std::string& bound_name) {
+  return s == StepLimit::Auto ? "auto" : s == StepLimit::Local ? "local" : bound_name;
+}
+
 void FlowParams::validate() const {
   require_param(nu > 0.0 && std::isfinite(nu), "nu", nu, "> 0");
   require_param(gamma >= 0.0, "--gamma", gamma, ">= 0 (0: dx^2/(4 dt))");
@@ -53,19 +64,22 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   }
   const SparseMatrix lap = without_rows(ops.get(Op::Laplacian), walls);
   rho_lap_ = spectral_radius_estimate(lap);
-  rho_grad_ = spectral_radius_estimate(without_rows(ops.get(Op::Dx), walls)) +
-              spectral_radius_estimate(without_rows(ops.get(Op::Dy), walls));
+  rho_dx_ = spectral_radius_estimate(without_rows(ops.get(Op::Dx), walls));
+  rho_dy_ = spectral_radius_estimate(without_rows(ops.get(Op::Dy), walls));
+  {
+    std::vector<char> wall(nodes.size(), 0);
+    for (Index i : walls_) wall[i] = 1;
+    for (Index i = 0; i < nodes.size(); ++i)
+      if (!wall[i]) interior_.push_back(i);
+  }
   min_dx_ = nodes.min_spacing();
   if (has_background_) {
     // The convection w.grad V acts on w like a local rate |grad V| (large near a singular
     // corner, above all on graded nodes): it joins the advection radius of the step limit.
-    std::vector<char> wall(nodes.size(), 0);
-    for (Index i : walls_) wall[i] = 1;
-    for (Index i = 0; i < nodes.size(); ++i)
-      if (!wall[i]) {
-        const Eigen::Matrix2d g = Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(&background_.gradient(i, 0));
-        background_rate_ = std::max(background_rate_, g.norm());
-      }
+    for (Index i : interior_) {
+      const Eigen::Matrix2d g = Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(&background_.gradient(i, 0));
+      background_rate_ = std::max(background_rate_, g.norm());
+    }
   }
   if (has_scalar_) {
     // The scalar's diffusion limit from the Laplacian it really sees: boundary values
@@ -111,44 +125,113 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   }
   impose_walls(v_);
   const Index n = nodes.size();
+  try {
+    // Operators built from one set of stencils share a pattern: one pass over it then gives
+    // the gradient and Laplacian of every component (the loop is memory-bound).
+    bundle_ = std::make_unique<OperatorBundle>(
+        std::vector<const SparseMatrix*>{&ops.get(Op::Dx), &ops.get(Op::Dy), &ops.get(Op::Laplacian)});
+  } catch (const RunError&) {
+    bundle_.reset();  // patterns differ: three separate products
+  }
   integrator_ = std::make_unique<ExplicitIntegrator>(
-      params_.scheme, n, v_.cols(),
-      [this](double, const Fields& v, Fields& dvdt) {
-        apply(ops_.get(Op::Dx), v, gx_);
-        apply(ops_.get(Op::Dy), v, gy_);
-        apply(ops_.get(Op::Laplacian), v, lap_);
-        const Index m = v.rows();
-        if (has_background_) {
-          const Fields& bv = background_.velocity;
-          const Fields& bg = background_.gradient;
-#pragma omp parallel for schedule(static) if (m >= kParallelRows)
-          for (Index i = 0; i < m; ++i) {
-            const double u0 = v(i, 0) + bv(i, 0), u1 = v(i, 1) + bv(i, 1);
-            dvdt(i, 0) = params_.nu * lap_(i, 0) - (u0 * (gx_(i, 0) + bg(i, 0)) + u1 * (gy_(i, 0) + bg(i, 1))) +
-                         params_.body_force[0] - px_[i];
-            dvdt(i, 1) = params_.nu * lap_(i, 1) - (u0 * (gx_(i, 1) + bg(i, 2)) + u1 * (gy_(i, 1) + bg(i, 3))) +
-                         params_.body_force[1] - py_[i];
-          }
-        } else {
-#pragma omp parallel for schedule(static) if (m >= kParallelRows)
-          for (Index i = 0; i < m; ++i) {
-            const double u0 = v(i, 0), u1 = v(i, 1);
-            dvdt(i, 0) = params_.nu * lap_(i, 0) - (u0 * gx_(i, 0) + u1 * gy_(i, 0)) + params_.body_force[0] - px_[i];
-            dvdt(i, 1) = params_.nu * lap_(i, 1) - (u0 * gx_(i, 1) + u1 * gy_(i, 1)) + params_.body_force[1] - py_[i];
-          }
-        }
-        if (!has_scalar_) return;
-        const double kappa = scalar_.diffusivity, bx = scalar_.buoyancy[0], by = scalar_.buoyancy[1];
-        const double tref = scalar_.reference;
-#pragma omp parallel for schedule(static) if (m >= kParallelRows)
-        for (Index i = 0; i < m; ++i) {
-          const double u0 = v(i, 0), u1 = v(i, 1), dT = v(i, 2) - tref;
-          dvdt(i, 0) += bx * dT;
-          dvdt(i, 1) += by * dT;
-          dvdt(i, 2) = kappa * lap_(i, 2) - (u0 * gx_(i, 2) + u1 * gy_(i, 2));
-        }
-      },
+      params_.scheme, n, v_.cols(), [this](double, const Fields& v, Fields& dvdt) { rhs(v, dvdt); },
       [this](double, Fields& v) { impose_walls(v); });
+}
+
+namespace {
+
+// The momentum (and scalar) right-hand side at node i from its gradient and Laplacian sums:
+// nu lap v - (v + V).(grad v + grad V) + f - grad p_old (+ buoyancy; the scalar's advection
+// and diffusion in column 2).
+struct RhsTerms {
+  double nu, fx, fy;
+  const double *px, *py;
+  const double *bv, *bg;  // background velocity (N x 2) and gradient (N x 4), or null
+  double kappa, bx, by, tref;
+};
+
+template <int M, bool Background>
+inline void node_rhs(const RhsTerms& c, Index i, const double* vi, const double* gx, const double* gy,
+                     const double* lap, double* out) {
+  double u0 = vi[0], u1 = vi[1];
+  double g00 = gx[0], g01 = gy[0], g10 = gx[1], g11 = gy[1];
+  if constexpr (Background) {
+    const double* b = c.bv + 2 * static_cast<std::size_t>(i);
+    const double* g = c.bg + 4 * static_cast<std::size_t>(i);
+    u0 += b[0];
+    u1 += b[1];
+    g00 += g[0];
+    g01 += g[1];
+    g10 += g[2];
+    g11 += g[3];
+  }
+  out[0] = c.nu * lap[0] - (u0 * g00 + u1 * g01) + c.fx - c.px[i];
+  out[1] = c.nu * lap[1] - (u0 * g10 + u1 * g11) + c.fy - c.py[i];
+  if constexpr (M == 3) {
+    const double dT = vi[2] - c.tref;
+    out[0] += c.bx * dT;
+    out[1] += c.by * dT;
+    out[2] = c.kappa * lap[2] - (u0 * gx[2] + u1 * gy[2]);
+  }
+}
+
+template <int M, bool Background>
+void fused_rhs(const OperatorBundle& b, const RhsTerms& c, const Fields& v, Fields& dvdt) {
+  const Index n = b.rows();
+  const int* outer = b.outer();
+  const int* inner = b.inner();
+  const double *wx = b.values(0), *wy = b.values(1), *wl = b.values(2);
+  const double* vd = v.data();
+  double* out = dvdt.data();
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+  for (Index i = 0; i < n; ++i) {
+    double gx[M] = {}, gy[M] = {}, lap[M] = {};
+    for (int k = outer[i]; k < outer[i + 1]; ++k) {
+      const double* vj = vd + M * static_cast<std::size_t>(inner[k]);
+      for (int m = 0; m < M; ++m) {
+        gx[m] += wx[k] * vj[m];
+        gy[m] += wy[k] * vj[m];
+        lap[m] += wl[k] * vj[m];
+      }
+    }
+    node_rhs<M, Background>(c, i, vd + M * static_cast<std::size_t>(i), gx, gy, lap,
+                            out + M * static_cast<std::size_t>(i));
+  }
+}
+
+template <int M, bool Background>
+void separate_rhs(const RhsTerms& c, const Fields& v, const Fields& gx, const Fields& gy, const Fields& lap,
+                  Fields& dvdt) {
+  const Index n = static_cast<Index>(v.rows());
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+  for (Index i = 0; i < n; ++i)
+    node_rhs<M, Background>(c, i, &v(i, 0), &gx(i, 0), &gy(i, 0), &lap(i, 0), &dvdt(i, 0));
+}
+
+}  // namespace
+
+void IncompressibleFlow::rhs(const Fields& v, Fields& dvdt) {
+  const RhsTerms c{params_.nu,
+                   params_.body_force[0],
+                   params_.body_force[1],
+                   px_.data(),
+                   py_.data(),
+                   has_background_ ? background_.velocity.data() : nullptr,
+                   has_background_ ? background_.gradient.data() : nullptr,
+                   scalar_.diffusivity,
+                   scalar_.buoyancy[0],
+                   scalar_.buoyancy[1],
+                   scalar_.reference};
+  if (bundle_) {
+    if (has_scalar_) has_background_ ? fused_rhs<3, true>(*bundle_, c, v, dvdt) : fused_rhs<3, false>(*bundle_, c, v, dvdt);
+    else has_background_ ? fused_rhs<2, true>(*bundle_, c, v, dvdt) : fused_rhs<2, false>(*bundle_, c, v, dvdt);
+    return;
+  }
+  apply(ops_.get(Op::Dx), v, gx_);
+  apply(ops_.get(Op::Dy), v, gy_);
+  apply(ops_.get(Op::Laplacian), v, lap_);
+  if (has_scalar_) has_background_ ? separate_rhs<3, true>(c, v, gx_, gy_, lap_, dvdt) : separate_rhs<3, false>(c, v, gx_, gy_, lap_, dvdt);
+  else has_background_ ? separate_rhs<2, true>(c, v, gx_, gy_, lap_, dvdt) : separate_rhs<2, false>(c, v, gx_, gy_, lap_, dvdt);
 }
 
 void IncompressibleFlow::impose_walls(Fields& v) const {
@@ -196,7 +279,24 @@ void IncompressibleFlow::wall_normal_gradient() {
 
 StabilityRadii IncompressibleFlow::step_radii(double vmax) const {
   const double diffusion = std::max(params_.nu * rho_lap_, has_scalar_ ? scalar_.diffusivity * rho_scalar_ : 0.0);
-  return {diffusion, vmax * rho_grad_ + background_rate_};
+  return {diffusion, vmax * (rho_dx_ + rho_dy_) + background_rate_};
+}
+
+StabilityRadii IncompressibleFlow::local_radii() const {
+  double advection = 0.0;
+  for (Index i : interior_) {
+    double u0 = v_(i, 0), u1 = v_(i, 1);
+    if (has_background_) {
+      u0 += background_.velocity(i, 0);
+      u1 += background_.velocity(i, 1);
+    }
+    advection = std::max(advection, std::abs(u0) * rho_dx_ + std::abs(u1) * rho_dy_);
+  }
+  return {step_radii(0.0).diffusion, advection + background_rate_};
+}
+
+double IncompressibleFlow::local_stable_dt(double safety) const {
+  return stable_time_step(params_.scheme, local_radii(), safety);
 }
 
 double IncompressibleFlow::stable_dt(double safety, double vmax) const {

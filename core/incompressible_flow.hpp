@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "core/boundary_conditions.hpp"
 #include "core/pressure_projection.hpp"
@@ -19,6 +20,15 @@
 namespace meshfree {
 
 enum class PressureMode { Direct, Iterate };
+// How a case chooses dt: Local re-chooses it every step from local_radii() (each node's own
+// velocity); Bound keeps the case's speed bound in both directions at every node; Auto is
+// Local on uniform nodes and Bound on graded ones (measured: on the Chebyshev cavity the
+// local step, only 3-10 % above the bound's because the corner solution's rate dominates the
+// radius there, settled into a bounded oscillation at the stability edge instead of a steady
+// state).
+enum class StepLimit { Auto, Local, Bound };
+StepLimit step_limit_from_name(const std::string& name, const std::string& bound_name);
+std::string step_limit_name(StepLimit s, const std::string& bound_name);
 // The pressure's wall condition: Zero imposes n.grad p = 0; Momentum imposes the normal
 // component of the momentum equation at the wall node, n.grad p = n.(nu lap v - v.grad v + f)
 // with the wall's own (one-sided) operators — the condition the exact pressure satisfies.
@@ -78,6 +88,12 @@ class IncompressibleFlow {
   // The spectral radii behind it (diffusion: nu rho(L) or the scalar's; advection: vmax
   // (rho(Dx) + rho(Dy)) plus the background flow's rate).
   StabilityRadii step_radii(double vmax) const;
+  // The radii of the current state (the local CFL condition): advection max over non-wall
+  // nodes of |u| rho(Dx) + |v| rho(Dy) (with the background flow's velocity added) plus the
+  // background's rate, instead of one speed bound taken in both directions at every node.
+  StabilityRadii local_radii() const;
+  // The step limit of local_radii(), times safety.
+  double local_stable_dt(double safety) const;
 
   // The state: columns u, v and, with an active scalar, T (N x 2 or N x 3); with a background
   // flow, u and v are w = v - V.
@@ -89,13 +105,17 @@ class IncompressibleFlow {
   double max_divergence() const { return projection_.max_divergence(v_); }
   const std::vector<Index>& walls() const { return walls_; }
   const FlowTimings& timings() const { return timings_; }
+  // True when Dx, Dy and the Laplacian share a pattern and the predictor applies them in one pass.
+  bool fused_predictor() const { return bundle_ != nullptr; }
 
  private:
+  void rhs(const Fields& v, Fields& dvdt);  // the predictor's right-hand side
   void impose_walls(Fields& v) const;
   void wall_normal_gradient();  // wall_gn_ from the momentum rows at the wall nodes
   const NodeSet& nodes_;
   const Operators& ops_;
   std::vector<Index> walls_;
+  std::vector<Index> interior_;  // the non-wall nodes
   std::function<Eigen::Vector2d(Index)> wall_velocity_;
   FlowParams params_;
   bool has_scalar_ = false;
@@ -104,6 +124,7 @@ class IncompressibleFlow {
   BackgroundFlow background_;
   PressureProjection projection_;
   std::unique_ptr<ExplicitIntegrator> integrator_;
+  std::unique_ptr<OperatorBundle> bundle_;  // Dx, Dy, Laplacian when they share a pattern
   Fields v_, gx_, gy_, lap_;
   Eigen::VectorXd p_, px_, py_;
   SparseMatrix wall_dx_, wall_dy_;  // the gradient's rows at the wall nodes
@@ -111,7 +132,7 @@ class IncompressibleFlow {
   Eigen::VectorXd vort_, wall_vx_, wall_vy_, wall_gn_;
   FlowTimings timings_;
   double background_rate_ = 0.0;  // max |grad V| (Frobenius) over non-wall nodes
-  double rho_lap_ = 0.0, rho_scalar_ = 0.0, rho_grad_ = 0.0, rho_div_grad_ = 0.0, min_dx_ = 0.0;
+  double rho_lap_ = 0.0, rho_scalar_ = 0.0, rho_dx_ = 0.0, rho_dy_ = 0.0, rho_div_grad_ = 0.0, min_dx_ = 0.0;
 };
 
 }  // namespace meshfree

@@ -33,7 +33,10 @@ double stable_time_step(TimeScheme scheme, const StabilityRadii& r, double safet
   const double a = r.diffusion / re, b = im > 0.0 ? r.advection / im : 0.0;
   const double inv = std::sqrt(a * a + b * b);
   if (inv == 0.0) throw RunError("stable_time_step: the operators have no spectrum");
-  return safety / inv;
+  // RK4's ellipse leaves its stability region between the axes (max |R| = 1.29 on it): the
+  // largest scaled copy inside is 0.9289 of it. Only a mixed spectrum meets that part.
+  const double fit = scheme == TimeScheme::Rk4 && a > 0.0 && b > 0.0 ? 0.9289 : 1.0;
+  return fit * safety / inv;
 }
 
 void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,

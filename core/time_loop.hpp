@@ -33,8 +33,11 @@ struct StabilityRadii {
   double advection = 0.0;
 };
 
-// The largest stable dt for the scheme with the given radii, times safety: the stability
-// region treated as the ellipse through the real- and imaginary-axis limits.
+// The largest stable dt for the scheme with the given radii, times safety: the spectrum lies in
+// the box [-diffusion, 0] x [-advection, advection] (times dt), and dt is the largest for which
+// the box fits inside the ellipse through the real- and imaginary-axis limits, shrunk to fit
+// inside the stability region (SSP-RK3's ellipse does; RK4's pokes out between the axes and is
+// shrunk by 0.9289: measured on |R(z)| <= 1 along it).
 double stable_time_step(TimeScheme scheme, const StabilityRadii& radii, double safety);
 
 struct TimeLoopStats {

@@ -124,7 +124,11 @@ CavityResult run_cavity(const CavityParams& params) {
   fp.nu = nu;
   IncompressibleFlow flow(nodes, D, walls, wall_velocity, fp, nullptr,
                           params.subtract_corner_singularity ? &background : nullptr);
-  const double dt = flow.stable_dt(params.safety, speed);
+  const double lid_dt = flow.stable_dt(params.safety, speed);
+  const bool local_dt = params.step_limit == StepLimit::Local ||
+                        (params.step_limit == StepLimit::Auto && params.grading == Grading::Uniform);
+  double dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
+  double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
 
   // 3. March to steady state.
@@ -161,6 +165,11 @@ CavityResult run_cavity(const CavityParams& params) {
       ++result.steps;
       check_fields(flow.velocity(), nodes, {"u", "v"}, result.steps, t, 1e3 * speed);
       rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / (dt * speed * speed);
+      if (local_dt) {
+        dt = flow.local_stable_dt(params.safety);
+        dt_min = std::min(dt_min, dt);
+        dt_max = std::max(dt_max, dt);
+      }
       progress.update(t / time_unit, result.steps, rate);
       if (t >= next_report) {
         progress.clear();
@@ -239,11 +248,13 @@ CavityResult run_cavity(const CavityParams& params) {
 
   Json& s = record.summary();
   s["parameters"] = {{"re", params.re}, {"n", params.n}, {"grading", grading_name(params.grading)}, {"nodes", nodes.size()}, {"lid_velocity", U},
-                     {"nu", nu}, {"dt", dt}, {"steady_tol", params.steady_tol}, {"max_time", params.max_time},
+                     {"nu", nu}, {"step_limit", local_dt ? "local" : "lid"},
+                     {"dt", dt}, {"dt_min", dt_min}, {"dt_max", dt_max}, {"dt_lid", lid_dt}, {"steady_tol", params.steady_tol}, {"max_time", params.max_time},
                      {"extrapolation_interval", params.extrapolation.interval},
                      {"extrapolation_window", params.extrapolation.window},
                      {"step_limit_radii", {{"diffusion", flow.step_radii(speed).diffusion},
-                                           {"advection", flow.step_radii(speed).advection}}},
+                                           {"advection", flow.local_radii().advection},
+                                           {"advection_lid", flow.step_radii(speed).advection}}},
                      {"scheme", time_scheme_name(fp.scheme)},
                      {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
                      {"wall_pressure", fp.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},

@@ -31,6 +31,11 @@ struct CavityParams {
     return e;
   }();
   double safety = 0.8;
+  // The step limit (core/incompressible_flow.hpp): Local re-chooses dt every step from the
+  // current velocity; Bound ("lid") keeps one dt with the lid speed in both directions at every
+  // node; Auto, the default, is Local on uniform nodes and Bound on graded ones. Measured at
+  // Re 1000, RBF-FD, to steady state: 65^2 11069 -> 6056 steps, 129^2 (RK4) 17032 -> 12740.
+  StepLimit step_limit = StepLimit::Auto;
   double vtk_interval = 25.0; // time between VTK frames (L / U units)
   // Subtract the Stokes corner solution at both lid corners (Botella & Peyret 1998) and solve
   // for the smoother remainder; without it the velocity jump at the corners limits the

@@ -124,7 +124,10 @@ NatconvResult run_natconv(const NatconvParams& params) {
   // for Ra 1e4-1e6; the step is re-chosen whenever the flow gets faster than assumed.
   double v_scale = 0.3 * std::sqrt(params.ra);
   const double bound = 100.0 * v_scale;  // |u|, |v| or |T| beyond this: diverged
-  double dt = flow.stable_dt(params.safety, v_scale);
+  const bool local_dt = params.step_limit == StepLimit::Local ||
+                        (params.step_limit == StepLimit::Auto && params.grading == Grading::Uniform);
+  double dt = local_dt ? flow.local_stable_dt(params.safety) : flow.stable_dt(params.safety, v_scale);
+  double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
 
   // 3. March to steady state.
@@ -160,10 +163,14 @@ NatconvResult run_natconv(const NatconvParams& params) {
       }
       rate = std::max(dv / std::max(vmax, 1.0), dT) / dt;
       progress.update(t, result.steps, rate);
-      if (vmax > v_scale) {
+      if (local_dt) {
+        dt = flow.local_stable_dt(params.safety);
+      } else if (vmax > v_scale) {
         v_scale = 1.25 * vmax;
         dt = flow.stable_dt(params.safety, v_scale);
       }
+      dt_min = std::min(dt_min, dt);
+      dt_max = std::max(dt_max, dt);
       if (t >= next_report) {
         progress.clear();
         std::printf("natconv: t = %8.4f  step %7ld  max|v| %8.3f  rate %.3e  max|div v| %.2e\n", t, result.steps,
@@ -229,7 +236,8 @@ NatconvResult run_natconv(const NatconvParams& params) {
 
   Json& s = record.summary();
   s["parameters"] = {{"ra", params.ra}, {"pr", params.pr}, {"n", params.n}, {"nodes", nodes.size()},
-                     {"grading", grading_name(params.grading)}, {"dt_final", dt}, {"steady_tol", params.steady_tol},
+                     {"grading", grading_name(params.grading)}, {"step_limit", local_dt ? "local" : "speed-bound"},
+                     {"dt_final", dt}, {"dt_min", dt_min}, {"dt_max", dt_max}, {"steady_tol", params.steady_tol},
                      {"max_time", params.max_time}, {"scheme", time_scheme_name(fp.scheme)},
                      {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
                      {"method", method}, {"out", params.out.string()}};

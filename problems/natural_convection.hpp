@@ -24,6 +24,10 @@ struct NatconvParams {
   double steady_tol = 1e-4;   // steady when the relative change of (u, v) and of T per unit time is below
   double max_time = 10.0;     // in diffusive units L^2 / alpha
   double safety = 0.8;
+  // Local: dt re-chosen every step from each node's velocity (IncompressibleFlow::local_radii);
+  // Bound ("speed-bound"): one speed bound, 0.3 sqrt(Ra) raised whenever the flow exceeds it;
+  // Auto (default): Local on uniform nodes, Bound on graded ones.
+  StepLimit step_limit = StepLimit::Auto;
   double vtk_interval = 0.1;
   MethodParams method;
   FlowParams flow;            // nu is set to Pr

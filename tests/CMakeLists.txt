@@ -12,6 +12,7 @@ add_executable(meshfree_tests
   core/test_steady_state_extrapolation.cpp
   core/test_progress_display.cpp
   core/test_pressure_projection.cpp
+  core/test_incompressible_flow.cpp
   output/test_vtk_writer.cpp
   problems/test_derivative_study.cpp
   problems/test_heat.cpp
@@ -63,6 +64,7 @@ meshfree_cli_test(poiseuille_bad_pressure 2 "--pressure = bogus" poiseuille --n 
 meshfree_cli_test(cavity_bad_re 2 "--re = -5" cavity --re -5)
 meshfree_cli_test(cavity_bad_corner 2 "--corner-singularity: maybe not in" cavity --corner-singularity maybe)
 meshfree_cli_test(cavity_bad_wall_pressure 2 "--wall-pressure = maybe" cavity --wall-pressure maybe)
+meshfree_cli_test(cavity_bad_step_limit 2 "--step-limit = fast: must be auto, local or lid" cavity --step-limit fast)
 meshfree_cli_test(natconv_bad_ra 2 "--ra = 0" natconv --ra 0)
 meshfree_cli_test(natconv_even_n 2 "--n = 32.*odd" natconv --n 32)
 meshfree_cli_test(natconv_bad_grading 2 "--grading" natconv --grading tanh)

@@ -2,6 +2,7 @@
 // known solution (with the constraint hook active), the step-size rule from spectral radii, and
 // the divergence check naming step, time, node and field.
 #include <catch2/catch.hpp>
+#include <complex>
 #include <cmath>
 
 #include "core/node_generators.hpp"
@@ -60,6 +61,28 @@ TEST_CASE("stable time step from spectral radii", "[core][time]") {
   const double both = stable_time_step(TimeScheme::Rk4, {100.0, 10.0}, 1.0);
   CHECK(both < 2.7853 / 100.0);
   CHECK(both < 2.8284 / 10.0);
+}
+
+TEST_CASE("stable time step: a mixed spectrum's extreme point stays in the stability region", "[core][time]") {
+  // The corner -dt d + i dt a of the spectrum's box, for diffusion/advection ratios from
+  // advection- to diffusion-dominated, must satisfy |R(z)| <= 1 with R the scheme's
+  // amplification polynomial (RK4's plain ellipse reached |R| = 1.29 between the axes).
+  auto amplification = [](TimeScheme s, std::complex<double> z) {
+    std::complex<double> r = 1.0 + z + z * z / 2.0 + z * z * z / 6.0;
+    if (s == TimeScheme::Rk4) r += z * z * z * z / 24.0;
+    return std::abs(r);
+  };
+  for (TimeScheme s : {TimeScheme::SspRk3, TimeScheme::Rk4}) {
+    double worst = 0.0;
+    for (int k = -40; k <= 40; ++k) {
+      const StabilityRadii r{1.0, std::pow(10.0, k / 20.0)};
+      const double dt = stable_time_step(s, r, 1.0);
+      worst = std::max(worst, amplification(s, {-dt * r.diffusion, dt * r.advection}));
+    }
+    INFO(time_scheme_name(s) << ": max |R| " << worst);
+    CHECK(worst <= 1.0 + 1e-6);
+    CHECK(worst > 0.9);  // and not needlessly small
+  }
 }
 
 TEST_CASE("a diverging state is reported with step, time, node and field", "[core][time]") {

@@ -170,3 +170,21 @@ TEST_CASE("cavity: steady-state extrapolation reaches the same steady state in f
   CHECK(std::abs(r[1].v_max - r[0].v_max) < 2e-4);
   CHECK(std::abs(r[1].v_min - r[0].v_min) < 2e-4);
 }
+
+TEST_CASE("cavity: the local step limit reaches the lid-speed limit's steady state in fewer steps", "[problems][cavity]") {
+  // RBF-FD at Re = 400 on 17^2 without extrapolation (measured: 2255 steps with one dt from the
+  // lid speed, 994 with dt re-chosen each step, 0.0201 -> 0.025-0.047; extrema 1e-7 apart).
+  CavityResult r[2];
+  for (int k = 0; k < 2; ++k)
+    r[k] = steady_rbf_fd_cavity(400.0, 17, k == 0 ? "cavity400_lid_dt" : "cavity400_local_dt", [k](CavityParams& p) {
+      p.extrapolation.interval = 0.0;
+      p.step_limit = k == 1 ? StepLimit::Local : StepLimit::Bound;
+    });
+  const auto& par = r[1].summary["parameters"];
+  CHECK(par["dt_min"].get<double>() >= r[0].summary["parameters"]["dt"].get<double>());
+  CHECK(par["dt_max"].get<double>() > 1.3 * par["dt_min"].get<double>());
+  CHECK(r[1].steps < 0.8 * r[0].steps);
+  CHECK(std::abs(r[1].u_min - r[0].u_min) < 2e-4);
+  CHECK(std::abs(r[1].v_max - r[0].v_max) < 2e-4);
+  CHECK(std::abs(r[1].v_min - r[0].v_min) < 2e-4);
+}
