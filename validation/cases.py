@@ -100,7 +100,10 @@ def burgers3d(r, figdir):
     for nu in ["0.25", "0.05"]:
         for label, args in [("gsph-W4", ["--method", "gsph", "--kernel", "W4"]), ("rbf-fd", ["--method", "rbf-fd"])]:
             key = f"nu{nu}_{label}"
-            d = r.run(f"fig3_burgers3d_{key}", ["burgers3d", "--n", n, "--nu", nu, "--no-vtk"] + args, cost=3)
+            # cost: rough seconds / 30 at 41^3 (RBF-FD's 123-node 3D stencils at nu 0.25 take ~960 s)
+            cost = (32 if nu == "0.25" else 8) if label == "rbf-fd" else 2
+            d = r.run(f"fig3_burgers3d_{key}", ["burgers3d", "--n", n, "--nu", nu, "--no-vtk"] + args,
+                      cost=0.5 if r.quick else cost)
             if d is None:
                 checks.append(Check("burgers3d", f"{key} run", float("nan"), 0.0))
                 continue
