@@ -207,7 +207,7 @@ def cavity(r, figdir):
                   "Erturk et al. 2005": reference("erturk2005_re1000.csv")}
     for label, args in methods:
         d = r.run(f"fig6_cavity_re{re}_{label}", ["cavity", "--re", re, "--n", n, "--no-vtk"] + args,
-                  cost=0.5 if r.quick else (30 if label == "rbf-fd" else 8))
+                  cost=0.5 if r.quick else {"rbf-fd": 17, "rbf": 16, "gsph-W5": 9}.get(label, 6))
         if d is None:
             checks.append(Check("cavity", f"Re {re} {label} run", float("nan"), 0.0))
             continue
@@ -235,50 +235,62 @@ def cavity(r, figdir):
 def graded_cavity(r, figdir):
     """Figure 9: the cavity on the eq-12 graded grid against the uniform grid with as many nodes.
 
-    Each grid runs RBF-FD with the support that works on it: 3 dx on the uniform grid (4 dx diverges
-    there beside the (0, 0) corner, 33^2 and 65^2), 4 dx on the graded one (with 3 dx the stencils
-    beside its side walls, cells twice as long as wide, are poor: at Re 1000 on 65^2 the run settles
-    0.18 from Ghia, at 97^2 and 129^2 the projection amplifies velocities 100-fold and it diverges in
-    two steps). The full mode compares at the paper's Re 1000 on 129^2; the uniform run is Figures
-    6-7's RBF-FD run."""
+    SPEC 6.8: case 5 with RBF on the graded grid. Full mode, Re 1000 on 129^2, for the paper's MQ-RBF
+    (Figure 9's claim; uniform: Figures 6-7's 2 dx run; graded: 4 dx, since 2 dx diverges in the first
+    step there and 3 dx settles 0.17 from Ghia at 65^2) and for RBF-FD (reported: 3 dx uniform, 4 dx
+    graded; 4 dx diverges on the uniform grid beside the (0, 0) corner, and with 3 dx the stencils beside
+    the graded grid's side walls are poor: 0.18 from Ghia at 65^2, divergence in two steps from 97^2).
+    The uniform runs are Figures 6-7's. --quick: RBF-FD at Re 100 on 33^2, information only."""
     re, n = ("100", "33") if r.quick else ("1000", "129")
     source = "ghia1982_re100.csv" if r.quick else "ghia1982_re1000.csv"
+    methods = [("rbf-fd", "--rbf-fd-support", 30, 60)] if r.quick else [("rbf", "--rbf-support", 16, 55),
+                                                                       ("rbf-fd", "--rbf-fd-support", 17, 60)]
     checks, runs, dev = [], {}, {}
-    for grading in ["uniform", "chebyshev"]:
-        label = f"rbf-fd {grading}"
-        if grading == "uniform":  # the same run as Figures 6-7's RBF-FD one
-            d = r.run(f"fig6_cavity_re{re}_rbf-fd", ["cavity", "--re", re, "--n", n, "--no-vtk", "--method", "rbf-fd"],
-                      cost=0.5 if r.quick else 30)
-        else:
-            d = r.run(f"fig9_cavity_re{re}_{grading}_n{n}_s4",
-                      ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", "rbf-fd", "--rbf-fd-support", "4",
-                       "--no-vtk"], cost=0.5 if r.quick else 60)
-        if d is None:
-            checks.append(Check("graded cavity", f"{label} run", float("nan"), 0.0))
-            continue
-        runs[label] = d
-        dev[grading] = _deviation(d, "Ghia")
-        checks.append(Check("graded cavity", f"Re {re} {label} max deviation from Ghia, n = {n}", dev[grading], None,
-                            "<=", "Ghia et al. (1982)"))
-        if not r.quick:  # Ghia's v is up to 0.02 off the spectral results: Erturk's deviation beside it
-            checks.append(Check("graded cavity", f"Re {re} {label} max deviation from Erturk, n = {n}",
-                                _deviation(d, "Erturk"), None, "<=", "Erturk et al. (2005)"))
-    if len(dev) == 2:
-        # Figure 9's claim: graded nodes get closer to Ghia than uniform ones with the same count.
-        # At Re 100 on 33^2 (--quick) the wall layers are thick and grading is not expected to pay: info only.
-        checks.append(Check("graded cavity", f"Re {re} graded minus uniform deviation from Ghia", dev["chebyshev"] -
-                            dev["uniform"], None if r.quick else 0.0, "<=", "Ghia et al. (1982)"))
+    for method, support_option, uniform_cost, graded_cost in methods:
+        for grading in ["uniform", "chebyshev"]:
+            label = f"{method} {grading}"
+            if grading == "uniform":  # the same run as Figures 6-7's
+                d = r.run(f"fig6_cavity_re{re}_{method}", ["cavity", "--re", re, "--n", n, "--no-vtk", "--method", method],
+                          cost=0.5 if r.quick else uniform_cost)
+            else:
+                name = f"fig9_cavity_re{re}_{grading}_n{n}_s4" + ("" if method == "rbf-fd" else f"_{method}")
+                # max-time: a graded run that does not settle stops (reported unsteady) instead of marching 300 L/U
+                d = r.run(name, ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", method, support_option,
+                                 "4", "--no-vtk", "--max-time", "150"], cost=0.5 if r.quick else graded_cost)
+            if d is None:
+                checks.append(Check("graded cavity", f"{label} run", float("nan"), 0.0))
+                continue
+            runs[label] = d
+            dev[label] = _deviation(d, "Ghia")
+            checks.append(Check("graded cavity", f"Re {re} {label} max deviation from Ghia, n = {n}", dev[label], None,
+                                "<=", "Ghia et al. (1982)"))
+            if not r.quick:  # Ghia's v is up to 0.02 off the spectral results: Erturk's deviation beside it
+                checks.append(Check("graded cavity", f"Re {re} {label} max deviation from Erturk, n = {n}",
+                                    _deviation(d, "Erturk"), None, "<=", "Erturk et al. (2005)"))
+                checks.append(Check("graded cavity", f"Re {re} {label} steady", 0.0 if read_summary(d)["metrics"]["steady"]
+                                    else 1.0, 0.0, "<=", "max|dv/dt| < 1e-5"))
+        if f"{method} uniform" in dev and f"{method} chebyshev" in dev:
+            # Figure 9's claim (the paper's RBF): graded nodes closer to Ghia than uniform ones with as
+            # many. RBF-FD's difference is reported (its uniform run is already within 0.003 of Erturk);
+            # at Re 100 on 33^2 (--quick) the wall layers are thick and grading is not expected to pay.
+            bar = 0.0 if (method == "rbf" and not r.quick) else None
+            checks.append(Check("graded cavity", f"Re {re} {method} graded minus uniform deviation from Ghia",
+                                dev[f"{method} chebyshev"] - dev[f"{method} uniform"], bar, "<=", "Ghia et al. (1982)"))
     path = _centerline_figure(runs, figdir, "fig9_graded_cavity.png", f"Figure 9: graded cavity Re = {re}, {n}^2",
                               {"Ghia et al. 1982": reference(source)})
+    fmt = ", ".join(f"{k} {v:.4f}" for k, v in dev.items())
     text = ("The paper's RBF on the eq-12 graded grid lands much closer to the published results than on uniform "
-            f"nodes. Here RBF-FD at Re {re}, {n}^2 nodes (uniform: 3 dx support; graded: 4 dx, see the runs)" +
-            f"; max deviation from Ghia: uniform {dev.get('uniform', float('nan')):.4f}, graded "
-            f"{dev.get('chebyshev', float('nan')):.4f}. At Re 1000 Ghia's v is itself up to 0.02 off the spectral "
-            "results, so Erturk's deviation is listed too. The paper's gain came from grading a method whose uniform "
-            "run was far off; here the uniform RBF-FD run with the corners subtracted is already within 0.003 of "
-            "Erturk at 129^2, and the graded grid needs the wider 4 dx stencils (3 dx is unstable there), so at "
-            "129^2 grading does not pay (at 65^2 it did against Erturk: 0.0096 graded, 0.016 uniform). GSPH diverges on the graded grid for every kappa tried (SPEC §5: no stable kappa on "
-            "non-uniform nodes); standard SPH runs on it (see the README's grad-h table).")
+            f"nodes. Here Re {re} on {n}^2 nodes, max deviation from Ghia: {fmt}. At Re 1000 Ghia's v is itself up "
+            "to 0.02 off the spectral results, so Erturk's deviation is listed too. The paper's MQ-RBF runs with a "
+            "2 dx support on uniform nodes but needs 4 dx on the graded grid (2 dx diverges in the first step, 3 dx "
+            "settles 0.17 from Ghia at 65^2), so its comparison is also one of supports. RBF-FD is our addition: its "
+            "uniform run with the corners subtracted is already within 0.003 of Erturk at 129^2, the paper's gain "
+            "came from grading a method whose uniform run was far off, and the graded grid needs RBF-FD's wider 4 dx "
+            "stencils (3 dx is unstable there), so for RBF-FD grading does not pay at 129^2 (at 65^2 it did against "
+            "Erturk: 0.0096 graded, 0.016 uniform). GSPH diverges on the graded grid for every kappa tried (SPEC 5: "
+            "no stable kappa on non-uniform nodes); standard SPH runs on it (see the README's grad-h table). The "
+            "graded runs use one dt from the lid speed (--step-limit auto): the local step settles into an "
+            "oscillation at the stability edge there.")
     return checks, [path], text
 
 
