@@ -269,6 +269,24 @@ def graded_cavity(r, figdir):
                                     _deviation(d, "Erturk"), None, "<=", "Erturk et al. (2005)"))
                 checks.append(Check("graded cavity", f"Re {re} {label} steady", 0.0 if read_summary(d)["metrics"]["steady"]
                                     else 1.0, 0.0, "<=", "max|dv/dt| < 1e-5"))
+        if method == "rbf" and not r.quick:
+            # The control: the uniform grid with the graded run's 4 dx support, so that grading and
+            # support are not confounded (at 65^2 the uniform 4 dx run was the closer one).
+            d = r.run(f"fig9_cavity_re{re}_uniform_n{n}_s4_rbf", ["cavity", "--re", re, "--n", n, "--method", method,
+                                                                 support_option, "4", "--no-vtk", "--max-time", "150"],
+                      cost=35)
+            if d is None:
+                checks.append(Check("graded cavity", "rbf uniform 4 dx run", float("nan"), 0.0))
+            else:
+                runs["rbf uniform 4 dx"] = d
+                dev["rbf uniform 4 dx"] = _deviation(d, "Ghia")
+                checks.append(Check("graded cavity", f"Re {re} rbf uniform 4 dx max deviation from Ghia, n = {n}",
+                                    dev["rbf uniform 4 dx"], None, "<=", "Ghia et al. (1982)"))
+                checks.append(Check("graded cavity", f"Re {re} rbf uniform 4 dx max deviation from Erturk, n = {n}",
+                                    _deviation(d, "Erturk"), None, "<=", "Erturk et al. (2005)"))
+                if "rbf chebyshev" in dev:
+                    checks.append(Check("graded cavity", f"Re {re} rbf graded minus uniform 4 dx deviation from Ghia",
+                                        dev["rbf chebyshev"] - dev["rbf uniform 4 dx"], None, "<=", "Ghia et al. (1982)"))
         if f"{method} uniform" in dev and f"{method} chebyshev" in dev:
             # Figure 9's claim (the paper's RBF): graded nodes closer to Ghia than uniform ones with as
             # many. RBF-FD's difference is reported (its uniform run is already within 0.003 of Erturk);
