@@ -24,6 +24,7 @@ void FlowParams::validate() const {
   require_param(nu > 0.0 && std::isfinite(nu), "nu", nu, "> 0");
   require_param(gamma >= 0.0, "--gamma", gamma, ">= 0 (0: dx^2/(4 dt))");
   require_param(div_tol > 0.0, "--div-tol", div_tol, "> 0");
+  require_param(max_iterations >= 1, "--max-iterations", max_iterations, ">= 1");
 }
 
 IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& ops,
