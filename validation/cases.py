@@ -301,14 +301,14 @@ def graded_cavity(r, figdir):
             f"nodes. Here Re {re} on {n}^2 nodes, max deviation from Ghia: {fmt}. At Re 1000 Ghia's v is itself up "
             "to 0.02 off the spectral results, so Erturk's deviation is listed too. The paper's MQ-RBF runs with a "
             "2 dx support on uniform nodes but needs 4 dx on the graded grid (2 dx diverges in the first step, 3 dx "
-            "settles 0.17 from Ghia at 65^2), so its comparison is also one of supports. RBF-FD is our addition: its "
-            "uniform run with the corners subtracted is already within 0.003 of Erturk at 129^2, the paper's gain "
-            "came from grading a method whose uniform run was far off, and the graded grid needs RBF-FD's wider 4 dx "
-            "stencils (3 dx is unstable there), so for RBF-FD grading does not pay at 129^2 (at 65^2 it did against "
-            "Erturk: 0.0096 graded, 0.016 uniform). GSPH diverges on the graded grid for every kappa tried (SPEC 5: "
-            "no stable kappa on non-uniform nodes); standard SPH runs on it (see the README's grad-h table). The "
-            "graded runs use one dt from the lid speed (--step-limit auto): the local step settles into an "
-            "oscillation at the stability edge there.")
+            "settles 0.17 from Ghia at 65^2); the check is the paper's comparison (graded 4 dx against uniform 2 dx), "
+            "and the uniform run with the same 4 dx support is the control that separates grading from support. "
+            "RBF-FD is our addition: its uniform run with the corners subtracted is already within 0.003 of Erturk "
+            "at 129^2, the graded grid needs its wider 4 dx stencils (3 dx is unstable there), and for it grading "
+            "does not pay at 129^2 (at 65^2 it did against Erturk: 0.0096 graded, 0.016 uniform). GSPH diverges on "
+            "the graded grid for every kappa tried (SPEC 5: no stable kappa on non-uniform nodes); standard SPH runs "
+            "on it (see the README's grad-h table). The graded runs use one dt from the lid speed (--step-limit "
+            "auto): the local step settled into an oscillation at the stability edge on the 33^2 graded grid.")
     return checks, [path], text
 
 
