@@ -309,6 +309,11 @@ def graded_cavity(r, figdir):
             "the graded grid for every kappa tried (SPEC 5: no stable kappa on non-uniform nodes); standard SPH runs "
             "on it (see the README's grad-h table). The graded runs use one dt from the lid speed (--step-limit "
             "auto): the local step settled into an oscillation at the stability edge on the 33^2 graded grid.")
+    if not r.quick and {"rbf chebyshev", "rbf uniform 4 dx"} <= runs.keys():
+        eg, eu = _deviation(runs["rbf chebyshev"], "Erturk"), _deviation(runs["rbf uniform 4 dx"], "Erturk")
+        text += (f" Against Erturk the MQ-RBF control (uniform, 4 dx) is {eu:.4f} off and the graded run {eg:.4f}: "
+                 + ("the gain over the uniform 2 dx run is the support's, not the grading's." if eu < eg else
+                    "grading adds to what the wider support gives."))
     return checks, [path], text
 
 
