@@ -23,7 +23,7 @@ enum class PressureMode { Direct, Iterate };
 // How a case chooses dt: Local re-chooses it every step from local_radii() (each node's own
 // velocity); Bound keeps the case's speed bound in both directions at every node; Auto is
 // Local on uniform nodes and Bound on graded ones (measured: on the Chebyshev cavity the
-// local step, only 3-10 % above the bound's because the corner solution's rate dominates the
+// local step, only 2-10 % above the bound's because the corner solution's rate dominates the
 // radius there, settled into a bounded oscillation at the stability edge instead of a steady
 // state).
 enum class StepLimit { Auto, Local, Bound };
