@@ -29,6 +29,10 @@ enum class PressureMode { Direct, Iterate };
 enum class StepLimit { Auto, Local, Bound };
 StepLimit step_limit_from_name(const std::string& name, const std::string& bound_name);
 std::string step_limit_name(StepLimit s, const std::string& bound_name);
+// Whether the limit re-chooses dt from the local velocity on this node set.
+inline bool is_local_step_limit(StepLimit s, bool uniform_nodes) {
+  return s == StepLimit::Local || (s == StepLimit::Auto && uniform_nodes);
+}
 // The pressure's wall condition: Zero imposes n.grad p = 0; Momentum imposes the normal
 // component of the momentum equation at the wall node, n.grad p = n.(nu lap v - v.grad v + f)
 // with the wall's own (one-sided) operators — the condition the exact pressure satisfies.

@@ -125,8 +125,7 @@ CavityResult run_cavity(const CavityParams& params) {
   IncompressibleFlow flow(nodes, D, walls, wall_velocity, fp, nullptr,
                           params.subtract_corner_singularity ? &background : nullptr);
   const double lid_dt = flow.stable_dt(params.safety, speed);
-  const bool local_dt = params.step_limit == StepLimit::Local ||
-                        (params.step_limit == StepLimit::Auto && params.grading == Grading::Uniform);
+  const bool local_dt = is_local_step_limit(params.step_limit, params.grading == Grading::Uniform);
   double dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
   double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
@@ -193,6 +192,7 @@ CavityResult run_cavity(const CavityParams& params) {
         if (action != SteadyStateExtrapolation::Action::None) {
           Eigen::Map<Eigen::VectorXd>(flow.velocity().data(), nv) = state.head(nv);
           flow.pressure() = state.tail(np);
+          if (local_dt) dt = flow.local_stable_dt(params.safety);  // the step for the new state
           progress.clear();
           if (action == SteadyStateExtrapolation::Action::Jumped)
             std::printf("cavity: t = %7.2f  extrapolated towards the steady state (RRE over %d snapshots, residual %.3f)\n",

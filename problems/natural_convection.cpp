@@ -124,8 +124,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
   // for Ra 1e4-1e6; the step is re-chosen whenever the flow gets faster than assumed.
   double v_scale = 0.3 * std::sqrt(params.ra);
   const double bound = 100.0 * v_scale;  // |u|, |v| or |T| beyond this: diverged
-  const bool local_dt = params.step_limit == StepLimit::Local ||
-                        (params.step_limit == StepLimit::Auto && params.grading == Grading::Uniform);
+  const bool local_dt = is_local_step_limit(params.step_limit, params.grading == Grading::Uniform);
   double dt = local_dt ? flow.local_stable_dt(params.safety) : flow.stable_dt(params.safety, v_scale);
   double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
