@@ -11,6 +11,7 @@ void MethodOptions::init_from(const MethodParams& defaults) {
   kernel = Kernel(defaults.gsph.kernel).name();
   form = defaults.gsph.form == GsphForm::Joint ? "joint" : "sequential";
   grad_h = defaults.gsph.grad_h == GradHMode::Auto ? "auto" : defaults.gsph.grad_h == GradHMode::On ? "on" : "off";
+  shape = kernel_shape_name(defaults.gsph.shape);
 }
 
 void MethodOptions::add_to(CLI::App& app, bool with_method) {
@@ -28,6 +29,9 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
   app.add_option("--gsph-form", form, "GSPH system: joint (gradient+Hessian) | sequential (paper eqs 2-3)")
       ->capture_default_str();
   app.add_option("--grad-h", grad_h, "GSPH/SPH grad-h term of paper eq 11: auto (on when h varies) | on | off")
+      ->capture_default_str();
+  app.add_option("--kernel-shape", shape,
+                 "GSPH kernel shape: axes (stretched to the node's cell along each axis; isotropic on square cells) | isotropic")
       ->capture_default_str();
   app.add_option("--rbf-q", params.mq.q, "MQ exponent q in (r^2+c^2)^q")->capture_default_str();
   app.add_option("--rbf-c", params.mq.c_factor, "MQ shape parameter c in units of dx")
@@ -57,6 +61,7 @@ MethodParams MethodOptions::resolve() const {
   else if (grad_h == "on") p.gsph.grad_h = GradHMode::On;
   else if (grad_h == "off") p.gsph.grad_h = GradHMode::Off;
   else throw InputError("invalid parameter --grad-h = " + grad_h + ": must be auto, on or off");
+  p.gsph.shape = kernel_shape_from_name(shape);
   p.validate();
   return p;
 }

@@ -2,6 +2,7 @@
 #include "core/gsph_weights.hpp"
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -24,6 +25,16 @@ double default_kappa(KernelType kernel, int dim) {
     case KernelType::W5: return 1.0;
   }
   return 1.1;
+}
+
+KernelShape kernel_shape_from_name(const std::string& name) {
+  if (name == "axes") return KernelShape::Axes;
+  if (name == "isotropic") return KernelShape::Isotropic;
+  throw InputError("invalid parameter --kernel-shape = " + name + ": must be axes or isotropic");
+}
+
+std::string kernel_shape_name(KernelShape shape) {
+  return shape == KernelShape::Axes ? "axes" : "isotropic";
 }
 
 double GsphParams::effective_kappa(int dim) const {
@@ -50,7 +61,15 @@ namespace {
 
 using Eigen::MatrixXd;
 
-// The local moment systems of node i, in coordinates scaled by h:
+// The node's axis scales dx_a,i / dx_i (all 1 for an isotropic kernel or a square cell).
+std::array<double, 3> axis_scales(const NodeSet& nodes, Index i, KernelShape shape) {
+  std::array<double, 3> s{1.0, 1.0, 1.0};
+  if (shape == KernelShape::Axes)
+    for (int a = 0; a < nodes.dim(); ++a) s[a] = nodes.axis_spacing(i, a) / nodes.spacing(i);
+  return s;
+}
+
+// The local moment systems of node i, in the stretched offsets s = S^-1 r scaled by h:
 // psi (m x n): the weighting functions times V_j at each stencil node (zero at the node itself);
 // basis (n x m): the Taylor monomials r/h, (r_a/h)^2/2, r_a r_b/h^2 at each stencil node.
 struct LocalMoments {
@@ -59,7 +78,8 @@ struct LocalMoments {
 };
 
 LocalMoments local_moments(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-                           const Kernel& kernel, double h, const double* grad_h) {
+                           const Kernel& kernel, double h, const double* grad_h,
+                           const std::array<double, 3>& scale) {
   const int d = nodes.dim();
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
@@ -74,7 +94,7 @@ LocalMoments local_moments(const NodeSet& nodes, Index i, std::span<const Index>
     }
     double rho2 = 0.0;
     for (int a = 0; a < d; ++a) {
-      r[a] = nodes.coord(j, a) - nodes.coord(i, a);
+      r[a] = (nodes.coord(j, a) - nodes.coord(i, a)) / scale[a];
       rho2 += r[a] * r[a];
     }
     const double rho = std::sqrt(rho2);
@@ -120,7 +140,7 @@ void close_differences(MatrixXd& w, Eigen::Index self) {
 }  // namespace
 
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
-                                            const Kernel& kernel, double kappa) {
+                                            const Kernel& kernel, double kappa, KernelShape shape) {
   const Index n = nodes.size();
   const int d = nodes.dim();
   SmoothingLengthField f;
@@ -135,11 +155,13 @@ SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils
   for (Index i = 0; i < n; ++i) {
     const auto st = stencils.of(i);
     try {
-      LocalMoments lm = local_moments(nodes, i, st, kernel, f.h[i], nullptr);
+      LocalMoments lm = local_moments(nodes, i, st, kernel, f.h[i], nullptr, axis_scales(nodes, i, shape));
       MatrixXd A = lm.psi.topRows(d) * lm.basis.leftCols(d);
       MatrixXd w = solve_moments(A, lm.psi.topRows(d), i, "gradient");
       close_differences(w, lm.self);
-      for (std::size_t k = 0; k < st.size(); ++k) f.grad.col(i) += w.col(k) / f.h[i] * f.h[st[k]];
+      const auto sc = axis_scales(nodes, i, shape);
+      for (std::size_t k = 0; k < st.size(); ++k)
+        for (int a = 0; a < d; ++a) f.grad(a, i) += w(a, k) / (f.h[i] * sc[a]) * f.h[st[k]];
     } catch (const StencilError&) {
 #pragma omp critical(grad_h_error)
       bad = i;
@@ -163,7 +185,13 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
                           Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace&) const {
   const int d = nodes.dim();
   const double h = smoothing_length(nodes, i);
-  const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, grad_h(nodes, i));
+  const auto sc = axis_scales(nodes, i, params().shape);
+  // grad h in the stretched frame: d h / d s_a = scale_a d h / d x_a.
+  const double* gh = grad_h(nodes, i);
+  double gh_s[3];
+  if (gh)
+    for (int a = 0; a < d; ++a) gh_s[a] = gh[a] * sc[a];
+  const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, gh ? gh_s : nullptr, sc);
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
   MatrixXd w;  // (d + p) x n: rows of g*h, then H*h^2
@@ -184,16 +212,18 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
   double wsum = 0.0;
   for (std::size_t k = 0; k < stencil.size(); ++k) {
     double rho2 = 0.0;
-    for (int a = 0; a < d; ++a) rho2 += std::pow(nodes.coord(stencil[k], a) - nodes.coord(i, a), 2);
+    for (int a = 0; a < d; ++a) rho2 += std::pow((nodes.coord(stencil[k], a) - nodes.coord(i, a)) / sc[a], 2);
     out(op_index(Op::Value), static_cast<Eigen::Index>(k)) = kernel().w(std::sqrt(rho2), h, d) * nodes.volume(stencil[k]);
     wsum += out(op_index(Op::Value), static_cast<Eigen::Index>(k));
   }
   out.row(op_index(Op::Value)) /= wsum;
-  for (int a = 0; a < d; ++a) out.row(op_index(first_derivative(a))) = w.row(a) / h;
+  // Back from the stretched frame: d/dx_a = d/ds_a / scale_a.
+  for (int a = 0; a < d; ++a) out.row(op_index(first_derivative(a))) = w.row(a) / (h * sc[a]);
   for (int l = 0; l < p; ++l) {
     const int a = pairs[l][0], b = pairs[l][1];
-    out.row(op_index(second_derivative(a, b))) = w.row(d + l) / (h * h);
-    if (a == b) out.row(op_index(Op::Laplacian)) += w.row(d + l) / (h * h);
+    const double f = 1.0 / (h * h * sc[a] * sc[b]);
+    out.row(op_index(second_derivative(a, b))) = w.row(d + l) * f;
+    if (a == b) out.row(op_index(Op::Laplacian)) += w.row(d + l) * f;
   }
 }
 

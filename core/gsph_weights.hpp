@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 
 #include "core/kernels.hpp"
 #include "core/weight_engine.hpp"
@@ -12,12 +13,20 @@ namespace meshfree {
 
 enum class GsphForm { Joint, Sequential };
 enum class GradHMode { Auto, On, Off };  // Auto: on when h varies over the node set
+// Isotropic: W(|r|, h_i). Axes: W(|S_i^-1 r|, h_i) with S_i = diag(dx_a,i / dx_i), the kernel
+// stretched to the node's cell along each axis (the elliptical kernel of adaptive SPH); the same
+// as Isotropic wherever the cell is square.
+enum class KernelShape { Isotropic, Axes };
+// "isotropic" | "axes"; throws InputError naming --kernel-shape otherwise.
+KernelShape kernel_shape_from_name(const std::string& name);
+std::string kernel_shape_name(KernelShape shape);
 
 struct GsphParams {
   KernelType kernel = KernelType::W4;
   double kappa = 0.0;  // h = kappa * dx; 0 selects default_kappa(kernel, dim)
   GsphForm form = GsphForm::Joint;
   GradHMode grad_h = GradHMode::Auto;
+  KernelShape shape = KernelShape::Axes;
 
   double effective_kappa(int dim) const;
   void validate() const;  // throws InputError naming --kappa
@@ -40,7 +49,8 @@ struct SmoothingLengthField {
   bool variable = false;
 };
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
-                                            const Kernel& kernel, double kappa);
+                                            const Kernel& kernel, double kappa,
+                                            KernelShape shape = KernelShape::Isotropic);
 
 // Kernel gradient with respect to x_i of W(x_i - x_j, h_i), gather form, for r = x_j - x_i;
 // adds dW/dh * grad_h when grad_h is given (paper eq 11).

@@ -62,13 +62,15 @@ NodeSet tensor_grid(const std::vector<std::vector<double>>& axes) {
   for (Index flat = 0; flat < total; ++flat) {
     Index rest = flat;
     double dx = 0.0, vol = 1.0;
+    Eigen::VectorXd axis_dx(dim);
     BoundaryTag tag;
     for (int a = 0; a < dim; ++a) {
       const int n = static_cast<int>(axes[a].size());
       k[a] = static_cast<int>(rest % n);
       rest /= n;
       x[a] = axes[a][k[a]];
-      dx = std::max(dx, cells[a].step[k[a]]);
+      axis_dx[a] = cells[a].step[k[a]];
+      dx = std::max(dx, axis_dx[a]);
       vol *= cells[a].width[k[a]];
       if (k[a] == 0) {
         tag.sides |= static_cast<std::uint8_t>(1u << (2 * a));
@@ -82,7 +84,7 @@ NodeSet tensor_grid(const std::vector<std::vector<double>>& axes) {
       tag.kind = BoundaryKind::Dirichlet;
       tag.normal.normalize();
     }
-    nodes.add(x, dx, vol, tag);
+    nodes.set_axis_spacings(nodes.add(x, dx, vol, tag), axis_dx);
   }
   return nodes;
 }

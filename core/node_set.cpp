@@ -1,6 +1,7 @@
 #include "core/node_set.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/errors.hpp"
 
@@ -18,6 +19,7 @@ Index NodeSet::add(const Eigen::Ref<const Eigen::VectorXd>& x, double dx, double
   const Index n = size();
   for (int a = 0; a < dim_; ++a) x_.push_back(x[a]);
   dx_.push_back(dx);
+  for (int a = 0; a < dim_; ++a) axis_dx_.push_back(dx);
   volume_.push_back(volume);
   tags_.push_back(tag);
   touch();
@@ -27,6 +29,7 @@ Index NodeSet::add(const Eigen::Ref<const Eigen::VectorXd>& x, double dx, double
 void NodeSet::reserve(Index n) {
   x_.reserve(static_cast<std::size_t>(n) * dim_);
   dx_.reserve(n);
+  axis_dx_.reserve(static_cast<std::size_t>(n) * dim_);
   volume_.reserve(n);
   tags_.reserve(n);
 }
@@ -45,7 +48,24 @@ void NodeSet::set_point(Index i, const Eigen::Ref<const Eigen::VectorXd>& x) {
 void NodeSet::set_spacing(Index i, double dx) {
   require_param(dx > 0.0, "node spacing dx", dx, "> 0");
   dx_[i] = dx;
+  for (int a = 0; a < dim_; ++a) axis_dx_[static_cast<std::size_t>(i) * dim_ + a] = dx;
   touch();
+}
+
+void NodeSet::set_axis_spacings(Index i, const Eigen::Ref<const Eigen::VectorXd>& dx) {
+  if (dx.size() != dim_) throw InputError("NodeSet::set_axis_spacings: wrong dimension");
+  for (int a = 0; a < dim_; ++a) {
+    require_param(dx[a] > 0.0 && dx[a] <= dx_[i] * (1.0 + 1e-12), "axis spacing", dx[a],
+                  "in (0, dx] of the node");
+    axis_dx_[static_cast<std::size_t>(i) * dim_ + a] = dx[a];
+  }
+  touch();
+}
+
+bool NodeSet::has_anisotropic_spacing() const {
+  for (std::size_t k = 0; k < axis_dx_.size(); ++k)
+    if (std::abs(axis_dx_[k] - dx_[k / dim_]) > 1e-12 * dx_[k / dim_]) return true;
+  return false;
 }
 
 void NodeSet::set_volume(Index i, double volume) {

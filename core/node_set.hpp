@@ -42,6 +42,11 @@ class NodeSet {
   const double* point_data(Index i) const { return x_.data() + static_cast<std::size_t>(i) * dim_; }
   double coord(Index i, int axis) const { return x_[static_cast<std::size_t>(i) * dim_ + axis]; }
   double spacing(Index i) const { return dx_[i]; }
+  // Spacing along one axis (the local step of a tensor grid in that direction); equal to
+  // spacing(i) unless set, and never larger than it.
+  double axis_spacing(Index i, int axis) const { return axis_dx_[static_cast<std::size_t>(i) * dim_ + axis]; }
+  // True when some node's axis spacings differ from its spacing (anisotropic cells).
+  bool has_anisotropic_spacing() const;
   double volume(Index i) const { return volume_[i]; }
   Eigen::Map<const Eigen::VectorXd> spacings() const {
     return Eigen::Map<const Eigen::VectorXd>(dx_.data(), size());
@@ -57,7 +62,9 @@ class NodeSet {
             const BoundaryTag& tag = {});
   void set_tag(Index i, const BoundaryTag& tag);
   void set_point(Index i, const Eigen::Ref<const Eigen::VectorXd>& x);
-  void set_spacing(Index i, double dx);
+  void set_spacing(Index i, double dx);  // also resets the axis spacings to dx
+  // Sets node i's per-axis spacings; each must be in (0, spacing(i)].
+  void set_axis_spacings(Index i, const Eigen::Ref<const Eigen::VectorXd>& dx);
   void set_volume(Index i, double volume);
   void reserve(Index n);
 
@@ -72,6 +79,7 @@ class NodeSet {
   int dim_;
   std::vector<double> x_;  // dim values per node
   std::vector<double> dx_;
+  std::vector<double> axis_dx_;  // dim values per node
   std::vector<double> volume_;
   std::vector<BoundaryTag> tags_;
   std::uint64_t version_ = 0;

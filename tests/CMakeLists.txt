@@ -7,6 +7,7 @@ add_executable(meshfree_tests
   core/test_rbf.cpp
   core/test_stability.cpp
   core/test_variable_h.cpp
+  core/test_kernel_shape.cpp
   core/test_boundary_conditions.cpp
   core/test_time_integrator.cpp
   core/test_steady_state_extrapolation.cpp

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/engine_registry.hpp"
+#include "adapt/graded_layouts.hpp"
 #include "core/node_generators.hpp"
 #include "core/operators.hpp"
 
@@ -68,4 +69,26 @@ TEST_CASE("the stability check catches SPEC's unstable setting", "[core][stabili
   p.gsph.kernel = KernelType::W3;
   p.gsph.kappa = 1.1;  // stable in 2D, but not in 3D: hence the 3D default 1.05
   CHECK(max_real_eigenvalue(uniform_grid(3, 9), p) > 0.1);
+}
+
+TEST_CASE("GSPH on the graded grid: the axis-stretched kernel is stable where the isotropic one is not",
+          "[core][stability]") {
+  // The eq-12 grid's wall cells are up to sqrt(2) times longer along the wall than across it; an
+  // isotropic kernel with h = kappa * (the longer step) reaches kappa * sqrt(2) steps across
+  // them, past the stable range. Measured on 17^2 (max Re times dx_min^2), isotropic / axes:
+  // W3 kappa 1.1 +0.086 / -0.051, W4 kappa 1.05 +0.75 / -0.013, W5 kappa 1.0 +0.32 / -0.051.
+  const NodeSet nodes = graded_grid(Grading::Chebyshev, 2, 17);
+  REQUIRE(nodes.has_anisotropic_spacing());
+  const std::pair<KernelType, double> settings[] = {
+      {KernelType::W3, 1.1}, {KernelType::W4, 1.05}, {KernelType::W5, 1.0}};
+  for (const auto& [kernel, kappa] : settings) {
+    MethodParams p;
+    p.gsph.kernel = kernel;
+    p.gsph.kappa = kappa;
+    INFO(Kernel(kernel).name() << " kappa " << kappa);
+    p.gsph.shape = KernelShape::Isotropic;
+    CHECK(max_real_eigenvalue(nodes, p) > 0.05);
+    p.gsph.shape = KernelShape::Axes;
+    CHECK(max_real_eigenvalue(nodes, p) < 0.0);
+  }
 }

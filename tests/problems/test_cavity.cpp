@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 
+#include "core/errors.hpp"
 #include "problems/cavity.hpp"
 
 using namespace meshfree;
@@ -95,6 +96,30 @@ TEST_CASE("graded cavity: RBF-FD on the Chebyshev grid settles near Ghia's Re = 
   CHECK(r.deviations[0].max_u < 0.01);
   CHECK(r.deviations[0].max_v < 0.02);
   CHECK(r.u_min == Approx(-0.2109).margin(0.01));
+}
+
+TEST_CASE("graded cavity: GSPH-W3 runs on the Chebyshev grid with the axis-stretched kernel", "[problems][cavity]") {
+  // Measured at 33^2, Re 100: 0.0038 / 0.0073 from Ghia (uniform 33^2: 0.0028 / 0.0067). With the
+  // isotropic kernel the same run diverges beside the (0, 0) corner in under 100 steps (its
+  // Laplacian has eigenvalues with positive real part there, tests/core/test_stability.cpp).
+  const CavityResult r = cavity100(33, "gsph", true, KernelType::W3, Grading::Chebyshev);
+  REQUIRE(r.steady);
+  CHECK(r.summary["parameters"]["method"]["kernel_shape"].get<std::string>() == "axes");
+  CHECK(r.deviations[0].max_u < 0.01);
+  CHECK(r.deviations[0].max_v < 0.01);
+  CHECK(r.u_min == Approx(-0.2109).margin(0.01));
+  CHECK(r.v_min == Approx(-0.2453).margin(0.01));
+  CavityParams p;
+  p.re = 100.0;
+  p.n = 33;
+  p.grading = Grading::Chebyshev;
+  p.method.method = "gsph";
+  p.method.gsph.kernel = KernelType::W3;
+  p.method.gsph.shape = KernelShape::Isotropic;
+  p.write_vtk = false;
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / "cavity100_gsph_isotropic_graded";
+  fs::remove_all(p.out);
+  CHECK_THROWS_AS(run_cavity(p), RunError);
 }
 
 namespace {
