@@ -9,6 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from grad_h_study import grad_h_study  # noqa: E402
 from runner import Check  # noqa: E402
 from tables import read_csv, read_summary, reference, select  # noqa: E402
 
@@ -192,6 +193,13 @@ def _deviation(d, source):
     return float("nan")
 
 
+def _deviation_u(d, source):
+    for x in read_summary(d)["metrics"]["deviation"]:
+        if x["source"].startswith(source):
+            return x["max_abs_u"]
+    return float("nan")
+
+
 def cavity(r, figdir):
     """Figures 6-7: lid-driven cavity centrelines for GSPH W3/W4/W5 and the RBFs."""
     checks, runs = [], {}
@@ -240,23 +248,29 @@ def graded_cavity(r, figdir):
     step there and 3 dx settles 0.17 from Ghia at 65^2) and for RBF-FD (reported: 3 dx uniform, 4 dx
     graded; 4 dx diverges on the uniform grid beside the (0, 0) corner, and with 3 dx the stencils beside
     the graded grid's side walls are poor: 0.18 from Ghia at 65^2, divergence in two steps from 97^2).
-    The uniform runs are Figures 6-7's. --quick: RBF-FD at Re 100 on 33^2, information only."""
+    GSPH-W3 (uniform and graded at its default kappa, the graded run with the axis-stretched kernel): checked
+    on u against Ghia and on both components against Erturk. The uniform runs are Figures 6-7's.
+    --quick: GSPH-W3 and RBF-FD at Re 100 on 33^2, information only."""
     re, n = ("100", "33") if r.quick else ("1000", "129")
     source = "ghia1982_re100.csv" if r.quick else "ghia1982_re1000.csv"
-    methods = [("rbf-fd", "--rbf-fd-support", 30, 60)] if r.quick else [("rbf", "--rbf-support", 16, 55),
-                                                                       ("rbf-fd", "--rbf-fd-support", 17, 60)]
+    # (label, method arguments as in Figures 6-7, graded-only arguments, uniform cost, graded cost)
+    gsph = ("gsph-W3", ["--method", "gsph", "--kernel", "W3"], [], 6, 25)
+    rbf = ("rbf", ["--method", "rbf"], ["--rbf-support", "4"], 16, 55)
+    rbf_fd = ("rbf-fd", ["--method", "rbf-fd"], ["--rbf-fd-support", "4"], 17, 60)
+    methods = [gsph, rbf_fd] if r.quick else [gsph, rbf, rbf_fd]
     checks, runs, dev = [], {}, {}
-    for method, support_option, uniform_cost, graded_cost in methods:
+    for method, method_args, graded_args, uniform_cost, graded_cost in methods:
         for grading in ["uniform", "chebyshev"]:
             label = f"{method} {grading}"
             if grading == "uniform":  # the same run as Figures 6-7's
-                d = r.run(f"fig6_cavity_re{re}_{method}", ["cavity", "--re", re, "--n", n, "--no-vtk", "--method", method],
+                d = r.run(f"fig6_cavity_re{re}_{method}", ["cavity", "--re", re, "--n", n, "--no-vtk"] + method_args,
                           cost=0.5 if r.quick else uniform_cost)
             else:
-                name = f"fig9_cavity_re{re}_{grading}_n{n}_s4" + ("" if method == "rbf-fd" else f"_{method}")
+                name = (f"fig9_cavity_re{re}_{grading}_n{n}" if method == "gsph-W3" else
+                        f"fig9_cavity_re{re}_{grading}_n{n}_s4" + ("" if method == "rbf-fd" else f"_{method}"))
                 # max-time: a graded run that does not settle stops (reported unsteady) instead of marching 300 L/U
-                d = r.run(name, ["cavity", "--re", re, "--n", n, "--grading", grading, "--method", method, support_option,
-                                 "4", "--no-vtk", "--max-time", "150"], cost=0.5 if r.quick else graded_cost)
+                d = r.run(name, ["cavity", "--re", re, "--n", n, "--grading", grading] + method_args + graded_args
+                          + ["--no-vtk", "--max-time", "150"], cost=0.5 if r.quick else graded_cost)
             if d is None:
                 checks.append(Check("graded cavity", f"{label} run", float("nan"), 0.0))
                 continue
@@ -270,6 +284,7 @@ def graded_cavity(r, figdir):
                 checks.append(Check("graded cavity", f"Re {re} {label} steady", 0.0 if read_summary(d)["metrics"]["steady"]
                                     else 1.0, 0.0, "<=", "max|dv/dt| < 1e-5"))
         if method == "rbf" and not r.quick:
+            support_option = graded_args[0]
             # The control: the uniform grid with the graded run's 4 dx support, so that grading and
             # support are not confounded (at 65^2 the uniform 4 dx run was the closer one).
             d = r.run(f"fig9_cavity_re{re}_uniform_n{n}_s4_rbf", ["cavity", "--re", re, "--n", n, "--method", method,
@@ -294,6 +309,16 @@ def graded_cavity(r, figdir):
             bar = 0.0 if (method == "rbf" and not r.quick) else None
             checks.append(Check("graded cavity", f"Re {re} {method} graded minus uniform deviation from Ghia",
                                 dev[f"{method} chebyshev"] - dev[f"{method} uniform"], bar, "<=", "Ghia et al. (1982)"))
+            if method == "gsph-W3" and not r.quick:
+                # GSPH's max deviation from Ghia is its v at the point where Ghia's own v is 0.02 off the
+                # spectral results, the same for both grids: the claim is checked on u against Ghia and on
+                # both components against Erturk.
+                gu = _deviation_u(runs[f"{method} chebyshev"], "Ghia") - _deviation_u(runs[f"{method} uniform"], "Ghia")
+                checks.append(Check("graded cavity", f"Re {re} {method} graded minus uniform max |u| deviation from Ghia",
+                                    gu, 0.0, "<=", "Ghia et al. (1982)"))
+                ge = _deviation(runs[f"{method} chebyshev"], "Erturk") - _deviation(runs[f"{method} uniform"], "Erturk")
+                checks.append(Check("graded cavity", f"Re {re} {method} graded minus uniform deviation from Erturk",
+                                    ge, 0.0, "<=", "Erturk et al. (2005)"))
     path = _centerline_figure(runs, figdir, "fig9_graded_cavity.png", f"Figure 9: graded cavity Re = {re}, {n}^2",
                               {"Ghia et al. 1982": reference(source)})
     fmt = ", ".join(f"{k} {v:.4f}" for k, v in dev.items())
@@ -305,10 +330,14 @@ def graded_cavity(r, figdir):
             "and the uniform run with the same 4 dx support is the control that separates grading from support. "
             "RBF-FD is our addition: its uniform run with the corners subtracted is already within 0.003 of Erturk "
             "at 129^2, the graded grid needs its wider 4 dx stencils (3 dx is unstable there), and for it grading "
-            "does not pay at 129^2 (at 65^2 it did against Erturk: 0.0096 graded, 0.016 uniform). GSPH diverges on "
-            "the graded grid for every kappa tried (SPEC 5: no stable kappa on non-uniform nodes); standard SPH runs "
-            "on it (see the README's grad-h table). The graded runs use one dt from the lid speed (--step-limit "
-            "auto): the local step settled into an oscillation at the stability edge on the 33^2 graded grid.")
+            "does not pay at 129^2 (at 65^2 it did against Erturk: 0.0096 graded, 0.016 uniform). GSPH (W3, kappa 1.1) "
+            "runs on the graded grid with its kernel stretched to each node's cell (--kernel-shape axes, the default): "
+            "with the isotropic kernel, h from the longer side of the wall cells, its Laplacian has eigenvalues with "
+            "positive real part there and the run diverges within a hundred steps; without the grad-h term it "
+            "diverges too (see the grad-h study). Its max deviation from Ghia is v at the point where Ghia's own v is "
+            "off, the same on both grids, so its claim is checked on u against Ghia and against Erturk. The graded "
+            "runs use one dt from the lid speed (--step-limit auto): the local step settled into an oscillation at "
+            "the stability edge on the 33^2 graded grid.")
     if not r.quick and {"rbf chebyshev", "rbf uniform 4 dx"} <= runs.keys():
         eg, eu = _deviation(runs["rbf chebyshev"], "Erturk"), _deviation(runs["rbf uniform 4 dx"], "Erturk")
         text += (f" Against Erturk the MQ-RBF control (uniform, 4 dx) is {eu:.4f} off and the graded run {eg:.4f}: "
@@ -420,4 +449,4 @@ CASES = [("Figure 1: derivative accuracy", derivative_study), ("Figure 2: heat c
          ("Figures 3-4: 3D Burgers", burgers3d), ("Figure 5: Poiseuille flow", poiseuille),
          ("Figures 6-7: lid-driven cavity", cavity), ("Table 1: natural convection", natconv),
          ("Figure 8: adaptive 1D Burgers", burgers1d), ("Figure 9: graded cavity", graded_cavity),
-         ("Adaptive 2D Burgers front", burgers2d)]
+         ("Adaptive 2D Burgers front", burgers2d), ("The grad-h study (paper eq 11)", grad_h_study)]
