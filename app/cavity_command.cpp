@@ -1,6 +1,7 @@
 // meshfree cavity: paper Figures 6-7. Sample runs:
 //   meshfree cavity --re 1000 --n 129                    (GSPH-W3, direct pressure solve)
-//   meshfree cavity --re 1000 --n 129 --grading chebyshev --method rbf-fd   (paper Figure 9)
+//   meshfree cavity --re 1000 --n 129 --grading chebyshev --method rbf --rbf-support 4   (paper Figure 9)
+//   meshfree cavity --re 1000 --n 129 --grading chebyshev              (the same with GSPH-W3)
 //   meshfree cavity --re 100 --n 33 --method rbf-fd --out runs/cavity100
 #include "app/case_command.hpp"
 #include "app/flow_options.hpp"

@@ -37,7 +37,8 @@ struct GsphParams {
 // by tests/core/test_stability.cpp). Measured on 9^2..41^2 and 9^3, 11^3 nodes: in 2D W3 is
 // stable up to kappa 1.2, W4 at 1.0-1.05 and 1.25 (not 1.1-1.2, nor 1.3 on 9^2 and 12^2 nodes),
 // W5 up to 1.0; in 3D only W3 1.05, W4 1.0-1.05 and W5 0.95, just above the smallest kappa at
-// which corner stencils are solvable. On randomly perturbed nodes no kappa was stable.
+// which corner stencils are solvable. On randomly perturbed nodes no kappa was stable. On the
+// eq-12 graded grid the defaults are stable with KernelShape::Axes and not with Isotropic.
 double default_kappa(KernelType kernel, int dim);
 
 // h_i = kappa dx_i and its gradient computed with the GSPH gradient operator itself (without a
