@@ -6,6 +6,7 @@ add_library(meshfree_adapt
   spacing_layout.cpp
   solution_transfer.cpp
   graded_layouts.cpp
+  node_layouts.cpp
 )
 target_include_directories(meshfree_adapt PUBLIC ${PROJECT_SOURCE_DIR})
 # CGAL stays inside adapt's .cpp files (CONVENTIONS): linked privately.

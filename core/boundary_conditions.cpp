@@ -1,8 +1,28 @@
 #include "core/boundary_conditions.hpp"
 
 #include "core/errors.hpp"
+#include "core/neighbour_search.hpp"
+#include "core/stencils.hpp"
 
 namespace meshfree {
+
+Operators neumann_gradient_operators(const NodeSet& nodes, WeightEngine& engine, bool decoupled) {
+  std::vector<Op> grad;
+  for (int a = 0; a < nodes.dim(); ++a) grad.push_back(first_derivative(a));
+  if (!decoupled) return build_operators(nodes, engine, grad);
+  const NeighbourSearch search(nodes);
+  const Stencils all = build_stencils(nodes, search, engine);
+  Stencils kept;
+  kept.version = all.version;
+  kept.offsets.push_back(0);
+  for (Index i = 0; i < nodes.size(); ++i) {
+    const bool neumann = nodes.tag(i).kind == BoundaryKind::Neumann;
+    for (Index j : all.of(i))
+      if (!neumann || j == i || nodes.tag(j).kind != BoundaryKind::Neumann) kept.indices.push_back(j);
+    kept.offsets.push_back(static_cast<int>(kept.indices.size()));
+  }
+  return assemble_operators(nodes, kept, engine, grad);
+}
 
 SparseMatrix normal_derivative_rows(const NodeSet& nodes, const Operators& ops,
                                     const std::vector<Index>& rows) {

@@ -41,6 +41,14 @@ class BoundaryInsertion {
   Eigen::VectorXd tag_values_, rhs_, fn_;
 };
 
+// The gradient operators (Dx, Dy, Dz) for the Neumann rows. With decoupled, each Neumann node's
+// stencil leaves out the other Neumann nodes, so that the Neumann block of the insertion is
+// diagonal. On scattered nodes beside a Neumann side the joint block can have a near-null mode
+// along the side: on the spacing-function layout (adapt/spacing_layout, 21^2 density) the RBF-FD
+// heat operator had one eigenvalue at +426/dx^2 with joint rows and none in the right half plane
+// with decoupled ones (tests/core/test_boundary_conditions.cpp). Tensor grids keep the joint rows.
+Operators neumann_gradient_operators(const NodeSet& nodes, WeightEngine& engine, bool decoupled);
+
 // For implicit solves: a copy of op whose boundary rows are replaced by the identity (Dirichlet)
 // or by n.grad (Neumann); pair it with boundary_rhs.
 SparseMatrix with_boundary_rows(const SparseMatrix& op, const NodeSet& nodes, const Operators& ops);

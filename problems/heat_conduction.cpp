@@ -80,17 +80,17 @@ HeatResult run_heat(const HeatParams& params) {
   HeatResult result;
 
   // 1. Nodes and boundary conditions.
-  NodeSet nodes = uniform_grid(2, params.n);
+  NodeSet nodes = layout_nodes(params.layout, params.grading, params.n);
   tag_heat_boundaries(nodes);
   record.lap("setup");
 
   // 2. Operators: the Laplacian for the interior, the gradient for the Neumann rows.
   auto engine = make_engine(params.method, 2);
-  const Op lap_op[] = {Op::Laplacian}, grad_ops[] = {Op::Dx, Op::Dy};
+  const Op lap_op[] = {Op::Laplacian};
   const Operators D = build_operators(nodes, *engine, lap_op);
   const MethodParams neumann_method = neumann_row_method(params.method);
   auto neumann_engine = make_engine(neumann_method, 2);
-  const Operators G = build_operators(nodes, *neumann_engine, grad_ops);
+  const Operators G = neumann_gradient_operators(nodes, *neumann_engine, params.layout == NodeLayout::Scattered);
   BoundaryInsertion bc(nodes, G);
   std::vector<Index> boundary = bc.dirichlet();
   boundary.insert(boundary.end(), bc.neumann().begin(), bc.neumann().end());
@@ -121,8 +121,12 @@ HeatResult run_heat(const HeatParams& params) {
 
   // 4. Outputs at each output time.
   VtkSeriesWriter vtk(params.out, "heat");
-  const LineProfile along_y = grid_line_profile(nodes, 0, 0.5);  // x = 0.5
-  const LineProfile along_x = grid_line_profile(nodes, 1, 0.5);  // y = 0.5
+  auto line = [&](int axis) {
+    return params.layout == NodeLayout::Grid ? grid_line_profile(nodes, axis, 0.5)
+                                             : scattered_line_profile(nodes, axis, 0.5, params.n);
+  };
+  const LineProfile along_y = line(0);  // x = 0.5
+  const LineProfile along_x = line(1);  // y = 0.5
   CsvTable profiles({"t", "line", "s", "T", "T_exact"},
                     {"meshfree heat: temperature profiles along x = 0.5 (s = y) and y = 0.5 (s = x)"});
   CsvTable errors_csv({"t", "max_all", "rms_all", "max_interior", "rms_interior"},
@@ -155,6 +159,8 @@ HeatResult run_heat(const HeatParams& params) {
 
   Json& s = record.summary();
   s["parameters"] = {{"n", params.n},
+                     {"layout", node_layout_name(params.layout)},
+                     {"grading", grading_name(params.grading)},
                      {"nodes", nodes.size()},
                      {"method", method_json(params.method, *engine)},
                      {"neumann_rows", method_json(neumann_method, *neumann_engine)},

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "adapt/node_layouts.hpp"
 #include "core/engine_registry.hpp"
 #include "core/time_loop.hpp"
 #include "output/json_summary.hpp"
@@ -14,6 +15,8 @@ namespace meshfree {
 
 struct HeatParams {
   int n = 41;
+  NodeLayout layout = NodeLayout::Grid;  // scattered: the spacing-function layout as dense as the grid
+  Grading grading = Grading::Uniform;
   MethodParams method;
   TimeLoopParams time;  // output times default to 0.01, 0.05, 0.08
   std::filesystem::path out = "runs/heat";

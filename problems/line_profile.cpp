@@ -11,6 +11,10 @@
 namespace meshfree {
 
 std::vector<double> LineProfile::sample(const Eigen::Ref<const Eigen::VectorXd>& f) const {
+  if (interpolation.rows() > 0) {
+    const Eigen::VectorXd v = interpolation * f;
+    return {v.data(), v.data() + v.size()};
+  }
   std::vector<double> out(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) out[k] = (1.0 - w[k]) * f[lo[k]] + w[k] * f[hi[k]];
   return out;
@@ -44,6 +48,25 @@ LineProfile grid_line_profile(const NodeSet& nodes, int axis, double value) {
     p.hi.push_back(match->second);
     p.w.push_back(weight);
   }
+  return p;
+}
+
+LineProfile scattered_line_profile(const NodeSet& nodes, int axis, double value, int count, double lo,
+                                   double hi) {
+  if (nodes.dim() != 2) throw InputError("scattered_line_profile: needs a 2D node set");
+  require_param(count >= 2, "profile points", count, ">= 2");
+  LineProfile p;
+  p.axis = axis;
+  p.value = value;
+  p.along = 1 - axis;
+  Eigen::MatrixXd pts(2, count);
+  for (int k = 0; k < count; ++k) {
+    const double s = lo + (hi - lo) * k / (count - 1);
+    p.s.push_back(s);
+    pts(axis, k) = value;
+    pts(p.along, k) = s;
+  }
+  p.interpolation = rbf_interpolation_matrix(nodes, pts, 3);
   return p;
 }
 

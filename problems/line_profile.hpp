@@ -1,9 +1,11 @@
 // Profiles of nodal fields along a grid line of a tensor-product node set (e.g. x = 0.5 in the
 // unit square): the nodes on the line, or linear interpolation between the two grid lines that
-// bracket it when no line of nodes passes through the value.
+// bracket it when no line of nodes passes through the value; on scattered nodes, the project's
+// local RBF interpolation (core/rbf_interpolation) at evenly spaced points of the line.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <vector>
 
 #include "core/node_set.hpp"
@@ -18,6 +20,8 @@ struct LineProfile {
   // Interpolation: sample k = (1 - w_k) f[lo_k] + w_k f[hi_k]
   std::vector<Index> lo, hi;
   std::vector<double> w;
+  // Scattered nodes: sample = interpolation * f (rows: the points s); empty for a grid line.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> interpolation;
 
   std::vector<double> sample(const Eigen::Ref<const Eigen::VectorXd>& f) const;
 };
@@ -25,6 +29,11 @@ struct LineProfile {
 // The line {x_axis = value} of a 2D tensor grid, running along the other axis. Throws
 // InputError when value lies outside the grid.
 LineProfile grid_line_profile(const NodeSet& nodes, int axis, double value);
+
+// The line {x_axis = value} of a 2D node set on [lo, hi]^2, at `count` evenly spaced points from lo
+// to hi, by local cubic RBF interpolation from the nodes (exact for cubics).
+LineProfile scattered_line_profile(const NodeSet& nodes, int axis, double value, int count, double lo = 0.0,
+                                   double hi = 1.0);
 
 // Values of a sampled profile (s_k, f_k), s increasing, at the points q by local cubic RBF
 // interpolation along the line (the project's own interpolation, core/rbf_interpolation).

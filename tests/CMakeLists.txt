@@ -26,6 +26,7 @@ add_executable(meshfree_tests
   problems/test_burgers2d.cpp
   adapt/test_dyadic_line.cpp
   adapt/test_graded_layouts.cpp
+  adapt/test_node_layouts.cpp
   adapt/test_delaunay_nodes.cpp
   adapt/test_spacing_layout.cpp
 )

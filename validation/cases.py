@@ -67,8 +67,10 @@ def heat(r, figdir):
     """Figure 2: temperature profiles at t = 0.08 against the series solution."""
     n = "21" if r.quick else "41"
     checks, runs = [], {}
+    # rbf-fd-scattered: the general graded layout (spacing-function nodes as dense as the grid), our addition.
     for label, args in [("gsph-W4", ["--method", "gsph", "--kernel", "W4"]), ("rbf", ["--method", "rbf"]),
-                        ("rbf-fd", ["--method", "rbf-fd"])]:
+                        ("rbf-fd", ["--method", "rbf-fd"]),
+                        ("rbf-fd-scattered", ["--method", "rbf-fd", "--layout", "scattered"])]:
         d = r.run(f"fig2_heat_{label}", ["heat", "--n", n, "--no-vtk"] + args)
         if d is None:
             checks.append(Check("heat", f"{label} run", float("nan"), 0.0))
@@ -90,7 +92,9 @@ def heat(r, figdir):
     ax.legend(fontsize=8)
     text = ("The paper shows GSPH and RBF profiles at t = 0.08 that look identical to Jeong et al.'s SPH. "
             "Here against the double series (Dirichlet on three sides, Neumann on y = 1), max interior error "
-            "at t = 0.08: " + ", ".join(f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + ".")
+            "at t = 0.08: " + ", ".join(f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + ". The "
+            "rbf-fd-scattered run has scattered nodes from the spacing-function layout, as dense as the grid, with "
+            "decoupled Neumann rows and profiles by RBF interpolation.")
     return checks, [_save(fig, figdir, "fig2_heat.png")], text
 
 

@@ -5,6 +5,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
+#include "adapt/node_layouts.hpp"
 #include "core/boundary_conditions.hpp"
 #include "core/engine_registry.hpp"
 #include "core/node_generators.hpp"
@@ -101,4 +104,60 @@ TEST_CASE("mixed Dirichlet-Neumann Poisson problem converges", "[core][boundary]
       CHECK(err.back() < (std::string(method) == "gsph" ? 2e-3 : 5e-3));
     }
   }
+}
+
+namespace {
+
+// Largest real part, times dx^2, of the RBF-FD Laplacian at interior nodes after the boundary
+// values (homogeneous data) are eliminated, with the Neumann rows joint or decoupled.
+double heat_operator_max_real(NodeSet nodes, double dx, bool decoupled) {
+  tag_mixed(nodes, [](const double*) { return 0.0; }, [](const double*) { return 0.0; });
+  MethodParams p;
+  p.method = "rbf-fd";
+  auto engine = make_engine(p, 2);
+  const Op lap_op[] = {Op::Laplacian};
+  const Operators D = build_operators(nodes, *engine, lap_op);
+  auto neumann_engine = make_engine(neumann_row_method(p), 2);
+  BoundaryInsertion bc(nodes, neumann_gradient_operators(nodes, *neumann_engine, decoupled));
+  std::vector<Index> inner;
+  for (Index i = 0; i < nodes.size(); ++i)
+    if (!nodes.is_boundary(i)) inner.push_back(i);
+  const Eigen::MatrixXd L = Eigen::MatrixXd(D[Op::Laplacian]);
+  Eigen::MatrixXd a(inner.size(), inner.size());
+  for (std::size_t c = 0; c < inner.size(); ++c) {
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(nodes.size());
+    f[inner[c]] = 1.0;
+    bc.apply(f, Eigen::VectorXd::Zero(nodes.size()));
+    const Eigen::VectorXd y = L * f;
+    for (std::size_t r = 0; r < inner.size(); ++r) a(r, c) = y[inner[r]];
+  }
+  return Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().real().maxCoeff() * dx * dx;
+}
+
+}  // namespace
+
+TEST_CASE("decoupled Neumann rows keep the scattered-node heat operator stable", "[core][boundary]") {
+  // Measured (21^2 density): scattered joint +426, decoupled -0.031; the 21^2 grid -0.031 both ways.
+  const double dx = 1.0 / 20;
+  const NodeSet scattered = layout_nodes(NodeLayout::Scattered, Grading::Uniform, 21);
+  CHECK(heat_operator_max_real(scattered, dx, false) > 1.0);
+  CHECK(heat_operator_max_real(scattered, dx, true) < 0.0);
+  const NodeSet grid = uniform_grid(2, 21);
+  const double joint = heat_operator_max_real(grid, dx, false), decoupled = heat_operator_max_real(grid, dx, true);
+  CHECK(joint < 0.0);
+  CHECK(decoupled < 0.0);
+  // Decoupled rows stay exact where the gradient is: Neumann values of a quadratic recovered.
+  const test::PolynomialField f(2, 2, 41);
+  NodeSet nodes = layout_nodes(NodeLayout::Scattered, Grading::Uniform, 15);
+  tag_mixed(nodes, [&](const double* x) { return f.value(x); }, [&](const double* x) { return f.of(Op::Dy, x); });
+  MethodParams p;
+  p.method = "rbf-fd";
+  auto engine = make_engine(neumann_row_method(p), 2);
+  BoundaryInsertion bc(nodes, neumann_gradient_operators(nodes, *engine, true));
+  REQUIRE(bc.neumann().size() > 5);
+  Eigen::VectorXd u = f.sample(nodes);
+  const Eigen::VectorXd exact = u;
+  for (Index i : bc.neumann()) u[i] = 100.0;
+  bc.apply(u);
+  CHECK((u - exact).cwiseAbs().maxCoeff() < 1e-8);
 }

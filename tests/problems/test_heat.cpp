@@ -65,3 +65,27 @@ TEST_CASE("heat conduction errors at t = 0.08 fall with n", "[problems][heat]") 
     if (std::string(c.method) != "rbf") CHECK(observed_order(h, err) > 1.8);
   }
 }
+
+TEST_CASE("heat conduction on scattered spacing-function nodes with RBF-FD", "[problems][heat]") {
+  // Measured at n = 41 density, t = 0.08: scattered 1524 nodes 5.8e-4 (the 41^2 grid: 9.7e-4);
+  // with the eq-12 density 1709 nodes 3.8e-4. At n = 21 density: asserted below.
+  std::vector<double> err;
+  for (int n : {21, 41}) {
+    HeatParams p;
+    p.n = n;
+    p.layout = NodeLayout::Scattered;
+    p.method.method = "rbf-fd";
+    p.time.output_times = {0.08};
+    p.write_vtk = false;
+    p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("heat_scattered" + std::to_string(n));
+    fs::remove_all(p.out);
+    const HeatResult r = run_heat(p);
+    REQUIRE(r.errors.back().t == 0.08);
+    CHECK(r.summary["parameters"]["layout"].get<std::string>() == "scattered");
+    CHECK(fs::exists(p.out / "profiles.csv"));
+    err.push_back(r.errors.back().max_all);
+  }
+  INFO("max error " << err[0] << " -> " << err[1]);
+  CHECK(err[1] < 1e-3);
+  CHECK(err[0] / err[1] > 2.0);  // measured 2.65 (the corners' initial jump holds it below 4)
+}
