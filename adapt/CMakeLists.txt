@@ -1,5 +1,6 @@
 add_library(meshfree_adapt
   refinement_indicator.cpp
+  scaled_second_derivative_indicator.cpp
   dyadic_line.cpp
   delaunay_nodes.cpp
   box_nodes.cpp

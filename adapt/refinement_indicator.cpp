@@ -1,5 +1,8 @@
 #include "adapt/refinement_indicator.hpp"
 
+#include "adapt/scaled_second_derivative_indicator.hpp"
+#include "core/errors.hpp"
+
 namespace meshfree {
 
 Eigen::VectorXd SecondDerivativeIndicator::evaluate(const NodeSet& nodes, const Operators& ops,
@@ -12,6 +15,12 @@ Eigen::VectorXd SecondDerivativeIndicator::evaluate(const NodeSet& nodes, const 
     ind = ind.cwiseMax(d2.cwiseAbs());
   }
   return ind;
+}
+
+std::unique_ptr<RefinementIndicator> make_refinement_indicator(const std::string& name, double initial_spacing) {
+  if (name == "second-derivative") return std::make_unique<SecondDerivativeIndicator>();
+  if (name == "scaled-second-derivative") return std::make_unique<ScaledSecondDerivativeIndicator>(initial_spacing);
+  throw InputError("invalid parameter --indicator = " + name + ": must be second-derivative or scaled-second-derivative");
 }
 
 }  // namespace meshfree

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 
 #include "core/operators.hpp"
@@ -25,5 +26,10 @@ class SecondDerivativeIndicator final : public RefinementIndicator {
   Eigen::VectorXd evaluate(const NodeSet& nodes, const Operators& ops,
                            const Eigen::Ref<const Eigen::VectorXd>& u) const override;
 };
+
+// "second-derivative" (the paper's) | "scaled-second-derivative" (adapt/
+// scaled_second_derivative_indicator.hpp, which needs the initial spacing); InputError naming
+// --indicator otherwise.
+std::unique_ptr<RefinementIndicator> make_refinement_indicator(const std::string& name, double initial_spacing);
 
 }  // namespace meshfree

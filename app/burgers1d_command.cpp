@@ -16,10 +16,14 @@ Runner add_burgers1d_adaptive(CLI::App& app) {
       [](CLI::App& sub, Burgers1dParams& p) {
         sub.add_option("--nu", p.nu, "Viscosity")->capture_default_str();
         sub.add_option("--n0", p.n0, "Initial uniform nodes")->capture_default_str();
-        sub.add_option("--threshold", p.adapt.threshold, "Refine where |u_xx| exceeds this")
+        sub.add_option("--threshold", p.adapt.threshold, "Refine where the indicator exceeds this")
+            ->capture_default_str();
+        sub.add_option("--indicator", p.indicator,
+                       "Refinement indicator: second-derivative (the paper's |u_xx|) | scaled-second-derivative "
+                       "(|u_xx| (dx/dx0)^2: each further halving needs four times the curvature)")
             ->capture_default_str();
         sub.add_option("--coarsen-fraction", p.adapt.coarsen_fraction,
-                       "Coarsen where |u_xx| < threshold * this (hysteresis)")
+                       "Coarsen where the indicator < threshold * this (hysteresis)")
             ->capture_default_str();
         sub.add_option("--max-levels", p.adapt.max_levels, "Halvings of the initial spacing at most")
             ->capture_default_str();

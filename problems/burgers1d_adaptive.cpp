@@ -51,6 +51,7 @@ void Burgers1dParams::validate() const {
   require_param(nu > 0.0 && nu <= 10.0, "--nu", nu, "in (0, 10]");
   require_param(n0 >= 5 && n0 <= 100001, "--n0", n0, "an integer in [5, 100001]");
   require_param(adapt_interval > 0.0, "--adapt-interval", adapt_interval, "> 0");
+  make_refinement_indicator(indicator, 1.0);  // throws InputError naming --indicator
   adapt.validate();
   method.validate();
   time.validate();
@@ -95,7 +96,8 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   auto disc = std::make_unique<Discretisation>(line, params.method);
   Fields u(disc->nodes->size(), 1);
   for (Index i = 0; i < disc->nodes->size(); ++i) u(i, 0) = -std::sin(pi * disc->nodes->coord(i, 0));
-  const SecondDerivativeIndicator indicator;
+  const auto indicator_ptr = make_refinement_indicator(params.indicator, 2.0 / (params.n0 - 1));
+  const RefinementIndicator& indicator = *indicator_ptr;
   record.lap("setup");
 
   VtkSeriesWriter vtk(params.out, "burgers1d-adaptive");

@@ -21,6 +21,7 @@ struct Burgers1dParams {
   int n0 = 65;                   // initial (uniform) nodes
   AdaptParams adapt;             // threshold 20, max 6 levels
   double adapt_interval = 0.002; // time between adaptation passes
+  std::string indicator = "second-derivative";  // the paper's |u_xx|; or scaled-second-derivative
   bool adaptive = true;          // false: the uniform n0 grid throughout (the comparison run)
   MethodParams method;
   TimeLoopParams time;           // output times default to 0.5/pi, 1/pi, ..., 3/pi

@@ -407,6 +407,30 @@ def burgers1d(r, figdir):
     checks = [Check("burgers1d", "max error / max|u| over the output times (adaptive)", worst, 0.01, "<=",
                     "Hopf-Cole solution (SPEC 6.7)"),
               Check("burgers1d", "largest node count", m["max_nodes"], None)]
+    # The node bar: at most a quarter of the nodes a uniform grid needs for the same error, i.e.
+    # a uniform grid with four times the adaptive run's largest node count is still less accurate. The
+    # paper's rule is reported; the scaled indicator (ours: |u_xx| (dx/dx0)^2 > 5) carries the bar.
+    scaled = r.run("fig8_burgers1d_adaptive_scaled", ["burgers1d-adaptive", "--no-vtk", "--indicator",
+                                                     "scaled-second-derivative", "--threshold", "5"])
+    quarter = {}
+    for name, run, bar in [("paper's rule", d, None), ("scaled indicator", scaled, 0.0)]:
+        if run is None:
+            checks.append(Check("burgers1d", f"{name} run", float("nan"), 0.0))
+            continue
+        rm = read_summary(run)["metrics"]
+        rw = max(e["relative"] for e in rm["errors"])
+        n4 = 4 * rm["max_nodes"] + 1  # odd, so that x = 0, where the shock sits, is a node (the better uniform grid)
+        u = r.run(f"fig8_burgers1d_uniform_n{n4}", ["burgers1d-adaptive", "--no-vtk", "--uniform", "--n0", str(n4)])
+        if u is None:
+            checks.append(Check("burgers1d", f"uniform {n4} nodes run", float("nan"), 0.0))
+            continue
+        uw = max(e["relative"] for e in read_summary(u)["metrics"]["errors"])
+        quarter[name] = (rw, rm["max_nodes"], uw, n4)
+        if name == "scaled indicator":
+            checks.append(Check("burgers1d", "scaled indicator: max error / max|u| (adaptive)", rw, 0.01, "<=",
+                                "Hopf-Cole solution (SPEC 6.7)"))
+        checks.append(Check("burgers1d", f"{name}: adaptive error minus uniform error with 4x the nodes ({n4})",
+                            rw - uw, bar, "<=", "Hopf-Cole solution (SPEC 6.7)"))
     snaps = read_csv(os.path.join(d, "snapshots.csv"))
     nodes = read_csv(os.path.join(d, "nodes.csv"))
     fig, axes = plt.subplots(2, 1, figsize=(6, 7))
@@ -422,6 +446,12 @@ def burgers1d(r, figdir):
     axes[1].legend(fontsize=7)
     text = (f"The paper halves the spacing where u_xx > 20 and shows its RBF solution on the analytical one. Here "
             f"(RBF-FD, nu = 0.01/pi) the worst error is {100 * worst:.3f}% of max|u| with at most {m['max_nodes']} nodes.")
+    for name, (rw, nodes, uw, n4) in quarter.items():
+        text += (f" {name[0].upper() + name[1:]}: {100 * rw:.3f}% with at most {nodes} nodes; the uniform grid with "
+                 f"{n4} nodes {100 * uw:.3f}%.")
+    text += (" The paper's rule refines to the finest level wherever |u_xx| > 20, far out on the shock's flanks, so "
+             "a uniform grid with four times its nodes is more accurate; the scaled indicator asks four times the "
+             "curvature for each further halving and meets the issue's quarter bar.")
     return checks, [_save(fig, figdir, "fig8_burgers1d_adaptive.png")], text
 
 

@@ -9,6 +9,7 @@
 #include "adapt/refinement_indicator.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/engine_registry.hpp"
+#include "core/errors.hpp"
 #include "core/node_generators.hpp"
 
 using namespace meshfree;
@@ -125,4 +126,32 @@ TEST_CASE("solution transfer keeps old values and is exact for polynomials", "[a
   for (Index i = 0; i < after.size(); ++i)
     for (Index j = 0; j < before.size(); ++j)
       if (after.coord(i, 0) == before.coord(j, 0)) CHECK(v[i] == u[j]);
+}
+
+TEST_CASE("scaled second-derivative indicator is |u_xx| (dx/dx0)^2", "[adapt]") {
+  // On a refined dyadic line the RBF-FD u_xx of a quadratic is exact, so the indicator is
+  // 2 (dx_i / dx0)^2 for u = x^2 and the paper's indicator is 2 everywhere.
+  DyadicLine line(-1.0, 1.0, 9, 3);
+  AdaptParams a;
+  a.max_levels = 3;
+  Eigen::VectorXd marks = Eigen::VectorXd::Zero(line.size());
+  marks[line.size() / 2] = 100.0;
+  line.adapt(marks, a);
+  const NodeSet nodes = line_node_set(line);
+  REQUIRE(nodes.min_spacing() < nodes.max_spacing());
+  MethodParams p;
+  p.method = "rbf-fd";
+  auto engine = make_engine(p, 1);
+  const Operators D = build_operators(nodes, *engine);
+  Eigen::VectorXd u(nodes.size());
+  for (Index i = 0; i < nodes.size(); ++i) u[i] = nodes.coord(i, 0) * nodes.coord(i, 0);
+  const double dx0 = 2.0 / 8;
+  const auto scaled = make_refinement_indicator("scaled-second-derivative", dx0);
+  const auto paper = make_refinement_indicator("second-derivative", dx0);
+  const Eigen::VectorXd s = scaled->evaluate(nodes, D, u), q = paper->evaluate(nodes, D, u);
+  for (Index i = 0; i < nodes.size(); ++i) {
+    CHECK(q[i] == Approx(2.0).epsilon(1e-6));
+    CHECK(s[i] == Approx(2.0 * std::pow(nodes.spacing(i) / dx0, 2)).epsilon(1e-6));
+  }
+  CHECK_THROWS_AS(make_refinement_indicator("gradient", dx0), InputError);
 }

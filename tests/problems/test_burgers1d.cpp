@@ -42,3 +42,34 @@ TEST_CASE("adaptive Burgers demo stays within 1% of max|u|", "[problems][burgers
   for (const char* f : {"nodes.csv", "snapshots.csv", "summary.json", "burgers1d-adaptive.pvd"})
     CHECK(fs::exists(p.out / f));
 }
+
+TEST_CASE("scaled second-derivative indicator: under 1% with less than a quarter of a uniform grid's nodes",
+          "[problems][burgers1d]") {
+  // The paper's rule (|u_xx| > 20) refines to the finest level wherever the curvature exceeds 20,
+  // far out on the shock's flanks: 889 nodes for 0.084 %, while a uniform grid needs about 3000
+  // for that error (3073 nodes: 0.065 %, 2817: 0.21 %). With |u_xx| (dx/dx0)^2 > 5: measured
+  // 0.87 % with 187 nodes; a uniform grid with four times as many has a far larger error.
+  Burgers1dParams p;
+  p.indicator = "scaled-second-derivative";
+  p.adapt.threshold = 5.0;
+  p.write_vtk = false;
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / "burgers1d_scaled";
+  fs::remove_all(p.out);
+  const Burgers1dResult adaptive = run_burgers1d_adaptive(p);
+  CHECK(adaptive.summary["parameters"]["indicator"].get<std::string>() == "scaled-second-derivative");
+  double worst = 0.0;
+  for (const auto& s : adaptive.snapshots) worst = std::max(worst, s.max_error / std::max(s.max_abs_u, 1e-300));
+  CHECK(worst < 0.01);
+  CHECK(adaptive.max_nodes < 300);
+  Burgers1dParams u;
+  u.adaptive = false;
+  u.n0 = 4 * static_cast<int>(adaptive.max_nodes) + 1;  // odd: a node at x = 0, where the shock sits
+  u.write_vtk = false;
+  u.out = fs::path(MESHFREE_TEST_SCRATCH) / "burgers1d_uniform4x";
+  fs::remove_all(u.out);
+  const Burgers1dResult uniform = run_burgers1d_adaptive(u);
+  double worst_uniform = 0.0;
+  for (const auto& s : uniform.snapshots) worst_uniform = std::max(worst_uniform, s.max_error / std::max(s.max_abs_u, 1e-300));
+  INFO("adaptive " << worst << " with " << adaptive.max_nodes << " nodes, uniform " << worst_uniform << " with " << u.n0);
+  CHECK(worst_uniform > worst);
+}
