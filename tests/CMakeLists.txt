@@ -73,6 +73,9 @@ meshfree_cli_test(natconv_even_n 2 "--n = 32.*odd" natconv --n 32)
 meshfree_cli_test(natconv_bad_grading 2 "--grading" natconv --grading tanh)
 meshfree_cli_test(burgers1d_bad_levels 2 "--max-levels = 30" burgers1d-adaptive --max-levels 30)
 meshfree_cli_test(burgers2d_bad_levels 2 "--max-levels = 9" burgers2d-adaptive --max-levels 9)
+meshfree_cli_test(bad_kernel_shape 2 "--kernel-shape = round: must be axes or isotropic" heat --n 11 --kernel-shape round)
+meshfree_cli_test(heat_bad_layout 2 "--layout" heat --n 11 --layout random)
+meshfree_cli_test(burgers1d_bad_indicator 2 "--indicator = gradient: must be second-derivative or scaled-second-derivative" burgers1d-adaptive --indicator gradient)
 meshfree_cli_test(rbf_fd_bad_max_size 2 "--rbf-fd-max-size = 1" cavity --method rbf-fd --rbf-fd-max-size 1)
 
 # A diverging run (dt far beyond the stability limit) stops with exit code 3 and keeps its output.
