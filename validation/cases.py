@@ -338,7 +338,7 @@ def graded_cavity(r, figdir):
             "runs on the graded grid with its kernel stretched to each node's cell (--kernel-shape axes, the default): "
             "with the isotropic kernel, h from the longer side of the wall cells, its Laplacian has eigenvalues with "
             "positive real part there and the run diverges within a hundred steps; without the grad-h term it "
-            "diverges too (see the grad-h study). Its max deviation from Ghia is v at the point where Ghia's own v is "
+            "diverges too at kappa 1.1 but not at 1.05 (see the grad-h study). Its max deviation from Ghia is v at the point where Ghia's own v is "
             "off, the same on both grids, so its claim is checked on u against Ghia and against Erturk. The graded "
             "runs use one dt from the lid speed (--step-limit auto): the local step settled into an oscillation at "
             "the stability edge on the 33^2 graded grid.")

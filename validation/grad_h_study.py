@@ -36,15 +36,17 @@ def grad_h_study(r, figdir):
     cavities = [("100", "33")] if r.quick else [("100", "33"), ("100", "65"), ("1000", "65")]
     rows, checks = [], []
     for re, n in cavities:
-        for method in ["gsph", "sph"]:
+        # GSPH at its default kappa 1.1 and at 1.05, further inside its stable range (SPEC 5).
+        for method, kappa in [("gsph", None), ("gsph", "1.05"), ("sph", None)]:
             cells = {}
             for g in ["on", "off"]:
-                label = f"gradh_cavity_re{re}_n{n}_{method}_{g}"
+                label = f"gradh_cavity_re{re}_n{n}_{method}_{g}" + (f"_k{kappa}" if kappa else "")
                 d = r.run(label, ["cavity", "--re", re, "--n", n, "--grading", "chebyshev", "--method", method,
-                                  "--kernel", "W3", "--grad-h", g, "--no-vtk", "--max-time", "150"],
-                          cost=0.5 if n == "33" else 2)
+                                  "--kernel", "W3"] + (["--kappa", kappa] if kappa else []) +
+                          ["--grad-h", g, "--no-vtk", "--max-time", "150"], cost=0.5 if n == "33" else 2)
                 cells[g] = _cavity_cell(d) if d is not None else (None, _diverged_step(r, label))
-            rows.append((f"graded cavity Re {re}, {n}^2 (max dev. from Ghia u / v)", f"{method}-W3", cells))
+            rows.append((f"graded cavity Re {re}, {n}^2 (max dev. from Ghia u / v)",
+                         f"{method}-W3" + (f" kappa {kappa}" if kappa else ""), cells))
     times = ["--times", "0.31831"] if r.quick else []
     for method in ["gsph", "sph"]:
         cells = {}
@@ -64,7 +66,7 @@ def grad_h_study(r, figdir):
     # What the code's default (grad-h on where h varies) must deliver: the GSPH graded cavity runs
     # to a steady state and the 1D demo with GSPH stays within the 1 % bar.
     for case, method, cells in rows:
-        if method.startswith("gsph"):
+        if method.startswith("gsph") and "kappa" not in method:
             bar = 0.01 if "Burgers" in case else 0.05
             checks.append(Check("grad-h", f"{case.split(' (')[0]} {method} with grad-h on", cells["on"][0]
                                 if cells["on"][0] is not None else float("nan"), bar, "<=",
@@ -73,7 +75,9 @@ def grad_h_study(r, figdir):
             "is not known how much error dropping it involves. Each run below is made with the term (--grad-h on, "
             "the default where h varies) and without it. On the eq-12 graded grid h = kappa dx_i varies by sqrt(2); "
             "GSPH uses its axis-stretched kernel there. In the 1D run h follows the adapted spacing, which changes "
-            "by factors of 2 between levels. The 2D adaptive front has no row: GSPH diverges on its scattered "
+            "by factors of 2 between levels. GSPH's default kappa 1.1 is near the edge of its stable range on the graded "
+            "grid (1.05-1.15 with the axis-stretched kernel, tests/core/test_stability.cpp), so it is also run at 1.05. "
+            "The 2D adaptive front has no row: GSPH diverges on its scattered "
             "nodes with and without the term, and standard SPH gives no d2u/dx2 for the refinement indicator.\n\n"
             + "\n".join(lines))
     return checks, [], text
