@@ -41,9 +41,11 @@ def main():
         sys.exit(f"validate: no meshfree executable at {binary} (--build names the build directory)")
     suffix = "-quick" if args.quick else ""
     out = args.out or os.path.join(ROOT, "runs", "validation" + suffix)
-    figdir = os.path.join(ROOT, "docs", "figures" + suffix)
-    os.makedirs(figdir, exist_ok=True)
     only = {s for s in args.only.split(",") if s}
+    # A subset (--only) reports into the run directory, so that docs/ always holds a whole run's report.
+    docs = os.path.join(out, "report") if only else os.path.join(ROOT, "docs")
+    figdir = os.path.join(docs, "figures" + suffix)
+    os.makedirs(figdir, exist_ok=True)
     known = {fn.__name__ for _, fn in CASES}
     if only - known:
         sys.exit(f"validate: unknown case(s) {sorted(only - known)} for --only; valid: {sorted(known)}")
@@ -82,7 +84,7 @@ def main():
     failed = [c for c in all_checks if not c.passed]
     print(f"\n[validate] {len(all_checks) - len(failed)} of {len(all_checks)} checks passed, {len(failed)} failed; "
           f"wall time {wall:.0f} s")
-    report = os.path.join(ROOT, "docs", f"results{suffix}.md")
+    report = os.path.join(docs, f"results{suffix}.md")
     write_report(report, sections, runner, wall, args.quick)
     print(f"[validate] wrote {os.path.relpath(report, ROOT)} and {os.path.relpath(figdir, ROOT)}/")
     sys.exit(1 if failed else 0)
