@@ -1,6 +1,7 @@
-// NodeSet: scattered nodes in 1D/2D/3D with local spacing dx_i, volume V_i and boundary tags
-// (SPEC §1). Invariant: every mutation bumps version(); stencils and operators remember the
-// version they were built for and refuse to be used on a changed set.
+// NodeSet: scattered nodes in 1D/2D/3D with local spacing dx_i (for tensor grids also the step
+// along each axis), volume V_i and boundary tags (SPEC §1). Invariant: every mutation bumps
+// version(); stencils and operators remember the version they were built for and refuse to be
+// used on a changed set.
 #pragma once
 
 #include <Eigen/Core>
