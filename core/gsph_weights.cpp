@@ -71,7 +71,7 @@ std::array<double, 3> axis_scales(const NodeSet& nodes, Index i, KernelShape sha
 
 // The local moment systems of node i, in the stretched offsets s = S^-1 r scaled by h:
 // psi (m x n): the weighting functions times V_j at each stencil node (zero at the node itself);
-// basis (n x m): the Taylor monomials r/h, (r_a/h)^2/2, r_a r_b/h^2 at each stencil node.
+// basis (n x m): the Taylor monomials s/h, (s_a/h)^2/2, s_a s_b/h^2 at each stencil node.
 struct LocalMoments {
   MatrixXd psi, basis;
   Eigen::Index self = -1;
@@ -140,7 +140,7 @@ void close_differences(MatrixXd& w, Eigen::Index self) {
 }  // namespace
 
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
-                                            const Kernel& kernel, double kappa, KernelShape shape) {
+                                            const Kernel& kernel, double kappa) {
   const Index n = nodes.size();
   const int d = nodes.dim();
   SmoothingLengthField f;
@@ -155,13 +155,11 @@ SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils
   for (Index i = 0; i < n; ++i) {
     const auto st = stencils.of(i);
     try {
-      LocalMoments lm = local_moments(nodes, i, st, kernel, f.h[i], nullptr, axis_scales(nodes, i, shape));
+      LocalMoments lm = local_moments(nodes, i, st, kernel, f.h[i], nullptr, axis_scales(nodes, i, KernelShape::Isotropic));
       MatrixXd A = lm.psi.topRows(d) * lm.basis.leftCols(d);
       MatrixXd w = solve_moments(A, lm.psi.topRows(d), i, "gradient");
       close_differences(w, lm.self);
-      const auto sc = axis_scales(nodes, i, shape);
-      for (std::size_t k = 0; k < st.size(); ++k)
-        for (int a = 0; a < d; ++a) f.grad(a, i) += w(a, k) / (f.h[i] * sc[a]) * f.h[st[k]];
+      for (std::size_t k = 0; k < st.size(); ++k) f.grad.col(i) += w.col(k) / f.h[i] * f.h[st[k]];
     } catch (const StencilError&) {
 #pragma omp critical(grad_h_error)
       bad = i;

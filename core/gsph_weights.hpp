@@ -50,8 +50,7 @@ struct SmoothingLengthField {
   bool variable = false;
 };
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
-                                            const Kernel& kernel, double kappa,
-                                            KernelShape shape = KernelShape::Isotropic);
+                                            const Kernel& kernel, double kappa);
 
 // Kernel gradient with respect to x_i of W(x_i - x_j, h_i), gather form, for r = x_j - x_i;
 // adds dW/dh * grad_h when grad_h is given (paper eq 11).

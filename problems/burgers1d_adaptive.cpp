@@ -96,7 +96,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   auto disc = std::make_unique<Discretisation>(line, params.method);
   Fields u(disc->nodes->size(), 1);
   for (Index i = 0; i < disc->nodes->size(); ++i) u(i, 0) = -std::sin(pi * disc->nodes->coord(i, 0));
-  const auto indicator_ptr = make_refinement_indicator(params.indicator, 2.0 / (params.n0 - 1));
+  const auto indicator_ptr = make_refinement_indicator(params.indicator, line.initial_spacing());
   const RefinementIndicator& indicator = *indicator_ptr;
   record.lap("setup");
 
