@@ -22,6 +22,10 @@ find_package(CGAL REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# PETSc (SNES, KSP, MUMPS) for the steady and implicit solvers; MPI comes with it.
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET petsc)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
 if(MESHFREE_NATIVE)

@@ -1,11 +1,13 @@
 // meshfree cavity: paper Figures 6-7. Sample runs:
-//   meshfree cavity --re 1000 --n 129                    (GSPH-W3, direct pressure solve)
+//   meshfree cavity --re 1000 --n 129                    (GSPH-W3, Newton)
+//   meshfree cavity --re 1000 --n 129 --solver march     (GSPH-W3, marched, direct pressure solve)
 //   meshfree cavity --re 1000 --n 129 --grading chebyshev --method rbf --rbf-support 4   (paper Figure 9)
 //   meshfree cavity --re 1000 --n 129 --grading chebyshev              (the same with GSPH-W3)
 //   meshfree cavity --re 100 --n 33 --method rbf-fd --out runs/cavity100
 #include "app/case_command.hpp"
 #include "app/flow_options.hpp"
 #include "app/grading_option.hpp"
+#include "app/newton_options.hpp"
 #include "problems/cavity.hpp"
 
 namespace meshfree::cli {
@@ -13,7 +15,8 @@ namespace meshfree::cli {
 Runner add_cavity(CLI::App& app) {
   return add_case<CavityParams, false>(
       app, "cavity",
-      "Lid-driven cavity to steady state (paper Figures 6-7). Writes cavity.pvd (u, v, p, "
+      "Lid-driven cavity at steady state (paper Figures 6-7), by Newton on the steady equations "
+      "(default) or by marching in time. Writes cavity.pvd (u, v, p, "
       "vorticity), centerline_u.csv, centerline_v.csv and summary.json with the deviation from "
       "Ghia et al. (Re 100, 1000) and Erturk et al. (Re 1000). The lid corners' Stokes singularity "
       "is subtracted by default; GSPH-W4 takes kappa 1.05 when --kappa is 0 (1.1-1.4 diverge "
@@ -31,6 +34,7 @@ Runner add_cavity(CLI::App& app) {
             ->capture_default_str()
             ->check(CLI::IsMember({"subtract", "none"}))
             ->each([&p, corner](const std::string& v) { p.subtract_corner_singularity = v == "subtract"; });
+        add_newton_options(sub, p.solver, p.newton, p.newton_coarsest, p.continuation_start, "Re");
         add_step_limit_option(sub, p.step_limit, "lid", "one dt, the lid speed in both directions at every node");
         sub.add_option("--max-time", p.max_time, "Stop after this time (units of L/U)")->capture_default_str();
         sub.add_option("--extrapolation-interval", p.extrapolation.interval,

@@ -21,6 +21,11 @@ add_library(meshfree_core
   time_integrator.cpp
   time_loop.cpp
   progress_display.cpp
+  petsc_session.cpp
+  petsc_matrix.cpp
+  newton_solver.cpp
+  newton_continuation.cpp
+  steady_flow_system.cpp
 )
 target_include_directories(meshfree_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(meshfree_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE nanoflann::nanoflann)
+target_link_libraries(meshfree_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PkgConfig::PETSC MPI::MPI_CXX PRIVATE nanoflann::nanoflann)

@@ -53,7 +53,8 @@ BoundaryInsertion::BoundaryInsertion(const NodeSet& nodes, const Operators& ops)
   for (Index i : neumann_)
     if (nodes.tag(i).normal.squaredNorm() < 0.5)
       throw InputError("Neumann node " + std::to_string(i) + " has no outward normal");
-  const SparseMatrix rows = normal_derivative_rows(nodes, ops, neumann_);
+  neumann_rows_ = normal_derivative_rows(nodes, ops, neumann_);
+  const SparseMatrix& rows = neumann_rows_;
   std::vector<Index> col_of(nodes.size(), -1);
   for (std::size_t k = 0; k < neumann_.size(); ++k) col_of[neumann_[k]] = static_cast<Index>(k);
   std::vector<Eigen::Triplet<double>> nn, rest;

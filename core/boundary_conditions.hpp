@@ -31,11 +31,17 @@ class BoundaryInsertion {
 
   const std::vector<Index>& dirichlet() const { return dirichlet_; }
   const std::vector<Index>& neumann() const { return neumann_; }
+  // n.grad at the Neumann nodes (one row per neumann() entry, all columns): the rows a steady
+  // solve imposes, rows * f = du/dn.
+  const SparseMatrix& neumann_rows() const { return neumann_rows_; }
+  // The boundary data from the node tags (u at Dirichlet nodes, du/dn at Neumann nodes).
+  const Eigen::VectorXd& tag_values() const { return tag_values_; }
 
  private:
   const NodeSet& nodes_;
   std::uint64_t version_;
   std::vector<Index> dirichlet_, neumann_;
+  SparseMatrix neumann_rows_;
   SparseMatrix coupling_;  // Neumann rows restricted to the non-Neumann columns
   Eigen::SparseLU<Eigen::SparseMatrix<double>> neumann_lu_;  // Neumann rows, Neumann columns
   Eigen::VectorXd tag_values_, rhs_, fn_;

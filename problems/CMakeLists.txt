@@ -11,6 +11,8 @@ add_library(meshfree_problems
   poiseuille.cpp
   reference_table.cpp
   corner_stokes_flow.cpp
+  steady_solver.cpp
+  cavity_domain.cpp
   cavity.cpp
   natural_convection.cpp
 )

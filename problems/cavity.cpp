@@ -4,16 +4,20 @@
 #include <cmath>
 #include <cstdio>
 
+#include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
+#include "core/newton_continuation.hpp"
 #include "core/progress_display.hpp"
+#include "core/steady_flow_system.hpp"
 #include "core/time_loop.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
-#include "problems/corner_stokes_flow.hpp"
+#include "problems/cavity_domain.hpp"
 #include "problems/line_profile.hpp"
 #include "problems/reference_table.hpp"
 #include "problems/run_record.hpp"
+#include "problems/steady_solver.hpp"
 
 namespace meshfree {
 
@@ -26,122 +30,118 @@ void CavityParams::validate() const {
   require_param(max_time > 0.0, "--max-time", max_time, "> 0");
   require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
   require_param(vtk_interval > 0.0, "--vtk-interval", vtk_interval, "> 0");
+  require_param(newton_coarsest == 0 || (newton_coarsest >= 9 && newton_coarsest <= 1025), "--newton-coarsest",
+                newton_coarsest, "0 (no grid sequencing) or an integer in [9, 1025]");
+  require_param(continuation_start > 0.0 && std::isfinite(continuation_start), "--continuation-start",
+                continuation_start, "> 0");
   method.validate();
   flow.validate();
+  newton.validate();
   extrapolation.validate();
 }
 
+namespace {
 
-CavityResult run_cavity(const CavityParams& params) {
-  RunRecord record("cavity", params.out);
-  params.validate();
-  ensure_output_directory(params.out);
-  CavityResult result;
+// The solver's state: w = v - V (N x 2) and p / rho of w.
+struct CavityState {
+  Fields w;
+  Eigen::VectorXd p;
+};
+
+// What a solver reports beside the state: the summary's solver parameters and metrics.
+struct SolveOutcome {
+  bool steady = false;
+  double time = 0.0;  // marched time (L / U); 0 for Newton
+  long steps = 0;     // time steps, or Newton steps over all solves
+  double final_rate = 0.0;
+  Json parameters = Json::object(), metrics = Json::object();
+};
+
+// The node counts of the grid-sequencing levels, coarsest first: n, then (n + 1) / 2 (odd,
+// so that every coarse node line is a fine one) while at least the coarsest allowed.
+std::vector<int> sequencing_levels(int n, int coarsest) {
+  std::vector<int> levels{n};
+  while (coarsest > 0) {
+    const int c = ((levels.back() + 1) / 2) | 1;
+    if (c < coarsest || c >= levels.back()) break;
+    levels.push_back(c);
+  }
+  std::reverse(levels.begin(), levels.end());
+  return levels;
+}
+
+// Newton on the steady equations (core/steady_flow_system), grid-sequenced: Re continuation
+// from rest on the coarsest level, then each finer level from the interpolated solution.
+SolveOutcome solve_newton(const CavityParams& params, std::unique_ptr<CavityDomain>& domain, CavityState& state,
+                          RunRecord& record) {
+  SolveOutcome out;
+  const double speed = std::abs(params.lid_velocity);
+  const std::vector<int> levels = sequencing_levels(params.n, params.newton_coarsest);
+  Json level_log = Json::array();
+  SteadyNewtonTotals totals;
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    std::unique_ptr<CavityDomain> coarse = std::move(domain);
+    domain = std::make_unique<CavityDomain>(params, levels[l]);
+    record.lap("operator_build");
+    const NodeSet& nodes = domain->nodes();
+    FlowParams fp = params.flow;
+    fp.nu = speed / params.re;
+    const CavityDomain& d = *domain;
+    SteadyFlowSystem system(nodes, d.operators(), d.walls(), [&d](Index i) { return d.wall_velocity(i); }, fp,
+                            nullptr, d.background());
+    system.set_residual_scales(speed, speed * speed, 1.0);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(system.size());
+    if (coarse) {
+      CavityState s{Fields(nodes.size(), 2), Eigen::VectorXd()};
+      for (int c = 0; c < 2; ++c) s.w.col(c) = transfer_field(coarse->nodes(), state.w.col(c), nodes);
+      s.p = transfer_field(coarse->nodes(), state.p, nodes);
+      x = system.pack(s.w, s.p);
+    }
+    coarse.reset();
+    NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
+    const std::string stage = "cavity newton " + std::to_string(levels[l]) + "^2";
+    const double start = l == 0 ? std::min(params.re, params.continuation_start) : params.re;
+    const std::vector<ContinuationStep> steps = solve_with_continuation(
+        newton, x, [&](double re) { system.set_viscosity(speed / re); }, start, params.re, 2.0,
+        params.newton.max_solves, stage);
+    level_log.push_back(newton_level_json(levels[l], nodes.size(), steps, totals));
+    system.unpack(x, state.w, state.p);
+    out.final_rate = steps.back().report.residuals.empty() ? 0.0 : steps.back().report.residuals.back();
+    record.lap("solve");
+  }
+  out.steady = true;
+  out.steps = totals.newton_iterations;
+  out.parameters = {{"solver", "newton"}, {"newton_tol", params.newton.tol}, {"levels", levels},
+                    {"continuation_start", std::min(params.re, params.continuation_start)}};
+  out.metrics = {{"newton", {{"levels", level_log}, {"newton_iterations", totals.newton_iterations},
+                             {"linear_iterations", totals.linear_iterations},
+                             {"factorizations", totals.factorizations}, {"solves", totals.solves}}},
+                 {"pressure_iterations", 0}, {"extrapolations", 0}, {"predictor_seconds", 0.0},
+                 {"projection_seconds", 0.0}};
+  return out;
+}
+
+// The explicit march of IncompressibleFlow to max|dv/dt| L/U^2 < steady_tol.
+SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& domain, CavityState& state,
+                             RunRecord& record, VtkSeriesWriter& vtk) {
+  SolveOutcome out;
   const double U = params.lid_velocity, speed = std::abs(U), nu = speed / params.re;
-
-  // 1. Nodes: every boundary node is a wall; the lid (y = 1, corners excluded) moves with U.
-  const NodeSet nodes = graded_grid(params.grading, 2, params.n);
-  const std::vector<Index> walls = nodes.nodes_of_kind(BoundaryKind::Dirichlet);
-  auto physical_wall_velocity = [&](Index i) {
-    const BoundaryTag& t = nodes.tag(i);
-    const bool lid = t.on_side(1, true) && !t.on_side(0, false) && !t.on_side(0, true);
-    return Eigen::Vector2d(lid ? U : 0.0, 0.0);
-  };
-  // The lid-corner singularities (Stokes flow in a right-angled corner with the lid sliding)
-  // and the background field V they make; the solver then carries w = v - V, whose wall values
-  // are the physical ones minus V (at a corner node its own part is taken as the physical
-  // value, so that w is continuous there).
-  const CornerStokesFlow corners[2] = {CornerStokesFlow({0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, U),
-                                       CornerStokesFlow({1.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}, -U)};
-  const Eigen::Vector2d apex[2] = {{0.0, 1.0}, {1.0, 1.0}};
-  auto background_velocity = [&](Index i) {
-    const Eigen::Vector2d x(nodes.coord(i, 0), nodes.coord(i, 1));
-    Eigen::Vector2d v = Eigen::Vector2d::Zero();
-    for (int c = 0; c < 2; ++c) v += (x - apex[c]).norm() < 1e-12 ? physical_wall_velocity(i) : corners[c].velocity(x);
-    return v;
-  };
-  BackgroundFlow background;
-  if (params.subtract_corner_singularity) {
-    background.velocity.resize(nodes.size(), 2);
-    background.gradient.resize(nodes.size(), 4);
-    for (Index i = 0; i < nodes.size(); ++i) {
-      const Eigen::Vector2d x(nodes.coord(i, 0), nodes.coord(i, 1));
-      const Eigen::Vector2d u = background_velocity(i);
-      background.velocity(i, 0) = u[0];
-      background.velocity(i, 1) = u[1];
-      const Eigen::Matrix2d g = corners[0].gradient(x) + corners[1].gradient(x);
-      background.gradient.row(i) << g(0, 0), g(0, 1), g(1, 0), g(1, 1);
-    }
-    // The gradient is infinite at the apexes (wall nodes, never used there).
-    background.gradient = background.gradient.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
-  }
-  auto wall_velocity = [&](Index i) -> Eigen::Vector2d {
-    if (!params.subtract_corner_singularity) return physical_wall_velocity(i);
-    return physical_wall_velocity(i) - background_velocity(i);
-  };
-  // The physical velocity and pressure from the solver's state.
-  auto total_velocity = [&](const Fields& w) {
-    Fields v = w;
-    if (!params.subtract_corner_singularity) return v;
-    v += background.velocity;
-    for (Index i : walls) {
-      const Eigen::Vector2d u = physical_wall_velocity(i);
-      v(i, 0) = u[0];
-      v(i, 1) = u[1];
-    }
-    return v;
-  };
-  auto total_pressure = [&](const Eigen::VectorXd& p) {
-    Eigen::VectorXd out = p;
-    if (!params.subtract_corner_singularity) return out;
-    for (Index i = 0; i < nodes.size(); ++i) {
-      const Eigen::Vector2d x(nodes.coord(i, 0), nodes.coord(i, 1));
-      const double ps = corners[0].pressure(x, nu) + corners[1].pressure(x, nu);
-      if (std::isfinite(ps)) out[i] += ps;
-    }
-    return out;
-  };
-  const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
-  std::vector<CenterlineTable> refs;
-  if (std::abs(params.re - 100.0) < 1e-9) refs.push_back(read_centerline_table(ref_dir / "ghia1982_re100.csv"));
-  if (std::abs(params.re - 1000.0) < 1e-9) {
-    refs.push_back(read_centerline_table(ref_dir / "ghia1982_re1000.csv"));
-    refs.push_back(read_centerline_table(ref_dir / "erturk2005_re1000.csv"));
-  }
-  record.lap("setup");
-
-  // 2. Operators, the flow solver (pressure matrix factorised once) and the step.
-  // GSPH-W4's default kappa 1.25 keeps the Laplacian stable but not the cavity: measured at
-  // Re 100, 33^2, kappa 1.1, 1.25, 1.3 and 1.4 all diverged within 0.1-2 time units at a node
-  // beside a bottom corner, whatever dt; kappa 1.05 (the other stable window of SPEC §3's
-  // spectrum scan) runs. So the cavity's W4 default is 1.05.
-  MethodParams method = params.method;
-  if (method.method == "gsph" && method.gsph.kernel == KernelType::W4 && method.gsph.kappa == 0.0) method.gsph.kappa = 1.05;
-  auto engine = make_engine(method, 2);
-  const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  const Operators D = build_operators(nodes, *engine, ops_wanted);
+  const NodeSet& nodes = domain.nodes();
   FlowParams fp = params.flow;
   fp.nu = nu;
-  IncompressibleFlow flow(nodes, D, walls, wall_velocity, fp, nullptr,
-                          params.subtract_corner_singularity ? &background : nullptr);
+  IncompressibleFlow flow(nodes, domain.operators(), domain.walls(),
+                          [&domain](Index i) { return domain.wall_velocity(i); }, fp, nullptr, domain.background());
   const double lid_dt = flow.stable_dt(params.safety, speed);
   const bool local_dt = is_local_step_limit(params.step_limit, params.grading == Grading::Uniform);
   double dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
   double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
-
-  // 3. March to steady state.
-  const LineProfile vertical = grid_line_profile(nodes, 0, 0.5);    // x = 0.5: u(y)
-  const LineProfile horizontal = grid_line_profile(nodes, 1, 0.5);  // y = 0.5: v(x)
-  VtkSeriesWriter vtk(params.out, "cavity");
   auto write_vtk = [&](double t) {
     if (!params.write_vtk) return;
-    const Fields v = total_velocity(flow.velocity());
+    const Fields v = domain.total_velocity(flow.velocity());
     PointFields f;
-    // Vorticity of the regular part from the operators plus the singular part's exact one.
-    Eigen::VectorXd vort = D[Op::Dx] * flow.velocity().col(1) - D[Op::Dy] * flow.velocity().col(0);
-    if (params.subtract_corner_singularity) vort += background.gradient.col(2) - background.gradient.col(1);
-    f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"p", total_pressure(flow.pressure())}, {"vorticity", vort}};
+    f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"p", domain.total_pressure(flow.pressure(), nu)},
+                 {"vorticity", domain.vorticity(flow.velocity())}};
     Eigen::MatrixXd vel = v.transpose();
     f.vectors = {{"velocity", vel}};
     vtk.write(t, nodes, f);
@@ -153,7 +153,7 @@ CavityResult run_cavity(const CavityParams& params) {
   // Steady-state extrapolation works on the whole state: velocity (w) and pressure.
   const Index nv = flow.velocity().size(), np = flow.pressure().size();
   SteadyStateExtrapolation extrapolation(params.extrapolation);
-  Eigen::VectorXd state(nv + np);
+  Eigen::VectorXd packed(nv + np);
   write_vtk(0.0);
   record.run([&] {
     ProgressDisplay progress("cavity", 0.0, params.max_time, params.steady_tol);
@@ -161,19 +161,19 @@ CavityResult run_cavity(const CavityParams& params) {
       previous = flow.velocity();
       pressure_iterations += flow.step(t, dt);
       t += dt;
-      ++result.steps;
-      check_fields(flow.velocity(), nodes, {"u", "v"}, result.steps, t, 1e3 * speed);
+      ++out.steps;
+      check_fields(flow.velocity(), nodes, {"u", "v"}, out.steps, t, 1e3 * speed);
       rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / (dt * speed * speed);
       if (local_dt) {
         dt = flow.local_stable_dt(params.safety);
         dt_min = std::min(dt_min, dt);
         dt_max = std::max(dt_max, dt);
       }
-      progress.update(t / time_unit, result.steps, rate);
+      progress.update(t / time_unit, out.steps, rate);
       if (t >= next_report) {
         progress.clear();
         std::printf("cavity: t = %7.2f  step %7ld  max|dv/dt| %.3e  max|div v| %.2e\n", t / time_unit,
-                    result.steps, rate, flow.max_divergence());
+                    out.steps, rate, flow.max_divergence());
         std::fflush(stdout);
         next_report += 5.0 * time_unit;
       }
@@ -182,16 +182,16 @@ CavityResult run_cavity(const CavityParams& params) {
         next_vtk += params.vtk_interval;
       }
       if (rate < params.steady_tol) {
-        result.steady = true;
+        out.steady = true;
         break;
       }
       if (extrapolation.due(t / time_unit)) {
-        state.head(nv) = Eigen::Map<const Eigen::VectorXd>(flow.velocity().data(), nv);
-        state.tail(np) = flow.pressure();
-        const auto action = extrapolation.offer(t / time_unit, state, rate);
+        packed.head(nv) = Eigen::Map<const Eigen::VectorXd>(flow.velocity().data(), nv);
+        packed.tail(np) = flow.pressure();
+        const auto action = extrapolation.offer(t / time_unit, packed, rate);
         if (action != SteadyStateExtrapolation::Action::None) {
-          Eigen::Map<Eigen::VectorXd>(flow.velocity().data(), nv) = state.head(nv);
-          flow.pressure() = state.tail(np);
+          Eigen::Map<Eigen::VectorXd>(flow.velocity().data(), nv) = packed.head(nv);
+          flow.pressure() = packed.tail(np);
           if (local_dt) dt = flow.local_stable_dt(params.safety);  // the step for the new state
           progress.clear();
           if (action == SteadyStateExtrapolation::Action::Jumped)
@@ -206,12 +206,55 @@ CavityResult run_cavity(const CavityParams& params) {
     }
     return 0;
   });
-  result.time = t / time_unit;
+  out.time = t / time_unit;
+  out.final_rate = rate;
   write_vtk(t);
+  state.w = flow.velocity();
+  state.p = flow.pressure();
+  out.parameters = {{"solver", "march"}, {"step_limit", local_dt ? "local" : "lid"}, {"dt", dt}, {"dt_min", dt_min},
+                    {"dt_max", dt_max}, {"dt_lid", lid_dt}, {"steady_tol", params.steady_tol},
+                    {"max_time", params.max_time}, {"extrapolation_interval", params.extrapolation.interval},
+                    {"extrapolation_window", params.extrapolation.window},
+                    {"step_limit_radii", {{"diffusion", flow.step_radii(speed).diffusion},
+                                          {"advection", flow.local_radii().advection},
+                                          {"advection_lid", flow.step_radii(speed).advection}}},
+                    {"scheme", time_scheme_name(fp.scheme)},
+                    {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"}};
+  out.metrics = {{"pressure_iterations", pressure_iterations}, {"extrapolations", extrapolation.jumps()},
+                 {"predictor_seconds", flow.timings().predictor}, {"projection_seconds", flow.timings().projection}};
+  return out;
+}
 
-  // 4. Centrelines in the +x convention (mirror x for a lid moving in -x), deviations, extrema.
+double max_interior_divergence(const CavityDomain& domain, const Fields& w) {
+  const Eigen::VectorXd div = domain.operators()[Op::Dx] * w.col(0) + domain.operators()[Op::Dy] * w.col(1);
+  std::vector<char> wall(domain.nodes().size(), 0);
+  for (Index i : domain.walls()) wall[i] = 1;
+  double m = 0.0;
+  for (Index i = 0; i < div.size(); ++i)
+    if (!wall[i]) m = std::max(m, std::abs(div[i]));
+  return m;
+}
+
+std::vector<CenterlineTable> reference_tables(const CavityParams& params) {
+  const std::filesystem::path dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
+  std::vector<CenterlineTable> refs;
+  if (std::abs(params.re - 100.0) < 1e-9) refs.push_back(read_centerline_table(dir / "ghia1982_re100.csv"));
+  if (std::abs(params.re - 1000.0) < 1e-9) {
+    refs.push_back(read_centerline_table(dir / "ghia1982_re1000.csv"));
+    refs.push_back(read_centerline_table(dir / "erturk2005_re1000.csv"));
+  }
+  return refs;
+}
+
+// Centrelines in the +x convention (mirror x for a lid moving in -x), deviations from the
+// tables, extrema; the CSV profiles.
+void centerline_results(const CavityParams& params, const CavityDomain& domain, const CavityState& state,
+                        const std::vector<CenterlineTable>& refs, CavityResult& result, Json& dev) {
+  const double U = params.lid_velocity, speed = std::abs(U);
+  const LineProfile vertical = grid_line_profile(domain.nodes(), 0, 0.5);    // x = 0.5: u(y)
+  const LineProfile horizontal = grid_line_profile(domain.nodes(), 1, 0.5);  // y = 0.5: v(x)
   const double sign = U > 0 ? 1.0 : -1.0;
-  const Fields final_velocity = total_velocity(flow.velocity());
+  const Fields final_velocity = domain.total_velocity(state.w);
   std::vector<double> uy = vertical.sample(final_velocity.col(0)), vx = horizontal.sample(final_velocity.col(1));
   std::vector<double> xs = horizontal.s;
   for (double& val : uy) val *= sign / speed;
@@ -227,7 +270,7 @@ CavityResult run_cavity(const CavityParams& params) {
   for (std::size_t k = 0; k < vx.size(); ++k) cv.add_row({xs[k], vx[k]});
   cu.write(params.out / "centerline_u.csv");
   cv.write(params.out / "centerline_v.csv");
-  Json dev = Json::array();
+  dev = Json::array();
   for (const auto& ref : refs) {
     const std::vector<double> ui = interpolate_profile(vertical.s, uy, ref.y);
     const std::vector<double> vi = interpolate_profile(xs, vx, ref.x);
@@ -245,34 +288,65 @@ CavityResult run_cavity(const CavityParams& params) {
   result.v_max = vmax.value;
   result.x_v_min = vmin.s;
   result.v_min = vmin.value;
+  result.u_centerline = uy;
+  result.v_centerline = vx;
+}
 
+}  // namespace
+
+CavityResult run_cavity(const CavityParams& params) {
+  RunRecord record("cavity", params.out);
+  params.validate();
+  ensure_output_directory(params.out);
+  CavityResult result;
+  const double speed = std::abs(params.lid_velocity), nu = speed / params.re;
+  const std::vector<CenterlineTable> refs = reference_tables(params);
+  record.lap("setup");
+
+  // 1-2. Nodes, operators and the solve: Newton on the steady equations (grid-sequenced, so
+  // the domain is the finest level's at the end) or the march to steady state.
+  std::unique_ptr<CavityDomain> domain;
+  CavityState state;
+  VtkSeriesWriter vtk(params.out, "cavity");
+  SolveOutcome outcome;
+  if (params.solver == SteadySolver::Newton) {
+    outcome = record.run([&] { return solve_newton(params, domain, state, record); });
+  } else {
+    domain = std::make_unique<CavityDomain>(params, params.n);
+    outcome = march_to_steady(params, *domain, state, record, vtk);
+  }
+  if (params.solver == SteadySolver::Newton && params.write_vtk) {
+    const Fields v = domain->total_velocity(state.w);
+    PointFields f;
+    f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"p", domain->total_pressure(state.p, nu)},
+                 {"vorticity", domain->vorticity(state.w)}};
+    Eigen::MatrixXd vel = v.transpose();
+    f.vectors = {{"velocity", vel}};
+    vtk.write(0.0, domain->nodes(), f);
+  }
+  result.steady = outcome.steady;
+  result.time = outcome.time;
+  result.steps = outcome.steps;
+
+  // 3. Centrelines, deviations, extrema and the summary.
+  Json dev;
+  centerline_results(params, *domain, state, refs, result, dev);
   Json& s = record.summary();
-  s["parameters"] = {{"re", params.re}, {"n", params.n}, {"grading", grading_name(params.grading)}, {"nodes", nodes.size()}, {"lid_velocity", U},
-                     {"nu", nu}, {"step_limit", local_dt ? "local" : "lid"},
-                     {"dt", dt}, {"dt_min", dt_min}, {"dt_max", dt_max}, {"dt_lid", lid_dt}, {"steady_tol", params.steady_tol}, {"max_time", params.max_time},
-                     {"extrapolation_interval", params.extrapolation.interval},
-                     {"extrapolation_window", params.extrapolation.window},
-                     {"step_limit_radii", {{"diffusion", flow.step_radii(speed).diffusion},
-                                           {"advection", flow.local_radii().advection},
-                                           {"advection_lid", flow.step_radii(speed).advection}}},
-                     {"scheme", time_scheme_name(fp.scheme)},
-                     {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
-                     {"wall_pressure", fp.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
+  s["parameters"] = {{"re", params.re}, {"n", params.n}, {"grading", grading_name(params.grading)},
+                     {"nodes", domain->nodes().size()}, {"lid_velocity", params.lid_velocity}, {"nu", nu},
+                     {"wall_pressure", params.flow.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
                      {"corner_singularity", params.subtract_corner_singularity ? "subtract" : "none"},
-                     {"method", method_json(method, *engine)}, {"out", params.out.string()}};
+                     {"method", method_json(domain->method(), domain->engine())}, {"out", params.out.string()}};
+  s["parameters"].update(outcome.parameters);
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
-                  {"final_rate", rate}, {"max_divergence", flow.max_divergence()},
-                  {"pressure_iterations", pressure_iterations},
-                  {"extrapolations", extrapolation.jumps()}, {"deviation", dev},
-                  {"predictor_seconds", flow.timings().predictor}, {"projection_seconds", flow.timings().projection},
-                  {"u_min", result.u_min}, {"y_u_min", result.y_u_min},
+                  {"final_rate", outcome.final_rate}, {"max_divergence", max_interior_divergence(*domain, state.w)},
+                  {"deviation", dev}, {"u_min", result.u_min}, {"y_u_min", result.y_u_min},
                   {"v_max", result.v_max}, {"x_v_max", result.x_v_max},
                   {"v_min", result.v_min}, {"x_v_min", result.x_v_min}};
+  s["metrics"].update(outcome.metrics);
   for (const auto& d : result.deviations)
     std::printf("cavity: deviation from %s: max |u| %.4f, max |v| %.4f\n", d.source.c_str(), d.max_u, d.max_v);
-  if (!result.steady) {
-    record.summary()["status_note"] = "max_time reached before steady state";
-  }
+  if (!result.steady) record.summary()["status_note"] = "max_time reached before steady state";
   record.finish();
   result.summary = s;
   return result;

@@ -1,6 +1,6 @@
 // Lid-driven cavity (paper Figures 6-7, SPEC §6.5): unit square, lid at y = 1 moving with
 // --lid-velocity (+1: the published tables' +x convention; the paper's lid moves in -x and is
-// compared after mirroring), no slip elsewhere, Re = |U| L / nu, marched to steady state.
+// compared after mirroring), no slip elsewhere, Re = |U| L / nu, solved for its steady state (Newton, or the explicit march).
 // Centreline profiles are interpolated on the lines and compared with Ghia et al. (1982) and,
 // at Re = 1000, Erturk et al. (2005) at their points.
 #pragma once
@@ -13,6 +13,7 @@
 #include "core/incompressible_flow.hpp"
 #include "core/steady_state_extrapolation.hpp"
 #include "output/json_summary.hpp"
+#include "problems/steady_solver.hpp"
 
 namespace meshfree {
 
@@ -41,6 +42,13 @@ struct CavityParams {
   // for the smoother remainder; without it the velocity jump at the corners limits the
   // centreline error to first order in dx.
   bool subtract_corner_singularity = true;
+  // Newton on the steady equations by default (grid-sequenced from newton_coarsest^2 nodes per
+  // side, Re continuation from continuation_start on the coarsest level); March: the explicit
+  // march to max|dv/dt| < steady_tol.
+  SteadySolver solver = SteadySolver::Newton;
+  NewtonParams newton;
+  int newton_coarsest = 33;
+  double continuation_start = 100.0;
   MethodParams method;
   FlowParams flow;
   std::filesystem::path reference_dir;  // empty: the project's problems/reference
@@ -71,6 +79,7 @@ struct CavityResult {
   long steps = 0;
   std::vector<ProfileDeviation> deviations;
   double u_min = 0.0, y_u_min = 0.0, v_max = 0.0, x_v_max = 0.0, v_min = 0.0, x_v_min = 0.0;
+  std::vector<double> u_centerline, v_centerline;  // at the centrelines' nodes, +x convention
   Json summary;
 };
 

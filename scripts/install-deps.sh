@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs meshfree's build and test dependencies from Debian 12's archive (run as root).
 # Everything the project links against comes from here: no downloads from anywhere else.
+# petsc-dev brings PETSc 3.18 with MUMPS, SuperLU_dist, hypre and OpenMPI (core/petsc_*).
 set -euo pipefail
 packages=(
   build-essential cmake
   libeigen3-dev libnanoflann-dev libcgal-dev libvtk9-dev
   catch2 libcli11-dev nlohmann-json3-dev
+  petsc-dev
   python3-numpy python3-matplotlib
 )
 missing=()

@@ -14,6 +14,7 @@ add_executable(meshfree_tests
   core/test_progress_display.cpp
   core/test_pressure_projection.cpp
   core/test_incompressible_flow.cpp
+  core/test_steady_flow_system.cpp
   output/test_vtk_writer.cpp
   problems/test_derivative_study.cpp
   problems/test_heat.cpp

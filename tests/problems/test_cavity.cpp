@@ -116,6 +116,7 @@ TEST_CASE("graded cavity: GSPH-W3 runs on the Chebyshev grid with the axis-stret
   p.method.method = "gsph";
   p.method.gsph.kernel = KernelType::W3;
   p.method.gsph.shape = KernelShape::Isotropic;
+  p.solver = SteadySolver::March;  // the explicit march's instability (Newton finds the steady state)
   p.write_vtk = false;
   p.out = fs::path(MESHFREE_TEST_SCRATCH) / "cavity100_gsph_isotropic_graded";
   fs::remove_all(p.out);
@@ -135,10 +136,11 @@ std::vector<double> profile_column(const fs::path& csv) {
   return out;
 }
 
-// A steady RBF-FD cavity run into the scratch folder `name`, with `tweak` applied to the parameters.
+// A steady RBF-FD cavity marched into the scratch folder `name`, with `tweak` applied to the parameters.
 CavityResult steady_rbf_fd_cavity(double re, int n, const std::string& name,
                                   const std::function<void(CavityParams&)>& tweak) {
   CavityParams p;
+  p.solver = SteadySolver::March;
   p.re = re;
   p.n = n;
   p.method.method = "rbf-fd";

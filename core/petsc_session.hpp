@@ -1,0 +1,42 @@
+// PETSc's lifetime in one process and its error codes: main (or the test runner) opens one
+// PetscSession with the PETSc options split off the command line (-snes_monitor, -ksp_type
+// gmres, ...); petsc_check turns a failing PETSc call into a RunError naming the stage, so a
+// PETSc failure is our exit 3 with its reason, never an abort. PETSc's own signal handlers are
+// off (a crash stays a crash, sanitizers keep working). Communicators are passed explicitly
+// (PETSC_COMM_SELF today).
+#pragma once
+
+#include <petscsys.h>
+
+#include <string>
+#include <vector>
+
+namespace meshfree {
+
+class PetscSession {
+ public:
+  // petsc_args: PETSc options, each option name followed by its value when it has one.
+  explicit PetscSession(const std::vector<std::string>& petsc_args);
+  ~PetscSession();
+  PetscSession(const PetscSession&) = delete;
+  PetscSession& operator=(const PetscSession&) = delete;
+
+ private:
+  std::vector<std::string> argv_storage_;
+  std::vector<char*> argv_;
+  int argc_ = 0;
+};
+
+// The command line split in two: ours (argv[0] and everything for CLI11) and PETSc's. A PETSc
+// option is a token of one dash and a letter followed by at least one more character
+// (-snes_monitor, -ksp_rtol); the next token is its value unless it starts with a dash and a
+// letter itself. So our own options keep two dashes, and negative numbers stay ours.
+struct SplitArguments {
+  std::vector<std::string> ours, petsc;
+};
+SplitArguments split_petsc_arguments(int argc, const char* const* argv);
+
+// Throws RunError("PETSc failed in <stage>: <PETSc's message>") unless code is 0.
+void petsc_check(PetscErrorCode code, const std::string& stage);
+
+}  // namespace meshfree
