@@ -14,6 +14,7 @@ add_library(meshfree_problems
   steady_solver.cpp
   cavity_domain.cpp
   cavity.cpp
+  natconv_domain.cpp
   natural_convection.cpp
 )
 target_include_directories(meshfree_problems PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "adapt/solution_transfer.hpp"
 #include "core/boundary_conditions.hpp"
+#include "core/newton_continuation.hpp"
+#include "core/steady_flow_system.hpp"
 #include "core/errors.hpp"
 #include "core/progress_display.hpp"
 #include "core/time_loop.hpp"
@@ -12,6 +15,7 @@
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/line_profile.hpp"
+#include "problems/natconv_domain.hpp"
 #include "problems/reference_table.hpp"
 #include "problems/run_record.hpp"
 
@@ -25,33 +29,16 @@ void NatconvParams::validate() const {
   require_param(max_time > 0.0, "--max-time", max_time, "> 0");
   require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
   require_param(vtk_interval > 0.0, "--vtk-interval", vtk_interval, "> 0");
+  require_param(newton_coarsest == 0 || (newton_coarsest >= 9 && newton_coarsest <= 1025), "--newton-coarsest",
+                newton_coarsest, "0 (no grid sequencing) or an integer in [9, 1025]");
+  require_param(continuation_start > 0.0 && std::isfinite(continuation_start), "--continuation-start",
+                continuation_start, "> 0");
   method.validate();
   flow.validate();
+  newton.validate();
 }
 
 namespace {
-
-// SPEC §6.6 temperature conditions: Dirichlet 1 on x = 0 and 0 on x = 1 (corners included),
-// adiabatic (Neumann 0, normal -y / +y) on the rest of y = 0 and y = 1. Every boundary node is
-// a no-slip wall; its tag's normal (used by the pressure rows) is kept.
-std::vector<Index> tag_natconv_boundaries(NodeSet& nodes) {
-  std::vector<Index> walls;
-  for (Index i = 0; i < nodes.size(); ++i) {
-    if (!nodes.is_boundary(i)) continue;
-    walls.push_back(i);
-    BoundaryTag t = nodes.tag(i);
-    if (t.on_side(0, false) || t.on_side(0, true)) {
-      t.kind = BoundaryKind::Dirichlet;
-      t.value = t.on_side(0, false) ? 1.0 : 0.0;
-    } else {
-      t.kind = BoundaryKind::Neumann;
-      t.value = 0.0;
-      t.normal = Eigen::Vector3d(0.0, t.on_side(1, true) ? 1.0 : -1.0, 0.0);
-    }
-    nodes.set_tag(i, t);
-  }
-  return walls;
-}
 
 // Trapezoidal mean over [0, 1] of samples f(s_k).
 double line_mean(const std::vector<double>& s, const std::vector<double>& f) {
@@ -86,40 +73,99 @@ std::vector<PublishedRow> published_rows(const std::filesystem::path& dir, doubl
 
 Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
-}  // namespace
 
-NatconvResult run_natconv(const NatconvParams& params) {
-  RunRecord record("natconv", params.out);
-  params.validate();
-  ensure_output_directory(params.out);
-  NatconvResult result;
-  const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
-  const std::vector<PublishedRow> published = published_rows(ref_dir, params.ra);
+// The solver's state: columns u, v, T, and p / rho.
+struct NatconvState {
+  Fields v;
+  Eigen::VectorXd p;
+};
 
-  // 1. Nodes (uniform or the eq-12 grading) and boundary conditions.
-  NodeSet nodes = graded_grid(params.grading, 2, params.n);
-  const std::vector<Index> walls = tag_natconv_boundaries(nodes);
-  record.lap("setup");
+struct SolveOutcome {
+  bool steady = false;
+  double time = 0.0;
+  long steps = 0;
+  double final_rate = 0.0;
+  Json parameters = Json::object(), metrics = Json::object();
+};
 
-  // 2. Operators, temperature boundary insertion (Neumann rows of neumann_row_method), flow.
-  auto engine = make_engine(params.method, 2);
-  const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  const Operators D = build_operators(nodes, *engine, ops_wanted);
-  auto neumann_engine = make_engine(neumann_row_method(params.method), 2);
-  const Op grad_ops[] = {Op::Dx, Op::Dy};
-  const Operators G = build_operators(nodes, *neumann_engine, grad_ops);
-  BoundaryInsertion t_bc(nodes, G);
-  ActiveScalar temperature;
-  temperature.diffusivity = 1.0;
-  temperature.buoyancy = Eigen::Vector2d(0.0, params.ra * params.pr);
-  temperature.reference = 0.5;
-  temperature.bc = &t_bc;
+// The node counts of the grid-sequencing levels, coarsest first (odd: x = 0.5 stays a line).
+std::vector<int> natconv_levels(int n, int coarsest) {
+  std::vector<int> levels{n};
+  while (coarsest > 0) {
+    const int c = ((levels.back() + 1) / 2) | 1;
+    if (c < coarsest || c >= levels.back()) break;
+    levels.push_back(c);
+  }
+  std::reverse(levels.begin(), levels.end());
+  return levels;
+}
+
+// Newton on the steady Boussinesq equations, grid-sequenced with Ra continuation on the
+// coarsest level from the conducting fluid at rest.
+SolveOutcome solve_newton(const NatconvParams& params, std::unique_ptr<NatconvDomain>& domain, NatconvState& state,
+                          RunRecord& record) {
+  SolveOutcome out;
+  const std::vector<int> levels = natconv_levels(params.n, params.newton_coarsest);
+  Json level_log = Json::array();
+  SteadyNewtonTotals totals;
+  // Residual scales: the buoyant velocity V = 0.2 sqrt(Ra) (de Vahl Davis's v_max) in alpha/L.
+  const double v_scale = std::max(1.0, 0.2 * std::sqrt(params.ra));
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    std::unique_ptr<NatconvDomain> coarse = std::move(domain);
+    domain = std::make_unique<NatconvDomain>(params, levels[l]);
+    record.lap("operator_build");
+    const NodeSet& nodes = domain->nodes();
+    FlowParams fp = params.flow;
+    fp.nu = params.pr;
+    const ActiveScalar temperature = domain->temperature(params.ra, params.pr);
+    SteadyFlowSystem system(nodes, domain->operators(), domain->walls(), [](Index) { return Eigen::Vector2d::Zero(); },
+                            fp, &temperature);
+    system.set_residual_scales(v_scale, v_scale * v_scale, v_scale);
+    NatconvState s{Fields::Zero(nodes.size(), 3), Eigen::VectorXd::Zero(nodes.size())};
+    if (coarse) {
+      for (int c = 0; c < 3; ++c) s.v.col(c) = transfer_field(coarse->nodes(), state.v.col(c), nodes);
+      s.p = transfer_field(coarse->nodes(), state.p, nodes);
+    } else {
+      s.v.col(2).setConstant(0.5);
+      domain->temperature_bc().apply(s.v.col(2));
+    }
+    coarse.reset();
+    Eigen::VectorXd x = system.pack(s.v, s.p);
+    NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
+    const std::string stage = "natconv newton " + std::to_string(levels[l]) + "^2";
+    const double start = l == 0 ? std::min(params.ra, params.continuation_start) : params.ra;
+    const std::vector<ContinuationStep> steps = solve_with_continuation(
+        newton, x, [&](double ra) { system.set_buoyancy(Eigen::Vector2d(0.0, ra * params.pr)); }, start, params.ra,
+        4.0, params.newton.max_solves, stage);
+    level_log.push_back(newton_level_json(levels[l], nodes.size(), steps, totals));
+    system.unpack(x, state.v, state.p);
+    out.final_rate = steps.back().report.residuals.empty() ? 0.0 : steps.back().report.residuals.back();
+    record.lap("solve");
+  }
+  out.steady = true;
+  out.steps = totals.newton_iterations;
+  out.parameters = {{"solver", "newton"}, {"newton_tol", params.newton.tol}, {"levels", levels},
+                    {"continuation_start", std::min(params.ra, params.continuation_start)}};
+  out.metrics = {{"newton", {{"levels", level_log}, {"newton_iterations", totals.newton_iterations},
+                             {"linear_iterations", totals.linear_iterations},
+                             {"factorizations", totals.factorizations}, {"solves", totals.solves}}},
+                 {"pressure_iterations", 0}, {"predictor_seconds", 0.0}, {"projection_seconds", 0.0}};
+  return out;
+}
+
+// The explicit march of IncompressibleFlow with the temperature, to steady state.
+SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain, NatconvState& out_state,
+                             RunRecord& record, VtkSeriesWriter& vtk) {
+  SolveOutcome out;
+  const NodeSet& nodes = domain.nodes();
+  ActiveScalar temperature = domain.temperature(params.ra, params.pr);
   FlowParams fp = params.flow;
   fp.nu = params.pr;
-  IncompressibleFlow flow(nodes, D, walls, [](Index) { return Eigen::Vector2d::Zero(); }, fp, &temperature);
+  IncompressibleFlow flow(nodes, domain.operators(), domain.walls(), [](Index) { return Eigen::Vector2d::Zero(); }, fp,
+                          &temperature);
   Fields& state = flow.velocity();
   state.col(2).setConstant(0.5);
-  t_bc.apply(state.col(2));
+  domain.temperature_bc().apply(state.col(2));
   // The velocity scale for the advective limit: de Vahl Davis's v_max is 0.2-0.22 sqrt(Ra) Pr-free
   // for Ra 1e4-1e6; the step is re-chosen whenever the flow gets faster than assumed.
   double v_scale = 0.3 * std::sqrt(params.ra);
@@ -128,12 +174,6 @@ NatconvResult run_natconv(const NatconvParams& params) {
   double dt = local_dt ? flow.local_stable_dt(params.safety) : flow.stable_dt(params.safety, v_scale);
   double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
-
-  // 3. March to steady state.
-  const LineProfile vertical = grid_line_profile(nodes, 0, 0.5);    // x = 0.5: u(y)
-  const LineProfile horizontal = grid_line_profile(nodes, 1, 0.5);  // y = 0.5: v(x)
-  const LineProfile hot = grid_line_profile(nodes, 0, 0.0), cold = grid_line_profile(nodes, 0, 1.0);
-  VtkSeriesWriter vtk(params.out, "natconv");
   auto write_vtk = [&](double t) {
     if (!params.write_vtk) return;
     PointFields f;
@@ -152,8 +192,8 @@ NatconvResult run_natconv(const NatconvParams& params) {
       previous = state;
       pressure_iterations += flow.step(t, dt);
       t += dt;
-      ++result.steps;
-      check_fields(state, nodes, {"u", "v", "T"}, result.steps, t, bound);
+      ++out.steps;
+      check_fields(state, nodes, {"u", "v", "T"}, out.steps, t, bound);
       double dv = 0.0, dT = 0.0, vmax = 0.0;
       for (Index i = 0; i < state.rows(); ++i) {
         dv = std::max({dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});
@@ -161,7 +201,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
         vmax = std::max({vmax, std::abs(state(i, 0)), std::abs(state(i, 1))});
       }
       rate = std::max(dv / std::max(vmax, 1.0), dT) / dt;
-      progress.update(t, result.steps, rate);
+      progress.update(t, out.steps, rate);
       if (local_dt) {
         dt = flow.local_stable_dt(params.safety);
       } else if (vmax > v_scale) {
@@ -172,7 +212,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
       dt_max = std::max(dt_max, dt);
       if (t >= next_report) {
         progress.clear();
-        std::printf("natconv: t = %8.4f  step %7ld  max|v| %8.3f  rate %.3e  max|div v| %.2e\n", t, result.steps,
+        std::printf("natconv: t = %8.4f  step %7ld  max|v| %8.3f  rate %.3e  max|div v| %.2e\n", t, out.steps,
                     vmax, rate, flow.max_divergence());
         std::fflush(stdout);
         next_report += 0.05;
@@ -182,14 +222,73 @@ NatconvResult run_natconv(const NatconvParams& params) {
         next_vtk += params.vtk_interval;
       }
       if (rate < params.steady_tol) {
-        result.steady = true;
+        out.steady = true;
         break;
       }
     }
     return 0;
   });
-  result.time = t;
+  out.time = t;
+  out.final_rate = rate;
   write_vtk(t);
+  out_state.v = state;
+  out_state.p = flow.pressure();
+  out.parameters = {{"solver", "march"}, {"step_limit", local_dt ? "local" : "speed-bound"}, {"dt_final", dt},
+                    {"dt_min", dt_min}, {"dt_max", dt_max}, {"steady_tol", params.steady_tol},
+                    {"max_time", params.max_time}, {"scheme", time_scheme_name(fp.scheme)},
+                    {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"}};
+  out.metrics = {{"pressure_iterations", pressure_iterations}, {"predictor_seconds", flow.timings().predictor},
+                 {"projection_seconds", flow.timings().projection}};
+  return out;
+}
+
+double max_interior_divergence(const NatconvDomain& domain, const Fields& v) {
+  const Eigen::VectorXd div = domain.operators()[Op::Dx] * v.col(0) + domain.operators()[Op::Dy] * v.col(1);
+  double m = 0.0;
+  for (Index i = 0; i < div.size(); ++i)
+    if (!domain.nodes().is_boundary(i)) m = std::max(m, std::abs(div[i]));
+  return m;
+}
+
+}  // namespace
+
+NatconvResult run_natconv(const NatconvParams& params) {
+  RunRecord record("natconv", params.out);
+  params.validate();
+  ensure_output_directory(params.out);
+  NatconvResult result;
+  const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
+  const std::vector<PublishedRow> published = published_rows(ref_dir, params.ra);
+  record.lap("setup");
+
+  // 1-3. Nodes, operators and the solve: Newton (grid-sequenced: the domain ends as the
+  // finest level's) or the march to steady state.
+  std::unique_ptr<NatconvDomain> domain;
+  NatconvState solved;
+  VtkSeriesWriter vtk(params.out, "natconv");
+  SolveOutcome outcome;
+  if (params.solver == SteadySolver::Newton) {
+    outcome = record.run([&] { return solve_newton(params, domain, solved, record); });
+    if (params.write_vtk) {
+      PointFields f;
+      f.scalars = {{"u", solved.v.col(0)}, {"v", solved.v.col(1)}, {"T", solved.v.col(2)}, {"p", solved.p}};
+      Eigen::MatrixXd vel = solved.v.leftCols(2).transpose();
+      f.vectors = {{"velocity", vel}};
+      vtk.write(0.0, domain->nodes(), f);
+    }
+  } else {
+    domain = std::make_unique<NatconvDomain>(params, params.n);
+    outcome = march_to_steady(params, *domain, solved, record, vtk);
+  }
+  result.steady = outcome.steady;
+  result.time = outcome.time;
+  result.steps = outcome.steps;
+  const NodeSet& nodes = domain->nodes();
+  const Operators& D = domain->operators();
+  const Fields& state = solved.v;
+  const LineProfile vertical = grid_line_profile(nodes, 0, 0.5);    // x = 0.5: u(y)
+  const LineProfile horizontal = grid_line_profile(nodes, 1, 0.5);  // y = 0.5: v(x)
+  const LineProfile hot = grid_line_profile(nodes, 0, 0.0), cold = grid_line_profile(nodes, 0, 1.0);
 
   // 4. Centreline extrema (interpolated on the lines) and Nusselt numbers.
   const std::vector<double> uy = vertical.sample(state.col(0)), vx = horizontal.sample(state.col(1));
@@ -211,7 +310,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
   for (std::size_t k = 0; k < vx.size(); ++k) cv.add_row({horizontal.s[k], vx[k]});
   CsvTable cn({"y", "Nu_hot", "Nu_cold"}, {"meshfree natconv: local Nusselt number -dT/dx on x = 0 and x = 1"});
   for (std::size_t k = 0; k < hot.s.size(); ++k) cn.add_row({hot.s[k], nu_hot[k], nu_cold[k]});
-  const Json method = method_json(params.method, *engine);
+  const Json method = method_json(params.method, domain->engine());
   const std::string label = method.contains("kernel") ? params.method.method + "-" + method["kernel"].get<std::string>()
                                                       : params.method.method;
   CsvTable table({"Ra", "source", "u_max", "y_umax", "v_max", "x_vmax", "Nu_avg"},
@@ -235,17 +334,14 @@ NatconvResult run_natconv(const NatconvParams& params) {
 
   Json& s = record.summary();
   s["parameters"] = {{"ra", params.ra}, {"pr", params.pr}, {"n", params.n}, {"nodes", nodes.size()},
-                     {"grading", grading_name(params.grading)}, {"step_limit", local_dt ? "local" : "speed-bound"},
-                     {"dt_final", dt}, {"dt_min", dt_min}, {"dt_max", dt_max}, {"steady_tol", params.steady_tol},
-                     {"max_time", params.max_time}, {"scheme", time_scheme_name(fp.scheme)},
-                     {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
-                     {"method", method}, {"out", params.out.string()}};
-  s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps}, {"final_rate", rate},
-                  {"max_divergence", flow.max_divergence()}, {"pressure_iterations", pressure_iterations},
-                  {"predictor_seconds", flow.timings().predictor}, {"projection_seconds", flow.timings().projection},
+                     {"grading", grading_name(params.grading)}, {"method", method}, {"out", params.out.string()}};
+  s["parameters"].update(outcome.parameters);
+  s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
+                  {"final_rate", outcome.final_rate}, {"max_divergence", max_interior_divergence(*domain, state)},
                   {"u_max", result.u_max}, {"y_umax", result.y_umax}, {"v_max", result.v_max},
                   {"x_vmax", result.x_vmax}, {"nu_avg_hot", result.nu_hot}, {"nu_avg_cold", result.nu_cold},
                   {"nu_avg_mid", result.nu_mid}, {"published", pub}};
+  s["metrics"].update(outcome.metrics);
   std::printf("natconv: Ra %.0e  u_max %.3f at y %.4f  v_max %.3f at x %.4f  Nu hot %.3f cold %.3f mid %.3f\n",
               params.ra, result.u_max, result.y_umax, result.v_max, result.x_vmax, result.nu_hot, result.nu_cold,
               result.nu_mid);

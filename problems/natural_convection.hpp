@@ -1,7 +1,7 @@
 // Natural convection in a differentially heated square cavity (paper Table 1, SPEC §5 and
 // §6.6): Boussinesq flow, non-dimensional with L and alpha/L,
 //   dv/dt + v.grad v = -grad p + Pr lap v + Ra Pr (T - 1/2) y,   dT/dt + v.grad T = lap T,
-// T = 1 on x = 0, T = 0 on x = 1, dT/dy = 0 on y = 0, 1, no slip; marched to steady state.
+// T = 1 on x = 0, T = 0 on x = 1, dT/dy = 0 on y = 0, 1, no slip; solved for the steady state (Newton, or the explicit march).
 // Reports u_max on x = 0.5 and v_max on y = 0.5 (interpolated on the lines, with their
 // positions) and the mean Nusselt number on the hot wall, beside de Vahl Davis (1983) and the
 // paper's Table 1.
@@ -13,6 +13,7 @@
 #include "core/engine_registry.hpp"
 #include "core/incompressible_flow.hpp"
 #include "output/json_summary.hpp"
+#include "problems/steady_solver.hpp"
 
 namespace meshfree {
 
@@ -29,6 +30,13 @@ struct NatconvParams {
   // Auto (default): Local on uniform nodes, Bound on graded ones.
   StepLimit step_limit = StepLimit::Auto;
   double vtk_interval = 0.1;
+  // Newton on the steady equations by default (grid-sequenced from newton_coarsest nodes per
+  // side, Ra continuation from continuation_start on the coarsest level); March: the explicit
+  // march to steady_tol.
+  SteadySolver solver = SteadySolver::Newton;
+  NewtonParams newton;
+  int newton_coarsest = 33;
+  double continuation_start = 1e4;
   MethodParams method;
   FlowParams flow;            // nu is set to Pr
   std::filesystem::path reference_dir;  // empty: the project's problems/reference

@@ -1,0 +1,52 @@
+#include "problems/natconv_domain.hpp"
+
+namespace meshfree {
+
+namespace {
+
+// SPEC §6.6 temperature conditions: Dirichlet 1 on x = 0 and 0 on x = 1 (corners included),
+// adiabatic (Neumann 0, normal -y / +y) on the rest of y = 0 and y = 1. Every boundary node is
+// a no-slip wall; its tag's normal (used by the pressure rows) is kept.
+std::vector<Index> tag_natconv_boundaries(NodeSet& nodes) {
+  std::vector<Index> walls;
+  for (Index i = 0; i < nodes.size(); ++i) {
+    if (!nodes.is_boundary(i)) continue;
+    walls.push_back(i);
+    BoundaryTag t = nodes.tag(i);
+    if (t.on_side(0, false) || t.on_side(0, true)) {
+      t.kind = BoundaryKind::Dirichlet;
+      t.value = t.on_side(0, false) ? 1.0 : 0.0;
+    } else {
+      t.kind = BoundaryKind::Neumann;
+      t.value = 0.0;
+      t.normal = Eigen::Vector3d(0.0, t.on_side(1, true) ? 1.0 : -1.0, 0.0);
+    }
+    nodes.set_tag(i, t);
+  }
+  return walls;
+}
+
+}  // namespace
+
+NatconvDomain::NatconvDomain(const NatconvParams& params, int n) : nodes_(graded_grid(params.grading, 2, n)) {
+  walls_ = tag_natconv_boundaries(nodes_);
+  engine_ = make_engine(params.method, 2);
+  const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  ops_ = build_operators(nodes_, *engine_, ops_wanted);
+  // The temperature's Neumann rows use neumann_row_method's gradient (engine_registry.hpp).
+  auto neumann_engine = make_engine(neumann_row_method(params.method), 2);
+  const Op grad_ops[] = {Op::Dx, Op::Dy};
+  neumann_ops_ = build_operators(nodes_, *neumann_engine, grad_ops);
+  t_bc_ = std::make_unique<BoundaryInsertion>(nodes_, neumann_ops_);
+}
+
+ActiveScalar NatconvDomain::temperature(double ra, double pr) {
+  ActiveScalar t;
+  t.diffusivity = 1.0;
+  t.buoyancy = Eigen::Vector2d(0.0, ra * pr);
+  t.reference = 0.5;
+  t.bc = t_bc_.get();
+  return t;
+}
+
+}  // namespace meshfree
