@@ -59,8 +59,21 @@ NewtonSolver::NewtonSolver(MPI_Comm comm, NonlinearSystem& system, const NewtonP
   petsc_check(PetscOptionsHasName(nullptr, nullptr, "-mat_mumps_icntl_7", &ordering_set), "PetscOptionsHasName");
   if (!ordering_set) petsc_check(PetscOptionsSetValue(nullptr, "-mat_mumps_icntl_7", "4"), "PetscOptionsSetValue");
   // Eisenstat-Walker: loose linear solves while Newton is far from the root, tight near it.
-  if (params_.eisenstat_walker) petsc_check(SNESKSPSetUseEW(snes_, PETSC_TRUE), "SNESKSPSetUseEW");
-  petsc_check(SNESSetFromOptions(snes_), "SNESSetFromOptions (the PETSc options)");
+  // Their choice 2 with exponent 2 (eta_k = 0.9 (|F_k| / |F_k-1|)^2) keeps the convergence
+  // quadratic at the end; choice 1 (the default) limits it to order 1.6.
+  if (params_.eisenstat_walker) {
+    petsc_check(SNESKSPSetUseEW(snes_, PETSC_TRUE), "SNESKSPSetUseEW");
+    petsc_check(SNESKSPSetParametersEW(snes_, 2, PETSC_DEFAULT, PETSC_DEFAULT, 0.9, 2.0, PETSC_DEFAULT, PETSC_DEFAULT),
+                "SNESKSPSetParametersEW");
+  }
+  // The user's PETSc options (-snes_..., -ksp_..., -pc_...) apply here: one PETSc rejects is bad input.
+  const PetscErrorCode options = SNESSetFromOptions(snes_);
+  if (options != 0) {
+    const char* text = nullptr;
+    PetscErrorMessage(options, &text, nullptr);
+    throw InputError(std::string("the PETSc options given on the command line were rejected (SNESSetFromOptions: ") +
+                     (text ? text : "unknown error") + ")");
+  }
 }
 
 NewtonSolver::~NewtonSolver() {

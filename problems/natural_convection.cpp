@@ -293,6 +293,8 @@ NatconvResult run_natconv(const NatconvParams& params) {
   // 4. Centreline extrema (interpolated on the lines) and Nusselt numbers.
   const std::vector<double> uy = vertical.sample(state.col(0)), vx = horizontal.sample(state.col(1));
   const ProfileExtremum umax = profile_extremum(vertical.s, uy, true), vmax = profile_extremum(horizontal.s, vx, true);
+  result.u_centerline = uy;
+  result.v_centerline = vx;
   result.u_max = umax.value;
   result.y_umax = umax.s;
   result.v_max = vmax.value;

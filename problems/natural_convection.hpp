@@ -53,6 +53,7 @@ struct NatconvResult {
   long steps = 0;
   double u_max = 0.0, y_umax = 0.0, v_max = 0.0, x_vmax = 0.0;
   double nu_hot = 0.0, nu_cold = 0.0, nu_mid = 0.0;  // mean Nusselt numbers: x = 0, x = 1, x = 0.5
+  std::vector<double> u_centerline, v_centerline;      // at the centrelines' nodes
   Json summary;
 };
 

@@ -24,6 +24,7 @@ add_executable(meshfree_tests
   problems/test_cavity.cpp
   problems/test_corner_stokes_flow.cpp
   problems/test_natural_convection.cpp
+  problems/test_steady_newton.cpp
   problems/test_burgers2d.cpp
   adapt/test_dyadic_line.cpp
   adapt/test_graded_layouts.cpp
@@ -77,6 +78,10 @@ meshfree_cli_test(burgers2d_bad_levels 2 "--max-levels = 9" burgers2d-adaptive -
 meshfree_cli_test(bad_kernel_shape 2 "--kernel-shape = round: must be axes or isotropic" heat --n 11 --kernel-shape round)
 meshfree_cli_test(heat_bad_layout 2 "--layout" heat --n 11 --layout random)
 meshfree_cli_test(burgers1d_bad_indicator 2 "--indicator = gradient: must be second-derivative or scaled-second-derivative" burgers1d-adaptive --indicator gradient)
+meshfree_cli_test(cavity_bad_solver 2 "--solver = steady: must be newton or march" cavity --solver steady)
+meshfree_cli_test(natconv_bad_newton_tol 2 "--newton-tol = -1" natconv --newton-tol -1)
+meshfree_cli_test(cavity_bad_petsc_option 2 "PETSc options.*rejected" cavity --n 17 --re 100 --no-vtk -ksp_type nosuchkrylov)
+meshfree_cli_test(cavity_newton_fails 3 "cavity newton 17\\^2: Newton did not reach the target 1000" cavity --n 17 --re 1000 --newton-coarsest 0 --continuation-start 1000 --newton-max-iterations 1 --max-solves 2 --no-vtk)
 meshfree_cli_test(rbf_fd_bad_max_size 2 "--rbf-fd-max-size = 1" cavity --method rbf-fd --rbf-fd-max-size 1)
 
 # A diverging run (dt far beyond the stability limit) stops with exit code 3 and keeps its output.
@@ -89,4 +94,4 @@ endfunction()
 meshfree_diverge_test(heat --n 11 --dt 0.05 --times 0.05,0.5,1)
 meshfree_diverge_test(burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10)
 # GSPH-W4 at its default kappa 1.25 is unstable next to the corners (SPEC §5): a real divergence.
-meshfree_diverge_test(natconv --n 17 --kernel W4 --vtk-interval 0.01)
+meshfree_diverge_test(natconv --n 17 --kernel W4 --solver march --vtk-interval 0.01)
