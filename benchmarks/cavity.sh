@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 4: `meshfree cavity --re 1000 --n 129` to steady state with the direct
+# Benchmark of issue 4: `meshfree cavity --re 1000 --n 129 --solver march` to steady state with the direct
 # pressure solve, for the given runs (default: GSPH-W4 and RBF-FD, the issue's pair), with the
 # wall time of each command, its split (operator build / Runge-Kutta predictor / pressure
 # projection), steps, and the deviation from Erturk et al. The ratio column is each run's wall
@@ -36,7 +36,7 @@ for r in ${runs[@]}; do
     rbf|rbf-fd) args=(--method "$m") ;;
     *) echo "cavity.sh: unknown run $r (gsph-W3 | gsph-W4 | gsph-W5 | rbf | rbf-fd, optionally -iterate, -lid)" >&2; exit 2 ;;
   esac
-  args+=(--pressure "$pressure" --step-limit "$limit")
+  args+=(--solver march --pressure "$pressure" --step-limit "$limit")
   start=$(date +%s%N)
   "$build/meshfree" cavity --re "${CAVITY_RE:-1000}" --n "${CAVITY_N:-129}" "${args[@]}" --no-vtk --out "$out/$r" > "$out/$r.log"
   end=$(date +%s%N)

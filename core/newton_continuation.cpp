@@ -9,14 +9,15 @@
 
 namespace meshfree {
 
-std::vector<ContinuationStep> solve_with_continuation(NewtonSolver& newton, Eigen::VectorXd& x,
-                                                      const std::function<void(double)>& set_parameter,
-                                                      double start, double target, double growth,
-                                                      int max_solves, const std::string& stage) {
+ContinuationResult solve_with_continuation(NewtonSolver& newton, Eigen::VectorXd& x,
+                                           const std::function<void(double)>& set_parameter, double start,
+                                           double target, double growth, int max_solves, const std::string& stage) {
   require_param(start > 0.0 && target > 0.0, "continuation start", start, "> 0 with a target > 0");
   require_param(growth > 1.0, "continuation growth", growth, "> 1");
-  std::vector<ContinuationStep> steps;
-  double reached = 0.0;  // the last converged parameter (0: none yet)
+  ContinuationResult result;
+  result.target = target;
+  std::vector<ContinuationStep>& steps = result.steps;
+  double& reached = result.reached;  // the last converged parameter (0: none yet)
   double next = std::min(start, target);
   double ratio = growth;
   Eigen::VectorXd last_good = x;
@@ -36,7 +37,7 @@ std::vector<ContinuationStep> solve_with_continuation(NewtonSolver& newton, Eige
     if (step.report.converged) {
       reached = next;
       last_good = x;
-      if (reached >= target) return steps;
+      if (reached >= target) return result;
       next = std::min(target, reached * ratio);
       continue;
     }
@@ -44,14 +45,20 @@ std::vector<ContinuationStep> solve_with_continuation(NewtonSolver& newton, Eige
     newton.refresh_preconditioner();
     if (reached == 0.0) break;  // the start itself does not converge
     ratio = std::sqrt(ratio);
-    if (ratio < 1.0 + 1e-3) break;
+    if (ratio < 1.01) break;  // steps this small do not pass a fold of the branch
     next = std::min(target, reached * ratio);
   }
+  set_parameter(reached > 0.0 ? reached : start);
+  return result;
+}
+
+std::string continuation_failure(const std::string& stage, double target, const ContinuationResult& result) {
   std::ostringstream msg;
   msg << stage << ": Newton did not reach the target " << target << " (last converged: "
-      << (reached > 0.0 ? std::to_string(reached) : std::string("none, from the start ") + std::to_string(start))
-      << ", " << steps.size() << " solves, last reason " << (steps.empty() ? "-" : steps.back().report.reason) << ")";
-  throw RunError(msg.str());
+      << (result.reached > 0.0 ? std::to_string(result.reached) : std::string("none"))
+      << ", " << result.steps.size() << " solves, last reason "
+      << (result.steps.empty() ? "-" : result.steps.back().report.reason) << ")";
+  return msg.str();
 }
 
 }  // namespace meshfree

@@ -57,19 +57,6 @@ struct SolveOutcome {
   Json parameters = Json::object(), metrics = Json::object();
 };
 
-// The node counts of the grid-sequencing levels, coarsest first: n, then (n + 1) / 2 (odd,
-// so that every coarse node line is a fine one) while at least the coarsest allowed.
-std::vector<int> sequencing_levels(int n, int coarsest) {
-  std::vector<int> levels{n};
-  while (coarsest > 0) {
-    const int c = ((levels.back() + 1) / 2) | 1;
-    if (c < coarsest || c >= levels.back()) break;
-    levels.push_back(c);
-  }
-  std::reverse(levels.begin(), levels.end());
-  return levels;
-}
-
 // Newton on the steady equations (core/steady_flow_system), grid-sequenced: Re continuation
 // from rest on the coarsest level, then each finer level from the interpolated solution.
 SolveOutcome solve_newton(const CavityParams& params, std::unique_ptr<CavityDomain>& domain, CavityState& state,
@@ -77,6 +64,7 @@ SolveOutcome solve_newton(const CavityParams& params, std::unique_ptr<CavityDoma
   SolveOutcome out;
   const double speed = std::abs(params.lid_velocity);
   const std::vector<int> levels = sequencing_levels(params.n, params.newton_coarsest);
+  double reached = 0.0;  // the parameter the previous level reached
   Json level_log = Json::array();
   SteadyNewtonTotals totals;
   for (std::size_t l = 0; l < levels.size(); ++l) {
@@ -100,13 +88,14 @@ SolveOutcome solve_newton(const CavityParams& params, std::unique_ptr<CavityDoma
     coarse.reset();
     NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
     const std::string stage = "cavity newton " + std::to_string(levels[l]) + "^2";
-    const double start = l == 0 ? std::min(params.re, params.continuation_start) : params.re;
-    const std::vector<ContinuationStep> steps = solve_with_continuation(
+    const double start = l == 0 ? std::min(params.re, params.continuation_start) : reached;
+    const ContinuationResult steps = solve_grid_level(
         newton, x, [&](double re) { system.set_viscosity(speed / re); }, start, params.re, 2.0,
-        params.newton.max_solves, stage);
+        params.newton.max_solves, stage, l + 1 == levels.size());
+    reached = steps.reached;
     level_log.push_back(newton_level_json(levels[l], nodes.size(), steps, totals));
     system.unpack(x, state.w, state.p);
-    out.final_rate = steps.back().report.residuals.empty() ? 0.0 : steps.back().report.residuals.back();
+    out.final_rate = steps.steps.back().report.residuals.empty() ? 0.0 : steps.steps.back().report.residuals.back();
     record.lap("solve");
   }
   out.steady = true;

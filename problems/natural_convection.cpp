@@ -88,24 +88,13 @@ struct SolveOutcome {
   Json parameters = Json::object(), metrics = Json::object();
 };
 
-// The node counts of the grid-sequencing levels, coarsest first (odd: x = 0.5 stays a line).
-std::vector<int> natconv_levels(int n, int coarsest) {
-  std::vector<int> levels{n};
-  while (coarsest > 0) {
-    const int c = ((levels.back() + 1) / 2) | 1;
-    if (c < coarsest || c >= levels.back()) break;
-    levels.push_back(c);
-  }
-  std::reverse(levels.begin(), levels.end());
-  return levels;
-}
-
 // Newton on the steady Boussinesq equations, grid-sequenced with Ra continuation on the
 // coarsest level from the conducting fluid at rest.
 SolveOutcome solve_newton(const NatconvParams& params, std::unique_ptr<NatconvDomain>& domain, NatconvState& state,
                           RunRecord& record) {
   SolveOutcome out;
-  const std::vector<int> levels = natconv_levels(params.n, params.newton_coarsest);
+  const std::vector<int> levels = sequencing_levels(params.n, params.newton_coarsest);
+  double reached = 0.0;  // the parameter the previous level reached
   Json level_log = Json::array();
   SteadyNewtonTotals totals;
   // Residual scales: the buoyant velocity V = 0.2 sqrt(Ra) (de Vahl Davis's v_max) in alpha/L.
@@ -133,13 +122,14 @@ SolveOutcome solve_newton(const NatconvParams& params, std::unique_ptr<NatconvDo
     Eigen::VectorXd x = system.pack(s.v, s.p);
     NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
     const std::string stage = "natconv newton " + std::to_string(levels[l]) + "^2";
-    const double start = l == 0 ? std::min(params.ra, params.continuation_start) : params.ra;
-    const std::vector<ContinuationStep> steps = solve_with_continuation(
+    const double start = l == 0 ? std::min(params.ra, params.continuation_start) : reached;
+    const ContinuationResult steps = solve_grid_level(
         newton, x, [&](double ra) { system.set_buoyancy(Eigen::Vector2d(0.0, ra * params.pr)); }, start, params.ra,
-        4.0, params.newton.max_solves, stage);
+        4.0, params.newton.max_solves, stage, l + 1 == levels.size());
+    reached = steps.reached;
     level_log.push_back(newton_level_json(levels[l], nodes.size(), steps, totals));
     system.unpack(x, state.v, state.p);
-    out.final_rate = steps.back().report.residuals.empty() ? 0.0 : steps.back().report.residuals.back();
+    out.final_rate = steps.steps.back().report.residuals.empty() ? 0.0 : steps.steps.back().report.residuals.back();
     record.lap("solve");
   }
   out.steady = true;

@@ -4,6 +4,7 @@
 // Newton and linear iterations, factorisations, time and residual history.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,19 @@ struct SteadyNewtonTotals {
   long newton_iterations = 0, linear_iterations = 0, factorizations = 0, solves = 0;
 };
 
+// The node counts of the grid-sequencing levels, coarsest first: n, then (n + 1) / 2 made odd
+// (so that x = 0.5 stays a node line) while at least coarsest (0: n alone).
+std::vector<int> sequencing_levels(int n, int coarsest);
+
+// Runs the continuation of one grid level from start to target and checks its outcome: the
+// finest level must reach the target; a coarser one may stop short (a fold of the coarse
+// discrete branch), the next level continuing from the parameter it reached. Throws RunError
+// (stage and last parameter) when a level converges nowhere or the finest misses the target.
+ContinuationResult solve_grid_level(NewtonSolver& newton, Eigen::VectorXd& x,
+                                    const std::function<void(double)>& set_parameter, double start, double target,
+                                    double growth, int max_solves, const std::string& stage, bool finest);
+
 // One level's record {n, nodes, solves: [...]}; adds its counts to totals.
-Json newton_level_json(int n, Index nodes, const std::vector<ContinuationStep>& steps, SteadyNewtonTotals& totals);
+Json newton_level_json(int n, Index nodes, const ContinuationResult& result, SteadyNewtonTotals& totals);
 
 }  // namespace meshfree
