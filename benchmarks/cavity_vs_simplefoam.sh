@@ -70,7 +70,7 @@ import json; s = json.load(open('$out/natconv-1e6/summary.json'))
 p = [r for r in s['metrics']['published'] if r['source'] == 'devahldavis1983'][0]
 print(f\"u {100 * p['rel_dev_u_max']:+.2f}% v {100 * p['rel_dev_v_max']:+.2f}%\")")
 row "natconv Ra 1e6 129^2 GSPH-W3" "$w" "" "$m" "$dvd" "$n" "$f"
-for spec in "gsph-W3:--method gsph --kernel W3" "rbf-4dx:--method rbf --rbf-support 4" "rbf-fd:--method rbf-fd"; do
+for spec in "gsph-W3:--method gsph --kernel W3" "rbf-4dx:--method rbf --rbf-support 4" "rbf-fd-4dx:--method rbf-fd --rbf-fd-support 4"; do
   name=${spec%%:*}
   read w m u v n f < <(ours "graded-$name" cavity --re 1000 --n 129 --grading chebyshev ${spec#*:})
   row "graded cavity 129^2 $name" "$w" "" "$m" "$u / $v" "$n" "$f"
