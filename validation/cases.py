@@ -235,11 +235,10 @@ def cavity(r, figdir):
                                 _deviation(d, "Ghia"), None, "<=", "Ghia et al. (1982)"))
     path = _centerline_figure(runs, figdir, "fig6_7_cavity.png", f"Figures 6-7: cavity Re = {re}, {n}^2", tables)
     text = (f"The paper's GSPH (W3, W4, W5) and RBF at Re 1000 on 129^2 compare well with Ghia, Botella & Peyret "
-            f"and Erturk. Here Re = {re} on {n}^2 nodes, direct pressure solve, to steady state, with the lid "
+            f"and Erturk. Here Re = {re} on {n}^2 nodes, the steady state by Newton (the march's fixed point), with the lid "
             "corners' Stokes singularity subtracted (Botella & Peyret 1998; without it the velocity jump at the "
             "corners holds RBF-FD to first order). GSPH-W4 runs at kappa 1.05 and the MQ-RBF with a 2 dx support "
-            "(W4 at 1.1-1.4 and MQ at 3 dx diverge beside a bottom corner); the march to steady state is "
-            "shortened by reduced-rank extrapolation (the steady test unchanged). Ghia's v differs from later spectral "
+            "(W4 at 1.1-1.4 and MQ at 3 dx diverge beside a bottom corner under the march). Ghia's v differs from later spectral "
             "results by up to about 0.02, so Erturk is the bar at Re 1000.")
     return checks, [path], text
 
@@ -286,7 +285,7 @@ def graded_cavity(r, figdir):
                 checks.append(Check("graded cavity", f"Re {re} {label} max deviation from Erturk, n = {n}",
                                     _deviation(d, "Erturk"), None, "<=", "Erturk et al. (2005)"))
                 checks.append(Check("graded cavity", f"Re {re} {label} steady", 0.0 if read_summary(d)["metrics"]["steady"]
-                                    else 1.0, 0.0, "<=", "max|dv/dt| < 1e-5"))
+                                    else 1.0, 0.0, "<=", "converged steady state"))
         if method == "rbf" and not r.quick:
             support_option = graded_args[0]
             # The control: the uniform grid with the graded run's 4 dx support, so that grading and
@@ -391,7 +390,7 @@ def natconv(r, figdir):
         lines.append("| " + " | ".join([row[0], row[1]] + [("" if (isinstance(v, float) and math.isnan(v)) else f"{v:.4g}")
                                                              for v in row[2:]]) + " |")
     text = ("The paper's Table 1 puts its GSPH and RBF within a few percent of de Vahl Davis and Leal et al. "
-            "Here Pr = 0.71 to steady state, u_max on x = 0.5 and v_max on y = 0.5 interpolated on the lines, "
+            "Here Pr = 0.71 at steady state (Newton), u_max on x = 0.5 and v_max on y = 0.5 interpolated on the lines, "
             "Nu the mean on the hot wall. The 1 % bar is checked for GSPH (the issue asks it of at least one "
             "method at each Ra); RBF-FD runs on 65^2 and is reported.\n\n" + "\n".join(lines))
     return checks, [], text
