@@ -7,7 +7,7 @@ packages=(
   build-essential cmake
   libeigen3-dev libnanoflann-dev libcgal-dev libvtk9-dev
   catch2 libcli11-dev nlohmann-json3-dev
-  petsc-dev
+  petsc-dev libopenmpi-dev pkg-config
   python3-numpy python3-matplotlib
 )
 missing=()
