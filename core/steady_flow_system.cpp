@@ -69,7 +69,7 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, c
   }
   const SparseMatrix& dx = ops.get(Op::Dx);
   const SparseMatrix& dy = ops.get(Op::Dy);
-  ops.get(Op::Laplacian);
+  ops.get(Op::Laplacian);  // throws now, naming the operator, if it was not built
   {
     const SparseMatrix wdx = select_rows(dx, momentum_rows), wdy = select_rows(dy, momentum_rows);
     wxx_ = wdx * dx;

@@ -4,9 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
-#include "core/newton_continuation.hpp"
 #include "core/progress_display.hpp"
 #include "core/steady_flow_system.hpp"
 #include "core/time_loop.hpp"
@@ -48,65 +46,39 @@ struct CavityState {
   Eigen::VectorXd p;
 };
 
-// What a solver reports beside the state: the summary's solver parameters and metrics.
-struct SolveOutcome {
-  bool steady = false;
-  double time = 0.0;  // marched time (L / U); 0 for Newton
-  long steps = 0;     // time steps, or Newton steps over all solves
-  double final_rate = 0.0;
-  Json parameters = Json::object(), metrics = Json::object();
-};
+// A VTK frame of the physical flow: u, v, p (with the singular part's pressure), vorticity.
+PointFields cavity_frame(const CavityDomain& domain, const Fields& w, const Eigen::VectorXd& p, double nu) {
+  const Fields v = domain.total_velocity(w);
+  PointFields f;
+  f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"p", domain.total_pressure(p, nu)}, {"vorticity", domain.vorticity(w)}};
+  f.vectors = {{"velocity", Eigen::MatrixXd(v.transpose())}};
+  return f;
+}
 
 // Newton on the steady equations (core/steady_flow_system), grid-sequenced: Re continuation
 // from rest on the coarsest level, then each finer level from the interpolated solution.
 SolveOutcome solve_newton(const CavityParams& params, std::unique_ptr<CavityDomain>& domain, CavityState& state,
                           RunRecord& record) {
-  SolveOutcome out;
   const double speed = std::abs(params.lid_velocity);
-  const std::vector<int> levels = sequencing_levels(params.n, params.newton_coarsest);
-  double reached = 0.0;  // the parameter the previous level reached
-  Json level_log = Json::array();
-  SteadyNewtonTotals totals;
-  for (std::size_t l = 0; l < levels.size(); ++l) {
-    std::unique_ptr<CavityDomain> coarse = std::move(domain);
-    domain = std::make_unique<CavityDomain>(params, levels[l]);
-    record.lap("operator_build");
-    const NodeSet& nodes = domain->nodes();
-    FlowParams fp = params.flow;
-    fp.nu = speed / params.re;
-    const CavityDomain& d = *domain;
-    SteadyFlowSystem system(nodes, d.operators(), d.walls(), [&d](Index i) { return d.wall_velocity(i); }, fp,
-                            nullptr, d.background());
-    system.set_residual_scales(speed, speed * speed, 1.0);
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(system.size());
-    if (coarse) {
-      CavityState s{Fields(nodes.size(), 2), Eigen::VectorXd()};
-      for (int c = 0; c < 2; ++c) s.w.col(c) = transfer_field(coarse->nodes(), state.w.col(c), nodes);
-      s.p = transfer_field(coarse->nodes(), state.p, nodes);
-      x = system.pack(s.w, s.p);
-    }
-    coarse.reset();
-    NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
-    const std::string stage = "cavity newton " + std::to_string(levels[l]) + "^2";
-    const double start = l == 0 ? std::min(params.re, params.continuation_start) : reached;
-    const ContinuationResult steps = solve_grid_level(
-        newton, x, [&](double re) { system.set_viscosity(speed / re); }, start, params.re, 2.0,
-        params.newton.max_solves, stage, l + 1 == levels.size());
-    reached = steps.reached;
-    level_log.push_back(newton_level_json(levels[l], nodes.size(), steps, totals));
-    system.unpack(x, state.w, state.p);
-    out.final_rate = steps.steps.back().report.residuals.empty() ? 0.0 : steps.steps.back().report.residuals.back();
-    record.lap("solve");
-  }
-  out.steady = true;
-  out.steps = totals.newton_iterations;
-  out.parameters = {{"solver", "newton"}, {"newton_tol", params.newton.tol}, {"levels", levels},
-                    {"continuation_start", std::min(params.re, params.continuation_start)}};
-  out.metrics = {{"newton", {{"levels", level_log}, {"newton_iterations", totals.newton_iterations},
-                             {"linear_iterations", totals.linear_iterations},
-                             {"factorizations", totals.factorizations}, {"solves", totals.solves}}},
-                 {"pressure_iterations", 0}, {"extrapolations", 0}, {"predictor_seconds", 0.0},
-                 {"projection_seconds", 0.0}};
+  const GridSequenceParams seq{"cavity", sequencing_levels(params.n, params.newton_coarsest), params.continuation_start,
+                               params.re, 2.0, params.newton};
+  SteadyLevel<CavityDomain> level;
+  const SolveOutcome out = solve_grid_sequence<CavityDomain>(
+      seq, level, record, [&](int n) { return std::make_unique<CavityDomain>(params, n); },
+      [&](CavityDomain& d) {
+        FlowParams fp = params.flow;
+        fp.nu = speed / params.re;
+        auto system = std::make_unique<SteadyFlowSystem>(
+            d.nodes(), d.operators(), d.walls(), [&d](Index i) { return d.wall_velocity(i); }, fp, nullptr,
+            d.background());
+        system->set_residual_scales(speed, speed * speed, 1.0);
+        return system;
+      },
+      [](CavityDomain&, const SteadyFlowSystem& system) { return Eigen::VectorXd(Eigen::VectorXd::Zero(system.size())); },
+      [&](SteadyFlowSystem& system, double re) { system.set_viscosity(speed / re); });
+  level.system->unpack(level.x, state.w, state.p);
+  level.system.reset();
+  domain = std::move(level.domain);
   return out;
 }
 
@@ -126,14 +98,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
   auto write_vtk = [&](double t) {
-    if (!params.write_vtk) return;
-    const Fields v = domain.total_velocity(flow.velocity());
-    PointFields f;
-    f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"p", domain.total_pressure(flow.pressure(), nu)},
-                 {"vorticity", domain.vorticity(flow.velocity())}};
-    Eigen::MatrixXd vel = v.transpose();
-    f.vectors = {{"velocity", vel}};
-    vtk.write(t, nodes, f);
+    if (params.write_vtk) vtk.write(t, nodes, cavity_frame(domain, flow.velocity(), flow.pressure(), nu));
   };
   double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
   const double time_unit = 1.0 / speed;  // L / U
@@ -212,16 +177,6 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   out.metrics = {{"pressure_iterations", pressure_iterations}, {"extrapolations", extrapolation.jumps()},
                  {"predictor_seconds", flow.timings().predictor}, {"projection_seconds", flow.timings().projection}};
   return out;
-}
-
-double max_interior_divergence(const CavityDomain& domain, const Fields& w) {
-  const Eigen::VectorXd div = domain.operators()[Op::Dx] * w.col(0) + domain.operators()[Op::Dy] * w.col(1);
-  std::vector<char> wall(domain.nodes().size(), 0);
-  for (Index i : domain.walls()) wall[i] = 1;
-  double m = 0.0;
-  for (Index i = 0; i < div.size(); ++i)
-    if (!wall[i]) m = std::max(m, std::abs(div[i]));
-  return m;
 }
 
 std::vector<CenterlineTable> reference_tables(const CavityParams& params) {
@@ -304,15 +259,8 @@ CavityResult run_cavity(const CavityParams& params) {
     domain = std::make_unique<CavityDomain>(params, params.n);
     outcome = march_to_steady(params, *domain, state, record, vtk);
   }
-  if (params.solver == SteadySolver::Newton && params.write_vtk) {
-    const Fields v = domain->total_velocity(state.w);
-    PointFields f;
-    f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"p", domain->total_pressure(state.p, nu)},
-                 {"vorticity", domain->vorticity(state.w)}};
-    Eigen::MatrixXd vel = v.transpose();
-    f.vectors = {{"velocity", vel}};
-    vtk.write(0.0, domain->nodes(), f);
-  }
+  if (params.solver == SteadySolver::Newton && params.write_vtk)
+    vtk.write(0.0, domain->nodes(), cavity_frame(*domain, state.w, state.p, nu));
   result.steady = outcome.steady;
   result.time = outcome.time;
   result.steps = outcome.steps;
@@ -328,7 +276,7 @@ CavityResult run_cavity(const CavityParams& params) {
                      {"method", method_json(domain->method(), domain->engine())}, {"out", params.out.string()}};
   s["parameters"].update(outcome.parameters);
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
-                  {"final_rate", outcome.final_rate}, {"max_divergence", max_interior_divergence(*domain, state.w)},
+                  {"final_rate", outcome.final_rate}, {"max_divergence", max_interior_divergence(domain->operators(), state.w, domain->walls())},
                   {"deviation", dev}, {"u_min", result.u_min}, {"y_u_min", result.y_u_min},
                   {"v_max", result.v_max}, {"x_v_max", result.x_v_max},
                   {"v_min", result.v_min}, {"x_v_min", result.x_v_min}};

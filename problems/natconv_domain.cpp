@@ -2,8 +2,6 @@
 
 namespace meshfree {
 
-namespace {
-
 // SPEC §6.6 temperature conditions: Dirichlet 1 on x = 0 and 0 on x = 1 (corners included),
 // adiabatic (Neumann 0, normal -y / +y) on the rest of y = 0 and y = 1. Every boundary node is
 // a no-slip wall; its tag's normal (used by the pressure rows) is kept.
@@ -25,8 +23,6 @@ std::vector<Index> tag_natconv_boundaries(NodeSet& nodes) {
   }
   return walls;
 }
-
-}  // namespace
 
 NatconvDomain::NatconvDomain(const NatconvParams& params, int n) : nodes_(graded_grid(params.grading, 2, n)) {
   walls_ = tag_natconv_boundaries(nodes_);

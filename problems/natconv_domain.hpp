@@ -14,6 +14,10 @@
 
 namespace meshfree {
 
+// Tags the SPEC §6.6 temperature conditions on a unit-square node set and returns the walls
+// (every boundary node).
+std::vector<Index> tag_natconv_boundaries(NodeSet& nodes);
+
 class NatconvDomain {
  public:
   NatconvDomain(const NatconvParams& params, int n);

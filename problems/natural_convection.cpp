@@ -4,10 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "adapt/solution_transfer.hpp"
 #include "core/boundary_conditions.hpp"
-#include "core/newton_continuation.hpp"
-#include "core/steady_flow_system.hpp"
 #include "core/errors.hpp"
 #include "core/progress_display.hpp"
 #include "core/time_loop.hpp"
@@ -80,66 +77,43 @@ struct NatconvState {
   Eigen::VectorXd p;
 };
 
-struct SolveOutcome {
-  bool steady = false;
-  double time = 0.0;
-  long steps = 0;
-  double final_rate = 0.0;
-  Json parameters = Json::object(), metrics = Json::object();
-};
+PointFields natconv_frame(const Fields& v, const Eigen::VectorXd& p) {
+  PointFields f;
+  f.scalars = {{"u", v.col(0)}, {"v", v.col(1)}, {"T", v.col(2)}, {"p", p}};
+  f.vectors = {{"velocity", Eigen::MatrixXd(v.leftCols(2).transpose())}};
+  return f;
+}
 
 // Newton on the steady Boussinesq equations, grid-sequenced with Ra continuation on the
 // coarsest level from the conducting fluid at rest.
 SolveOutcome solve_newton(const NatconvParams& params, std::unique_ptr<NatconvDomain>& domain, NatconvState& state,
                           RunRecord& record) {
-  SolveOutcome out;
-  const std::vector<int> levels = sequencing_levels(params.n, params.newton_coarsest);
-  double reached = 0.0;  // the parameter the previous level reached
-  Json level_log = Json::array();
-  SteadyNewtonTotals totals;
   // Residual scales: the buoyant velocity V = 0.2 sqrt(Ra) (de Vahl Davis's v_max) in alpha/L.
   const double v_scale = std::max(1.0, 0.2 * std::sqrt(params.ra));
-  for (std::size_t l = 0; l < levels.size(); ++l) {
-    std::unique_ptr<NatconvDomain> coarse = std::move(domain);
-    domain = std::make_unique<NatconvDomain>(params, levels[l]);
-    record.lap("operator_build");
-    const NodeSet& nodes = domain->nodes();
-    FlowParams fp = params.flow;
-    fp.nu = params.pr;
-    const ActiveScalar temperature = domain->temperature(params.ra, params.pr);
-    SteadyFlowSystem system(nodes, domain->operators(), domain->walls(), [](Index) { return Eigen::Vector2d::Zero(); },
-                            fp, &temperature);
-    system.set_residual_scales(v_scale, v_scale * v_scale, v_scale);
-    NatconvState s{Fields::Zero(nodes.size(), 3), Eigen::VectorXd::Zero(nodes.size())};
-    if (coarse) {
-      for (int c = 0; c < 3; ++c) s.v.col(c) = transfer_field(coarse->nodes(), state.v.col(c), nodes);
-      s.p = transfer_field(coarse->nodes(), state.p, nodes);
-    } else {
-      s.v.col(2).setConstant(0.5);
-      domain->temperature_bc().apply(s.v.col(2));
-    }
-    coarse.reset();
-    Eigen::VectorXd x = system.pack(s.v, s.p);
-    NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
-    const std::string stage = "natconv newton " + std::to_string(levels[l]) + "^2";
-    const double start = l == 0 ? std::min(params.ra, params.continuation_start) : reached;
-    const ContinuationResult steps = solve_grid_level(
-        newton, x, [&](double ra) { system.set_buoyancy(Eigen::Vector2d(0.0, ra * params.pr)); }, start, params.ra,
-        4.0, params.newton.max_solves, stage, l + 1 == levels.size());
-    reached = steps.reached;
-    level_log.push_back(newton_level_json(levels[l], nodes.size(), steps, totals));
-    system.unpack(x, state.v, state.p);
-    out.final_rate = steps.steps.back().report.residuals.empty() ? 0.0 : steps.steps.back().report.residuals.back();
-    record.lap("solve");
-  }
-  out.steady = true;
-  out.steps = totals.newton_iterations;
-  out.parameters = {{"solver", "newton"}, {"newton_tol", params.newton.tol}, {"levels", levels},
-                    {"continuation_start", std::min(params.ra, params.continuation_start)}};
-  out.metrics = {{"newton", {{"levels", level_log}, {"newton_iterations", totals.newton_iterations},
-                             {"linear_iterations", totals.linear_iterations},
-                             {"factorizations", totals.factorizations}, {"solves", totals.solves}}},
-                 {"pressure_iterations", 0}, {"predictor_seconds", 0.0}, {"projection_seconds", 0.0}};
+  const GridSequenceParams seq{"natconv", sequencing_levels(params.n, params.newton_coarsest),
+                               params.continuation_start, params.ra, 4.0, params.newton};
+  SteadyLevel<NatconvDomain> level;
+  const SolveOutcome out = solve_grid_sequence<NatconvDomain>(
+      seq, level, record, [&](int n) { return std::make_unique<NatconvDomain>(params, n); },
+      [&](NatconvDomain& d) {
+        FlowParams fp = params.flow;
+        fp.nu = params.pr;
+        const ActiveScalar temperature = d.temperature(params.ra, params.pr);
+        auto system = std::make_unique<SteadyFlowSystem>(
+            d.nodes(), d.operators(), d.walls(), [](Index) { return Eigen::Vector2d::Zero(); }, fp, &temperature);
+        system->set_residual_scales(v_scale, v_scale * v_scale, v_scale);
+        return system;
+      },
+      [](NatconvDomain& d, const SteadyFlowSystem& system) {
+        Fields v = Fields::Zero(d.nodes().size(), 3);  // at rest, T = 1/2 inside
+        v.col(2).setConstant(0.5);
+        d.temperature_bc().apply(v.col(2));
+        return system.pack(v, Eigen::VectorXd::Zero(d.nodes().size()));
+      },
+      [&](SteadyFlowSystem& system, double ra) { system.set_buoyancy(Eigen::Vector2d(0.0, ra * params.pr)); });
+  level.system->unpack(level.x, state.v, state.p);
+  level.system.reset();
+  domain = std::move(level.domain);
   return out;
 }
 
@@ -165,12 +139,7 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
   auto write_vtk = [&](double t) {
-    if (!params.write_vtk) return;
-    PointFields f;
-    f.scalars = {{"u", state.col(0)}, {"v", state.col(1)}, {"T", state.col(2)}, {"p", flow.pressure()}};
-    Eigen::MatrixXd vel = state.leftCols(2).transpose();
-    f.vectors = {{"velocity", vel}};
-    vtk.write(t, nodes, f);
+    if (params.write_vtk) vtk.write(t, nodes, natconv_frame(state, flow.pressure()));
   };
   double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
   Fields previous = state;
@@ -232,14 +201,6 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   return out;
 }
 
-double max_interior_divergence(const NatconvDomain& domain, const Fields& v) {
-  const Eigen::VectorXd div = domain.operators()[Op::Dx] * v.col(0) + domain.operators()[Op::Dy] * v.col(1);
-  double m = 0.0;
-  for (Index i = 0; i < div.size(); ++i)
-    if (!domain.nodes().is_boundary(i)) m = std::max(m, std::abs(div[i]));
-  return m;
-}
-
 }  // namespace
 
 NatconvResult run_natconv(const NatconvParams& params) {
@@ -259,13 +220,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
   SolveOutcome outcome;
   if (params.solver == SteadySolver::Newton) {
     outcome = record.run([&] { return solve_newton(params, domain, solved, record); });
-    if (params.write_vtk) {
-      PointFields f;
-      f.scalars = {{"u", solved.v.col(0)}, {"v", solved.v.col(1)}, {"T", solved.v.col(2)}, {"p", solved.p}};
-      Eigen::MatrixXd vel = solved.v.leftCols(2).transpose();
-      f.vectors = {{"velocity", vel}};
-      vtk.write(0.0, domain->nodes(), f);
-    }
+    if (params.write_vtk) vtk.write(0.0, domain->nodes(), natconv_frame(solved.v, solved.p));
   } else {
     domain = std::make_unique<NatconvDomain>(params, params.n);
     outcome = march_to_steady(params, *domain, solved, record, vtk);
@@ -329,7 +284,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
                      {"grading", grading_name(params.grading)}, {"method", method}, {"out", params.out.string()}};
   s["parameters"].update(outcome.parameters);
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
-                  {"final_rate", outcome.final_rate}, {"max_divergence", max_interior_divergence(*domain, state)},
+                  {"final_rate", outcome.final_rate}, {"max_divergence", max_interior_divergence(D, state, domain->walls())},
                   {"u_max", result.u_max}, {"y_umax", result.y_umax}, {"v_max", result.v_max},
                   {"x_vmax", result.x_vmax}, {"nu_avg_hot", result.nu_hot}, {"nu_avg_cold", result.nu_cold},
                   {"nu_avg_mid", result.nu_mid}, {"published", pub}};

@@ -1,8 +1,10 @@
 #include "problems/steady_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
 
 namespace meshfree {
@@ -51,6 +53,24 @@ Json newton_level_json(int n, Index nodes, const ContinuationResult& result, Ste
     ++totals.solves;
   }
   return {{"n", n}, {"nodes", nodes}, {"reached", result.reached}, {"solves", solves}};
+}
+
+Eigen::VectorXd transfer_stacked_fields(const NodeSet& from, const Eigen::VectorXd& x, const NodeSet& to) {
+  const Index n = from.size(), fields = x.size() / n;
+  if (fields * n != x.size()) throw RunError("transfer_stacked_fields: the state is not a stack of node fields");
+  Eigen::VectorXd out(fields * to.size());
+  for (Index f = 0; f < fields; ++f) out.segment(f * to.size(), to.size()) = transfer_field(from, x.segment(f * n, n), to);
+  return out;
+}
+
+double max_interior_divergence(const Operators& ops, const Fields& v, const std::vector<Index>& walls) {
+  const Eigen::VectorXd div = ops[Op::Dx] * v.col(0) + ops[Op::Dy] * v.col(1);
+  std::vector<char> wall(div.size(), 0);
+  for (Index i : walls) wall[i] = 1;
+  double m = 0.0;
+  for (Index i = 0; i < div.size(); ++i)
+    if (!wall[i]) m = std::max(m, std::abs(div[i]));
+  return m;
 }
 
 }  // namespace meshfree

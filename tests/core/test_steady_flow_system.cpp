@@ -9,6 +9,7 @@
 #include "core/engine_registry.hpp"
 #include "core/node_generators.hpp"
 #include "core/steady_flow_system.hpp"
+#include "problems/natconv_domain.hpp"
 
 using namespace meshfree;
 
@@ -72,21 +73,7 @@ TEST_CASE("steady flow: the exact Jacobian matches finite differences for every 
 
 TEST_CASE("steady flow: the Jacobian with the Boussinesq scalar matches finite differences", "[core][newton]") {
   NodeSet nodes = uniform_grid(2, 9);
-  std::vector<Index> walls;
-  for (Index i = 0; i < nodes.size(); ++i) {
-    if (!nodes.is_boundary(i)) continue;
-    walls.push_back(i);
-    BoundaryTag t = nodes.tag(i);
-    if (t.on_side(0, false) || t.on_side(0, true)) {
-      t.kind = BoundaryKind::Dirichlet;
-      t.value = t.on_side(0, false) ? 1.0 : 0.0;
-    } else {
-      t.kind = BoundaryKind::Neumann;
-      t.value = 0.0;
-      t.normal = Eigen::Vector3d(0.0, t.on_side(1, true) ? 1.0 : -1.0, 0.0);
-    }
-    nodes.set_tag(i, t);
-  }
+  const std::vector<Index> walls = tag_natconv_boundaries(nodes);  // T = 1 / 0 on the sides, adiabatic lids
   for (const std::string name : {"gsph", "rbf-fd"}) {
     auto engine = make_engine(method_named(name), 2);
     const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
