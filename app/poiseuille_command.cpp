@@ -22,6 +22,10 @@ Runner add_poiseuille(CLI::App& app) {
                          "Steady when max|du/dt| L^2/(nu u_max) is below this", "iterate",
                          "iterate (the paper's, default here) | direct (sparse LU of D.P.G; "
                          "near-singular on this periodic channel)");
+        sub.add_option("--dt", p.dt,
+                       "Time step; 0 = from the stability limit and --safety (IMEX: the advective limit, which "
+                       "this flow hardly has: the output spacing then bounds the step)")
+            ->capture_default_str();
         sub.add_option("--outputs", p.outputs, "Outputs per viscous time L^2/nu")->capture_default_str();
         sub.add_flag("!--no-vtk", p.write_vtk, "Do not write the VTK series");
       },

@@ -20,6 +20,8 @@ add_library(meshfree_core
   rbf_interpolation.cpp
   time_integrator.cpp
   time_loop.cpp
+  linear_solver.cpp
+  imex_integrator.cpp
   progress_display.cpp
   petsc_session.cpp
   petsc_matrix.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/imex_integrator.hpp"
 #include "core/time_loop.hpp"
 
 namespace meshfree {
@@ -134,9 +135,31 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   } catch (const RunError&) {
     bundle_.reset();  // patterns differ: three separate products
   }
-  integrator_ = std::make_unique<ExplicitIntegrator>(
-      params_.scheme, n, v_.cols(), [this](double, const Fields& v, Fields& dvdt) { rhs(v, dvdt); },
-      [this](double, Fields& v) { impose_walls(v); });
+  if (!is_imex(params_.scheme)) {
+    integrator_ = std::make_unique<ExplicitIntegrator>(
+        params_.scheme, n, v_.cols(), [this](double, const Fields& v, Fields& dvdt) { rhs(v, dvdt); },
+        [this](double, Fields& v) { impose_walls(v); });
+    return;
+  }
+  // IMEX predictor: nu lap v implicit with the walls' Dirichlet rows in its system; convection,
+  // body force and the old pressure gradient explicit. The rhs then leaves out the viscous term.
+  if (has_scalar_)
+    throw InputError("invalid parameter --scheme = " + time_scheme_name(params_.scheme) +
+                     ": the IMEX predictor does not carry the active scalar (temperature) yet; use rk3 or rk4");
+  ImplicitPart part;
+  part.linear = params_.nu * lap;
+  part.constraint = identity_matrix(n);
+  part.constrained = walls_;
+  part.boundary_data = [this](double, Fields& b) {
+    for (Index i : walls_) {
+      const Eigen::Vector2d w = wall_velocity_(i);
+      b(i, 0) = w[0];
+      b(i, 1) = w[1];
+    }
+  };
+  integrator_ = std::make_unique<ImexIntegrator>(
+      params_.scheme, n, v_.cols(), [this](double, const Fields& v, Fields& dvdt) { rhs(v, dvdt); }, std::move(part),
+      [this](double, Fields& v) { impose_walls(v); }, imex_solver_params());
 }
 
 namespace {
@@ -212,7 +235,7 @@ void separate_rhs(const RhsTerms& c, const Fields& v, const Fields& gx, const Fi
 }  // namespace
 
 void IncompressibleFlow::rhs(const Fields& v, Fields& dvdt) {
-  const RhsTerms c{params_.nu,
+  const RhsTerms c{is_imex(params_.scheme) ? 0.0 : params_.nu,  // IMEX: the viscous term is implicit
                    params_.body_force[0],
                    params_.body_force[1],
                    px_.data(),

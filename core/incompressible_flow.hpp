@@ -1,6 +1,6 @@
 // Incompressible Navier-Stokes on collocated nodes (paper eq 8, SPEC §5) with the shared
 // operators of any engine: an explicit Runge-Kutta predictor for advection, diffusion, body
-// force and the old pressure gradient, then the pressure correction (incremental projection,
+// force and the old pressure gradient (or an IMEX one with the diffusion implicit), then the pressure correction (incremental projection,
 // direct sparse solve by default, the paper's iteration as the alternative). Pressure is
 // carried as p/rho. Optionally one active scalar (temperature) is advected and diffused in the
 // same Runge-Kutta stages and drives a Boussinesq body force b (T - T_ref) (paper eqs 9-10).
@@ -127,7 +127,7 @@ class IncompressibleFlow {
   bool has_background_ = false;
   BackgroundFlow background_;
   PressureProjection projection_;
-  std::unique_ptr<ExplicitIntegrator> integrator_;
+  std::unique_ptr<TimeStepper> integrator_;
   std::unique_ptr<OperatorBundle> bundle_;  // Dx, Dy, Laplacian when they share a pattern
   Fields v_, gx_, gy_, lap_;
   Eigen::VectorXd p_, px_, py_;

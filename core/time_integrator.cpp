@@ -10,19 +10,50 @@ TimeScheme time_scheme_from_name(const std::string& name) {
   if (name == "euler") return TimeScheme::Euler;
   if (name == "rk3") return TimeScheme::SspRk3;
   if (name == "rk4") return TimeScheme::Rk4;
-  throw InputError("invalid parameter --scheme = " + name + ": must be euler, rk3 or rk4");
+  if (name == "imex-ars232") return TimeScheme::ImexArs232;
+  if (name == "imex-ars443") return TimeScheme::ImexArs443;
+  throw InputError("invalid parameter --scheme = " + name + ": must be euler, rk3, rk4, imex-ars232 or imex-ars443");
 }
 
 std::string time_scheme_name(TimeScheme s) {
-  return s == TimeScheme::Euler ? "euler" : s == TimeScheme::SspRk3 ? "rk3" : "rk4";
+  switch (s) {
+    case TimeScheme::Euler: return "euler";
+    case TimeScheme::SspRk3: return "rk3";
+    case TimeScheme::Rk4: return "rk4";
+    case TimeScheme::ImexArs232: return "imex-ars232";
+    case TimeScheme::ImexArs443: return "imex-ars443";
+  }
+  return "?";
 }
 
+void require_explicit_scheme(TimeScheme s, const std::string& case_name) {
+  if (is_imex(s))
+    throw InputError("invalid parameter --scheme = " + time_scheme_name(s) + ": " + case_name +
+                     " has no implicit path; use euler, rk3 or rk4");
+}
+
+// The IMEX rows: the explicit tableaux' stability polynomials evaluated along the axes
+// (tests/core/test_imex_integrator.cpp measures them again from the tableaux).
 double real_axis_limit(TimeScheme s) {
-  return s == TimeScheme::Euler ? 2.0 : s == TimeScheme::SspRk3 ? 2.5127 : 2.7853;
+  switch (s) {
+    case TimeScheme::Euler: return 2.0;
+    case TimeScheme::SspRk3: return 2.5127;
+    case TimeScheme::Rk4: return 2.7853;
+    case TimeScheme::ImexArs232: return 2.5127;
+    case TimeScheme::ImexArs443: return 2.1431;
+  }
+  return 0.0;
 }
 
 double imaginary_axis_limit(TimeScheme s) {
-  return s == TimeScheme::Euler ? 0.0 : s == TimeScheme::SspRk3 ? std::sqrt(3.0) : 2.8284;
+  switch (s) {
+    case TimeScheme::Euler: return 0.0;
+    case TimeScheme::SspRk3: return std::sqrt(3.0);
+    case TimeScheme::Rk4: return 2.8284;
+    case TimeScheme::ImexArs232: return 1.7320;
+    case TimeScheme::ImexArs443: return 1.5698;
+  }
+  return 0.0;
 }
 
 ExplicitIntegrator::ExplicitIntegrator(TimeScheme scheme, Eigen::Index rows, Eigen::Index cols,
@@ -59,6 +90,9 @@ void ExplicitIntegrator::step(double t, double dt, Fields& u) {
       u = (1.0 / 3.0) * u + (2.0 / 3.0) * (stage_ + dt * k3_);
       constrain_(t + dt, u);
       return;
+    case TimeScheme::ImexArs232:
+    case TimeScheme::ImexArs443:
+      throw RunError("ExplicitIntegrator: " + time_scheme_name(scheme_) + " is an IMEX scheme (core/imex_integrator)");
     case TimeScheme::Rk4:
       eval(t, u, k1_);
       stage_.noalias() = u + (0.5 * dt) * k1_;

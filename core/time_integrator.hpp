@@ -1,6 +1,7 @@
-// Explicit time integration of du/dt = F(t, u) for nodal fields (SPEC §5): forward Euler (the
-// paper's), SSP-RK3 (Shu-Osher) and classical RK4, with the boundary values re-imposed after
-// every stage. Forward Euler's stability region misses the imaginary axis, where the
+// Time integration of du/dt = F(t, u) for nodal fields (SPEC §5). TimeStepper is what the time
+// loop drives; ExplicitIntegrator is forward Euler (the paper's), SSP-RK3 (Shu-Osher) or
+// classical RK4, with the boundary values re-imposed after every stage; the IMEX schemes
+// (diffusion implicit, advection explicit) are core/imex_integrator.hpp. Forward Euler's stability region misses the imaginary axis, where the
 // first-derivative operators' eigenvalues lie, so advection needs RK3 or RK4. Invariant: step()
 // allocates nothing (all stage storage is made once).
 #pragma once
@@ -12,17 +13,32 @@
 
 namespace meshfree {
 
-enum class TimeScheme { Euler, SspRk3, Rk4 };
+// ImexArs232 and ImexArs443: Ascher, Ruuth & Spiteri (1997) IMEX Runge-Kutta schemes of
+// order 2 and 3, L-stable implicit part.
+enum class TimeScheme { Euler, SspRk3, Rk4, ImexArs232, ImexArs443 };
 
-TimeScheme time_scheme_from_name(const std::string& name);  // euler | rk3 | rk4
+// euler | rk3 | rk4 | imex-ars232 | imex-ars443
+TimeScheme time_scheme_from_name(const std::string& name);
 std::string time_scheme_name(TimeScheme s);
+inline bool is_imex(TimeScheme s) { return s == TimeScheme::ImexArs232 || s == TimeScheme::ImexArs443; }
+// InputError unless s is explicit (for the drivers that have no implicit path).
+void require_explicit_scheme(TimeScheme s, const std::string& case_name);
 
 // Extent of the scheme's stability region along the negative real axis and the imaginary
-// axis, in units of dt * |lambda|.
+// axis, in units of dt * |lambda|; for the IMEX schemes, that of their explicit part (the
+// implicit part is L-stable).
 double real_axis_limit(TimeScheme s);
 double imaginary_axis_limit(TimeScheme s);
 
-class ExplicitIntegrator {
+// One step of a time integrator: advances u from t to t + dt.
+class TimeStepper {
+ public:
+  virtual ~TimeStepper() = default;
+  virtual void step(double t, double dt, Fields& u) = 0;
+  virtual long evaluations() const = 0;  // right-hand-side evaluations so far
+};
+
+class ExplicitIntegrator : public TimeStepper {
  public:
   using Rhs = std::function<void(double t, const Fields& u, Fields& dudt)>;
   using Constrain = std::function<void(double t, Fields& u)>;
@@ -31,9 +47,9 @@ class ExplicitIntegrator {
                      Constrain constrain);
 
   // Advances u from t to t + dt.
-  void step(double t, double dt, Fields& u);
+  void step(double t, double dt, Fields& u) override;
   TimeScheme scheme() const { return scheme_; }
-  long evaluations() const { return evaluations_; }
+  long evaluations() const override { return evaluations_; }
 
  private:
   void eval(double t, const Fields& u, Fields& out);

@@ -25,6 +25,17 @@ void TimeLoopParams::validate() const {
 }
 
 double stable_time_step(TimeScheme scheme, const StabilityRadii& r, double safety) {
+  if (is_imex(scheme)) {
+    // Diffusion is implicit (L-stable): only the explicit advection limits the step.
+    if (!(r.advection > 0.0))
+      throw InputError("invalid parameter --dt = 0 with --scheme = " + time_scheme_name(scheme) +
+                       ": no explicit term limits the step of this case, so give the step (--dt > 0)");
+    // Rounded down to a power of 2^(1/4): a case that re-chooses the step as its velocity
+    // changes (the adaptive ones, every segment) then keeps one stage matrix for a while
+    // instead of factorising a new one for every slightly different step.
+    const double dt = safety * imaginary_axis_limit(scheme) / r.advection;
+    return std::exp2(std::floor(4.0 * std::log2(dt)) / 4.0);
+  }
   const double re = real_axis_limit(scheme), im = imaginary_axis_limit(scheme);
   if (r.advection > 0.0 && im == 0.0)
     throw InputError("invalid parameter --scheme = euler for an advection term: forward Euler is "
@@ -62,7 +73,7 @@ void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::
     }
 }
 
-TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitIntegrator& integrator,
+TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper& integrator,
                             Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
                             const std::function<void(double t, bool is_output)>& on_stop) {
   params.validate();
@@ -86,11 +97,15 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitInt
   std::optional<ProgressDisplay> progress;
   if (params.progress) progress.emplace("meshfree", params.start_time, params.output_times.back());
   for (const auto& [target, output] : merged) {
+    // IMEX: equal steps from stop to stop (one stage matrix for all intervals of one length);
+    // explicit: full steps, the last two split evenly when the stop is near (no sliver step).
+    const double interval = target - t;
+    const double uniform = is_imex(params.scheme) ? interval / std::ceil(interval / dt * (1.0 - 1e-12)) : 0.0;
     while (t < target) {
       const double remaining = target - t;
-      // Land on the stop exactly; avoid a sliver step by splitting the last two evenly.
       double h = dt;
-      if (remaining <= dt * (1.0 + 1e-12)) h = remaining;
+      if (uniform > 0.0) h = remaining <= uniform * (1.0 + 1e-9) ? remaining : uniform;
+      else if (remaining <= dt * (1.0 + 1e-12)) h = remaining;
       else if (remaining < 2.0 * dt) h = 0.5 * remaining;
       integrator.step(t, h, u);
       t = (h == remaining) ? target : t + h;

@@ -33,7 +33,9 @@ struct StabilityRadii {
   double advection = 0.0;
 };
 
-// The largest stable dt for the scheme with the given radii, times safety: the spectrum lies in
+// The largest stable dt for the scheme with the given radii, times safety. IMEX schemes: the
+// advection radius against their explicit part's imaginary-axis limit (diffusion is implicit;
+// InputError when there is no advection), rounded down to a power of 2^(1/4). Explicit schemes: the spectrum lies in
 // the box [-diffusion, 0] x [-advection, advection] (times dt), and dt is the largest for which
 // the box fits inside the ellipse through the real- and imaginary-axis limits, shrunk to fit
 // inside the stability region (SSP-RK3's ellipse does; RK4's pokes out between the axes and is
@@ -52,8 +54,8 @@ void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::
                   long step, double t, double bound);
 
 // Advances u from start_time to the last output time with step dt (shortened to land on every output
-// and sample time). on_stop(t, is_output) runs at each such time.
-TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, ExplicitIntegrator& integrator,
+// and sample time; IMEX schemes take equal steps between stops). on_stop(t, is_output) runs at each such time.
+TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper& integrator,
                             Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
                             const std::function<void(double t, bool is_output)>& on_stop);
 

@@ -8,6 +8,7 @@
 #include "adapt/refinement_indicator.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
+#include "core/imex_integrator.hpp"
 #include "core/progress_display.hpp"
 #include "core/node_generators.hpp"
 #include "output/atomic_file.hpp"
@@ -159,36 +160,61 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   record_nodes(0.0);
   write_output(0.0);
   double t = 0.0;
-  record.run([&] {
-    ProgressDisplay progress("burgers1d-adaptive", 0.0, params.time.output_times.back());
-    for (double stop : stops) {
-      if (stop - t < 1e-12) continue;
-      progress.update(t, steps);
-      const NodeSet& nodes = *disc->nodes;
-      const Index n = nodes.size();
-      const double umax = std::max(1e-12, u.cwiseAbs().maxCoeff());
-      const double dt = params.time.dt > 0.0
-                            ? params.time.dt
-                            : stable_time_step(params.time.scheme, {nu * disc->rho_dxx, umax * disc->rho_dx},
-                                               params.time.safety);
-      Fields ux(n, 1), uxx(n, 1);
-      ExplicitIntegrator integ(
+  // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
+  // nu u_xx implicit and the two Dirichlet ends in its system.
+  Fields ux, uxx;
+  std::unique_ptr<TimeStepper> stepper;
+  StepperTally tally;
+  auto make_stepper = [&] {
+    const Index n = disc->nodes->size();
+    ux.resize(n, 1);
+    uxx.resize(n, 1);
+    auto ends = [n](double, Fields& v) {
+      v(0, 0) = 0.0;
+      v(n - 1, 0) = 0.0;
+    };
+    if (is_imex(params.time.scheme)) {
+      ImplicitPart part;
+      part.linear = nu * disc->dxx;
+      part.constraint = identity_matrix(n);
+      part.constrained = {0, n - 1};
+      part.boundary_data = ends;
+      stepper = std::make_unique<ImexIntegrator>(
+          params.time.scheme, n, 1,
+          [&](double, const Fields& v, Fields& dvdt) {
+            apply(disc->dx, v, ux);
+            dvdt = -v.cwiseProduct(ux);
+          },
+          std::move(part), ends, imex_solver_params());
+    } else {
+      stepper = std::make_unique<ExplicitIntegrator>(
           params.time.scheme, n, 1,
           [&](double, const Fields& v, Fields& dvdt) {
             apply(disc->dx, v, ux);
             apply(disc->dxx, v, uxx);
             dvdt = nu * uxx - v.cwiseProduct(ux);
           },
-          [&](double, Fields& v) {
-            v(0, 0) = 0.0;
-            v(n - 1, 0) = 0.0;
-          });
+          ends);
+    }
+  };
+  record.run([&] {
+    ProgressDisplay progress("burgers1d-adaptive", 0.0, params.time.output_times.back());
+    for (double stop : stops) {
+      if (stop - t < 1e-12) continue;
+      progress.update(t, steps);
+      const NodeSet& nodes = *disc->nodes;
+      const double umax = std::max(1e-12, u.cwiseAbs().maxCoeff());
+      const double dt = params.time.dt > 0.0
+                            ? params.time.dt
+                            : stable_time_step(params.time.scheme, {nu * disc->rho_dxx, umax * disc->rho_dx},
+                                               params.time.safety);
+      if (!stepper) make_stepper();
       TimeLoopParams seg = params.time;
       seg.start_time = t;
       seg.output_times = {stop};
       seg.sample_times.clear();
       seg.progress = false;
-      steps += run_time_loop(seg, dt, integ, u, nodes, {"u"}, [](double, bool) {}).steps;
+      steps += run_time_loop(seg, dt, *stepper, u, nodes, {"u"}, [](double, bool) {}).steps;
       t = stop;
       const bool output = is_output_time(params.time.output_times, stop);
       if (params.adaptive && stop >= t_adapt + params.adapt_interval - 1e-12) {
@@ -208,6 +234,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
           }
           const Eigen::VectorXd moved = transfer_field(nodes, u.col(0), *next->nodes);
           disc = std::move(next);
+          tally.retire(stepper);  // its operators were those of the old nodes
           u = moved;
         }
         record_nodes(stop);
@@ -224,6 +251,8 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   s["metrics"]["ux_at_origin"] = slope_json;
   s["metrics"]["max_nodes"] = result.max_nodes;
   s["metrics"]["steps"] = steps;
+  tally.retire(stepper);
+  s["metrics"]["stepper"] = tally.json();
   s["metrics"]["adaptation"] = {{"passes", passes}, {"inserted", inserted}, {"removed", removed}};
   record.finish();
   result.summary = s;

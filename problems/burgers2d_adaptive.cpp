@@ -10,6 +10,7 @@
 #include "adapt/refinement_indicator.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
+#include "core/imex_integrator.hpp"
 #include "core/progress_display.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
@@ -190,38 +191,62 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   write_output(0.0);
   long steps = 0;
   double t = 0.0, t_adapt = 0.0, adapt_seconds = 0.0;
+  // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
+  // nu lap implicit and the Dirichlet boundary (exact values) in its system.
+  Fields vx, vy, lv;
+  std::unique_ptr<TimeStepper> stepper;
+  StepperTally tally;
+  auto make_stepper = [&] {
+    const NodeSet& nodes = disc->nodes;
+    const Index n = nodes.size();
+    vx.resize(n, 2);
+    vy.resize(n, 2);
+    lv.resize(n, 2);
+    auto exact_boundary = [&nodes, &disc, nu](double ts, Fields& w) {
+      for (Index i : disc->boundary)
+        w.row(i).setConstant(Burgers2dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), ts, nu));
+    };
+    const bool imex = is_imex(params.time.scheme);
+    const double nu_explicit = imex ? 0.0 : nu;
+    auto rhs = [&, nu_explicit](double, const Fields& w, Fields& dwdt) {
+      apply(disc->dx, w, vx);
+      apply(disc->dy, w, vy);
+      if (nu_explicit != 0.0) apply(disc->lap, w, lv);
+      for (int c = 0; c < 2; ++c) {
+        dwdt.col(c) = -w.col(0).cwiseProduct(vx.col(c)) - w.col(1).cwiseProduct(vy.col(c));
+        if (nu_explicit != 0.0) dwdt.col(c) += nu_explicit * lv.col(c);
+      }
+    };
+    if (imex) {
+      ImplicitPart part;
+      part.linear = nu * disc->lap;
+      part.constraint = identity_matrix(n);
+      part.constrained = disc->boundary;
+      part.boundary_data = exact_boundary;
+      stepper = std::make_unique<ImexIntegrator>(params.time.scheme, n, 2, rhs, std::move(part), exact_boundary,
+                                                 imex_solver_params());
+    } else {
+      stepper = std::make_unique<ExplicitIntegrator>(params.time.scheme, n, 2, rhs, exact_boundary);
+    }
+  };
   record.run([&] {
     ProgressDisplay progress("burgers2d-adaptive", 0.0, params.time.output_times.back());
     for (double stop : stops) {
       if (stop - t < 1e-12) continue;
       progress.update(t, steps);
       const NodeSet& nodes = disc->nodes;
-      const Index n = nodes.size();
       const double vmax = std::max(1e-12, V.cwiseAbs().maxCoeff());
       const double dt = params.time.dt > 0.0
                             ? params.time.dt
                             : stable_time_step(params.time.scheme, {nu * disc->rho_lap, vmax * disc->rho_grad},
                                                params.time.safety);
-      Fields vx(n, 2), vy(n, 2), lv(n, 2);
-      ExplicitIntegrator integ(
-          params.time.scheme, n, 2,
-          [&](double, const Fields& w, Fields& dwdt) {
-            apply(disc->dx, w, vx);
-            apply(disc->dy, w, vy);
-            apply(disc->lap, w, lv);
-            for (int c = 0; c < 2; ++c)
-              dwdt.col(c) = nu * lv.col(c) - w.col(0).cwiseProduct(vx.col(c)) - w.col(1).cwiseProduct(vy.col(c));
-          },
-          [&](double ts, Fields& w) {
-            for (Index i : disc->boundary)
-              w.row(i).setConstant(Burgers2dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), ts, nu));
-          });
+      if (!stepper) make_stepper();
       TimeLoopParams seg = params.time;
       seg.start_time = t;
       seg.output_times = {stop};
       seg.sample_times.clear();
       seg.progress = false;
-      steps += run_time_loop(seg, dt, integ, V, nodes, {"u", "v"}, [](double, bool) {}).steps;
+      steps += run_time_loop(seg, dt, *stepper, V, nodes, {"u", "v"}, [](double, bool) {}).steps;
       t = stop;
       const bool output = is_output_time(params.time.output_times, stop);
       if (params.adaptive && stop >= t_adapt + params.adapt_interval - 1e-12) {
@@ -237,6 +262,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
           Fields moved(next->nodes.size(), 2);
           for (int k = 0; k < 2; ++k) moved.col(k) = transfer_field(nodes, V.col(k), next->nodes);
           disc = std::move(next);
+          tally.retire(stepper);  // its operators were those of the old nodes
           V = moved;
         }
         adapt_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -255,6 +281,8 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   result.rows_computed = rows.computed;
   s["metrics"]["max_nodes"] = result.max_nodes;
   s["metrics"]["steps"] = steps;
+  tally.retire(stepper);
+  s["metrics"]["stepper"] = tally.json();
   // seconds: marking, CGAL insertion/removal, operators and transfer, inside the solve time.
   s["metrics"]["adaptation"] = {{"passes", passes},
                                 {"inserted", result.inserted},

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "core/errors.hpp"
+#include "core/imex_integrator.hpp"
 #include "core/node_generators.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
@@ -45,9 +47,11 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   // 2. Operators, restricted to the interior rows, and the explicit step.
   // The four operators share the stencil pattern, so one pass over it gives grad and lap of all
   // three components (the loop is memory-bound: this reads the indices once instead of four
-  // times). Only the bundle outlives this block: the matrices themselves are dropped.
+  // times). Only the bundle outlives this block (and, for IMEX, nu lap, the implicit part).
   auto engine = make_engine(params.method, 3);
+  const bool imex = is_imex(params.time.scheme);
   double rho_lap = 0.0, rho_grad = 0.0;
+  SparseMatrix nu_lap;
   const OperatorBundle bundle = [&] {
     const Op ops[] = {Op::Dx, Op::Dy, Op::Dz, Op::Laplacian};
     const Operators D = build_operators(nodes, *engine, ops);
@@ -57,6 +61,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
     const SparseMatrix lap = without_rows(D[Op::Laplacian], boundary);
     rho_lap = spectral_radius_estimate(lap);
     rho_grad = spectral_radius_estimate(dx) + spectral_radius_estimate(dy) + spectral_radius_estimate(dz);
+    if (imex) nu_lap = nu * lap;
     return OperatorBundle({&dx, &dy, &dz, &lap});
   }();
   const StabilityRadii radii{nu * rho_lap, 1.0 * rho_grad};  // |v| <= 1 for this solution
@@ -64,10 +69,12 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
                                          : stable_time_step(params.time.scheme, radii, params.time.safety);
   record.lap("operator_build");
 
-  // 3. State (N x 3: u, v, w) and the semi-discrete right-hand side.
+  // 3. State (N x 3: u, v, w) and the semi-discrete right-hand side (IMEX: without the
+  // diffusion, which is the implicit part with the faces' Dirichlet rows).
   const Index n = nodes.size();
   Fields V(n, 3);
   for (Index i = 0; i < n; ++i) V.row(i).setConstant(exact_at(i, 0.0));
+  const double nu_explicit = imex ? 0.0 : nu;
   auto rhs = [&](double, const Fields& u, Fields& dudt) {
     const int* outer = bundle.outer();
     const int* inner = bundle.inner();
@@ -89,13 +96,26 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
       }
       const double* ui = ud + 3 * static_cast<std::size_t>(i);
       for (int c = 0; c < 3; ++c)
-        out[3 * static_cast<std::size_t>(i) + c] = nu * lv[c] - (ui[0] * gx[c] + ui[1] * gy[c] + ui[2] * gz[c]);
+        out[3 * static_cast<std::size_t>(i) + c] = nu_explicit * lv[c] - (ui[0] * gx[c] + ui[1] * gy[c] + ui[2] * gz[c]);
     }
   };
   auto constrain = [&](double t, Fields& u) {
     for (Index i : boundary) u.row(i).setConstant(exact_at(i, t));
   };
-  ExplicitIntegrator integrator(params.time.scheme, n, 3, rhs, constrain);
+  std::unique_ptr<TimeStepper> integrator;
+  if (imex) {
+    ImplicitPart part;
+    part.linear = std::move(nu_lap);
+    part.constraint = identity_matrix(n);
+    part.constrained = boundary;
+    part.boundary_data = [&](double t, Fields& b) {
+      for (Index i : boundary) b.row(i).setConstant(exact_at(i, t));
+    };
+    integrator = std::make_unique<ImexIntegrator>(params.time.scheme, n, 3, rhs, std::move(part), constrain,
+                                                  imex_solver_params());
+  } else {
+    integrator = std::make_unique<ExplicitIntegrator>(params.time.scheme, n, 3, rhs, constrain);
+  }
 
   // 4. Outputs: L1 errors at every sample time, fields and diagonal profiles at output times.
   VtkSeriesWriter vtk(params.out, "burgers3d");
@@ -153,10 +173,11 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   s["metrics"]["spectral_radius"] = {{"laplacian", rho_lap}, {"gradient_sum", rho_grad}};
   sample(0.0, true);
   const TimeLoopStats stats = record.run([&] {
-    return run_time_loop(time, dt, integrator, V, nodes, {"u", "v", "w"}, sample);
+    return run_time_loop(time, dt, *integrator, V, nodes, {"u", "v", "w"}, sample);
   });
   s["metrics"]["l1_error"] = l1_json;
   s["metrics"]["steps"] = stats.steps;
+  s["metrics"]["stepper"] = stepper_json(*integrator);
   s["metrics"]["node_steps_per_second"] =
       static_cast<double>(stats.steps) * n / std::max(1e-9, s["timings"]["solve"].get<double>());
   record.finish();

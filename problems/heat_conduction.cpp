@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 
 #include "core/boundary_conditions.hpp"
 #include "core/errors.hpp"
+#include "core/imex_integrator.hpp"
 #include "core/node_generators.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
@@ -111,13 +113,28 @@ HeatResult run_heat(const HeatParams& params) {
                                          : stable_time_step(params.time.scheme, radii, params.time.safety);
   record.lap("operator_build");
 
-  // 3. Initial state with the boundary values inserted.
+  // 3. Initial state with the boundary values inserted, and the integrator: explicit (the
+  // Laplacian on the right-hand side) or IMEX (the Laplacian implicit, the Dirichlet and
+  // Neumann rows part of each stage's system, their data the tag values).
   Fields T = Fields::Constant(nodes.size(), 1, -1.0);
   bc.apply(T.col(0));
-  ExplicitIntegrator integrator(
-      params.time.scheme, nodes.size(), 1,
-      [&](double, const Fields& u, Fields& dudt) { apply(lap, u, dudt); },
-      [&](double, Fields& u) { bc.apply(u.col(0)); });
+  auto constrain = [&](double, Fields& u) { bc.apply(u.col(0)); };
+  std::unique_ptr<TimeStepper> integrator;
+  if (is_imex(params.time.scheme)) {
+    ImplicitPart part;
+    part.linear = lap;
+    part.constraint = with_boundary_rows(identity_matrix(nodes.size()), nodes, G);
+    part.constrained = boundary;
+    part.boundary_data = [&bc, &boundary](double, Fields& b) {
+      for (Index i : boundary) b(i, 0) = bc.tag_values()[i];
+    };
+    integrator = std::make_unique<ImexIntegrator>(params.time.scheme, nodes.size(), 1, nullptr, std::move(part),
+                                                  constrain, imex_solver_params());
+  } else {
+    integrator = std::make_unique<ExplicitIntegrator>(
+        params.time.scheme, nodes.size(), 1, [&](double, const Fields& u, Fields& dudt) { apply(lap, u, dudt); },
+        constrain);
+  }
 
   // 4. Outputs at each output time.
   VtkSeriesWriter vtk(params.out, "heat");
@@ -172,12 +189,13 @@ HeatResult run_heat(const HeatParams& params) {
   s["metrics"]["laplacian_spectral_radius"] = radii.diffusion;
   write_frame(0.0);
   const TimeLoopStats stats = record.run([&] {
-    return run_time_loop(params.time, dt, integrator, T, nodes, {"T"},
+    return run_time_loop(params.time, dt, *integrator, T, nodes, {"T"},
                          [&](double t, bool output) { if (output) write_frame(t); });
   });
   s["metrics"]["errors"] = errors_json;
   s["metrics"]["steps"] = stats.steps;
-  s["metrics"]["rhs_evaluations"] = integrator.evaluations();
+  s["metrics"]["rhs_evaluations"] = integrator->evaluations();
+  s["metrics"]["stepper"] = stepper_json(*integrator);
   record.finish();
   result.summary = s;
   return result;

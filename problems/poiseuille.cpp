@@ -27,6 +27,7 @@ void PoiseuilleParams::validate() const {
   require_param(n >= 7 && n <= 401, "--n", n, "an integer in [7, 401]");
   require_param(steady_tol > 0.0 && steady_tol < 1.0, "--steady-tol", steady_tol, "in (0, 1)");
   require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
+  require_param(dt >= 0.0 && std::isfinite(dt), "--dt", dt, ">= 0 (0 = from the stability limit)");
   require_param(outputs >= 1 && outputs <= 1000, "--outputs", outputs, "in [1, 1000]");
   method.validate();
   flow.validate();
@@ -81,7 +82,7 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   fp.nu = nu;
   fp.body_force = Eigen::Vector2d(params.force, 0.0);
   IncompressibleFlow flow(nodes, D, walls, [](Index) { return Eigen::Vector2d::Zero(); }, fp);
-  const double dt = flow.stable_dt(params.safety, umax);
+  const double dt = params.dt > 0.0 ? params.dt : flow.stable_dt(params.safety, umax);
   record.lap("operator_build");
 
   // 3. March to steady state, then as long again; check against the series every step.

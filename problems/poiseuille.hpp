@@ -20,6 +20,7 @@ struct PoiseuilleParams {
   double length = 1e-3, force = 1e-4, rho = 1e3;
   double steady_tol = 1e-5;   // steady when max|du/dt| L^2 / (nu u_max) < steady_tol
   double safety = 0.8;
+  double dt = 0.0;  // 0: from the stability limit (IMEX: the advective one) and safety
   int outputs = 8;            // profile/VTK outputs, spread over the run
   MethodParams method;
   FlowParams flow;            // nu and F are set from re, length, force

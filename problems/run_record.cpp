@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include "core/imex_integrator.hpp"
 #include "core/kernels.hpp"
 
 namespace meshfree {
@@ -69,6 +70,24 @@ Json method_json(const MethodParams& p, const WeightEngine& engine) {
 Json time_json(const TimeLoopParams& p, double dt) {
   return {{"scheme", time_scheme_name(p.scheme)}, {"dt", dt}, {"dt_given", p.dt > 0.0},
           {"safety", p.safety}, {"bound", p.bound}, {"output_times", p.output_times}};
+}
+
+Json stepper_json(const TimeStepper& stepper) {
+  Json j = {{"rhs_evaluations", stepper.evaluations()}};
+  if (const auto* imex = dynamic_cast<const ImexIntegrator*>(&stepper)) {
+    j["stage_solver"] = imex->solver_description();
+    j["matrices_built"] = imex->factorisations();
+    j["linear_solves"] = imex->linear_solves();
+    j["linear_iterations"] = imex->linear_iterations();
+  }
+  return j;
+}
+
+void StepperTally::retire(std::unique_ptr<TimeStepper>& stepper) {
+  if (!stepper) return;
+  rhs_evaluations += stepper->evaluations();
+  if (const auto* imex = dynamic_cast<const ImexIntegrator*>(stepper.get())) stage_solves += imex->linear_solves();
+  stepper.reset();
 }
 
 }  // namespace meshfree

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "core/engine_registry.hpp"
@@ -51,5 +52,15 @@ class RunRecord {
 // The effective parameters of a method as the engine uses them.
 Json method_json(const MethodParams& p, const WeightEngine& engine);
 Json time_json(const TimeLoopParams& p, double dt);
+// The time stepper's work: right-hand-side evaluations and, for IMEX, the stage solver, the
+// matrices built (one per step size) and the linear solves and iterations.
+Json stepper_json(const TimeStepper& stepper);
+// The work of the steppers a run made and dropped (the adaptive cases make one per node set):
+// retire() adds a stepper's counts and resets it.
+struct StepperTally {
+  long rhs_evaluations = 0, stage_solves = 0;
+  void retire(std::unique_ptr<TimeStepper>& stepper);
+  Json json() const { return {{"rhs_evaluations", rhs_evaluations}, {"stage_solves", stage_solves}}; }
+};
 
 }  // namespace meshfree

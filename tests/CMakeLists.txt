@@ -10,6 +10,7 @@ add_executable(meshfree_tests
   core/test_kernel_shape.cpp
   core/test_boundary_conditions.cpp
   core/test_time_integrator.cpp
+  core/test_imex_integrator.cpp
   core/test_steady_state_extrapolation.cpp
   core/test_progress_display.cpp
   core/test_pressure_projection.cpp
@@ -25,6 +26,7 @@ add_executable(meshfree_tests
   problems/test_corner_stokes_flow.cpp
   problems/test_natural_convection.cpp
   problems/test_steady_newton.cpp
+  problems/test_imex_cases.cpp
   problems/test_burgers2d.cpp
   adapt/test_dyadic_line.cpp
   adapt/test_graded_layouts.cpp
@@ -64,6 +66,9 @@ meshfree_cli_test(heat_bad_scheme 2 "--scheme = rk9" heat --n 11 --scheme rk9)
 meshfree_cli_test(heat_bad_times 2 "--times entry" heat --n 11 --times 0.05,0.01)
 meshfree_cli_test(burgers_bad_nu 2 "--nu = -1" burgers3d --n 11 --nu -1)
 meshfree_cli_test(burgers_euler 2 "--scheme = euler" burgers3d --n 7 --scheme euler)
+meshfree_cli_test(heat_imex_needs_dt 2 "--dt = 0 with --scheme = imex-ars443.*give the step" heat --n 11 --scheme imex-ars443)
+meshfree_cli_test(natconv_imex_march 2 "--scheme = imex-ars443.*temperature" natconv --solver march --n 17 --scheme imex-ars443)
+meshfree_cli_test(imex_bad_petsc_option 2 "imex_ solver were rejected" burgers3d --n 7 --scheme imex-ars443 -imex_pc_type nonsense)
 meshfree_cli_test(poiseuille_bad_pressure 2 "--pressure = bogus" poiseuille --n 11 --pressure bogus)
 meshfree_cli_test(cavity_bad_re 2 "--re = -5" cavity --re -5)
 meshfree_cli_test(cavity_bad_corner 2 "--corner-singularity: maybe not in" cavity --corner-singularity maybe)

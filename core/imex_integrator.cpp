@@ -1,0 +1,193 @@
+#include "core/imex_integrator.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace meshfree {
+
+ImexTableau imex_tableau(TimeScheme scheme) {
+  ImexTableau t;
+  if (scheme == TimeScheme::ImexArs232) {
+    // ARS(2,3,2): gamma = 1 - 1/sqrt(2), delta = -2 sqrt(2) / 3.
+    const double g = 1.0 - 1.0 / std::sqrt(2.0), d = -2.0 * std::sqrt(2.0) / 3.0;
+    t.stages = 3;
+    t.order = 2;
+    t.ae = {{0, 0, 0}, {g, 0, 0}, {d, 1 - d, 0}};
+    t.be = {0, 1 - g, g};
+    t.ai = {{0, 0, 0}, {0, g, 0}, {0, 1 - g, g}};
+    t.bi = {0, 1 - g, g};
+    t.c = {0, g, 1};
+    return t;
+  }
+  if (scheme == TimeScheme::ImexArs443) {
+    // ARS(4,4,3).
+    t.stages = 5;
+    t.order = 3;
+    t.ae = {{0, 0, 0, 0, 0},
+            {1.0 / 2, 0, 0, 0, 0},
+            {11.0 / 18, 1.0 / 18, 0, 0, 0},
+            {5.0 / 6, -5.0 / 6, 1.0 / 2, 0, 0},
+            {1.0 / 4, 7.0 / 4, 3.0 / 4, -7.0 / 4, 0}};
+    t.be = t.ae[4];
+    t.ai = {{0, 0, 0, 0, 0},
+            {0, 1.0 / 2, 0, 0, 0},
+            {0, 1.0 / 6, 1.0 / 2, 0, 0},
+            {0, -1.0 / 2, 1.0 / 2, 1.0 / 2, 0},
+            {0, 3.0 / 2, -3.0 / 2, 1.0 / 2, 1.0 / 2}};
+    t.bi = t.ai[4];
+    t.c = {0, 1.0 / 2, 2.0 / 3, 1.0 / 2, 1};
+    return t;
+  }
+  throw RunError("imex_tableau: " + time_scheme_name(scheme) + " is not an IMEX scheme");
+}
+
+SparseMatrix identity_matrix(Index n) {
+  SparseMatrix m(n, n);
+  m.setIdentity();
+  m.makeCompressed();
+  return m;
+}
+
+LinearSolverParams imex_solver_params() {
+  LinearSolverParams p;
+  p.kind = LinearSolverKind::Iterative;
+  p.rtol = 1e-8;
+  p.prefix = "imex_";
+  return p;
+}
+
+ImexIntegrator::ImexIntegrator(TimeScheme scheme, Eigen::Index rows, Eigen::Index cols, Rhs explicit_rhs,
+                               ImplicitPart implicit, Constrain constrain, const LinearSolverParams& solver)
+    : tab_(imex_tableau(scheme)),
+      name_(time_scheme_name(scheme)),
+      explicit_(std::move(explicit_rhs)),
+      implicit_(std::move(implicit)),
+      constrain_(std::move(constrain)),
+      solver_params_(solver),
+      rhs_(rows, cols),
+      stage_(rows, cols),
+      b_(rows),
+      x_(rows) {
+  const SparseMatrix& L = implicit_.linear;
+  const SparseMatrix& C = implicit_.constraint;
+  if (L.rows() != rows || L.cols() != rows || C.rows() != rows || C.cols() != rows)
+    throw RunError("ImexIntegrator: the implicit operator and the boundary rows must be " + std::to_string(rows) +
+                   " x " + std::to_string(rows));
+  // C and L on their union pattern, so that each system C - a dt L is one pass over two arrays.
+  constraint_in_pattern_ = C + 0.0 * L;
+  linear_in_pattern_ = 0.0 * C + L;
+  constraint_in_pattern_.makeCompressed();
+  linear_in_pattern_.makeCompressed();
+  if (constraint_in_pattern_.nonZeros() != linear_in_pattern_.nonZeros())
+    throw RunError("ImexIntegrator: the union pattern of C and L differs between the two sums");
+  system_ = constraint_in_pattern_;
+  for (int s = 0; s < tab_.stages; ++s) {
+    e_.emplace_back(Fields::Zero(rows, cols));
+    k_.emplace_back(Fields::Zero(rows, cols));
+  }
+  stiffly_accurate_ = true;
+  for (int j = 0; j < tab_.stages; ++j)
+    stiffly_accurate_ = stiffly_accurate_ && tab_.bi[j] == tab_.ai[tab_.stages - 1][j] &&
+                        tab_.be[j] == tab_.ae[tab_.stages - 1][j];
+}
+
+ImexIntegrator::~ImexIntegrator() = default;
+
+LinearSolver& ImexIntegrator::solver_for(double dt) {
+  ++uses_;
+  for (CachedSolver& c : cache_)
+    if (c.solver && std::abs(c.dt - dt) <= 1e-12 * dt) {  // equal up to rounding
+      c.last_use = uses_;
+      return *c.solver;
+    }
+  CachedSolver* slot = &cache_[0];
+  for (CachedSolver& c : cache_) {
+    if (!c.solver) {
+      slot = &c;
+      break;
+    }
+    if (c.last_use < slot->last_use) slot = &c;
+  }
+  const double scale = tab_.diagonal() * dt;
+  const double* cv = constraint_in_pattern_.valuePtr();
+  const double* lv = linear_in_pattern_.valuePtr();
+  double* sv = system_.valuePtr();
+  for (Index k = 0; k < system_.nonZeros(); ++k) sv[k] = cv[k] - scale * lv[k];
+  if (slot->solver) slot->solver->set_values(system_);
+  else slot->solver = std::make_unique<LinearSolver>(PETSC_COMM_SELF, system_, solver_params_);
+  slot->dt = dt;
+  slot->last_use = uses_;
+  ++factorisations_;
+  return *slot->solver;
+}
+
+void ImexIntegrator::step(double t, double dt, Fields& u) {
+  LinearSolver& solver = solver_for(dt);
+  const int s = tab_.stages;
+  stage_ = u;
+  if (explicit_) {
+    explicit_(t, u, e_[0]);
+    ++evaluations_;
+  }
+  apply(implicit_.linear, u, k_[0]);
+  for (int i = 1; i < s; ++i) {
+    const double ti = t + tab_.c[i] * dt;
+    rhs_ = u;
+    for (int j = 0; j < i; ++j) {
+      if (explicit_ && tab_.ae[i][j] != 0.0) rhs_.noalias() += (dt * tab_.ae[i][j]) * e_[j];
+      if (tab_.ai[i][j] != 0.0) rhs_.noalias() += (dt * tab_.ai[i][j]) * k_[j];
+    }
+    implicit_.boundary_data(ti, rhs_);
+    try {
+      for (Eigen::Index c = 0; c < u.cols(); ++c) {
+        b_ = rhs_.col(c);
+        x_ = stage_.col(c);  // the previous stage as the initial guess (measured: fewer iterations
+                             // than the explicit Euler predictor to the stage time)
+        solver.solve(b_, x_, "IMEX stage solve");
+        stage_.col(c) = x_;
+      }
+    } catch (const RunError& e) {
+      throw RunError("stage " + std::to_string(i) + " of the " + name_ + " step from t = " + std::to_string(t) + " with dt = " + std::to_string(dt) + ": " + e.what());
+    }
+    constrain_(ti, stage_);
+    apply(implicit_.linear, stage_, k_[i]);
+    const bool explicit_needed = i + 1 < s || tab_.be[i] != 0.0;  // by a later stage or the result
+    if (explicit_ && explicit_needed) {
+      explicit_(ti, stage_, e_[i]);
+      ++evaluations_;
+    }
+  }
+  if (stiffly_accurate_) {
+    u = stage_;
+    return;
+  }
+  for (int j = 0; j < s; ++j) {
+    if (explicit_ && tab_.be[j] != 0.0) u.noalias() += (dt * tab_.be[j]) * e_[j];
+    if (tab_.bi[j] != 0.0) u.noalias() += (dt * tab_.bi[j]) * k_[j];
+  }
+  constrain_(t + dt, u);
+}
+
+long ImexIntegrator::linear_solves() const {
+  long n = 0;
+  for (const CachedSolver& c : cache_)
+    if (c.solver) n += c.solver->solves();
+  return n;
+}
+
+long ImexIntegrator::linear_iterations() const {
+  long n = 0;
+  for (const CachedSolver& c : cache_)
+    if (c.solver) n += c.solver->iterations();
+  return n;
+}
+
+std::string ImexIntegrator::solver_description() const {
+  for (const CachedSolver& c : cache_)
+    if (c.solver) return c.solver->description();
+  return "none";
+}
+
+}  // namespace meshfree

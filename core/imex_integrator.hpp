@@ -1,0 +1,99 @@
+// IMEX Runge-Kutta time integration of du/dt = E(t, u) + L u (SPEC §5): the stiff linear part L
+// (diffusion, nu lap) implicit, the rest E (advection, forcing) explicit, so that the step is
+// set by accuracy and advection instead of by the spectral radius of nu lap. Schemes: Ascher,
+// Ruuth & Spiteri (1997) ARS(2,3,2), order 2, and ARS(4,4,3), order 3; both have an explicit
+// first stage and one diagonal coefficient a for every implicit stage, so each stage solves
+//   (C - a dt L) Y = R,
+// one matrix per step size. C is the identity at free nodes and the boundary condition's row
+// at constrained ones (identity for Dirichlet, n.grad for Neumann), whose right-hand side is
+// the boundary data at the stage time: the boundary rows are part of the implicit system, not
+// imposed afterwards. The matrices and their solvers (core/linear_solver) are cached for the
+// last few step sizes (the loop shortens steps to land on output times). Invariant: step()
+// allocates nothing once the step sizes in use are cached.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/linear_solver.hpp"
+#include "core/time_integrator.hpp"
+
+namespace meshfree {
+
+// Butcher tableaux of an IMEX pair: explicit (ae, be) strictly lower triangular, implicit
+// (ai, bi) with ai[0][0] = 0 and one diagonal value for the other stages; shared abscissae c.
+struct ImexTableau {
+  int stages = 0;
+  int order = 0;
+  std::vector<std::vector<double>> ae, ai;
+  std::vector<double> be, bi, c;
+  double diagonal() const { return ai[1][1]; }
+};
+ImexTableau imex_tableau(TimeScheme scheme);  // RunError for an explicit scheme
+
+// The implicit part and the boundary rows of the system.
+struct ImplicitPart {
+  SparseMatrix linear;      // L: N x N, zero rows at the constrained nodes
+  SparseMatrix constraint;  // C: N x N (see above)
+  std::vector<Index> constrained;
+  // Writes the boundary data at time t into the constrained rows of rhs (every column).
+  std::function<void(double t, Fields& rhs)> boundary_data;
+};
+
+// The n x n identity (the boundary rows of an all-Dirichlet system, the free rows of any).
+SparseMatrix identity_matrix(Index n);
+// The stage solver the cases use: GMRES (rtol 1e-8, the previous stage as the initial guess)
+// with ILU(0). The stage matrices C - a dt nu lap are dominated by their identity (condition
+// ~ 1 + a dt nu rho(lap), 10-40 at the advective step), so neither AMG's hierarchy nor a sparse
+// LU pays. Measured: burgers3d RBF-FD 21^3, nu 0.25, to t = 0.5: ILU(0) 4.9 s of solves (6
+// iterations a solve), SOR 12.6 s, Jacobi 14.2 s, GAMG 24.5 s, BoomerAMG 49 s at default and
+// tuned (HMIS, ext+i, threshold 0.6) settings; burgers2d-adaptive (RBF-FD, 8,000 nodes, 150
+// node changes, each a new matrix): 48 s in all with ILU(0), 126 s with MUMPS LU (0.2 s a
+// factorisation, 3.2 ms a solve). PETSc options with the prefix imex_ override any of it
+// (-imex_pc_type hypre, -imex_ksp_type preonly -imex_pc_type lu).
+LinearSolverParams imex_solver_params();
+
+class ImexIntegrator : public TimeStepper {
+ public:
+  using Rhs = std::function<void(double t, const Fields& u, Fields& dudt)>;
+  using Constrain = std::function<void(double t, Fields& u)>;
+
+  // explicit_rhs may be empty (no explicit term). constrain re-imposes the boundary values
+  // exactly after each solve (the solve meets them to its tolerance).
+  ImexIntegrator(TimeScheme scheme, Eigen::Index rows, Eigen::Index cols, Rhs explicit_rhs, ImplicitPart implicit,
+                 Constrain constrain, const LinearSolverParams& solver);
+  ~ImexIntegrator() override;
+
+  void step(double t, double dt, Fields& u) override;
+  long evaluations() const override { return evaluations_; }
+  long linear_solves() const;
+  long linear_iterations() const;
+  long factorisations() const { return factorisations_; }  // matrices built (one per new step size)
+  std::string solver_description() const;
+
+ private:
+  struct CachedSolver {
+    double dt = 0.0;
+    long last_use = 0;
+    std::unique_ptr<LinearSolver> solver;
+  };
+  LinearSolver& solver_for(double dt);
+  ImexTableau tab_;
+  std::string name_;
+  Rhs explicit_;
+  ImplicitPart implicit_;
+  Constrain constrain_;
+  LinearSolverParams solver_params_;
+  SparseMatrix constraint_in_pattern_, linear_in_pattern_, system_;  // C and L on the union pattern
+  std::array<CachedSolver, 3> cache_;
+  std::vector<Fields> e_, k_;  // explicit and implicit stage derivatives
+  Fields rhs_, stage_;
+  Eigen::VectorXd b_, x_;
+  bool stiffly_accurate_ = false;  // the step's result is its last stage
+  long evaluations_ = 0, uses_ = 0, factorisations_ = 0;
+};
+
+}  // namespace meshfree
