@@ -16,6 +16,7 @@ void TimeLoopParams::validate() const {
   require_param(dt >= 0.0 && std::isfinite(dt), "--dt", dt, ">= 0 (0 = from the stability limit)");
   require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
   require_param(bound > 0.0, "--bound", bound, "> 0");
+  require_param(max_steps >= 1, "--max-steps", max_steps, "an integer >= 1");
   if (output_times.empty()) throw InputError("invalid parameter --times: give at least one output time");
   double prev = start_time;
   for (double t : output_times) {
@@ -78,6 +79,13 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper
                             const std::function<void(double t, bool is_output)>& on_stop) {
   params.validate();
   require_param(dt > 0.0, "dt", dt, "> 0");
+  // Refuse up front what the step cap would stop anyway (a tiny --dt would run for days).
+  const double needed = (params.output_times.back() - params.start_time) / dt;
+  if (needed > static_cast<double>(params.max_steps))
+    throw InputError("invalid parameter --dt = " + std::to_string(dt) + " (given, or from the stability limit): " +
+                     "it needs about " + std::to_string(needed) + " steps to t = " +
+                     std::to_string(params.output_times.back()) + ", more than --max-steps = " +
+                     std::to_string(params.max_steps) + "; give a larger --dt or raise --max-steps");
   // Output and sample times merged: one stop per distinct time, an output if either says so.
   std::vector<std::pair<double, bool>> stops;
   for (double t : params.output_times) stops.emplace_back(t, true);

@@ -25,7 +25,7 @@ void CavityParams::validate() const {
   require_param(grading == Grading::Uniform || n % 2 == 1, "--n", n, "odd with --grading chebyshev (x = 0.5 must be a node line)");
   require_param(lid_velocity != 0.0 && std::isfinite(lid_velocity), "--lid-velocity", lid_velocity, "non-zero");
   require_param(steady_tol > 0.0, "--steady-tol", steady_tol, "> 0");
-  require_param(max_time > 0.0, "--max-time", max_time, "> 0");
+  require_param(max_time > 0.0 && std::isfinite(max_time), "--max-time", max_time, "> 0 and finite");
   require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
   require_param(vtk_interval > 0.0, "--vtk-interval", vtk_interval, "> 0");
   require_param(newton_coarsest == 0 || (newton_coarsest >= 9 && newton_coarsest <= 1025), "--newton-coarsest",

@@ -105,8 +105,12 @@ def burgers3d(r, figdir):
     for nu in ["0.25", "0.05"]:
         for label, args in [("gsph-W4", ["--method", "gsph", "--kernel", "W4"]), ("rbf-fd", ["--method", "rbf-fd"])]:
             key = f"nu{nu}_{label}"
-            # cost: rough seconds / 30 at 41^3 (RBF-FD's 123-node 3D stencils at nu 0.25 take ~960 s)
-            cost = (32 if nu == "0.25" else 8) if label == "rbf-fd" else 2
+            if label == "rbf-fd" and nu == "0.25":
+                # Diffusion-dominated: IMEX (diffusion implicit) takes 300 steps instead of 9,000
+                # explicit ones at 41^3, 300 s instead of 790 s, at the explicit run's L1 error.
+                args = args + ["--scheme", "imex-ars443"]
+            # cost: rough seconds / 30 at 41^3
+            cost = (10 if nu == "0.25" else 6) if label == "rbf-fd" else 2
             d = r.run(f"fig3_burgers3d_{key}", ["burgers3d", "--n", n, "--nu", nu, "--no-vtk"] + args,
                       cost=0.5 if r.quick else cost)
             if d is None:
@@ -137,7 +141,9 @@ def burgers3d(r, figdir):
         a.legend(fontsize=7)
     text = ("The paper finds GSPH and RBF L1 errors similar at 41^3 for nu = 0.05. Here, against the exact "
             "travelling front, worst L1 errors over t <= 1.5: ") + ", ".join(
-        f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + "."
+        f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + (
+        ". The RBF-FD run at nu = 0.25 steps with IMEX (--scheme imex-ars443: diffusion implicit, at the "
+        "advective step), the others with SSP-RK3.")
     return checks, [_save(fig, figdir, "fig3_4_burgers3d.png")], text
 
 

@@ -88,5 +88,7 @@ TEST_CASE("IMEX Poiseuille start-up flow: within the explicit run's error at 10 
                      << im.max_relative_error);
   CHECK(ratio >= 10.0);
   CHECK(im.max_relative_error < 1.1 * ex.max_relative_error + 1e-12);
-  CHECK(im.final_relative_error < 1e-8);  // the steady parabola, exact for GSPH
+  // The steady parabola, exact for GSPH: what is left is the stage solves' tolerance (rtol 1e-8;
+  // measured 9e-9, against 2e-13 for the explicit run).
+  CHECK(im.final_relative_error < 1e-7);
 }
