@@ -20,6 +20,8 @@ if ! dpkg-query -W -f='${Status}' openfoam-examples 2>/dev/null | grep -q "insta
 fi
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+# shellcheck source=benchmarks/timed_run.sh
+source "$(dirname "$0")/timed_run.sh"
 
 foam() {  # foam N -> "wall erturk_u erturk_v"
   local log=$out/foam_$1.log
@@ -31,9 +33,7 @@ foam() {  # foam N -> "wall erturk_u erturk_v"
 
 ours() {  # ours NAME ARGS... -> "wall peak_MB dev_u dev_v newton_steps factorisations"
   local name=$1
-  shift
-  /usr/bin/time -f "%e %M" -o "$out/$name.time" "$exe" "$@" --no-vtk --out "$out/$name" >"$out/$name.log" 2>&1 ||
-    { echo "cavity_vs_simplefoam.sh: $name failed:" >&2; tail -5 "$out/$name.log" >&2; exit 3; }
+  timed_run cavity_vs_simplefoam.sh "$@"
   /usr/bin/python3 - "$out/$name" "$out/$name.time" <<'P'
 import json, sys
 s = json.load(open(sys.argv[1] + "/summary.json"))

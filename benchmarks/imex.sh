@@ -15,12 +15,12 @@ exe=$(cd "$build" && pwd)/meshfree
 [ -x "$exe" ] || { echo "imex.sh: no $exe (build first)" >&2; exit 2; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+# shellcheck source=benchmarks/timed_run.sh
+source "$(dirname "$0")/timed_run.sh"
 
 run() {  # run NAME ARGS... -> "wall peak_MB steps error dt"
   local name=$1
-  shift
-  /usr/bin/time -f "%e %M" -o "$out/$name.time" "$exe" "$@" --no-vtk --out "$out/$name" >"$out/$name.log" 2>&1 ||
-    { echo "imex.sh: $name failed:" >&2; tail -5 "$out/$name.log" >&2; exit 3; }
+  timed_run imex.sh "$@"
   /usr/bin/python3 - "$out/$name" "$out/$name.time" <<'P'
 import json, sys
 s = json.load(open(sys.argv[1] + "/summary.json"))
