@@ -38,7 +38,6 @@ ImexTableau imex_tableau(TimeScheme scheme);  // RunError for an explicit scheme
 struct ImplicitPart {
   SparseMatrix linear;      // L: N x N, zero rows at the constrained nodes
   SparseMatrix constraint;  // C: N x N (see above)
-  std::vector<Index> constrained;
   // Writes the boundary data at time t into the constrained rows of rhs (every column).
   std::function<void(double t, Fields& rhs)> boundary_data;
 };

@@ -149,7 +149,6 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   ImplicitPart part;
   part.linear = params_.nu * lap;
   part.constraint = identity_matrix(n);
-  part.constrained = walls_;
   part.boundary_data = [this](double, Fields& b) {
     for (Index i : walls_) {
       const Eigen::Vector2d w = wall_velocity_(i);

@@ -74,6 +74,30 @@ void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::
     }
 }
 
+void check_physical_range(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names, long step,
+                          double t, const TimeLoopParams::Range& range) {
+  if (!(range.lo <= range.hi)) return;
+  const double margin = 0.25 * (range.hi - range.lo), lo = range.lo - margin, hi = range.hi + margin;
+  const double* d = u.data();
+  bool bad = false;
+  for (Eigen::Index k = 0; k < u.size(); ++k) bad |= d[k] < lo || d[k] > hi;
+  if (!bad) return;
+  for (Eigen::Index i = 0; i < u.rows(); ++i)
+    for (Eigen::Index c = 0; c < u.cols(); ++c) {
+      const double v = u(i, c);
+      if (v >= lo && v <= hi) continue;
+      std::ostringstream msg;
+      msg << "run left the possible range at step " << step << ", t = " << t << ": field "
+          << (c < static_cast<Eigen::Index>(names.size()) ? names[c] : std::to_string(c)) << " at node " << i
+          << " (x =";
+      for (int a = 0; a < nodes.dim(); ++a) msg << ' ' << nodes.coord(static_cast<Index>(i), a);
+      msg << ") is " << v << ", outside [" << range.lo << ", " << range.hi
+          << "] by more than a quarter of its width (" << range.reason
+          << "); the step or the operators are unstable here: reduce --dt (or --safety)";
+      throw RunError(msg.str());
+    }
+}
+
 TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper& integrator,
                             Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
                             const std::function<void(double t, bool is_output)>& on_stop) {
@@ -119,6 +143,7 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper
       t = (h == remaining) ? target : t + h;
       ++stats.steps;
       check_fields(u, nodes, names, stats.steps, t, params.bound);
+      check_physical_range(u, nodes, names, stats.steps, t, params.physical);
       if (progress) progress->update(t, stats.steps);
       if (stats.steps >= params.max_steps)
         throw RunError("run stopped after --max-steps = " + std::to_string(params.max_steps) +

@@ -23,6 +23,14 @@ struct TimeLoopParams {
   std::vector<double> sample_times;  // extra stops for time histories (no field output)
   long max_steps = 50'000'000;
   bool progress = true;  // the terminal status line (core/progress_display.hpp); drivers that march in segments draw their own
+  // The range the exact solution cannot leave (a maximum principle: heat and Burgers stay
+  // between the extremes of their initial and boundary data). A value beyond it by more than a
+  // quarter of its width stops the run as failed, naming the principle; unset (lo > hi): only
+  // bound applies.
+  struct Range {
+    double lo = 1.0, hi = -1.0;
+    std::string reason;
+  } physical;
   void validate() const;
 };
 
@@ -52,6 +60,11 @@ struct TimeLoopStats {
 // and value when one is NaN/Inf or beyond bound.
 void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
                   long step, double t, double bound);
+
+// Throws RunError naming the step, time, node, field, value and the principle when a value of u
+// lies outside range widened by a quarter of its width on each side. No-op for an unset range.
+void check_physical_range(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names, long step,
+                          double t, const TimeLoopParams::Range& range);
 
 // Advances u from start_time to the last output time with step dt (shortened to land on every output
 // and sample time; IMEX schemes take equal steps between stops). on_stop(t, is_output) runs at each such time.

@@ -5,5 +5,5 @@ add_library(meshfree_output
   vtk_series_writer.cpp
 )
 target_include_directories(meshfree_output PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(meshfree_output PUBLIC meshfree_core nlohmann_json::nlohmann_json
+target_link_libraries(meshfree_output PUBLIC meshfree_core meshfree_adapt nlohmann_json::nlohmann_json
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

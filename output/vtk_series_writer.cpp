@@ -9,15 +9,32 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
+#include "adapt/delaunay_cells.hpp"
 #include "core/errors.hpp"
 #include "output/atomic_file.hpp"
 
 namespace meshfree {
 
 namespace {
+
+// FNV-1a over the dimension and the coordinates: the same for the same node set, whatever
+// object holds it (adaptive runs make a new one per change).
+std::uint64_t node_set_fingerprint(const NodeSet& nodes) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, std::size_t bytes) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  const int dim = nodes.dim();
+  mix(&dim, sizeof dim);
+  const auto positions = nodes.positions();
+  mix(positions.data(), sizeof(double) * static_cast<std::size_t>(positions.size()));
+  return h;
+}
 
 vtkNew<vtkDoubleArray> make_array(const std::string& name, int components, Index n) {
   vtkNew<vtkDoubleArray> a;
@@ -38,17 +55,36 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
-  vtkNew<vtkCellArray> cells;
   for (Index i = 0; i < n; ++i) {
     double p[3] = {0.0, 0.0, 0.0};
     for (int a = 0; a < nodes.dim(); ++a) p[a] = nodes.coord(i, a);
     points->SetPoint(i, p);
-    const vtkIdType id = i;
-    cells->InsertNextCell(1, &id);
+  }
+  // Cells of the node set (adapt/delaunay_cells), computed once per node set: frames of the
+  // same nodes share them.
+  const std::uint64_t key = node_set_fingerprint(nodes);
+  if (key != cells_key_) {
+    cells_ = delaunay_cells(nodes);
+    cells_key_ = key;
+  }
+  vtkNew<vtkCellArray> cells;
+  int type = VTK_VERTEX;
+  if (cells_.points_per_cell == 0) {
+    for (Index i = 0; i < n; ++i) {
+      const vtkIdType id = i;
+      cells->InsertNextCell(1, &id);
+    }
+  } else {
+    type = cells_.points_per_cell == 2 ? VTK_LINE : cells_.points_per_cell == 3 ? VTK_TRIANGLE : VTK_TETRA;
+    vtkIdType ids[4];
+    for (Index c = 0; c < cells_.count(); ++c) {
+      for (int k = 0; k < cells_.points_per_cell; ++k) ids[k] = cells_.connectivity[std::size_t(c) * cells_.points_per_cell + k];
+      cells->InsertNextCell(cells_.points_per_cell, ids);
+    }
   }
   vtkNew<vtkUnstructuredGrid> grid;
   grid->SetPoints(points);
-  grid->SetCells(VTK_VERTEX, cells);
+  grid->SetCells(type, cells);
   auto* pd = grid->GetPointData();
   for (const auto& [name, v] : fields.scalars) {
     if (v.size() != n) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
@@ -88,7 +124,11 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1) throw RunError("VTK could not write " + (dir_ / file).string());
+    // Write()'s result alone misses a short write (a full disk, a file-size limit): the
+    // writer's error code says it.
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+      throw RunError("VTK could not write " + (dir_ / file).string() + " (error code " +
+                     std::to_string(writer->GetErrorCode()) + ")");
   });
   frames_.emplace_back(time, file);
   write_pvd();

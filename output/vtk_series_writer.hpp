@@ -1,15 +1,19 @@
 // VtkSeriesWriter: fields on a node set as a ParaView time series, one .vtu per output time
-// (written with VTK's XML writer) and a .pvd collection naming them with their times. Every
+// (written with VTK's XML writer) and a .pvd collection naming them with their times. The
+// points carry Delaunay cells (adapt/delaunay_cells: segments, triangles, tetrahedra), so
+// ParaView's interpolating filters work on the files as they are. Every
 // file is written atomically and the .pvd is rewritten after each frame, so the series on disk
 // is always complete up to the last frame written.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "adapt/delaunay_cells.hpp"
 #include "core/node_set.hpp"
 
 namespace meshfree {
@@ -23,8 +27,8 @@ class VtkSeriesWriter {
  public:
   VtkSeriesWriter(std::filesystem::path dir, std::string case_name);
 
-  // Writes <case>_<k>.vtu with the node points, the fields, and the node tags (boundary kind,
-  // dx); then rewrites <case>.pvd. Returns the .vtu path.
+  // Writes <case>_<k>.vtu with the node points and their cells, the fields, and the node tags
+  // (boundary kind, dx); then rewrites <case>.pvd. Returns the .vtu path.
   std::filesystem::path write(double time, const NodeSet& nodes, const PointFields& fields);
 
   std::filesystem::path pvd_path() const { return dir_ / (case_ + ".pvd"); }
@@ -35,6 +39,8 @@ class VtkSeriesWriter {
   std::filesystem::path dir_;
   std::string case_;
   std::vector<std::pair<double, std::string>> frames_;
+  std::uint64_t cells_key_ = 0;  // fingerprint of the node set cells_ belong to
+  NodeCells cells_;
 };
 
 }  // namespace meshfree

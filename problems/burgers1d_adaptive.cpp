@@ -177,7 +177,6 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
       ImplicitPart part;
       part.linear = nu * disc->dxx;
       part.constraint = identity_matrix(n);
-      part.constrained = {0, n - 1};
       part.boundary_data = ends;
       stepper = std::make_unique<ImexIntegrator>(
           params.time.scheme, n, 1,
@@ -210,6 +209,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
                                                params.time.safety);
       if (!stepper) make_stepper();
       TimeLoopParams seg = params.time;
+      seg.physical = {-1.0, 1.0, "maximum principle: |u| stays below max |u(x, 0)| = 1, the ends being 0"};
       seg.start_time = t;
       seg.output_times = {stop};
       seg.sample_times.clear();

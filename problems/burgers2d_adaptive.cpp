@@ -221,7 +221,6 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
       ImplicitPart part;
       part.linear = nu * disc->lap;
       part.constraint = identity_matrix(n);
-      part.constrained = disc->boundary;
       part.boundary_data = exact_boundary;
       stepper = std::make_unique<ImexIntegrator>(params.time.scheme, n, 2, rhs, std::move(part), exact_boundary,
                                                  imex_solver_params());
@@ -242,6 +241,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
                                                params.time.safety);
       if (!stepper) make_stepper();
       TimeLoopParams seg = params.time;
+      seg.physical = {0.0, 1.0, "maximum principle: u and v stay between the extremes 0 and 1 of the front"};
       seg.start_time = t;
       seg.output_times = {stop};
       seg.sample_times.clear();

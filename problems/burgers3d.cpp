@@ -107,7 +107,6 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
     ImplicitPart part;
     part.linear = std::move(nu_lap);
     part.constraint = identity_matrix(n);
-    part.constrained = boundary;
     part.boundary_data = [&](double t, Fields& b) {
       for (Index i : boundary) b.row(i).setConstant(exact_at(i, t));
     };
@@ -160,6 +159,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
 
   // Sampling stops must not shorten the step: sample no more often than once per step.
   TimeLoopParams time = params.time;
+  time.physical = {0.0, 1.0, "maximum principle: u, v and w stay between the extremes 0 and 1 of the front"};
   const double interval = std::max(params.sample_interval, dt);
   for (double t = interval; t < time.output_times.back(); t += interval) time.sample_times.push_back(t);
   Json& s = record.summary();

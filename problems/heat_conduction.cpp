@@ -124,7 +124,6 @@ HeatResult run_heat(const HeatParams& params) {
     ImplicitPart part;
     part.linear = lap;
     part.constraint = with_boundary_rows(identity_matrix(nodes.size()), nodes, G);
-    part.constrained = boundary;
     part.boundary_data = [&bc, &boundary](double, Fields& b) {
       for (Index i : boundary) b(i, 0) = bc.tag_values()[i];
     };
@@ -154,6 +153,13 @@ HeatResult run_heat(const HeatParams& params) {
     for (Index i = 0; i < nodes.size(); ++i)
       exact[i] = HeatExact::temperature(nodes.coord(i, 0), nodes.coord(i, 1), t);
     const ErrorNorms e = error_norms(nodes, T.col(0), exact);
+    // The solution spans [-1, 1]: an error above half of that is no result, even when every
+    // value stays inside the range (e.g. a support radius as wide as the square).
+    if (t > 0.0 && e.max_all > 1.0)
+      throw RunError("heat: the max error against the series solution at t = " + std::to_string(t) + " is " +
+                     std::to_string(e.max_all) +
+                     ", more than half the solution's range [-1, 1]: the operators do not resolve this case "
+                     "(check --kappa, --n, --dt)");
     result.errors.push_back({t, e.max_all, e.rms_all, e.max_interior, e.rms_interior});
     errors_csv.add_row({t, e.max_all, e.rms_all, e.max_interior, e.rms_interior});
     errors_json.push_back({{"t", t}, {"max_all", e.max_all}, {"rms_all", e.rms_all},
@@ -189,7 +195,9 @@ HeatResult run_heat(const HeatParams& params) {
   s["metrics"]["laplacian_spectral_radius"] = radii.diffusion;
   write_frame(0.0);
   const TimeLoopStats stats = record.run([&] {
-    return run_time_loop(params.time, dt, *integrator, T, nodes, {"T"},
+    TimeLoopParams time = params.time;
+    time.physical = {-1.0, 1.0, "maximum principle: T stays between its initial value -1 and its boundary value 1"};
+    return run_time_loop(time, dt, *integrator, T, nodes, {"T"},
                          [&](double t, bool output) { if (output) write_frame(t); });
   });
   s["metrics"]["errors"] = errors_json;

@@ -7,7 +7,7 @@ execute_process(COMMAND ${EXE} ${ARGS} --out ${OUT}
 if(NOT rc EQUAL 3)
   message(FATAL_ERROR "exit code ${rc}, expected 3: ${out} ${err}")
 endif()
-if(NOT err MATCHES "diverged at step [0-9]+, t = ")
+if(NOT err MATCHES "(diverged|left the possible range) at step [0-9]+, t = ")
   message(FATAL_ERROR "no divergence message: ${err}")
 endif()
 file(READ "${OUT}/${CASE}.pvd" pvd)

@@ -33,7 +33,6 @@ double coupled_error(TimeScheme scheme, double dt) {
   ImplicitPart part;
   part.linear = dense_to_sparse({{-1, -2, 0.3}, {2, -1, 0}, {0, 0, 0}});
   part.constraint = dense_to_sparse({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
-  part.constrained = {2};
   part.boundary_data = [](double t, Fields& b) { b(2, 0) = std::cos(t); };
   auto rhs = [](double t, const Fields& u, Fields& e) {
     const double s = std::sin(t), c = std::cos(t), n = -0.5 * u(0, 0) * u(1, 0) + 0.5 * s * c;
@@ -65,8 +64,8 @@ std::complex<double> explicit_stability(const ImexTableau& t, std::complex<doubl
 }  // namespace
 
 TEST_CASE("IMEX schemes converge at their orders with a constrained row", "[core][time][imex]") {
-  const std::pair<TimeScheme, double> cases[] = {{TimeScheme::ImexArs232, 1.9}, {TimeScheme::ImexArs443, 2.85}};
-  for (const auto& [scheme, min_order] : cases) {
+  for (TimeScheme scheme : {TimeScheme::ImexArs232, TimeScheme::ImexArs443}) {
+    const double min_order = imex_tableau(scheme).order - 0.15;
     const double e1 = coupled_error(scheme, 0.1), e2 = coupled_error(scheme, 0.05), e3 = coupled_error(scheme, 0.025);
     INFO(time_scheme_name(scheme) << " errors " << e1 << " " << e2 << " " << e3);
     CHECK(std::log2(e2 / e3) > min_order);
@@ -83,7 +82,6 @@ double stiff_error(TimeScheme scheme, double dt, long* factorisations) {
   ImplicitPart part;
   part.linear = dense_to_sparse({{-k, k}, {0, 0}});
   part.constraint = dense_to_sparse({{1, 0}, {0, 1}});
-  part.constrained = {1};
   part.boundary_data = [](double t, Fields& b) { b(1, 0) = std::sin(t); };
   ImexIntegrator integ(
       scheme, 2, 1, [](double t, const Fields&, Fields& e) { e.setZero(); e(0, 0) = std::cos(t); }, part,

@@ -6,6 +6,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,55 @@
 
 using namespace meshfree;
 namespace fs = std::filesystem;
+
+namespace {
+
+// Total length, area or volume of the cells (all of the given type; each must be positive).
+double cell_measure(vtkUnstructuredGrid* grid, int type) {
+  double total = 0.0;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+    REQUIRE(grid->GetCellType(c) == type);
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    grid->GetCellPoints(c, n, ids);
+    double p[4][3];
+    for (vtkIdType k = 0; k < n; ++k) grid->GetPoint(ids[k], p[k]);
+    const Eigen::Vector3d a(p[0]), b(p[1]);
+    double m = 0.0;
+    if (type == VTK_LINE) m = (b - a).norm();
+    if (type == VTK_TRIANGLE) m = 0.5 * (b - a).cross(Eigen::Vector3d(p[2]) - a).norm();
+    if (type == VTK_TETRA) m = std::abs((b - a).dot((Eigen::Vector3d(p[2]) - a).cross(Eigen::Vector3d(p[3]) - a))) / 6.0;
+    CHECK(m > 1e-12);
+    total += m;
+  }
+  return total;
+}
+
+double written_measure(const NodeSet& nodes, const std::string& name, int type, Index* cells) {
+  const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / ("vtk_cells_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  VtkSeriesWriter writer(dir, name);
+  PointFields f;
+  f.scalars = {{"x", nodes.positions().row(0).transpose()}};
+  writer.write(0.0, nodes, f);
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName((dir / (name + "_0000.vtu")).c_str());
+  reader->Update();
+  *cells = reader->GetOutput()->GetNumberOfCells();
+  return cell_measure(reader->GetOutput(), type);
+}
+
+}  // namespace
+
+TEST_CASE("VTK frames carry cells that tile the domain", "[output][vtk]") {
+  Index cells = 0;
+  CHECK(written_measure(uniform_grid(1, 11), "line", VTK_LINE, &cells) == Approx(1.0).epsilon(1e-12));
+  CHECK(cells == 10);
+  CHECK(written_measure(uniform_grid(2, 9), "square", VTK_TRIANGLE, &cells) == Approx(1.0).epsilon(1e-12));
+  CHECK(cells == 2 * 8 * 8);
+  CHECK(written_measure(uniform_grid(3, 5), "cube", VTK_TETRA, &cells) == Approx(1.0).epsilon(1e-12));
+}
 
 TEST_CASE("VTK series round-trips through VTK's reader", "[output][vtk]") {
   const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / "vtk_roundtrip";
@@ -45,7 +95,9 @@ TEST_CASE("VTK series round-trips through VTK's reader", "[output][vtk]") {
   reader->Update();
   vtkUnstructuredGrid* grid = reader->GetOutput();
   REQUIRE(grid->GetNumberOfPoints() == nodes.size());
-  REQUIRE(grid->GetNumberOfCells() == nodes.size());
+  // Delaunay tetrahedra that tile the unit cube: positive volumes summing to 1.
+  REQUIRE(grid->GetNumberOfCells() > 0);
+  CHECK(cell_measure(grid, VTK_TETRA) == Approx(1.0).epsilon(1e-12));
   auto* pd = grid->GetPointData();
   REQUIRE(pd->GetArray("u") != nullptr);
   REQUIRE(pd->GetArray("u_exact") != nullptr);
