@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/petsc_session.hpp"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
       "of the paper built on them. Run 'meshfree <case> --help' for a case's options."};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print the options of every subcommand");
+  app.set_version_flag("--version", "meshfree " MESHFREE_VERSION);
   std::vector<meshfree::cli::Runner> runners{meshfree::cli::add_derivative_study(app),
                                             meshfree::cli::add_heat(app),
                                             meshfree::cli::add_burgers3d(app),
@@ -28,12 +30,24 @@ int main(int argc, char** argv) {
                                             meshfree::cli::add_poiseuille(app),
                                             meshfree::cli::add_cavity(app),
                                             meshfree::cli::add_natconv(app)};
+  // A first word that names no case gets its own message (CLI11 would say that a subcommand
+  // is required).
+  if (ours.size() > 1 && ours[1][0] != '-' && app.get_subcommands([&](CLI::App* s) { return s->get_name() == ours[1]; }).empty()) {
+    std::string names;
+    for (const CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
+      names += (names.empty() ? "" : ", ") + s->get_name();
+    std::fprintf(stderr, "meshfree: error: unknown subcommand '%s'; the cases are %s (meshfree --help)\n", ours[1],
+                 names.c_str());
+    return 2;
+  }
   std::unique_ptr<meshfree::PetscSession> petsc;
   try {
     app.parse(int(ours.size()), ours.data());
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
@@ -44,6 +58,7 @@ int main(int argc, char** argv) {
   }
   try {
     petsc = std::make_unique<meshfree::PetscSession>(args.petsc);
+    meshfree::install_interrupt_handlers();  // after PETSc, whose own handlers are off
     for (auto& run : runners) run();
   } catch (const meshfree::InputError& e) {
     std::fprintf(stderr, "meshfree: error: %s\n", e.what());

@@ -23,6 +23,7 @@ add_library(meshfree_core
   linear_solver.cpp
   imex_integrator.cpp
   progress_display.cpp
+  interrupt.cpp
   petsc_session.cpp
   petsc_matrix.cpp
   newton_solver.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/petsc_session.hpp"
 
 namespace meshfree {
@@ -83,6 +84,7 @@ NewtonSolver::~NewtonSolver() {
 PetscErrorCode NewtonSolver::form_function(SNES, Vec x, Vec f, void* ctx) {
   auto* self = static_cast<NewtonSolver*>(ctx);
   try {
+    throw_if_interrupted("a Newton solve", -1, 0.0);
     const PetscScalar* xa = nullptr;
     PetscScalar* fa = nullptr;
     const Index n = self->system_.size();

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 
 namespace meshfree {
 
@@ -52,7 +53,7 @@ double stable_time_step(TimeScheme scheme, const StabilityRadii& r, double safet
 }
 
 void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
-                  long step, double t, double bound) {
+                  long step, double t, double bound, const char* hint) {
   const double* d = u.data();
   const Eigen::Index size = u.size();
   bool bad = false;
@@ -68,8 +69,7 @@ void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::
           << (c < static_cast<Eigen::Index>(names.size()) ? names[c] : std::to_string(c))
           << " at node " << i << " (x =";
       for (int a = 0; a < nodes.dim(); ++a) msg << ' ' << nodes.coord(static_cast<Index>(i), a);
-      msg << ") is " << v << (std::isfinite(v) ? " beyond the bound " + std::to_string(bound) : "")
-          << "; reduce --dt (or --safety)";
+      msg << ") is " << v << (std::isfinite(v) ? " beyond the bound " + std::to_string(bound) : "") << "; " << hint;
       throw RunError(msg.str());
     }
 }
@@ -144,6 +144,7 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper
       ++stats.steps;
       check_fields(u, nodes, names, stats.steps, t, params.bound);
       check_physical_range(u, nodes, names, stats.steps, t, params.physical);
+      throw_if_interrupted("the time loop", stats.steps, t);
       if (progress) progress->update(t, stats.steps);
       if (stats.steps >= params.max_steps)
         throw RunError("run stopped after --max-steps = " + std::to_string(params.max_steps) +

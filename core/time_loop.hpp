@@ -58,8 +58,9 @@ struct TimeLoopStats {
 
 // Checks every value of u; throws RunError naming the step, time, node (with position), field
 // and value when one is NaN/Inf or beyond bound.
+// hint: what the user can change (cases without --dt pass their own).
 void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
-                  long step, double t, double bound);
+                  long step, double t, double bound, const char* hint = "reduce --dt (or --safety)");
 
 // Throws RunError naming the step, time, node, field, value and the principle when a value of u
 // lies outside range widened by a quarter of its width on each side. No-op for an unset range.

@@ -1,9 +1,10 @@
 add_library(meshfree_output
   atomic_file.cpp
+  output_lock.cpp
   csv_writer.cpp
   json_summary.cpp
   vtk_series_writer.cpp
 )
 target_include_directories(meshfree_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_output PUBLIC meshfree_core meshfree_adapt nlohmann_json::nlohmann_json
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML)

@@ -41,6 +41,18 @@ void ensure_output_directory(const fs::path& dir) {
   if (ec || !fs::is_directory(dir))
     throw InputError("invalid parameter --out = " + dir.string() +
                      ": must be a directory that can be created and written (" + ec.message() + ")");
+  // A directory that exists may still refuse files (/proc/self, read-only mounts): probe it.
+  const fs::path probe = temporary_sibling(dir / "write-probe");
+  {
+    std::ofstream out(probe, std::ios::binary);
+    out << 'x';
+    out.close();
+    const bool ok = static_cast<bool>(out);
+    fs::remove(probe, ec);
+    if (!ok)
+      throw InputError("invalid parameter --out = " + dir.string() +
+                       ": must be a directory that can be created and written (a file cannot be written there)");
+  }
 }
 
 }  // namespace meshfree

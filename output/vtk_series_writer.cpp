@@ -2,6 +2,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -47,7 +48,24 @@ vtkNew<vtkDoubleArray> make_array(const std::string& name, int components, Index
 }  // namespace
 
 VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_name)
-    : dir_(std::move(dir)), case_(std::move(case_name)) {}
+    : dir_(std::move(dir)), case_(std::move(case_name)) {
+  // VTK's own console messages off: every write's result and error code are checked and
+  // reported as our error (exit 3) instead.
+  vtkObject::GlobalWarningDisplayOff();
+  // Frames of an earlier run of this case in the folder would mix with ours (a rerun with
+  // fewer frames left them orphaned): they go. The folder's lock (output/output_lock) says no
+  // run of ours is writing them.
+  std::error_code ec;
+  const std::string stem = case_ + "_";
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool frame = name.size() == stem.size() + 8 && name.rfind(stem, 0) == 0 &&
+                       name.compare(name.size() - 4, 4, ".vtu") == 0 &&
+                       name.find_first_not_of("0123456789", stem.size()) == name.size() - 4;
+    if (frame) std::filesystem::remove(entry.path(), ec);
+  }
+  std::filesystem::remove(pvd_path(), ec);
+}
 
 std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
                                              const PointFields& fields) {
@@ -127,8 +145,8 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
     // Write()'s result alone misses a short write (a full disk, a file-size limit): the
     // writer's error code says it.
     if (writer->Write() != 1 || writer->GetErrorCode() != 0)
-      throw RunError("VTK could not write " + (dir_ / file).string() + " (error code " +
-                     std::to_string(writer->GetErrorCode()) + ")");
+      throw RunError("VTK could not write " + (dir_ / file).string() + " (" +
+                     vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")");
   });
   frames_.emplace_back(time, file);
   write_pvd();

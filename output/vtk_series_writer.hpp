@@ -25,6 +25,7 @@ struct PointFields {
 
 class VtkSeriesWriter {
  public:
+  // Removes the frames (<case>_NNNN.vtu, <case>.pvd) an earlier run left in dir.
   VtkSeriesWriter(std::filesystem::path dir, std::string case_name);
 
   // Writes <case>_<k>.vtu with the node points and their cells, the fields, and the node tags

@@ -12,6 +12,7 @@
 #include "core/progress_display.hpp"
 #include "core/node_generators.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/adaptive_schedule.hpp"
@@ -88,7 +89,7 @@ struct Discretisation {
 Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   RunRecord record("burgers1d-adaptive", params.out);
   params.validate();
-  ensure_output_directory(params.out);
+  const OutputLock lock(params.out);  // one run per folder, for the whole run
   Burgers1dResult result;
   const double nu = params.nu;
 

@@ -13,6 +13,7 @@
 #include "core/imex_integrator.hpp"
 #include "core/progress_display.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/adaptive_schedule.hpp"
@@ -48,6 +49,9 @@ void Burgers2dParams::validate() const {
   require_param(adapt.max_levels <= 8, "--max-levels", adapt.max_levels, "an integer in [0, 8] in 2D");
   adapt.validate();
   method.validate();
+  if (method.method == "sph")
+    throw InputError("invalid parameter --method = sph: burgers2d-adaptive's indicator needs the second "
+                     "derivatives (dxx, dyy, dxy), which standard SPH does not provide; use gsph, rbf or rbf-fd");
   time.validate();
 }
 
@@ -99,7 +103,7 @@ std::unique_ptr<Discretisation> rebuild(const DelaunayNodes2d& mesh, const Metho
 Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   RunRecord record("burgers2d-adaptive", params.out);
   params.validate();
-  ensure_output_directory(params.out);
+  const OutputLock lock(params.out);  // one run per folder, for the whole run
   Burgers2dResult result;
   const double nu = params.nu;
   const int levels = params.adaptive ? params.adapt.max_levels : 0;

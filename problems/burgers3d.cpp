@@ -9,6 +9,7 @@
 #include "core/imex_integrator.hpp"
 #include "core/node_generators.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/line_profile.hpp"
@@ -32,7 +33,7 @@ void Burgers3dParams::validate() const {
 Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   RunRecord record("burgers3d", params.out);
   params.validate();
-  ensure_output_directory(params.out);
+  const OutputLock lock(params.out);  // one run per folder, for the whole run
   Burgers3dResult result;
   const double nu = params.nu;
 

@@ -5,10 +5,12 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/progress_display.hpp"
 #include "core/steady_flow_system.hpp"
 #include "core/time_loop.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/cavity_domain.hpp"
@@ -23,7 +25,8 @@ void CavityParams::validate() const {
   require_param(re > 0.0 && re <= 20000.0, "--re", re, "in (0, 20000]");
   require_param(n >= 9 && n <= 1025, "--n", n, "an integer in [9, 1025]");
   require_param(grading == Grading::Uniform || n % 2 == 1, "--n", n, "odd with --grading chebyshev (x = 0.5 must be a node line)");
-  require_param(lid_velocity != 0.0 && std::isfinite(lid_velocity), "--lid-velocity", lid_velocity, "non-zero");
+  require_param(std::abs(lid_velocity) >= 1e-6 && std::abs(lid_velocity) <= 1e6, "--lid-velocity", lid_velocity,
+                "a magnitude in [1e-6, 1e6] (either sign)");
   require_param(steady_tol > 0.0, "--steady-tol", steady_tol, "> 0");
   require_param(max_time > 0.0 && std::isfinite(max_time), "--max-time", max_time, "> 0 and finite");
   require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
@@ -97,8 +100,11 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   double dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
   double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
+  double last_vtk = -1.0;  // the closing frame is not written again when the loop's last one was at t
   auto write_vtk = [&](double t) {
-    if (params.write_vtk) vtk.write(t, nodes, cavity_frame(domain, flow.velocity(), flow.pressure(), nu));
+    if (!params.write_vtk || t == last_vtk) return;
+    vtk.write(t, nodes, cavity_frame(domain, flow.velocity(), flow.pressure(), nu));
+    last_vtk = t;
   };
   double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
   const double time_unit = 1.0 / speed;  // L / U
@@ -116,7 +122,8 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
       pressure_iterations += flow.step(t, dt);
       t += dt;
       ++out.steps;
-      check_fields(flow.velocity(), nodes, {"u", "v"}, out.steps, t, 1e3 * speed);
+      check_fields(flow.velocity(), nodes, {"u", "v"}, out.steps, t, 1e3 * speed, "reduce --safety");
+      throw_if_interrupted("the cavity march", out.steps, t);
       rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / (dt * speed * speed);
       if (local_dt) {
         dt = flow.local_stable_dt(params.safety);
@@ -241,7 +248,7 @@ void centerline_results(const CavityParams& params, const CavityDomain& domain, 
 CavityResult run_cavity(const CavityParams& params) {
   RunRecord record("cavity", params.out);
   params.validate();
-  ensure_output_directory(params.out);
+  const OutputLock lock(params.out);  // one run per folder, for the whole run
   CavityResult result;
   const double speed = std::abs(params.lid_velocity), nu = speed / params.re;
   const std::vector<CenterlineTable> refs = reference_tables(params);

@@ -10,6 +10,7 @@
 #include "core/node_generators.hpp"
 #include "core/operators.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/error_norms.hpp"
@@ -56,7 +57,7 @@ double seconds_since(clock_type::time_point t0) {
 DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) {
   const auto t_start = clock_type::now();
   params.validate();
-  ensure_output_directory(params.out);
+  const OutputLock lock(params.out);  // one run per folder, for the whole run
 
   DerivativeStudyResult result;
   Json methods_json = Json::object();

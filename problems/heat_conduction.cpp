@@ -10,6 +10,7 @@
 #include "core/imex_integrator.hpp"
 #include "core/node_generators.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/error_norms.hpp"
@@ -78,7 +79,7 @@ void HeatParams::validate() const {
 HeatResult run_heat(const HeatParams& params) {
   RunRecord record("heat", params.out);
   params.validate();
-  ensure_output_directory(params.out);
+  const OutputLock lock(params.out);  // one run per folder, for the whole run
   HeatResult result;
 
   // 1. Nodes and boundary conditions.

@@ -6,9 +6,11 @@
 
 #include "core/boundary_conditions.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/progress_display.hpp"
 #include "core/time_loop.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/line_profile.hpp"
@@ -138,8 +140,11 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   double dt = local_dt ? flow.local_stable_dt(params.safety) : flow.stable_dt(params.safety, v_scale);
   double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
+  double last_vtk = -1.0;  // the closing frame is not written again when the loop's last one was at t
   auto write_vtk = [&](double t) {
-    if (params.write_vtk) vtk.write(t, nodes, natconv_frame(state, flow.pressure()));
+    if (!params.write_vtk || t == last_vtk) return;
+    vtk.write(t, nodes, natconv_frame(state, flow.pressure()));
+    last_vtk = t;
   };
   double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
   Fields previous = state;
@@ -152,7 +157,8 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
       pressure_iterations += flow.step(t, dt);
       t += dt;
       ++out.steps;
-      check_fields(state, nodes, {"u", "v", "T"}, out.steps, t, bound);
+      check_fields(state, nodes, {"u", "v", "T"}, out.steps, t, bound, "reduce --safety");
+      throw_if_interrupted("the natconv march", out.steps, t);
       double dv = 0.0, dT = 0.0, vmax = 0.0;
       for (Index i = 0; i < state.rows(); ++i) {
         dv = std::max({dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});
@@ -206,7 +212,7 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
 NatconvResult run_natconv(const NatconvParams& params) {
   RunRecord record("natconv", params.out);
   params.validate();
-  ensure_output_directory(params.out);
+  const OutputLock lock(params.out);  // one run per folder, for the whole run
   NatconvResult result;
   const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
   const std::vector<PublishedRow> published = published_rows(ref_dir, params.ra);

@@ -5,10 +5,12 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/node_generators.hpp"
 #include "core/periodic_operators.hpp"
 #include "core/time_loop.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/run_record.hpp"
@@ -48,7 +50,7 @@ double PoiseuilleExact::velocity(double y, double t, double nu, double f, double
 PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   RunRecord record("poiseuille", params.out);
   params.validate();
-  ensure_output_directory(params.out);
+  const OutputLock lock(params.out);  // one run per folder, for the whole run
   PoiseuilleResult result;
   const double L = params.length, nu = params.nu(), umax = params.u_max(), tau = L * L / nu;
 
@@ -145,6 +147,7 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
       t = (h == target - t) ? target : t + h;
       ++result.steps;
       check_fields(flow.velocity(), nodes, {"u", "v"}, result.steps, t, 1e3 * umax);
+      throw_if_interrupted("the poiseuille march", result.steps, t);
       result.max_relative_error = std::max(result.max_relative_error, relative_error(t));
       const double rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / h * tau / umax;
       if (result.steady_time == 0.0 && rate < params.steady_tol) {

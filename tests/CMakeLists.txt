@@ -17,6 +17,7 @@ add_executable(meshfree_tests
   core/test_incompressible_flow.cpp
   core/test_steady_flow_system.cpp
   output/test_vtk_writer.cpp
+  output/test_output_lock.cpp
   problems/test_derivative_study.cpp
   problems/test_heat.cpp
   problems/test_burgers3d.cpp
@@ -76,6 +77,13 @@ meshfree_cli_test(cavity_max_time_inf 2 "--max-time = inf" cavity --solver march
 meshfree_cli_test(heat_error_beyond_range 3 "max error against the series solution at t = 0.01.* more than half the solution.s range" heat --n 11 --times 0.01 --kappa 5)
 meshfree_cli_test(heat_beyond_maximum_principle 3 "T at node.*outside .-1, 1. by more.*maximum principle" heat --n 11 --dt 0.02 --times 0.5)
 meshfree_cli_test(burgers1d_beyond_maximum_principle 3 "field u at node.*outside .-1, 1. by more.*maximum principle" burgers1d-adaptive --n0 33 --max-levels 2 --dt 1 --adapt-interval 0.1 --times 0.1,0.2,0.5)
+meshfree_cli_test(version 0 "meshfree 0.1.0" --version)
+meshfree_cli_test(unknown_subcommand 2 "unknown subcommand .frobnicate.; the cases are derivative-study, heat" frobnicate)
+meshfree_cli_test(times_empty_entry 2 "--times entry .. in .0.01,,0.02." heat --n 11 --times 0.01,,0.02)
+meshfree_cli_test(times_hex 2 "--times entry .0x1." heat --n 11 --times 0x1)
+meshfree_cli_test(burgers2d_sph 2 "--method = sph: burgers2d-adaptive" burgers2d-adaptive --method sph)
+meshfree_cli_test(cavity_tiny_lid 2 "--lid-velocity = .*magnitude in" cavity --lid-velocity -1e-300)
+meshfree_cli_test(out_not_writable 2 "--out = /proc/self.*cannot be written" heat --n 11 --out /proc/self)
 meshfree_cli_test(poiseuille_bad_pressure 2 "--pressure = bogus" poiseuille --n 11 --pressure bogus)
 meshfree_cli_test(cavity_bad_re 2 "--re = -5" cavity --re -5)
 meshfree_cli_test(cavity_bad_corner 2 "--corner-singularity: maybe not in" cavity --corner-singularity maybe)
@@ -107,3 +115,6 @@ meshfree_diverge_test(heat --n 11 --dt 0.05 --times 0.05,0.5,1)
 meshfree_diverge_test(burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10)
 # GSPH-W4 at its default kappa 1.25 is unstable next to the corners (SPEC §5): a real divergence.
 meshfree_diverge_test(natconv --n 17 --kernel W4 --solver march --vtk-interval 0.01)
+add_test(NAME cli.sigterm_stops_cleanly
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_interrupted.sh $<TARGET_FILE:meshfree>
+    ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_sigterm)

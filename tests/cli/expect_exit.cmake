@@ -1,9 +1,11 @@
 # Runs EXE with ARGS (a ;-list) and checks the exit code CODE and that the output matches REGEX.
+# The run writes into OUT unless ARGS ask for help or the version or name their own --out.
 file(REMOVE_RECURSE "${OUT}")
-execute_process(COMMAND ${EXE} ${ARGS} --out ${OUT}
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(ARGS MATCHES "--help")
+if(ARGS MATCHES "--help|--version|--out")
   execute_process(COMMAND ${EXE} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  execute_process(COMMAND ${EXE} ${ARGS} --out ${OUT}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 endif()
 string(REPLACE "\n" " " all "${out} ${err}")
 if(NOT rc EQUAL CODE)

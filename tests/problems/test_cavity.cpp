@@ -11,6 +11,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "problems/cavity.hpp"
@@ -214,4 +217,26 @@ TEST_CASE("cavity: the local step limit reaches the lid-speed limit's steady sta
   CHECK(std::abs(r[1].u_min - r[0].u_min) < 2e-4);
   CHECK(std::abs(r[1].v_max - r[0].v_max) < 2e-4);
   CHECK(std::abs(r[1].v_min - r[0].v_min) < 2e-4);
+}
+
+TEST_CASE("the cavity march writes each frame once", "[problems][cavity]") {
+  CavityParams p;
+  p.re = 100;
+  p.n = 17;
+  p.solver = SteadySolver::March;
+  p.max_time = 2.0;
+  p.vtk_interval = 1.0;
+  p.out = std::filesystem::path(MESHFREE_TEST_SCRATCH) / "cavity_frames";
+  std::filesystem::remove_all(p.out);
+  run_cavity(p);
+  std::ifstream pvd(p.out / "cavity.pvd");
+  std::stringstream text;
+  text << pvd.rdbuf();
+  const std::string s = text.str();
+  std::vector<std::string> times;
+  for (std::size_t at = s.find("timestep=\""); at != std::string::npos; at = s.find("timestep=\"", at + 1))
+    times.push_back(s.substr(at + 10, s.find('"', at + 10) - at - 10));
+  INFO(s);
+  REQUIRE(times.size() >= 3);  // t = 0, the frame after t = 1, the end
+  for (std::size_t k = 1; k < times.size(); ++k) CHECK(std::stod(times[k]) > std::stod(times[k - 1]));
 }
