@@ -1,5 +1,6 @@
 // meshfree: GSPH and RBF meshfree solvers, one subcommand per case of SPEC §6.
-// Exit codes: 0 success, 2 bad input (the message names the parameter), 3 the run failed.
+// Exit codes: 0 success, 2 bad input (the message names the parameter), 3 the run failed,
+// 130 / 143 stopped by SIGINT / SIGTERM.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
   } catch (const meshfree::InputError& e) {
     std::fprintf(stderr, "meshfree: error: %s\n", e.what());
     return 2;
+  } catch (const meshfree::Interrupted& e) {
+    std::fprintf(stderr, "meshfree: %s\n", e.what());
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "meshfree: run failed: %s\n", e.what());
     return 3;

@@ -3,7 +3,6 @@
 #include <csignal>
 #include <string>
 
-#include "core/errors.hpp"
 
 namespace meshfree {
 
@@ -30,8 +29,9 @@ void throw_if_interrupted(const char* where, long step, double t) {
   const int sig = interrupt_signal();
   if (sig == 0) return;
   const std::string at = step >= 0 ? " at step " + std::to_string(step) + ", t = " + std::to_string(t) : "";
-  throw RunError(std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + " in " + where + at +
-                 "; the frames written before are complete");
+  throw Interrupted(std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + " in " + where + at +
+                        "; the frames written before are complete",
+                    sig);
 }
 
 }  // namespace meshfree

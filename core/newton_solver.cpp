@@ -158,6 +158,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x) {
   x_->copy_from(x);
   const PetscErrorCode code = SNESSolve(snes_, nullptr, x_->vec());
   history_ = nullptr;
+  throw_if_interrupted("a Newton solve", -1, 0.0);  // the callbacks stopped SNES for it
   if (!callback_error_.empty()) throw RunError(callback_error_);
   petsc_check(code, "SNESSolve");
   x_->copy_to(x);

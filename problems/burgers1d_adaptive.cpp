@@ -90,6 +90,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   RunRecord record("burgers1d-adaptive", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
+  record.begin();
   Burgers1dResult result;
   const double nu = params.nu;
 

@@ -104,6 +104,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   RunRecord record("burgers2d-adaptive", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
+  record.begin();
   Burgers2dResult result;
   const double nu = params.nu;
   const int levels = params.adaptive ? params.adapt.max_levels : 0;

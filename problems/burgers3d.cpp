@@ -34,6 +34,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   RunRecord record("burgers3d", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
+  record.begin();
   Burgers3dResult result;
   const double nu = params.nu;
 

@@ -249,6 +249,7 @@ CavityResult run_cavity(const CavityParams& params) {
   RunRecord record("cavity", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
+  record.begin();
   CavityResult result;
   const double speed = std::abs(params.lid_velocity), nu = speed / params.re;
   const std::vector<CenterlineTable> refs = reference_tables(params);

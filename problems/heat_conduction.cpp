@@ -80,6 +80,7 @@ HeatResult run_heat(const HeatParams& params) {
   RunRecord record("heat", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
+  record.begin();
   HeatResult result;
 
   // 1. Nodes and boundary conditions.

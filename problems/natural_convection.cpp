@@ -213,6 +213,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
   RunRecord record("natconv", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
+  record.begin();
   NatconvResult result;
   const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
   const std::vector<PublishedRow> published = published_rows(ref_dir, params.ra);

@@ -51,6 +51,7 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   RunRecord record("poiseuille", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
+  record.begin();
   PoiseuilleResult result;
   const double L = params.length, nu = params.nu(), umax = params.u_max(), tau = L * L / nu;
 

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include "core/imex_integrator.hpp"
+#include "core/interrupt.hpp"
 #include "core/kernels.hpp"
 
 namespace meshfree {
@@ -30,11 +31,14 @@ void RunRecord::write() {
   write_json(out_ / "summary.json", summary_);
 }
 
-void RunRecord::fail(const std::string& message) {
-  summary_["status"] = "failed";
+void RunRecord::fail(const RunError& error) {
+  summary_["status"] = dynamic_cast<const Interrupted*>(&error) ? "interrupted" : "failed";
+  const std::string message = error.what();
   summary_["error"] = message;
   write();
 }
+
+void RunRecord::begin() { write(); }
 
 void RunRecord::finish() {
   summary_["status"] = "ok";

@@ -25,7 +25,7 @@ class RunRecord {
   void lap(const std::string& name);
 
   // Runs the solve phase, timed as "solve"; on a RunError writes the summary with status
-  // "failed" and rethrows.
+  // "failed" ("interrupted" for a signal) and rethrows.
   template <class F>
   auto run(F&& solve) -> decltype(solve()) {
     try {
@@ -34,14 +34,15 @@ class RunRecord {
       return r;
     } catch (const RunError& e) {
       lap("solve");
-      fail(e.what());
+      fail(e);
       throw;
     }
   }
+  void begin();   // writes summary.json with status "running" (once the folder exists)
   void finish();  // status "ok", total time, writes summary.json
 
  private:
-  void fail(const std::string& message);
+  void fail(const RunError& error);  // status "interrupted" for an Interrupted, else "failed"
   void write();
   using clock = std::chrono::steady_clock;
   std::filesystem::path out_;

@@ -466,7 +466,8 @@ def burgers2d(r, figdir):
         base = ["burgers2d-adaptive", "--nu", "0.01", "--times", "0.25", "--no-vtk"]
         a = r.run("burgers2d_adaptive", base + ["--n0", "17"])
     else:
-        base = ["burgers2d-adaptive", "--no-vtk"]
+        # IMEX (diffusion implicit): 0.72x the RK3 wall time of the adaptive run (docs/imex.md).
+        base = ["burgers2d-adaptive", "--no-vtk", "--scheme", "imex-ars443"]
         a = r.run("burgers2d_adaptive", base, cost=6)
     if a is None:
         return [Check("burgers2d", "run", float("nan"), 0.0)], [], ""
@@ -480,7 +481,8 @@ def burgers2d(r, figdir):
     checks.append(Check("burgers2d", f"adaptive max error minus uniform {n_uniform}^2 max error",
                         ma["max_error"] - mu["max_error"], 0.0, "<=", "exact front"))
     text = (f"Adaptive front: {ma['max_nodes']} nodes at most, max error {ma['max_error']:.2e}; uniform "
-            f"{n_uniform}^2 = {n_uniform ** 2} nodes: {mu['max_error']:.2e}.")
+            f"{n_uniform}^2 = {n_uniform ** 2} nodes: {mu['max_error']:.2e}." +
+            ("" if r.quick else " Both step with IMEX (--scheme imex-ars443)."))
     return checks, [], text
 
 
