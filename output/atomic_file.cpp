@@ -18,7 +18,9 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
   const fs::path tmp = temporary_sibling(target);
   try {
     write(tmp);
-    fs::rename(tmp, target);
+    std::error_code ec;
+    fs::rename(tmp, target, ec);
+    if (ec) throw RunError("cannot write " + target.string() + ": " + ec.message());
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);

@@ -36,6 +36,10 @@ class RunRecord {
       lap("solve");
       fail(e);
       throw;
+    } catch (const std::exception& e) {  // any other failure is a failed run too
+      lap("solve");
+      fail(RunError(e.what()));
+      throw;
     }
   }
   void begin();   // writes summary.json with status "running" (once the folder exists)

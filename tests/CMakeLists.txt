@@ -118,3 +118,6 @@ meshfree_diverge_test(natconv --n 17 --kernel W4 --solver march --vtk-interval 0
 add_test(NAME cli.sigterm_stops_cleanly
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_interrupted.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_sigterm)
+add_test(NAME cli.write_failure_is_a_failure
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_write_failure.sh $<TARGET_FILE:meshfree>
+    ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_write_failure)
