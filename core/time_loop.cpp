@@ -52,50 +52,58 @@ double stable_time_step(TimeScheme scheme, const StabilityRadii& r, double safet
   return fit * safety / inv;
 }
 
-void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
-                  long step, double t, double bound, const char* hint) {
+namespace {
+
+// The first value of u that fails ok, as "field <name> at node <i> (x = ...) is <v>"; empty
+// where when every value passes (one branch-free pass over u for the common case).
+struct BadValue {
+  std::string where;
+  double value = 0.0;
+};
+template <class Ok>
+BadValue first_bad_value(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names, Ok ok) {
   const double* d = u.data();
-  const Eigen::Index size = u.size();
   bool bad = false;
-  for (Eigen::Index k = 0; k < size; ++k)
-    bad |= !(std::abs(d[k]) <= bound);  // catches NaN too
-  if (!bad) return;
+  for (Eigen::Index k = 0; k < u.size(); ++k) bad |= !ok(d[k]);
+  if (!bad) return {};
   for (Eigen::Index i = 0; i < u.rows(); ++i)
     for (Eigen::Index c = 0; c < u.cols(); ++c) {
       const double v = u(i, c);
-      if (std::abs(v) <= bound) continue;
+      if (ok(v)) continue;
       std::ostringstream msg;
-      msg << "run diverged at step " << step << ", t = " << t << ": field "
-          << (c < static_cast<Eigen::Index>(names.size()) ? names[c] : std::to_string(c))
-          << " at node " << i << " (x =";
+      msg << "field " << (c < static_cast<Eigen::Index>(names.size()) ? names[c] : std::to_string(c)) << " at node "
+          << i << " (x =";
       for (int a = 0; a < nodes.dim(); ++a) msg << ' ' << nodes.coord(static_cast<Index>(i), a);
-      msg << ") is " << v << (std::isfinite(v) ? " beyond the bound " + std::to_string(bound) : "") << "; " << hint;
-      throw RunError(msg.str());
+      msg << ") is " << v;
+      return {msg.str(), v};
     }
+  return {};
+}
+
+}  // namespace
+
+void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
+                  long step, double t, double bound, const char* hint) {
+  // !(|v| <= bound) catches NaN too.
+  const BadValue b = first_bad_value(u, nodes, names, [bound](double v) { return std::abs(v) <= bound; });
+  if (b.where.empty()) return;
+  std::ostringstream msg;
+  msg << "run diverged at step " << step << ", t = " << t << ": " << b.where
+      << (std::isfinite(b.value) ? " beyond the bound " + std::to_string(bound) : "") << "; " << hint;
+  throw RunError(msg.str());
 }
 
 void check_physical_range(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names, long step,
                           double t, const TimeLoopParams::Range& range) {
   if (!(range.lo <= range.hi)) return;
   const double margin = 0.25 * (range.hi - range.lo), lo = range.lo - margin, hi = range.hi + margin;
-  const double* d = u.data();
-  bool bad = false;
-  for (Eigen::Index k = 0; k < u.size(); ++k) bad |= d[k] < lo || d[k] > hi;
-  if (!bad) return;
-  for (Eigen::Index i = 0; i < u.rows(); ++i)
-    for (Eigen::Index c = 0; c < u.cols(); ++c) {
-      const double v = u(i, c);
-      if (v >= lo && v <= hi) continue;
-      std::ostringstream msg;
-      msg << "run left the possible range at step " << step << ", t = " << t << ": field "
-          << (c < static_cast<Eigen::Index>(names.size()) ? names[c] : std::to_string(c)) << " at node " << i
-          << " (x =";
-      for (int a = 0; a < nodes.dim(); ++a) msg << ' ' << nodes.coord(static_cast<Index>(i), a);
-      msg << ") is " << v << ", outside [" << range.lo << ", " << range.hi
-          << "] by more than a quarter of its width (" << range.reason
-          << "); the step or the operators are unstable here: reduce --dt (or --safety)";
-      throw RunError(msg.str());
-    }
+  const BadValue b = first_bad_value(u, nodes, names, [lo, hi](double v) { return v >= lo && v <= hi; });
+  if (b.where.empty()) return;
+  std::ostringstream msg;
+  msg << "run left the possible range at step " << step << ", t = " << t << ": " << b.where << ", outside ["
+      << range.lo << ", " << range.hi << "] by more than a quarter of its width (" << range.reason
+      << "); the step or the operators are unstable here: reduce --dt (or --safety)";
+  throw RunError(msg.str());
 }
 
 TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper& integrator,
