@@ -11,15 +11,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MESHFREE_BUILD_TESTS "Build the Catch2 test suite" ON)
-# The dense local solves (RBF stencils of ~100 nodes in 3D) run 2-3x faster with AVX; the
-# binary is built where it runs, so tune for this machine unless told otherwise.
-option(MESHFREE_NATIVE "Compile with -march=native" ON)
+# -march=native tunes for the building CPU: the binary then dies with SIGILL on an older CPU
+# and under valgrind, so it is opt-in (speed difference measured in the README's build notes).
+option(MESHFREE_NATIVE "Compile with -march=native (binary runs only on CPUs like this one)" OFF)
+# AddressSanitizer + UndefinedBehaviorSanitizer build for the test suite (docs/testing.md).
+option(MESHFREE_SANITIZE "Build with -fsanitize=address,undefined (-O1 -g)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(CGAL REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc FiltersCore IOXML)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 # PETSc (SNES, KSP, MUMPS) for the steady and implicit solvers; MPI comes with it.
@@ -30,6 +32,10 @@ pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET petsc)
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
 if(MESHFREE_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(MESHFREE_SANITIZE)
+  add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 # Our own loops are parallel where it pays (per-step loops from 8192 rows, stencil assembly).
 # Eigen's internal OpenMP (dense products inside the sparse LU's supernodal solves) opens a

@@ -3,6 +3,7 @@
 //   meshfree burgers1d-adaptive --method rbf --max-levels 5 --out runs/b1d-mq
 //   meshfree burgers1d-adaptive --uniform --n0 1025   (the uniform comparison run)
 #include "app/case_command.hpp"
+#include "app/decimal_numbers.hpp"
 #include "problems/burgers1d_adaptive.hpp"
 
 namespace meshfree::cli {
@@ -14,7 +15,7 @@ Runner add_burgers1d_adaptive(CLI::App& app) {
       "spacing halves where |u_xx| > threshold. Writes burgers1d-adaptive.pvd (u, u_exact, dx), "
       "nodes.csv, snapshots.csv and summary.json.",
       [](CLI::App& sub, Burgers1dParams& p) {
-        sub.add_option("--nu", p.nu, "Viscosity")->capture_default_str();
+        sub.add_option("--nu", p.nu, "Viscosity (SPEC: 0.01/pi)")->default_str(exact_number(p.nu));
         sub.add_option("--n0", p.n0, "Initial uniform nodes")->capture_default_str();
         sub.add_option("--threshold", p.adapt.threshold, "Refine where the indicator exceeds this")
             ->capture_default_str();

@@ -21,17 +21,19 @@ Runner add_case(CLI::App& app, const std::string& name, const std::string& descr
     Params params;
     MethodOptions method;
     TimeOptions time;
-    int threads = 0;
+    CommonOptions common;
   };
   auto st = std::make_shared<State>();
   add_own(*sub, st->params);
   st->method.init_from(st->params.method);
   st->method.add_to(*sub, true);
   if constexpr (Time) st->time.add_to(*sub, st->params.time);
-  add_common_options(*sub, st->params.out, st->threads);
+  add_common_options(*sub, st->params.out, st->common);
   return [sub, st, run]() {
     if (!sub->parsed()) return;
-    apply_threads(st->threads);
+    apply_threads(st->common.threads);
+    st->params.vtk_cells = vtk_cells_from_name(st->common.vtk_cells);
+    st->params.run_config = effective_config(*sub);
     st->params.method = st->method.resolve();
     if constexpr (Time) st->time.resolve(st->params.time);
     run(st->params);

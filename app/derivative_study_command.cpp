@@ -18,7 +18,7 @@ Runner add_derivative_study(CLI::App& app) {
   struct State {
     DerivativeStudyParams params;
     MethodOptions method;
-    int threads = 0;
+    CommonOptions common;
   };
   auto st = std::make_shared<State>();
   sub->add_option("--n", st->params.n, "Nodes per side, comma-separated")
@@ -30,10 +30,12 @@ Runner add_derivative_study(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("!--no-vtk", st->params.write_vtk, "Do not write the VTK series");
   st->method.add_to(*sub, false);
-  add_common_options(*sub, st->params.out, st->threads);
+  add_common_options(*sub, st->params.out, st->common);
   return [sub, st]() {
     if (!sub->parsed()) return;
-    apply_threads(st->threads);
+    apply_threads(st->common.threads);
+    st->params.vtk_cells = vtk_cells_from_name(st->common.vtk_cells);
+    st->params.run_config = effective_config(*sub);
     st->params.base = st->method.resolve();
     run_derivative_study(st->params);
   };

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/decimal_numbers.hpp"
+#include "app/method_options.hpp"
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
 #include "core/petsc_session.hpp"
@@ -31,6 +33,8 @@ int main(int argc, char** argv) {
                                             meshfree::cli::add_poiseuille(app),
                                             meshfree::cli::add_cavity(app),
                                             meshfree::cli::add_natconv(app)};
+  meshfree::cli::require_decimal_numbers(app);
+  meshfree::cli::add_config_option(app);
   // A first word that names no case gets its own message (CLI11 would say that a subcommand
   // is required).
   if (ours.size() > 1 && ours[1][0] != '-' && app.get_subcommands([&](CLI::App* s) { return s->get_name() == ours[1]; }).empty()) {
@@ -44,6 +48,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<meshfree::PetscSession> petsc;
   try {
     app.parse(int(ours.size()), ours.data());
+    meshfree::cli::require_config_sections(app);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

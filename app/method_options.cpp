@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <fstream>
+
 #include "core/errors.hpp"
 
 namespace meshfree::cli {
@@ -66,10 +68,50 @@ MethodParams MethodOptions::resolve() const {
   return p;
 }
 
-void add_common_options(CLI::App& app, std::filesystem::path& out, int& threads) {
+void add_common_options(CLI::App& app, std::filesystem::path& out, CommonOptions& common) {
   app.add_option("--out", out, "Output directory (created if needed)")->capture_default_str();
-  app.add_option("--threads", threads, "OpenMP threads; 0 = OpenMP default (OMP_NUM_THREADS or all cores)")
+  app.add_option("--threads", common.threads, "OpenMP threads; 0 = OpenMP default (OMP_NUM_THREADS or all cores)")
       ->capture_default_str();
+  app.add_option("--vtk-cells", common.vtk_cells,
+                 "VTK cells: delaunay (the nodes' Delaunay triangulation, for ParaView's filters) | vertex (points only)")
+      ->capture_default_str();
+}
+
+void add_config_option(CLI::App& app) {
+  // CLI11 reads config files on the main app only; a [<case>] section sets that case's options.
+  // fallthrough lets --config follow the case's name on the command line.
+  app.set_config("--config", "",
+                 "Read options from a TOML file: a [<case>] section with key = value per option (e.g. the run.toml a "
+                 "run writes beside summary.json); the command line wins over the file");
+  app.allow_config_extras(CLI::config_extras_mode::error);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    sub->fallthrough();
+    sub->allow_config_extras(CLI::config_extras_mode::error);
+  }
+}
+
+std::string effective_config(const CLI::App& sub) {
+  return "# meshfree " + sub.get_name() + ": the effective options of this run; repeat it with\n#   meshfree " +
+         sub.get_name() + " --config run.toml\n[" + sub.get_name() + "]\n" + sub.config_to_str(true, false);
+}
+
+void require_config_sections(const CLI::App& app) {
+  const CLI::Option* config = app.get_config_ptr();
+  if (config == nullptr || config->count() == 0) return;
+  std::string run;
+  for (const CLI::App* sub : app.get_subcommands()) run = sub->get_name();
+  const std::string file = config->as<std::string>();
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find_first_not_of(" \t");
+    if (a == std::string::npos || line[a] != '[') continue;
+    const std::size_t b = line.find(']', a);
+    const std::string section = line.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
+    if (section != run)
+      throw InputError("invalid parameter --config = " + file + ": its section [" + section +
+                       "] holds options of another case; this run is " + run + " (use a [" + run + "] section)");
+  }
 }
 
 void apply_threads(int threads) {

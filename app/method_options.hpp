@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/engine_registry.hpp"
+#include "output/vtk_series_writer.hpp"
 
 namespace meshfree::cli {
 
@@ -20,7 +21,21 @@ struct MethodOptions {
   MethodParams resolve() const;  // InputError on bad names or ranges
 };
 
-void add_common_options(CLI::App& app, std::filesystem::path& out, int& threads);
+// --out, --threads and --vtk-cells (vtk_cells_from_name turns the name into VtkCells).
+struct CommonOptions {
+  int threads = 0;
+  std::string vtk_cells = "delaunay";
+};
+void add_common_options(CLI::App& app, std::filesystem::path& out, CommonOptions& common);
+
+// --config FILE on the main app (CLI11's TOML reader: a [heat] section with `n = 33`,
+// `method = "rbf-fd"`), and the effective options of a parsed subcommand in that form, headed by
+// the command that repeats the run.
+void add_config_option(CLI::App& app);
+std::string effective_config(const CLI::App& sub);
+// InputError naming --config when its file has a [section] other than the case being run (the
+// file of another case would otherwise set that case's options, unused, and run with defaults).
+void require_config_sections(const CLI::App& app);
 void apply_threads(int threads);  // InputError unless threads >= 0 (0: OpenMP's default)
 
 }  // namespace meshfree::cli

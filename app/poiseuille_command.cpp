@@ -17,7 +17,7 @@ Runner add_poiseuille(CLI::App& app) {
       "steady-state time. Writes poiseuille.pvd (u, u_exact, p), profiles.csv and summary.json.",
       [](CLI::App& sub, PoiseuilleParams& p) {
         sub.add_option("--re", p.re, "Reynolds number u_max L / nu (paper: 0.0125, 5, 10, 100)")->capture_default_str();
-        sub.add_option("--n", p.n, "Nodes across the channel (and periodic columns)")->capture_default_str();
+        sub.add_option("--n", p.n, "Nodes across the channel, walls included (the periodic columns: as many, at least 12)")->capture_default_str();
         add_flow_options(sub, p.flow, p.safety, p.steady_tol,
                          "Steady when max|du/dt| L^2/(nu u_max) is below this", "iterate",
                          "iterate (the paper's, default here) | direct (sparse LU of D.P.G; "

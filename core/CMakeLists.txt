@@ -18,6 +18,7 @@ add_library(meshfree_core
   steady_state_extrapolation.cpp
   periodic_operators.cpp
   rbf_interpolation.cpp
+  memory_estimate.cpp
   time_integrator.cpp
   time_loop.cpp
   linear_solver.cpp

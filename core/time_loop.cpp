@@ -150,6 +150,7 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper
       integrator.step(t, h, u);
       t = (h == remaining) ? target : t + h;
       ++stats.steps;
+      stats.largest_step = std::max(stats.largest_step, h);
       check_fields(u, nodes, names, stats.steps, t, params.bound);
       check_physical_range(u, nodes, names, stats.steps, t, params.physical);
       throw_if_interrupted("the time loop", stats.steps, t);

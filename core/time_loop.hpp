@@ -53,6 +53,7 @@ double stable_time_step(TimeScheme scheme, const StabilityRadii& radii, double s
 struct TimeLoopStats {
   long steps = 0;
   double dt = 0.0;
+  double largest_step = 0.0;  // below dt when every stop came sooner than dt (a short interval)
   double t_end = 0.0;
 };
 

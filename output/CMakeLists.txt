@@ -4,6 +4,7 @@ add_library(meshfree_output
   csv_writer.cpp
   json_summary.cpp
   vtk_series_writer.cpp
+  checkpoint.cpp
 )
 target_include_directories(meshfree_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_output PUBLIC meshfree_core meshfree_adapt nlohmann_json::nlohmann_json

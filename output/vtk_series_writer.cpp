@@ -3,10 +3,12 @@
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
+#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -47,8 +49,14 @@ vtkNew<vtkDoubleArray> make_array(const std::string& name, int components, Index
 
 }  // namespace
 
-VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_name)
-    : dir_(std::move(dir)), case_(std::move(case_name)) {
+VtkCells vtk_cells_from_name(const std::string& name) {
+  if (name == "delaunay") return VtkCells::Delaunay;
+  if (name == "vertex") return VtkCells::Vertex;
+  throw InputError("invalid parameter --vtk-cells = " + name + ": must be delaunay or vertex");
+}
+
+VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells)
+    : dir_(std::move(dir)), case_(std::move(case_name)), cell_mode_(cells) {
   // VTK's own console messages off: every write's result and error code are checked and
   // reported as our error (exit 3) instead.
   vtkObject::GlobalWarningDisplayOff();
@@ -81,7 +89,9 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
   // Cells of the node set (adapt/delaunay_cells), computed once per node set: frames of the
   // same nodes share them.
   const std::uint64_t key = node_set_fingerprint(nodes);
-  if (key != cells_key_) {
+  if (cell_mode_ == VtkCells::Vertex) {
+    cells_ = NodeCells{};
+  } else if (key != cells_key_) {
     cells_ = delaunay_cells(nodes);
     cells_key_ = key;
   }
@@ -131,6 +141,28 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
   }
   pd->AddArray(kind);
   pd->AddArray(dx);
+  for (const auto& [name, v] : fields.integers) {
+    if (v.size() != n) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
+    vtkNew<vtkIntArray> a;
+    a->SetName(name.c_str());
+    a->SetNumberOfTuples(n);
+    for (Index i = 0; i < n; ++i) a->SetValue(i, v[i]);
+    pd->AddArray(a);
+  }
+  // The frame's own time (ParaView reads TimeValue when a .vtu is opened alone) and what the
+  // boundary_kind codes mean.
+  vtkNew<vtkDoubleArray> time_value;
+  time_value->SetName("TimeValue");
+  time_value->SetNumberOfTuples(1);
+  time_value->SetValue(0, time);
+  grid->GetFieldData()->AddArray(time_value);
+  vtkNew<vtkStringArray> codes;
+  codes->SetName("boundary_kind_codes");
+  codes->SetNumberOfValues(3);
+  codes->SetValue(static_cast<int>(BoundaryKind::Interior), "0 interior");
+  codes->SetValue(static_cast<int>(BoundaryKind::Dirichlet), "1 Dirichlet");
+  codes->SetValue(static_cast<int>(BoundaryKind::Neumann), "2 Neumann");
+  grid->GetFieldData()->AddArray(codes);
 
   char name[64];
   std::snprintf(name, sizeof name, "_%04zu.vtu", frames_.size());

@@ -21,15 +21,22 @@ namespace meshfree {
 struct PointFields {
   std::vector<std::pair<std::string, Eigen::VectorXd>> scalars;
   std::vector<std::pair<std::string, Eigen::MatrixXd>> vectors;  // dim x N, padded to 3 components
+  std::vector<std::pair<std::string, Eigen::VectorXi>> integers;  // written as Int32 (e.g. level)
 };
+
+// The .vtu cells: the nodes' Delaunay cells (default; ParaView's interpolating filters need
+// them) or one vertex per node (smaller files, the points only).
+enum class VtkCells { Delaunay, Vertex };
+VtkCells vtk_cells_from_name(const std::string& name);  // InputError naming --vtk-cells
 
 class VtkSeriesWriter {
  public:
   // Removes the frames (<case>_NNNN.vtu, <case>.pvd) an earlier run left in dir.
-  VtkSeriesWriter(std::filesystem::path dir, std::string case_name);
+  VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells = VtkCells::Delaunay);
 
-  // Writes <case>_<k>.vtu with the node points and their cells, the fields, and the node tags
-  // (boundary kind, dx); then rewrites <case>.pvd. Returns the .vtu path.
+  // Writes <case>_<k>.vtu with the node points and their cells, the fields, the node tags
+  // (boundary_kind with its codes named in the field data, dx) and the time as TimeValue field
+  // data; then rewrites <case>.pvd. time is in the case's own time unit. Returns the .vtu path.
   std::filesystem::path write(double time, const NodeSet& nodes, const PointFields& fields);
 
   std::filesystem::path pvd_path() const { return dir_ / (case_ + ".pvd"); }
@@ -39,6 +46,7 @@ class VtkSeriesWriter {
   void write_pvd() const;
   std::filesystem::path dir_;
   std::string case_;
+  VtkCells cell_mode_;
   std::vector<std::pair<double, std::string>> frames_;
   std::uint64_t cells_key_ = 0;  // fingerprint of the node set cells_ belong to
   NodeCells cells_;

@@ -90,7 +90,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   RunRecord record("burgers1d-adaptive", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
-  record.begin();
+  record.begin(params.run_config);
   Burgers1dResult result;
   const double nu = params.nu;
 
@@ -103,11 +103,12 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   const RefinementIndicator& indicator = *indicator_ptr;
   record.lap("setup");
 
-  VtkSeriesWriter vtk(params.out, "burgers1d-adaptive");
+  VtkSeriesWriter vtk(params.out, "burgers1d-adaptive", params.vtk_cells);
   CsvTable nodes_csv({"t", "x"}, {"meshfree burgers1d-adaptive: node positions at every adaptation pass"});
   CsvTable snap_csv({"t", "x", "u", "u_exact"}, {"meshfree burgers1d-adaptive: solution at the output times"});
   Json error_json = Json::array(), count_json = Json::array(), slope_json = Json::array();
   long steps = 0;
+  double largest_step = 0.0;
   int passes = 0, inserted = 0, removed = 0;
   double t_adapt = 0.0;
 
@@ -216,7 +217,9 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
       seg.output_times = {stop};
       seg.sample_times.clear();
       seg.progress = false;
-      steps += run_time_loop(seg, dt, *stepper, u, nodes, {"u"}, [](double, bool) {}).steps;
+      const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, u, nodes, {"u"}, [](double, bool) {});
+      steps += seg_stats.steps;
+      largest_step = std::max(largest_step, seg_stats.largest_step);
       t = stop;
       const bool output = is_output_time(params.time.output_times, stop);
       if (params.adaptive && stop >= t_adapt + params.adapt_interval - 1e-12) {
@@ -253,6 +256,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   s["metrics"]["ux_at_origin"] = slope_json;
   s["metrics"]["max_nodes"] = result.max_nodes;
   s["metrics"]["steps"] = steps;
+  record_largest_step(s["parameters"]["time"], params.time, largest_step);
   tally.retire(stepper);
   s["metrics"]["stepper"] = tally.json();
   s["metrics"]["adaptation"] = {{"passes", passes}, {"inserted", inserted}, {"removed", removed}};

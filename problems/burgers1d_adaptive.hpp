@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <numbers>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "core/engine_registry.hpp"
 #include "core/time_loop.hpp"
 #include "output/json_summary.hpp"
+#include "output/vtk_series_writer.hpp"
 
 namespace meshfree {
 
@@ -26,6 +28,8 @@ struct Burgers1dParams {
   MethodParams method;
   TimeLoopParams time;           // output times default to 0.5/pi, 1/pi, ..., 3/pi
   std::filesystem::path out = "runs/burgers1d-adaptive";
+  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
+  std::string run_config;  // the effective options as TOML, written to <out>/run.toml
   bool write_vtk = true;
   Burgers1dParams();
   void validate() const;

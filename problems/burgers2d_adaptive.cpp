@@ -10,6 +10,7 @@
 #include "adapt/refinement_indicator.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
+#include "core/memory_estimate.hpp"
 #include "core/imex_integrator.hpp"
 #include "core/progress_display.hpp"
 #include "output/atomic_file.hpp"
@@ -49,6 +50,7 @@ void Burgers2dParams::validate() const {
   require_param(adapt.max_levels <= 8, "--max-levels", adapt.max_levels, "an integer in [0, 8] in 2D");
   adapt.validate();
   method.validate();
+  require_memory_fits(double(n0) * n0, 2, MemoryModel::Explicit, method.method == "rbf-fd", "--n0", std::to_string(n0));
   if (method.method == "sph")
     throw InputError("invalid parameter --method = sph: burgers2d-adaptive's indicator needs the second "
                      "derivatives (dxx, dyy, dxy), which standard SPH does not provide; use gsph, rbf or rbf-fd");
@@ -104,7 +106,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   RunRecord record("burgers2d-adaptive", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
-  record.begin();
+  record.begin(params.run_config);
   Burgers2dResult result;
   const double nu = params.nu;
   const int levels = params.adaptive ? params.adapt.max_levels : 0;
@@ -134,7 +136,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   Fields V = exact_fields(disc->nodes, 0.0);
   record.lap("setup");
 
-  VtkSeriesWriter vtk(params.out, "burgers2d-adaptive");
+  VtkSeriesWriter vtk(params.out, "burgers2d-adaptive", params.vtk_cells);
   CsvTable err_csv({"t", "nodes", "max_error", "l1_error", "l1_area_error"},
                    {"meshfree burgers2d-adaptive: error over both components and all nodes at the output times"});
   CsvTable count_csv({"t", "nodes", "min_dx"}, {"meshfree burgers2d-adaptive: node count at every adaptation pass"});
@@ -154,15 +156,16 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
     if (params.write_vtk) {
       PointFields f;
       const std::vector<int> lv = mesh.levels();
-      Eigen::VectorXd level(nodes.size());
+      Eigen::VectorXi level(nodes.size());
       for (Index i = 0; i < nodes.size(); ++i) level[i] = lv[static_cast<std::size_t>(i)];
       Eigen::MatrixXd vel(3, nodes.size()), vel_exact(3, nodes.size());
       vel.setZero();
       vel_exact.setZero();
       vel.topRows(2) = V.transpose();
       vel_exact.topRows(2) = exact.transpose();
-      f.scalars = {{"u", V.col(0)}, {"v", V.col(1)}, {"u_exact", exact.col(0)}, {"level", level}};
+      f.scalars = {{"u", V.col(0)}, {"v", V.col(1)}, {"u_exact", exact.col(0)}};
       f.vectors = {{"velocity", vel}, {"velocity_exact", vel_exact}};
+      f.integers = {{"level", level}};
       vtk.write(t, nodes, f);
     }
     std::printf("burgers2d-adaptive: t = %.4f  nodes %6d  max error %.3e  L1 %.3e  L1(area) %.3e\n", t, nodes.size(),
@@ -195,6 +198,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   record_nodes(0.0);
   write_output(0.0);
   long steps = 0;
+  double largest_step = 0.0;
   double t = 0.0, t_adapt = 0.0, adapt_seconds = 0.0;
   // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
   // nu lap implicit and the Dirichlet boundary (exact values) in its system.
@@ -251,7 +255,9 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
       seg.output_times = {stop};
       seg.sample_times.clear();
       seg.progress = false;
-      steps += run_time_loop(seg, dt, *stepper, V, nodes, {"u", "v"}, [](double, bool) {}).steps;
+      const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, V, nodes, {"u", "v"}, [](double, bool) {});
+      steps += seg_stats.steps;
+      largest_step = std::max(largest_step, seg_stats.largest_step);
       t = stop;
       const bool output = is_output_time(params.time.output_times, stop);
       if (params.adaptive && stop >= t_adapt + params.adapt_interval - 1e-12) {
@@ -286,6 +292,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   result.rows_computed = rows.computed;
   s["metrics"]["max_nodes"] = result.max_nodes;
   s["metrics"]["steps"] = steps;
+  record_largest_step(s["parameters"]["time"], params.time, largest_step);
   tally.retire(stepper);
   s["metrics"]["stepper"] = tally.json();
   // seconds: marking, CGAL insertion/removal, operators and transfer, inside the solve time.

@@ -7,12 +7,14 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "adapt/dyadic_line.hpp"
 #include "core/engine_registry.hpp"
 #include "core/time_loop.hpp"
 #include "output/json_summary.hpp"
+#include "output/vtk_series_writer.hpp"
 
 namespace meshfree {
 
@@ -26,6 +28,8 @@ struct Burgers2dParams {
   MethodParams method;           // RBF-FD, >= 25 nodes: GSPH has no stable kappa on non-uniform nodes (SPEC §5)
   TimeLoopParams time;           // output times default to 0.25, 0.5, ..., 1.5
   std::filesystem::path out = "runs/burgers2d-adaptive";
+  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
+  std::string run_config;  // the effective options as TOML, written to <out>/run.toml
   bool write_vtk = true;
   Burgers2dParams();
   void validate() const;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/errors.hpp"
+#include "core/memory_estimate.hpp"
 #include "core/imex_integrator.hpp"
 #include "core/node_generators.hpp"
 #include "output/atomic_file.hpp"
@@ -28,13 +29,14 @@ void Burgers3dParams::validate() const {
   require_param(sample_interval > 0.0, "--sample-interval", sample_interval, "> 0");
   method.validate();
   time.validate();
+  require_memory_fits(double(n) * n * n, 3, MemoryModel::Explicit, method.method == "rbf-fd", "--n", std::to_string(n));
 }
 
 Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   RunRecord record("burgers3d", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
-  record.begin();
+  record.begin(params.run_config);
   Burgers3dResult result;
   const double nu = params.nu;
 
@@ -119,7 +121,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   }
 
   // 4. Outputs: L1 errors at every sample time, fields and diagonal profiles at output times.
-  VtkSeriesWriter vtk(params.out, "burgers3d");
+  VtkSeriesWriter vtk(params.out, "burgers3d", params.vtk_cells);
   const std::vector<Index> diagonal = diagonal_nodes(nodes);
   CsvTable l1_csv({"t", "l1_u", "l1_v", "l1_w"},
                   {"meshfree burgers3d: L1 error = mean |v_c - v_exact| over all nodes (SPEC 6.3)"});
@@ -179,6 +181,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   });
   s["metrics"]["l1_error"] = l1_json;
   s["metrics"]["steps"] = stats.steps;
+  record_largest_step(s["parameters"]["time"], params.time, stats.largest_step);
   s["metrics"]["stepper"] = stepper_json(*integrator);
   s["metrics"]["node_steps_per_second"] =
       static_cast<double>(stats.steps) * n / std::max(1e-9, s["timings"]["solve"].get<double>());

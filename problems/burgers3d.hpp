@@ -4,11 +4,13 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "core/engine_registry.hpp"
 #include "core/time_loop.hpp"
 #include "output/json_summary.hpp"
+#include "output/vtk_series_writer.hpp"
 
 namespace meshfree {
 
@@ -19,6 +21,8 @@ struct Burgers3dParams {
   MethodParams method;
   TimeLoopParams time;  // output times default to 0.5, 1.0, 1.5
   std::filesystem::path out = "runs/burgers3d";
+  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
+  std::string run_config;  // the effective options as TOML, written to <out>/run.toml
   bool write_vtk = true;
   Burgers3dParams() { time.output_times = {0.5, 1.0, 1.5}; }
   void validate() const;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
+#include "core/memory_estimate.hpp"
 #include "core/interrupt.hpp"
 #include "core/progress_display.hpp"
 #include "core/steady_flow_system.hpp"
@@ -39,6 +40,8 @@ void CavityParams::validate() const {
   flow.validate();
   newton.validate();
   extrapolation.validate();
+  require_memory_fits(double(n) * n, 2, solver == SteadySolver::Newton ? MemoryModel::SteadyNewton : MemoryModel::Projection,
+                      method.method == "rbf-fd", "--n", std::to_string(n));
 }
 
 namespace {
@@ -100,14 +103,14 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   double dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
   double dt_min = dt, dt_max = dt;
   record.lap("operator_build");
+  const double time_unit = 1.0 / speed;  // L / U: the series' times are in it
   double last_vtk = -1.0;  // the closing frame is not written again when the loop's last one was at t
   auto write_vtk = [&](double t) {
     if (!params.write_vtk || t == last_vtk) return;
-    vtk.write(t, nodes, cavity_frame(domain, flow.velocity(), flow.pressure(), nu));
+    vtk.write(t / time_unit, nodes, cavity_frame(domain, flow.velocity(), flow.pressure(), nu));
     last_vtk = t;
   };
   double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
-  const double time_unit = 1.0 / speed;  // L / U
   Fields previous = flow.velocity();
   int pressure_iterations = 0;
   // Steady-state extrapolation works on the whole state: velocity (w) and pressure.
@@ -249,7 +252,7 @@ CavityResult run_cavity(const CavityParams& params) {
   RunRecord record("cavity", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
-  record.begin();
+  record.begin(params.run_config);
   CavityResult result;
   const double speed = std::abs(params.lid_velocity), nu = speed / params.re;
   const std::vector<CenterlineTable> refs = reference_tables(params);
@@ -259,7 +262,7 @@ CavityResult run_cavity(const CavityParams& params) {
   // the domain is the finest level's at the end) or the march to steady state.
   std::unique_ptr<CavityDomain> domain;
   CavityState state;
-  VtkSeriesWriter vtk(params.out, "cavity");
+  VtkSeriesWriter vtk(params.out, "cavity", params.vtk_cells);
   SolveOutcome outcome;
   if (params.solver == SteadySolver::Newton) {
     outcome = record.run([&] { return solve_newton(params, domain, state, record); });

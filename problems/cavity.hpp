@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "adapt/graded_layouts.hpp"
@@ -14,6 +15,7 @@
 #include "core/steady_state_extrapolation.hpp"
 #include "output/json_summary.hpp"
 #include "problems/steady_solver.hpp"
+#include "output/vtk_series_writer.hpp"
 
 namespace meshfree {
 
@@ -53,6 +55,8 @@ struct CavityParams {
   FlowParams flow;
   std::filesystem::path reference_dir;  // empty: the project's problems/reference
   std::filesystem::path out = "runs/cavity";
+  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
+  std::string run_config;  // the effective options as TOML, written to <out>/run.toml
   bool write_vtk = true;
   // GSPH-W3 by default. Measured at Re = 100 on 33^2 with the direct D.P.G projection:
   // GSPH-W3 (kappa 1.1) 0.0046/0.0061 from Ghia's u/v, GSPH-W4 at kappa 1.05 0.0042/0.0050,

@@ -58,12 +58,13 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
   const auto t_start = clock_type::now();
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
+  if (!params.run_config.empty()) write_text_atomically(params.out / "run.toml", params.run_config);
 
   DerivativeStudyResult result;
   Json methods_json = Json::object();
   std::map<std::string, std::vector<double>> h_of, err_dx, err_lap, err_dx_all, err_lap_all;
   double t_build = 0.0, t_eval = 0.0, t_setup = 0.0;
-  VtkSeriesWriter vtk(params.out, "derivative-study");
+  VtkSeriesWriter vtk(params.out, "derivative-study", params.vtk_cells);
 
   std::printf("derivative-study: u = sin(x) cos(y^2) on [0,1]^2, %zu method(s), %zu size(s), %d thread(s)\n",
               params.methods.size(), params.n.size(), omp_get_max_threads());

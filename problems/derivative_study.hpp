@@ -11,6 +11,7 @@
 
 #include "core/engine_registry.hpp"
 #include "output/json_summary.hpp"
+#include "output/vtk_series_writer.hpp"
 
 namespace meshfree {
 
@@ -20,6 +21,8 @@ struct DerivativeStudyParams {
                                       "rbf-2dx", "rbf-3dx", "rbf-fd"};
   MethodParams base;  // parameters not fixed by a method label
   std::filesystem::path out = "runs/derivative-study";
+  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
+  std::string run_config;  // the effective options as TOML, written to <out>/run.toml
   bool write_vtk = true;
   void validate() const;
 };

@@ -7,6 +7,7 @@
 
 #include "core/boundary_conditions.hpp"
 #include "core/errors.hpp"
+#include "core/memory_estimate.hpp"
 #include "core/imex_integrator.hpp"
 #include "core/node_generators.hpp"
 #include "output/atomic_file.hpp"
@@ -74,13 +75,14 @@ void HeatParams::validate() const {
   require_param(n >= 5 && n <= 1001, "--n", n, "an integer in [5, 1001]");
   method.validate();
   time.validate();
+  require_memory_fits(double(n) * n, 2, MemoryModel::Explicit, method.method == "rbf-fd", "--n", std::to_string(n));
 }
 
 HeatResult run_heat(const HeatParams& params) {
   RunRecord record("heat", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
-  record.begin();
+  record.begin(params.run_config);
   HeatResult result;
 
   // 1. Nodes and boundary conditions.
@@ -138,7 +140,7 @@ HeatResult run_heat(const HeatParams& params) {
   }
 
   // 4. Outputs at each output time.
-  VtkSeriesWriter vtk(params.out, "heat");
+  VtkSeriesWriter vtk(params.out, "heat", params.vtk_cells);
   auto line = [&](int axis) {
     return params.layout == NodeLayout::Grid ? grid_line_profile(nodes, axis, 0.5)
                                              : scattered_line_profile(nodes, axis, 0.5, params.n);
@@ -204,6 +206,7 @@ HeatResult run_heat(const HeatParams& params) {
   });
   s["metrics"]["errors"] = errors_json;
   s["metrics"]["steps"] = stats.steps;
+  record_largest_step(s["parameters"]["time"], params.time, stats.largest_step);
   s["metrics"]["rhs_evaluations"] = integrator->evaluations();
   s["metrics"]["stepper"] = stepper_json(*integrator);
   record.finish();

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "adapt/node_layouts.hpp"
 #include "core/engine_registry.hpp"
 #include "core/time_loop.hpp"
 #include "output/json_summary.hpp"
+#include "output/vtk_series_writer.hpp"
 
 namespace meshfree {
 
@@ -20,6 +22,8 @@ struct HeatParams {
   MethodParams method;
   TimeLoopParams time;  // output times default to 0.01, 0.05, 0.08
   std::filesystem::path out = "runs/heat";
+  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
+  std::string run_config;  // the effective options as TOML, written to <out>/run.toml
   bool write_vtk = true;
   HeatParams() { time.output_times = {0.01, 0.05, 0.08}; }
   void validate() const;

@@ -6,6 +6,7 @@
 
 #include "core/boundary_conditions.hpp"
 #include "core/errors.hpp"
+#include "core/memory_estimate.hpp"
 #include "core/interrupt.hpp"
 #include "core/progress_display.hpp"
 #include "core/time_loop.hpp"
@@ -35,6 +36,8 @@ void NatconvParams::validate() const {
   method.validate();
   flow.validate();
   newton.validate();
+  require_memory_fits(double(n) * n, 2, solver == SteadySolver::Newton ? MemoryModel::SteadyNewton : MemoryModel::Projection,
+                      method.method == "rbf-fd", "--n", std::to_string(n));
 }
 
 namespace {
@@ -213,7 +216,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
   RunRecord record("natconv", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
-  record.begin();
+  record.begin(params.run_config);
   NatconvResult result;
   const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
   const std::vector<PublishedRow> published = published_rows(ref_dir, params.ra);
@@ -223,7 +226,7 @@ NatconvResult run_natconv(const NatconvParams& params) {
   // finest level's) or the march to steady state.
   std::unique_ptr<NatconvDomain> domain;
   NatconvState solved;
-  VtkSeriesWriter vtk(params.out, "natconv");
+  VtkSeriesWriter vtk(params.out, "natconv", params.vtk_cells);
   SolveOutcome outcome;
   if (params.solver == SteadySolver::Newton) {
     outcome = record.run([&] { return solve_newton(params, domain, solved, record); });

@@ -8,12 +8,14 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "adapt/graded_layouts.hpp"
 #include "core/engine_registry.hpp"
 #include "core/incompressible_flow.hpp"
 #include "output/json_summary.hpp"
 #include "problems/steady_solver.hpp"
+#include "output/vtk_series_writer.hpp"
 
 namespace meshfree {
 
@@ -41,6 +43,8 @@ struct NatconvParams {
   FlowParams flow;            // nu is set to Pr
   std::filesystem::path reference_dir;  // empty: the project's problems/reference
   std::filesystem::path out = "runs/natconv";
+  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
+  std::string run_config;  // the effective options as TOML, written to <out>/run.toml
   bool write_vtk = true;
   // GSPH-W3 by default, as for the lid-driven cavity (stable next to the corners).
   NatconvParams() { method.gsph.kernel = KernelType::W3; }

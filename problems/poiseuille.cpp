@@ -1,10 +1,12 @@
 #include "problems/poiseuille.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "core/memory_estimate.hpp"
 #include "core/interrupt.hpp"
 #include "core/node_generators.hpp"
 #include "core/periodic_operators.hpp"
@@ -31,6 +33,8 @@ void PoiseuilleParams::validate() const {
   require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
   require_param(dt >= 0.0 && std::isfinite(dt), "--dt", dt, ">= 0 (0 = from the stability limit)");
   require_param(outputs >= 1 && outputs <= 1000, "--outputs", outputs, "in [1, 1000]");
+  require_memory_fits(double(n) * std::max(n, 12), 2, MemoryModel::Projection, method.method == "rbf-fd", "--n",
+                      std::to_string(n));
   method.validate();
   flow.validate();
 }
@@ -51,14 +55,18 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   RunRecord record("poiseuille", params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
-  record.begin();
+  record.begin(params.run_config);
   PoiseuilleResult result;
   const double L = params.length, nu = params.nu(), umax = params.u_max(), tau = L * L / nu;
 
-  // 1. Nodes: n columns on the period [0, L), n rows from wall to wall. Only the walls are
-  // boundary nodes; x is periodic.
-  std::vector<double> xs(params.n);
-  for (int k = 0; k < params.n; ++k) xs[k] = L * k / params.n;
+  // 1. Nodes: n rows from wall to wall and columns L/n apart on a period of at least 12 columns
+  // (the flow does not depend on x; the image columns of a stencil must not reach half the
+  // period, which the widest default stencils, 4.5 dx, do below 10). Only the walls are boundary
+  // nodes; x is periodic.
+  const int columns = std::max(params.n, 12);
+  const double period = L * columns / params.n;
+  std::vector<double> xs(static_cast<std::size_t>(columns));
+  for (int k = 0; k < columns; ++k) xs[static_cast<std::size_t>(k)] = L * k / params.n;
   NodeSet nodes = tensor_grid({xs, uniform_axis(0.0, L, params.n)});
   std::vector<Index> walls;
   for (Index i = 0; i < nodes.size(); ++i) {
@@ -80,7 +88,7 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   // 2. Periodic operators and the flow solver.
   auto engine = make_engine(params.method, 2);
   const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  const Operators D = build_periodic_operators(nodes, *engine, ops_wanted, {0, 0.0, L});
+  const Operators D = build_periodic_operators(nodes, *engine, ops_wanted, {0, 0.0, period});
   FlowParams fp = params.flow;
   fp.nu = nu;
   fp.body_force = Eigen::Vector2d(params.force, 0.0);
@@ -92,13 +100,13 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   std::vector<Index> column;  // the nodes at x = 0, by y
   for (Index i = 0; i < nodes.size(); ++i)
     if (nodes.coord(i, 0) == 0.0) column.push_back(i);
-  VtkSeriesWriter vtk(params.out, "poiseuille");
+  VtkSeriesWriter vtk(params.out, "poiseuille", params.vtk_cells);
   CsvTable profiles({"t", "y", "u", "u_exact"},
                     {"meshfree poiseuille: u(y) at x = 0 with the series solution (SPEC 6.4), SI units"});
   Eigen::VectorXd exact(nodes.size());
   // Exact values by row: the nodes of row r share y.
   std::vector<std::vector<Index>> rows(column.size());
-  for (Index i = 0; i < nodes.size(); ++i) rows[static_cast<std::size_t>(i / params.n)].push_back(i);
+  for (Index i = 0; i < nodes.size(); ++i) rows[static_cast<std::size_t>(i / columns)].push_back(i);
   auto relative_error = [&](double t) {
     double e = 0.0;
     for (const auto& r : rows) {
@@ -128,7 +136,7 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
     std::fflush(stdout);
   };
   Json& s = record.summary();
-  s["parameters"] = {{"re", params.re}, {"n", params.n}, {"nodes", nodes.size()},
+  s["parameters"] = {{"re", params.re}, {"n", params.n}, {"columns", columns}, {"nodes", nodes.size()},
                      {"L", L}, {"nu", nu}, {"F", params.force}, {"rho", params.rho}, {"u_max", umax},
                      {"viscous_time", tau}, {"dt", dt}, {"steady_tol", params.steady_tol},
                      {"scheme", time_scheme_name(fp.scheme)},

@@ -6,17 +6,19 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "core/engine_registry.hpp"
 #include "core/incompressible_flow.hpp"
 #include "output/json_summary.hpp"
+#include "output/vtk_series_writer.hpp"
 
 namespace meshfree {
 
 struct PoiseuilleParams {
   double re = 0.0125;
-  int n = 51;                 // nodes across the channel (walls included); n periodic columns
+  int n = 51;                 // nodes across the channel (walls included); max(n, 12) periodic columns
   double length = 1e-3, force = 1e-4, rho = 1e3;
   double steady_tol = 1e-5;   // steady when max|du/dt| L^2 / (nu u_max) < steady_tol
   double safety = 0.8;
@@ -25,6 +27,8 @@ struct PoiseuilleParams {
   MethodParams method;
   FlowParams flow;            // nu and F are set from re, length, force
   std::filesystem::path out = "runs/poiseuille";
+  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
+  std::string run_config;  // the effective options as TOML, written to <out>/run.toml
   bool write_vtk = true;
   // The paper's iteration by default: the direct D.P.G solve is near-singular on the periodic
   // channel (tests/core/test_pressure_projection.cpp).

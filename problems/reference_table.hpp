@@ -17,11 +17,15 @@ CenterlineTable read_centerline_table(const std::filesystem::path& path);
 
 // A published table as named columns of text cells (the first comment line is its source), for
 // tables keyed by several columns such as de Vahl Davis (1983) and the paper's Table 1.
+// A table that is not one (a cell that is no decimal number, a ragged row, a missing column)
+// is the user's --reference-dir at fault: InputError naming the file and line.
 struct ReferenceRows {
+  std::filesystem::path path;
   std::string source;
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
-  // Column index by name; throws RunError naming the file's source when absent.
+  std::vector<long> lines;  // the file's line number of each row
+  // Column index by name; InputError naming the file when absent.
   std::size_t column(const std::string& name) const;
   double number(std::size_t row, const std::string& name) const;
 };

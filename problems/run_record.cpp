@@ -1,10 +1,14 @@
 #include "problems/run_record.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
+
+#include <cstdio>
 
 #include "core/imex_integrator.hpp"
 #include "core/interrupt.hpp"
 #include "core/kernels.hpp"
+#include "output/atomic_file.hpp"
 
 namespace meshfree {
 
@@ -28,6 +32,8 @@ void RunRecord::lap(const std::string& name) {
 
 void RunRecord::write() {
   summary_["timings"]["total"] = std::chrono::duration<double>(clock::now() - start_).count();
+  struct rusage usage {};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) summary_["peak_memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   write_json(out_ / "summary.json", summary_);
 }
 
@@ -38,7 +44,10 @@ void RunRecord::fail(const RunError& error) {
   write();
 }
 
-void RunRecord::begin() { write(); }
+void RunRecord::begin(const std::string& run_config) {
+  write();
+  if (!run_config.empty()) write_text_atomically(out_ / "run.toml", run_config);
+}
 
 void RunRecord::finish() {
   summary_["status"] = "ok";
@@ -74,6 +83,15 @@ Json method_json(const MethodParams& p, const WeightEngine& engine) {
 Json time_json(const TimeLoopParams& p, double dt) {
   return {{"scheme", time_scheme_name(p.scheme)}, {"dt", dt}, {"dt_given", p.dt > 0.0},
           {"safety", p.safety}, {"bound", p.bound}, {"output_times", p.output_times}};
+}
+
+void record_largest_step(Json& time, const TimeLoopParams& p, double largest_step) {
+  time["largest_step"] = largest_step;
+  if (p.dt > 0.0 && largest_step > 0.0 && largest_step < 0.999 * p.dt)
+    std::fprintf(stderr,
+                 "meshfree: note: --dt = %g was never taken: the output/adaptation stops are closer than that, and "
+                 "the longest step was %g (summary.json: parameters.time.largest_step)\n",
+                 p.dt, largest_step);
 }
 
 Json stepper_json(const TimeStepper& stepper) {

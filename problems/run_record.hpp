@@ -42,7 +42,9 @@ class RunRecord {
       throw;
     }
   }
-  void begin();   // writes summary.json with status "running" (once the folder exists)
+  // Writes summary.json with status "running" (once the folder exists) and, when given, the
+  // effective options as run.toml (meshfree <case> --config <out>/run.toml repeats the run).
+  void begin(const std::string& run_config = {});
   void finish();  // status "ok", total time, writes summary.json
 
  private:
@@ -57,6 +59,9 @@ class RunRecord {
 // The effective parameters of a method as the engine uses them.
 Json method_json(const MethodParams& p, const WeightEngine& engine);
 Json time_json(const TimeLoopParams& p, double dt);
+// Records the longest step taken beside the step given (time["largest_step"]) and says on
+// stderr when a given --dt was never taken because the stops came sooner.
+void record_largest_step(Json& time, const TimeLoopParams& p, double largest_step);
 // The time stepper's work: right-hand-side evaluations and, for IMEX, the stage solver, the
 // matrices built (one per step size) and the linear solves and iterations.
 Json stepper_json(const TimeStepper& stepper);

@@ -36,7 +36,7 @@ add_executable(meshfree_tests
   adapt/test_spacing_layout.cpp
 )
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2
-  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOXML)
 target_include_directories(meshfree_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(meshfree_tests PRIVATE
   MESHFREE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -121,3 +121,19 @@ add_test(NAME cli.sigterm_stops_cleanly
 add_test(NAME cli.write_failure_is_a_failure
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_write_failure.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_write_failure)
+add_test(NAME cli.config_file_repeats_a_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_config_rerun.sh $<TARGET_FILE:meshfree>
+    ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_config)
+# Issue 17 item 6 and 3: numbers are decimal, the periodic channel takes its smallest sizes, a
+# broken reference table and a size beyond the machine's memory are bad input.
+meshfree_cli_test(hex_integer 2 "--n: '0x10' is not a decimal integer" heat --n 0x10)
+meshfree_cli_test(hex_real 2 "--dt: '0x1p-3' is not a decimal number" heat --n 11 --dt 0x1p-3)
+meshfree_cli_test(bad_vtk_cells 2 "--vtk-cells = mesh: must be delaunay or vertex" heat --n 11 --times 0.01 --vtk-cells mesh)
+meshfree_cli_test(poiseuille_smallest 0 "max .u - u_exact. / u_max = [0-9.]+e-1[0-9]" poiseuille --n 7 --re 100)
+meshfree_cli_test(poiseuille_n8 0 "max .u - u_exact. / u_max" poiseuille --n 8 --re 100 --method rbf-fd)
+meshfree_cli_test(cavity_memory_estimate 2 "--n = 1025: the run needs an estimated [0-9.]+ GB" cavity --n 1025)
+meshfree_cli_test(burgers3d_memory_estimate 2 "--n = 201: the run needs an estimated [0-9.]+ GB" burgers3d --n 201 --method rbf-fd)
+meshfree_cli_test(dt_never_taken 0 "--dt = 1 was never taken.*longest step was 0.1" burgers1d-adaptive --n0 17 --max-levels 1 --dt 1 --adapt-interval 0.1 --times 0.1,0.2 --scheme imex-ars443)
+add_test(NAME cli.garbage_reference_table
+  COMMAND bash -c "rm -rf $0 && mkdir -p $0 && cp ${PROJECT_SOURCE_DIR}/problems/reference/*.csv $0/ && sed -i '5s/.*/0.5,abc,0.5,0.1/' $0/ghia1982_re100.csv && $1 cavity --re 100 --n 17 --reference-dir $0 --out $0/run 2>&1 | grep -q \"ghia1982_re100.csv line 5: 'abc' is not a finite decimal number\"; r=(\${PIPESTATUS[@]}); test \${r[0]} -eq 2 -a \${r[1]} -eq 0"
+    ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_badref $<TARGET_FILE:meshfree>)

@@ -1,8 +1,15 @@
 // The VTK series writer, read back with VTK's own XML reader: point count, coordinates, array
 // names and values; the .pvd lists every frame with its time; no temporary files remain.
+#include <vtkCharArray.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProbeFilter.h>
+#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
@@ -10,6 +17,8 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <array>
+#include <random>
 #include <regex>
 #include <sstream>
 
@@ -129,6 +138,115 @@ TEST_CASE("VTK series round-trips through VTK's reader", "[output][vtk]") {
   }
   for (const auto& e : fs::directory_iterator(dir))
     CHECK(e.path().filename().string().rfind(".tmp-", 0) != 0);
+}
+
+namespace {
+
+// A node set of the unit box in dim dimensions: the 2^dim corners and npoints random points.
+NodeSet random_box_nodes(int dim, int npoints, unsigned seed) {
+  NodeSet nodes(dim);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Eigen::VectorXd x(dim);
+  for (int c = 0; c < (1 << dim); ++c) {
+    for (int a = 0; a < dim; ++a) x[a] = (c >> a) & 1;
+    nodes.add(x, 0.1, 0.01);
+  }
+  for (int k = 0; k < npoints; ++k) {
+    for (int a = 0; a < dim; ++a) x[a] = u(rng);
+    nodes.add(x, 0.1, 0.01);
+  }
+  return nodes;
+}
+
+// Writes f = 1 + 2x - 3y (+ 0.5z) on random nodes, probes the file with vtkProbeFilter at random
+// points of the box and returns the largest deviation from f (linear interpolation on the
+// Delaunay cells reproduces a linear field exactly).
+double probe_linear_field(int dim, unsigned seed) {
+  const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / ("vtk_probe_" + std::to_string(dim));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const NodeSet nodes = random_box_nodes(dim, dim == 2 ? 300 : 400, seed);
+  auto linear = [dim](const double* p) { return 1.0 + 2.0 * p[0] - 3.0 * p[1] + (dim == 3 ? 0.5 * p[2] : 0.0); };
+  Eigen::VectorXd f(nodes.size());
+  for (Index i = 0; i < nodes.size(); ++i) f[i] = linear(nodes.point_data(i));
+  VtkSeriesWriter writer(dir, "probe");
+  PointFields fields;
+  fields.scalars = {{"f", f}};
+  writer.write(0.0, nodes, fields);
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName((dir / "probe_0000.vtu").c_str());
+  reader->Update();
+
+  vtkNew<vtkPoints> samples;
+  samples->SetDataTypeToDouble();  // float points would round the sample positions to 1e-7
+  std::mt19937 rng(seed + 1);
+  std::uniform_real_distribution<double> u(0.02, 0.98);
+  std::vector<std::array<double, 3>> at(200);
+  for (auto& p : at) {
+    p = {u(rng), u(rng), dim == 3 ? u(rng) : 0.0};
+    samples->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkPolyData> probe_points;
+  probe_points->SetPoints(samples);
+  vtkNew<vtkProbeFilter> probe;
+  probe->SetInputData(probe_points);
+  probe->SetSourceConnection(reader->GetOutputPort());
+  probe->Update();
+  vtkDataSet* out = probe->GetOutput();
+  auto* valid = vtkArrayDownCast<vtkCharArray>(out->GetPointData()->GetArray(probe->GetValidPointMaskArrayName()));
+  vtkDataArray* probed = out->GetPointData()->GetArray("f");
+  REQUIRE(probed != nullptr);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    if (valid) REQUIRE(valid->GetValue(static_cast<vtkIdType>(k)) == 1);  // every point inside a cell
+    worst = std::max(worst, std::abs(probed->GetTuple1(static_cast<vtkIdType>(k)) - linear(at[k].data())));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("VTK's probe filter interpolates a linear field exactly on the written cells", "[output][vtk]") {
+  for (unsigned seed : {1u, 2u}) {
+    CHECK(probe_linear_field(2, seed) < 1e-12);
+    CHECK(probe_linear_field(3, seed) < 1e-12);
+  }
+}
+
+TEST_CASE("VTK frames carry their time, integer fields and the boundary codes", "[output][vtk]") {
+  const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / "vtk_field_data";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const NodeSet nodes = uniform_grid(2, 5);
+  PointFields f;
+  Eigen::VectorXi level(nodes.size());
+  for (Index i = 0; i < nodes.size(); ++i) level[i] = i % 3;
+  f.integers = {{"level", level}};
+  for (VtkCells mode : {VtkCells::Delaunay, VtkCells::Vertex}) {
+    VtkSeriesWriter writer(dir, "fd", mode);
+    writer.write(0.75, nodes, f);
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName((dir / "fd_0000.vtu").c_str());
+    reader->Update();
+    vtkUnstructuredGrid* grid = reader->GetOutput();
+    vtkDataArray* time = grid->GetFieldData()->GetArray("TimeValue");
+    REQUIRE(time != nullptr);
+    CHECK(time->GetTuple1(0) == 0.75);
+    auto* codes = vtkStringArray::SafeDownCast(grid->GetFieldData()->GetAbstractArray("boundary_kind_codes"));
+    REQUIRE(codes != nullptr);
+    REQUIRE(codes->GetNumberOfValues() == 3);
+    CHECK(codes->GetValue(1) == "1 Dirichlet");
+    auto* lv = vtkIntArray::SafeDownCast(grid->GetPointData()->GetArray("level"));
+    REQUIRE(lv != nullptr);
+    CHECK(lv->GetValue(7) == 1);
+    if (mode == VtkCells::Vertex) {
+      CHECK(grid->GetNumberOfCells() == nodes.size());
+      CHECK(grid->GetCellType(0) == VTK_VERTEX);
+    } else {
+      CHECK(grid->GetCellType(0) == VTK_TRIANGLE);
+    }
+  }
 }
 
 TEST_CASE("CSV tables have a header and refuse ragged rows", "[output][csv]") {

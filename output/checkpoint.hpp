@@ -1,0 +1,44 @@
+// Checkpoints for restart: a run's complete state at one time (fields, node set, time, step,
+// the case's parameters and the history its tables and summary need), written atomically as
+// CBOR to <out>/checkpoint.cbor (nlohmann-json's binary form: every double stored as its 64
+// bits, so a restart continues bit for bit). Invariant: the file on disk is always one complete
+// checkpoint, the newest.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "output/json_summary.hpp"
+
+namespace meshfree {
+
+struct Checkpoint {
+  std::string case_name;
+  double time = 0.0;
+  long step = 0;
+  Json parameters;  // what the run computes with; a restart must give the same
+  Json history;     // the case's records so far (error tables, profiles, node counts)
+  std::map<std::string, Eigen::MatrixXd> arrays;  // fields and node data, exactly
+};
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& dir);  // dir/checkpoint.cbor
+void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& cp);
+// InputError naming --restart when dir has no readable checkpoint, or one of another case.
+Checkpoint read_checkpoint(const std::filesystem::path& dir, const std::string& case_name);
+
+// The keys (dotted paths) where two parameter records differ, ignoring those that only say
+// where the run writes or how long it runs (out, output_times, largest_step, threads, checkpoint
+// and output intervals).
+std::vector<std::string> differing_parameters(const Json& a, const Json& b);
+// InputError naming the differing parameters with both values when the restart's parameters
+// are not the checkpoint's.
+void require_same_parameters(const Checkpoint& cp, const Json& now);
+
+// Checkpoint times: every interval up to end (none for interval 0); InputError naming
+// --checkpoint-interval when negative, not finite, or giving more than 100000 checkpoints.
+std::vector<double> checkpoint_times(double interval, double start, double end);
+
+}  // namespace meshfree
