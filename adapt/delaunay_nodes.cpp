@@ -40,6 +40,9 @@ struct Cgal<2> {
   using Vertex = Triangulation::Vertex_handle;
   using Point = Kernel::Point_2;
   static Point point(const std::array<double, 3>& k) { return Point(k[0], k[1]); }
+  static Vertex insert_near(Triangulation& t, const Point& p, Vertex hint) {
+    return hint == Vertex() ? t.insert(p) : t.insert(p, hint->face());
+  }
   template <class F>
   static void for_each_edge(const Triangulation& t, F&& f) {
     for (auto e = t.finite_edges_begin(); e != t.finite_edges_end(); ++e)
@@ -69,6 +72,9 @@ struct Cgal<3> {
   using Vertex = Triangulation::Vertex_handle;
   using Point = Kernel::Point_3;
   static Point point(const std::array<double, 3>& k) { return Point(k[0], k[1], k[2]); }
+  static Vertex insert_near(Triangulation& t, const Point& p, Vertex hint) {
+    return hint == Vertex() ? t.insert(p) : t.insert(p, hint->cell());
+  }
   template <class F>
   static void for_each_edge(const Triangulation& t, F&& f) {
     for (auto e = t.finite_edges_begin(); e != t.finite_edges_end(); ++e)
@@ -116,6 +122,34 @@ struct DelaunayNodes<Dim>::Impl {
     int l = 0;
     for (int a = 0; a < Dim; ++a) l = std::max(l, axis_level(std::llround(p[a]), max_levels));
     return l;
+  }
+
+  // The triangulation of the current points, built afresh by inserting them in coordinate
+  // order: a function of the point set alone. (Incremental removal and insertion leave one that
+  // depends on the history and, through CGAL's address-ordered handle sets, on where the
+  // allocator put the faces: lattice points are co-circular, so which Delaunay triangulation
+  // results, and the volumes summed over it, changed from run to run.)
+  void rebuild(std::vector<std::pair<Point, VertexInfo>> pts) {
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+      for (int k = Dim - 1; k >= 0; --k)
+        if (a.first[k] != b.first[k]) return a.first[k] < b.first[k];
+      return false;
+    });
+    typename C::Triangulation fresh;
+    Vertex hint;
+    for (const auto& [p, info] : pts) {
+      hint = C::insert_near(fresh, p, hint);
+      hint->info() = info;
+    }
+    dt.swap(fresh);
+    reorder();
+  }
+
+  // Keeps each vertex's levels (desired, graded).
+  void canonicalise() {
+    std::vector<std::pair<Point, VertexInfo>> pts;
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) pts.emplace_back(v->point(), v->info());
+    rebuild(std::move(pts));
   }
 
   void reorder() {
@@ -181,11 +215,10 @@ DelaunayNodes<Dim>::DelaunayNodes(int n, double lo, double hi, int max_levels)
   for (int l = 0; l < nz; ++l)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
-        pts.push_back({Cgal<Dim>::point({static_cast<double>(i * step), static_cast<double>(j * step),
-                                         static_cast<double>(l * step)}),
-                       {}});
-  impl_->dt.insert(pts.begin(), pts.end());
-  impl_->reorder();
+        pts.emplace_back(Cgal<Dim>::point({static_cast<double>(i * step), static_cast<double>(j * step),
+                                           static_cast<double>(l * step)}),
+                         VertexInfo{});
+  impl_->rebuild(std::move(pts));
 }
 
 template <int Dim>
@@ -264,12 +297,18 @@ typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(const Eigen::Ref<c
   }
   for (Vertex v : doomed) m.dt.remove(v);
   change.removed = static_cast<int>(doomed.size());
+  if (change.removed > 0) m.canonicalise();  // the edges split below must not depend on the removal's history
   // 3. Refine: split edges until the graded levels are met (each round inserts lattice points
   //    of bounded level, so this ends).
   for (int round = 0; round < 4 * (max_levels_ + 1); ++round) {
     m.grade();
-    const auto pts = m.split_points();
+    auto pts = m.split_points();
     if (pts.empty()) break;
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {  // an order of the points, not of the edges
+      for (int k = Dim - 1; k >= 0; --k)
+        if (a[k] != b[k]) return a[k] < b[k];
+      return false;
+    });
     for (const auto& p : pts) {
       const std::size_t before = m.dt.number_of_vertices();
       const Vertex v = m.dt.insert(p);
@@ -279,8 +318,34 @@ typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(const Eigen::Ref<c
       ++change.inserted;
     }
   }
-  m.reorder();
+  if (change.inserted + change.removed > 0) m.canonicalise();
   return change;
+}
+
+template <int Dim>
+Eigen::MatrixXd DelaunayNodes<Dim>::lattice_points() const {
+  Eigen::MatrixXd out(Dim, static_cast<Eigen::Index>(impl_->order.size()));
+  for (std::size_t i = 0; i < impl_->order.size(); ++i)
+    for (int a = 0; a < Dim; ++a) out(a, static_cast<Eigen::Index>(i)) = impl_->order[i]->point()[a];
+  return out;
+}
+
+template <int Dim>
+void DelaunayNodes<Dim>::restore(const Eigen::MatrixXd& points) {
+  bool ok = points.rows() == Dim && points.cols() >= (1 << Dim);
+  std::vector<std::pair<typename Impl::Point, VertexInfo>> pts;
+  for (Eigen::Index i = 0; ok && i < points.cols(); ++i) {
+    std::array<double, 3> c{0.0, 0.0, 0.0};
+    for (int a = 0; a < Dim; ++a) {
+      c[a] = points(a, i);
+      ok = ok && c[a] >= 0.0 && c[a] <= static_cast<double>(impl_->extent) && c[a] == std::round(c[a]);
+    }
+    pts.emplace_back(Cgal<Dim>::point(c), VertexInfo{});
+  }
+  if (!ok)
+    throw InputError("invalid parameter --restart: the checkpoint's nodes are not a lattice layout of this domain "
+                     "(--n0, --max-levels)");
+  impl_->rebuild(pts);
 }
 
 template class DelaunayNodes<2>;

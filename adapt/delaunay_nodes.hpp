@@ -50,6 +50,13 @@ class DelaunayNodes {
   // ends is split, repeated (new nodes desire their own level) until no edge qualifies.
   Change adapt(const Eigen::Ref<const Eigen::VectorXd>& indicator, const AdaptParams& params);
 
+  // The node positions in finest-lattice units (Dim x N, node_set() order), for checkpoints,
+  // and their restoration: the triangulation is a function of the point set (rebuilt in
+  // coordinate order after every change), so restoring the points restores it exactly.
+  // InputError naming --restart when they are not lattice points of this box.
+  Eigen::MatrixXd lattice_points() const;
+  void restore(const Eigen::MatrixXd& points);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

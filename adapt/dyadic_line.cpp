@@ -39,6 +39,17 @@ int DyadicLine::level(Index i) const {
   return l;
 }
 
+void DyadicLine::set_lattice(std::vector<long long> k) {
+  const std::vector<long long> before = std::move(k_);
+  k_ = std::move(k);
+  bool ok = k_.size() >= 2 && k_.front() == before.front() && k_.back() == before.back();
+  for (std::size_t i = 1; ok && i < k_.size(); ++i) ok = k_[i] > k_[i - 1] && k_[i] - k_[i - 1] <= coarse_;
+  if (!ok || !graded()) {
+    k_ = before;
+    throw InputError("invalid parameter --restart: the checkpoint's nodes are not a layout of this line (--n0, --max-levels)");
+  }
+}
+
 bool DyadicLine::graded() const {
   for (std::size_t i = 1; i + 1 < k_.size(); ++i) {
     const long long l = k_[i] - k_[i - 1], r = k_[i + 1] - k_[i];

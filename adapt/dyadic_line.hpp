@@ -37,6 +37,12 @@ class DyadicLine {
   // threshold * coarsen_fraction, then restore the 2:1 grading.
   Change adapt(const Eigen::Ref<const Eigen::VectorXd>& indicator, const AdaptParams& params);
 
+  // The node positions in finest-lattice units (for checkpoints), and their restoration:
+  // InputError naming --restart unless they are a layout of this line (same ends, increasing,
+  // on the lattice of the initial spacing's halvings, graded).
+  const std::vector<long long>& lattice() const { return k_; }
+  void set_lattice(std::vector<long long> k);
+
  private:
   bool graded() const;
   double a_, unit_;

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "core/errors.hpp"
 
@@ -91,8 +92,13 @@ void add_config_option(CLI::App& app) {
 }
 
 std::string effective_config(const CLI::App& sub) {
+  // Without --restart: the file repeats the whole run (which a restart reproduces).
+  std::istringstream options(sub.config_to_str(true, false));
+  std::string text, line;
+  while (std::getline(options, line))
+    if (line.rfind("restart=", 0) != 0) text += line + "\n";
   return "# meshfree " + sub.get_name() + ": the effective options of this run; repeat it with\n#   meshfree " +
-         sub.get_name() + " --config run.toml\n[" + sub.get_name() + "]\n" + sub.config_to_str(true, false);
+         sub.get_name() + " --config run.toml\n[" + sub.get_name() + "]\n" + text;
 }
 
 void require_config_sections(const CLI::App& app) {
@@ -112,6 +118,15 @@ void require_config_sections(const CLI::App& app) {
       throw InputError("invalid parameter --config = " + file + ": its section [" + section +
                        "] holds options of another case; this run is " + run + " (use a [" + run + "] section)");
   }
+}
+
+void add_checkpoint_options(CLI::App& app, CheckpointParams& p) {
+  app.add_option("--checkpoint-interval", p.interval,
+                 "Write <out>/checkpoint.cbor every this much of the case's time (0 = only when interrupted)")
+      ->capture_default_str();
+  app.add_option("--restart", p.restart,
+                 "Continue from DIR/checkpoint.cbor (same parameters; frames of DIR's series up to it are kept when "
+                 "--out is DIR)");
 }
 
 void apply_threads(int threads) {

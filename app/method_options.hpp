@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/engine_registry.hpp"
+#include "output/checkpoint.hpp"
 #include "output/vtk_series_writer.hpp"
 
 namespace meshfree::cli {
@@ -36,6 +37,9 @@ std::string effective_config(const CLI::App& sub);
 // InputError naming --config when its file has a [section] other than the case being run (the
 // file of another case would otherwise set that case's options, unused, and run with defaults).
 void require_config_sections(const CLI::App& app);
-void apply_threads(int threads);  // InputError unless threads >= 0 (0: OpenMP's default)
+void apply_threads(int threads);
+
+// --checkpoint-interval and --restart (time-dependent cases).
+void add_checkpoint_options(CLI::App& app, CheckpointParams& p);  // InputError unless threads >= 0 (0: OpenMP's default)
 
 }  // namespace meshfree::cli

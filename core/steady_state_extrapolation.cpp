@@ -18,6 +18,27 @@ SteadyStateExtrapolation::SteadyStateExtrapolation(const ExtrapolationParams& pa
   params_.validate();
 }
 
+SteadyStateExtrapolation::State SteadyStateExtrapolation::state() const {
+  State s{next_, residual_, rate_at_jump_, jumps_, checking_, off_, {}, before_jump_};
+  if (!snapshots_.empty()) {
+    s.snapshots.resize(snapshots_.front().size(), static_cast<Eigen::Index>(snapshots_.size()));
+    for (std::size_t j = 0; j < snapshots_.size(); ++j) s.snapshots.col(static_cast<Eigen::Index>(j)) = snapshots_[j];
+  }
+  return s;
+}
+
+void SteadyStateExtrapolation::set_state(const State& s) {
+  next_ = s.next;
+  residual_ = s.residual;
+  rate_at_jump_ = s.rate_at_jump;
+  jumps_ = s.jumps;
+  checking_ = s.checking;
+  off_ = s.off;
+  before_jump_ = s.before_jump;
+  snapshots_.clear();
+  for (Eigen::Index j = 0; j < s.snapshots.cols(); ++j) snapshots_.push_back(s.snapshots.col(j));
+}
+
 SteadyStateExtrapolation::Action SteadyStateExtrapolation::offer(double t, Eigen::VectorXd& state, double rate) {
   next_ = t + params_.interval;
   if (checking_) {

@@ -39,6 +39,17 @@ class SteadyStateExtrapolation {
   int jumps() const { return jumps_; }
   double last_residual() const { return residual_; }  // |sum g_j d_j| / |d_last| of the last try
 
+  // Everything offer() depends on, for checkpoints: a restored object continues exactly.
+  struct State {
+    double next = 0.0, residual = 1.0, rate_at_jump = 0.0;
+    int jumps = 0;
+    bool checking = false, off = false;
+    Eigen::MatrixXd snapshots;  // one column per snapshot, oldest first
+    Eigen::VectorXd before_jump;
+  };
+  State state() const;
+  void set_state(const State& s);
+
  private:
   ExtrapolationParams params_;
   double next_;

@@ -26,6 +26,21 @@ void TimeLoopParams::validate() const {
   }
 }
 
+void resume_time_loop(TimeLoopParams& params, double t) {
+  const double eps = 1e-12 * std::max(1.0, std::abs(t));
+  auto done = [&](double s) { return s <= t + eps; };
+  params.output_times.erase(std::remove_if(params.output_times.begin(), params.output_times.end(), done),
+                            params.output_times.end());
+  params.sample_times.erase(std::remove_if(params.sample_times.begin(), params.sample_times.end(), done),
+                            params.sample_times.end());
+  params.start_time = t;
+}
+
+bool holds_time(const std::vector<double>& times, double t) {
+  return std::any_of(times.begin(), times.end(),
+                     [&](double s) { return std::abs(s - t) <= 1e-12 * std::max(1.0, std::abs(t)); });
+}
+
 double stable_time_step(TimeScheme scheme, const StabilityRadii& r, double safety) {
   if (is_imex(scheme)) {
     // Diffusion is implicit (L-stable): only the explicit advection limits the step.
@@ -108,7 +123,7 @@ void check_physical_range(const Fields& u, const NodeSet& nodes, const std::vect
 
 TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper& integrator,
                             Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
-                            const std::function<void(double t, bool is_output)>& on_stop) {
+                            const std::function<void(double t, bool is_output, long steps)>& on_stop) {
   params.validate();
   require_param(dt > 0.0, "dt", dt, "> 0");
   // Refuse up front what the step cap would stop anyway (a tiny --dt would run for days).
@@ -121,8 +136,11 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper
   // Output and sample times merged: one stop per distinct time, an output if either says so.
   std::vector<std::pair<double, bool>> stops;
   for (double t : params.output_times) stops.emplace_back(t, true);
+  // A stop within rounding of the start (a restart's own checkpoint time, computed anew) would
+  // be a step of 1e-17: no stop there.
+  const double eps = 1e-12 * std::max(1.0, std::abs(params.start_time));
   for (double t : params.sample_times)
-    if (t > params.start_time && t < params.output_times.back()) stops.emplace_back(t, false);
+    if (t > params.start_time + eps && t < params.output_times.back()) stops.emplace_back(t, false);
   std::sort(stops.begin(), stops.end());
   std::vector<std::pair<double, bool>> merged;
   for (const auto& st : stops) {
@@ -153,13 +171,14 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper
       stats.largest_step = std::max(stats.largest_step, h);
       check_fields(u, nodes, names, stats.steps, t, params.bound);
       check_physical_range(u, nodes, names, stats.steps, t, params.physical);
+      if (interrupt_signal() != 0 && params.on_interrupt) params.on_interrupt(t, stats.steps);
       throw_if_interrupted("the time loop", stats.steps, t);
       if (progress) progress->update(t, stats.steps);
       if (stats.steps >= params.max_steps)
         throw RunError("run stopped after --max-steps = " + std::to_string(params.max_steps) +
                        " steps at t = " + std::to_string(t));
     }
-    on_stop(target, output);
+    on_stop(target, output, stats.steps);
   }
   stats.t_end = t;
   return stats;

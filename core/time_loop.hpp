@@ -22,6 +22,9 @@ struct TimeLoopParams {
   std::vector<double> output_times;  // increasing, > start_time
   std::vector<double> sample_times;  // extra stops for time histories (no field output)
   long max_steps = 50'000'000;
+  // Called when SIGINT/SIGTERM stops the loop, after the step that was under way, with the
+  // time and the loop's step count: the driver writes its final frame and checkpoint there.
+  std::function<void(double t, long steps)> on_interrupt;
   bool progress = true;  // the terminal status line (core/progress_display.hpp); drivers that march in segments draw their own
   // The range the exact solution cannot leave (a maximum principle: heat and Burgers stay
   // between the extremes of their initial and boundary data). A value beyond it by more than a
@@ -33,6 +36,13 @@ struct TimeLoopParams {
   } physical;
   void validate() const;
 };
+
+// A restart at time t: the loop starts there and keeps only the output and sample times after
+// it (output_times may become empty: the run had reached its end).
+void resume_time_loop(TimeLoopParams& params, double t);
+
+// True when times holds t (to 1e-12 relative).
+bool holds_time(const std::vector<double>& times, double t);
 
 // Spectral radii that set the explicit step: diffusion = largest |lambda| of the diffusion
 // operator (e.g. nu * Laplacian), advection = |v|max times that of the first derivatives.
@@ -69,9 +79,10 @@ void check_physical_range(const Fields& u, const NodeSet& nodes, const std::vect
                           double t, const TimeLoopParams::Range& range);
 
 // Advances u from start_time to the last output time with step dt (shortened to land on every output
-// and sample time; IMEX schemes take equal steps between stops). on_stop(t, is_output) runs at each such time.
+// and sample time; IMEX schemes take equal steps between stops). on_stop(t, is_output, steps)
+// runs at each such time, steps counting this call's steps.
 TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper& integrator,
                             Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
-                            const std::function<void(double t, bool is_output)>& on_stop);
+                            const std::function<void(double t, bool is_output, long steps)>& on_stop);
 
 }  // namespace meshfree

@@ -33,7 +33,7 @@ Eigen::MatrixXd matrix_from_json(const Json& j) {
 const std::set<std::string>& ignored_keys() {
   static const std::set<std::string> keys{"out",          "output_times",        "largest_step",  "threads",
                                           "vtk_interval", "checkpoint_interval", "max_time",      "times",
-                                          "vtk",          "write_vtk",           "sample_interval"};
+                                          "vtk",          "write_vtk"};
   return keys;
 }
 
@@ -114,6 +114,16 @@ Checkpoint read_checkpoint(const std::filesystem::path& dir, const std::string& 
   return cp;
 }
 
+void CheckpointParams::validate() const {
+  require_param(interval >= 0.0 && std::isfinite(interval), "--checkpoint-interval", interval,
+                ">= 0 and finite (0 = no checkpoints)");
+}
+
+std::optional<Checkpoint> read_restart(const CheckpointParams& p, const std::string& case_name) {
+  if (p.restart.empty()) return std::nullopt;
+  return read_checkpoint(p.restart, case_name);
+}
+
 std::vector<std::string> differing_parameters(const Json& a, const Json& b) {
   std::vector<std::string> out;
   collect_differences(a, b, "", out);
@@ -144,7 +154,7 @@ std::vector<double> checkpoint_times(double interval, double start, double end) 
   for (long k = static_cast<long>(std::floor(start / interval)) + 1;; ++k) {
     const double t = k * interval;
     if (t >= end - 1e-12 * std::max(1.0, end)) break;
-    times.push_back(t);
+    if (t > start + 1e-12 * std::max(1.0, std::abs(start))) times.push_back(t);  // not the restart's own time
   }
   return times;
 }

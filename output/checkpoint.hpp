@@ -8,14 +8,26 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "output/json_summary.hpp"
 
 namespace meshfree {
 
+// --checkpoint-interval and --restart of a time-dependent case.
+struct CheckpointParams {
+  double interval = 0.0;          // checkpoint every interval of the case's time; 0: none
+  std::filesystem::path restart;  // continue from restart/checkpoint.cbor; empty: from the start
+  void validate() const;
+};
+
 struct Checkpoint {
+  Checkpoint() = default;
+  Checkpoint(std::string case_name_, double time_, long step_, Json parameters_)
+      : case_name(std::move(case_name_)), time(time_), step(step_), parameters(std::move(parameters_)) {}
   std::string case_name;
   double time = 0.0;
   long step = 0;
@@ -37,8 +49,29 @@ std::vector<std::string> differing_parameters(const Json& a, const Json& b);
 // are not the checkpoint's.
 void require_same_parameters(const Checkpoint& cp, const Json& now);
 
+// The checkpoint a restart continues from (nullopt without --restart); InputError naming
+// --restart when it is missing, unreadable or of another case.
+std::optional<Checkpoint> read_restart(const CheckpointParams& p, const std::string& case_name);
+
 // Checkpoint times: every interval up to end (none for interval 0); InputError naming
 // --checkpoint-interval when negative, not finite, or giving more than 100000 checkpoints.
 std::vector<double> checkpoint_times(double interval, double start, double end);
+
+// The checkpoint times of a run, consumed as the run passes them (cases that stop only at their
+// own times checkpoint at the first stop on or after each).
+class CheckpointSchedule {
+ public:
+  CheckpointSchedule(double interval, double start, double end) : times_(checkpoint_times(interval, start, end)) {}
+  // True once when t has reached the next checkpoint time (several passed at once count once).
+  bool due(double t) {
+    if (next_ >= times_.size() || t < times_[next_] - 1e-12) return false;
+    while (next_ < times_.size() && times_[next_] <= t + 1e-12) ++next_;
+    return true;
+  }
+
+ private:
+  std::vector<double> times_;
+  std::size_t next_ = 0;
+};
 
 }  // namespace meshfree

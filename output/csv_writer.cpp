@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <sstream>
+#include <variant>
 
 #include "core/errors.hpp"
 #include "output/atomic_file.hpp"
@@ -14,6 +15,29 @@ CsvTable::CsvTable(std::vector<std::string> header, std::vector<std::string> com
 void CsvTable::add_row(std::vector<Cell> row) {
   if (row.size() != header_.size()) throw RunError("CsvTable: row width differs from the header");
   rows_.push_back(std::move(row));
+}
+
+nlohmann::ordered_json CsvTable::rows_json() const {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (const auto& row : rows_) {
+    nlohmann::ordered_json r = nlohmann::ordered_json::array();
+    for (const Cell& c : row) std::visit([&r](const auto& v) { r.push_back(v); }, c);
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+void CsvTable::set_rows_json(const nlohmann::ordered_json& rows) {
+  rows_.clear();
+  for (const auto& r : rows) {
+    std::vector<Cell> row;
+    for (const auto& c : r) {
+      if (c.is_string()) row.emplace_back(c.get<std::string>());
+      else if (c.is_number_integer()) row.emplace_back(c.get<long long>());
+      else row.emplace_back(c.get<double>());
+    }
+    add_row(std::move(row));
+  }
 }
 
 std::string CsvTable::str() const {

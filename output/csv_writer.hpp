@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
 #include <vector>
@@ -18,6 +19,9 @@ class CsvTable {
   std::size_t rows() const { return rows_.size(); }
   std::string str() const;
   void write(const std::filesystem::path& path) const;
+  // The rows, exactly (for checkpoints): each row an array of numbers and strings.
+  nlohmann::ordered_json rows_json() const;
+  void set_rows_json(const nlohmann::ordered_json& rows);  // RunError on a row of the wrong width
 
  private:
   std::vector<std::string> header_, comments_;

@@ -12,8 +12,15 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <set>
 #include <sstream>
 
 #include "adapt/delaunay_cells.hpp"
@@ -55,8 +62,25 @@ VtkCells vtk_cells_from_name(const std::string& name) {
   throw InputError("invalid parameter --vtk-cells = " + name + ": must be delaunay or vertex");
 }
 
-VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells)
+VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells,
+                                 std::optional<double> resume_time)
     : dir_(std::move(dir)), case_(std::move(case_name)), cell_mode_(cells) {
+  // A restart keeps the frames of the run it continues up to its checkpoint's time.
+  std::set<std::string> keep;
+  if (resume_time) {
+    std::ifstream in(pvd_path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it) {
+      const double t = std::strtod((*it)[1].str().c_str(), nullptr);
+      const std::string file = (*it)[2].str();
+      if (t > *resume_time + 1e-12 * std::max(1.0, std::abs(*resume_time)) ||
+          file.find('/') != std::string::npos || !std::filesystem::exists(dir_ / file))
+        break;
+      frames_.emplace_back(t, file);
+      keep.insert(file);
+    }
+  }
   // VTK's own console messages off: every write's result and error code are checked and
   // reported as our error (exit 3) instead.
   vtkObject::GlobalWarningDisplayOff();
@@ -70,9 +94,10 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
     const bool frame = name.size() == stem.size() + 8 && name.rfind(stem, 0) == 0 &&
                        name.compare(name.size() - 4, 4, ".vtu") == 0 &&
                        name.find_first_not_of("0123456789", stem.size()) == name.size() - 4;
-    if (frame) std::filesystem::remove(entry.path(), ec);
+    if (frame && !keep.count(name)) std::filesystem::remove(entry.path(), ec);
   }
   std::filesystem::remove(pvd_path(), ec);
+  if (!frames_.empty()) write_pvd();
 }
 
 std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,8 +32,11 @@ VtkCells vtk_cells_from_name(const std::string& name);  // InputError naming --v
 
 class VtkSeriesWriter {
  public:
-  // Removes the frames (<case>_NNNN.vtu, <case>.pvd) an earlier run left in dir.
-  VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells = VtkCells::Delaunay);
+  // Removes the frames (<case>_NNNN.vtu, <case>.pvd) an earlier run left in dir, except, when
+  // resume_time is given (a restart from a checkpoint at that time), the frames the .pvd lists
+  // at times up to it: the series goes on from them.
+  VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells = VtkCells::Delaunay,
+                  std::optional<double> resume_time = std::nullopt);
 
   // Writes <case>_<k>.vtu with the node points and their cells, the fields, the node tags
   // (boundary_kind with its codes named in the field data, dx) and the time as TimeValue field

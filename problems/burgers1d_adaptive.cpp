@@ -103,7 +103,9 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   const RefinementIndicator& indicator = *indicator_ptr;
   record.lap("setup");
 
-  VtkSeriesWriter vtk(params.out, "burgers1d-adaptive", params.vtk_cells);
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "burgers1d-adaptive");
+  VtkSeriesWriter vtk(params.out, "burgers1d-adaptive", params.vtk_cells,
+                      restart ? std::optional<double>(restart->time) : std::nullopt);
   CsvTable nodes_csv({"t", "x"}, {"meshfree burgers1d-adaptive: node positions at every adaptation pass"});
   CsvTable snap_csv({"t", "x", "u", "u_exact"}, {"meshfree burgers1d-adaptive: solution at the output times"});
   Json error_json = Json::array(), count_json = Json::array(), slope_json = Json::array();
@@ -160,9 +162,56 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
 
   // 2. March segment by segment: each ends at an output or adaptation time.
   const std::vector<double> stops = adaptive_stops(params.time.output_times, params.adapt_interval, params.adaptive);
-  record_nodes(0.0);
-  write_output(0.0);
   double t = 0.0;
+  // 3. Checkpoints: the node lattice and u, the time, the adaptation clock and the records; when
+  // interrupted inside a segment, that segment's step too (the restart finishes it with it).
+  double resume_dt = 0.0;
+  auto save_checkpoint = [&](double at, long step_count, double segment_dt) {
+    Checkpoint cp("burgers1d-adaptive", at, step_count, s["parameters"]);
+    cp.history = {{"nodes_csv", nodes_csv.rows_json()}, {"snapshots_csv", snap_csv.rows_json()},
+                  {"errors", error_json},          {"node_count", count_json},
+                  {"ux_at_origin", slope_json},    {"t_adapt", t_adapt},
+                  {"passes", passes},              {"inserted", inserted},
+                  {"removed", removed},            {"max_nodes", result.max_nodes},
+                  {"largest_step", largest_step},  {"segment_dt", segment_dt}};
+    const std::vector<long long>& k = line.lattice();
+    Eigen::MatrixXd lattice(static_cast<Eigen::Index>(k.size()), 1);
+    for (std::size_t i = 0; i < k.size(); ++i) lattice(static_cast<Eigen::Index>(i), 0) = static_cast<double>(k[i]);
+    cp.arrays["lattice"] = lattice;
+    cp.arrays["u"] = u;
+    write_checkpoint(params.out, cp);
+  };
+  if (restart) {
+    require_same_parameters(*restart, s["parameters"]);
+    const Eigen::MatrixXd& lattice = restart->arrays.at("lattice");
+    std::vector<long long> k(static_cast<std::size_t>(lattice.rows()));
+    for (std::size_t i = 0; i < k.size(); ++i) k[i] = std::llround(lattice(static_cast<Eigen::Index>(i), 0));
+    line.set_lattice(std::move(k));
+    disc = std::make_unique<Discretisation>(line, params.method);
+    u = restart->arrays.at("u");
+    if (u.rows() != disc->nodes->size()) throw InputError("invalid parameter --restart: u and the nodes differ in size");
+    const Json& h = restart->history;
+    nodes_csv.set_rows_json(h.at("nodes_csv"));
+    snap_csv.set_rows_json(h.at("snapshots_csv"));
+    error_json = h.at("errors");
+    count_json = h.at("node_count");
+    slope_json = h.at("ux_at_origin");
+    t_adapt = h.at("t_adapt").get<double>();
+    passes = h.at("passes").get<int>();
+    inserted = h.at("inserted").get<int>();
+    removed = h.at("removed").get<int>();
+    result.max_nodes = h.at("max_nodes").get<Index>();
+    largest_step = h.at("largest_step").get<double>();
+    resume_dt = h.at("segment_dt").get<double>();
+    steps = restart->step;
+    t = restart->time;
+    print_restart("burgers1d-adaptive", params.checkpoint, *restart, disc->nodes->size());
+  } else {
+    record_nodes(0.0);
+    write_output(0.0);
+  }
+  CheckpointSchedule saves(params.checkpoint.interval, t, params.time.output_times.back());
+  s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
   // nu u_xx implicit and the two Dirichlet ends in its system.
   Fields ux, uxx;
@@ -206,10 +255,12 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
       progress.update(t, steps);
       const NodeSet& nodes = *disc->nodes;
       const double umax = std::max(1e-12, u.cwiseAbs().maxCoeff());
-      const double dt = params.time.dt > 0.0
+      const double dt = resume_dt > 0.0 ? resume_dt
+                        : params.time.dt > 0.0
                             ? params.time.dt
                             : stable_time_step(params.time.scheme, {nu * disc->rho_dxx, umax * disc->rho_dx},
                                                params.time.safety);
+      resume_dt = 0.0;
       if (!stepper) make_stepper();
       TimeLoopParams seg = params.time;
       seg.physical = {-1.0, 1.0, "maximum principle: |u| stays below max |u(x, 0)| = 1, the ends being 0"};
@@ -217,7 +268,18 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
       seg.output_times = {stop};
       seg.sample_times.clear();
       seg.progress = false;
-      const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, u, nodes, {"u"}, [](double, bool) {});
+      seg.on_interrupt = [&](double at, long seg_steps) {
+        const NodeSet& here = *disc->nodes;
+        Eigen::VectorXd exact(here.size());
+        for (Index i = 0; i < here.size(); ++i) exact[i] = Burgers1dExact::velocity(here.coord(i, 0), at, nu);
+        if (params.write_vtk) {
+          PointFields f;
+          f.scalars = {{"u", u.col(0)}, {"u_exact", exact}};
+          vtk.write(at, here, f);
+        }
+        save_checkpoint(at, steps + seg_steps, dt);
+      };
+      const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, u, nodes, {"u"}, [](double, bool, long) {});
       steps += seg_stats.steps;
       largest_step = std::max(largest_step, seg_stats.largest_step);
       t = stop;
@@ -248,6 +310,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
         progress.clear();
         write_output(stop);
       }
+      if (saves.due(stop)) save_checkpoint(stop, steps, 0.0);
     }
     return 0;
   });

@@ -15,6 +15,7 @@
 #include "core/time_loop.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "output/checkpoint.hpp"
 
 namespace meshfree {
 
@@ -30,6 +31,7 @@ struct Burgers1dParams {
   std::filesystem::path out = "runs/burgers1d-adaptive";
   VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
   std::string run_config;  // the effective options as TOML, written to <out>/run.toml
+  CheckpointParams checkpoint;  // --checkpoint-interval, --restart
   bool write_vtk = true;
   Burgers1dParams();
   void validate() const;

@@ -136,11 +136,30 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   Fields V = exact_fields(disc->nodes, 0.0);
   record.lap("setup");
 
-  VtkSeriesWriter vtk(params.out, "burgers2d-adaptive", params.vtk_cells);
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "burgers2d-adaptive");
+  VtkSeriesWriter vtk(params.out, "burgers2d-adaptive", params.vtk_cells,
+                      restart ? std::optional<double>(restart->time) : std::nullopt);
   CsvTable err_csv({"t", "nodes", "max_error", "l1_error", "l1_area_error"},
                    {"meshfree burgers2d-adaptive: error over both components and all nodes at the output times"});
   CsvTable count_csv({"t", "nodes", "min_dx"}, {"meshfree burgers2d-adaptive: node count at every adaptation pass"});
   Json error_json = Json::array();
+  auto write_frame = [&](double t) {
+    const NodeSet& nodes = disc->nodes;
+    const Fields exact = exact_fields(nodes, t);
+    PointFields f;
+    const std::vector<int> lv = mesh.levels();
+    Eigen::VectorXi level(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i) level[i] = lv[static_cast<std::size_t>(i)];
+    Eigen::MatrixXd vel(3, nodes.size()), vel_exact(3, nodes.size());
+    vel.setZero();
+    vel_exact.setZero();
+    vel.topRows(2) = V.transpose();
+    vel_exact.topRows(2) = exact.transpose();
+    f.scalars = {{"u", V.col(0)}, {"v", V.col(1)}, {"u_exact", exact.col(0)}};
+    f.vectors = {{"velocity", vel}, {"velocity_exact", vel_exact}};
+    f.integers = {{"level", level}};
+    vtk.write(t, nodes, f);
+  };
   auto write_output = [&](double t) {
     const NodeSet& nodes = disc->nodes;
     const Fields exact = exact_fields(nodes, t);
@@ -153,21 +172,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
                           {"nodes", nodes.size()}});
     err_csv.add_row({t, static_cast<double>(nodes.size()), err, l1, l1_area});
     err_csv.write(params.out / "errors.csv");
-    if (params.write_vtk) {
-      PointFields f;
-      const std::vector<int> lv = mesh.levels();
-      Eigen::VectorXi level(nodes.size());
-      for (Index i = 0; i < nodes.size(); ++i) level[i] = lv[static_cast<std::size_t>(i)];
-      Eigen::MatrixXd vel(3, nodes.size()), vel_exact(3, nodes.size());
-      vel.setZero();
-      vel_exact.setZero();
-      vel.topRows(2) = V.transpose();
-      vel_exact.topRows(2) = exact.transpose();
-      f.scalars = {{"u", V.col(0)}, {"v", V.col(1)}, {"u_exact", exact.col(0)}};
-      f.vectors = {{"velocity", vel}, {"velocity_exact", vel_exact}};
-      f.integers = {{"level", level}};
-      vtk.write(t, nodes, f);
-    }
+    if (params.write_vtk) write_frame(t);
     std::printf("burgers2d-adaptive: t = %.4f  nodes %6d  max error %.3e  L1 %.3e  L1(area) %.3e\n", t, nodes.size(),
                 err, l1, l1_area);
     std::fflush(stdout);
@@ -195,11 +200,56 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
 
   // 2. March segment by segment: each ends at an output or adaptation time.
   const std::vector<double> stops = adaptive_stops(params.time.output_times, params.adapt_interval, params.adaptive);
-  record_nodes(0.0);
-  write_output(0.0);
   long steps = 0;
   double largest_step = 0.0;
   double t = 0.0, t_adapt = 0.0, adapt_seconds = 0.0;
+  // 3. Checkpoints: the lattice points (the triangulation is a function of them), V, the
+  // clocks and the records; when interrupted inside a segment, that segment's step too.
+  double resume_dt = 0.0;
+  auto save_checkpoint = [&](double at, long step_count, double segment_dt) {
+    Checkpoint cp("burgers2d-adaptive", at, step_count, s["parameters"]);
+    cp.history = {{"errors_csv", err_csv.rows_json()},
+                  {"node_count_csv", count_csv.rows_json()},
+                  {"errors", error_json},
+                  {"t_adapt", t_adapt},
+                  {"passes", passes},
+                  {"inserted", result.inserted},
+                  {"removed", result.removed},
+                  {"max_nodes", result.max_nodes},
+                  {"max_error", result.max_error},
+                  {"largest_step", largest_step},
+                  {"segment_dt", segment_dt}};
+    cp.arrays["V"] = V;
+    cp.arrays["lattice"] = mesh.lattice_points();
+    write_checkpoint(params.out, cp);
+  };
+  if (restart) {
+    require_same_parameters(*restart, s["parameters"]);
+    const Json& h = restart->history;
+    mesh.restore(restart->arrays.at("lattice"));
+    disc = rebuild(mesh, params.method, restart->time, nullptr, rows);
+    V = restart->arrays.at("V");
+    if (V.rows() != disc->nodes.size()) throw InputError("invalid parameter --restart: V and the nodes differ in size");
+    err_csv.set_rows_json(h.at("errors_csv"));
+    count_csv.set_rows_json(h.at("node_count_csv"));
+    error_json = h.at("errors");
+    t_adapt = h.at("t_adapt").get<double>();
+    passes = h.at("passes").get<int>();
+    result.inserted = h.at("inserted").get<int>();
+    result.removed = h.at("removed").get<int>();
+    result.max_nodes = h.at("max_nodes").get<Index>();
+    result.max_error = h.at("max_error").get<double>();
+    largest_step = h.at("largest_step").get<double>();
+    resume_dt = h.at("segment_dt").get<double>();
+    steps = restart->step;
+    t = restart->time;
+    print_restart("burgers2d-adaptive", params.checkpoint, *restart, disc->nodes.size());
+  } else {
+    record_nodes(0.0);
+    write_output(0.0);
+  }
+  CheckpointSchedule saves(params.checkpoint.interval, t, params.time.output_times.back());
+  s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
   // nu lap implicit and the Dirichlet boundary (exact values) in its system.
   Fields vx, vy, lv;
@@ -244,10 +294,12 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
       progress.update(t, steps);
       const NodeSet& nodes = disc->nodes;
       const double vmax = std::max(1e-12, V.cwiseAbs().maxCoeff());
-      const double dt = params.time.dt > 0.0
+      const double dt = resume_dt > 0.0 ? resume_dt
+                        : params.time.dt > 0.0
                             ? params.time.dt
                             : stable_time_step(params.time.scheme, {nu * disc->rho_lap, vmax * disc->rho_grad},
                                                params.time.safety);
+      resume_dt = 0.0;
       if (!stepper) make_stepper();
       TimeLoopParams seg = params.time;
       seg.physical = {0.0, 1.0, "maximum principle: u and v stay between the extremes 0 and 1 of the front"};
@@ -255,7 +307,11 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
       seg.output_times = {stop};
       seg.sample_times.clear();
       seg.progress = false;
-      const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, V, nodes, {"u", "v"}, [](double, bool) {});
+      seg.on_interrupt = [&](double at, long seg_steps) {
+        if (params.write_vtk) write_frame(at);
+        save_checkpoint(at, steps + seg_steps, dt);
+      };
+      const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, V, nodes, {"u", "v"}, [](double, bool, long) {});
       steps += seg_stats.steps;
       largest_step = std::max(largest_step, seg_stats.largest_step);
       t = stop;
@@ -283,6 +339,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
         progress.clear();
         write_output(stop);
       }
+      if (saves.due(stop)) save_checkpoint(stop, steps, 0.0);
     }
     return 0;
   });

@@ -121,7 +121,9 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   }
 
   // 4. Outputs: L1 errors at every sample time, fields and diagonal profiles at output times.
-  VtkSeriesWriter vtk(params.out, "burgers3d", params.vtk_cells);
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "burgers3d");
+  VtkSeriesWriter vtk(params.out, "burgers3d", params.vtk_cells,
+                      restart ? std::optional<double>(restart->time) : std::nullopt);
   const std::vector<Index> diagonal = diagonal_nodes(nodes);
   CsvTable l1_csv({"t", "l1_u", "l1_v", "l1_w"},
                   {"meshfree burgers3d: L1 error = mean |v_c - v_exact| over all nodes (SPEC 6.3)"});
@@ -129,7 +131,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
                     {"meshfree burgers3d: velocity along the diagonal x = y = z = s"});
   Eigen::VectorXd exact(n);
   Json l1_json = Json::array();
-  auto sample = [&](double t, bool output) {
+  auto sample = [&](double t, bool output, long) {
     for (Index i = 0; i < n; ++i) exact[i] = exact_at(i, t);
     Burgers3dL1 e{t, 0, 0, 0};
     for (Index i = 0; i < n; ++i) {
@@ -175,12 +177,44 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
                      {"sample_interval", interval},
                      {"out", params.out.string()}};
   s["metrics"]["spectral_radius"] = {{"laplacian", rho_lap}, {"gradient_sum", rho_grad}};
-  sample(0.0, true);
+
+  // 5. Checkpoints: the velocity, the time and step, and the records so far.
+  long steps_before = 0;
+  auto save_checkpoint = [&](double t, long steps) {
+    Checkpoint cp("burgers3d", t, steps_before + steps, s["parameters"]);
+    cp.history = {{"l1_csv", l1_csv.rows_json()}, {"diagonal", diag_csv.rows_json()}, {"l1", l1_json}};
+    cp.arrays["V"] = V;
+    write_checkpoint(params.out, cp);
+  };
+  if (restart) {
+    require_same_parameters(*restart, s["parameters"]);
+    V = restart->arrays.at("V");
+    l1_csv.set_rows_json(restart->history.at("l1_csv"));
+    diag_csv.set_rows_json(restart->history.at("diagonal"));
+    l1_json = restart->history.at("l1");
+    steps_before = restart->step;
+    resume_time_loop(time, restart->time);
+    print_restart("burgers3d", params.checkpoint, *restart, n);
+  } else {
+    sample(0.0, true, 0);
+  }
+  const std::vector<double> samples = time.sample_times;
+  const std::vector<double> saves = checkpoint_times(params.checkpoint.interval, time.start_time, time.output_times.back());
+  time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
+  time.on_interrupt = [&](double t, long steps) {
+    sample(t, true, steps);
+    save_checkpoint(t, steps);
+  };
+  s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   const TimeLoopStats stats = record.run([&] {
-    return run_time_loop(time, dt, *integrator, V, nodes, {"u", "v", "w"}, sample);
+    if (time.output_times.empty()) return TimeLoopStats{};
+    return run_time_loop(time, dt, *integrator, V, nodes, {"u", "v", "w"}, [&](double t, bool output, long steps) {
+      if (output || holds_time(samples, t)) sample(t, output, steps);
+      if (holds_time(saves, t)) save_checkpoint(t, steps);
+    });
   });
   s["metrics"]["l1_error"] = l1_json;
-  s["metrics"]["steps"] = stats.steps;
+  s["metrics"]["steps"] = steps_before + stats.steps;
   record_largest_step(s["parameters"]["time"], params.time, stats.largest_step);
   s["metrics"]["stepper"] = stepper_json(*integrator);
   s["metrics"]["node_steps_per_second"] =

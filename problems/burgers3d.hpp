@@ -11,6 +11,7 @@
 #include "core/time_loop.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "output/checkpoint.hpp"
 
 namespace meshfree {
 
@@ -23,6 +24,7 @@ struct Burgers3dParams {
   std::filesystem::path out = "runs/burgers3d";
   VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
   std::string run_config;  // the effective options as TOML, written to <out>/run.toml
+  CheckpointParams checkpoint;  // --checkpoint-interval, --restart
   bool write_vtk = true;
   Burgers3dParams() { time.output_times = {0.5, 1.0, 1.5}; }
   void validate() const;

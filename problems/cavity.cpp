@@ -40,6 +40,10 @@ void CavityParams::validate() const {
   flow.validate();
   newton.validate();
   extrapolation.validate();
+  checkpoint.validate();
+  require_param(solver == SteadySolver::March || (checkpoint.interval == 0.0 && checkpoint.restart.empty()),
+                "--checkpoint-interval / --restart with --solver", std::string("newton"),
+                "--solver march (a Newton solve has no time to continue from)");
   require_memory_fits(double(n) * n, 2, solver == SteadySolver::Newton ? MemoryModel::SteadyNewton : MemoryModel::Projection,
                       method.method == "rbf-fd", "--n", std::to_string(n));
 }
@@ -90,7 +94,7 @@ SolveOutcome solve_newton(const CavityParams& params, std::unique_ptr<CavityDoma
 
 // The explicit march of IncompressibleFlow to max|dv/dt| L/U^2 < steady_tol.
 SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& domain, CavityState& state,
-                             RunRecord& record, VtkSeriesWriter& vtk) {
+                             RunRecord& record, VtkSeriesWriter& vtk, const std::optional<Checkpoint>& restart) {
   SolveOutcome out;
   const double U = params.lid_velocity, speed = std::abs(U), nu = speed / params.re;
   const NodeSet& nodes = domain.nodes();
@@ -117,7 +121,70 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   const Index nv = flow.velocity().size(), np = flow.pressure().size();
   SteadyStateExtrapolation extrapolation(params.extrapolation);
   Eigen::VectorXd packed(nv + np);
-  write_vtk(0.0);
+
+  // Checkpoints at the end of a step: the state, the clocks and the extrapolation's snapshots;
+  // the step size follows from the state (or is the lid's), so a restart continues exactly.
+  const Json physical = {{"re", params.re}, {"n", params.n}, {"grading", grading_name(params.grading)},
+                         {"lid_velocity", params.lid_velocity},
+                         {"wall_pressure", params.flow.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
+                         {"corner_singularity", params.subtract_corner_singularity ? "subtract" : "none"},
+                         {"method", method_json(domain.method(), domain.engine())}, {"scheme", time_scheme_name(fp.scheme)},
+                         {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
+                         {"safety", params.safety}, {"step_limit", local_dt ? "local" : "lid"},
+                         {"extrapolation", {{"interval", params.extrapolation.interval},
+                                            {"window", params.extrapolation.window}}}};
+  double next_save = params.checkpoint.interval;  // in L/U
+  auto save_checkpoint = [&] {
+    Checkpoint cp("cavity", t / time_unit, out.steps, physical);
+    const SteadyStateExtrapolation::State ex = extrapolation.state();
+    cp.history = {{"t", t},
+                  {"rate", rate},
+                  {"next_vtk", next_vtk},
+                  {"next_report", next_report},
+                  {"next_save", next_save},
+                  {"dt_min", dt_min},
+                  {"dt_max", dt_max},
+                  {"pressure_iterations", pressure_iterations},
+                  {"extrapolation",
+                   {{"next", ex.next}, {"residual", ex.residual}, {"rate_at_jump", ex.rate_at_jump}, {"jumps", ex.jumps},
+                    {"checking", ex.checking}, {"off", ex.off}}}};
+    cp.arrays["w"] = flow.velocity();
+    cp.arrays["p"] = flow.pressure();
+    cp.arrays["snapshots"] = ex.snapshots;
+    cp.arrays["before_jump"] = ex.before_jump;
+    write_checkpoint(params.out, cp);
+  };
+  if (restart) {
+    require_same_parameters(*restart, physical);
+    const Json& h = restart->history;
+    flow.velocity() = restart->arrays.at("w");
+    flow.pressure() = restart->arrays.at("p");
+    t = h.at("t").get<double>();
+    rate = h.at("rate").get<double>();
+    next_vtk = h.at("next_vtk").get<double>();
+    next_report = h.at("next_report").get<double>();
+    next_save = h.at("next_save").get<double>();
+    dt_min = h.at("dt_min").get<double>();
+    dt_max = h.at("dt_max").get<double>();
+    pressure_iterations = h.at("pressure_iterations").get<int>();
+    const Json& e = h.at("extrapolation");
+    SteadyStateExtrapolation::State ex;
+    ex.next = e.at("next").get<double>();
+    ex.residual = e.at("residual").get<double>();
+    ex.rate_at_jump = e.at("rate_at_jump").get<double>();
+    ex.jumps = e.at("jumps").get<int>();
+    ex.checking = e.at("checking").get<bool>();
+    ex.off = e.at("off").get<bool>();
+    ex.snapshots = restart->arrays.at("snapshots");
+    ex.before_jump = restart->arrays.at("before_jump");
+    extrapolation.set_state(ex);
+    out.steps = restart->step;
+    dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
+    last_vtk = t;  // the frame at the checkpoint's time is in the series
+    print_restart("cavity", params.checkpoint, *restart, nodes.size());
+  } else {
+    write_vtk(0.0);
+  }
   record.run([&] {
     ProgressDisplay progress("cavity", 0.0, params.max_time, params.steady_tol);
     while (t < params.max_time * time_unit) {
@@ -126,7 +193,6 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
       t += dt;
       ++out.steps;
       check_fields(flow.velocity(), nodes, {"u", "v"}, out.steps, t, 1e3 * speed, "reduce --safety");
-      throw_if_interrupted("the cavity march", out.steps, t);
       rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / (dt * speed * speed);
       if (local_dt) {
         dt = flow.local_stable_dt(params.safety);
@@ -166,6 +232,15 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
                         t / time_unit);
           std::fflush(stdout);
         }
+      }
+      if (params.checkpoint.interval > 0.0 && t >= next_save * time_unit) {
+        save_checkpoint();
+        while (next_save * time_unit <= t) next_save += params.checkpoint.interval;
+      }
+      if (interrupt_signal() != 0) {
+        write_vtk(t);
+        save_checkpoint();
+        throw_if_interrupted("the cavity march", out.steps, t / time_unit);
       }
     }
     return 0;
@@ -262,14 +337,17 @@ CavityResult run_cavity(const CavityParams& params) {
   // the domain is the finest level's at the end) or the march to steady state.
   std::unique_ptr<CavityDomain> domain;
   CavityState state;
-  VtkSeriesWriter vtk(params.out, "cavity", params.vtk_cells);
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "cavity");
+  VtkSeriesWriter vtk(params.out, "cavity", params.vtk_cells,
+                      restart ? std::optional<double>(restart->time) : std::nullopt);
   SolveOutcome outcome;
   if (params.solver == SteadySolver::Newton) {
     outcome = record.run([&] { return solve_newton(params, domain, state, record); });
   } else {
     domain = std::make_unique<CavityDomain>(params, params.n);
-    outcome = march_to_steady(params, *domain, state, record, vtk);
+    outcome = march_to_steady(params, *domain, state, record, vtk, restart);
   }
+  record.summary()["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   if (params.solver == SteadySolver::Newton && params.write_vtk)
     vtk.write(0.0, domain->nodes(), cavity_frame(*domain, state.w, state.p, nu));
   result.steady = outcome.steady;

@@ -16,6 +16,7 @@
 #include "output/json_summary.hpp"
 #include "problems/steady_solver.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "output/checkpoint.hpp"
 
 namespace meshfree {
 
@@ -57,6 +58,7 @@ struct CavityParams {
   std::filesystem::path out = "runs/cavity";
   VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
   std::string run_config;  // the effective options as TOML, written to <out>/run.toml
+  CheckpointParams checkpoint;  // --checkpoint-interval, --restart
   bool write_vtk = true;
   // GSPH-W3 by default. Measured at Re = 100 on 33^2 with the direct D.P.G projection:
   // GSPH-W3 (kappa 1.1) 0.0046/0.0061 from Ghia's u/v, GSPH-W4 at kappa 1.05 0.0042/0.0050,

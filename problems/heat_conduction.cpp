@@ -139,8 +139,10 @@ HeatResult run_heat(const HeatParams& params) {
         constrain);
   }
 
-  // 4. Outputs at each output time.
-  VtkSeriesWriter vtk(params.out, "heat", params.vtk_cells);
+  // 4. Outputs at each output time; a restart goes on with the series it continues.
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "heat");
+  VtkSeriesWriter vtk(params.out, "heat", params.vtk_cells,
+                      restart ? std::optional<double>(restart->time) : std::nullopt);
   auto line = [&](int axis) {
     return params.layout == NodeLayout::Grid ? grid_line_profile(nodes, axis, 0.5)
                                              : scattered_line_profile(nodes, axis, 0.5, params.n);
@@ -197,15 +199,48 @@ HeatResult run_heat(const HeatParams& params) {
                      {"boundary", "T = 1 on x = 0, x = 1, y = 0; dT/dy = 0 on y = 1"},
                      {"out", params.out.string()}};
   s["metrics"]["laplacian_spectral_radius"] = radii.diffusion;
-  write_frame(0.0);
+
+  // 5. Checkpoints: the temperature, the time and step, and the records so far.
+  long steps_before = 0;  // steps of the run a restart continues
+  auto save_checkpoint = [&](double t, long steps) {
+    Checkpoint cp("heat", t, steps_before + steps, s["parameters"]);
+    cp.history = {{"errors_csv", errors_csv.rows_json()}, {"profiles", profiles.rows_json()}, {"errors", errors_json}};
+    cp.arrays["T"] = T;
+    write_checkpoint(params.out, cp);
+  };
+  TimeLoopParams time = params.time;
+  time.physical = {-1.0, 1.0, "maximum principle: T stays between its initial value -1 and its boundary value 1"};
+  if (restart) {
+    require_same_parameters(*restart, s["parameters"]);
+    T = restart->arrays.at("T");
+    errors_csv.set_rows_json(restart->history.at("errors_csv"));
+    profiles.set_rows_json(restart->history.at("profiles"));
+    errors_json = restart->history.at("errors");
+    for (const auto& e : errors_json)
+      result.errors.push_back({e["t"].get<double>(), e["max_all"].get<double>(), e["rms_all"].get<double>(),
+                               e["max_interior"].get<double>(), e["rms_interior"].get<double>()});
+    steps_before = restart->step;
+    resume_time_loop(time, restart->time);
+    print_restart("heat", params.checkpoint, *restart, nodes.size());
+  } else {
+    write_frame(0.0);
+  }
+  const std::vector<double> saves = checkpoint_times(params.checkpoint.interval, time.start_time, time.output_times.back());
+  time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
+  time.on_interrupt = [&](double t, long steps) {
+    write_frame(t);
+    save_checkpoint(t, steps);
+  };
+  s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   const TimeLoopStats stats = record.run([&] {
-    TimeLoopParams time = params.time;
-    time.physical = {-1.0, 1.0, "maximum principle: T stays between its initial value -1 and its boundary value 1"};
-    return run_time_loop(time, dt, *integrator, T, nodes, {"T"},
-                         [&](double t, bool output) { if (output) write_frame(t); });
+    if (time.output_times.empty()) return TimeLoopStats{};  // the checkpoint was the run's end
+    return run_time_loop(time, dt, *integrator, T, nodes, {"T"}, [&](double t, bool output, long steps) {
+      if (output) write_frame(t);
+      if (holds_time(saves, t)) save_checkpoint(t, steps);
+    });
   });
   s["metrics"]["errors"] = errors_json;
-  s["metrics"]["steps"] = stats.steps;
+  s["metrics"]["steps"] = steps_before + stats.steps;
   record_largest_step(s["parameters"]["time"], params.time, stats.largest_step);
   s["metrics"]["rhs_evaluations"] = integrator->evaluations();
   s["metrics"]["stepper"] = stepper_json(*integrator);

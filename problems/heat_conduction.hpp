@@ -12,6 +12,7 @@
 #include "core/time_loop.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "output/checkpoint.hpp"
 
 namespace meshfree {
 
@@ -24,6 +25,7 @@ struct HeatParams {
   std::filesystem::path out = "runs/heat";
   VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
   std::string run_config;  // the effective options as TOML, written to <out>/run.toml
+  CheckpointParams checkpoint;  // --checkpoint-interval, --restart
   bool write_vtk = true;
   HeatParams() { time.output_times = {0.01, 0.05, 0.08}; }
   void validate() const;

@@ -85,6 +85,19 @@ Json time_json(const TimeLoopParams& p, double dt) {
           {"safety", p.safety}, {"bound", p.bound}, {"output_times", p.output_times}};
 }
 
+void print_restart(const std::string& case_name, const CheckpointParams& p, const Checkpoint& cp, long nodes) {
+  std::printf("%s: restarted from %s at t = %.6g (step %ld, %ld nodes)\n", case_name.c_str(),
+              checkpoint_path(p.restart).c_str(), cp.time, cp.step, nodes);
+  std::fflush(stdout);
+}
+
+Json checkpoint_json(const CheckpointParams& p, const std::optional<Checkpoint>& restart) {
+  Json j = {{"interval", p.interval}, {"file", "checkpoint.cbor"}};
+  if (restart)
+    j["restarted_from"] = {{"file", checkpoint_path(p.restart).string()}, {"time", restart->time}, {"step", restart->step}};
+  return j;
+}
+
 void record_largest_step(Json& time, const TimeLoopParams& p, double largest_step) {
   time["largest_step"] = largest_step;
   if (p.dt > 0.0 && largest_step > 0.0 && largest_step < 0.999 * p.dt)

@@ -7,11 +7,13 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/engine_registry.hpp"
 #include "core/errors.hpp"
 #include "core/time_loop.hpp"
+#include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 
 namespace meshfree {
@@ -59,6 +61,10 @@ class RunRecord {
 // The effective parameters of a method as the engine uses them.
 Json method_json(const MethodParams& p, const WeightEngine& engine);
 Json time_json(const TimeLoopParams& p, double dt);
+// Says on stdout which checkpoint a run continues from (case, file, time, step, node count).
+void print_restart(const std::string& case_name, const CheckpointParams& p, const Checkpoint& cp, long nodes);
+// summary.json's "checkpoint": the interval, and the checkpoint a restart continued from.
+Json checkpoint_json(const CheckpointParams& p, const std::optional<Checkpoint>& restart);
 // Records the longest step taken beside the step given (time["largest_step"]) and says on
 // stderr when a given --dt was never taken because the stops came sooner.
 void record_largest_step(Json& time, const TimeLoopParams& p, double largest_step);

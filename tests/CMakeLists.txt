@@ -137,3 +137,18 @@ meshfree_cli_test(dt_never_taken 0 "--dt = 1 was never taken.*longest step was 0
 add_test(NAME cli.garbage_reference_table
   COMMAND bash -c "rm -rf $0 && mkdir -p $0 && cp ${PROJECT_SOURCE_DIR}/problems/reference/*.csv $0/ && sed -i '5s/.*/0.5,abc,0.5,0.1/' $0/ghia1982_re100.csv && $1 cavity --re 100 --n 17 --reference-dir $0 --out $0/run 2>&1 | grep -q \"ghia1982_re100.csv line 5: 'abc' is not a finite decimal number\"; r=(\${PIPESTATUS[@]}); test \${r[0]} -eq 2 -a \${r[1]} -eq 0"
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_badref $<TARGET_FILE:meshfree>)
+# Checkpoint/restart (issue 17): kill -9 at a random moment and restart gives the uninterrupted
+# run's files byte for byte; SIGTERM stops with a checkpoint; a changed parameter is refused.
+function(meshfree_restart_test case changed)
+  add_test(NAME cli.restart_${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_restart.sh $<TARGET_FILE:meshfree>
+      ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart_${case} "${changed}" ${case} ${ARGN})
+endfunction()
+meshfree_restart_test(heat "--scheme rk4" --n 81 --method rbf-fd --times 0.02,0.05,0.1 --checkpoint-interval 0.01)
+meshfree_restart_test(cavity "--safety 0.5" --re 400 --n 57 --solver march --vtk-interval 5 --checkpoint-interval 3)
+meshfree_restart_test(burgers1d-adaptive "--threshold 10" --times 0.2,0.5 --checkpoint-interval 0.1)
+meshfree_restart_test(burgers2d-adaptive "--threshold 10" --n0 17 --max-levels 3 --times 0.2,0.4 --checkpoint-interval 0.1)
+meshfree_restart_test(burgers3d "--nu 0.1" --n 21 --method rbf-fd --times 0.1,0.2 --checkpoint-interval 0.05)
+meshfree_cli_test(restart_missing 2 "--restart = .*no checkpoint" heat --n 11 --times 0.01 --restart /nonexistent)
+meshfree_cli_test(restart_newton 2 "--checkpoint-interval / --restart with --solver = newton" cavity --n 17 --checkpoint-interval 1)
+meshfree_cli_test(checkpoint_interval_negative 2 "--checkpoint-interval = -1" heat --n 11 --times 0.01 --checkpoint-interval -1)
