@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -21,7 +22,18 @@ void TimeLoopParams::validate() const {
   if (output_times.empty()) throw InputError("invalid parameter --times: give at least one output time");
   double prev = start_time;
   for (double t : output_times) {
-    require_param(t > prev && std::isfinite(t), "--times entry", t, "> 0 and increasing");
+    if (!(t > prev && std::isfinite(t))) {
+      std::string list;
+      char buf[32];
+      for (double o : output_times) {
+        std::snprintf(buf, sizeof buf, "%.12g", o);
+        if (!list.empty()) list += ',';
+        list += buf;
+      }
+      std::snprintf(buf, sizeof buf, "%.12g", t);
+      throw InputError("invalid parameter --times = " + list + ": the entry " + buf +
+                       " must be finite, > 0 and greater than the one before");
+    }
     prev = t;
   }
 }

@@ -41,9 +41,11 @@ void CavityParams::validate() const {
   newton.validate();
   extrapolation.validate();
   checkpoint.validate();
-  require_param(solver == SteadySolver::March || (checkpoint.interval == 0.0 && checkpoint.restart.empty()),
-                "--checkpoint-interval / --restart with --solver", std::string("newton"),
-                "--solver march (a Newton solve has no time to continue from)");
+  // A Newton solve has no time to continue from.
+  require_param(solver == SteadySolver::March || checkpoint.interval == 0.0, "--checkpoint-interval", checkpoint.interval,
+                "0 with --solver newton (checkpoints are for --solver march)");
+  require_param(solver == SteadySolver::March || checkpoint.restart.empty(), "--restart", checkpoint.restart.string(),
+                "empty with --solver newton (restarts are for --solver march)");
   require_memory_fits(double(n) * n, 2, solver == SteadySolver::Newton ? MemoryModel::SteadyNewton : MemoryModel::Projection,
                       method.method == "rbf-fd", "--n", std::to_string(n));
 }

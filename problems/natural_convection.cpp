@@ -36,6 +36,12 @@ void NatconvParams::validate() const {
   method.validate();
   flow.validate();
   newton.validate();
+  checkpoint.validate();
+  // A Newton solve has no time to continue from.
+  require_param(solver == SteadySolver::March || checkpoint.interval == 0.0, "--checkpoint-interval", checkpoint.interval,
+                "0 with --solver newton (checkpoints are for --solver march)");
+  require_param(solver == SteadySolver::March || checkpoint.restart.empty(), "--restart", checkpoint.restart.string(),
+                "empty with --solver newton (restarts are for --solver march)");
   require_memory_fits(double(n) * n, 2, solver == SteadySolver::Newton ? MemoryModel::SteadyNewton : MemoryModel::Projection,
                       method.method == "rbf-fd", "--n", std::to_string(n));
 }
@@ -124,7 +130,7 @@ SolveOutcome solve_newton(const NatconvParams& params, std::unique_ptr<NatconvDo
 
 // The explicit march of IncompressibleFlow with the temperature, to steady state.
 SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain, NatconvState& out_state,
-                             RunRecord& record, VtkSeriesWriter& vtk) {
+                             RunRecord& record, VtkSeriesWriter& vtk, const std::optional<Checkpoint>& restart) {
   SolveOutcome out;
   const NodeSet& nodes = domain.nodes();
   ActiveScalar temperature = domain.temperature(params.ra, params.pr);
@@ -152,7 +158,43 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
   Fields previous = state;
   int pressure_iterations = 0;
-  write_vtk(0.0);
+
+  // Checkpoints at the end of a step: u, v, T, p and the clocks (the step follows from them).
+  const Json physical = {{"ra", params.ra}, {"pr", params.pr}, {"n", params.n}, {"grading", grading_name(params.grading)},
+                         {"method", method_json(params.method, domain.engine())}, {"scheme", time_scheme_name(fp.scheme)},
+                         {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
+                         {"safety", params.safety}, {"step_limit", local_dt ? "local" : "speed-bound"}};
+  double next_save = params.checkpoint.interval;
+  auto save_checkpoint = [&] {
+    Checkpoint cp("natconv", t, out.steps, physical);
+    cp.history = {{"rate", rate},           {"next_vtk", next_vtk}, {"next_report", next_report},
+                  {"next_save", next_save}, {"dt", dt},             {"dt_min", dt_min},
+                  {"dt_max", dt_max},       {"v_scale", v_scale},   {"pressure_iterations", pressure_iterations}};
+    cp.arrays["state"] = state;
+    cp.arrays["p"] = flow.pressure();
+    write_checkpoint(params.out, cp);
+  };
+  if (restart) {
+    require_same_parameters(*restart, physical);
+    const Json& h = restart->history;
+    state = restart->arrays.at("state");
+    flow.pressure() = restart->arrays.at("p");
+    t = restart->time;
+    rate = h.at("rate").get<double>();
+    next_vtk = h.at("next_vtk").get<double>();
+    next_report = h.at("next_report").get<double>();
+    next_save = h.at("next_save").get<double>();
+    dt = h.at("dt").get<double>();
+    dt_min = h.at("dt_min").get<double>();
+    dt_max = h.at("dt_max").get<double>();
+    v_scale = h.at("v_scale").get<double>();
+    pressure_iterations = h.at("pressure_iterations").get<int>();
+    out.steps = restart->step;
+    last_vtk = t;
+    print_restart("natconv", params.checkpoint, *restart, nodes.size());
+  } else {
+    write_vtk(0.0);
+  }
   record.run([&] {
     ProgressDisplay progress("natconv", 0.0, params.max_time, params.steady_tol);
     while (t < params.max_time) {
@@ -161,7 +203,6 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
       t += dt;
       ++out.steps;
       check_fields(state, nodes, {"u", "v", "T"}, out.steps, t, bound, "reduce --safety");
-      throw_if_interrupted("the natconv march", out.steps, t);
       double dv = 0.0, dT = 0.0, vmax = 0.0;
       for (Index i = 0; i < state.rows(); ++i) {
         dv = std::max({dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});
@@ -192,6 +233,15 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
       if (rate < params.steady_tol) {
         out.steady = true;
         break;
+      }
+      if (params.checkpoint.interval > 0.0 && t >= next_save) {
+        save_checkpoint();
+        while (next_save <= t) next_save += params.checkpoint.interval;
+      }
+      if (interrupt_signal() != 0) {
+        write_vtk(t);
+        save_checkpoint();
+        throw_if_interrupted("the natconv march", out.steps, t);
       }
     }
     return 0;
@@ -226,15 +276,18 @@ NatconvResult run_natconv(const NatconvParams& params) {
   // finest level's) or the march to steady state.
   std::unique_ptr<NatconvDomain> domain;
   NatconvState solved;
-  VtkSeriesWriter vtk(params.out, "natconv", params.vtk_cells);
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "natconv");
+  VtkSeriesWriter vtk(params.out, "natconv", params.vtk_cells,
+                      restart ? std::optional<double>(restart->time) : std::nullopt);
   SolveOutcome outcome;
   if (params.solver == SteadySolver::Newton) {
     outcome = record.run([&] { return solve_newton(params, domain, solved, record); });
     if (params.write_vtk) vtk.write(0.0, domain->nodes(), natconv_frame(solved.v, solved.p));
   } else {
     domain = std::make_unique<NatconvDomain>(params, params.n);
-    outcome = march_to_steady(params, *domain, solved, record, vtk);
+    outcome = march_to_steady(params, *domain, solved, record, vtk, restart);
   }
+  record.summary()["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   result.steady = outcome.steady;
   result.time = outcome.time;
   result.steps = outcome.steps;

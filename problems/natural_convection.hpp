@@ -16,6 +16,7 @@
 #include "output/json_summary.hpp"
 #include "problems/steady_solver.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "output/checkpoint.hpp"
 
 namespace meshfree {
 
@@ -45,6 +46,7 @@ struct NatconvParams {
   std::filesystem::path out = "runs/natconv";
   VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
   std::string run_config;  // the effective options as TOML, written to <out>/run.toml
+  CheckpointParams checkpoint;  // --checkpoint-interval, --restart (--solver march)
   bool write_vtk = true;
   // GSPH-W3 by default, as for the lid-driven cavity (stable next to the corners).
   NatconvParams() { method.gsph.kernel = KernelType::W3; }

@@ -33,6 +33,7 @@ void PoiseuilleParams::validate() const {
   require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
   require_param(dt >= 0.0 && std::isfinite(dt), "--dt", dt, ">= 0 (0 = from the stability limit)");
   require_param(outputs >= 1 && outputs <= 1000, "--outputs", outputs, "in [1, 1000]");
+  checkpoint.validate();
   require_memory_fits(double(n) * std::max(n, 12), 2, MemoryModel::Projection, method.method == "rbf-fd", "--n",
                       std::to_string(n));
   method.validate();
@@ -100,7 +101,9 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   std::vector<Index> column;  // the nodes at x = 0, by y
   for (Index i = 0; i < nodes.size(); ++i)
     if (nodes.coord(i, 0) == 0.0) column.push_back(i);
-  VtkSeriesWriter vtk(params.out, "poiseuille", params.vtk_cells);
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "poiseuille");
+  VtkSeriesWriter vtk(params.out, "poiseuille", params.vtk_cells,
+                      restart ? std::optional<double>(restart->time) : std::nullopt);
   CsvTable profiles({"t", "y", "u", "u_exact"},
                     {"meshfree poiseuille: u(y) at x = 0 with the series solution (SPEC 6.4), SI units"});
   Eigen::VectorXd exact(nodes.size());
@@ -138,15 +141,44 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   Json& s = record.summary();
   s["parameters"] = {{"re", params.re}, {"n", params.n}, {"columns", columns}, {"nodes", nodes.size()},
                      {"L", L}, {"nu", nu}, {"F", params.force}, {"rho", params.rho}, {"u_max", umax},
-                     {"viscous_time", tau}, {"dt", dt}, {"steady_tol", params.steady_tol},
+                     {"viscous_time", tau}, {"dt", dt}, {"steady_tol", params.steady_tol}, {"outputs_per_tau", params.outputs},
                      {"scheme", time_scheme_name(fp.scheme)},
                      {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
                      {"method", method_json(params.method, *engine)}, {"out", params.out.string()}};
-  write_output(0.0);
   // Outputs every tau/outputs until the end is known, then at the end.
   const double spacing = tau / params.outputs;
   double next_output = spacing, end_time = 20.0 * tau, t = 0.0;
   Fields previous = flow.velocity();
+  // Checkpoints at the end of a step: u, p, the clocks and the records.
+  double next_save = params.checkpoint.interval * tau;  // --checkpoint-interval in L^2/nu
+  auto save_checkpoint = [&] {
+    Checkpoint cp("poiseuille", t, result.steps, s["parameters"]);
+    cp.history = {{"next_output", next_output}, {"end_time", end_time}, {"next_save", next_save},
+                  {"steady_time", result.steady_time}, {"max_relative_error", result.max_relative_error},
+                  {"profiles", profiles.rows_json()}, {"outputs", outputs_json}};
+    cp.arrays["v"] = flow.velocity();
+    cp.arrays["p"] = flow.pressure();
+    write_checkpoint(params.out, cp);
+  };
+  if (restart) {
+    require_same_parameters(*restart, s["parameters"]);
+    const Json& h = restart->history;
+    flow.velocity() = restart->arrays.at("v");
+    flow.pressure() = restart->arrays.at("p");
+    t = restart->time;
+    result.steps = restart->step;
+    next_output = h.at("next_output").get<double>();
+    end_time = h.at("end_time").get<double>();
+    next_save = h.at("next_save").get<double>();
+    result.steady_time = h.at("steady_time").get<double>();
+    result.max_relative_error = h.at("max_relative_error").get<double>();
+    profiles.set_rows_json(h.at("profiles"));
+    outputs_json = h.at("outputs");
+    print_restart("poiseuille", params.checkpoint, *restart, nodes.size());
+  } else {
+    write_output(0.0);
+  }
+  s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   record.run([&] {
     while (t < end_time - 1e-12 * tau) {
       const double target = std::min(next_output, end_time);
@@ -156,7 +188,6 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
       t = (h == target - t) ? target : t + h;
       ++result.steps;
       check_fields(flow.velocity(), nodes, {"u", "v"}, result.steps, t, 1e3 * umax);
-      throw_if_interrupted("the poiseuille march", result.steps, t);
       result.max_relative_error = std::max(result.max_relative_error, relative_error(t));
       const double rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / h * tau / umax;
       if (result.steady_time == 0.0 && rate < params.steady_tol) {
@@ -166,6 +197,15 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
       if (t >= target - 1e-12 * tau) {
         write_output(t);
         next_output += spacing;
+      }
+      if (params.checkpoint.interval > 0.0 && t >= next_save) {
+        save_checkpoint();
+        while (next_save <= t) next_save += params.checkpoint.interval * tau;
+      }
+      if (interrupt_signal() != 0) {
+        if (t < target - 1e-12 * tau) write_output(t);
+        save_checkpoint();
+        throw_if_interrupted("the poiseuille march", result.steps, t);
       }
     }
     if (result.steady_time == 0.0)

@@ -13,6 +13,7 @@
 #include "core/incompressible_flow.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "output/checkpoint.hpp"
 
 namespace meshfree {
 
@@ -29,6 +30,7 @@ struct PoiseuilleParams {
   std::filesystem::path out = "runs/poiseuille";
   VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
   std::string run_config;  // the effective options as TOML, written to <out>/run.toml
+  CheckpointParams checkpoint;  // --checkpoint-interval, --restart
   bool write_vtk = true;
   // The paper's iteration by default: the direct D.P.G solve is near-singular on the periodic
   // channel (tests/core/test_pressure_projection.cpp).

@@ -64,7 +64,7 @@ meshfree_cli_test(heat_zero_n 2 "--n = 0" heat --n 0)
 meshfree_cli_test(heat_unknown_kernel 2 "--kernel = W7: must be one of W3, W4, W5" heat --n 11 --kernel W7)
 meshfree_cli_test(heat_unknown_method 2 "--method = fem" heat --n 11 --method fem)
 meshfree_cli_test(heat_bad_scheme 2 "--scheme = rk9" heat --n 11 --scheme rk9)
-meshfree_cli_test(heat_bad_times 2 "--times entry" heat --n 11 --times 0.05,0.01)
+meshfree_cli_test(heat_bad_times 2 "--times = 0.05,0.01: the entry 0.01 must be" heat --n 11 --times 0.05,0.01)
 meshfree_cli_test(burgers_bad_nu 2 "--nu = -1" burgers3d --n 11 --nu -1)
 meshfree_cli_test(burgers_euler 2 "--scheme = euler" burgers3d --n 7 --scheme euler)
 meshfree_cli_test(heat_imex_needs_dt 2 "--dt = 0 with --scheme = imex-ars443.*give the step" heat --n 11 --scheme imex-ars443)
@@ -150,5 +150,13 @@ meshfree_restart_test(burgers1d-adaptive "--threshold 10" --times 0.2,0.5 --chec
 meshfree_restart_test(burgers2d-adaptive "--threshold 10" --n0 17 --max-levels 3 --times 0.2,0.4 --checkpoint-interval 0.1)
 meshfree_restart_test(burgers3d "--nu 0.1" --n 21 --method rbf-fd --times 0.1,0.2 --checkpoint-interval 0.05)
 meshfree_cli_test(restart_missing 2 "--restart = .*no checkpoint" heat --n 11 --times 0.01 --restart /nonexistent)
-meshfree_cli_test(restart_newton 2 "--checkpoint-interval / --restart with --solver = newton" cavity --n 17 --checkpoint-interval 1)
+meshfree_cli_test(restart_newton 2 "--checkpoint-interval = 1: must be 0 with --solver newton" cavity --n 17 --checkpoint-interval 1)
 meshfree_cli_test(checkpoint_interval_negative 2 "--checkpoint-interval = -1" heat --n 11 --times 0.01 --checkpoint-interval -1)
+meshfree_restart_test(poiseuille "--outputs 5" --re 100 --n 31 --checkpoint-interval 0.5)
+meshfree_restart_test(natconv "--safety 0.5" --ra 1e4 --n 41 --kernel W3 --solver march --vtk-interval 0.05 --checkpoint-interval 0.05)
+# 403 bad inputs over every case and option (tests/cli/bad_inputs.txt), one ctest per case.
+foreach(case derivative-study heat burgers3d burgers1d-adaptive burgers2d-adaptive poiseuille cavity natconv)
+  add_test(NAME cli.bad_inputs_${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_bad_inputs.sh $<TARGET_FILE:meshfree>
+      ${CMAKE_CURRENT_BINARY_DIR}/scratch/bad_inputs_${case} ${case})
+endforeach()
