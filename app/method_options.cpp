@@ -86,6 +86,9 @@ void add_config_option(CLI::App& app) {
                  "run writes beside summary.json); the command line wins over the file");
   app.allow_config_extras(CLI::config_extras_mode::error);
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    sub->footer("Also: --config FILE reads these options from a TOML file (a [" + sub->get_name() +
+                "] section, e.g. the run.toml a run writes); PETSc options follow with one dash (-snes_monitor). "
+                "Exit codes: 0 ok, 2 bad input, 3 the run failed, 130/143 interrupted by SIGINT/SIGTERM.");
     sub->fallthrough();
     sub->allow_config_extras(CLI::config_extras_mode::error);
   }

@@ -19,6 +19,7 @@ cp "$native/meshfree" "$out/meshfree-native"
 . "$here/timed_run.sh"
 runs=(
   "burgers3d21 burgers3d --n 21 --method rbf-fd --nu 0.25 --times 0.05 --threads 2"
+  "burgers3d41 burgers3d --n 41 --method rbf-fd --nu 0.05 --times 0.02 --threads 2"
   "cavity65 cavity --re 100 --n 65 --method rbf-fd --threads 2"
   "heat81 heat --n 81 --method gsph --times 0.05 --threads 2"
 )

@@ -1,5 +1,7 @@
 #include "output/atomic_file.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <unistd.h>
 
@@ -30,10 +32,13 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
 
 void write_text_atomically(const fs::path& target, const std::string& text) {
   write_atomically(target, [&](const fs::path& tmp) {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary);
     out << text;
     out.close();
-    if (!out) throw RunError("cannot write " + tmp.string());
+    if (!out)
+      throw RunError("cannot write " + target.string() + " (" + (errno != 0 ? std::strerror(errno) : "write failed") +
+                     ")");
   });
 }
 

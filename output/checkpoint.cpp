@@ -1,5 +1,6 @@
 #include "output/checkpoint.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -83,10 +84,13 @@ void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& cp) {
   j["arrays"] = std::move(arrays);
   const std::vector<std::uint8_t> bytes = Json::to_cbor(j);
   write_atomically(checkpoint_path(dir), [&](const std::filesystem::path& tmp) {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw RunError("cannot write the checkpoint " + checkpoint_path(dir).string());
+    out.close();
+    if (!out)
+      throw RunError("cannot write the checkpoint " + checkpoint_path(dir).string() + " (" +
+                     (errno != 0 ? std::strerror(errno) : "write failed") + ")");
   });
 }
 

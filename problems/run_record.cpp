@@ -41,7 +41,13 @@ void RunRecord::fail(const RunError& error) {
   summary_["status"] = dynamic_cast<const Interrupted*>(&error) ? "interrupted" : "failed";
   const std::string message = error.what();
   summary_["error"] = message;
-  write();
+  // The failure that stopped the run is the one to report: a summary.json that cannot be written
+  // (a full disk) is said beside it, not instead of it.
+  try {
+    write();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "meshfree: also: %s\n", e.what());
+  }
 }
 
 void RunRecord::begin(const std::string& run_config) {

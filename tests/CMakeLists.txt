@@ -160,3 +160,7 @@ foreach(case derivative-study heat burgers3d burgers1d-adaptive burgers2d-adapti
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_bad_inputs.sh $<TARGET_FILE:meshfree>
       ${CMAKE_CURRENT_BINARY_DIR}/scratch/bad_inputs_${case} ${case})
 endforeach()
+add_test(NAME cli.full_disk_is_a_failure
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_full_disk.sh $<TARGET_FILE:meshfree>
+    ${CMAKE_CURRENT_BINARY_DIR}/scratch/full_disk/mnt)
+set_tests_properties(cli.full_disk_is_a_failure PROPERTIES SKIP_RETURN_CODE 77)
