@@ -25,6 +25,8 @@ void install_interrupt_handlers() {
 
 int interrupt_signal() { return static_cast<int>(received); }
 
+void clear_interrupt() { received = 0; }
+
 void throw_if_interrupted(const char* where, long step, double t) {
   const int sig = interrupt_signal();
   if (sig == 0) return;

@@ -22,6 +22,8 @@ class Interrupted : public RunError {
 void install_interrupt_handlers();
 // The signal received (SIGINT or SIGTERM), or 0.
 int interrupt_signal();
+// Forgets the signal received (a test that raised one; a caller that has handled it).
+void clear_interrupt();
 // Throws Interrupted("interrupted by SIG... in <where> at step, t") when a signal has been
 // received (step < 0: no step and time in the message).
 void throw_if_interrupted(const char* where, long step, double t);

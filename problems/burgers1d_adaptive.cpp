@@ -166,14 +166,16 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   // 3. Checkpoints: the node lattice and u, the time, the adaptation clock and the records; when
   // interrupted inside a segment, that segment's step too (the restart finishes it with it).
   double resume_dt = 0.0;
-  auto save_checkpoint = [&](double at, long step_count, double segment_dt) {
+  // Interrupted on the step that reached a stop: that stop's adaptation and output are still to do.
+  bool resume_pending = false;
+  auto save_checkpoint = [&](double at, long step_count, double segment_dt, bool stop_pending) {
     Checkpoint cp("burgers1d-adaptive", at, step_count, s["parameters"]);
     cp.history = {{"nodes_csv", nodes_csv.rows_json()}, {"snapshots_csv", snap_csv.rows_json()},
                   {"errors", error_json},          {"node_count", count_json},
                   {"ux_at_origin", slope_json},    {"t_adapt", t_adapt},
                   {"passes", passes},              {"inserted", inserted},
                   {"removed", removed},            {"max_nodes", result.max_nodes},
-                  {"largest_step", largest_step},  {"segment_dt", segment_dt}};
+                  {"largest_step", largest_step},  {"segment_dt", segment_dt}, {"stop_pending", stop_pending}};
     const std::vector<long long>& k = line.lattice();
     Eigen::MatrixXd lattice(static_cast<Eigen::Index>(k.size()), 1);
     for (std::size_t i = 0; i < k.size(); ++i) lattice(static_cast<Eigen::Index>(i), 0) = static_cast<double>(k[i]);
@@ -203,6 +205,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
     result.max_nodes = h.at("max_nodes").get<Index>();
     largest_step = h.at("largest_step").get<double>();
     resume_dt = h.at("segment_dt").get<double>();
+    resume_pending = h.at("stop_pending").get<bool>();
     steps = restart->step;
     t = restart->time;
     print_restart("burgers1d-adaptive", params.checkpoint, *restart, disc->nodes->size());
@@ -251,37 +254,44 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
   record.run([&] {
     ProgressDisplay progress("burgers1d-adaptive", 0.0, params.time.output_times.back());
     for (double stop : stops) {
-      if (stop - t < 1e-12) continue;
-      progress.update(t, steps);
+      const bool pending = resume_pending && std::abs(stop - t) < 1e-12;
+      if (stop - t < 1e-12 && !pending) continue;
+      resume_pending = false;
       const NodeSet& nodes = *disc->nodes;
-      const double umax = std::max(1e-12, u.cwiseAbs().maxCoeff());
-      const double dt = resume_dt > 0.0 ? resume_dt
-                        : params.time.dt > 0.0
-                            ? params.time.dt
-                            : stable_time_step(params.time.scheme, {nu * disc->rho_dxx, umax * disc->rho_dx},
-                                               params.time.safety);
-      resume_dt = 0.0;
-      if (!stepper) make_stepper();
-      TimeLoopParams seg = params.time;
-      seg.physical = {-1.0, 1.0, "maximum principle: |u| stays below max |u(x, 0)| = 1, the ends being 0"};
-      seg.start_time = t;
-      seg.output_times = {stop};
-      seg.sample_times.clear();
-      seg.progress = false;
-      seg.on_interrupt = [&](double at, long seg_steps) {
-        const NodeSet& here = *disc->nodes;
-        Eigen::VectorXd exact(here.size());
-        for (Index i = 0; i < here.size(); ++i) exact[i] = Burgers1dExact::velocity(here.coord(i, 0), at, nu);
-        if (params.write_vtk) {
-          PointFields f;
-          f.scalars = {{"u", u.col(0)}, {"u_exact", exact}};
-          vtk.write(at, here, f);
-        }
-        save_checkpoint(at, steps + seg_steps, dt);
-      };
-      const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, u, nodes, {"u"}, [](double, bool, long) {});
-      steps += seg_stats.steps;
-      largest_step = std::max(largest_step, seg_stats.largest_step);
+      if (!pending) {
+        progress.update(t, steps);
+        const double umax = std::max(1e-12, u.cwiseAbs().maxCoeff());
+        const double dt = resume_dt > 0.0 ? resume_dt
+                          : params.time.dt > 0.0
+                              ? params.time.dt
+                              : stable_time_step(params.time.scheme, {nu * disc->rho_dxx, umax * disc->rho_dx},
+                                                 params.time.safety);
+        resume_dt = 0.0;
+        if (!stepper) make_stepper();
+        TimeLoopParams seg = params.time;
+        seg.physical = {-1.0, 1.0, "maximum principle: |u| stays below max |u(x, 0)| = 1, the ends being 0"};
+        seg.start_time = t;
+        seg.output_times = {stop};
+        seg.sample_times.clear();
+        seg.progress = false;
+        seg.on_interrupt = [&](double at, long seg_steps) {
+          const NodeSet& here = *disc->nodes;
+          Eigen::VectorXd exact(here.size());
+          for (Index i = 0; i < here.size(); ++i) exact[i] = Burgers1dExact::velocity(here.coord(i, 0), at, nu);
+          // On the step that reached the stop, the stop's own work (adaptation, output) is left to
+          // the restart, which does it before stepping on.
+          const bool at_stop = std::abs(at - stop) < 1e-12;
+          if (params.write_vtk && !(at_stop && is_output_time(params.time.output_times, stop))) {
+            PointFields f;
+            f.scalars = {{"u", u.col(0)}, {"u_exact", exact}};
+            vtk.write(at, here, f);
+          }
+          save_checkpoint(at, steps + seg_steps, dt, at_stop);
+        };
+        const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, u, nodes, {"u"}, [](double, bool, long) {});
+        steps += seg_stats.steps;
+        largest_step = std::max(largest_step, seg_stats.largest_step);
+      }
       t = stop;
       const bool output = is_output_time(params.time.output_times, stop);
       if (params.adaptive && stop >= t_adapt + params.adapt_interval - 1e-12) {
@@ -310,7 +320,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
         progress.clear();
         write_output(stop);
       }
-      if (saves.due(stop)) save_checkpoint(stop, steps, 0.0);
+      if (saves.due(stop)) save_checkpoint(stop, steps, 0.0, false);
     }
     return 0;
   });

@@ -206,7 +206,9 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   // 3. Checkpoints: the lattice points (the triangulation is a function of them), V, the
   // clocks and the records; when interrupted inside a segment, that segment's step too.
   double resume_dt = 0.0;
-  auto save_checkpoint = [&](double at, long step_count, double segment_dt) {
+  // Interrupted on the step that reached a stop: that stop's adaptation and output are still to do.
+  bool resume_pending = false;
+  auto save_checkpoint = [&](double at, long step_count, double segment_dt, bool stop_pending) {
     Checkpoint cp("burgers2d-adaptive", at, step_count, s["parameters"]);
     cp.history = {{"errors_csv", err_csv.rows_json()},
                   {"node_count_csv", count_csv.rows_json()},
@@ -218,7 +220,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
                   {"max_nodes", result.max_nodes},
                   {"max_error", result.max_error},
                   {"largest_step", largest_step},
-                  {"segment_dt", segment_dt}};
+                  {"segment_dt", segment_dt}, {"stop_pending", stop_pending}};
     cp.arrays["V"] = V;
     cp.arrays["lattice"] = mesh.lattice_points();
     write_checkpoint(params.out, cp);
@@ -241,6 +243,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
     result.max_error = h.at("max_error").get<double>();
     largest_step = h.at("largest_step").get<double>();
     resume_dt = h.at("segment_dt").get<double>();
+    resume_pending = h.at("stop_pending").get<bool>();
     steps = restart->step;
     t = restart->time;
     print_restart("burgers2d-adaptive", params.checkpoint, *restart, disc->nodes.size());
@@ -290,30 +293,37 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   record.run([&] {
     ProgressDisplay progress("burgers2d-adaptive", 0.0, params.time.output_times.back());
     for (double stop : stops) {
-      if (stop - t < 1e-12) continue;
-      progress.update(t, steps);
+      const bool pending = resume_pending && std::abs(stop - t) < 1e-12;
+      if (stop - t < 1e-12 && !pending) continue;
+      resume_pending = false;
       const NodeSet& nodes = disc->nodes;
-      const double vmax = std::max(1e-12, V.cwiseAbs().maxCoeff());
-      const double dt = resume_dt > 0.0 ? resume_dt
-                        : params.time.dt > 0.0
-                            ? params.time.dt
-                            : stable_time_step(params.time.scheme, {nu * disc->rho_lap, vmax * disc->rho_grad},
-                                               params.time.safety);
-      resume_dt = 0.0;
-      if (!stepper) make_stepper();
-      TimeLoopParams seg = params.time;
-      seg.physical = {0.0, 1.0, "maximum principle: u and v stay between the extremes 0 and 1 of the front"};
-      seg.start_time = t;
-      seg.output_times = {stop};
-      seg.sample_times.clear();
-      seg.progress = false;
-      seg.on_interrupt = [&](double at, long seg_steps) {
-        if (params.write_vtk) write_frame(at);
-        save_checkpoint(at, steps + seg_steps, dt);
-      };
-      const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, V, nodes, {"u", "v"}, [](double, bool, long) {});
-      steps += seg_stats.steps;
-      largest_step = std::max(largest_step, seg_stats.largest_step);
+      if (!pending) {
+        progress.update(t, steps);
+        const double vmax = std::max(1e-12, V.cwiseAbs().maxCoeff());
+        const double dt = resume_dt > 0.0 ? resume_dt
+                          : params.time.dt > 0.0
+                              ? params.time.dt
+                              : stable_time_step(params.time.scheme, {nu * disc->rho_lap, vmax * disc->rho_grad},
+                                                 params.time.safety);
+        resume_dt = 0.0;
+        if (!stepper) make_stepper();
+        TimeLoopParams seg = params.time;
+        seg.physical = {0.0, 1.0, "maximum principle: u and v stay between the extremes 0 and 1 of the front"};
+        seg.start_time = t;
+        seg.output_times = {stop};
+        seg.sample_times.clear();
+        seg.progress = false;
+        seg.on_interrupt = [&](double at, long seg_steps) {
+          // On the step that reached the stop, the stop's own work (adaptation, output) is left to
+          // the restart, which does it before stepping on.
+          const bool at_stop = std::abs(at - stop) < 1e-12;
+          if (params.write_vtk && !(at_stop && is_output_time(params.time.output_times, stop))) write_frame(at);
+          save_checkpoint(at, steps + seg_steps, dt, at_stop);
+        };
+        const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, V, nodes, {"u", "v"}, [](double, bool, long) {});
+        steps += seg_stats.steps;
+        largest_step = std::max(largest_step, seg_stats.largest_step);
+      }
       t = stop;
       const bool output = is_output_time(params.time.output_times, stop);
       if (params.adaptive && stop >= t_adapt + params.adapt_interval - 1e-12) {
@@ -339,7 +349,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
         progress.clear();
         write_output(stop);
       }
-      if (saves.due(stop)) save_checkpoint(stop, steps, 0.0);
+      if (saves.due(stop)) save_checkpoint(stop, steps, 0.0, false);
     }
     return 0;
   });

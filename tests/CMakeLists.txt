@@ -29,6 +29,7 @@ add_executable(meshfree_tests
   problems/test_steady_newton.cpp
   problems/test_imex_cases.cpp
   problems/test_burgers2d.cpp
+  problems/test_restart.cpp
   adapt/test_dyadic_line.cpp
   adapt/test_graded_layouts.cpp
   adapt/test_node_layouts.cpp
@@ -164,3 +165,9 @@ add_test(NAME cli.full_disk_is_a_failure
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_full_disk.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/full_disk/mnt)
 set_tests_properties(cli.full_disk_is_a_failure PROPERTIES SKIP_RETURN_CODE 77)
+# The same with two threads on a node set above the parallel threshold (8192 rows): static
+# schedules, so the restart is still bit for bit.
+add_test(NAME cli.restart_heat_two_threads
+  COMMAND ${CMAKE_COMMAND} -E env THREADS=2 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_restart.sh $<TARGET_FILE:meshfree>
+    ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart_heat_two_threads "--scheme rk4" heat --n 101 --method rbf-fd --times 0.02,0.04
+    --checkpoint-interval 0.01)

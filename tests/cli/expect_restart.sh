@@ -4,11 +4,11 @@
 # to an uninterrupted run (one thread); a run stopped by SIGTERM exits 143 with summary.json
 # "interrupted", a final frame and a checkpoint, and its restart ends on the same last frame; a
 # restart with a changed parameter exits 2 naming it.
-# Usage: expect_restart.sh EXE OUT CHANGED_OPTION CASE ARGS...   (ARGS include --checkpoint-interval)
+# Usage: [THREADS=N] expect_restart.sh EXE OUT CHANGED_OPTION CASE ARGS...   (ARGS include --checkpoint-interval)
 set -u
 exe=$1 out=$2 changed=$3 case=$4
 shift 4
-args=("$@" --threads 1)
+args=("$@" --threads "${THREADS:-1}")  # THREADS: OpenMP threads of every run (default 1)
 rm -rf "$out"
 mkdir -p "$out"
 fail() { echo "expect_restart $case: $*"; exit 1; }
