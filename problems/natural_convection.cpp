@@ -6,7 +6,6 @@
 
 #include "core/boundary_conditions.hpp"
 #include "core/errors.hpp"
-#include "core/memory_estimate.hpp"
 #include "core/interrupt.hpp"
 #include "core/progress_display.hpp"
 #include "core/time_loop.hpp"
@@ -36,14 +35,7 @@ void NatconvParams::validate() const {
   method.validate();
   flow.validate();
   newton.validate();
-  checkpoint.validate();
-  // A Newton solve has no time to continue from.
-  require_param(solver == SteadySolver::March || checkpoint.interval == 0.0, "--checkpoint-interval", checkpoint.interval,
-                "0 with --solver newton (checkpoints are for --solver march)");
-  require_param(solver == SteadySolver::March || checkpoint.restart.empty(), "--restart", checkpoint.restart.string(),
-                "empty with --solver newton (restarts are for --solver march)");
-  require_memory_fits(double(n) * n, 2, solver == SteadySolver::Newton ? MemoryModel::SteadyNewton : MemoryModel::Projection,
-                      method.method == "rbf-fd", "--n", std::to_string(n));
+  validate_steady_run(solver, checkpoint, method, n);
 }
 
 namespace {

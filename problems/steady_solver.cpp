@@ -6,8 +6,19 @@
 
 #include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
+#include "core/memory_estimate.hpp"
 
 namespace meshfree {
+
+void validate_steady_run(SteadySolver solver, const CheckpointParams& checkpoint, const MethodParams& method, int n) {
+  checkpoint.validate();
+  require_param(solver == SteadySolver::March || checkpoint.interval == 0.0, "--checkpoint-interval", checkpoint.interval,
+                "0 with --solver newton (checkpoints are for --solver march)");
+  require_param(solver == SteadySolver::March || checkpoint.restart.empty(), "--restart", checkpoint.restart.string(),
+                "empty with --solver newton (restarts are for --solver march)");
+  require_memory_fits(double(n) * n, 2, solver == SteadySolver::Newton ? MemoryModel::SteadyNewton : MemoryModel::Projection,
+                      method.method == "rbf-fd", "--n", std::to_string(n));
+}
 
 SteadySolver steady_solver_from_name(const std::string& name) {
   if (name == "newton") return SteadySolver::Newton;

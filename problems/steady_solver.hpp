@@ -22,6 +22,11 @@ enum class SteadySolver { Newton, March };
 SteadySolver steady_solver_from_name(const std::string& name);  // newton | march
 std::string steady_solver_name(SteadySolver s);
 
+// The checks a steady case (cavity, natconv) shares: checkpoints and restarts only with
+// --solver march (a Newton solve has no time to continue from), and the memory estimate of an
+// n x n run with that solver. InputError naming the option otherwise.
+void validate_steady_run(SteadySolver solver, const CheckpointParams& checkpoint, const MethodParams& method, int n);
+
 struct SteadyNewtonTotals {
   long newton_iterations = 0, linear_iterations = 0, factorizations = 0, solves = 0;
 };
