@@ -15,6 +15,7 @@ void MethodOptions::init_from(const MethodParams& defaults) {
   form = defaults.gsph.form == GsphForm::Joint ? "joint" : "sequential";
   grad_h = defaults.gsph.grad_h == GradHMode::Auto ? "auto" : defaults.gsph.grad_h == GradHMode::On ? "on" : "off";
   shape = kernel_shape_name(defaults.gsph.shape);
+  laplacian = gsph_laplacian_name(defaults.gsph.laplacian);
 }
 
 void MethodOptions::add_to(CLI::App& app, bool with_method) {
@@ -35,6 +36,11 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
       ->capture_default_str();
   app.add_option("--kernel-shape", shape,
                  "GSPH kernel shape: axes (stretched to the node's cell along each axis; isotropic on square cells) | isotropic")
+      ->capture_default_str();
+  app.add_option("--gsph-laplacian", laplacian,
+                 "GSPH Laplacian: auto (taylor on tensor grids and in 1D, positive on scattered and adapted 2D/3D nodes) | "
+                 "taylor (trace of the GSPH Hessian, paper eqs 1-3) | positive (kernel pair sum tilted to be exact on "
+                 "quadratics with positive weights: stable on any node set)")
       ->capture_default_str();
   app.add_option("--rbf-q", params.mq.q, "MQ exponent q in (r^2+c^2)^q")->capture_default_str();
   app.add_option("--rbf-c", params.mq.c_factor, "MQ shape parameter c in units of dx")
@@ -65,6 +71,7 @@ MethodParams MethodOptions::resolve() const {
   else if (grad_h == "off") p.gsph.grad_h = GradHMode::Off;
   else throw InputError("invalid parameter --grad-h = " + grad_h + ": must be auto, on or off");
   p.gsph.shape = kernel_shape_from_name(shape);
+  p.gsph.laplacian = gsph_laplacian_from_name(laplacian);
   p.validate();
   return p;
 }

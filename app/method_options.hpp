@@ -15,7 +15,7 @@ namespace meshfree::cli {
 // derivative study fixes those through its method labels instead).
 struct MethodOptions {
   MethodParams params;
-  std::string kernel = "W4", form = "joint", grad_h = "auto", shape = "axes";
+  std::string kernel = "W4", form = "joint", grad_h = "auto", shape = "axes", laplacian = "auto";
   // Starts from a case's own defaults (e.g. rbf-fd for the cavity).
   void init_from(const MethodParams& defaults);
   void add_to(CLI::App& app, bool with_method);

@@ -5,6 +5,7 @@ add_library(meshfree_core
   neighbour_search.cpp
   stencils.cpp
   gsph_weights.cpp
+  positive_laplacian.cpp
   kernel_engine_base.cpp
   sph_weights.cpp
   multiquadric_rbf.cpp

@@ -4,6 +4,9 @@
 // sequential form is the paper's (gradient first, eq 2, then Hessian, eq 3).
 #pragma once
 
+#include <array>
+#include <optional>
+
 #include "core/kernel_engine_base.hpp"
 
 namespace meshfree {
@@ -17,6 +20,15 @@ class GsphWeights final : public KernelEngineBase {
   bool provides(Op) const override { return true; }
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
+  // On scattered and adapted nodes: false where no positive Laplacian exists on the stencil.
+  bool stencil_acceptable(const NodeSet& nodes, Index i, std::span<const Index> stencil) const override;
+
+ private:
+  bool uses_positive_laplacian(const NodeSet& nodes, Index i) const;
+  // The positive Laplacian's weights on f_j - f_i (stencil order, 0 at the node itself), or
+  // nullopt where none exists.
+  std::optional<Eigen::VectorXd> positive_weights(const NodeSet& nodes, Index i, std::span<const Index> stencil,
+                                                  double h, const std::array<double, 3>& sc) const;
 };
 
 }  // namespace meshfree

@@ -2,11 +2,13 @@
 #include "core/gsph_weights.hpp"
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <array>
 #include <cmath>
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/positive_laplacian.hpp"
 #include "core/stencils.hpp"
 
 namespace meshfree {
@@ -35,6 +37,27 @@ KernelShape kernel_shape_from_name(const std::string& name) {
 
 std::string kernel_shape_name(KernelShape shape) {
   return shape == KernelShape::Axes ? "axes" : "isotropic";
+}
+
+GsphLaplacian gsph_laplacian_from_name(const std::string& name) {
+  if (name == "auto") return GsphLaplacian::Auto;
+  if (name == "taylor") return GsphLaplacian::Taylor;
+  if (name == "positive") return GsphLaplacian::Positive;
+  throw InputError("invalid parameter --gsph-laplacian = " + name + ": must be auto, taylor or positive");
+}
+
+std::string gsph_laplacian_name(GsphLaplacian laplacian) {
+  switch (laplacian) {
+    case GsphLaplacian::Auto: return "auto";
+    case GsphLaplacian::Taylor: return "taylor";
+    case GsphLaplacian::Positive: return "positive";
+  }
+  return "auto";
+}
+
+GsphLaplacian GsphParams::laplacian_on(const NodeSet& nodes) const {
+  if (laplacian != GsphLaplacian::Auto) return laplacian;
+  return nodes.dim() >= 2 && !nodes.is_tensor_grid() ? GsphLaplacian::Positive : GsphLaplacian::Taylor;
 }
 
 double GsphParams::effective_kappa(int dim) const {
@@ -140,12 +163,12 @@ void close_differences(MatrixXd& w, Eigen::Index self) {
 }  // namespace
 
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
-                                            const Kernel& kernel, double kappa) {
+                                            const Kernel& kernel, const Eigen::VectorXd& h) {
   const Index n = nodes.size();
   const int d = nodes.dim();
   SmoothingLengthField f;
   f.version = nodes.version();
-  f.h = kappa * nodes.spacings();
+  f.h = h;
   f.grad = MatrixXd::Zero(d, n);
   const double mean = f.h.mean();
   f.variable = n > 0 && (f.h.array() - mean).abs().maxCoeff() > 1e-12 * mean;
@@ -176,7 +199,13 @@ std::string GsphWeights::name() const {
 StencilRule GsphWeights::stencil_rule(const NodeSet& nodes, Index i) const {
   const int d = nodes.dim();
   const int m = params().form == GsphForm::Joint ? d + d * (d + 1) / 2 : d * (d + 1) / 2;
-  return {kernel().support() * smoothing_length(nodes, i), 0, 0, m + 1};
+  // On scattered and adapted nodes a node whose support holds fewer than 2m nodes (3m on the
+  // boundary) gets a wider one (per-node h). Interior nodes with 7-8 nodes had no positive
+  // Laplacian stencil (W3 at kappa 1.1); side nodes need two rows of interior nodes (with one,
+  // y and y^2 are proportional: a singular moment matrix on the paper's scattered layout). On a
+  // tensor grid kappa dx_i is kept (symmetric supports; a corner's m + 1 nodes are exact).
+  const Index min_nodes = nodes.is_tensor_grid() ? 0 : nodes.is_boundary(i) ? 3 * m : 2 * m;
+  return kernel_stencil_rule(nodes, i, min_nodes, m + 1);
 }
 
 void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
@@ -193,17 +222,32 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
   MatrixXd w;  // (d + p) x n: rows of g*h, then H*h^2
-  if (params().form == GsphForm::Joint) {
-    w = solve_moments(lm.psi * lm.basis, lm.psi, i, "joint gradient-Hessian");
-  } else {
-    // Paper eq 2: gradient alone; eq 3: Hessian from the residual delta f - r.g.
+  // Paper eq 2: gradient alone; eq 3: Hessian from the residual delta f - r.g (least squares,
+  // minimum norm, when least_squares_hessian).
+  auto sequential = [&](bool least_squares_hessian) {
     const MatrixXd g = solve_moments(lm.psi.topRows(d) * lm.basis.leftCols(d),
                                      lm.psi.topRows(d), i, "gradient");
     const MatrixXd psi2 = lm.psi.bottomRows(p);
     const MatrixXd rhs2 = psi2 - (psi2 * lm.basis.leftCols(d)) * g;
     w.resize(d + p, lm.psi.cols());
     w.topRows(d) = g;
-    w.bottomRows(p) = solve_moments(psi2 * lm.basis.rightCols(p), rhs2, i, "Hessian");
+    const MatrixXd a2 = psi2 * lm.basis.rightCols(p);
+    w.bottomRows(p) = least_squares_hessian ? MatrixXd(a2.completeOrthogonalDecomposition().solve(rhs2))
+                                            : solve_moments(a2, rhs2, i, "Hessian");
+  };
+  if (params().form == GsphForm::Joint) {
+    try {
+      w = solve_moments(lm.psi * lm.basis, lm.psi, i, "joint gradient-Hessian");
+    } catch (const StencilError&) {
+      // A boundary node of a scattered layout whose support (beside the wall's own nodes, which
+      // the decoupled Neumann stencils drop) holds one row of interior nodes: there r_n and r_n^2
+      // are proportional and the joint system is singular, but the gradient (what its Neumann
+      // row uses) is determined; its Hessian is the least-squares one.
+      if (!nodes.is_boundary(i) || nodes.is_tensor_grid()) throw;
+      sequential(true);
+    }
+  } else {
+    sequential(false);
   }
   close_differences(w, lm.self);
   // Paper eq 1: f_i = sum_j f_j W_ij V_j / sum_j W_ij V_j (the node itself included).
@@ -223,6 +267,59 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
     out.row(op_index(second_derivative(a, b))) = w.row(d + l) * f;
     if (a == b) out.row(op_index(Op::Laplacian)) += w.row(d + l) * f;
   }
+  if (uses_positive_laplacian(nodes, i)) {
+    const auto pw = positive_weights(nodes, i, stencil, h, sc);
+    if (!pw) throw StencilError{i, "no positive Laplacian stencil exact on quadratics (the node is not surrounded by its stencil)"};
+    Eigen::Index self = -1;
+    for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(stencil.size()); ++k)
+      if (stencil[k] == i) self = k;
+    if (self < 0) throw StencilError{i, "positive Laplacian: the node is not in its own stencil"};
+    auto row = out.row(op_index(Op::Laplacian));
+    row = pw->transpose();
+    row[self] = -pw->sum();
+  }
+}
+
+bool GsphWeights::uses_positive_laplacian(const NodeSet& nodes, Index i) const {
+  return params().laplacian_on(nodes) == GsphLaplacian::Positive && !nodes.is_boundary(i);
+}
+
+bool GsphWeights::stencil_acceptable(const NodeSet& nodes, Index i, std::span<const Index> stencil) const {
+  if (!uses_positive_laplacian(nodes, i)) return true;
+  return positive_weights(nodes, i, stencil, stencil_smoothing_length(nodes, i, stencil),
+                          axis_scales(nodes, i, params().shape))
+      .has_value();
+}
+
+std::optional<Eigen::VectorXd> GsphWeights::positive_weights(const NodeSet& nodes, Index i,
+                                                             std::span<const Index> stencil, double h,
+                                                             const std::array<double, 3>& sc) const {
+  const int d = nodes.dim();
+  const Eigen::Index n = static_cast<Eigen::Index>(stencil.size());
+  Eigen::MatrixXd offsets(d, n);
+  Eigen::VectorXd prior(n);
+  Eigen::Index c = 0;
+  std::vector<Eigen::Index> column(n, -1);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Index j = stencil[k];
+    if (j == i) continue;
+    double rho2 = 0.0;
+    for (int a = 0; a < d; ++a) {
+      offsets(a, c) = (nodes.coord(j, a) - nodes.coord(i, a)) / h;
+      rho2 += std::pow(offsets(a, c) * h / sc[a], 2);
+    }
+    const double rho = std::sqrt(rho2);
+    // psi_j = -2 W'(rho)/rho V_j (the factor 2 is absorbed by the normalisation); nodes outside
+    // the kernel's support carry no weight and no moment.
+    prior[c] = std::max(0.0, -kernel().dw_dr(rho, h, d) / rho) * nodes.volume(j);
+    column[k] = c++;
+  }
+  const auto w = positive_laplacian_weights(offsets.leftCols(c), prior.head(c));
+  if (!w) return std::nullopt;
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (column[k] >= 0) out[k] = (*w)[column[k]] / (h * h);
+  return out;
 }
 
 }  // namespace meshfree

@@ -13,6 +13,15 @@ namespace meshfree {
 
 enum class GsphForm { Joint, Sequential };
 enum class GradHMode { Auto, On, Off };  // Auto: on when h varies over the node set
+// The Laplacian row: Taylor, the trace of the GSPH Hessian (paper eqs 1-3); Positive, the
+// kernel pair sum tilted to be exact on quadratics with positive weights (core/positive_laplacian);
+// Auto, Taylor on tensor grids and in 1D (stable there at the default kappa, SPEC §5, and the
+// paper's), Positive on scattered and adapted nodes in 2D and 3D, where Taylor's spectrum
+// reaches into the right half plane at every kappa (tests/core/test_stability.cpp).
+enum class GsphLaplacian { Auto, Taylor, Positive };
+// "auto" | "taylor" | "positive"; throws InputError naming --gsph-laplacian otherwise.
+GsphLaplacian gsph_laplacian_from_name(const std::string& name);
+std::string gsph_laplacian_name(GsphLaplacian laplacian);
 // Isotropic: W(|r|, h_i). Axes: W(|S_i^-1 r|, h_i) with S_i = diag(dx_a,i / dx_i), the kernel
 // stretched to the node's cell along each axis (the elliptical kernel of adaptive SPH); the same
 // as Isotropic wherever the cell is square.
@@ -27,6 +36,9 @@ struct GsphParams {
   GsphForm form = GsphForm::Joint;
   GradHMode grad_h = GradHMode::Auto;
   KernelShape shape = KernelShape::Axes;
+  GsphLaplacian laplacian = GsphLaplacian::Auto;
+  // The form Auto stands for on this node set.
+  GsphLaplacian laplacian_on(const NodeSet& nodes) const;
 
   double effective_kappa(int dim) const;
   void validate() const;  // throws InputError naming --kappa
@@ -41,7 +53,7 @@ struct GsphParams {
 // eq-12 graded grid the defaults are stable with KernelShape::Axes and not with Isotropic.
 double default_kappa(KernelType kernel, int dim);
 
-// h_i = kappa dx_i and its gradient computed with the GSPH gradient operator itself (without a
+// h_i (kappa dx_i, per-node where widened) and its gradient computed with the GSPH gradient operator itself (without a
 // grad-h term). variable is false when h is constant to rounding.
 struct SmoothingLengthField {
   std::uint64_t version = 0;
@@ -50,7 +62,7 @@ struct SmoothingLengthField {
   bool variable = false;
 };
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
-                                            const Kernel& kernel, double kappa);
+                                            const Kernel& kernel, const Eigen::VectorXd& h);
 
 // Kernel gradient with respect to x_i of W(x_i - x_j, h_i), gather form, for r = x_j - x_i;
 // adds dW/dh * grad_h when grad_h is given (paper eq 11).

@@ -1,10 +1,13 @@
 // KernelEngineBase: what the kernel-based engines (GSPH, standard SPH) share: the kernel, the
-// smoothing length h_i = kappa dx_i with its SPEC §3 default, the support radius, and the
-// grad-h pre-pass of paper eq 11. Invariant: compute() may use h_field() only for the node-set
+// smoothing length h_i = kappa dx_i with its SPEC §3 default (larger at nodes whose support
+// holds too few nodes: per-node h, issue 16), the support radius, and the grad-h pre-pass of
+// paper eq 11. Invariant: compute() may use h_field() only for the node-set
 // version prepare() saw.
 #pragma once
 
 #include "core/gsph_weights.hpp"
+
+#include <span>
 
 namespace meshfree {
 
@@ -19,7 +22,20 @@ class KernelEngineBase : public WeightEngine {
   const GsphParams& params() const { return params_; }
 
  protected:
-  double smoothing_length(const NodeSet& nodes, Index i) const { return kappa_ * nodes.spacing(i); }
+  // kappa dx_i: the smoothing length a node's stencil radius is chosen from.
+  double nominal_smoothing_length(const NodeSet& nodes, Index i) const { return kappa_ * nodes.spacing(i); }
+  // The smoothing length of node i after prepare(): kappa dx_i, or larger where the support
+  // held fewer than min_support_nodes() nodes and the stencil was widened (per-node h).
+  double smoothing_length(const NodeSet& nodes, Index i) const;
+  // The stencil rule of a kernel engine: the kernel's support at kappa dx_i, widened where it
+  // holds fewer than min_nodes (0: never; boundary nodes of scattered layouts), at least
+  // required_nodes.
+  StencilRule kernel_stencil_rule(const NodeSet& nodes, Index i, Index min_nodes, Index required_nodes) const;
+  static constexpr double kWiden = 1.25;  // widened support: 1.25 x the min_nodes-th distance
+  // The smoothing length node i gets on this stencil: kappa dx_i, or, where the stencil reaches
+  // beyond that support (widened by the builder, or cut by a caller), its farthest node's
+  // distance over the kernel's support.
+  double stencil_smoothing_length(const NodeSet& nodes, Index i, std::span<const Index> stencil) const;
   // grad h at node i when the term is on, else nullptr; throws if prepare() saw another version.
   const double* grad_h(const NodeSet& nodes, Index i) const;
   const Kernel& kernel() const { return kernel_; }

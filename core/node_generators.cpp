@@ -86,6 +86,7 @@ NodeSet tensor_grid(const std::vector<std::vector<double>>& axes) {
     }
     nodes.set_axis_spacings(nodes.add(x, dx, vol, tag), axis_dx);
   }
+  nodes.mark_tensor_grid();
   return nodes;
 }
 

@@ -17,6 +17,7 @@ Index NodeSet::add(const Eigen::Ref<const Eigen::VectorXd>& x, double dx, double
   require_param(dx > 0.0, "node spacing dx", dx, "> 0");
   require_param(volume > 0.0, "node volume", volume, "> 0");
   const Index n = size();
+  tensor_grid_ = false;
   for (int a = 0; a < dim_; ++a) x_.push_back(x[a]);
   dx_.push_back(dx);
   for (int a = 0; a < dim_; ++a) axis_dx_.push_back(dx);
@@ -42,6 +43,7 @@ void NodeSet::set_tag(Index i, const BoundaryTag& tag) {
 void NodeSet::set_point(Index i, const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (x.size() != dim_) throw InputError("NodeSet::set_point: point has the wrong dimension");
   for (int a = 0; a < dim_; ++a) x_[static_cast<std::size_t>(i) * dim_ + a] = x[a];
+  tensor_grid_ = false;
   touch();
 }
 

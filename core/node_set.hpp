@@ -69,6 +69,11 @@ class NodeSet {
   void set_volume(Index i, double volume);
   void reserve(Index n);
 
+  // True for the nodes of a tensor-product grid (uniform or graded, core/node_generators) until
+  // a node is added or moved; engines may choose a form by it (GSPH's Laplacian, issue 16).
+  bool is_tensor_grid() const { return tensor_grid_; }
+  void mark_tensor_grid() { tensor_grid_ = true; }
+
   // Indices of the nodes with a given boundary kind, in increasing order.
   std::vector<Index> nodes_of_kind(BoundaryKind kind) const;
   double min_spacing() const;
@@ -84,6 +89,7 @@ class NodeSet {
   std::vector<double> volume_;
   std::vector<BoundaryTag> tags_;
   std::uint64_t version_ = 0;
+  bool tensor_grid_ = false;
 };
 
 }  // namespace meshfree

@@ -27,6 +27,8 @@ PeriodicExtension periodic_extension(const NodeSet& nodes, const PeriodicAxis& p
       ext.origin.push_back(i);
     }
   }
+  // The periodic images of a tensor grid's columns extend the grid.
+  if (nodes.is_tensor_grid()) ext.nodes.mark_tensor_grid();
   return ext;
 }
 

@@ -7,7 +7,7 @@
 namespace meshfree {
 
 StencilRule SphWeights::stencil_rule(const NodeSet& nodes, Index i) const {
-  return {kernel().support() * smoothing_length(nodes, i), 0, 0, 2};
+  return kernel_stencil_rule(nodes, i, 0, 2);
 }
 
 bool SphWeights::provides(Op op) const {

@@ -35,11 +35,27 @@ Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
     const StencilRule rule = engine.stencil_rule(nodes, i);
-    std::vector<Index> row = search.within(nodes.point_data(i), rule.radius);
-    if (rule.min_nodes > 0 && static_cast<Index>(row.size()) < rule.min_nodes)
+    double radius = rule.radius;
+    std::vector<Index> row = search.within(nodes.point_data(i), radius);
+    bool capped = false;
+    if (rule.min_nodes > 0 && static_cast<Index>(row.size()) < rule.min_nodes) {
       row = search.nearest(nodes.point_data(i), rule.min_nodes);
-    else if (rule.max_nodes > 0 && static_cast<Index>(row.size()) > rule.max_nodes)
+      if (rule.widen > 0.0 && !row.empty()) {
+        double far = 0.0;
+        for (Index j : row) far = std::max(far, (nodes.point(j) - nodes.point(i)).norm());
+        radius = rule.widen * far;
+        row = search.within(nodes.point_data(i), radius);
+      }
+    } else if (rule.max_nodes > 0 && static_cast<Index>(row.size()) > rule.max_nodes) {
       row = search.nearest(nodes.point_data(i), rule.max_nodes);
+      capped = true;
+    }
+    for (int grow = 0; !capped && grow < WeightEngine::kMaxStencilGrowth &&
+                       static_cast<Index>(row.size()) >= rule.required_nodes && !engine.stencil_acceptable(nodes, i, row);
+         ++grow) {
+      radius *= 1.25;
+      row = search.within(nodes.point_data(i), radius);
+    }
     std::sort(row.begin(), row.end());
     if (static_cast<Index>(row.size()) < rule.required_nodes) {
 #pragma omp critical(stencil_error)

@@ -35,6 +35,9 @@ struct StencilRule {
   Index min_nodes = 0;     // if the radius finds fewer, take this many nearest instead (0: never)
   Index max_nodes = 0;     // if the radius finds more, keep this many nearest (0: no cap)
   Index required_nodes = 1;  // fewer than this cannot give a solvable local system
+  // With min_nodes: when the radius finds fewer, the radius becomes widen times the distance of
+  // the min_nodes-th nearest node and the stencil every node within it (0: the min_nodes nearest).
+  double widen = 0.0;
 };
 
 class WeightEngine {
@@ -52,6 +55,12 @@ class WeightEngine {
   // (RBF-FD, MQ-RBF), so that a rebuild may copy the row of an unchanged stencil; false when
   // they also depend on neighbours' data (GSPH's h_j and grad h).
   virtual bool weights_are_local() const { return false; }
+
+  // False when node i's local system cannot be built on this stencil although it has enough
+  // nodes (GSPH's positive Laplacian on scattered nodes: the node not surrounded); the stencil
+  // builder then widens the radius by 1.25, at most kMaxStencilGrowth times. Default: true.
+  virtual bool stencil_acceptable(const NodeSet&, Index, std::span<const Index>) const { return true; }
+  static constexpr int kMaxStencilGrowth = 6;
 
   // Derive per-node data that needs the stencils of every node (GSPH's grad h). Default: none.
   virtual void prepare(const NodeSet& nodes, const Stencils& stencils);

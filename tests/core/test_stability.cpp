@@ -9,26 +9,12 @@
 #include "adapt/graded_layouts.hpp"
 #include "core/node_generators.hpp"
 #include "core/operators.hpp"
+#include "support/laplacian_spectrum.hpp"
 
 using namespace meshfree;
+using meshfree::test::max_real_eigenvalue;
 
 namespace {
-
-// Largest real part of the eigenvalues of the interior block, times dx^2.
-double max_real_eigenvalue(const NodeSet& nodes, const MethodParams& p) {
-  auto engine = make_engine(p, nodes.dim());
-  const Op ops[] = {Op::Laplacian};
-  const Operators D = build_operators(nodes, *engine, ops);
-  std::vector<Index> inner;
-  for (Index i = 0; i < nodes.size(); ++i)
-    if (!nodes.is_boundary(i)) inner.push_back(i);
-  const Eigen::MatrixXd full = Eigen::MatrixXd(D[Op::Laplacian]);
-  Eigen::MatrixXd a(inner.size(), inner.size());
-  for (std::size_t r = 0; r < inner.size(); ++r)
-    for (std::size_t c = 0; c < inner.size(); ++c) a(r, c) = full(inner[r], inner[c]);
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(a, false);
-  return es.eigenvalues().real().maxCoeff() * std::pow(nodes.min_spacing(), 2);
-}
 
 std::vector<std::pair<std::string, MethodParams>> default_methods() {
   std::vector<std::pair<std::string, MethodParams>> out;

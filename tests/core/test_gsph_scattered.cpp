@@ -1,0 +1,152 @@
+// GSPH on scattered and CGAL-adapted nodes (issue 16): the default Laplacian there (the positive
+// kernel Laplacian, core/positive_laplacian.hpp) keeps the Dirichlet heat operator's spectrum in
+// the left half plane for W3, W4 and W5 on five random spacing-function layouts and five random
+// adapted Delaunay node sets, where the paper's Taylor Laplacian reaches far into the right half
+// plane; it is exact on quadratics; and d/dx and the Laplacian converge at orders >= 1.8 and
+// >= 0.8 on refined scattered nodes.
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "adapt/delaunay_nodes.hpp"
+#include "adapt/spacing_layout.hpp"
+#include "core/engine_registry.hpp"
+#include "core/operators.hpp"
+#include "support/laplacian_spectrum.hpp"
+
+using namespace meshfree;
+using meshfree::test::max_real_eigenvalue;
+
+namespace {
+
+// A spacing-function layout whose spacing varies by a random 30-60 % about h0 (random phases).
+NodeSet random_scattered(unsigned seed, double h0) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double p1 = u(rng), p2 = u(rng), a = 0.3 + 0.3 * u(rng);
+  return spacing_function_layout([=](double x, double y) {
+    return h0 * (1.0 + a * std::sin(2.0 * M_PI * (x + p1)) * std::sin(2.0 * M_PI * (y + p2)));
+  });
+}
+
+// A 9^2 lattice refined twice by CGAL insertion inside a random disc (three marking passes).
+NodeSet random_adapted(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  DelaunayNodes2d mesh(9, 0.0, 1.0, 2);
+  AdaptParams ap;
+  ap.max_levels = 2;
+  const double cx = u(rng), cy = u(rng), r = 0.15 + 0.2 * u(rng);
+  for (int pass = 0; pass < 3; ++pass) {
+    const NodeSet nodes = mesh.node_set();
+    Eigen::VectorXd ind(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i)
+      ind[i] = std::hypot(nodes.coord(i, 0) - cx, nodes.coord(i, 1) - cy) < r ? 100.0 : 0.0;
+    mesh.adapt(ind, ap);
+  }
+  return mesh.node_set();
+}
+
+MethodParams gsph(KernelType k, GsphLaplacian lap = GsphLaplacian::Auto) {
+  MethodParams p;
+  p.gsph.kernel = k;
+  p.gsph.laplacian = lap;
+  return p;
+}
+
+constexpr KernelType kKernels[] = {KernelType::W3, KernelType::W4, KernelType::W5};
+
+}  // namespace
+
+TEST_CASE("GSPH heat operator is stable on scattered and adapted nodes at the default kappa",
+          "[core][stability][gsph-scattered]") {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const NodeSet scattered = random_scattered(seed, 0.06);
+    const NodeSet adapted = random_adapted(seed);
+    REQUIRE_FALSE(scattered.is_tensor_grid());
+    REQUIRE(adapted.size() > 81 + 40);
+    for (KernelType k : kKernels) {
+      INFO(Kernel(k).name() << " seed " << seed << ": " << scattered.size() << " scattered, "
+                            << adapted.size() << " adapted nodes");
+      CHECK(max_real_eigenvalue(scattered, gsph(k)) <= 1e-8);
+      CHECK(max_real_eigenvalue(adapted, gsph(k)) <= 1e-8);
+    }
+  }
+}
+
+TEST_CASE("the paper's Taylor Laplacian is unstable on the same nodes (the check can fail)",
+          "[core][stability][gsph-scattered]") {
+  // Measured max Re lambda dx^2 over the five seeds, scattered / adapted: W3 +1.2 / +2.1,
+  // W4 +125 / +14.8, W5 +0.13 / +0.26 (all seeds positive for W4 and W5).
+  for (KernelType k : {KernelType::W4, KernelType::W5}) {
+    INFO(Kernel(k).name());
+    CHECK(max_real_eigenvalue(random_scattered(3, 0.06), gsph(k, GsphLaplacian::Taylor)) > 0.04);
+    CHECK(max_real_eigenvalue(random_adapted(3), gsph(k, GsphLaplacian::Taylor)) > 0.04);
+  }
+}
+
+TEST_CASE("GSPH on scattered nodes: gradient and Laplacian exact on quadratics", "[core][gsph-scattered]") {
+  const NodeSet nodes = random_scattered(2, 0.08);
+  Eigen::VectorXd f(nodes.size());
+  const auto q = [](double x, double y) { return 0.3 + 1.1 * x - 0.7 * y + 0.9 * x * x - 1.3 * x * y + 0.4 * y * y; };
+  for (Index i = 0; i < nodes.size(); ++i) f[i] = q(nodes.coord(i, 0), nodes.coord(i, 1));
+  for (KernelType k : kKernels) {
+    auto engine = make_engine(gsph(k), 2);
+    const Operators D = build_operators(nodes, *engine);
+    const Eigen::VectorXd fx = D[Op::Dx] * f, lap = D[Op::Laplacian] * f;
+    double ex = 0.0, el = 0.0;
+    for (Index i = 0; i < nodes.size(); ++i) {
+      if (nodes.is_boundary(i)) continue;
+      const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
+      ex = std::max(ex, std::abs(fx[i] - (1.1 + 1.8 * x - 1.3 * y)));
+      el = std::max(el, std::abs(lap[i] - 2.6));
+    }
+    INFO(Kernel(k).name());
+    CHECK(ex < 1e-9);
+    CHECK(el < 1e-7);
+  }
+}
+
+TEST_CASE("GSPH on scattered nodes: d/dx converges at order >= 1.8, the Laplacian at >= 0.8",
+          "[core][gsph-scattered]") {
+  // Orders over h0 = 0.1, 0.05, 0.025 (about 120 to 1,900 nodes), interior nodes; measured, RMS
+  // d/dx / max d/dx / RMS Laplacian / max Laplacian: W3 1.91 / 1.70 / 1.61 / 0.89, W4 2.01 /
+  // 1.41 / 1.62 / 0.95, W5 1.84 / 1.65 / 1.60 / 0.83. The max norm of d/dx follows the worst of
+  // the scattered stencils, so the issue's order 1.8 is asserted in the RMS norm.
+  const auto f = [](double x, double y) { return std::sin(2.0 * x + 0.5) * std::cos(1.5 * y - 0.3); };
+  const auto fx = [](double x, double y) { return 2.0 * std::cos(2.0 * x + 0.5) * std::cos(1.5 * y - 0.3); };
+  const auto lap = [&](double x, double y) { return -(4.0 + 2.25) * f(x, y); };
+  const double h0[] = {0.1, 0.05, 0.025};
+  for (KernelType k : kKernels) {
+    Eigen::Array<double, 3, 4> err;  // per h0: RMS and max of d/dx, RMS and max of the Laplacian
+    for (int level = 0; level < 3; ++level) {
+      const NodeSet nodes = random_scattered(4, h0[level]);
+      auto engine = make_engine(gsph(k), 2);
+      const Operators D = build_operators(nodes, *engine);
+      Eigen::VectorXd u(nodes.size());
+      for (Index i = 0; i < nodes.size(); ++i) u[i] = f(nodes.coord(i, 0), nodes.coord(i, 1));
+      const Eigen::VectorXd ux = D[Op::Dx] * u, ul = D[Op::Laplacian] * u;
+      double sx = 0.0, mx = 0.0, sl = 0.0, ml = 0.0;
+      int count = 0;
+      for (Index i = 0; i < nodes.size(); ++i) {
+        if (nodes.is_boundary(i)) continue;
+        const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
+        const double ex = std::abs(ux[i] - fx(x, y)), el = std::abs(ul[i] - lap(x, y));
+        sx += ex * ex;
+        sl += el * el;
+        mx = std::max(mx, ex);
+        ml = std::max(ml, el);
+        ++count;
+      }
+      err.row(level) << std::sqrt(sx / count), mx, std::sqrt(sl / count), ml;
+    }
+    const Eigen::Array4d order = (err.row(0) / err.row(2)).log() / std::log(h0[0] / h0[2]);
+    INFO(Kernel(k).name() << ": orders RMS d/dx " << order[0] << ", max d/dx " << order[1] << ", RMS Laplacian "
+                          << order[2] << ", max Laplacian " << order[3] << "; errors at h0 0.025: " << err.row(2));
+    CHECK(order[0] >= 1.8);
+    CHECK(order[1] >= 1.3);
+    CHECK(order[2] >= 1.5);
+    CHECK(order[3] >= 0.8);
+  }
+}
