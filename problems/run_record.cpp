@@ -70,7 +70,10 @@ Json method_json(const MethodParams& p, const WeightEngine& engine) {
     j["support_radius_dx"] = Kernel(p.gsph.kernel).support() * engine.radius_parameter_value();
     j["gsph_form"] = p.gsph.form == GsphForm::Joint ? "joint" : "sequential";
     j["grad_h"] = p.gsph.grad_h == GradHMode::Auto ? "auto" : p.gsph.grad_h == GradHMode::On ? "on" : "off";
-    if (p.method == "gsph") j["kernel_shape"] = kernel_shape_name(p.gsph.shape);
+    if (p.method == "gsph") {
+      j["kernel_shape"] = kernel_shape_name(p.gsph.shape);
+      j["gsph_laplacian"] = gsph_laplacian_name(p.gsph.laplacian);
+    }
   } else if (p.method == "rbf") {
     j["q"] = p.mq.q;
     j["c_dx"] = p.mq.c_factor;

@@ -13,14 +13,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Burgers2dResult front(int n0, bool adaptive) {
+Burgers2dResult front(int n0, bool adaptive, const std::string& method = "rbf-fd") {
   Burgers2dParams p;
+  p.method.method = method;
+  p.method.gsph.kernel = KernelType::W3;
   p.nu = 0.01;
   p.n0 = n0;
   p.adaptive = adaptive;
   p.time.output_times = {0.25};
   p.write_vtk = false;
-  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("burgers2d_" + std::to_string(n0) + (adaptive ? "a" : "u"));
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("burgers2d_" + method + std::to_string(n0) + (adaptive ? "a" : "u"));
   fs::remove_all(p.out);
   return run_burgers2d_adaptive(p);
 }
@@ -41,4 +43,21 @@ TEST_CASE("adaptive 2D Burgers front beats a uniform grid with four times the no
   CHECK(a.max_error < 2e-3);
   CHECK(a.max_error <= u.max_error);
   CHECK(a.snapshots.back().l1_area_error <= u.snapshots.back().l1_area_error);
+}
+
+TEST_CASE("adaptive 2D Burgers front with GSPH-W3 on the CGAL-adapted nodes", "[problems][burgers2d][gsph-scattered]") {
+  // Issue 16: GSPH runs where the adaptivity goes. Measured (the setting above, W3 at its
+  // default kappa, the positive Laplacian): 1653 nodes, max error 1.45e-2, area-weighted L1
+  // 2.0e-4, against RBF-FD's 1.38e-3 and 4.2e-5 (GSPH's second-order gradient against the
+  // cubic RBF-FD across a front about ten spacings wide). With the paper's Taylor Laplacian the
+  // run leaves the range [0, 1] within the first steps.
+  const Burgers2dResult g = front(17, true, "gsph");
+  REQUIRE(g.snapshots.size() == 2);
+  INFO("gsph-W3: " << g.max_nodes << " nodes, max error " << g.max_error << ", L1(area) "
+                   << g.snapshots.back().l1_area_error);
+  CHECK(g.inserted > 0);
+  CHECK(g.removed > 0);
+  CHECK(g.max_nodes < 17 * 17 * 8);
+  CHECK(g.max_error < 2e-2);
+  CHECK(g.snapshots.back().l1_area_error < 3e-4);
 }

@@ -89,3 +89,29 @@ TEST_CASE("heat conduction on scattered spacing-function nodes with RBF-FD", "[p
   CHECK(err[1] < 1e-3);
   CHECK(err[0] / err[1] > 2.0);  // measured 2.65 (the corners' initial jump holds it below 4)
 }
+
+TEST_CASE("heat conduction on scattered nodes with GSPH (issue 16: the positive Laplacian)", "[problems][heat][gsph-scattered]") {
+  // Measured at t = 0.08, max error at n = 21 / 41 density: W3 2.21e-3 / 3.25e-4, W4 4.15e-3 /
+  // 1.60e-3, W5 1.62e-3 / 4.02e-4; RBF-FD 1.54e-3 / 5.81e-4. With the paper's Taylor Laplacian
+  // the operator had eigenvalues in the right half plane and the run stopped.
+  for (const char* kernel : {"W3", "W4", "W5"}) {
+    std::vector<double> err;
+    for (int n : {21, 41}) {
+      HeatParams p;
+      p.n = n;
+      p.layout = NodeLayout::Scattered;
+      p.method.method = "gsph";
+      p.method.gsph.kernel = Kernel::from_name(kernel).type();
+      p.time.output_times = {0.08};
+      p.write_vtk = false;
+      p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("heat_scattered_gsph" + std::to_string(n));
+      fs::remove_all(p.out);
+      const HeatResult r = run_heat(p);
+      REQUIRE(r.errors.back().t == 0.08);
+      err.push_back(r.errors.back().max_all);
+    }
+    INFO(kernel << ": max error " << err[0] << " -> " << err[1]);
+    CHECK(err[1] < 2e-3);
+    CHECK(err[0] / err[1] > 2.0);
+  }
+}
