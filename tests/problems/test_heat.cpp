@@ -66,23 +66,35 @@ TEST_CASE("heat conduction errors at t = 0.08 fall with n", "[problems][heat]") 
   }
 }
 
+namespace {
+
+// heat on the scattered spacing-function layout at the n x n grid's density, to t = 0.08.
+HeatResult scattered_heat(int n, const MethodParams& method, const std::string& name) {
+  HeatParams p;
+  p.n = n;
+  p.layout = NodeLayout::Scattered;
+  p.method = method;
+  p.time.output_times = {0.08};
+  p.write_vtk = false;
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("heat_scattered_" + name + std::to_string(n));
+  fs::remove_all(p.out);
+  HeatResult r = run_heat(p);
+  REQUIRE(r.errors.back().t == 0.08);
+  CHECK(fs::exists(p.out / "profiles.csv"));
+  return r;
+}
+
+}  // namespace
+
 TEST_CASE("heat conduction on scattered spacing-function nodes with RBF-FD", "[problems][heat]") {
   // Measured at n = 41 density, t = 0.08: scattered 1524 nodes 5.8e-4 (the 41^2 grid: 9.7e-4);
   // with the eq-12 density 1709 nodes 3.8e-4. At n = 21 density: asserted below.
+  MethodParams m;
+  m.method = "rbf-fd";
   std::vector<double> err;
   for (int n : {21, 41}) {
-    HeatParams p;
-    p.n = n;
-    p.layout = NodeLayout::Scattered;
-    p.method.method = "rbf-fd";
-    p.time.output_times = {0.08};
-    p.write_vtk = false;
-    p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("heat_scattered" + std::to_string(n));
-    fs::remove_all(p.out);
-    const HeatResult r = run_heat(p);
-    REQUIRE(r.errors.back().t == 0.08);
+    const HeatResult r = scattered_heat(n, m, "rbf-fd");
     CHECK(r.summary["parameters"]["layout"].get<std::string>() == "scattered");
-    CHECK(fs::exists(p.out / "profiles.csv"));
     err.push_back(r.errors.back().max_all);
   }
   INFO("max error " << err[0] << " -> " << err[1]);
@@ -95,21 +107,10 @@ TEST_CASE("heat conduction on scattered nodes with GSPH (issue 16: the positive 
   // 1.60e-3, W5 1.62e-3 / 4.02e-4; RBF-FD 1.54e-3 / 5.81e-4. With the paper's Taylor Laplacian
   // the operator had eigenvalues in the right half plane and the run stopped.
   for (const char* kernel : {"W3", "W4", "W5"}) {
+    MethodParams m;
+    m.gsph.kernel = Kernel::from_name(kernel).type();
     std::vector<double> err;
-    for (int n : {21, 41}) {
-      HeatParams p;
-      p.n = n;
-      p.layout = NodeLayout::Scattered;
-      p.method.method = "gsph";
-      p.method.gsph.kernel = Kernel::from_name(kernel).type();
-      p.time.output_times = {0.08};
-      p.write_vtk = false;
-      p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("heat_scattered_gsph" + std::to_string(n));
-      fs::remove_all(p.out);
-      const HeatResult r = run_heat(p);
-      REQUIRE(r.errors.back().t == 0.08);
-      err.push_back(r.errors.back().max_all);
-    }
+    for (int n : {21, 41}) err.push_back(scattered_heat(n, m, std::string("gsph-") + kernel).errors.back().max_all);
     INFO(kernel << ": max error " << err[0] << " -> " << err[1]);
     CHECK(err[1] < 2e-3);
     CHECK(err[0] / err[1] > 2.0);
