@@ -281,8 +281,19 @@ typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(const Eigen::Ref<c
     const int own = m.level(v->point());
     const double ind = indicator[v->info().index];
     int want = own;
-    if (ind > params.threshold) want = own + 1;
-    else if (ind < params.threshold * params.coarsen_fraction) want = own - 1;
+    const double low = params.threshold * params.coarsen_fraction;
+    if (params.direct_levels) {
+      // log4 clamped to the level range before the conversion to int (an indicator of 0 or 1e300).
+      if (ind > params.threshold)
+        want = own + static_cast<int>(std::ceil(std::min(40.0, std::log(ind / params.threshold) / std::log(4.0))));
+      else if (ind < low)
+        want = ind > 0.0 ? own + static_cast<int>(std::floor(std::max(-40.0, std::log(ind / low) / std::log(4.0))))
+                         : 0;
+    } else if (ind > params.threshold) {
+      want = own + 1;
+    } else if (ind < low) {
+      want = own - 1;
+    }
     v->info().desired = std::clamp(want, 0, std::min(params.max_levels, max_levels_));
   }
   m.grade();

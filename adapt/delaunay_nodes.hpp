@@ -44,7 +44,8 @@ class DelaunayNodes {
   };
   // One marking pass (the paper's rule in 2D). A node's desired level is its own level plus one
   // where the indicator exceeds threshold, minus one where it is below threshold *
-  // coarsen_fraction, its own level otherwise; clamped to [0, max_levels] and graded so that
+  // coarsen_fraction, its own level otherwise (with params.direct_levels: the level the
+  // indicator asks for, adapt/dyadic_line.hpp); clamped to [0, max_levels] and graded so that
   // neighbours differ by at most one. Vertices finer than every desired level around them are
   // removed; then every edge whose midpoint's level is at most the larger desired level of its
   // ends is split, repeated (new nodes desire their own level) until no edge qualifies.

@@ -14,6 +14,7 @@ Runner add_heat(CLI::App& app);
 Runner add_burgers3d(CLI::App& app);
 Runner add_burgers1d_adaptive(CLI::App& app);
 Runner add_burgers2d_adaptive(CLI::App& app);
+Runner add_burgers3d_adaptive(CLI::App& app);
 Runner add_poiseuille(CLI::App& app);
 Runner add_cavity(CLI::App& app);
 Runner add_natconv(CLI::App& app);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
                                             meshfree::cli::add_burgers3d(app),
                                             meshfree::cli::add_burgers1d_adaptive(app),
                                             meshfree::cli::add_burgers2d_adaptive(app),
+                                            meshfree::cli::add_burgers3d_adaptive(app),
                                             meshfree::cli::add_poiseuille(app),
                                             meshfree::cli::add_cavity(app),
                                             meshfree::cli::add_natconv(app)};

@@ -1,5 +1,7 @@
 #include "core/rbf_fd_weights.hpp"
 
+#include <Eigen/QR>
+
 #include <Eigen/LU>
 #include <cmath>
 #include <sstream>
@@ -50,6 +52,25 @@ double int_pow(double x, int k) {
 }
 
 }  // namespace
+
+bool RbfFdWeights::stencil_acceptable(const NodeSet& nodes, Index i, std::span<const Index> stencil) const {
+  const int d = nodes.dim();
+  const auto mono = monomial_exponents(d, params_.poly_degree);
+  const Eigen::Index n = static_cast<Eigen::Index>(stencil.size());
+  const Eigen::Index np = static_cast<Eigen::Index>(mono.size());
+  if (n < np) return false;
+  const double s = nodes.spacing(i);
+  Eigen::MatrixXd P(n, np);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index l = 0; l < np; ++l) {
+      double v = 1.0;
+      for (int c = 0; c < d; ++c) v *= int_pow((nodes.coord(stencil[j], c) - nodes.coord(i, c)) / s, mono[l][c]);
+      P(j, l) = v;
+    }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(P);
+  qr.setThreshold(1e-12);
+  return qr.rank() == np;
+}
 
 void RbfFdWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                            Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const {

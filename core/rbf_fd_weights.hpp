@@ -38,6 +38,10 @@ class RbfFdWeights final : public WeightEngine {
   bool weights_are_local() const override { return true; }
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
+  // False unless the monomials are independent on the stencil (unisolvent): on adapted 3D
+  // node sets a face node's stencil can span only three layers, on which z^3 is a combination
+  // of 1, z and z^2; the builder then widens it.
+  bool stencil_acceptable(const NodeSet& nodes, Index i, std::span<const Index> stencil) const override;
 
  private:
   RbfFdParams params_;

@@ -1,6 +1,7 @@
 #include "core/stencils.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -50,11 +51,17 @@ Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
       row = search.nearest(nodes.point_data(i), rule.max_nodes);
       capped = true;
     }
-    for (int grow = 0; !capped && grow < WeightEngine::kMaxStencilGrowth &&
-                       static_cast<Index>(row.size()) >= rule.required_nodes && !engine.stencil_acceptable(nodes, i, row);
+    // Growth where the engine cannot use the stencil: a 1.25 times wider radius, or, for a
+    // stencil capped at the nearest max_nodes, 1.25 times as many nearest nodes.
+    for (int grow = 0; grow < WeightEngine::kMaxStencilGrowth && static_cast<Index>(row.size()) >= rule.required_nodes &&
+                       !engine.stencil_acceptable(nodes, i, row);
          ++grow) {
-      radius *= 1.25;
-      row = search.within(nodes.point_data(i), radius);
+      if (capped) {
+        row = search.nearest(nodes.point_data(i), static_cast<Index>(std::ceil(1.25 * row.size())));
+      } else {
+        radius *= 1.25;
+        row = search.within(nodes.point_data(i), radius);
+      }
     }
     std::sort(row.begin(), row.end());
     if (static_cast<Index>(row.size()) < rule.required_nodes) {

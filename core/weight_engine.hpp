@@ -57,8 +57,9 @@ class WeightEngine {
   virtual bool weights_are_local() const { return false; }
 
   // False when node i's local system cannot be built on this stencil although it has enough
-  // nodes (GSPH's positive Laplacian on scattered nodes: the node not surrounded); the stencil
-  // builder then widens the radius by 1.25, at most kMaxStencilGrowth times. Default: true.
+  // nodes (GSPH's positive Laplacian on scattered nodes: the node not surrounded; RBF-FD's
+  // monomials dependent on it); the stencil builder then widens the radius (or the count of
+  // nearest nodes) by 1.25, at most kMaxStencilGrowth times. Default: true.
   virtual bool stencil_acceptable(const NodeSet&, Index, std::span<const Index>) const { return true; }
   static constexpr int kMaxStencilGrowth = 6;
 

@@ -1,6 +1,7 @@
 #include "problems/burgers2d_adaptive.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <chrono>
@@ -18,6 +19,7 @@
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/adaptive_schedule.hpp"
+#include "problems/burgers3d.hpp"
 #include "problems/run_record.hpp"
 
 namespace meshfree {
@@ -43,54 +45,89 @@ Burgers2dParams::Burgers2dParams() {
   for (int k = 1; k <= 6; ++k) time.output_times.push_back(0.25 * k);
 }
 
+Burgers3dAdaptiveParams::Burgers3dAdaptiveParams() {
+  dim = 3;
+  // nu 0.01: a front about eight spacings of the 41^3 grid wide along the diagonal, which the
+  // uniform 3D case resolves only at 41^3 and above.
+  nu = 0.01;
+  n0 = 17;
+  adapt.max_levels = 2;
+  time.output_times = {0.2, 0.4};
+  out = "runs/burgers3d-adaptive";
+}
+
 void Burgers2dParams::validate() const {
+  require_param(dim == 2 || dim == 3, "dimension", dim, "2 or 3");
   require_param(nu > 0.0 && nu <= 10.0, "--nu", nu, "in (0, 10]");
-  require_param(n0 >= 5 && n0 <= 2049, "--n0", n0, "an integer in [5, 2049]");
+  if (dim == 2) {
+    require_param(n0 >= 5 && n0 <= 2049, "--n0", n0, "an integer in [5, 2049]");
+    require_param(adapt.max_levels <= 8, "--max-levels", adapt.max_levels, "an integer in [0, 8] in 2D");
+  } else {
+    require_param(n0 >= 5 && n0 <= 129, "--n0", n0, "an integer in [5, 129] in 3D");
+    require_param(adapt.max_levels <= 4, "--max-levels", adapt.max_levels, "an integer in [0, 4] in 3D");
+  }
   require_param(adapt_interval > 0.0, "--adapt-interval", adapt_interval, "> 0");
-  require_param(adapt.max_levels <= 8, "--max-levels", adapt.max_levels, "an integer in [0, 8] in 2D");
   adapt.validate();
   method.validate();
-  require_memory_fits(double(n0) * n0, 2, MemoryModel::Explicit, method.method == "rbf-fd", "--n0", std::to_string(n0));
+  make_refinement_indicator(indicator, 1.0);  // throws InputError naming --indicator
+  require_memory_fits(std::pow(double(n0), dim), dim, MemoryModel::Explicit, method.method == "rbf-fd", "--n0",
+                      std::to_string(n0));
   if (method.method == "sph")
-    throw InputError("invalid parameter --method = sph: burgers2d-adaptive's indicator needs the second "
-                     "derivatives (dxx, dyy, dxy), which standard SPH does not provide; use gsph, rbf or rbf-fd");
+    throw InputError(std::string("invalid parameter --method = sph: ") + (dim == 2 ? "burgers2d" : "burgers3d") +
+                     "-adaptive's indicator needs the second derivatives, which standard SPH does not provide; "
+                     "use gsph, rbf or rbf-fd");
   time.validate();
 }
 
 namespace {
 
+// The exact front in Dim dimensions: every component f((sum of the coordinates - Dim/2 t)/(2 nu)).
+template <int Dim>
+double front_velocity(const NodeSet& nodes, Index i, double t, double nu) {
+  if constexpr (Dim == 2) return Burgers2dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), t, nu);
+  else return Burgers3dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), nodes.coord(i, 2), t, nu);
+}
+
 // Everything that depends on the node set, rebuilt together after each change.
+template <int Dim>
 struct Discretisation {
   NodeSet nodes;
   Stencils stencils;
   Operators ops;
-  SparseMatrix dx, dy, lap;  // boundary rows zeroed
+  std::array<SparseMatrix, Dim> grad;  // boundary rows zeroed
+  SparseMatrix lap;
   std::vector<Index> boundary;
   double rho_grad = 0.0, rho_lap = 0.0;
 
   // previous: the discretisation before the change, whose unchanged rows are copied (or null).
-  Discretisation(const DelaunayNodes2d& mesh, const MethodParams& method, const Discretisation* previous,
+  Discretisation(const DelaunayNodes<Dim>& mesh, const MethodParams& method, const Discretisation* previous,
                  ReuseStats& reuse)
       : nodes(mesh.node_set()) {
-    auto engine = make_engine(method, 2);
-    const Op want[] = {Op::Dx, Op::Dy, Op::Dxx, Op::Dyy, Op::Dxy, Op::Laplacian};
+    auto engine = make_engine(method, Dim);
+    std::vector<Op> want;
+    for (int a = 0; a < Dim; ++a) want.push_back(first_derivative(a));
+    for (int a = 0; a < Dim; ++a)
+      for (int b = a; b < Dim; ++b) want.push_back(second_derivative(a, b));
+    want.push_back(Op::Laplacian);
     PreviousBuild prev;
     if (previous) prev = {&previous->nodes, &previous->stencils, &previous->ops};
     ops = build_operators(nodes, *engine, want, nullptr, &stencils, previous ? &prev : nullptr, &reuse);
     boundary = nodes.nodes_of_kind(BoundaryKind::Dirichlet);
-    dx = without_rows(ops[Op::Dx], boundary);
-    dy = without_rows(ops[Op::Dy], boundary);
+    for (int a = 0; a < Dim; ++a) {
+      grad[a] = without_rows(ops[first_derivative(a)], boundary);
+      rho_grad += spectral_radius_estimate(grad[a]);
+    }
     lap = without_rows(ops[Op::Laplacian], boundary);
-    rho_grad = spectral_radius_estimate(dx) + spectral_radius_estimate(dy);
     rho_lap = spectral_radius_estimate(lap);
   }
 };
 
-std::unique_ptr<Discretisation> rebuild(const DelaunayNodes2d& mesh, const MethodParams& method, double t,
-                                        const Discretisation* previous, ReuseStats& total) {
+template <int Dim>
+std::unique_ptr<Discretisation<Dim>> rebuild(const DelaunayNodes<Dim>& mesh, const MethodParams& method, double t,
+                                             const Discretisation<Dim>* previous, ReuseStats& total) {
   try {
     ReuseStats reuse;
-    auto d = std::make_unique<Discretisation>(mesh, method, previous, reuse);
+    auto d = std::make_unique<Discretisation<Dim>>(mesh, method, previous, reuse);
     total.copied += reuse.copied;
     total.computed += reuse.computed;
     return d;
@@ -100,48 +137,51 @@ std::unique_ptr<Discretisation> rebuild(const DelaunayNodes2d& mesh, const Metho
   }
 }
 
-}  // namespace
-
-Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
-  RunRecord record("burgers2d-adaptive", params.out);
+template <int Dim>
+Burgers2dResult run_front(const Burgers2dParams& params) {
+  const std::string name = Dim == 2 ? "burgers2d-adaptive" : "burgers3d-adaptive";
+  RunRecord record(name, params.out);
   params.validate();
   const OutputLock lock(params.out);  // one run per folder, for the whole run
   record.begin(params.run_config);
   Burgers2dResult result;
   const double nu = params.nu;
   const int levels = params.adaptive ? params.adapt.max_levels : 0;
-  const SecondDerivativeIndicator indicator;
+  const auto indicator_ptr = make_refinement_indicator(params.indicator, 1.0 / (params.n0 - 1));  // the lattice step
+  const RefinementIndicator& indicator = *indicator_ptr;
+  AdaptParams adapt = params.adapt;
+  adapt.direct_levels = params.indicator == "scaled-second-derivative";
   auto exact_fields = [&](const NodeSet& nodes, double t) {
-    Fields v(nodes.size(), 2);
-    for (Index i = 0; i < nodes.size(); ++i)
-      v.row(i).setConstant(Burgers2dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), t, nu));
+    Fields v(nodes.size(), Dim);
+    for (Index i = 0; i < nodes.size(); ++i) v.row(i).setConstant(front_velocity<Dim>(nodes, i, t, nu));
     return v;
   };
 
   // 1. The lattice, refined to the initial front: adaptation passes on the exact initial data
   //    until the node set stops changing (at most one level per pass).
-  DelaunayNodes2d mesh(params.n0, 0.0, 1.0, levels);
+  DelaunayNodes<Dim> mesh(params.n0, 0.0, 1.0, levels);
   ReuseStats rows;
-  auto disc = rebuild(mesh, params.method, 0.0, nullptr, rows);
+  auto disc = rebuild<Dim>(mesh, params.method, 0.0, nullptr, rows);
   int passes = 0;
   for (int pass = 0; params.adaptive && pass <= levels; ++pass) {
     const Fields v0 = exact_fields(disc->nodes, 0.0);
-    const DelaunayNodes2d::Change c = mesh.adapt(indicator.evaluate(disc->nodes, disc->ops, v0.col(0)), params.adapt);
+    const typename DelaunayNodes<Dim>::Change c =
+        mesh.adapt(indicator.evaluate(disc->nodes, disc->ops, v0.col(0)), adapt);
     if (c.inserted + c.removed == 0) break;
     result.inserted += c.inserted;
     result.removed += c.removed;
     ++passes;
-    disc = rebuild(mesh, params.method, 0.0, params.incremental_rebuild ? disc.get() : nullptr, rows);
+    disc = rebuild<Dim>(mesh, params.method, 0.0, params.incremental_rebuild ? disc.get() : nullptr, rows);
   }
   Fields V = exact_fields(disc->nodes, 0.0);
   record.lap("setup");
 
-  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "burgers2d-adaptive");
-  VtkSeriesWriter vtk(params.out, "burgers2d-adaptive", params.vtk_cells,
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, name);
+  VtkSeriesWriter vtk(params.out, name, params.vtk_cells,
                       restart ? std::optional<double>(restart->time) : std::nullopt);
   CsvTable err_csv({"t", "nodes", "max_error", "l1_error", "l1_area_error"},
-                   {"meshfree burgers2d-adaptive: error over both components and all nodes at the output times"});
-  CsvTable count_csv({"t", "nodes", "min_dx"}, {"meshfree burgers2d-adaptive: node count at every adaptation pass"});
+                   {"meshfree " + name + ": error over every component and all nodes at the output times"});
+  CsvTable count_csv({"t", "nodes", "min_dx"}, {"meshfree " + name + ": node count at every adaptation pass"});
   Json error_json = Json::array();
   auto write_frame = [&](double t) {
     const NodeSet& nodes = disc->nodes;
@@ -153,9 +193,10 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
     Eigen::MatrixXd vel(3, nodes.size()), vel_exact(3, nodes.size());
     vel.setZero();
     vel_exact.setZero();
-    vel.topRows(2) = V.transpose();
-    vel_exact.topRows(2) = exact.transpose();
+    vel.topRows(Dim) = V.transpose();
+    vel_exact.topRows(Dim) = exact.transpose();
     f.scalars = {{"u", V.col(0)}, {"v", V.col(1)}, {"u_exact", exact.col(0)}};
+    if constexpr (Dim == 3) f.scalars.push_back({"w", V.col(2)});
     f.vectors = {{"velocity", vel}, {"velocity_exact", vel_exact}};
     f.integers = {{"level", level}};
     vtk.write(t, nodes, f);
@@ -164,8 +205,8 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
     const NodeSet& nodes = disc->nodes;
     const Fields exact = exact_fields(nodes, t);
     const double err = (V - exact).cwiseAbs().maxCoeff();
-    const double l1 = (V - exact).cwiseAbs().sum() / (2.0 * nodes.size());
-    const double l1_area = nodes.volumes().dot((V - exact).cwiseAbs().rowwise().sum()) / (2.0 * nodes.volumes().sum());
+    const double l1 = (V - exact).cwiseAbs().sum() / (double(Dim) * nodes.size());
+    const double l1_area = nodes.volumes().dot((V - exact).cwiseAbs().rowwise().sum()) / (Dim * nodes.volumes().sum());
     result.snapshots.push_back({t, err, l1, l1_area, nodes.size()});
     if (t > 0.0) result.max_error = std::max(result.max_error, err);
     error_json.push_back({{"t", t}, {"max_error", err}, {"l1_error", l1}, {"l1_area_error", l1_area},
@@ -173,8 +214,8 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
     err_csv.add_row({t, static_cast<double>(nodes.size()), err, l1, l1_area});
     err_csv.write(params.out / "errors.csv");
     if (params.write_vtk) write_frame(t);
-    std::printf("burgers2d-adaptive: t = %.4f  nodes %6d  max error %.3e  L1 %.3e  L1(area) %.3e\n", t, nodes.size(),
-                err, l1, l1_area);
+    std::printf("%s: t = %.4f  nodes %6d  max error %.3e  L1 %.3e  L1(%s) %.3e\n", name.c_str(), t, nodes.size(),
+                err, l1, Dim == 2 ? "area" : "volume", l1_area);
     std::fflush(stdout);
   };
   auto record_nodes = [&](double t) {
@@ -193,8 +234,9 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
                      {"finest_spacing", mesh.finest_spacing()},
                      {"adapt_interval", params.adapt_interval},
                      {"indicator", indicator.name()},
-                     {"insertion", "CGAL Delaunay_triangulation_2, midpoints of edges, graded 2:1"},
-                     {"method", method_json(params.method, *make_engine(params.method, 2))},
+                     {"insertion", std::string("CGAL Delaunay_triangulation_") + (Dim == 2 ? "2" : "3") +
+                                       ", midpoints of edges, graded 2:1"},
+                     {"method", method_json(params.method, *make_engine(params.method, Dim))},
                      {"time", time_json(params.time, params.time.dt)},
                      {"out", params.out.string()}};
 
@@ -209,7 +251,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   // Interrupted on the step that reached a stop: that stop's adaptation and output are still to do.
   bool resume_pending = false;
   auto save_checkpoint = [&](double at, long step_count, double segment_dt, bool stop_pending) {
-    Checkpoint cp("burgers2d-adaptive", at, step_count, s["parameters"]);
+    Checkpoint cp(name, at, step_count, s["parameters"]);
     cp.history = {{"errors_csv", err_csv.rows_json()},
                   {"node_count_csv", count_csv.rows_json()},
                   {"errors", error_json},
@@ -229,7 +271,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
     require_same_parameters(*restart, s["parameters"]);
     const Json& h = restart->history;
     mesh.restore(restart->arrays.at("lattice"));
-    disc = rebuild(mesh, params.method, restart->time, nullptr, rows);
+    disc = rebuild<Dim>(mesh, params.method, restart->time, nullptr, rows);
     V = restart->arrays.at("V");
     if (V.rows() != disc->nodes.size()) throw InputError("invalid parameter --restart: V and the nodes differ in size");
     err_csv.set_rows_json(h.at("errors_csv"));
@@ -246,7 +288,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
     resume_pending = h.at("stop_pending").get<bool>();
     steps = restart->step;
     t = restart->time;
-    print_restart("burgers2d-adaptive", params.checkpoint, *restart, disc->nodes.size());
+    print_restart(name, params.checkpoint, *restart, disc->nodes.size());
   } else {
     record_nodes(0.0);
     write_output(0.0);
@@ -255,27 +297,26 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
   // nu lap implicit and the Dirichlet boundary (exact values) in its system.
-  Fields vx, vy, lv;
+  std::array<Fields, Dim> vg;
+  Fields lv;
   std::unique_ptr<TimeStepper> stepper;
   StepperTally tally;
   auto make_stepper = [&] {
     const NodeSet& nodes = disc->nodes;
     const Index n = nodes.size();
-    vx.resize(n, 2);
-    vy.resize(n, 2);
-    lv.resize(n, 2);
+    for (Fields& g : vg) g.resize(n, Dim);
+    lv.resize(n, Dim);
     auto exact_boundary = [&nodes, &disc, nu](double ts, Fields& w) {
-      for (Index i : disc->boundary)
-        w.row(i).setConstant(Burgers2dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), ts, nu));
+      for (Index i : disc->boundary) w.row(i).setConstant(front_velocity<Dim>(nodes, i, ts, nu));
     };
     const bool imex = is_imex(params.time.scheme);
     const double nu_explicit = imex ? 0.0 : nu;
     auto rhs = [&, nu_explicit](double, const Fields& w, Fields& dwdt) {
-      apply(disc->dx, w, vx);
-      apply(disc->dy, w, vy);
+      for (int a = 0; a < Dim; ++a) apply(disc->grad[a], w, vg[a]);
       if (nu_explicit != 0.0) apply(disc->lap, w, lv);
-      for (int c = 0; c < 2; ++c) {
-        dwdt.col(c) = -w.col(0).cwiseProduct(vx.col(c)) - w.col(1).cwiseProduct(vy.col(c));
+      for (int c = 0; c < Dim; ++c) {
+        dwdt.col(c) = -w.col(0).cwiseProduct(vg[0].col(c));
+        for (int a = 1; a < Dim; ++a) dwdt.col(c) -= w.col(a).cwiseProduct(vg[a].col(c));
         if (nu_explicit != 0.0) dwdt.col(c) += nu_explicit * lv.col(c);
       }
     };
@@ -284,14 +325,14 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
       part.linear = nu * disc->lap;
       part.constraint = identity_matrix(n);
       part.boundary_data = exact_boundary;
-      stepper = std::make_unique<ImexIntegrator>(params.time.scheme, n, 2, rhs, std::move(part), exact_boundary,
+      stepper = std::make_unique<ImexIntegrator>(params.time.scheme, n, Dim, rhs, std::move(part), exact_boundary,
                                                  imex_solver_params());
     } else {
-      stepper = std::make_unique<ExplicitIntegrator>(params.time.scheme, n, 2, rhs, exact_boundary);
+      stepper = std::make_unique<ExplicitIntegrator>(params.time.scheme, n, Dim, rhs, exact_boundary);
     }
   };
   record.run([&] {
-    ProgressDisplay progress("burgers2d-adaptive", 0.0, params.time.output_times.back());
+    ProgressDisplay progress(name, 0.0, params.time.output_times.back());
     for (double stop : stops) {
       const bool pending = resume_pending && std::abs(stop - t) < 1e-12;
       if (stop - t < 1e-12 && !pending) continue;
@@ -308,7 +349,7 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
         resume_dt = 0.0;
         if (!stepper) make_stepper();
         TimeLoopParams seg = params.time;
-        seg.physical = {0.0, 1.0, "maximum principle: u and v stay between the extremes 0 and 1 of the front"};
+        seg.physical = {0.0, 1.0, "maximum principle: the velocity components stay between the extremes 0 and 1 of the front"};
         seg.start_time = t;
         seg.output_times = {stop};
         seg.sample_times.clear();
@@ -320,7 +361,9 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
           if (params.write_vtk && !(at_stop && is_output_time(params.time.output_times, stop))) write_frame(at);
           save_checkpoint(at, steps + seg_steps, dt, at_stop);
         };
-        const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, V, nodes, {"u", "v"}, [](double, bool, long) {});
+        const std::vector<std::string> names = Dim == 2 ? std::vector<std::string>{"u", "v"}
+                                                        : std::vector<std::string>{"u", "v", "w"};
+        const TimeLoopStats seg_stats = run_time_loop(seg, dt, *stepper, V, nodes, names, [](double, bool, long) {});
         steps += seg_stats.steps;
         largest_step = std::max(largest_step, seg_stats.largest_step);
       }
@@ -330,14 +373,15 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
         t_adapt = stop;
         ++passes;
         const auto start = std::chrono::steady_clock::now();
-        const DelaunayNodes2d::Change c = mesh.adapt(indicator.evaluate(nodes, disc->ops, V.col(0)), params.adapt);
+        const typename DelaunayNodes<Dim>::Change c =
+            mesh.adapt(indicator.evaluate(nodes, disc->ops, V.col(0)), adapt);
         if (c.inserted + c.removed > 0) {
           result.inserted += c.inserted;
           result.removed += c.removed;
-          std::unique_ptr<Discretisation> next =
-              rebuild(mesh, params.method, stop, params.incremental_rebuild ? disc.get() : nullptr, rows);
-          Fields moved(next->nodes.size(), 2);
-          for (int k = 0; k < 2; ++k) moved.col(k) = transfer_field(nodes, V.col(k), next->nodes);
+          std::unique_ptr<Discretisation<Dim>> next =
+              rebuild<Dim>(mesh, params.method, stop, params.incremental_rebuild ? disc.get() : nullptr, rows);
+          Fields moved(next->nodes.size(), Dim);
+          for (int k = 0; k < Dim; ++k) moved.col(k) = transfer_field(nodes, V.col(k), next->nodes);
           disc = std::move(next);
           tally.retire(stepper);  // its operators were those of the old nodes
           V = moved;
@@ -373,6 +417,18 @@ Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
   record.finish();
   result.summary = s;
   return result;
+}
+
+}  // namespace
+
+Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params) {
+  if (params.dim != 2) throw InputError("run_burgers2d_adaptive: the parameters are for dimension " + std::to_string(params.dim));
+  return run_front<2>(params);
+}
+
+Burgers2dResult run_burgers3d_adaptive(const Burgers2dParams& params) {
+  if (params.dim != 3) throw InputError("run_burgers3d_adaptive: the parameters are for dimension " + std::to_string(params.dim));
+  return run_front<3>(params);
 }
 
 }  // namespace meshfree

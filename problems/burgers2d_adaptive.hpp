@@ -1,4 +1,4 @@
-// Adaptive 2D Burgers (issue 5, the 2D analogue of paper Figure 8): v_t + (v.grad) v = nu lap v
+// Adaptive 2D and 3D Burgers (issues 5 and 16, the analogues of paper Figure 8): v_t + (v.grad) v = nu lap v
 // on the unit square with the exact travelling front u = v = 1/(1 + exp((x + y - t)/(2 nu))) as
 // initial and Dirichlet data (substituting u = v = f(x + y - c t) gives c = 1). The nodes live in
 // a CGAL Delaunay triangulation (adapt/delaunay_nodes.hpp): refined where max |second
@@ -20,9 +20,13 @@
 namespace meshfree {
 
 struct Burgers2dParams {
+  int dim = 2;                   // 3: burgers3d-adaptive (Burgers3dAdaptiveParams)
   double nu = 0.005;
   int n0 = 33;                   // initial lattice n0 x n0
   AdaptParams adapt;             // threshold 5, coarsen below 0.25, 3 levels (finest h0/8)
+  // The paper's |d2u| (second-derivative), or scaled-second-derivative with the levels it asks for
+  // directly (AdaptParams::direct_levels).
+  std::string indicator = "second-derivative";
   double adapt_interval = 0.01;  // time between adaptation passes
   bool adaptive = true;          // false: the uniform n0 x n0 lattice throughout
   bool incremental_rebuild = true;  // copy the operator rows whose stencils did not change
@@ -35,6 +39,13 @@ struct Burgers2dParams {
   bool write_vtk = true;
   Burgers2dParams();
   void validate() const;
+};
+
+// burgers3d-adaptive (issue 16): the same front in 3D, u = v = w = 1/(1 + exp((x + y + z -
+// 1.5 t)/(2 nu))) (SPEC §6.3), on CGAL 3D Delaunay insertion and removal; nu 0.01, 17^3 lattice,
+// 2 levels, output at t = 0.2 and 0.4.
+struct Burgers3dAdaptiveParams : Burgers2dParams {
+  Burgers3dAdaptiveParams();
 };
 
 struct Burgers2dExact {
@@ -58,5 +69,6 @@ struct Burgers2dResult {
 };
 
 Burgers2dResult run_burgers2d_adaptive(const Burgers2dParams& params);
+Burgers2dResult run_burgers3d_adaptive(const Burgers2dParams& params);  // params.dim == 3
 
 }  // namespace meshfree

@@ -486,8 +486,47 @@ def burgers2d(r, figdir):
     return checks, [], text
 
 
+def burgers3d_adaptive(r, figdir):
+    """The 3D adaptive front (issue 16), RBF-FD and GSPH-W3, against a uniform lattice with four
+    times the adaptive run's largest node count."""
+    if r.quick:
+        base = ["burgers3d-adaptive", "--nu", "0.02", "--n0", "9", "--max-levels", "1", "--times", "0.1,0.2", "--no-vtk"]
+    else:
+        base = ["burgers3d-adaptive", "--no-vtk"]
+    checks, lines = [], []
+    runs = {}
+    for method in ("rbf-fd", "gsph"):
+        extra = ["--method", method] + (["--kernel", "W3"] if method == "gsph" else [])
+        a = r.run(f"burgers3d_adaptive_{method}", base + extra, cost=4)
+        if a is None:
+            checks.append(Check("burgers3d-adaptive", f"{method} run", float("nan"), 0.0))
+            continue
+        runs[method] = (read_summary(a)["metrics"], extra)
+    if "rbf-fd" not in runs:
+        return checks, [], ""
+    ma, extra = runs["rbf-fd"]
+    n_uniform = math.ceil((4 * ma["max_nodes"]) ** (1.0 / 3.0))
+    for method, (m, extra) in runs.items():
+        u = r.run(f"burgers3d_uniform_{method}_n{n_uniform}", base + extra + ["--uniform", "--n0", str(n_uniform)], cost=4)
+        checks.append(Check("burgers3d-adaptive", f"{method}: adaptive largest node count", m["max_nodes"], None))
+        if u is None:
+            checks.append(Check("burgers3d-adaptive", f"{method}: uniform run", float("nan"), 0.0))
+            continue
+        mu = read_summary(u)["metrics"]
+        last_a, last_u = m["errors"][-1], mu["errors"][-1]
+        checks.append(Check("burgers3d-adaptive", f"{method}: adaptive max error minus uniform {n_uniform}^3 max error",
+                            m["max_error"] - mu["max_error"], 0.0, "<=", "exact front"))
+        checks.append(Check("burgers3d-adaptive",
+                            f"{method}: adaptive L1 minus uniform {n_uniform}^3 L1 at the last output",
+                            last_a["l1_error"] - last_u["l1_error"], 0.0, "<=", "exact front"))
+        lines.append(f"{method}: {m['max_nodes']} nodes at most, max error {m['max_error']:.2e}, L1 {last_a['l1_error']:.2e}; "
+                     f"uniform {n_uniform}^3 = {n_uniform ** 3} nodes: {mu['max_error']:.2e}, L1 {last_u['l1_error']:.2e}.")
+    return checks, [], " ".join(lines)
+
+
 CASES = [("Figure 1: derivative accuracy", derivative_study), ("Figure 2: heat conduction", heat),
          ("Figures 3-4: 3D Burgers", burgers3d), ("Figure 5: Poiseuille flow", poiseuille),
          ("Figures 6-7: lid-driven cavity", cavity), ("Table 1: natural convection", natconv),
          ("Figure 8: adaptive 1D Burgers", burgers1d), ("Figure 9: graded cavity", graded_cavity),
-         ("Adaptive 2D Burgers front", burgers2d), ("The grad-h study (paper eq 11)", grad_h_study)]
+         ("Adaptive 2D Burgers front", burgers2d), ("Adaptive 3D Burgers front", burgers3d_adaptive),
+         ("The grad-h study (paper eq 11)", grad_h_study)]

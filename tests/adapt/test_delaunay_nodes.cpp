@@ -1,6 +1,7 @@
 // The CGAL-backed adaptive 2D node set: refinement where the indicator exceeds the threshold,
 // removal when it falls, level and grading bounds, no duplicates, boundary tags on the sides,
 // dual-area volumes that tile the square, and RBF transfer to the new nodes exact on linears.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
@@ -150,6 +151,7 @@ TEST_CASE("3D Delaunay node set refines inside a marked ball and coarsens back",
   p.max_levels = 2;
   DelaunayNodes3d mesh(5, 0.0, 1.0, 2);
   REQUIRE(mesh.size() == 125);
+  const Eigen::MatrixXd original = mesh.lattice_points();
   auto ball = [](const NodeSet& nodes) {
     Eigen::VectorXd ind(nodes.size());
     for (Index i = 0; i < nodes.size(); ++i)
@@ -193,4 +195,34 @@ TEST_CASE("3D Delaunay node set refines inside a marked ball and coarsens back",
   CHECK(err < 1e-10);
   for (int pass = 0; pass < 3; ++pass) CHECK(mesh.adapt(Eigen::VectorXd::Zero(mesh.size()), p).inserted == 0);
   CHECK(mesh.size() == 125);
+  // Node conservation: refine-then-coarsen returns the original set, point for point.
+  CHECK(mesh.lattice_points() == original);
+}
+
+TEST_CASE("direct levels (the scaled indicator's rule): one pass reaches the level the indicator asks for",
+          "[adapt][delaunay]") {
+  // Issue 16: with the +-1 rule a node climbs one level per pass; with direct levels the desired
+  // level is own + ceil(log4(value / threshold)), so 100 x the threshold asks for 4 levels
+  // (clamped to 3) at once, and a zero indicator sends every node back to level 0 in one pass.
+  AdaptParams p;
+  p.threshold = 1.0;
+  p.max_levels = 3;
+  for (bool direct : {false, true}) {
+    p.direct_levels = direct;
+    DelaunayNodes2d mesh(9, 0.0, 1.0, 3);
+    const NodeSet nodes = mesh.node_set();
+    Eigen::VectorXd ind = Eigen::VectorXd::Zero(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i)
+      if (std::hypot(nodes.coord(i, 0) - 0.5, nodes.coord(i, 1) - 0.5) < 0.2) ind[i] = 100.0;
+    mesh.adapt(ind, p);
+    const std::vector<int> lv = mesh.levels();
+    const int finest = *std::max_element(lv.begin(), lv.end());
+    INFO((direct ? "direct" : "+-1") << ": " << mesh.size() << " nodes, finest level " << finest);
+    CHECK(finest == (direct ? 3 : 1));
+    if (direct) {
+      const DelaunayNodes2d::Change c = mesh.adapt(Eigen::VectorXd::Zero(mesh.size()), p);
+      CHECK(c.removed > 0);
+      CHECK(mesh.size() == 81);
+    }
+  }
 }

@@ -11,6 +11,7 @@ case $case in
   burgers3d) base=(--n 7 --times 0.01) ;;
   burgers1d-adaptive) base=(--n0 17 --max-levels 1 --times 0.01) ;;
   burgers2d-adaptive) base=(--n0 9 --max-levels 1 --times 0.01) ;;
+  burgers3d-adaptive) base=(--n0 5 --max-levels 1 --times 0.01) ;;
   poiseuille) base=(--n 9 --re 100) ;;
   cavity) base=(--n 13 --re 100) ;;
   natconv) base=(--n 13) ;;

@@ -75,6 +75,27 @@ TEST_CASE("GSPH heat operator is stable on scattered and adapted nodes at the de
   }
 }
 
+TEST_CASE("GSPH heat operator is stable on a CGAL-adapted 3D node set", "[core][stability][gsph-scattered]") {
+  // Measured on these 378 nodes, max Re lambda dx^2 of the Taylor Laplacian: W3 +2.5, W4 +6.2, W5 +0.70.
+  DelaunayNodes3d mesh(6, 0.0, 1.0, 1);
+  AdaptParams ap;
+  ap.max_levels = 1;
+  for (int pass = 0; pass < 2; ++pass) {
+    const NodeSet nodes = mesh.node_set();
+    Eigen::VectorXd ind(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i)
+      ind[i] = (nodes.point(i) - Eigen::Vector3d(0.4, 0.5, 0.45)).norm() < 0.3 ? 100.0 : 0.0;
+    mesh.adapt(ind, ap);
+  }
+  const NodeSet nodes = mesh.node_set();
+  REQUIRE(nodes.size() > 6 * 6 * 6 + 50);
+  for (KernelType k : kKernels) {
+    const double taylor = max_real_eigenvalue(nodes, gsph(k, GsphLaplacian::Taylor));
+    INFO(Kernel(k).name() << ", " << nodes.size() << " nodes; Taylor: " << taylor);
+    CHECK(max_real_eigenvalue(nodes, gsph(k)) <= 1e-8);
+  }
+}
+
 TEST_CASE("the paper's Taylor Laplacian is unstable on the same nodes (the check can fail)",
           "[core][stability][gsph-scattered]") {
   // Measured max Re lambda dx^2 over the five seeds, scattered / adapted: W3 +1.2 / +2.1,

@@ -61,3 +61,33 @@ TEST_CASE("adaptive 2D Burgers front with GSPH-W3 on the CGAL-adapted nodes", "[
   CHECK(g.max_error < 2e-2);
   CHECK(g.snapshots.back().l1_area_error < 3e-4);
 }
+
+TEST_CASE("adaptive 3D Burgers front (burgers3d-adaptive) on CGAL 3D insertion and removal", "[problems][burgers3d-adaptive]") {
+  // Issue 16. Measured (9^3 lattice, 1 level, nu = 0.02, t = 0.2): RBF-FD 1173 nodes, max error
+  // 2.91e-2, volume-weighted L1 7.0e-4; GSPH-W3 1665 nodes, 1.29e-1 and 1.1e-3. The uniform 17^3
+  // lattice (the finest spacing everywhere, 4913 nodes): RBF-FD 2.79e-2 and 1.9e-4.
+  for (const char* method : {"rbf-fd", "gsph"}) {
+    Burgers3dAdaptiveParams p;
+    p.method.method = method;
+    p.method.gsph.kernel = KernelType::W3;
+    p.nu = 0.02;
+    p.n0 = 9;
+    p.adapt.max_levels = 1;
+    p.time.output_times = {0.1, 0.2};
+    p.write_vtk = false;
+    p.out = fs::path(MESHFREE_TEST_SCRATCH) / (std::string("burgers3d_adaptive_") + method);
+    fs::remove_all(p.out);
+    const Burgers2dResult r = run_burgers3d_adaptive(p);
+    REQUIRE(r.snapshots.size() == 3);
+    INFO(method << ": " << r.max_nodes << " nodes, max error " << r.max_error << ", L1(volume) "
+                << r.snapshots.back().l1_area_error);
+    CHECK(r.inserted > 0);
+    CHECK(r.max_nodes > 9 * 9 * 9);
+    CHECK(r.max_nodes < 17 * 17 * 17 / 2);
+    CHECK(r.summary["parameters"]["insertion"].get<std::string>().find("triangulation_3") != std::string::npos);
+    CHECK(fs::exists(p.out / "node_count.csv"));
+    const bool gsph = std::string(method) == "gsph";
+    CHECK(r.max_error < (gsph ? 0.15 : 0.035));
+    CHECK(r.snapshots.back().l1_area_error < (gsph ? 1.5e-3 : 1e-3));
+  }
+}
