@@ -3,7 +3,9 @@
 # operators, solution transfer) against node count, from `meshfree burgers2d-adaptive` to t = 0.25
 # on 9^2, 17^2 and 33^2 lattices (3 levels): the incremental rebuild (rows of unchanged stencils
 # copied, the default) against `--full-rebuild` in the same invocation, per cycle and per node;
-# and the wall time of the 1D demo (target: under 10 s).
+# the same for `meshfree burgers3d-adaptive` (issue 16) on 9^3 and 17^3 lattices (2 levels, to
+# t = 0.1), with the cost per changed (inserted or removed) node; and the wall time of the 1D demo
+# (target: under 10 s).
 # Usage: benchmarks/adapt_cycle.sh [build-dir]
 set -euo pipefail
 build=${1:-build}
@@ -12,6 +14,10 @@ trap 'rm -rf "$out"' EXIT
 for n0 in 9 17 33; do
   "$build/meshfree" burgers2d-adaptive --n0 "$n0" --times 0.25 --no-vtk --out "$out/n$n0" > "$out/n$n0.log"
   "$build/meshfree" burgers2d-adaptive --n0 "$n0" --times 0.25 --no-vtk --full-rebuild --out "$out/f$n0" > "$out/f$n0.log"
+done
+for n0 in 9 17; do
+  "$build/meshfree" burgers3d-adaptive --n0 "$n0" --max-levels 2 --times 0.1 --no-vtk --out "$out/c$n0" > "$out/c$n0.log"
+  "$build/meshfree" burgers3d-adaptive --n0 "$n0" --max-levels 2 --times 0.1 --no-vtk --full-rebuild --out "$out/g$n0" > "$out/g$n0.log"
 done
 start=$(date +%s%N)
 "$build/meshfree" burgers1d-adaptive --no-vtk --out "$out/demo" > "$out/demo.log"
@@ -24,14 +30,18 @@ def cycle(run):
     a = s["metrics"]["adaptation"]
     return s, a, a["seconds"] / max(1, a["passes"])
 print(f"{'lattice':8} {'mean nodes':>10} {'passes':>6} {'full s/cycle':>12} {'incr s/cycle':>12} {'full/incr':>9} "
-      f"{'rows copied':>11} {'us/node/cycle':>13} {'adapt/total':>11}")
-for n0 in (9, 17, 33):
-    s, a, inc = cycle(f"n{n0}")
-    _, _, full = cycle(f"f{n0}")
-    rows = [r for r in csv.reader(l for l in open(os.path.join(out, f"n{n0}", "node_count.csv")) if not l.startswith("#"))][1:]
-    mean_nodes = sum(float(r[1]) for r in rows) / len(rows)
-    copied = a["rows_copied"] / max(1, a["rows_copied"] + a["rows_computed"])
-    print(f"{n0:>3}^2    {mean_nodes:10.0f} {a['passes']:6d} {full:12.4f} {inc:12.4f} {full / inc:9.2f} "
-          f"{100 * copied:10.0f}% {1e6 * inc / mean_nodes:13.2f} {a['seconds'] / s['timings']['total']:11.2f}")
+      f"{'rows copied':>11} {'us/node/cycle':>13} {'ms/changed':>10} {'adapt/total':>11}")
+for label, runs in (("^2", [(n0, f"n{n0}", f"f{n0}") for n0 in (9, 17, 33)]),
+                    ("^3", [(n0, f"c{n0}", f"g{n0}") for n0 in (9, 17)])):
+    for n0, inc_run, full_run in runs:
+        s, a, inc = cycle(inc_run)
+        _, _, full = cycle(full_run)
+        rows = [r for r in csv.reader(l for l in open(os.path.join(out, inc_run, "node_count.csv")) if not l.startswith("#"))][1:]
+        mean_nodes = sum(float(r[1]) for r in rows) / len(rows)
+        copied = a["rows_copied"] / max(1, a["rows_copied"] + a["rows_computed"])
+        changed = max(1, a["inserted"] + a["removed"])
+        print(f"{n0:>3}{label}    {mean_nodes:10.0f} {a['passes']:6d} {full:12.4f} {inc:12.4f} {full / inc:9.2f} "
+              f"{100 * copied:10.0f}% {1e6 * inc / mean_nodes:13.2f} {1e3 * a['seconds'] / changed:10.3f} "
+              f"{a['seconds'] / s['timings']['total']:11.2f}")
 print(f"1D demo (meshfree burgers1d-adaptive --no-vtk): {demo_ms / 1000:.2f} s wall")
 PY

@@ -520,11 +520,14 @@ def burgers3d_adaptive(r, figdir):
         bar = None if r.quick else 0.0
         checks.append(Check("burgers3d-adaptive", f"{method}: adaptive max error minus uniform {n_uniform}^3 max error",
                             m["max_error"] - mu["max_error"], bar, "<=", "exact front"))
+        # L1: the volume-weighted mean (the L1 norm over the cube); the node mean weights the
+        # refined front by its node count.
         checks.append(Check("burgers3d-adaptive",
                             f"{method}: adaptive L1 minus uniform {n_uniform}^3 L1 at the last output",
-                            last_a["l1_error"] - last_u["l1_error"], bar, "<=", "exact front"))
-        lines.append(f"{method}: {m['max_nodes']} nodes at most, max error {m['max_error']:.2e}, L1 {last_a['l1_error']:.2e}; "
-                     f"uniform {n_uniform}^3 = {n_uniform ** 3} nodes: {mu['max_error']:.2e}, L1 {last_u['l1_error']:.2e}.")
+                            last_a["l1_area_error"] - last_u["l1_area_error"], bar, "<=", "exact front"))
+        lines.append(f"{method}: {m['max_nodes']} nodes at most, max error {m['max_error']:.2e}, L1 "
+                     f"{last_a['l1_area_error']:.2e}; uniform {n_uniform}^3 = {n_uniform ** 3} nodes: "
+                     f"{mu['max_error']:.2e}, L1 {last_u['l1_area_error']:.2e}.")
     return checks, [], " ".join(lines)
 
 
