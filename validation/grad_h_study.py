@@ -1,10 +1,10 @@
 """The grad-h study (paper eq 11, SPEC 3): the effect of dropping the dW/dh grad h term of a variable
 smoothing length, for GSPH and for standard SPH, on the graded cavity and the adaptive 1D Burgers
-run, as a table. The paper says it is "not in general known how much error is involved"; here each
-configuration runs with --grad-h on and off and the table gives both results side by side (a run
-that diverges is listed as such, with its step). The 2D adaptive front is not in the table: GSPH
-diverges on its scattered nodes with the term and without it, and standard SPH provides no
-second derivatives d2u/dx2 for its refinement indicator."""
+run, and (issue 16) GSPH on the 2D adaptive front's CGAL-adapted nodes, as a table. The paper says
+it is "not in general known how much error is involved"; here each configuration runs with
+--grad-h on and off and the table gives both results side by side (a run that diverges is listed
+as such, with its step). Standard SPH provides no second derivatives d2u/dx2 for the 2D front's
+refinement indicator, so it has no 2D row."""
 import re as regex
 
 from runner import Check
@@ -56,6 +56,19 @@ def grad_h_study(r, figdir):
                       cost=0.5 if method == "gsph" else 1.5)
             cells[g] = _burgers_cell(d) if d is not None else (None, _diverged_step(r, label))
         rows.append(("adaptive 1D Burgers (max error over max abs u)", f"{method}-W4", cells))
+    # The 2D adaptive front with GSPH-W3 (its positive Laplacian on the adapted nodes, issue 16).
+    front = ["--nu", "0.01", "--n0", "17", "--times", "0.25"] if r.quick else []
+    cells = {}
+    for g in ["on", "off"]:
+        label = f"gradh_burgers2d_gsph_{g}" + ("_quick" if r.quick else "")
+        d = r.run(label, ["burgers2d-adaptive", "--method", "gsph", "--kernel", "W3", "--grad-h", g, "--no-vtk"] + front,
+                  cost=0.5 if r.quick else 3)
+        if d is not None:
+            m = read_summary(d)["metrics"]
+            cells[g] = (m["max_error"], f"max error {m['max_error']:.3e} with {m['max_nodes']} nodes")
+        else:
+            cells[g] = (None, _diverged_step(r, label))
+    rows.append(("adaptive 2D Burgers front (max error)", "gsph-W3", cells))
     lines = ["| case | method | grad-h on | grad-h off |", "|---|---|---|---|"]
     for case, method, cells in rows:
         lines.append(f"| {case} | {method} | {cells['on'][1]} | {cells['off'][1]} |")
@@ -66,7 +79,7 @@ def grad_h_study(r, figdir):
     # What the code's default (grad-h on where h varies) must deliver: the GSPH graded cavity runs
     # to a steady state and the 1D demo with GSPH stays within the issue's 1 % bar.
     for case, method, cells in rows:
-        if method.startswith("gsph") and "kappa" not in method:
+        if method.startswith("gsph") and "kappa" not in method and "2D" not in case:
             bar = 0.01 if "Burgers" in case else 0.05
             checks.append(Check("grad-h", f"{case.split(' (')[0]} {method} with grad-h on", cells["on"][0]
                                 if cells["on"][0] is not None else float("nan"), bar, "<=",
@@ -77,7 +90,7 @@ def grad_h_study(r, figdir):
             "GSPH uses its axis-stretched kernel there. In the 1D run h follows the adapted spacing, which changes "
             "by factors of 2 between levels. GSPH's default kappa 1.1 is near the edge of its stable range on the graded "
             "grid (1.05-1.15 with the axis-stretched kernel, tests/core/test_stability.cpp), so it is also run at 1.05. "
-            "The 2D adaptive front has no row: GSPH diverges on its scattered "
-            "nodes with and without the term, and standard SPH gives no d2u/dx2 for the refinement indicator.\n\n"
+            "On the 2D adaptive front GSPH runs on the CGAL-adapted nodes with its positive Laplacian (issue 16); "
+            "standard SPH gives no d2u/dx2 for that refinement indicator, so it has no 2D row.\n\n"
             + "\n".join(lines))
     return checks, [], text
