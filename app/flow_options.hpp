@@ -26,7 +26,7 @@ inline void add_flow_options(CLI::App& sub, FlowParams& flow, double& safety, do
   sub.add_option("--div-tol", flow.div_tol, "iterate: stop at max|div v| below this")->capture_default_str();
   sub.add_option("--max-iterations", flow.max_iterations, "iterate: sweeps allowed per step before the run stops as failed")
       ->capture_default_str();
-  sub.add_option("--scheme", *scheme, "Time integrator: euler | rk3 | rk4 | imex-ars232 | imex-ars443 (IMEX: viscous term "
+  sub.add_option("--scheme", *scheme, "Time integrator: euler | rk3 | rk4 | imex-ars232 | imex-ars343 | imex-ars443 (IMEX: viscous term "
                  "implicit; not with natconv's temperature)")->capture_default_str();
   sub.add_option("--safety", safety, "Fraction of the stability limit used for dt")->capture_default_str();
   sub.add_option("--steady-tol", steady_tol, steady_help)->capture_default_str();

@@ -8,8 +8,8 @@
 namespace meshfree::cli {
 
 void TimeOptions::add_to(CLI::App& app, TimeLoopParams& p) {
-  app.add_option("--scheme", scheme, "Time integrator: euler (the paper's) | rk3 (SSP) | rk4 | imex-ars232 | imex-ars443 "
-                 "(IMEX: diffusion implicit, advection explicit; order 2 | 3)")
+  app.add_option("--scheme", scheme, "Time integrator: euler (the paper's) | rk3 (SSP) | rk4 | imex-ars232 | imex-ars343 | imex-ars443 "
+                 "(IMEX: diffusion implicit, advection explicit; order 2 | 3 | 3)")
       ->capture_default_str();
   app.add_option("--dt", p.dt, "Time step; 0 = from the operators' spectral radii and --safety (IMEX: from the advection "
                  "alone; heat has none and needs --dt)")

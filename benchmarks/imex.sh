@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Benchmark of issue 14, part 3: IMEX time stepping (--scheme imex-ars443, diffusion implicit)
-# against the explicit SSP-RK3 baseline, run in the same invocation, for
+# Benchmark of issue 14, part 3: IMEX time stepping (--scheme imex-ars343 and imex-ars443,
+# diffusion implicit) against the explicit SSP-RK3 baseline, run in the same invocation, for
 #   burgers3d --n N --nu 0.25 --method rbf-fd        (to t = 1.5; N = 41 by default; the explicit
 #                                                     run alone takes about 13 minutes at 41)
 #   burgers2d-adaptive --method rbf-fd               (node set changed about 150 times)
@@ -43,17 +43,19 @@ row "run" "wall s" "peak MB" "steps" "error" "ratio"
 row "---" "---" "---" "---" "---" "---"
 b3="burgers3d --n $n --nu 0.25 --method rbf-fd"
 read w1 m1 s1 e1 d1 < <(run b3_rk3 $b3)
-read w2 m2 s2 e2 d2 < <(run b3_imex $b3 --scheme imex-ars443)
+read w2 m2 s2 e2 d2 < <(run b3_imex $b3 --scheme imex-ars343)
+read w3 m3 s3 e3 d3 < <(run b3_imex443 $b3 --scheme imex-ars443)
 row "$b3 (worst L1), rk3" "$w1" "$m1" "$s1" "$e1" "1.00"
-row "... --scheme imex-ars443" "$w2" "$m2" "$s2" "$e2" "$(ratio "$w2" "$w1")"
+row "... --scheme imex-ars343" "$w2" "$m2" "$s2" "$e2" "$(ratio "$w2" "$w1")"
+row "... --scheme imex-ars443" "$w3" "$m3" "$s3" "$e3" "$(ratio "$w3" "$w1")"
 b2="burgers2d-adaptive --method rbf-fd"
 read w1 m1 s1 e1 d1 < <(run b2_rk3 $b2)
-read w2 m2 s2 e2 d2 < <(run b2_imex $b2 --scheme imex-ars443)
+read w2 m2 s2 e2 d2 < <(run b2_imex $b2 --scheme imex-ars343)
 row "$b2 (max error, t = 1.5), rk3" "$w1" "$m1" "$s1" "$e1" "1.00"
-row "... --scheme imex-ars443" "$w2" "$m2" "$s2" "$e2" "$(ratio "$w2" "$w1")"
+row "... --scheme imex-ars343" "$w2" "$m2" "$s2" "$e2" "$(ratio "$w2" "$w1")"
 h="heat --n 81 --method rbf-fd"
 read w1 m1 s1 e1 d1 < <(run heat_rk3 $h)
 dt=$(/usr/bin/python3 -c "print(20 * $d1)")
-read w2 m2 s2 e2 d2 < <(run heat_imex $h --scheme imex-ars443 --dt "$dt")
+read w2 m2 s2 e2 d2 < <(run heat_imex $h --scheme imex-ars343 --dt "$dt")
 row "$h (max error, t = 0.08), rk3" "$w1" "$m1" "$s1" "$e1" "1.00"
-row "... --scheme imex-ars443 --dt 20x" "$w2" "$m2" "$s2" "$e2" "$(ratio "$w2" "$w1")"
+row "... --scheme imex-ars343 --dt 20x" "$w2" "$m2" "$s2" "$e2" "$(ratio "$w2" "$w1")"

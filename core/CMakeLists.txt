@@ -23,6 +23,7 @@ add_library(meshfree_core
   time_integrator.cpp
   time_loop.cpp
   linear_solver.cpp
+  sparsified_operator.cpp
   imex_integrator.cpp
   progress_display.cpp
   interrupt.cpp

@@ -7,16 +7,13 @@
 
 namespace meshfree {
 
-void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
+void apply_interleaved(const SparseMatrix& a, const double* xd, double* yd, int m) {
   // Small operators (1D, coarse 2D) stay on one thread: a parallel region per product costs
   // more than it saves there, and far more when test processes share the cores.
   const Index n = static_cast<Index>(a.rows());
-  const Eigen::Index m = x.cols();
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
   const double* val = a.valuePtr();
-  const double* xd = x.data();
-  double* yd = y.data();
   if (m == 1) {
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
     for (Index i = 0; i < n; ++i) {
@@ -45,12 +42,16 @@ void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
   for (Index i = 0; i < n; ++i) {
     double* yr = yd + m * static_cast<std::size_t>(i);
-    for (Eigen::Index c = 0; c < m; ++c) yr[c] = 0.0;
+    for (int c = 0; c < m; ++c) yr[c] = 0.0;
     for (int k = outer[i]; k < outer[i + 1]; ++k) {
       const double* xr = xd + m * static_cast<std::size_t>(inner[k]);
-      for (Eigen::Index c = 0; c < m; ++c) yr[c] += val[k] * xr[c];
+      for (int c = 0; c < m; ++c) yr[c] += val[k] * xr[c];
     }
   }
+}
+
+void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
+  apply_interleaved(a, x.data(), y.data(), static_cast<int>(x.cols()));
 }
 
 OperatorBundle::OperatorBundle(const std::vector<const SparseMatrix*>& ops) {

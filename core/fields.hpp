@@ -18,6 +18,8 @@ constexpr Index kParallelRows = 8192;
 // Y = A X for every column of X at once (OpenMP over rows): one pass over A's indices serves
 // all m fields.
 void apply(const SparseMatrix& a, const Fields& x, Fields& y);
+// The same on raw arrays of m interleaved fields (x and y hold a.cols() m and a.rows() m values).
+void apply_interleaved(const SparseMatrix& a, const double* x, double* y, int m);
 
 // Operators that share one sparsity pattern (all operators built from the same stencils do):
 // one index array, one value array per operator, so a single pass over the indices applies all

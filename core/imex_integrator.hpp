@@ -80,6 +80,7 @@ class ImexIntegrator : public TimeStepper {
     std::unique_ptr<LinearSolver> solver;
   };
   LinearSolver& solver_for(double dt);
+  void implicit_from_stage(double inverse_scale, Fields& k) const;
   ImexTableau tab_;
   std::string name_;
   Rhs explicit_;
@@ -90,7 +91,8 @@ class ImexIntegrator : public TimeStepper {
   std::array<CachedSolver, 3> cache_;
   std::vector<Fields> e_, k_;  // explicit and implicit stage derivatives
   Fields rhs_, stage_;
-  Eigen::VectorXd b_, x_;
+  Eigen::VectorXd b_, x_;  // one field, for a direct solver
+  std::vector<char> free_row_;  // rows where L acts (C is the identity there)
   bool stiffly_accurate_ = false;  // the step's result is its last stage
   long evaluations_ = 0, uses_ = 0, factorisations_ = 0;
 };

@@ -1,8 +1,15 @@
 // A sparse linear solver on PETSc KSP for the implicit stages of the time integrators: the
 // matrix comes from our Eigen operator store (core/petsc_matrix), the method is a default the
 // caller picks (direct LU with MUMPS, or preconditioned GMRES) that PETSc options under the
-// caller's prefix override, e.g. -imex_ksp_type bcgs -imex_pc_type hypre. Invariant: a solve that does not converge throws
-// RunError naming the stage and PETSc's reason; nothing is returned as a solution.
+// caller's prefix override, e.g. -imex_ksp_type bcgs -imex_pc_type hypre.
+// The iterative solver applies the matrix through a PETSc shell operator that runs our OpenMP
+// product (core/fields) on all the fields of a stage at once (u, v, w interleaved, as Fields
+// stores them: one pass over the matrix serves every field), and builds its preconditioner on
+// an assembled copy: the matrix itself, or a sparsified one (core/sparsified_operator), which
+// costs a few entries a row to apply instead of the stencil's 30-110 (if a solve fails with it,
+// the preconditioner is rebuilt on the whole matrix and the solve repeated). Invariant: a solve that
+// does not converge throws RunError naming the stage and PETSc's reason; nothing is returned
+// as a solution.
 #pragma once
 
 #include <petscksp.h>
@@ -15,7 +22,7 @@
 namespace meshfree {
 
 enum class LinearSolverKind {
-  Direct,     // preonly + LU (MUMPS)
+  Direct,     // preonly + LU (MUMPS), one field a solve
   Iterative,  // GMRES + ILU(0) (see imex_solver_params for why not AMG)
 };
 
@@ -24,6 +31,10 @@ struct LinearSolverParams {
   double rtol = 1e-10;       // iterative: relative residual
   int max_iterations = 500;  // iterative
   std::string prefix;        // PETSc options prefix, e.g. "imex_"
+  int components = 1;        // iterative: fields solved together, interleaved (1..64)
+  // Iterative: 0 preconditions the matrix itself; k > 0 a copy with the diagonal and the k
+  // largest off-diagonal entries of each row. -<prefix>sparsify k overrides it.
+  int preconditioner_keep = 0;
 };
 
 class LinearSolver {
@@ -36,19 +47,26 @@ class LinearSolver {
   // New values of the same pattern; the preconditioner (or factorisation) is rebuilt at the
   // next solve.
   void set_values(const SparseMatrix& a);
-  // Solves A x = b; x holds the initial guess on entry (iterative). stage names the caller's
-  // step in errors (a literal: the solve allocates nothing unless it fails).
+  // Solves A x = b; x holds the initial guess on entry (iterative). With c components, b and x
+  // hold c interleaved fields (n c entries) and each field is solved with A. stage names the
+  // caller's step in errors (a literal: the solve allocates nothing unless it fails).
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x, const char* stage);
   long iterations() const { return iterations_; }  // summed over all solves
   long solves() const { return solves_; }
-  std::string description() const;  // KSP and PC type, e.g. "gmres+hypre"
+  std::string description() const;  // KSP and PC type, e.g. "gmres+ilu"
+  int components() const { return params_.components; }
 
  private:
+  static PetscErrorCode shell_mult(Mat shell, Vec x, Vec y);
+  void set_preconditioner_matrix();
+  MPI_Comm comm_;
   LinearSolverParams params_;
-  std::unique_ptr<PetscMatrix> matrix_;
+  SparseMatrix system_;                            // iterative: the matrix the shell applies
+  std::unique_ptr<PetscMatrix> matrix_;            // the assembled matrix the PC is built on
+  Mat operator_ = nullptr;                         // iterative: the shell; direct: matrix_'s
   std::unique_ptr<PetscVector> b_, x_;
   KSP ksp_ = nullptr;
-  long iterations_ = 0, solves_ = 0;
+  long iterations_ = 0, solves_ = 0, fallbacks_ = 0;
 };
 
 }  // namespace meshfree

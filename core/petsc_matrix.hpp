@@ -23,6 +23,7 @@ class PetscMatrix {
 
   void set_values(const SparseMatrix& m);
   Mat mat() const { return mat_; }
+  Index rows() const { return rows_; }
 
  private:
   Mat mat_ = nullptr;

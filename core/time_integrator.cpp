@@ -11,8 +11,10 @@ TimeScheme time_scheme_from_name(const std::string& name) {
   if (name == "rk3") return TimeScheme::SspRk3;
   if (name == "rk4") return TimeScheme::Rk4;
   if (name == "imex-ars232") return TimeScheme::ImexArs232;
+  if (name == "imex-ars343") return TimeScheme::ImexArs343;
   if (name == "imex-ars443") return TimeScheme::ImexArs443;
-  throw InputError("invalid parameter --scheme = " + name + ": must be euler, rk3, rk4, imex-ars232 or imex-ars443");
+  throw InputError("invalid parameter --scheme = " + name +
+                   ": must be euler, rk3, rk4, imex-ars232, imex-ars343 or imex-ars443");
 }
 
 std::string time_scheme_name(TimeScheme s) {
@@ -21,6 +23,7 @@ std::string time_scheme_name(TimeScheme s) {
     case TimeScheme::SspRk3: return "rk3";
     case TimeScheme::Rk4: return "rk4";
     case TimeScheme::ImexArs232: return "imex-ars232";
+    case TimeScheme::ImexArs343: return "imex-ars343";
     case TimeScheme::ImexArs443: return "imex-ars443";
   }
   return "?";
@@ -40,6 +43,7 @@ double real_axis_limit(TimeScheme s) {
     case TimeScheme::SspRk3: return 2.5127;
     case TimeScheme::Rk4: return 2.7853;
     case TimeScheme::ImexArs232: return 2.5127;
+    case TimeScheme::ImexArs343: return 2.7853;  // its explicit part has RK4's polynomial
     case TimeScheme::ImexArs443: return 2.1431;
   }
   return 0.0;
@@ -51,6 +55,7 @@ double imaginary_axis_limit(TimeScheme s) {
     case TimeScheme::SspRk3: return std::sqrt(3.0);
     case TimeScheme::Rk4: return 2.8284;
     case TimeScheme::ImexArs232: return 1.7320;
+    case TimeScheme::ImexArs343: return 2.8284;
     case TimeScheme::ImexArs443: return 1.5698;
   }
   return 0.0;
@@ -91,6 +96,7 @@ void ExplicitIntegrator::step(double t, double dt, Fields& u) {
       constrain_(t + dt, u);
       return;
     case TimeScheme::ImexArs232:
+    case TimeScheme::ImexArs343:
     case TimeScheme::ImexArs443:
       throw RunError("ExplicitIntegrator: " + time_scheme_name(scheme_) + " is an IMEX scheme (core/imex_integrator)");
     case TimeScheme::Rk4:

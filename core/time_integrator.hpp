@@ -13,14 +13,16 @@
 
 namespace meshfree {
 
-// ImexArs232 and ImexArs443: Ascher, Ruuth & Spiteri (1997) IMEX Runge-Kutta schemes of
-// order 2 and 3, L-stable implicit part.
-enum class TimeScheme { Euler, SspRk3, Rk4, ImexArs232, ImexArs443 };
+// ImexArs232, ImexArs343 and ImexArs443: Ascher, Ruuth & Spiteri (1997) IMEX Runge-Kutta
+// schemes of order 2, 3 and 3, L-stable implicit part.
+enum class TimeScheme { Euler, SspRk3, Rk4, ImexArs232, ImexArs443, ImexArs343 };
 
-// euler | rk3 | rk4 | imex-ars232 | imex-ars443
+// euler | rk3 | rk4 | imex-ars232 | imex-ars343 | imex-ars443
 TimeScheme time_scheme_from_name(const std::string& name);
 std::string time_scheme_name(TimeScheme s);
-inline bool is_imex(TimeScheme s) { return s == TimeScheme::ImexArs232 || s == TimeScheme::ImexArs443; }
+inline bool is_imex(TimeScheme s) {
+  return s == TimeScheme::ImexArs232 || s == TimeScheme::ImexArs343 || s == TimeScheme::ImexArs443;
+}
 // InputError unless s is explicit (for the drivers that have no implicit path).
 void require_explicit_scheme(TimeScheme s, const std::string& case_name);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <type_traits>
 
 #include "core/errors.hpp"
 #include "core/memory_estimate.hpp"
@@ -78,8 +79,9 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   const Index n = nodes.size();
   Fields V(n, 3);
   for (Index i = 0; i < n; ++i) V.row(i).setConstant(exact_at(i, 0.0));
-  const double nu_explicit = imex ? 0.0 : nu;
-  auto rhs = [&](double, const Fields& u, Fields& dudt) {
+  // IMEX leaves the Laplacian out of the explicit pass (one value array fewer to read).
+  auto advect_diffuse = [&](const Fields& u, Fields& dudt, auto with_diffusion) {
+    constexpr bool diffuse = decltype(with_diffusion)::value;
     const int* outer = bundle.outer();
     const int* inner = bundle.inner();
     const double *wx = bundle.values(0), *wy = bundle.values(1), *wz = bundle.values(2),
@@ -95,13 +97,17 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
           gx[c] += wx[k] * uj[c];
           gy[c] += wy[k] * uj[c];
           gz[c] += wz[k] * uj[c];
-          lv[c] += wl[k] * uj[c];
+          if constexpr (diffuse) lv[c] += wl[k] * uj[c];
         }
       }
       const double* ui = ud + 3 * static_cast<std::size_t>(i);
       for (int c = 0; c < 3; ++c)
-        out[3 * static_cast<std::size_t>(i) + c] = nu_explicit * lv[c] - (ui[0] * gx[c] + ui[1] * gy[c] + ui[2] * gz[c]);
+        out[3 * static_cast<std::size_t>(i) + c] = nu * lv[c] - (ui[0] * gx[c] + ui[1] * gy[c] + ui[2] * gz[c]);
     }
+  };
+  auto rhs = [&](double, const Fields& u, Fields& dudt) {
+    if (imex) advect_diffuse(u, dudt, std::false_type{});
+    else advect_diffuse(u, dudt, std::true_type{});
   };
   auto constrain = [&](double t, Fields& u) {
     for (Index i : boundary) u.row(i).setConstant(exact_at(i, t));

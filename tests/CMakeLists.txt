@@ -12,6 +12,7 @@ add_executable(meshfree_tests
   core/test_boundary_conditions.cpp
   core/test_time_integrator.cpp
   core/test_imex_integrator.cpp
+  core/test_linear_solver.cpp
   core/test_steady_state_extrapolation.cpp
   core/test_progress_display.cpp
   core/test_pressure_projection.cpp

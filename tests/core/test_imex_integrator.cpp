@@ -64,7 +64,7 @@ std::complex<double> explicit_stability(const ImexTableau& t, std::complex<doubl
 }  // namespace
 
 TEST_CASE("IMEX schemes converge at their orders with a constrained row", "[core][time][imex]") {
-  for (TimeScheme scheme : {TimeScheme::ImexArs232, TimeScheme::ImexArs443}) {
+  for (TimeScheme scheme : {TimeScheme::ImexArs232, TimeScheme::ImexArs343, TimeScheme::ImexArs443}) {
     const double min_order = imex_tableau(scheme).order - 0.15;
     const double e1 = coupled_error(scheme, 0.1), e2 = coupled_error(scheme, 0.05), e3 = coupled_error(scheme, 0.025);
     INFO(time_scheme_name(scheme) << " errors " << e1 << " " << e2 << " " << e3);
@@ -105,10 +105,16 @@ TEST_CASE("IMEX schemes are L-stable on a stiff decay at a step 1e5 times its ex
   INFO("ARS(2,3,2) stiff errors " << e1 << " " << e2);
   CHECK(e1 < 0.1 * 0.2 * 0.2);
   CHECK(e1 / e2 > 3.5);
+  // ARS(3,4,3)'s implicit part is stiffly accurate but its explicit weights are not its last
+  // stage's: the stiff limit keeps an error of the explicit part's order in the forcing.
+  const double e3 = stiff_error(TimeScheme::ImexArs343, 0.2, &f), e4 = stiff_error(TimeScheme::ImexArs343, 0.1, &f);
+  INFO("ARS(3,4,3) stiff errors " << e3 << " " << e4);
+  CHECK(e3 < 0.15 * 0.2 * 0.2);
+  CHECK(e3 / e4 > 3.5);
 }
 
 TEST_CASE("IMEX explicit parts' stability limits are those the step rule uses", "[core][time][imex]") {
-  for (TimeScheme scheme : {TimeScheme::ImexArs232, TimeScheme::ImexArs443}) {
+  for (TimeScheme scheme : {TimeScheme::ImexArs232, TimeScheme::ImexArs343, TimeScheme::ImexArs443}) {
     const ImexTableau t = imex_tableau(scheme);
     const double im = imaginary_axis_limit(scheme), re = real_axis_limit(scheme);
     INFO(time_scheme_name(scheme));

@@ -65,7 +65,7 @@ TEST_CASE("IMEX 3D Burgers: the explicit run's L1 error at 10 times its step", "
   REQUIRE(ex.l1_out.size() == im.l1_out.size());
   for (std::size_t k = 1; k < ex.l1_out.size(); ++k)
     CHECK(std::abs(im.l1_out[k].u - ex.l1_out[k].u) < 0.1 * ex.l1_out[k].u);
-  CHECK(im.summary["metrics"]["stepper"]["stage_solver"] == "gmres+ilu");
+  CHECK(im.summary["metrics"]["stepper"]["stage_solver"].get<std::string>().rfind("gmres+ilu (on the matrix sparsified", 0) == 0);
 }
 
 TEST_CASE("IMEX Poiseuille start-up flow: within the explicit run's error at 10 times its step",
