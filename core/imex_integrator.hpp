@@ -44,15 +44,13 @@ struct ImplicitPart {
 
 // The n x n identity (the boundary rows of an all-Dirichlet system, the free rows of any).
 SparseMatrix identity_matrix(Index n);
-// The stage solver the cases use: GMRES (rtol 1e-8, the previous stage as the initial guess)
-// with ILU(0). The stage matrices C - a dt nu lap are dominated by their identity (condition
-// ~ 1 + a dt nu rho(lap), 10-40 at the advective step), so neither AMG's hierarchy nor a sparse
-// LU pays. Measured: burgers3d RBF-FD 21^3, nu 0.25, to t = 0.5: ILU(0) 4.9 s of solves (6
-// iterations a solve), SOR 12.6 s, Jacobi 14.2 s, GAMG 24.5 s, BoomerAMG 49 s at default and
-// tuned (HMIS, ext+i, threshold 0.6) settings; burgers2d-adaptive (RBF-FD, 8,000 nodes, 150
-// node changes, each a new matrix): 48 s in all with ILU(0), 126 s with MUMPS LU (0.2 s a
-// factorisation, 3.2 ms a solve). PETSc options with the prefix imex_ override any of it
-// (-imex_pc_type hypre, -imex_ksp_type preonly -imex_pc_type lu).
+// The stage solver the cases use: GMRES (rtol 1e-8) on all fields of a stage at once, with
+// ILU(0) of the matrix sparsified to its diagonal and 6 largest entries a row (the whole
+// matrix if that needs more than 30 iterations). The stage matrices C - a dt nu lap are
+// dominated by their identity at the advective step, so neither AMG's hierarchy nor a sparse
+// LU pays (docs/imex.md has the measurements: burgers3d RBF-FD 41^3 at nu 0.25 in 59 s, 5.8
+// iterations a solve). PETSc options with the prefix imex_ override any of it
+// (-imex_pc_type hypre, -imex_sparsify 0).
 LinearSolverParams imex_solver_params();
 
 class ImexIntegrator : public TimeStepper {

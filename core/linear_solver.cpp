@@ -136,15 +136,20 @@ void LinearSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<
   petsc_check(KSPGetIterationNumber(ksp_, &its), "KSPGetIterationNumber");
   iterations_ += its;
   ++solves_;
-  if (reason < 0 && params_.kind == LinearSolverKind::Iterative && params_.preconditioner_keep > 0) {
-    // The sparsified preconditioner did not do: build it on the whole matrix from now on and
-    // solve again from the same initial guess.
+  const bool sparsified = params_.kind == LinearSolverKind::Iterative && params_.preconditioner_keep > 0;
+  if (sparsified && (reason < 0 || its > kSparsifiedIterationLimit)) {
+    // The sparsified preconditioner does not do (the diffusion number a dt nu rho(lap) is large
+    // enough for the dropped entries to matter: heat at 20 times its explicit step took 155
+    // iterations a solve with it, 16 with the whole matrix): build it on the whole matrix from
+    // now on, and solve again from the same initial guess if this solve failed.
     params_.preconditioner_keep = 0;
     ++fallbacks_;
     matrix_.reset();  // another pattern (the KSP keeps its own reference until replaced)
     set_preconditioner_matrix();
-    solve(b, x, stage);
-    return;
+    if (reason < 0) {
+      solve(b, x, stage);
+      return;
+    }
   }
   if (reason < 0)
     throw RunError(std::string(stage) + ": the linear solve (" + description() + ") failed: " + KSPConvergedReasons[reason] +
@@ -162,7 +167,7 @@ std::string LinearSolver::description() const {
   std::string d = std::string(kt ? kt : "?") + "+" + (pt ? pt : "?");
   if (params_.kind == LinearSolverKind::Iterative && params_.preconditioner_keep > 0)
     d += " (on the matrix sparsified to " + std::to_string(params_.preconditioner_keep + 1) + " entries a row)";
-  if (fallbacks_ > 0) d += " (on the whole matrix: the sparsified copy failed)";
+  if (fallbacks_ > 0) d += " (on the whole matrix: the sparsified copy needed too many iterations)";
   return d;
 }
 

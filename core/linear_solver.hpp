@@ -6,8 +6,9 @@
 // product (core/fields) on all the fields of a stage at once (u, v, w interleaved, as Fields
 // stores them: one pass over the matrix serves every field), and builds its preconditioner on
 // an assembled copy: the matrix itself, or a sparsified one (core/sparsified_operator), which
-// costs a few entries a row to apply instead of the stencil's 30-110 (if a solve fails with it,
-// the preconditioner is rebuilt on the whole matrix and the solve repeated). Invariant: a solve that
+// costs a few entries a row to apply instead of the stencil's 30-110 (if a solve fails with it
+// or needs more than kSparsifiedIterationLimit iterations, the preconditioner is rebuilt on the
+// whole matrix for good, and a failed solve repeated). Invariant: a solve that
 // does not converge throws RunError naming the stage and PETSc's reason; nothing is returned
 // as a solution.
 #pragma once
@@ -25,6 +26,8 @@ enum class LinearSolverKind {
   Direct,     // preonly + LU (MUMPS), one field a solve
   Iterative,  // GMRES + ILU(0) (see imex_solver_params for why not AMG)
 };
+
+constexpr int kSparsifiedIterationLimit = 30;
 
 struct LinearSolverParams {
   LinearSolverKind kind = LinearSolverKind::Direct;

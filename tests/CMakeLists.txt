@@ -73,6 +73,7 @@ meshfree_cli_test(burgers_euler 2 "--scheme = euler" burgers3d --n 7 --scheme eu
 meshfree_cli_test(heat_imex_needs_dt 2 "--dt = 0 with --scheme = imex-ars443.*give the step" heat --n 11 --scheme imex-ars443)
 meshfree_cli_test(natconv_imex_march 2 "--scheme = imex-ars443.*temperature" natconv --solver march --n 17 --scheme imex-ars443)
 meshfree_cli_test(imex_bad_petsc_option 2 "imex_ solver were rejected" burgers3d --n 7 --scheme imex-ars443 -imex_pc_type nonsense)
+meshfree_cli_test(imex_bad_sparsify 2 "-imex_sparsify = -1.*to 1000" burgers3d --n 7 --scheme imex-ars343 -imex_sparsify -1)
 meshfree_cli_test(adapt_interval_tiny 2 "--adapt-interval = 1e-300.*at most 1,000,000" burgers1d-adaptive --adapt-interval 1e-300)
 meshfree_cli_test(heat_dt_tiny 2 "--dt = 0.000000.*more than --max-steps" heat --n 11 --dt 1e-300)
 meshfree_cli_test(max_steps_zero 2 "--max-steps = 0" heat --n 11 --max-steps 0)

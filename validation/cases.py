@@ -106,11 +106,11 @@ def burgers3d(r, figdir):
         for label, args in [("gsph-W4", ["--method", "gsph", "--kernel", "W4"]), ("rbf-fd", ["--method", "rbf-fd"])]:
             key = f"nu{nu}_{label}"
             if label == "rbf-fd" and nu == "0.25":
-                # Diffusion-dominated: IMEX (diffusion implicit) takes 300 steps instead of 9,000
-                # explicit ones at 41^3, 300 s instead of 790 s, at the explicit run's L1 error.
-                args = args + ["--scheme", "imex-ars443"]
+                # Diffusion-dominated: IMEX (diffusion implicit) takes 300 steps instead of 13,000
+                # explicit ones at 41^3, about 60 s instead of 400 s, at the explicit run's L1 error.
+                args = args + ["--scheme", "imex-ars343"]
             # cost: rough seconds / 30 at 41^3
-            cost = (10 if nu == "0.25" else 6) if label == "rbf-fd" else 2
+            cost = (2 if nu == "0.25" else 6) if label == "rbf-fd" else 2
             d = r.run(f"fig3_burgers3d_{key}", ["burgers3d", "--n", n, "--nu", nu, "--no-vtk"] + args,
                       cost=0.5 if r.quick else cost)
             if d is None:
@@ -142,7 +142,7 @@ def burgers3d(r, figdir):
     text = ("The paper finds GSPH and RBF L1 errors similar at 41^3 for nu = 0.05. Here, against the exact "
             "travelling front, worst L1 errors over t <= 1.5: ") + ", ".join(
         f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + (
-        ". The RBF-FD run at nu = 0.25 steps with IMEX (--scheme imex-ars443: diffusion implicit, at the "
+        ". The RBF-FD run at nu = 0.25 steps with IMEX (--scheme imex-ars343: diffusion implicit, at the "
         "advective step), the others with SSP-RK3.")
     return checks, [_save(fig, figdir, "fig3_4_burgers3d.png")], text
 
@@ -466,8 +466,8 @@ def burgers2d(r, figdir):
         base = ["burgers2d-adaptive", "--nu", "0.01", "--times", "0.25", "--no-vtk"]
         a = r.run("burgers2d_adaptive", base + ["--n0", "17"])
     else:
-        # IMEX (diffusion implicit): 0.72x the RK3 wall time of the adaptive run (docs/imex.md).
-        base = ["burgers2d-adaptive", "--no-vtk", "--scheme", "imex-ars443"]
+        # IMEX (diffusion implicit): faster than RK3 on the adaptive run (docs/imex.md).
+        base = ["burgers2d-adaptive", "--no-vtk", "--scheme", "imex-ars343"]
         a = r.run("burgers2d_adaptive", base, cost=6)
     if a is None:
         return [Check("burgers2d", "run", float("nan"), 0.0)], [], ""
@@ -482,7 +482,7 @@ def burgers2d(r, figdir):
                         ma["max_error"] - mu["max_error"], 0.0, "<=", "exact front"))
     text = (f"Adaptive front: {ma['max_nodes']} nodes at most, max error {ma['max_error']:.2e}; uniform "
             f"{n_uniform}^2 = {n_uniform ** 2} nodes: {mu['max_error']:.2e}." +
-            ("" if r.quick else " Both step with IMEX (--scheme imex-ars443)."))
+            ("" if r.quick else " Both step with IMEX (--scheme imex-ars343)."))
     return checks, [], text
 
 

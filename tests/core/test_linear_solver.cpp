@@ -105,6 +105,18 @@ TEST_CASE("a sparsified preconditioner that fails is replaced by one on the whol
   CHECK(solver.description().find("whole matrix") != std::string::npos);
   const Eigen::VectorXd residual = b - Eigen::SparseMatrix<double>(a) * x;
   CHECK(residual.norm() < 1e-9 * b.norm());
+  // A solve that converges but slowly with the sparsified copy switches too, for the next ones.
+  params.max_iterations = 500;
+  LinearSolver slow(PETSC_COMM_SELF, a, params);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  slow.solve(b, z, "test solve");
+  INFO("iterations with the sparsified copy: " << slow.iterations());
+  CHECK(slow.iterations() > kSparsifiedIterationLimit);
+  CHECK(slow.description().find("whole matrix") != std::string::npos);
+  const long before = slow.iterations();
+  z.setZero();
+  slow.solve(b, z, "test solve");
+  CHECK(slow.iterations() - before <= 2);
   // Without a fallback left, a failure is an error naming the stage.
   LinearSolverParams strict = params;
   strict.preconditioner_keep = 0;
