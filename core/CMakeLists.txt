@@ -1,4 +1,5 @@
 add_library(meshfree_core
+  node_partition.cpp
   node_set.cpp
   node_generators.cpp
   derivative_ops.cpp

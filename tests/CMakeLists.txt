@@ -2,6 +2,7 @@ add_executable(meshfree_tests
   test_main.cpp
   core/test_kernels.cpp
   core/test_node_set.cpp
+  core/test_node_partition.cpp
   core/test_neighbour_search.cpp
   core/test_gsph_exactness.cpp
   core/test_rbf.cpp

@@ -1,0 +1,74 @@
+// The node partition for distributed runs (core/node_partition, issue 15): on a 3D node set
+// whose nodes come in a random order, every node is owned by exactly one part, the blocks are
+// of near-equal size, the halos hold every stencil member outside the block (checked against
+// the stencils directly) and nothing else, and the Morton order keeps halos small (a random
+// split's halo is most of the set).
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "core/engine_registry.hpp"
+#include "core/errors.hpp"
+#include "core/node_generators.hpp"
+#include "core/node_partition.hpp"
+
+using namespace meshfree;
+
+namespace {
+
+NodeSet shuffled(const NodeSet& grid, unsigned seed) {
+  std::vector<Index> perm(grid.size());
+  for (Index i = 0; i < grid.size(); ++i) perm[i] = i;
+  std::mt19937 rng(seed);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  NodeSet out(grid.dim());
+  for (Index k : perm) out.add(grid.point(k), grid.spacing(k), grid.volume(k), grid.tag(k));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a partition covers every node once and its halos hold every stencil member", "[core][partition]") {
+  const NodeSet nodes = shuffled(uniform_grid(3, 13), 7);
+  MethodParams method;
+  method.method = "rbf-fd";
+  const auto engine = make_engine(method, 3);
+  const NeighbourSearch search(nodes);
+  const Stencils stencils = build_stencils(nodes, search, *engine);
+  for (int parts : {1, 2, 3, 8}) {
+    INFO(parts << " parts");
+    const NodePartition p = partition_nodes(nodes, parts);
+    REQUIRE(p.parts() == parts);
+    std::vector<int> owners(nodes.size(), 0);
+    for (int q = 0; q < parts; ++q) {
+      CHECK(std::abs(p.owned(q) - nodes.size() / parts) <= 1);
+      for (Index k = p.offsets[q]; k < p.offsets[q + 1]; ++k) {
+        ++owners[p.order[k]];
+        CHECK(p.owner(k) == q);
+        CHECK(p.new_index[p.order[k]] == k);
+      }
+    }
+    CHECK(std::all_of(owners.begin(), owners.end(), [](int c) { return c == 1; }));
+    std::size_t halo_total = 0;
+    for (int q = 0; q < parts; ++q) {
+      const std::vector<Index> halo = halo_nodes(p, stencils, q);
+      const std::set<Index> halo_set(halo.begin(), halo.end());
+      std::set<Index> needed;
+      for (Index k = p.offsets[q]; k < p.offsets[q + 1]; ++k)
+        for (Index j : stencils.of(p.order[k]))
+          if (p.owner(p.new_index[j]) != q) needed.insert(j);
+      CHECK(halo_set == needed);
+      CHECK(halo.size() == halo_set.size());
+      halo_total += halo.size();
+    }
+    if (parts == 1) CHECK(halo_total == 0);
+    // Contiguous blocks of the curve: at 2 parts the halo is a slab about 3 dx thick on each
+    // side of the cut (2 x 3 x 13^2 = 1014 nodes of 2197); a split of the shuffled order would
+    // need nearly every node on each side.
+    INFO("halo nodes in all " << halo_total);
+    if (parts == 2) CHECK(halo_total < 0.6 * nodes.size());
+  }
+  CHECK_THROWS_AS(partition_nodes(nodes, 0), InputError);
+  CHECK_THROWS_AS(partition_nodes(nodes, nodes.size() + 1), InputError);
+}
