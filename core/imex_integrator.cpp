@@ -102,10 +102,19 @@ ImexIntegrator::ImexIntegrator(TimeScheme scheme, Eigen::Index rows, Eigen::Inde
   if (constraint_in_pattern_.nonZeros() != linear_in_pattern_.nonZeros())
     throw RunError("ImexIntegrator: the union pattern of C and L differs between the two sums");
   system_ = constraint_in_pattern_;
+  // The free rows (where L acts) must be identity rows of C: step() takes L Y there from the
+  // stage equation Y - a dt L Y = R.
   free_row_.assign(rows, 0);
-  for (Index i = 0; i < rows; ++i)
+  for (Index i = 0; i < rows; ++i) {
     for (SparseMatrix::InnerIterator it(L, i); it; ++it)
       if (it.value() != 0.0) free_row_[i] = 1;
+    if (!free_row_[i]) continue;
+    bool identity = C.coeff(i, i) == 1.0;
+    for (SparseMatrix::InnerIterator it(C, i); it; ++it) identity = identity && (it.col() == i || it.value() == 0.0);
+    if (!identity)
+      throw RunError("ImexIntegrator: row " + std::to_string(i) +
+                       " has both an implicit term and a boundary-condition row; C must be the identity where L acts");
+  }
   for (int s = 0; s < tab_.stages; ++s) {
     e_.emplace_back(Fields::Zero(rows, cols));
     k_.emplace_back(Fields::Zero(rows, cols));

@@ -1,14 +1,16 @@
 // IMEX Runge-Kutta time integration of du/dt = E(t, u) + L u (SPEC §5): the stiff linear part L
 // (diffusion, nu lap) implicit, the rest E (advection, forcing) explicit, so that the step is
 // set by accuracy and advection instead of by the spectral radius of nu lap. Schemes: Ascher,
-// Ruuth & Spiteri (1997) ARS(2,3,2), order 2, and ARS(4,4,3), order 3; both have an explicit
-// first stage and one diagonal coefficient a for every implicit stage, so each stage solves
+// Ruuth & Spiteri (1997) ARS(2,3,2), order 2, ARS(3,4,3) and ARS(4,4,3), order 3; all have an
+// explicit first stage and one diagonal coefficient a for every implicit stage, so each stage solves
 //   (C - a dt L) Y = R,
 // one matrix per step size. C is the identity at free nodes and the boundary condition's row
 // at constrained ones (identity for Dirichlet, n.grad for Neumann), whose right-hand side is
 // the boundary data at the stage time: the boundary rows are part of the implicit system, not
 // imposed afterwards. The matrices and their solvers (core/linear_solver) are cached for the
-// last few step sizes (the loop shortens steps to land on output times). Invariant: step()
+// last few step sizes (the loop shortens steps to land on output times). L Y of a stage is
+// taken from its equation, (Y - R) / (a dt), so C must be the identity wherever L acts (the
+// constructor checks it). Invariant: step()
 // allocates nothing once the step sizes in use are cached.
 #pragma once
 

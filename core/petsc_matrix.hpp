@@ -23,7 +23,6 @@ class PetscMatrix {
 
   void set_values(const SparseMatrix& m);
   Mat mat() const { return mat_; }
-  Index rows() const { return rows_; }
 
  private:
   Mat mat_ = nullptr;

@@ -1,8 +1,7 @@
 #include "core/rbf_fd_weights.hpp"
 
-#include <Eigen/QR>
-
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <cmath>
 #include <sstream>
 

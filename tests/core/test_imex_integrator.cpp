@@ -127,6 +127,18 @@ TEST_CASE("IMEX explicit parts' stability limits are those the step rule uses", 
   }
 }
 
+TEST_CASE("IMEX refuses a boundary-condition row where the implicit term acts", "[core][time][imex]") {
+  // L Y is taken from the stage equation, which holds only where C is the identity.
+  ImplicitPart part;
+  part.linear = dense_to_sparse({{-1, 1}, {0, 0}});
+  part.constraint = dense_to_sparse({{1, 0.5}, {0, 1}});
+  part.boundary_data = [](double, Fields&) {};
+  CHECK_THROWS_WITH(ImexIntegrator(TimeScheme::ImexArs343, 2, 1, nullptr, part, [](double, Fields&) {}, LinearSolverParams{}),
+                    Catch::Contains("C must be the identity where L acts"));
+  part.constraint = dense_to_sparse({{1, 0}, {0, 1}});
+  CHECK_NOTHROW(ImexIntegrator(TimeScheme::ImexArs343, 2, 1, nullptr, part, [](double, Fields&) {}, LinearSolverParams{}));
+}
+
 TEST_CASE("the IMEX step is set by advection alone", "[core][time][imex]") {
   const StabilityRadii radii{1e6, 10.0};
   CHECK(stable_time_step(TimeScheme::ImexArs443, radii, 0.8) <= 0.8 * 1.5698 / 10.0);
