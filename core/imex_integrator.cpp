@@ -1,5 +1,6 @@
 #include "core/imex_integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -118,7 +119,11 @@ ImexIntegrator::ImexIntegrator(TimeScheme scheme, Eigen::Index rows, Eigen::Inde
   for (int s = 0; s < tab_.stages; ++s) {
     e_.emplace_back(Fields::Zero(rows, cols));
     k_.emplace_back(Fields::Zero(rows, cols));
+    history_.emplace_back();
+    for (Fields& h : history_.back()) h = Fields::Zero(rows, cols);
   }
+  first_stage_implicit_ = tab_.bi[0] != 0.0;
+  for (int i = 1; i < tab_.stages; ++i) first_stage_implicit_ = first_stage_implicit_ || tab_.ai[i][0] != 0.0;
   stiffly_accurate_ = true;
   for (int j = 0; j < tab_.stages; ++j)
     stiffly_accurate_ = stiffly_accurate_ && tab_.bi[j] == tab_.ai[tab_.stages - 1][j] &&
@@ -162,12 +167,20 @@ LinearSolver& ImexIntegrator::solver_for(double dt) {
 
 void ImexIntegrator::step(double t, double dt, Fields& u) {
   LinearSolver& solver = solver_for(dt);
+  // The history extrapolates over equal steps that follow each other.
+  if (history_steps_ > 0 && !(std::abs(dt - history_dt_) <= 1e-12 * dt &&
+                              std::abs(t - history_t_) <= 1e-12 * std::max(1.0, std::abs(t))))
+    history_steps_ = 0;
+  history_dt_ = dt;
+  history_t_ = t + dt;
   const int s = tab_.stages;
   if (explicit_) {
     explicit_(t, u, e_[0]);
     ++evaluations_;
   }
-  apply(implicit_.linear, u, k_[0]);
+  // L u enters the stages only through a_i0 and b_0 (zero in the ARS schemes) and the first
+  // stage's guess while no history is there: one product with L a step saved.
+  if (first_stage_implicit_ || history_steps_ < 2) apply(implicit_.linear, u, k_[0]);
   for (int i = 1; i < s; ++i) {
     const double ti = t + tab_.c[i] * dt;
     rhs_ = u;
@@ -176,10 +189,22 @@ void ImexIntegrator::step(double t, double dt, Fields& u) {
       if (tab_.ai[i][j] != 0.0) rhs_.noalias() += (dt * tab_.ai[i][j]) * k_[j];
     }
     implicit_.boundary_data(ti, rhs_);
-    // Initial guess: the stage equation with L Y taken from the previous stage. Measured on
-    // burgers3d RBF-FD 31^3: 4.5 GMRES iterations a solve, against 8.5 from the previous stage.
+    // Initial guess: the stage equation with L Y extrapolated in time, from this stage of the
+    // last steps (when they had this step size; quadratic extrapolation once three are known),
+    // else from the previous stage of this step. Measured on burgers3d RBF-FD 31^3: 4.5 GMRES
+    // iterations a solve from the previous stage, against 8.5 from Y of the previous stage.
     stage_ = rhs_;
-    stage_.noalias() += (tab_.diagonal() * dt) * k_[i - 1];
+    const double scale = tab_.diagonal() * dt;
+    if (history_steps_ >= 3) {
+      stage_.noalias() += (3.0 * scale) * history_[i][(history_next_ + 2) % 3];
+      stage_.noalias() -= (3.0 * scale) * history_[i][(history_next_ + 1) % 3];
+      stage_.noalias() += scale * history_[i][history_next_];
+    } else if (history_steps_ == 2) {
+      stage_.noalias() += (2.0 * scale) * history_[i][(history_next_ + 2) % 3];
+      stage_.noalias() -= scale * history_[i][(history_next_ + 1) % 3];
+    } else {
+      stage_.noalias() += scale * k_[i - 1];
+    }
     try {
       // Every field at once (interleaved, as Fields stores them).
       if (solver.components() == u.cols()) {
@@ -207,6 +232,9 @@ void ImexIntegrator::step(double t, double dt, Fields& u) {
       ++evaluations_;
     }
   }
+  for (int i = 1; i < s; ++i) history_[i][history_next_] = k_[i];
+  history_next_ = (history_next_ + 1) % 3;
+  history_steps_ = std::min(history_steps_ + 1, 3);
   if (stiffly_accurate_) {
     u = stage_;
     return;

@@ -90,10 +90,16 @@ class ImexIntegrator : public TimeStepper {
   SparseMatrix constraint_in_pattern_, linear_in_pattern_, system_;  // C and L on the union pattern
   std::array<CachedSolver, 3> cache_;
   std::vector<Fields> e_, k_;  // explicit and implicit stage derivatives
+  // L Y of each stage in the last three steps (a ring, oldest at history_next_), for the
+  // initial guesses; history_steps_ of them are valid (steps of history_dt_ ending at history_t_).
+  std::vector<std::array<Fields, 3>> history_;
+  int history_next_ = 0, history_steps_ = 0;
+  double history_dt_ = 0.0, history_t_ = 0.0;
   Fields rhs_, stage_;
   Eigen::VectorXd b_, x_;  // one field, for a direct solver
   std::vector<char> free_row_;  // rows where L acts (C is the identity there)
   bool stiffly_accurate_ = false;  // the step's result is its last stage
+  bool first_stage_implicit_ = false;  // some a_i0 or b_0 is nonzero (L u enters the step)
   long evaluations_ = 0, uses_ = 0, factorisations_ = 0;
 };
 

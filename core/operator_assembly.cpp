@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <unordered_map>
 
 #include "core/errors.hpp"
 #include "core/neighbour_search.hpp"
@@ -66,6 +67,48 @@ std::vector<Index> reusable_rows(const NodeSet& nodes, const Stencils& stencils,
   return row;
 }
 
+// Translates: for each node, an earlier node whose stencil is the same list of offsets (in
+// units of the node's spacing, to 1e-10 of it, in stencil order) at the same spacing, or -1.
+// Such rows of an engine with local weights are equal, so only the first of each class is
+// computed (on a tensor grid a few hundred of them); the choice depends only on the node set,
+// never on the thread schedule. Rows in skip (copied from a previous build) take no part.
+std::vector<Index> translated_rows(const NodeSet& nodes, const Stencils& stencils, const std::vector<Index>& skip) {
+  const Index n = nodes.size();
+  const int d = nodes.dim();
+  constexpr double kQuantum = 1e-10;
+  auto offset = [&](Index i, Index j, int a) {
+    return std::llround((nodes.coord(j, a) - nodes.coord(i, a)) / (nodes.spacing(i) * kQuantum));
+  };
+  std::vector<std::uint64_t> hash(n);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    std::uint64_t h = std::hash<double>{}(nodes.spacing(i)) ^ (0x9e3779b97f4a7c15ULL * stencils.of(i).size());
+    for (Index j : stencils.of(i))
+      for (int a = 0; a < d; ++a)
+        h = (h ^ static_cast<std::uint64_t>(offset(i, j, a))) * 0x100000001b3ULL;
+    hash[i] = h;
+  }
+  std::unordered_map<std::uint64_t, Index> first;
+  first.reserve(static_cast<std::size_t>(n));
+  std::vector<Index> rep(n, -1);
+  for (Index i = 0; i < n; ++i) {
+    if (!skip.empty() && skip[i] >= 0) continue;
+    const auto [it, inserted] = first.emplace(hash[i], i);
+    if (!inserted) rep[i] = it->second;
+  }
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    const Index r = rep[i];
+    if (r < 0) continue;
+    const auto a = stencils.of(i), b = stencils.of(r);
+    bool same = a.size() == b.size() && nodes.spacing(i) == nodes.spacing(r);
+    for (std::size_t k = 0; k < a.size() && same; ++k)
+      for (int c = 0; c < d && same; ++c) same = offset(i, a[k], c) == offset(r, b[k], c);
+    if (!same) rep[i] = -1;  // a hash collision: computed on its own
+  }
+  return rep;
+}
+
 // The weight of old column c in row j of an old CSR matrix (columns ascending).
 double old_weight(const SparseMatrix& m, Index j, Index c) {
   const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[j];
@@ -109,6 +152,8 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
     for (Op op : ops) old_mats.push_back(&previous->ops->get(op));
     copy_row = reusable_rows(nodes, stencils, *previous, old_of);
   }
+  std::vector<Index> translate;
+  if (engine.weights_are_local()) translate = translated_rows(nodes, stencils, copy_row);
   Index copied = 0;
   Index bad_node = -1;
   std::string bad_what;
@@ -120,6 +165,7 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
     for (Index i = 0; i < n; ++i) {
       const auto st = stencils.of(i);
       const std::size_t start = static_cast<std::size_t>(stencils.offsets[i]);
+      if (!translate.empty() && translate[i] >= 0) continue;  // copied below
       if (!copy_row.empty() && copy_row[i] >= 0) {
         for (std::size_t o = 0; o < ops.size(); ++o)
           for (std::size_t k = 0; k < st.size(); ++k)
@@ -143,6 +189,17 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
           values[o][start + k] = w(op_index(ops[o]), static_cast<Eigen::Index>(k));
     }
   }
+  if (!translate.empty() && bad_node < 0) {
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      const Index r = translate[i];
+      if (r < 0) continue;
+      const std::size_t to = static_cast<std::size_t>(stencils.offsets[i]);
+      const std::size_t from = static_cast<std::size_t>(stencils.offsets[r]);
+      const std::size_t len = static_cast<std::size_t>(stencils.offsets[i + 1]) - to;
+      for (std::size_t o = 0; o < ops.size(); ++o) std::copy_n(values[o] + from, len, values[o] + to);
+    }
+  }
   if (bad_node >= 0) {
     std::ostringstream msg;
     msg << "invalid parameter " << engine.radius_parameter() << " = "
@@ -155,7 +212,10 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
            "local system is ill-conditioned";
     throw InputError(msg.str());
   }
-  if (reuse) *reuse = {copied, n - copied};
+  if (reuse) {
+    *reuse = {copied, n - copied, 0};
+    for (Index r : translate) reuse->translated += r >= 0;
+  }
   Operators::Matrices mats;
   for (std::size_t o = 0; o < ops.size(); ++o) mats[op_index(ops[o])] = std::move(built[o]);
   return Operators(nodes, std::move(mats));

@@ -54,9 +54,13 @@ struct PreviousBuild {
 
 struct ReuseStats {
   Index copied = 0, computed = 0;
+  Index translated = 0;  // of the computed rows, copies of an equal stencil's (a translate's)
 };
 
 // Assembles the requested operators (default: all of this dimension) in parallel with OpenMP.
+// With local weights, rows whose stencils are translates of an earlier node's (the same offsets
+// in units of the same spacing, to 1e-10 of it) copy that node's row: a tensor grid computes a
+// few hundred local systems, not one a node.
 Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, WeightEngine& engine,
                              std::span<const Op> ops = {}, const PreviousBuild* previous = nullptr,
                              ReuseStats* reuse = nullptr);

@@ -1,7 +1,8 @@
 // IMEX Runge-Kutta integration (core/imex_integrator): the orders 2 and 3 of ARS(2,3,2) and
 // ARS(4,4,3) on a coupled nonlinear system whose implicit part reaches into a constrained
 // (Dirichlet) row, L-stability on a stiff decay far beyond any explicit limit, the explicit
-// parts' stability limits measured from the tableaux, and the IMEX step rule.
+// parts' stability limits measured from the tableaux, the IMEX step rule, and the stage
+// guesses extrapolated over equal steps (fewer GMRES iterations, the same accuracy).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -146,4 +147,75 @@ TEST_CASE("the IMEX step is set by advection alone", "[core][time][imex]") {
   CHECK(stable_time_step(TimeScheme::SspRk3, radii, 0.8) < 1e-5);
   CHECK_THROWS_AS(stable_time_step(TimeScheme::ImexArs232, StabilityRadii{1e6, 0.0}, 0.8), InputError);
   CHECK_THROWS_AS(require_explicit_scheme(TimeScheme::ImexArs443, "cavity"), InputError);
+}
+
+// u_t = lap u + f on the unit square, 5-point Laplacian on 32^2 nodes with Dirichlet edges,
+// exact u = sin(pi x) sin(pi y) (1 + 0.5 sin 3t) for the continuous operator: the stage solves
+// run through GMRES + ILU(0), whose iteration count the initial guess decides.
+struct DiffusionRun {
+  Fields u;
+  double error = 0.0;
+  double first_step_iterations = 0.0, later_iterations = 0.0;  // a solve, averaged
+};
+DiffusionRun diffusion_run(double dt, int steps, bool change_step_midway, const LinearSolverParams& solver) {
+  const int m = 32;
+  const double h = 1.0 / (m - 1), pi = 3.14159265358979323846;
+  const Index n = m * m;
+  auto id = [m](int a, int b) { return static_cast<int>(b * m + a); };
+  std::vector<Eigen::Triplet<double>> t;
+  for (int b = 1; b + 1 < m; ++b)
+    for (int a = 1; a + 1 < m; ++a) {
+      t.emplace_back(id(a, b), id(a, b), -4.0 / (h * h));
+      for (int nb : {id(a - 1, b), id(a + 1, b), id(a, b - 1), id(a, b + 1)}) t.emplace_back(id(a, b), nb, 1.0 / (h * h));
+    }
+  ImplicitPart part;
+  part.linear = SparseMatrix(n, n);
+  part.linear.setFromTriplets(t.begin(), t.end());
+  part.linear.makeCompressed();
+  part.constraint = identity_matrix(n);
+  auto shape = [&](Index i) { return std::sin(pi * (i % m) * h) * std::sin(pi * (i / m) * h); };
+  auto edge = [&](Index i) { return i % m == 0 || i % m == m - 1 || i / m == 0 || i / m == m - 1; };
+  part.boundary_data = [&](double, Fields& b) {
+    for (Index i = 0; i < n; ++i)
+      if (edge(i)) b(i, 0) = 0.0;
+  };
+  auto forcing = [&](double time, const Fields&, Fields& e) {
+    for (Index i = 0; i < n; ++i)
+      e(i, 0) = edge(i) ? 0.0 : shape(i) * (1.5 * std::cos(3 * time) + 2 * pi * pi * (1 + 0.5 * std::sin(3 * time)));
+  };
+  ImexIntegrator integ(TimeScheme::ImexArs343, n, 1, forcing, part, [](double, Fields&) {}, solver);
+  Fields u(n, 1);
+  for (Index i = 0; i < n; ++i) u(i, 0) = shape(i);
+  DiffusionRun r;
+  double time = 0.0;
+  for (int s = 0; s < steps; ++s) {
+    const double step = change_step_midway && s >= steps / 2 ? 0.5 * dt : dt;
+    integ.step(time, step, u);
+    time += step;
+    if (s == 0) r.first_step_iterations = double(integ.linear_iterations()) / integ.linear_solves();
+  }
+  const long first = static_cast<long>(r.first_step_iterations * 3 + 0.5);
+  r.later_iterations = double(integ.linear_iterations() - first) / (integ.linear_solves() - 3);
+  for (Index i = 0; i < n; ++i) r.error = std::max(r.error, std::abs(u(i, 0) - shape(i) * (1 + 0.5 * std::sin(3 * time))));
+  r.u = u;
+  return r;
+}
+
+TEST_CASE("IMEX stage guesses extrapolated over equal steps cut the iterations, not the accuracy", "[core][time][imex]") {
+  // dt 0.01 is 40 times the explicit limit h^2/4; the 5-point Laplacian's error at h = 1/31
+  // (1.2e-3 of the amplitude 1.5) dominates. The same steps with a direct (LU) stage solve are
+  // the reference: GMRES from the extrapolated guesses must land on them to its tolerance.
+  for (bool halve : {false, true}) {
+    const DiffusionRun r = diffusion_run(0.01, 40, halve, imex_solver_params());
+    const DiffusionRun lu = diffusion_run(0.01, 40, halve, LinearSolverParams{});
+    const double gap = (r.u - lu.u).cwiseAbs().maxCoeff();
+    INFO((halve ? "step halved midway" : "equal steps") << ": iterations a solve: first step "
+         << r.first_step_iterations << ", later " << r.later_iterations << "; max error " << r.error
+         << ", from the LU run's " << gap);
+    CHECK(r.error < 2e-3);
+    CHECK(gap < 1e-7);
+    // A new step size starts the history afresh: the first steps after it solve from the
+    // previous stage's guess again.
+    CHECK(r.later_iterations < (halve ? 0.7 : 0.6) * r.first_step_iterations);
+  }
 }

@@ -1,10 +1,12 @@
 // RBF engines (SPEC §4). The paper's MQ-RBF is exact for constants and, with its parameters
 // (q = 1.03, c = dx, 3dx support, constant term), its errors saturate: recorded here as the
 // paper's method gives them. RBF-FD (PHS r^3 + cubics) is exact for polynomials up to degree 3
-// at every node, corners included, and its du/dx error falls at third order.
+// at every node, corners included, and its du/dx error falls at third order; rows of translated
+// stencils (a tensor grid) share one computed row, equal to what each row computes alone.
 #include <catch2/catch.hpp>
 
 #include "core/engine_registry.hpp"
+#include "core/neighbour_search.hpp"
 #include "core/node_generators.hpp"
 #include "core/operators.hpp"
 #include "problems/derivative_study.hpp"
@@ -106,4 +108,42 @@ TEST_CASE("RBF-FD error falls at the expected order", "[core][rbf-fd]") {
   CHECK(observed_order(h, dx_err) > 2.6);
   CHECK(observed_order(h, lap_err) > 1.6);
   CHECK(dx_err.back() < 1e-5);  // n = 81: SPEC §4 measured 4e-6
+}
+
+TEST_CASE("Translated stencils share their weights, equal to each row's own local system", "[core][rbf-fd]") {
+  // A 3D tensor grid: rows whose stencils are translates copy one computed row. Every row must
+  // still equal what its own local system gives; a perturbed grid has no translates.
+  MethodParams p;
+  p.method = "rbf-fd";
+  const NodeSet grid = uniform_grid(3, 13);
+  NodeSet shaken = uniform_grid(3, 13);
+  perturb_interior(shaken, 0.2, 5);
+  for (const NodeSet* nodes : std::vector<const NodeSet*>{&grid, &shaken}) {
+    auto engine = make_engine(p, 3);
+    const NeighbourSearch search(*nodes);
+    const Stencils stencils = build_stencils(*nodes, search, *engine);
+    const Op ops[] = {Op::Dx, Op::Dzz, Op::Laplacian};
+    ReuseStats stats;
+    const Operators D = assemble_operators(*nodes, stencils, *engine, ops, nullptr, &stats);
+    CHECK(stats.copied == 0);
+    CHECK(stats.computed == nodes->size());
+    // 13^3 grid: 7^3 distance classes to the faces, a few more where ties in the nearest-node
+    // cap break the symmetry (measured: 380 local systems for 2197 rows).
+    if (nodes == &grid) CHECK(nodes->size() - stats.translated < 400);
+    else CHECK(stats.translated == 0);
+    LocalWorkspace ws;
+    double worst = 0.0;
+    for (Index i = 0; i < nodes->size(); ++i) {
+      const auto st = stencils.of(i);
+      Eigen::MatrixXd w = Eigen::MatrixXd::Zero(kOpCount, static_cast<Eigen::Index>(st.size()));
+      engine->compute(*nodes, i, st, w, ws);
+      for (Op op : ops) {
+        const double scale = w.row(op_index(op)).cwiseAbs().maxCoeff();
+        for (std::size_t k = 0; k < st.size(); ++k)
+          worst = std::max(worst, std::abs(D[op].coeff(i, st[k]) - w(op_index(op), static_cast<Eigen::Index>(k))) / scale);
+      }
+    }
+    INFO((nodes == &grid ? "grid" : "perturbed") << ": " << stats.translated << " rows shared");
+    CHECK(worst < 1e-11);
+  }
 }
