@@ -1,6 +1,6 @@
 # meshfree: GSPH and RBF derivative operators on scattered nodes (see README.md).
 cmake_minimum_required(VERSION 3.20)
-project(meshfree VERSION 0.1.0 LANGUAGES CXX)
+project(meshfree VERSION 0.1.0 LANGUAGES C CXX)  # C: FindMPI's MPI::MPI_C, which VTK's MPI module links
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -21,11 +21,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(CGAL REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc FiltersCore IOXML)
+# PETSc (SNES, KSP, MUMPS) for the steady and implicit solvers; MPI comes with it (VTK's
+# parallel writer for the distributed runs' pieces needs it first).
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc FiltersCore IOXML IOParallelXML ParallelMPI)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-# PETSc (SNES, KSP, MUMPS) for the steady and implicit solvers; MPI comes with it.
-find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET petsc)
 

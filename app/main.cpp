@@ -1,6 +1,7 @@
 // meshfree: GSPH and RBF meshfree solvers, one subcommand per case of SPEC §6.
 // Exit codes: 0 success, 2 bad input (the message names the parameter), 3 the run failed,
-// 130 / 143 stopped by SIGINT / SIGTERM.
+// 130 / 143 stopped by SIGINT / SIGTERM. Under mpirun every process exits with the same code;
+// a bad input is reported by the first process only, a failure by each process that saw it.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
@@ -46,6 +47,15 @@ int main(int argc, char** argv) {
                  names.c_str());
     return 2;
   }
+  // Parsing comes before PETSc (an option error costs no MPI start-up); under mpirun every
+  // process parses the same line and only the first prints what parsing says (the launcher's
+  // rank, from its environment, until MPI is up).
+  int rank = meshfree::launcher_rank(), processes = 1;
+  if (rank != 0 && !std::freopen("/dev/null", "w", stdout)) return 3;  // the first process speaks for the run
+  auto input_error = [&](const char* what) {
+    if (rank == 0) std::fprintf(stderr, "meshfree: error: %s\n", what);
+    return 2;
+  };
   std::unique_ptr<meshfree::PetscSession> petsc;
   try {
     app.parse(int(ours.size()), ours.data());
@@ -57,24 +67,44 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    if (rank == 0) app.exit(e);
     return 2;
   } catch (const meshfree::InputError& e) {
-    std::fprintf(stderr, "meshfree: error: %s\n", e.what());
-    return 2;
+    return input_error(e.what());
   }
   try {
     petsc = std::make_unique<meshfree::PetscSession>(args.petsc);
+    MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+    MPI_Comm_size(PETSC_COMM_WORLD, &processes);
+  } catch (const meshfree::InputError& e) {
+    return input_error(e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "meshfree: run failed: %s\n", e.what());
+    return 3;
+  }
+  if (processes > 1) {
+    const std::string name = app.get_subcommands().empty() ? "" : app.get_subcommands()[0]->get_name();
+    if (name != "burgers3d")
+      return input_error(("meshfree " + name + " on " + std::to_string(processes) +
+                          " processes: this case does not run distributed yet (so far: burgers3d); run it as one "
+                          "process, without mpirun" +
+                          (name.find("adaptive") != std::string::npos
+                               ? " (the adaptive cases change their node sets, which the distributed runs do not "
+                                 "split yet)"
+                               : ""))
+                             .c_str());
+  }
+  const std::string who = processes > 1 ? " (process " + std::to_string(rank) + " of " + std::to_string(processes) + ")" : "";
+  try {
     meshfree::install_interrupt_handlers();  // after PETSc, whose own handlers are off
     for (auto& run : runners) run();
   } catch (const meshfree::InputError& e) {
-    std::fprintf(stderr, "meshfree: error: %s\n", e.what());
-    return 2;
+    return input_error(e.what());
   } catch (const meshfree::Interrupted& e) {
-    std::fprintf(stderr, "meshfree: %s\n", e.what());
+    if (rank == 0) std::fprintf(stderr, "meshfree: %s\n", e.what());
     return 128 + e.signal();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "meshfree: run failed: %s\n", e.what());
+    std::fprintf(stderr, "meshfree%s: run failed: %s\n", who.c_str(), e.what());
     return 3;
   }
   return 0;

@@ -1,5 +1,7 @@
 add_library(meshfree_core
   node_partition.cpp
+  distributed_block.cpp
+  ghosted_fields.cpp
   node_set.cpp
   node_generators.cpp
   derivative_ops.cpp

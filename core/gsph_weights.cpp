@@ -175,7 +175,7 @@ SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils
   if (!f.variable) return f;
   Index bad = -1;
 #pragma omp parallel for schedule(dynamic, 128)
-  for (Index i = 0; i < n; ++i) {
+  for (Index i = 0; i < stencils.active_rows(); ++i) {
     const auto st = stencils.of(i);
     try {
       LocalMoments lm = local_moments(nodes, i, st, kernel, f.h[i], nullptr, axis_scales(nodes, i, KernelShape::Isotropic));

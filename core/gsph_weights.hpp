@@ -61,6 +61,7 @@ struct SmoothingLengthField {
   Eigen::MatrixXd grad;  // dim x N
   bool variable = false;
 };
+// grad h is computed at the stencils' active rows only (zero at the others).
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
                                             const Kernel& kernel, const Eigen::VectorXd& h);
 

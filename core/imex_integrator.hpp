@@ -10,7 +10,8 @@
 // imposed afterwards. The matrices and their solvers (core/linear_solver) are cached for the
 // last few step sizes (the loop shortens steps to land on output times). L Y of a stage is
 // taken from its equation, (Y - R) / (a dt), so C must be the identity wherever L acts (the
-// constructor checks it). Invariant: step()
+// constructor checks it). Each stage's GMRES starts from R + a dt K, K its L Y extrapolated
+// from the same stage of the last three equal steps. Invariant: step()
 // allocates nothing once the step sizes in use are cached.
 #pragma once
 
@@ -50,8 +51,8 @@ SparseMatrix identity_matrix(Index n);
 // ILU(0) of the matrix sparsified to its diagonal and 6 largest entries a row (the whole
 // matrix if that needs more than 30 iterations). The stage matrices C - a dt nu lap are
 // dominated by their identity at the advective step, so neither AMG's hierarchy nor a sparse
-// LU pays (docs/imex.md has the measurements: burgers3d RBF-FD 41^3 at nu 0.25 in 59 s, 5.8
-// iterations a solve). PETSc options with the prefix imex_ override any of it
+// LU pays (docs/imex.md has the measurements: burgers3d RBF-FD 41^3 at nu 0.25 in 40-44 s,
+// 2.15 iterations a solve from the extrapolated guesses). PETSc options with the prefix imex_ override any of it
 // (-imex_pc_type hypre, -imex_sparsify 0).
 LinearSolverParams imex_solver_params();
 

@@ -91,7 +91,7 @@ std::vector<Index> translated_rows(const NodeSet& nodes, const Stencils& stencil
   std::unordered_map<std::uint64_t, Index> first;
   first.reserve(static_cast<std::size_t>(n));
   std::vector<Index> rep(n, -1);
-  for (Index i = 0; i < n; ++i) {
+  for (Index i = 0; i < stencils.active_rows(); ++i) {
     if (!skip.empty() && skip[i] >= 0) continue;
     const auto [it, inserted] = first.emplace(hash[i], i);
     if (!inserted) rep[i] = it->second;
@@ -143,6 +143,8 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
     std::copy(stencils.offsets.begin(), stencils.offsets.end(), m.outerIndexPtr());
     std::copy(stencils.indices.begin(), stencils.indices.end(), m.innerIndexPtr());
     values[o] = m.valuePtr();
+    if (stencils.active_rows() < n)  // rows past the active ones stay zero
+      std::fill(values[o] + stencils.offsets[stencils.active_rows()], values[o] + nnz, 0.0);
   }
   std::vector<Index> copy_row, old_of;
   std::vector<const SparseMatrix*> old_mats;
@@ -162,7 +164,7 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
     Eigen::MatrixXd w;
     LocalWorkspace ws;
 #pragma omp for schedule(dynamic, 64) reduction(+ : copied)
-    for (Index i = 0; i < n; ++i) {
+    for (Index i = 0; i < stencils.active_rows(); ++i) {
       const auto st = stencils.of(i);
       const std::size_t start = static_cast<std::size_t>(stencils.offsets[i]);
       if (!translate.empty() && translate[i] >= 0) continue;  // copied below
@@ -191,7 +193,7 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
   }
   if (!translate.empty() && bad_node < 0) {
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) {
+    for (Index i = 0; i < stencils.active_rows(); ++i) {
       const Index r = translate[i];
       if (r < 0) continue;
       const std::size_t to = static_cast<std::size_t>(stencils.offsets[i]);

@@ -1,6 +1,7 @@
 #include "core/petsc_session.hpp"
 
 #include <cctype>
+#include <cstdlib>
 
 #include "core/errors.hpp"
 
@@ -60,5 +61,11 @@ PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
 }
 
 PetscSession::~PetscSession() { PetscFinalize(); }
+
+int launcher_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (const char* v = std::getenv(name)) return std::atoi(v);
+  return 0;
+}
 
 }  // namespace meshfree

@@ -26,53 +26,71 @@ double Stencils::mean_size() const {
   return size() ? static_cast<double>(indices.size()) / size() : 0.0;
 }
 
-Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
-                        const WeightEngine& engine) {
+namespace {
+
+// The stencil of node i by the engine's rule (ascending node-set indices).
+std::vector<Index> stencil_of(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine, Index i) {
+  const StencilRule rule = engine.stencil_rule(nodes, i);
+  double radius = rule.radius;
+  std::vector<Index> row = search.within(nodes.point_data(i), radius);
+  bool capped = false;
+  if (rule.min_nodes > 0 && static_cast<Index>(row.size()) < rule.min_nodes) {
+    row = search.nearest(nodes.point_data(i), rule.min_nodes);
+    if (rule.widen > 0.0 && !row.empty()) {
+      double far = 0.0;
+      for (Index j : row) far = std::max(far, (nodes.point(j) - nodes.point(i)).norm());
+      radius = rule.widen * far;
+      row = search.within(nodes.point_data(i), radius);
+    }
+  } else if (rule.max_nodes > 0 && static_cast<Index>(row.size()) > rule.max_nodes) {
+    row = search.nearest(nodes.point_data(i), rule.max_nodes);
+    capped = true;
+  }
+  // Growth where the engine cannot use the stencil: a 1.25 times wider radius, or, for a
+  // stencil capped at the nearest max_nodes, 1.25 times as many nearest nodes.
+  for (int grow = 0; grow < WeightEngine::kMaxStencilGrowth && static_cast<Index>(row.size()) >= rule.required_nodes &&
+                     !engine.stencil_acceptable(nodes, i, row);
+       ++grow) {
+    if (capped) {
+      row = search.nearest(nodes.point_data(i), static_cast<Index>(std::ceil(1.25 * row.size())));
+    } else {
+      radius *= 1.25;
+      row = search.within(nodes.point_data(i), radius);
+    }
+  }
+  std::sort(row.begin(), row.end());
+  return row;
+}
+
+}  // namespace
+
+Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine) {
+  std::vector<Index> all(static_cast<std::size_t>(nodes.size()));
+  for (Index i = 0; i < nodes.size(); ++i) all[i] = i;
+  return build_stencils(nodes, search, engine, all);
+}
+
+Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine,
+                        std::span<const Index> which) {
   if (&search.nodes() != &nodes) throw RunError("build_stencils: search built on another node set");
-  const Index n = nodes.size();
+  const Index n = static_cast<Index>(which.size());
   std::vector<std::vector<Index>> rows(n);
   Index bad_node = -1;
   Index bad_count = 0, bad_required = 0;
 #pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) {
-    const StencilRule rule = engine.stencil_rule(nodes, i);
-    double radius = rule.radius;
-    std::vector<Index> row = search.within(nodes.point_data(i), radius);
-    bool capped = false;
-    if (rule.min_nodes > 0 && static_cast<Index>(row.size()) < rule.min_nodes) {
-      row = search.nearest(nodes.point_data(i), rule.min_nodes);
-      if (rule.widen > 0.0 && !row.empty()) {
-        double far = 0.0;
-        for (Index j : row) far = std::max(far, (nodes.point(j) - nodes.point(i)).norm());
-        radius = rule.widen * far;
-        row = search.within(nodes.point_data(i), radius);
-      }
-    } else if (rule.max_nodes > 0 && static_cast<Index>(row.size()) > rule.max_nodes) {
-      row = search.nearest(nodes.point_data(i), rule.max_nodes);
-      capped = true;
-    }
-    // Growth where the engine cannot use the stencil: a 1.25 times wider radius, or, for a
-    // stencil capped at the nearest max_nodes, 1.25 times as many nearest nodes.
-    for (int grow = 0; grow < WeightEngine::kMaxStencilGrowth && static_cast<Index>(row.size()) >= rule.required_nodes &&
-                       !engine.stencil_acceptable(nodes, i, row);
-         ++grow) {
-      if (capped) {
-        row = search.nearest(nodes.point_data(i), static_cast<Index>(std::ceil(1.25 * row.size())));
-      } else {
-        radius *= 1.25;
-        row = search.within(nodes.point_data(i), radius);
-      }
-    }
-    std::sort(row.begin(), row.end());
-    if (static_cast<Index>(row.size()) < rule.required_nodes) {
+  for (Index r = 0; r < n; ++r) {
+    const Index i = which[r];
+    std::vector<Index> row = stencil_of(nodes, search, engine, i);
+    const Index required = engine.stencil_rule(nodes, i).required_nodes;
+    if (static_cast<Index>(row.size()) < required) {
 #pragma omp critical(stencil_error)
       if (bad_node < 0 || i < bad_node) {
         bad_node = i;
         bad_count = static_cast<Index>(row.size());
-        bad_required = rule.required_nodes;
+        bad_required = required;
       }
     }
-    rows[i] = std::move(row);
+    rows[r] = std::move(row);
   }
   if (bad_node >= 0) {
     std::ostringstream msg;

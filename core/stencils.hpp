@@ -16,6 +16,10 @@ struct Stencils {
   std::uint64_t version = 0;
   std::vector<int> offsets;    // size N + 1
   std::vector<Index> indices;  // ascending within each row
+  // Rows [0, active) need weights; the others (a distributed run's outer halo, whose stencils
+  // are cut off) only carry positions for their neighbours' rows. -1: every row.
+  Index active = -1;
+  Index active_rows() const { return active < 0 ? size() : active; }
 
   Index size() const { return offsets.empty() ? 0 : static_cast<Index>(offsets.size()) - 1; }
   std::span<const Index> of(Index i) const {
@@ -31,5 +35,9 @@ struct Stencils {
 // nodes than the engine requires.
 Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
                         const WeightEngine& engine);
+// The stencils of the listed nodes only (row r is node which[r]'s; members in the node set's
+// numbering): what a process of a distributed run needs to find its halo.
+Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine,
+                        std::span<const Index> which);
 
 }  // namespace meshfree

@@ -181,10 +181,33 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper
       t = (h == remaining) ? target : t + h;
       ++stats.steps;
       stats.largest_step = std::max(stats.largest_step, h);
-      check_fields(u, nodes, names, stats.steps, t, params.bound);
-      check_physical_range(u, nodes, names, stats.steps, t, params.physical);
-      if (interrupt_signal() != 0 && params.on_interrupt) params.on_interrupt(t, stats.steps);
-      throw_if_interrupted("the time loop", stats.steps, t);
+      if (params.agree) {
+        // Every process learns the worst status of the step, and all stop together.
+        std::optional<RunError> failure;
+        try {
+          check_fields(u, nodes, names, stats.steps, t, params.bound);
+          check_physical_range(u, nodes, names, stats.steps, t, params.physical);
+        } catch (const RunError& e) {
+          failure = e;
+        }
+        const int status = params.agree(failure ? 1 : interrupt_signal() != 0 ? 2 : 0);
+        if (failure) throw *failure;
+        if (status == 1)
+          throw RunError("run stopped at step " + std::to_string(stats.steps) + ", t = " + std::to_string(t) +
+                         ": the fields of another process failed their check (its message says where)");
+        if (status == 2) {
+          if (params.on_interrupt) params.on_interrupt(t, stats.steps);
+          const int sig = interrupt_signal() != 0 ? interrupt_signal() : 15;
+          throw Interrupted("interrupted by a signal in the time loop at step " + std::to_string(stats.steps) +
+                                ", t = " + std::to_string(t),
+                            sig);
+        }
+      } else {
+        check_fields(u, nodes, names, stats.steps, t, params.bound);
+        check_physical_range(u, nodes, names, stats.steps, t, params.physical);
+        if (interrupt_signal() != 0 && params.on_interrupt) params.on_interrupt(t, stats.steps);
+        throw_if_interrupted("the time loop", stats.steps, t);
+      }
       if (progress) progress->update(t, stats.steps);
       if (stats.steps >= params.max_steps)
         throw RunError("run stopped after --max-steps = " + std::to_string(params.max_steps) +

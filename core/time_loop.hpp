@@ -25,6 +25,10 @@ struct TimeLoopParams {
   // Called when SIGINT/SIGTERM stops the loop, after the step that was under way, with the
   // time and the loop's step count: the driver writes its final frame and checkpoint there.
   std::function<void(double t, long steps)> on_interrupt;
+  // A distributed run: called once a step on every process with this process's status (0 on
+  // course, 1 its fields failed a check, 2 a signal arrived), returns the largest over the
+  // processes, so that all of them stop at the same step; empty: one process.
+  std::function<int(int status)> agree;
   bool progress = true;  // the terminal status line (core/progress_display.hpp); drivers that march in segments draw their own
   // The range the exact solution cannot leave (a maximum principle: heat and Burgers stay
   // between the extremes of their initial and boundary data). A value beyond it by more than a

@@ -8,4 +8,4 @@ add_library(meshfree_output
 )
 target_include_directories(meshfree_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_output PUBLIC meshfree_core meshfree_adapt nlohmann_json::nlohmann_json
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML)
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML VTK::IOParallelXML VTK::ParallelMPI)

@@ -5,11 +5,13 @@
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
+#include <vtkMPIController.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLPUnstructuredGridWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
@@ -63,8 +65,10 @@ VtkCells vtk_cells_from_name(const std::string& name) {
 }
 
 VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells,
-                                 std::optional<double> resume_time)
-    : dir_(std::move(dir)), case_(std::move(case_name)), cell_mode_(cells) {
+                                 std::optional<double> resume_time, const ProcessGroup* pieces)
+    : dir_(std::move(dir)), pieces_(pieces && pieces->size > 1 ? pieces : nullptr), case_(std::move(case_name)),
+      cell_mode_(cells) {
+  if (pieces_ && resume_time) throw RunError("VtkSeriesWriter: a distributed series cannot resume yet");
   // A restart keeps the frames of the run it continues up to its checkpoint's time.
   std::set<std::string> keep;
   if (resume_time) {
@@ -87,17 +91,19 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
   // Frames of an earlier run of this case in the folder would mix with ours (a rerun with
   // fewer frames left them orphaned): they go. The folder's lock (output/output_lock) says no
   // run of ours is writing them.
+  // Frames of a distributed run are <case>_NNNN.pvtu and <case>_NNNN_<p>.vtu.
   std::error_code ec;
-  const std::string stem = case_ + "_";
-  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
-    const std::string name = entry.path().filename().string();
-    const bool frame = name.size() == stem.size() + 8 && name.rfind(stem, 0) == 0 &&
-                       name.compare(name.size() - 4, 4, ".vtu") == 0 &&
-                       name.find_first_not_of("0123456789", stem.size()) == name.size() - 4;
-    if (frame && !keep.count(name)) std::filesystem::remove(entry.path(), ec);
+  if (!pieces_ || pieces_->is_root()) {
+    const std::regex frame_name(std::regex_replace(case_, std::regex(R"([.^$|()\[\]{}*+?\\-])"), R"(\$&)") +
+                                R"(_[0-9]{4}(_[0-9]+)?\.p?vtu)");
+    for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (std::regex_match(name, frame_name) && !keep.count(name)) std::filesystem::remove(entry.path(), ec);
+    }
+    std::filesystem::remove(pvd_path(), ec);
+    if (!frames_.empty()) write_pvd();
   }
-  std::filesystem::remove(pvd_path(), ec);
-  if (!frames_.empty()) write_pvd();
+  if (pieces_) MPI_Barrier(pieces_->comm);
 }
 
 std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
@@ -192,6 +198,12 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
   char name[64];
   std::snprintf(name, sizeof name, "_%04zu.vtu", frames_.size());
   const std::string file = case_ + name;
+  if (pieces_) {
+    const std::string pvtu = write_pieces(file.substr(0, file.size() - 4), grid.GetPointer());
+    frames_.emplace_back(time, pvtu);
+    if (pieces_->is_root()) write_pvd();
+    return dir_ / pvtu;
+  }
   write_atomically(dir_ / file, [&](const std::filesystem::path& tmp) {
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetFileName(tmp.c_str());
@@ -208,6 +220,53 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
   frames_.emplace_back(time, file);
   write_pvd();
   return dir_ / file;
+}
+
+std::string VtkSeriesWriter::write_pieces(const std::string& frame, void* grid_ptr) {
+  auto* grid = static_cast<vtkUnstructuredGrid*>(grid_ptr);
+  const std::filesystem::path staging = dir_ / ".pieces";
+  std::error_code ec;
+  if (pieces_->is_root()) std::filesystem::create_directories(staging, ec);
+  MPI_Barrier(pieces_->comm);
+  // VTK names piece p <frame>_<p>.vtu beside the .pvtu; the first process writes the .pvtu too,
+  // listing the pieces its MPI controller says were written (VTK's controller on the processes
+  // of the run, MPI already started by PETSc).
+  static vtkMPIController* controller = [] {
+    vtkMPIController* c = vtkMPIController::New();
+    c->Initialize(nullptr, nullptr, 1);
+    return c;
+  }();
+  vtkNew<vtkXMLPUnstructuredGridWriter> writer;
+  writer->SetController(controller);
+  const std::filesystem::path summary = staging / (frame + ".pvtu");
+  writer->SetFileName(summary.c_str());
+  writer->SetInputData(grid);
+  writer->SetNumberOfPieces(pieces_->size);
+  writer->SetStartPiece(pieces_->rank);
+  writer->SetEndPiece(pieces_->rank);
+  writer->SetWriteSummaryFile(1);  // on every process: the controller's process 0 writes it, the rest take part in the gather
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  const std::string piece = frame + "_" + std::to_string(pieces_->rank) + ".vtu";
+  std::string failure;
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+    failure = "VTK could not write the piece " + (staging / piece).string() + " (" +
+              vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")";
+  if (failure.empty()) {
+    std::filesystem::rename(staging / piece, dir_ / piece, ec);
+    if (ec) failure = "could not move " + (staging / piece).string() + " into " + dir_.string() + ": " + ec.message();
+  }
+  // Every piece in place (or the frame failed on every process), then the .pvtu.
+  const int failed = pieces_->max(failure.empty() ? 0 : 1);
+  if (failed && failure.empty()) failure = "another process could not write its piece of " + frame;
+  if (!failure.empty()) throw RunError(failure);
+  if (pieces_->is_root()) {
+    std::filesystem::rename(summary, dir_ / (frame + ".pvtu"), ec);
+    if (ec) throw RunError("could not move " + summary.string() + " into " + dir_.string() + ": " + ec.message());
+    std::filesystem::remove(staging, ec);
+  }
+  return frame + ".pvtu";
 }
 
 void VtkSeriesWriter::write_pvd() const {

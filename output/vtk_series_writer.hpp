@@ -3,7 +3,11 @@
 // points carry Delaunay cells (adapt/delaunay_cells: segments, triangles, tetrahedra), so
 // ParaView's interpolating filters work on the files as they are. Every
 // file is written atomically and the .pvd is rewritten after each frame, so the series on disk
-// is always complete up to the last frame written.
+// is always complete up to the last frame written. A distributed run (pieces given, more than
+// one process) writes one piece per process and frame, <case>_NNNN_<p>.vtu, with VTK's parallel
+// XML writer, and the first process the <case>_NNNN.pvtu that lists them; the .pvd lists the
+// .pvtu files. Each process writes its piece into a staging folder and moves it when done; the
+// .pvtu follows once every piece is in place.
 #pragma once
 
 #include <Eigen/Core>
@@ -15,6 +19,7 @@
 #include <vector>
 
 #include "adapt/delaunay_cells.hpp"
+#include "core/distributed_block.hpp"
 #include "core/node_set.hpp"
 
 namespace meshfree {
@@ -35,12 +40,16 @@ class VtkSeriesWriter {
   // Removes the frames (<case>_NNNN.vtu, <case>.pvd) an earlier run left in dir, except, when
   // resume_time is given (a restart from a checkpoint at that time), the frames the .pvd lists
   // at times up to it: the series goes on from them.
+  // pieces: the processes of a distributed run (every one constructs the writer; the first
+  // clears the folder's old frames).
   VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells = VtkCells::Delaunay,
-                  std::optional<double> resume_time = std::nullopt);
+                  std::optional<double> resume_time = std::nullopt, const ProcessGroup* pieces = nullptr);
 
   // Writes <case>_<k>.vtu with the node points and their cells, the fields, the node tags
   // (boundary_kind with its codes named in the field data, dx) and the time as TimeValue field
   // data; then rewrites <case>.pvd. time is in the case's own time unit. Returns the .vtu path.
+  // With pieces: nodes and fields are this process's piece, every process calls write (it is
+  // collective: a failed piece fails the frame on every process), and the path is the .pvtu.
   std::filesystem::path write(double time, const NodeSet& nodes, const PointFields& fields);
 
   std::filesystem::path pvd_path() const { return dir_ / (case_ + ".pvd"); }
@@ -48,7 +57,9 @@ class VtkSeriesWriter {
 
  private:
   void write_pvd() const;
+  std::string write_pieces(const std::string& frame, void* grid);
   std::filesystem::path dir_;
+  const ProcessGroup* pieces_ = nullptr;  // null or one process: a plain series
   std::string case_;
   VtkCells cell_mode_;
   std::vector<std::pair<double, std::string>> frames_;

@@ -1,12 +1,17 @@
 #include "problems/burgers3d.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <type_traits>
 
+#include "core/distributed_block.hpp"
 #include "core/errors.hpp"
+#include "core/ghosted_fields.hpp"
 #include "core/memory_estimate.hpp"
 #include "core/imex_integrator.hpp"
 #include "core/node_generators.hpp"
@@ -33,19 +38,45 @@ void Burgers3dParams::validate() const {
   require_memory_fits(double(n) * n * n, 3, MemoryModel::Explicit, method.method == "rbf-fd", "--n", std::to_string(n));
 }
 
+namespace {
+
+// What a run on more than one process cannot do yet (InputError on every process).
+void require_distributable(const Burgers3dParams& p, int processes) {
+  const std::string on = " on " + std::to_string(processes) + " processes";
+  if (is_imex(p.time.scheme))
+    throw InputError("invalid parameter --scheme = " + time_scheme_name(p.time.scheme) + on +
+                     ": the distributed run has explicit schemes only so far (euler, rk3, rk4)");
+  if (p.checkpoint.interval > 0.0 || !p.checkpoint.restart.empty())
+    throw InputError("invalid parameter --checkpoint-interval / --restart" + on +
+                     ": distributed runs write no checkpoints yet; run without them");
+}
+
+}  // namespace
+
 Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
-  RunRecord record("burgers3d", params.out);
+  const ProcessGroup group(PETSC_COMM_WORLD);
+  RunRecord record("burgers3d", params.out, group.is_root());
   params.validate();
-  const OutputLock lock(params.out);  // one run per folder, for the whole run
+  if (group.size > 1) require_distributable(params, group.size);
+  std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
+  if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);
   Burgers3dResult result;
   const double nu = params.nu;
 
   // 1. Nodes: every face node is Dirichlet with the exact solution (values set per stage).
+  // This process's rows: the owned block of the split (all nodes on one process); row i of
+  // the fields is node i of `row_nodes` (the local node set, whose first nodes are the owned ones).
   const NodeSet nodes = uniform_grid(3, params.n);
-  const std::vector<Index> boundary = nodes.nodes_of_kind(BoundaryKind::Dirichlet);
+  auto engine = make_engine(params.method, 3);
+  const DistributedBlock block = make_distributed_block(group, nodes, *engine);
+  const NodeSet& row_nodes = block.split ? block.local : nodes;
+  const Index n = block.owned_count();
+  std::vector<Index> boundary;
+  for (Index i = 0; i < n; ++i)
+    if (row_nodes.tag(i).kind == BoundaryKind::Dirichlet) boundary.push_back(i);
   auto exact_at = [&](Index i, double t) {
-    return Burgers3dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), nodes.coord(i, 2), t, nu);
+    return Burgers3dExact::velocity(row_nodes.coord(i, 0), row_nodes.coord(i, 1), row_nodes.coord(i, 2), t, nu);
   };
   record.lap("setup");
 
@@ -53,19 +84,19 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   // The four operators share the stencil pattern, so one pass over it gives grad and lap of all
   // three components (the loop is memory-bound: this reads the indices once instead of four
   // times). Only the bundle outlives this block (and, for IMEX, nu lap, the implicit part).
-  auto engine = make_engine(params.method, 3);
   const bool imex = is_imex(params.time.scheme);
   double rho_lap = 0.0, rho_grad = 0.0;
   SparseMatrix nu_lap;
   const OperatorBundle bundle = [&] {
     const Op ops[] = {Op::Dx, Op::Dy, Op::Dz, Op::Laplacian};
-    const Operators D = build_operators(nodes, *engine, ops);
-    const SparseMatrix dx = without_rows(D[Op::Dx], boundary);
-    const SparseMatrix dy = without_rows(D[Op::Dy], boundary);
-    const SparseMatrix dz = without_rows(D[Op::Dz], boundary);
-    const SparseMatrix lap = without_rows(D[Op::Laplacian], boundary);
-    rho_lap = spectral_radius_estimate(lap);
-    rho_grad = spectral_radius_estimate(dx) + spectral_radius_estimate(dy) + spectral_radius_estimate(dz);
+    const std::vector<SparseMatrix> D = owned_row_operators(block, nodes, *engine, ops);
+    const SparseMatrix dx = without_rows(D[0], boundary);
+    const SparseMatrix dy = without_rows(D[1], boundary);
+    const SparseMatrix dz = without_rows(D[2], boundary);
+    const SparseMatrix lap = without_rows(D[3], boundary);
+    rho_lap = distributed_spectral_radius(group, block, lap);
+    rho_grad = distributed_spectral_radius(group, block, dx) + distributed_spectral_radius(group, block, dy) +
+               distributed_spectral_radius(group, block, dz);
     if (imex) nu_lap = nu * lap;
     return OperatorBundle({&dx, &dy, &dz, &lap});
   }();
@@ -74,10 +105,11 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
                                          : stable_time_step(params.time.scheme, radii, params.time.safety);
   record.lap("operator_build");
 
-  // 3. State (N x 3: u, v, w) and the semi-discrete right-hand side (IMEX: without the
-  // diffusion, which is the implicit part with the faces' Dirichlet rows).
-  const Index n = nodes.size();
+  // 3. State (owned rows x 3: u, v, w) and the semi-discrete right-hand side (IMEX: without
+  // the diffusion, which is the implicit part with the faces' Dirichlet rows). The products
+  // read the owned values and the halo's, which `ghosted` fetches from their processes.
   Fields V(n, 3);
+  GhostedFields ghosted(group, block, 3);
   for (Index i = 0; i < n; ++i) V.row(i).setConstant(exact_at(i, 0.0));
   // IMEX leaves the Laplacian out of the explicit pass (one value array fewer to read).
   auto advect_diffuse = [&](const Fields& u, Fields& dudt, auto with_diffusion) {
@@ -86,7 +118,8 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
     const int* inner = bundle.inner();
     const double *wx = bundle.values(0), *wy = bundle.values(1), *wz = bundle.values(2),
                  *wl = bundle.values(3);
-    const double* ud = u.data();
+    ghosted.assign(u);
+    const double* ud = ghosted.data();
     double* out = dudt.data();
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
     for (Index i = 0; i < n; ++i) {
@@ -127,10 +160,26 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   }
 
   // 4. Outputs: L1 errors at every sample time, fields and diagonal profiles at output times.
+  // The reduced values (L1 sums, the diagonal's velocities) are on every process; the first
+  // one writes the files.
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "burgers3d");
-  VtkSeriesWriter vtk(params.out, "burgers3d", params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt);
+  // One VTK piece per process (its owned nodes, their own Delaunay cells) and a .pvtu a frame.
+  std::optional<VtkSeriesWriter> vtk;
+  std::optional<NodeSet> piece;
+  if (block.split) piece.emplace(owned_node_set(block, nodes));
+  if (group.is_root() || block.split)
+    vtk.emplace(params.out, "burgers3d", params.vtk_cells, restart ? std::optional<double>(restart->time) : std::nullopt,
+                &group);
   const std::vector<Index> diagonal = diagonal_nodes(nodes);
+  // The diagonal nodes this process owns, as (position on the diagonal, owned row).
+  std::vector<std::pair<std::size_t, Index>> own_diagonal;
+  {
+    std::vector<Index> row_of(static_cast<std::size_t>(nodes.size()), -1);
+    for (Index r = 0; r < n; ++r) row_of[block.owned[r]] = r;
+    for (std::size_t k = 0; k < diagonal.size(); ++k)
+      if (row_of[diagonal[k]] >= 0) own_diagonal.emplace_back(k, row_of[diagonal[k]]);
+  }
+  std::vector<double> diagonal_values(3 * diagonal.size());
   CsvTable l1_csv({"t", "l1_u", "l1_v", "l1_w"},
                   {"meshfree burgers3d: L1 error = mean |v_c - v_exact| over all nodes (SPEC 6.3)"});
   CsvTable diag_csv({"t", "s", "u", "v", "w", "u_exact"},
@@ -145,24 +194,34 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
       e.v += std::abs(V(i, 1) - exact[i]);
       e.w += std::abs(V(i, 2) - exact[i]);
     }
-    e.u /= n;
-    e.v /= n;
-    e.w /= n;
+    const double total = static_cast<double>(block.global_count);
+    e.u = group.sum(e.u) / total;
+    e.v = group.sum(e.v) / total;
+    e.w = group.sum(e.w) / total;
     result.l1.push_back(e);
     l1_csv.add_row({t, e.u, e.v, e.w});
     if (!output) return;
     result.l1_out.push_back(e);
     l1_json.push_back({{"t", t}, {"l1_u", e.u}, {"l1_v", e.v}, {"l1_w", e.w}});
-    for (Index i : diagonal)
-      diag_csv.add_row({t, nodes.coord(i, 0), V(i, 0), V(i, 1), V(i, 2), exact[i]});
+    std::fill(diagonal_values.begin(), diagonal_values.end(), 0.0);
+    for (const auto& [k, r] : own_diagonal)
+      for (int c = 0; c < 3; ++c) diagonal_values[3 * k + c] = V(r, c);
+    group.sum_in_place(diagonal_values);
+    for (std::size_t k = 0; k < diagonal.size(); ++k) {
+      const Index i = diagonal[k];
+      const double ex = Burgers3dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), nodes.coord(i, 2), t, nu);
+      diag_csv.add_row({t, nodes.coord(i, 0), diagonal_values[3 * k], diagonal_values[3 * k + 1],
+                        diagonal_values[3 * k + 2], ex});
+    }
     if (params.write_vtk) {
       PointFields f;
       Eigen::MatrixXd vel = V.transpose(), vel_exact(3, n);
       for (Index i = 0; i < n; ++i) vel_exact.col(i).setConstant(exact[i]);
       f.vectors = {{"velocity", vel}, {"velocity_exact", vel_exact}};
       f.scalars = {{"u", V.col(0)}, {"u_exact", exact}};
-      vtk.write(t, nodes, f);
+      vtk->write(t, piece ? *piece : nodes, f);
     }
+    if (!group.is_root()) return;
     l1_csv.write(params.out / "l1_error.csv");
     diag_csv.write(params.out / "diagonal_profiles.csv");
     std::printf("burgers3d: t = %-6.4g L1 error u %.3e v %.3e w %.3e\n", t, e.u, e.v, e.w);
@@ -176,13 +235,14 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   for (double t = interval; t < time.output_times.back(); t += interval) time.sample_times.push_back(t);
   Json& s = record.summary();
   s["parameters"] = {{"n", params.n},
-                     {"nodes", n},
+                     {"nodes", block.global_count},
                      {"nu", nu},
                      {"method", method_json(params.method, *engine)},
                      {"time", time_json(params.time, dt)},
                      {"sample_interval", interval},
                      {"out", params.out.string()}};
   s["metrics"]["spectral_radius"] = {{"laplacian", rho_lap}, {"gradient_sum", rho_grad}};
+  s["processes"] = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}};
 
   // 5. Checkpoints: the velocity, the time and step, and the records so far.
   long steps_before = 0;
@@ -211,10 +271,11 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
     sample(t, true, steps);
     save_checkpoint(t, steps);
   };
+  if (group.size > 1) time.agree = [&group](int status) { return group.max(status); };
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   const TimeLoopStats stats = record.run([&] {
     if (time.output_times.empty()) return TimeLoopStats{};
-    return run_time_loop(time, dt, *integrator, V, nodes, {"u", "v", "w"}, [&](double t, bool output, long steps) {
+    return run_time_loop(time, dt, *integrator, V, row_nodes, {"u", "v", "w"}, [&](double t, bool output, long steps) {
       if (output || holds_time(samples, t)) sample(t, output, steps);
       if (holds_time(saves, t)) save_checkpoint(t, steps);
     });
@@ -223,8 +284,17 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   s["metrics"]["steps"] = steps_before + stats.steps;
   record_largest_step(s["parameters"]["time"], params.time, stats.largest_step);
   s["metrics"]["stepper"] = stepper_json(*integrator);
+  if (group.size > 1) {
+    struct rusage usage {};
+    getrusage(RUSAGE_SELF, &usage);
+    std::vector<double> peaks(static_cast<std::size_t>(group.size), 0.0);
+    peaks[group.rank] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+    group.sum_in_place(peaks);
+    s["processes"]["peak_memory_mb"] = peaks;
+  }
   s["metrics"]["node_steps_per_second"] =
-      static_cast<double>(stats.steps) * n / std::max(1e-9, s["timings"]["solve"].get<double>());
+      static_cast<double>(stats.steps) * static_cast<double>(block.global_count) /
+      std::max(1e-9, s["timings"]["solve"].get<double>());
   record.finish();
   result.summary = s;
   return result;

@@ -12,8 +12,8 @@
 
 namespace meshfree {
 
-RunRecord::RunRecord(std::string case_name, std::filesystem::path out)
-    : out_(std::move(out)), start_(clock::now()), last_(start_) {
+RunRecord::RunRecord(std::string case_name, std::filesystem::path out, bool writes)
+    : out_(std::move(out)), writes_(writes), start_(clock::now()), last_(start_) {
   summary_["case"] = case_name;
   summary_["status"] = "running";
   summary_["threads"] = omp_get_max_threads();
@@ -34,7 +34,7 @@ void RunRecord::write() {
   summary_["timings"]["total"] = std::chrono::duration<double>(clock::now() - start_).count();
   struct rusage usage {};
   if (getrusage(RUSAGE_SELF, &usage) == 0) summary_["peak_memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
-  write_json(out_ / "summary.json", summary_);
+  if (writes_) write_json(out_ / "summary.json", summary_);
 }
 
 void RunRecord::fail(const RunError& error) {
@@ -52,7 +52,7 @@ void RunRecord::fail(const RunError& error) {
 
 void RunRecord::begin(const std::string& run_config) {
   write();
-  if (!run_config.empty()) write_text_atomically(out_ / "run.toml", run_config);
+  if (writes_ && !run_config.empty()) write_text_atomically(out_ / "run.toml", run_config);
 }
 
 void RunRecord::finish() {

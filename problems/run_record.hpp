@@ -20,7 +20,9 @@ namespace meshfree {
 
 class RunRecord {
  public:
-  RunRecord(std::string case_name, std::filesystem::path out);
+  // writes: false on all but the first process of a distributed run (the record is kept, the
+  // files are the first process's).
+  RunRecord(std::string case_name, std::filesystem::path out, bool writes = true);
 
   Json& summary() { return summary_; }
   // Adds the time since the previous lap (or the start) to timings[name].
@@ -54,6 +56,7 @@ class RunRecord {
   void write();
   using clock = std::chrono::steady_clock;
   std::filesystem::path out_;
+  bool writes_ = true;
   Json summary_;
   clock::time_point start_, last_;
 };

@@ -2,7 +2,8 @@
 // whose nodes come in a random order, every node is owned by exactly one part, the blocks are
 // of near-equal size, the halos hold every stencil member outside the block (checked against
 // the stencils directly) and nothing else, and the Morton order keeps halos small (a random
-// split's halo is most of the set).
+// split's halo is most of the set); a block's owned rows built on its local node set (owned,
+// ghosts and the ghosts' stencils) equal the whole operator's rows, for RBF-FD and GSPH.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <random>
@@ -11,7 +12,9 @@
 #include "core/engine_registry.hpp"
 #include "core/errors.hpp"
 #include "core/node_generators.hpp"
+#include "core/distributed_block.hpp"
 #include "core/node_partition.hpp"
+#include "core/operators.hpp"
 
 using namespace meshfree;
 
@@ -71,4 +74,51 @@ TEST_CASE("a partition covers every node once and its halos hold every stencil m
   }
   CHECK_THROWS_AS(partition_nodes(nodes, 0), InputError);
   CHECK_THROWS_AS(partition_nodes(nodes, nodes.size() + 1), InputError);
+}
+
+TEST_CASE("a process's owned rows built on its local node set equal the global operator's rows", "[core][partition]") {
+  // The weights of a block (core/distributed_block) come from the owned nodes, the ghosts and the
+  // ghosts' stencils only; they must be the rows of the operator built on the whole set, for
+  // RBF-FD (local weights) on shuffled, perturbed nodes and GSPH (h and grad h from the
+  // neighbours' stencils; h grows where the boundary stencils are widened) on shuffled ones.
+  NodeSet perturbed = shuffled(uniform_grid(3, 11), 3);
+  perturb_interior(perturbed, 0.15, 9);
+  const NodeSet lattice = shuffled(uniform_grid(3, 11), 4);
+  for (const char* name : {"rbf-fd", "gsph"}) {
+    const NodeSet& nodes = std::string(name) == "gsph" ? lattice : perturbed;
+    MethodParams method;
+    method.method = name;
+    method.gsph.kernel = KernelType::W3;  // W4's positive Laplacian needs a wider kappa at 3D corners
+    const auto engine = make_engine(method, 3);
+    const Op ops[] = {Op::Dx, Op::Laplacian};
+    const Operators whole = build_operators(nodes, *engine, ops);
+    for (int parts : {2, 3}) {
+      std::vector<int> covered(nodes.size(), 0);
+      for (int part = 0; part < parts; ++part) {
+        INFO(name << ", part " << part << " of " << parts);
+        const DistributedBlock b = make_block(nodes, *engine, parts, part);
+        CHECK(b.split);
+        CHECK(!b.ghosts.empty());
+        for (Index i : b.owned) ++covered[i];
+        const std::vector<SparseMatrix> mine = owned_row_operators(b, nodes, *engine, ops);
+        // Column c of a block row is node-set node owned[c] or ghosts[c - owned].
+        auto node_of = [&](Index c) { return c < b.owned_count() ? b.owned[c] : b.ghosts[c - b.owned_count()]; };
+        double worst = 0.0;
+        for (int o = 0; o < 2; ++o) {
+          const SparseMatrix& g = whole[ops[o]];
+          for (Index r = 0; r < b.owned_count(); ++r) {
+            const Index i = b.owned[r];
+            REQUIRE(mine[o].outerIndexPtr()[r + 1] - mine[o].outerIndexPtr()[r] ==
+                    g.outerIndexPtr()[i + 1] - g.outerIndexPtr()[i]);
+            double scale = 0.0;
+            for (SparseMatrix::InnerIterator it(g, i); it; ++it) scale = std::max(scale, std::abs(it.value()));
+            for (SparseMatrix::InnerIterator it(mine[o], r); it; ++it)
+              worst = std::max(worst, std::abs(it.value() - g.coeff(i, node_of(it.col()))) / scale);
+          }
+        }
+        CHECK(worst < 1e-10);
+      }
+      CHECK(std::all_of(covered.begin(), covered.end(), [](int c) { return c == 1; }));
+    }
+  }
 }

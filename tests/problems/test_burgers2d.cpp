@@ -64,7 +64,7 @@ TEST_CASE("adaptive 2D Burgers front with GSPH-W3 on the CGAL-adapted nodes", "[
 
 TEST_CASE("adaptive 3D Burgers front (burgers3d-adaptive) on CGAL 3D insertion and removal", "[problems][burgers3d-adaptive]") {
   // Issue 16. Measured (9^3 lattice, 1 level, nu = 0.02, t = 0.2): RBF-FD 1173 nodes, max error
-  // 2.91e-2, volume-weighted L1 7.0e-4; GSPH-W3 1665 nodes, 1.29e-1 and 1.1e-3. The uniform 17^3
+  // 3.29e-2 (2.91e-2 in an earlier version), volume-weighted L1 7.0e-4; GSPH-W3 1665 nodes, 1.29e-1 and 1.1e-3. The uniform 17^3
   // lattice (the finest spacing everywhere, 4913 nodes): RBF-FD 2.79e-2 and 1.9e-4.
   for (const char* method : {"rbf-fd", "gsph"}) {
     Burgers3dAdaptiveParams p;

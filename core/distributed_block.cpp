@@ -1,0 +1,194 @@
+#include "core/distributed_block.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/errors.hpp"
+#include "core/fields.hpp"
+#include "core/ghosted_fields.hpp"
+#include "core/neighbour_search.hpp"
+#include "core/stencils.hpp"
+
+namespace meshfree {
+
+ProcessGroup::ProcessGroup(MPI_Comm c) : comm(c) {
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+}
+
+double ProcessGroup::sum(double local) const {
+  if (size == 1) return local;
+  double out = 0.0;
+  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_SUM, comm);
+  return out;
+}
+
+double ProcessGroup::max(double local) const {
+  if (size == 1) return local;
+  double out = 0.0;
+  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return out;
+}
+
+int ProcessGroup::max(int local) const {
+  if (size == 1) return local;
+  int out = 0;
+  MPI_Allreduce(&local, &out, 1, MPI_INT, MPI_MAX, comm);
+  return out;
+}
+
+void ProcessGroup::sum_in_place(std::vector<double>& v) const {
+  if (size == 1 || v.empty()) return;
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, comm);
+}
+
+std::vector<long> ProcessGroup::gather(long local) const {
+  std::vector<long> all(static_cast<std::size_t>(size), local);
+  if (size > 1) MPI_Allgather(&local, 1, MPI_LONG, all.data(), 1, MPI_LONG, comm);
+  return all;
+}
+
+namespace {
+
+// The members of the stencils that are not in `known` (a node-set-indexed flag), ascending.
+std::vector<Index> new_members(const Stencils& stencils, const std::vector<char>& known) {
+  std::vector<Index> out;
+  for (Index j : stencils.indices)
+    if (!known[j]) out.push_back(j);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace
+
+DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, int parts, int part) {
+  DistributedBlock b;
+  b.global_count = nodes.size();
+  if (parts == 1) {
+    b.owned.resize(static_cast<std::size_t>(nodes.size()));
+    for (Index i = 0; i < nodes.size(); ++i) b.owned[i] = i;
+    return b;
+  }
+  if (part < 0 || part >= parts) throw RunError("make_block: part " + std::to_string(part) + " of " + std::to_string(parts));
+  b.split = true;
+  const NodePartition partition = partition_nodes(nodes, parts);
+  b.first_global = partition.offsets[part];
+  b.owned.assign(partition.order.begin() + partition.offsets[part], partition.order.begin() + partition.offsets[part + 1]);
+  // The stencils come from the whole node set: the owned rows' (their members outside the
+  // block are the ghosts) and the ghosts' (the nodes their h depends on).
+  const NeighbourSearch search(nodes);
+  std::vector<char> known(static_cast<std::size_t>(nodes.size()), 0);
+  for (Index i : b.owned) known[i] = 1;
+  const Stencils owned_st = build_stencils(nodes, search, engine, b.owned);
+  b.ghosts = new_members(owned_st, known);
+  for (Index i : b.ghosts) known[i] = 1;
+  const Stencils ghost_st = build_stencils(nodes, search, engine, b.ghosts);
+  const std::vector<Index> outer = new_members(ghost_st, known);
+  b.ghost_global.reserve(b.ghosts.size());
+  for (Index i : b.ghosts) b.ghost_global.push_back(static_cast<int>(partition.new_index[i]));
+
+  // The local node set (owned, ghosts, outer) and its stencils in local numbering; the outer
+  // nodes' rows hold only themselves and are not active.
+  b.local = NodeSet(nodes.dim());
+  b.local.reserve(b.column_count() + static_cast<Index>(outer.size()));
+  std::vector<Index> local_of(static_cast<std::size_t>(nodes.size()), -1);
+  Eigen::VectorXd axis(nodes.dim());
+  for (const std::vector<Index>* list : {static_cast<const std::vector<Index>*>(&b.owned), &std::as_const(b.ghosts), &outer})
+    for (Index i : *list) {
+      const Index k = b.local.add(nodes.point(i), nodes.spacing(i), nodes.volume(i), nodes.tag(i));
+      for (int a = 0; a < nodes.dim(); ++a) axis[a] = nodes.axis_spacing(i, a);
+      b.local.set_axis_spacings(k, axis);
+      local_of[i] = k;
+    }
+  if (nodes.is_tensor_grid()) b.local.mark_tensor_grid();
+  Stencils& st = b.local_stencils;
+  st.version = b.local.version();
+  st.active = b.owned_count();
+  st.offsets.assign(1, 0);
+  auto append = [&](std::span<const Index> members) {
+    const std::size_t from = st.indices.size();
+    for (Index j : members) st.indices.push_back(local_of[j]);
+    std::sort(st.indices.begin() + static_cast<std::ptrdiff_t>(from), st.indices.end());
+    st.offsets.push_back(static_cast<int>(st.indices.size()));
+  };
+  for (Index r = 0; r < owned_st.size(); ++r) append(owned_st.of(r));
+  for (Index r = 0; r < ghost_st.size(); ++r) append(ghost_st.of(r));
+  for (Index i : outer) append(std::span<const Index>(&i, 1));
+  return b;
+}
+
+DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine) {
+  DistributedBlock b = make_block(nodes, engine, group.size, group.rank);
+  b.owned_counts = group.gather(b.owned_count());
+  b.ghost_counts = group.gather(static_cast<long>(b.ghosts.size()));
+  return b;
+}
+
+NodeSet owned_node_set(const DistributedBlock& block, const NodeSet& nodes) {
+  if (!block.split) return nodes;
+  NodeSet out(nodes.dim());
+  out.reserve(block.owned_count());
+  Eigen::VectorXd axis(nodes.dim());
+  for (Index k = 0; k < block.owned_count(); ++k) {
+    const Index j = out.add(block.local.point(k), block.local.spacing(k), block.local.volume(k), block.local.tag(k));
+    for (int a = 0; a < nodes.dim(); ++a) axis[a] = block.local.axis_spacing(k, a);
+    out.set_axis_spacings(j, axis);
+  }
+  return out;
+}
+
+std::vector<SparseMatrix> owned_row_operators(const DistributedBlock& block, const NodeSet& nodes,
+                                              WeightEngine& engine, std::span<const Op> ops) {
+  const Operators d = block.split ? assemble_operators(block.local, block.local_stencils, engine, ops)
+                                  : build_operators(nodes, engine, ops);
+  std::vector<SparseMatrix> out;
+  const Index rows = block.owned_count(), cols = block.column_count();
+  for (Op op : ops) {
+    const SparseMatrix& m = d[op];
+    if (!block.split) {
+      out.push_back(m);
+      continue;
+    }
+    // Rows 0..rows-1 of the local CSR; their columns stay within owned + ghosts.
+    SparseMatrix top(rows, cols);
+    const int nnz = m.outerIndexPtr()[rows];
+    top.resizeNonZeros(nnz);
+    std::copy(m.outerIndexPtr(), m.outerIndexPtr() + rows + 1, top.outerIndexPtr());
+    std::copy(m.innerIndexPtr(), m.innerIndexPtr() + nnz, top.innerIndexPtr());
+    std::copy(m.valuePtr(), m.valuePtr() + nnz, top.valuePtr());
+    for (int k = 0; k < nnz; ++k)
+      if (top.innerIndexPtr()[k] >= cols)
+        throw RunError("owned_row_operators: an owned row's stencil reaches beyond the halo (column " +
+                       std::to_string(top.innerIndexPtr()[k]) + " of " + std::to_string(cols) + ")");
+    out.push_back(std::move(top));
+  }
+  return out;
+}
+
+double distributed_spectral_radius(const ProcessGroup& group, const DistributedBlock& block, const SparseMatrix& a,
+                                   int iterations) {
+  const Index n = block.owned_count();
+  if (a.rows() != n || a.cols() != block.column_count())
+    throw RunError("distributed_spectral_radius: the operator is not owned rows x (owned + ghosts)");
+  GhostedFields x(group, block, 1);
+  Fields y(n, 1), owned(n, 1);
+  for (Index i = 0; i < n; ++i) owned(i, 0) = 1.0 + 0.5 * std::sin(1.7 * block.owned[i] + 0.3);  // not an eigenvector
+  auto norm = [&](const Fields& f) { return std::sqrt(group.sum(f.squaredNorm())); };
+  owned /= norm(owned);
+  double best = 0.0;
+  for (int it = 0; it < iterations; ++it) {
+    x.assign(owned);
+    apply_interleaved(a, x.data(), y.data(), 1);
+    const double r = norm(y);
+    if (r == 0.0) return 0.0;
+    // A complex pair makes single-step ratios oscillate below |lambda|: keep the largest seen
+    // over the last half of the iterations.
+    if (it >= iterations / 2) best = std::max(best, r);
+    owned = y / r;
+  }
+  return best;
+}
+
+}  // namespace meshfree

@@ -1,0 +1,81 @@
+// DistributedBlock: one process's share of a node set in a distributed run (issue 15). The
+// nodes are split along a Morton curve (core/node_partition) into one contiguous block of new
+// indices per process; this process owns one block, reads the values of its halo (the nodes
+// outside it that its rows' stencils hold, the "ghosts") and builds its weights on a local node
+// set: the owned nodes, the ghosts and the ghosts' own stencil members (GSPH's h of a ghost
+// follows the ghost's stencil), with the stencils the whole node set gives them (a search on
+// the local set would cut off the stencils at its edge). Its operators are the owned rows only, with columns numbered
+// owned first, then ghosts, so a product needs the owned values and the ghosts' (PETSc's
+// ghosted vectors, core/ghosted_fields, bring the latter). On one process there is no split:
+// the local set is the node set itself, in its own order, and every result is the serial one.
+// The global coordinates are on every process (they decide the split and the halos): 40 bytes
+// a node, so up to about 10^7 nodes a process.
+#pragma once
+
+#include <mpi.h>
+
+#include <span>
+#include <vector>
+
+#include "core/node_partition.hpp"
+#include "core/operators.hpp"
+#include "core/stencils.hpp"
+#include "core/weight_engine.hpp"
+
+namespace meshfree {
+
+// The processes of comm, and sums and maxima over them.
+struct ProcessGroup {
+  MPI_Comm comm = MPI_COMM_SELF;
+  int rank = 0, size = 1;
+  explicit ProcessGroup(MPI_Comm c);
+  bool is_root() const { return rank == 0; }
+  double sum(double local) const;
+  double max(double local) const;
+  int max(int local) const;
+  // Element-wise sums of v over the processes, in place, on every process.
+  void sum_in_place(std::vector<double>& v) const;
+  // Every process's value, on every process.
+  std::vector<long> gather(long local) const;
+};
+
+struct DistributedBlock {
+  std::vector<Index> owned;         // node-set indices of the owned nodes, in new-index order
+  std::vector<Index> ghosts;        // node-set indices of the halo the owned rows read
+  std::vector<int> ghost_global;    // the ghosts' new (global) indices, for PETSc
+  Index first_global = 0;           // new index of owned[0]
+  Index global_count = 0;           // nodes over all processes
+  std::vector<long> owned_counts, ghost_counts;  // per process
+  // owned, then ghosts, then the ghosts' other stencil members; empty on one process (the
+  // node set itself is the local set then).
+  NodeSet local{1};
+  // The local set's stencils, the whole node set's mapped to local numbering (the owned rows
+  // active, the outer halo's rows only themselves); empty on one process.
+  Stencils local_stencils;
+  bool split = false;               // more than one process
+
+  Index owned_count() const { return static_cast<Index>(owned.size()); }
+  Index column_count() const { return owned_count() + static_cast<Index>(ghosts.size()); }
+};
+
+// Part `part` of the node set split in `parts` for the engine's stencils (no communication;
+// the per-process counts stay empty).
+DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, int parts, int part);
+// This process's block, with every process's owned and ghost counts.
+DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine);
+
+// The owned nodes alone, in owned-row order (a VTK piece): the node set itself on one process.
+NodeSet owned_node_set(const DistributedBlock& block, const NodeSet& nodes);
+
+// The requested operators' owned rows (block.owned_count() x block.column_count(), columns as
+// above), built on the local node set (the whole node set on one process).
+std::vector<SparseMatrix> owned_row_operators(const DistributedBlock& block, const NodeSet& nodes,
+                                              WeightEngine& engine, std::span<const Op> ops);
+
+// Largest |eigenvalue| of the distributed operator (owned rows, columns owned then ghosts) by
+// the power iteration of spectral_radius_estimate, with the start vector of the node set's
+// numbering: the same estimate on any number of processes (to rounding).
+double distributed_spectral_radius(const ProcessGroup& group, const DistributedBlock& block, const SparseMatrix& a,
+                                   int iterations = 80);
+
+}  // namespace meshfree

@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Distributed runs (issue 15): burgers3d on 2 processes (mpirun -np 2, one thread each) gives
+# the 1-process run's numbers to 1e-10 (relative): every L1 error sample and every velocity on
+# the diagonal, for RBF-FD and GSPH; summary.json records 2 processes whose owned nodes add up
+# to the node count. A bad option under mpirun exits 2 on both processes within seconds,
+# reported once; a case that does not run distributed yet says so and exits 2; the VTK series
+# is one piece per process and frame with a .pvtu each, listed in the .pvd.
+# Usage: expect_distributed.sh EXE OUT
+set -u
+exe=$1 out=$2
+rm -rf "$out"
+mkdir -p "$out"
+fail() { echo "expect_distributed: $*"; exit 1; }
+command -v mpirun >/dev/null || fail "no mpirun (Debian's openmpi-bin comes with petsc-dev)"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+mpi() { timeout 300 mpirun --oversubscribe -np "$@"; }
+compare() {  # compare DIR1 DIR2 FILE: every number equal to 1e-10 relative (1e-14 absolute)
+  /usr/bin/python3 - "$1/$3" "$2/$3" <<'P' || fail "$3 differs between 1 and 2 processes"
+import csv, sys
+def rows(p):
+    return [r for r in csv.reader(open(p)) if r and not r[0].startswith("#")]
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
+assert len(a) == len(b) and len(a) > 2, (len(a), len(b))
+worst = 0.0
+for ra, rb in zip(a[1:], b[1:]):
+    for x, y in zip(ra, rb):
+        if x == y: continue
+        x, y = float(x), float(y)
+        worst = max(worst, abs(x - y) / max(abs(x), abs(y), 1e-4))
+print(f"{sys.argv[1].split('/')[-1]}: {len(a) - 1} rows, largest relative difference {worst:.2e}")
+sys.exit(0 if worst <= 1e-10 else 1)
+P
+}
+for method in rbf-fd gsph; do
+  args=(burgers3d --n 13 --nu 0.1 --method "$method" --times 0.05,0.1 --no-vtk)
+  "$exe" "${args[@]}" --threads 1 --out "$out/$method.1" >/dev/null 2>"$out/err" || fail "$method on 1 process: $(cat "$out/err")"
+  mpi 2 "$exe" "${args[@]}" --threads 1 --out "$out/$method.2" >"$out/log" 2>"$out/err" ||
+    fail "$method on 2 processes: $(cat "$out/err")"
+  compare "$out/$method.1" "$out/$method.2" l1_error.csv
+  compare "$out/$method.1" "$out/$method.2" diagonal_profiles.csv
+  /usr/bin/python3 - "$out/$method.2/summary.json" <<'P' || fail "$method: summary.json lacks the processes"
+import json, sys
+s = json.load(open(sys.argv[1]))
+p = s["processes"]
+assert s["status"] == "ok" and p["count"] == 2 and len(p["owned_nodes"]) == 2, p
+assert sum(p["owned_nodes"]) == s["parameters"]["nodes"] == 13 ** 3, p
+assert all(h > 0 for h in p["halo_nodes"]), p
+print("processes", p)
+P
+  [ "$(grep -c 'L1 error' "$out/log")" -eq 3 ] || fail "$method: the log is not printed once (by the first process)"
+done
+start=$(date +%s)
+mpi 2 "$exe" burgers3d --n 13 --nu -1 --out "$out/bad" >/dev/null 2>"$out/err"
+rc=$?
+[ "$rc" -eq 2 ] || fail "a bad --nu under mpirun exited $rc, expected 2: $(cat "$out/err")"
+[ "$(grep -c 'invalid parameter --nu = -1' "$out/err")" -eq 1 ] || fail "the bad --nu is not reported once: $(cat "$out/err")"
+[ $(( $(date +%s) - start )) -le 30 ] || fail "the bad input took more than 30 s to stop both processes"
+mpi 2 "$exe" heat --n 11 --out "$out/heat" >/dev/null 2>"$out/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "does not run distributed yet" "$out/err" || fail "heat under mpirun exited $rc: $(cat "$out/err")"
+# VTK: one piece per process and frame, a .pvtu naming both, the .pvd listing the .pvtu files.
+mpi 2 "$exe" burgers3d --n 13 --nu 0.1 --times 0.05,0.1 --threads 1 --out "$out/vtk" >/dev/null 2>"$out/err" ||
+  fail "a distributed run with VTK failed: $(cat "$out/err")"
+/usr/bin/python3 - "$out/vtk" <<'P' || fail "the VTK pieces are not a complete series"
+import os, re, sys
+d = sys.argv[1]
+pvd = open(os.path.join(d, "burgers3d.pvd")).read()
+frames = re.findall(r'file="([^"]+)"', pvd)
+assert frames == [f"burgers3d_{k:04d}.pvtu" for k in range(3)], frames
+for f in frames:
+    text = open(os.path.join(d, f)).read()
+    pieces = re.findall(r'<Piece Source="([^"]+)"', text)
+    assert pieces == [f[:-5] + "_0.vtu", f[:-5] + "_1.vtu"], pieces
+    assert 'Name="velocity"' in text and 'Name="u_exact"' in text, text[:400]
+    points = 0
+    for p in pieces:
+        head = open(os.path.join(d, p), "rb").read(4000).decode("latin-1")
+        points += int(re.search(r'NumberOfPoints="([0-9]+)"', head).group(1))
+    assert points == 13 ** 3, points
+assert not os.path.exists(os.path.join(d, ".pieces")), "the staging folder is left"
+print("vtk pieces:", frames)
+P
+echo "expect_distributed: ok"
