@@ -10,7 +10,7 @@ packages=(
   build-essential cmake
   libeigen3-dev libnanoflann-dev libcgal-dev libvtk9-dev
   catch2 libcli11-dev nlohmann-json3-dev
-  petsc-dev libopenmpi-dev pkg-config libopenblas0-openmp
+  petsc-dev libopenmpi-dev openmpi-bin pkg-config libopenblas0-openmp
   python3-numpy python3-matplotlib
 )
 missing=()
