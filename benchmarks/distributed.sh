@@ -5,7 +5,7 @@
 # process; then the largest size, serially with two threads against 2 processes, for the
 # memory a process needs (the operators and fields are per process, the coordinates global).
 # Usage: benchmarks/distributed.sh [build-dir] [N] [T] [N_LARGE] [T_LARGE]
-#   N (default 61) and T (default 0.02): the scaling run, burgers3d --n N --times T;
+#   N (default 61) and T (default 0.02): the scaling run, burgers3d --n N --times T (0 skips it);
 #   N_LARGE (default 101) and T_LARGE (default 0.002): the memory run (0 skips it).
 set -euo pipefail
 build=${1:-build}
@@ -44,12 +44,14 @@ P
 row() { printf "| %-52s | %7s | %9s | %13s | %11s | %6s | %13s |\n" "$@"; }
 row "run" "wall s" "loop s" "peak MB/proc" "halo share %" "steps" "worst L1"
 row "---" "---" "---" "---" "---" "---" "---"
-args="burgers3d --n $n --method rbf-fd --times $t"
-read w1 m1 c1 s1 l1 p1 < <(run p1 1 1 $args)
-read w2 m2 c2 s2 l2 p2 < <(run p2 2 1 $args)
-row "$args, 1 process, 1 thread" "$w1" "$p1" "$m1" "$c1" "$s1" "$l1"
-row "... 2 processes, 1 thread each" "$w2" "$p2" "$m2" "$c2" "$s2" "$l2"
-/usr/bin/python3 -c "print(f'speed-up on 2 processes: {$w1 / $w2:.2f} (wall), {$p1 / $p2:.2f} (time loop)')"
+if [ "$n" -gt 0 ]; then
+  args="burgers3d --n $n --method rbf-fd --times $t"
+  read w1 m1 c1 s1 l1 p1 < <(run p1 1 1 $args)
+  read w2 m2 c2 s2 l2 p2 < <(run p2 2 1 $args)
+  row "$args, 1 process, 1 thread" "$w1" "$p1" "$m1" "$c1" "$s1" "$l1"
+  row "... 2 processes, 1 thread each" "$w2" "$p2" "$m2" "$c2" "$s2" "$l2"
+  /usr/bin/python3 -c "print(f'speed-up on 2 processes: {$w1 / $w2:.2f} (wall), {$p1 / max($p2, 1e-9):.2f} (time loop)')"
+fi
 if [ "$n_large" -gt 0 ]; then
   big="burgers3d --n $n_large --method rbf-fd --times $t_large"
   read w3 m3 c3 s3 l3 p3 < <(run big1 1 2 $big)
