@@ -4,7 +4,8 @@
 # the diagonal, for RBF-FD and GSPH; summary.json records 2 processes whose owned nodes add up
 # to the node count. A bad option under mpirun exits 2 on both processes within seconds,
 # reported once; a case that does not run distributed yet says so and exits 2; the VTK series
-# is one piece per process and frame with a .pvtu each, listed in the .pvd.
+# is one piece per process and frame with a .pvtu each, listed in the .pvd; a diverging run
+# exits 3 on both processes and SIGTERM stops both with the summary "interrupted".
 # Usage: expect_distributed.sh EXE OUT
 set -u
 exe=$1 out=$2
@@ -80,4 +81,26 @@ for f in frames:
 assert not os.path.exists(os.path.join(d, ".pieces")), "the staging folder is left"
 print("vtk pieces:", frames)
 P
+# A diverging run stops both processes with exit 3 (each names what it saw), none hangs.
+start=$(date +%s)
+mpi 2 "$exe" burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10 --threads 1 --no-vtk --out "$out/diverge" >/dev/null 2>"$out/err"
+rc=$?
+[ "$rc" -eq 3 ] || fail "a diverging distributed run exited $rc, expected 3: $(cat "$out/err")"
+[ "$(grep -c 'run failed: run left the possible range at step 2' "$out/err")" -eq 2 ] ||
+  fail "the divergence is not reported by both processes at the same step: $(cat "$out/err")"
+grep -q '"status": "failed"' "$out/diverge/summary.json" || fail "summary.json of the diverging run does not say failed"
+[ $(( $(date +%s) - start )) -le 30 ] || fail "the diverging run took more than 30 s to stop"
+# SIGTERM to mpirun: both processes stop at the same step, the summary says interrupted.
+mpirun --oversubscribe -np 2 "$exe" burgers3d --n 31 --nu 0.05 --method rbf-fd --times 5 --threads 1 --no-vtk \
+  --out "$out/term" >/dev/null 2>"$out/err" &
+pid=$!  # mpirun itself, which forwards the signal to both processes
+# Into the time loop first (the first frame written): Open MPI follows its SIGTERM with a
+# SIGKILL after a short grace, which the operator build would not survive.
+for _ in $(seq 1 120); do [ -s "$out/term/l1_error.csv" ] && break; sleep 0.5; done
+sleep 1
+kill -TERM "$pid"
+start=$(date +%s)
+wait "$pid"
+[ $(( $(date +%s) - start )) -le 30 ] || fail "SIGTERM took more than 30 s to stop the distributed run"
+grep -q '"status": "interrupted"' "$out/term/summary.json" || fail "after SIGTERM summary.json says $(grep status "$out/term/summary.json")"
 echo "expect_distributed: ok"
