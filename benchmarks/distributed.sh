@@ -44,18 +44,20 @@ P
 row() { printf "| %-52s | %7s | %9s | %13s | %11s | %6s | %13s |\n" "$@"; }
 row "run" "wall s" "loop s" "peak MB/proc" "halo share %" "steps" "worst L1"
 row "---" "---" "---" "---" "---" "---" "---"
-if [ "$n" -gt 0 ]; then
-  args="burgers3d --n $n --method rbf-fd --times $t"
-  read w1 m1 c1 s1 l1 p1 < <(run p1 1 1 $args)
-  read w2 m2 c2 s2 l2 p2 < <(run p2 2 1 $args)
-  row "$args, 1 process, 1 thread" "$w1" "$p1" "$m1" "$c1" "$s1" "$l1"
+# pair NAME SERIAL_THREADS ARGS...: ARGS on 1 process with SERIAL_THREADS threads, then on 2
+# processes with one thread each, as two rows; prints the speed-up when the serial run had 1.
+pair() {
+  local name=$1 threads=$2
+  shift 2
+  local w1 m1 c1 s1 l1 p1 w2 m2 c2 s2 l2 p2
+  read -r w1 m1 c1 s1 l1 p1 < <(run "${name}1" 1 "$threads" "$@")
+  read -r w2 m2 c2 s2 l2 p2 < <(run "${name}2" 2 1 "$@")
+  row "$*, 1 process, $threads thread(s)" "$w1" "$p1" "$m1" "$c1" "$s1" "$l1"
   row "... 2 processes, 1 thread each" "$w2" "$p2" "$m2" "$c2" "$s2" "$l2"
-  /usr/bin/python3 -c "print(f'speed-up on 2 processes: {$w1 / $w2:.2f} (wall), {$p1 / max($p2, 1e-9):.2f} (time loop)')"
-fi
-if [ "$n_large" -gt 0 ]; then
-  big="burgers3d --n $n_large --method rbf-fd --times $t_large"
-  read w3 m3 c3 s3 l3 p3 < <(run big1 1 2 $big)
-  read w4 m4 c4 s4 l4 p4 < <(run big2 2 1 $big)
-  row "$big, 1 process, 2 threads" "$w3" "$p3" "$m3" "$c3" "$s3" "$l3"
-  row "... 2 processes, 1 thread each" "$w4" "$p4" "$m4" "$c4" "$s4" "$l4"
-fi
+  [ "$threads" -eq 1 ] &&
+    /usr/bin/python3 -c "print(f'speed-up on 2 processes: {$w1 / $w2:.2f} (wall), {$p1 / max($p2, 1e-9):.2f} (time loop)')"
+  return 0
+}
+[ "$n" -gt 0 ] && pair scale 1 burgers3d --n "$n" --method rbf-fd --times "$t"
+[ "$n_large" -gt 0 ] && pair big 2 burgers3d --n "$n_large" --method rbf-fd --times "$t_large"
+exit 0

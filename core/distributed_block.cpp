@@ -24,13 +24,6 @@ double ProcessGroup::sum(double local) const {
   return out;
 }
 
-double ProcessGroup::max(double local) const {
-  if (size == 1) return local;
-  double out = 0.0;
-  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
-  return out;
-}
-
 int ProcessGroup::max(int local) const {
   if (size == 1) return local;
   int out = 0;
@@ -50,6 +43,13 @@ std::vector<long> ProcessGroup::gather(long local) const {
 }
 
 namespace {
+
+// Appends node i of `from` to `to` with its spacing, axis spacings, volume and tag.
+void copy_node(const NodeSet& from, Index i, NodeSet& to, Eigen::VectorXd& axis) {
+  const Index k = to.add(from.point(i), from.spacing(i), from.volume(i), from.tag(i));
+  for (int a = 0; a < from.dim(); ++a) axis[a] = from.axis_spacing(i, a);
+  to.set_axis_spacings(k, axis);
+}
 
 // The members of the stencils that are not in `known` (a node-set-indexed flag), ascending.
 std::vector<Index> new_members(const Stencils& stencils, const std::vector<char>& known) {
@@ -74,7 +74,6 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
   if (part < 0 || part >= parts) throw RunError("make_block: part " + std::to_string(part) + " of " + std::to_string(parts));
   b.split = true;
   const NodePartition partition = partition_nodes(nodes, parts);
-  b.first_global = partition.offsets[part];
   b.owned.assign(partition.order.begin() + partition.offsets[part], partition.order.begin() + partition.offsets[part + 1]);
   // The stencils come from the whole node set: the owned rows' (their members outside the
   // block are the ghosts) and the ghosts' (the nodes their h depends on).
@@ -97,10 +96,8 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
   Eigen::VectorXd axis(nodes.dim());
   for (const std::vector<Index>* list : {static_cast<const std::vector<Index>*>(&b.owned), &std::as_const(b.ghosts), &outer})
     for (Index i : *list) {
-      const Index k = b.local.add(nodes.point(i), nodes.spacing(i), nodes.volume(i), nodes.tag(i));
-      for (int a = 0; a < nodes.dim(); ++a) axis[a] = nodes.axis_spacing(i, a);
-      b.local.set_axis_spacings(k, axis);
-      local_of[i] = k;
+      local_of[i] = b.local.size();
+      copy_node(nodes, i, b.local, axis);
     }
   if (nodes.is_tensor_grid()) b.local.mark_tensor_grid();
   Stencils& st = b.local_stencils;
@@ -131,11 +128,7 @@ NodeSet owned_node_set(const DistributedBlock& block, const NodeSet& nodes) {
   NodeSet out(nodes.dim());
   out.reserve(block.owned_count());
   Eigen::VectorXd axis(nodes.dim());
-  for (Index k = 0; k < block.owned_count(); ++k) {
-    const Index j = out.add(block.local.point(k), block.local.spacing(k), block.local.volume(k), block.local.tag(k));
-    for (int a = 0; a < nodes.dim(); ++a) axis[a] = block.local.axis_spacing(k, a);
-    out.set_axis_spacings(j, axis);
-  }
+  for (Index k = 0; k < block.owned_count(); ++k) copy_node(block.local, k, out, axis);
   return out;
 }
 

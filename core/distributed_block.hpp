@@ -31,7 +31,6 @@ struct ProcessGroup {
   explicit ProcessGroup(MPI_Comm c);
   bool is_root() const { return rank == 0; }
   double sum(double local) const;
-  double max(double local) const;
   int max(int local) const;
   // Element-wise sums of v over the processes, in place, on every process.
   void sum_in_place(std::vector<double>& v) const;
@@ -43,7 +42,6 @@ struct DistributedBlock {
   std::vector<Index> owned;         // node-set indices of the owned nodes, in new-index order
   std::vector<Index> ghosts;        // node-set indices of the halo the owned rows read
   std::vector<int> ghost_global;    // the ghosts' new (global) indices, for PETSc
-  Index first_global = 0;           // new index of owned[0]
   Index global_count = 0;           // nodes over all processes
   std::vector<long> owned_counts, ghost_counts;  // per process
   // owned, then ghosts, then the ghosts' other stencil members; empty on one process (the

@@ -199,7 +199,7 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
   std::snprintf(name, sizeof name, "_%04zu.vtu", frames_.size());
   const std::string file = case_ + name;
   if (pieces_) {
-    const std::string pvtu = write_pieces(file.substr(0, file.size() - 4), grid.GetPointer());
+    const std::string pvtu = write_pieces(file.substr(0, file.size() - 4), grid);
     frames_.emplace_back(time, pvtu);
     if (pieces_->is_root()) write_pvd();
     return dir_ / pvtu;
@@ -222,8 +222,7 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
   return dir_ / file;
 }
 
-std::string VtkSeriesWriter::write_pieces(const std::string& frame, void* grid_ptr) {
-  auto* grid = static_cast<vtkUnstructuredGrid*>(grid_ptr);
+std::string VtkSeriesWriter::write_pieces(const std::string& frame, vtkUnstructuredGrid* grid) {
   const std::filesystem::path staging = dir_ / ".pieces";
   std::error_code ec;
   if (pieces_->is_root()) std::filesystem::create_directories(staging, ec);

@@ -22,6 +22,8 @@
 #include "core/distributed_block.hpp"
 #include "core/node_set.hpp"
 
+class vtkUnstructuredGrid;
+
 namespace meshfree {
 
 struct PointFields {
@@ -57,7 +59,7 @@ class VtkSeriesWriter {
 
  private:
   void write_pvd() const;
-  std::string write_pieces(const std::string& frame, void* grid);
+  std::string write_pieces(const std::string& frame, vtkUnstructuredGrid* grid);
   std::filesystem::path dir_;
   const ProcessGroup* pieces_ = nullptr;  // null or one process: a plain series
   std::string case_;

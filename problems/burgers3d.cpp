@@ -1,7 +1,5 @@
 #include "problems/burgers3d.hpp"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -285,10 +283,8 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   record_largest_step(s["parameters"]["time"], params.time, stats.largest_step);
   s["metrics"]["stepper"] = stepper_json(*integrator);
   if (group.size > 1) {
-    struct rusage usage {};
-    getrusage(RUSAGE_SELF, &usage);
     std::vector<double> peaks(static_cast<std::size_t>(group.size), 0.0);
-    peaks[group.rank] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+    peaks[group.rank] = peak_memory_mb();
     group.sum_in_place(peaks);
     s["processes"]["peak_memory_mb"] = peaks;
   }

@@ -32,9 +32,13 @@ void RunRecord::lap(const std::string& name) {
 
 void RunRecord::write() {
   summary_["timings"]["total"] = std::chrono::duration<double>(clock::now() - start_).count();
-  struct rusage usage {};
-  if (getrusage(RUSAGE_SELF, &usage) == 0) summary_["peak_memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  if (const double peak = peak_memory_mb(); peak > 0.0) summary_["peak_memory_mb"] = peak;
   if (writes_) write_json(out_ / "summary.json", summary_);
+}
+
+double peak_memory_mb() {
+  struct rusage usage {};
+  return getrusage(RUSAGE_SELF, &usage) == 0 ? static_cast<double>(usage.ru_maxrss) / 1024.0 : 0.0;
 }
 
 void RunRecord::fail(const RunError& error) {

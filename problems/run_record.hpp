@@ -61,6 +61,9 @@ class RunRecord {
   clock::time_point start_, last_;
 };
 
+// This process's peak resident memory so far, in MB (0 if the system cannot say).
+double peak_memory_mb();
+
 // The effective parameters of a method as the engine uses them.
 Json method_json(const MethodParams& p, const WeightEngine& engine);
 Json time_json(const TimeLoopParams& p, double dt);
