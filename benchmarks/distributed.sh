@@ -3,16 +3,20 @@
 # invocation: wall time, speed-up, the share of the time loop PETSc spends in the halo exchange
 # (VecScatterBegin/End of the ghost updates, from -log_view), and the peak memory of each
 # process; then the largest size, serially with two threads against 2 processes, for the
-# memory a process needs (the operators and fields are per process, the coordinates global).
-# Usage: benchmarks/distributed.sh [build-dir] [N] [T] [N_LARGE] [T_LARGE]
+# memory a process needs (the operators and fields are per process, the coordinates global);
+# then the IMEX run of issue 14 (41^3, nu 0.25, ARS(3,4,3) to t = 1.5) on 1 and 2 processes,
+# whose stage systems are one distributed GMRES solve.
+# Usage: benchmarks/distributed.sh [build-dir] [N] [T] [N_LARGE] [T_LARGE] [N_IMEX]
 #   N (default 61) and T (default 0.02): the scaling run, burgers3d --n N --times T (0 skips it);
-#   N_LARGE (default 101) and T_LARGE (default 0.002): the memory run (0 skips it).
+#   N_LARGE (default 101) and T_LARGE (default 0.002): the memory run (0 skips it);
+#   N_IMEX (default 41): the IMEX run (0 skips it).
 set -euo pipefail
 build=${1:-build}
 n=${2:-61}
 t=${3:-0.02}
 n_large=${4:-101}
 t_large=${5:-0.002}
+n_imex=${6:-41}
 exe=$(cd "$build" && pwd)/meshfree
 [ -x "$exe" ] || { echo "distributed.sh: no $exe (build first)" >&2; exit 2; }
 command -v mpirun >/dev/null || { echo "distributed.sh: no mpirun (apt-get install openmpi-bin)" >&2; exit 2; }
@@ -60,4 +64,5 @@ pair() {
 }
 [ "$n" -gt 0 ] && pair scale 1 burgers3d --n "$n" --method rbf-fd --times "$t"
 [ "$n_large" -gt 0 ] && pair big 2 burgers3d --n "$n_large" --method rbf-fd --times "$t_large"
+[ "$n_imex" -gt 0 ] && pair imex 1 burgers3d --n "$n_imex" --nu 0.25 --method rbf-fd --scheme imex-ars343
 exit 0

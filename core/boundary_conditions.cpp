@@ -1,45 +1,80 @@
 #include "core/boundary_conditions.hpp"
 
+#include <algorithm>
+
 #include "core/errors.hpp"
 #include "core/neighbour_search.hpp"
 #include "core/stencils.hpp"
 
 namespace meshfree {
 
+void decouple_neumann_members(const NodeSet& nodes, Stencils& stencils) {
+  if (stencils.size() != nodes.size()) throw RunError("decouple_neumann_members: stencils of another node set");
+  std::size_t kept = 0;
+  int from = stencils.offsets[0];
+  for (Index i = 0; i < nodes.size(); ++i) {
+    const bool neumann = nodes.tag(i).kind == BoundaryKind::Neumann;
+    const int to = stencils.offsets[i + 1];
+    for (int k = from; k < to; ++k) {
+      const Index j = stencils.indices[k];
+      if (!neumann || j == i || nodes.tag(j).kind != BoundaryKind::Neumann) stencils.indices[kept++] = j;
+    }
+    from = to;
+    stencils.offsets[i + 1] = static_cast<int>(kept);
+  }
+  stencils.indices.resize(kept);
+}
+
 Operators neumann_gradient_operators(const NodeSet& nodes, WeightEngine& engine, bool decoupled) {
   std::vector<Op> grad;
   for (int a = 0; a < nodes.dim(); ++a) grad.push_back(first_derivative(a));
   if (!decoupled) return build_operators(nodes, engine, grad);
   const NeighbourSearch search(nodes);
-  const Stencils all = build_stencils(nodes, search, engine);
-  Stencils kept;
-  kept.version = all.version;
-  kept.offsets.push_back(0);
-  for (Index i = 0; i < nodes.size(); ++i) {
-    const bool neumann = nodes.tag(i).kind == BoundaryKind::Neumann;
-    for (Index j : all.of(i))
-      if (!neumann || j == i || nodes.tag(j).kind != BoundaryKind::Neumann) kept.indices.push_back(j);
-    kept.offsets.push_back(static_cast<int>(kept.indices.size()));
-  }
+  Stencils kept = build_stencils(nodes, search, engine);
+  decouple_neumann_members(nodes, kept);
   return assemble_operators(nodes, kept, engine, grad);
 }
 
-SparseMatrix normal_derivative_rows(const NodeSet& nodes, const Operators& ops,
-                                    const std::vector<Index>& rows) {
+namespace {
+
+// The gradient matrices d/dx_a, a < dim, of an Operators object.
+std::vector<const SparseMatrix*> gradient_of(const NodeSet& nodes, const Operators& ops) {
+  std::vector<const SparseMatrix*> g;
+  for (int a = 0; a < nodes.dim(); ++a) g.push_back(&ops.get(first_derivative(a)));
+  return g;
+}
+
+std::vector<const SparseMatrix*> gradient_of(const NodeSet& nodes, std::span<const SparseMatrix> grad) {
+  if (static_cast<int>(grad.size()) < nodes.dim())
+    throw RunError("boundary rows: " + std::to_string(grad.size()) + " gradient operators for " +
+                   std::to_string(nodes.dim()) + " dimensions");
+  std::vector<const SparseMatrix*> g;
+  for (int a = 0; a < nodes.dim(); ++a) g.push_back(&grad[a]);
+  return g;
+}
+
+SparseMatrix normal_rows(const NodeSet& nodes, const std::vector<const SparseMatrix*>& grad,
+                         const std::vector<Index>& rows) {
   std::vector<Eigen::Triplet<double>> t;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Index i = rows[r];
     const Eigen::Vector3d& nrm = nodes.tag(i).normal;
     for (int a = 0; a < nodes.dim(); ++a) {
       if (nrm[a] == 0.0) continue;
-      const SparseMatrix& d = ops.get(first_derivative(a));
-      for (SparseMatrix::InnerIterator it(d, i); it; ++it)
+      for (SparseMatrix::InnerIterator it(*grad[a], i); it; ++it)
         t.emplace_back(static_cast<int>(r), it.col(), nrm[a] * it.value());
     }
   }
   SparseMatrix m(static_cast<Index>(rows.size()), nodes.size());
   m.setFromTriplets(t.begin(), t.end());
   return m;
+}
+
+}  // namespace
+
+SparseMatrix normal_derivative_rows(const NodeSet& nodes, const Operators& ops,
+                                    const std::vector<Index>& rows) {
+  return normal_rows(nodes, gradient_of(nodes, ops), rows);
 }
 
 BoundaryInsertion::BoundaryInsertion(const NodeSet& nodes, const Operators& ops)
@@ -91,11 +126,15 @@ void BoundaryInsertion::apply(StridedVector f,
   for (std::size_t k = 0; k < neumann_.size(); ++k) f[neumann_[k]] = fn_[k];
 }
 
-SparseMatrix with_boundary_rows(const SparseMatrix& op, const NodeSet& nodes, const Operators& ops) {
+namespace {
+
+SparseMatrix boundary_rows_of(const SparseMatrix& op, const NodeSet& nodes, const std::vector<const SparseMatrix*>& grad) {
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(op.nonZeros());
-  const std::vector<Index> neumann = nodes.nodes_of_kind(BoundaryKind::Neumann);
-  const SparseMatrix nrows = normal_derivative_rows(nodes, ops, neumann);
+  // The rows of op only (a distributed run's local node set also holds its halo's nodes).
+  std::vector<Index> neumann = nodes.nodes_of_kind(BoundaryKind::Neumann);
+  neumann.erase(std::remove_if(neumann.begin(), neumann.end(), [&](Index i) { return i >= op.rows(); }), neumann.end());
+  const SparseMatrix nrows = normal_rows(nodes, grad, neumann);
   std::vector<Index> neumann_row(nodes.size(), -1);
   for (std::size_t k = 0; k < neumann.size(); ++k) neumann_row[neumann[k]] = static_cast<Index>(k);
   for (Index i = 0; i < op.rows(); ++i) {
@@ -115,6 +154,16 @@ SparseMatrix with_boundary_rows(const SparseMatrix& op, const NodeSet& nodes, co
   SparseMatrix m(op.rows(), op.cols());
   m.setFromTriplets(t.begin(), t.end());
   return m;
+}
+
+}  // namespace
+
+SparseMatrix with_boundary_rows(const SparseMatrix& op, const NodeSet& nodes, const Operators& ops) {
+  return boundary_rows_of(op, nodes, gradient_of(nodes, ops));
+}
+
+SparseMatrix with_boundary_rows(const SparseMatrix& op, const NodeSet& nodes, std::span<const SparseMatrix> grad) {
+  return boundary_rows_of(op, nodes, gradient_of(nodes, grad));
 }
 
 Eigen::VectorXd boundary_rhs(const Eigen::Ref<const Eigen::VectorXd>& rhs, const NodeSet& nodes) {

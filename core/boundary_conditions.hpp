@@ -6,9 +6,11 @@
 #pragma once
 
 #include <Eigen/SparseLU>
+#include <span>
 #include <vector>
 
 #include "core/operators.hpp"
+#include "core/stencils.hpp"
 
 namespace meshfree {
 
@@ -54,10 +56,15 @@ class BoundaryInsertion {
 // heat operator had one eigenvalue at +426/dx^2 with joint rows and none in the right half plane
 // with decoupled ones (tests/core/test_boundary_conditions.cpp). Tensor grids keep the joint rows.
 Operators neumann_gradient_operators(const NodeSet& nodes, WeightEngine& engine, bool decoupled);
+// The decoupling above, on stencils of `nodes` (any numbering): Neumann rows lose the other
+// Neumann nodes.
+void decouple_neumann_members(const NodeSet& nodes, Stencils& stencils);
 
 // For implicit solves: a copy of op whose boundary rows are replaced by the identity (Dirichlet)
 // or by n.grad (Neumann); pair it with boundary_rhs.
 SparseMatrix with_boundary_rows(const SparseMatrix& op, const NodeSet& nodes, const Operators& ops);
+// The same with the gradient given as d/dx_a, a < dim (e.g. from owned_row_operators).
+SparseMatrix with_boundary_rows(const SparseMatrix& op, const NodeSet& nodes, std::span<const SparseMatrix> grad);
 // rhs with its boundary entries replaced by the tag values.
 Eigen::VectorXd boundary_rhs(const Eigen::Ref<const Eigen::VectorXd>& rhs, const NodeSet& nodes);
 

@@ -24,6 +24,13 @@ double ProcessGroup::sum(double local) const {
   return out;
 }
 
+double ProcessGroup::max(double local) const {
+  if (size == 1) return local;
+  double out = 0.0;
+  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return out;
+}
+
 int ProcessGroup::max(int local) const {
   if (size == 1) return local;
   int out = 0;
@@ -63,7 +70,8 @@ std::vector<Index> new_members(const Stencils& stencils, const std::vector<char>
 
 }  // namespace
 
-DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, int parts, int part) {
+DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* const> engines, int parts, int part) {
+  if (engines.empty()) throw RunError("make_block: no engine");
   DistributedBlock b;
   b.global_count = nodes.size();
   if (parts == 1) {
@@ -76,15 +84,31 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
   const NodePartition partition = partition_nodes(nodes, parts);
   b.owned.assign(partition.order.begin() + partition.offsets[part], partition.order.begin() + partition.offsets[part + 1]);
   // The stencils come from the whole node set: the owned rows' (their members outside the
-  // block are the ghosts) and the ghosts' (the nodes their h depends on).
+  // block are the ghosts) and the ghosts' (the nodes their h depends on), for every engine.
   const NeighbourSearch search(nodes);
   std::vector<char> known(static_cast<std::size_t>(nodes.size()), 0);
   for (Index i : b.owned) known[i] = 1;
-  const Stencils owned_st = build_stencils(nodes, search, engine, b.owned);
-  b.ghosts = new_members(owned_st, known);
-  for (Index i : b.ghosts) known[i] = 1;
-  const Stencils ghost_st = build_stencils(nodes, search, engine, b.ghosts);
-  const std::vector<Index> outer = new_members(ghost_st, known);
+  std::vector<Stencils> owned_st, ghost_st;
+  for (const WeightEngine* e : engines) owned_st.push_back(build_stencils(nodes, search, *e, b.owned));
+  for (const Stencils& st : owned_st) {
+    const std::vector<Index> more = new_members(st, known);
+    for (Index i : more) known[i] = 1;
+  }
+  // The ghosts in ascending node-set order (the set of all engines' new members).
+  {
+    std::vector<char> owned_flag(static_cast<std::size_t>(nodes.size()), 0);
+    for (Index i : b.owned) owned_flag[i] = 1;
+    for (Index i = 0; i < nodes.size(); ++i)
+      if (known[i] && !owned_flag[i]) b.ghosts.push_back(i);
+  }
+  for (const WeightEngine* e : engines) ghost_st.push_back(build_stencils(nodes, search, *e, b.ghosts));
+  std::vector<Index> outer;
+  for (const Stencils& st : ghost_st) {
+    const std::vector<Index> more = new_members(st, known);
+    for (Index i : more) known[i] = 1;
+    outer.insert(outer.end(), more.begin(), more.end());
+  }
+  std::sort(outer.begin(), outer.end());
   b.ghost_global.reserve(b.ghosts.size());
   for (Index i : b.ghosts) b.ghost_global.push_back(static_cast<int>(partition.new_index[i]));
 
@@ -94,33 +118,46 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
   b.local.reserve(b.column_count() + static_cast<Index>(outer.size()));
   std::vector<Index> local_of(static_cast<std::size_t>(nodes.size()), -1);
   Eigen::VectorXd axis(nodes.dim());
-  for (const std::vector<Index>* list : {static_cast<const std::vector<Index>*>(&b.owned), &std::as_const(b.ghosts), &outer})
+  for (const std::vector<Index>* list : {static_cast<const std::vector<Index>*>(&b.owned), &std::as_const(b.ghosts), &std::as_const(outer)})
     for (Index i : *list) {
       local_of[i] = b.local.size();
       copy_node(nodes, i, b.local, axis);
     }
   if (nodes.is_tensor_grid()) b.local.mark_tensor_grid();
-  Stencils& st = b.local_stencils;
-  st.version = b.local.version();
-  st.active = b.owned_count();
-  st.offsets.assign(1, 0);
-  auto append = [&](std::span<const Index> members) {
-    const std::size_t from = st.indices.size();
-    for (Index j : members) st.indices.push_back(local_of[j]);
-    std::sort(st.indices.begin() + static_cast<std::ptrdiff_t>(from), st.indices.end());
-    st.offsets.push_back(static_cast<int>(st.indices.size()));
-  };
-  for (Index r = 0; r < owned_st.size(); ++r) append(owned_st.of(r));
-  for (Index r = 0; r < ghost_st.size(); ++r) append(ghost_st.of(r));
-  for (Index i : outer) append(std::span<const Index>(&i, 1));
+  for (std::size_t e = 0; e < engines.size(); ++e) {
+    Stencils& st = b.local_stencils.emplace_back();
+    st.version = b.local.version();
+    st.active = b.owned_count();
+    st.offsets.assign(1, 0);
+    auto append = [&](std::span<const Index> members) {
+      const std::size_t from = st.indices.size();
+      for (Index j : members) st.indices.push_back(local_of[j]);
+      std::sort(st.indices.begin() + static_cast<std::ptrdiff_t>(from), st.indices.end());
+      st.offsets.push_back(static_cast<int>(st.indices.size()));
+    };
+    for (Index r = 0; r < owned_st[e].size(); ++r) append(owned_st[e].of(r));
+    for (Index r = 0; r < ghost_st[e].size(); ++r) append(ghost_st[e].of(r));
+    for (Index i : outer) append(std::span<const Index>(&i, 1));
+  }
+  return b;
+}
+
+DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, int parts, int part) {
+  const WeightEngine* one[] = {&engine};
+  return make_block(nodes, one, parts, part);
+}
+
+DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes,
+                                        std::span<const WeightEngine* const> engines) {
+  DistributedBlock b = make_block(nodes, engines, group.size, group.rank);
+  b.owned_counts = group.gather(b.owned_count());
+  b.ghost_counts = group.gather(static_cast<long>(b.ghosts.size()));
   return b;
 }
 
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine) {
-  DistributedBlock b = make_block(nodes, engine, group.size, group.rank);
-  b.owned_counts = group.gather(b.owned_count());
-  b.ghost_counts = group.gather(static_cast<long>(b.ghosts.size()));
-  return b;
+  const WeightEngine* one[] = {&engine};
+  return make_distributed_block(group, nodes, one);
 }
 
 NodeSet owned_node_set(const DistributedBlock& block, const NodeSet& nodes) {
@@ -133,9 +170,26 @@ NodeSet owned_node_set(const DistributedBlock& block, const NodeSet& nodes) {
 }
 
 std::vector<SparseMatrix> owned_row_operators(const DistributedBlock& block, const NodeSet& nodes,
-                                              WeightEngine& engine, std::span<const Op> ops) {
-  const Operators d = block.split ? assemble_operators(block.local, block.local_stencils, engine, ops)
-                                  : build_operators(nodes, engine, ops);
+                                              WeightEngine& engine, std::span<const Op> ops, int engine_set,
+                                              const StencilFilter& filter) {
+  Operators d;
+  if (block.split) {
+    if (engine_set < 0 || engine_set >= static_cast<int>(block.local_stencils.size()))
+      throw RunError("owned_row_operators: the block has no stencils for engine " + std::to_string(engine_set));
+    if (filter) {
+      Stencils st = block.local_stencils[engine_set];
+      filter(block.local, st);
+      d = assemble_operators(block.local, st, engine, ops);
+    } else {
+      d = assemble_operators(block.local, block.local_stencils[engine_set], engine, ops);
+    }
+  } else if (filter) {
+    Stencils st = build_stencils(nodes, NeighbourSearch(nodes), engine);
+    filter(nodes, st);
+    d = assemble_operators(nodes, st, engine, ops);
+  } else {
+    d = build_operators(nodes, engine, ops);
+  }
   std::vector<SparseMatrix> out;
   const Index rows = block.owned_count(), cols = block.column_count();
   for (Op op : ops) {
@@ -166,14 +220,25 @@ double distributed_spectral_radius(const ProcessGroup& group, const DistributedB
   if (a.rows() != n || a.cols() != block.column_count())
     throw RunError("distributed_spectral_radius: the operator is not owned rows x (owned + ghosts)");
   GhostedFields x(group, block, 1);
+  return distributed_spectral_radius(
+      group, block,
+      [&](const Fields& in, Fields& out) {
+        x.assign(in);
+        apply_interleaved(a, x.data(), out.data(), 1);
+      },
+      iterations);
+}
+
+double distributed_spectral_radius(const ProcessGroup& group, const DistributedBlock& block,
+                                   const std::function<void(const Fields& x, Fields& y)>& a, int iterations) {
+  const Index n = block.owned_count();
   Fields y(n, 1), owned(n, 1);
   for (Index i = 0; i < n; ++i) owned(i, 0) = 1.0 + 0.5 * std::sin(1.7 * block.owned[i] + 0.3);  // not an eigenvector
   auto norm = [&](const Fields& f) { return std::sqrt(group.sum(f.squaredNorm())); };
   owned /= norm(owned);
   double best = 0.0;
   for (int it = 0; it < iterations; ++it) {
-    x.assign(owned);
-    apply_interleaved(a, x.data(), y.data(), 1);
+    a(owned, y);
     const double r = norm(y);
     if (r == 0.0) return 0.0;
     // A complex pair makes single-step ratios oscillate below |lambda|: keep the largest seen

@@ -8,15 +8,19 @@
 // owned first, then ghosts, so a product needs the owned values and the ghosts' (PETSc's
 // ghosted vectors, core/ghosted_fields, bring the latter). On one process there is no split:
 // the local set is the node set itself, in its own order, and every result is the serial one.
-// The global coordinates are on every process (they decide the split and the halos): 40 bytes
-// a node, so up to about 10^7 nodes a process.
+// A case whose rows use more than one engine (heat: the Laplacian's and the Neumann rows'
+// gradient) gives them all: the halo covers every engine's stencils, and each engine has its
+// own local stencils. The global coordinates are on every process (they decide the split and
+// the halos): 40 bytes a node, so up to about 10^7 nodes a process.
 #pragma once
 
 #include <mpi.h>
 
+#include <functional>
 #include <span>
 #include <vector>
 
+#include "core/fields.hpp"
 #include "core/node_partition.hpp"
 #include "core/operators.hpp"
 #include "core/stencils.hpp"
@@ -31,6 +35,7 @@ struct ProcessGroup {
   explicit ProcessGroup(MPI_Comm c);
   bool is_root() const { return rank == 0; }
   double sum(double local) const;
+  double max(double local) const;
   int max(int local) const;
   // Element-wise sums of v over the processes, in place, on every process.
   void sum_in_place(std::vector<double>& v) const;
@@ -47,33 +52,52 @@ struct DistributedBlock {
   // owned, then ghosts, then the ghosts' other stencil members; empty on one process (the
   // node set itself is the local set then).
   NodeSet local{1};
-  // The local set's stencils, the whole node set's mapped to local numbering (the owned rows
-  // active, the outer halo's rows only themselves); empty on one process.
-  Stencils local_stencils;
+  // The local set's stencils, one set per engine, the whole node set's mapped to local
+  // numbering (the owned rows active, the outer halo's rows only themselves); empty on one
+  // process.
+  std::vector<Stencils> local_stencils;
   bool split = false;               // more than one process
 
   Index owned_count() const { return static_cast<Index>(owned.size()); }
   Index column_count() const { return owned_count() + static_cast<Index>(ghosts.size()); }
 };
 
-// Part `part` of the node set split in `parts` for the engine's stencils (no communication;
+// Part `part` of the node set split in `parts` for the engines' stencils (no communication;
 // the per-process counts stay empty).
+DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* const> engines, int parts, int part);
 DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, int parts, int part);
 // This process's block, with every process's owned and ghost counts.
+DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes,
+                                        std::span<const WeightEngine* const> engines);
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine);
+
+// A change of stencils applied row by row before the weights (it may only drop members), in
+// the numbering of the node set it is given: the whole set's on one process, the local set's
+// otherwise (e.g. decouple_neumann_members of core/boundary_conditions).
+using StencilFilter = std::function<void(const NodeSet& nodes, Stencils& stencils)>;
 
 // The owned nodes alone, in owned-row order (a VTK piece): the node set itself on one process.
 NodeSet owned_node_set(const DistributedBlock& block, const NodeSet& nodes);
 
 // The requested operators' owned rows (block.owned_count() x block.column_count(), columns as
-// above), built on the local node set (the whole node set on one process).
+// above), built on the local node set (the whole node set on one process) with the stencils of
+// engine number `engine_set` of the block's list, changed by the filter if one is given.
 std::vector<SparseMatrix> owned_row_operators(const DistributedBlock& block, const NodeSet& nodes,
-                                              WeightEngine& engine, std::span<const Op> ops);
+                                              WeightEngine& engine, std::span<const Op> ops, int engine_set = 0,
+                                              const StencilFilter& filter = {});
+
+// Node-set index of column c of an owned-row operator (owned nodes, then ghosts).
+inline Index column_node(const DistributedBlock& block, Index c) {
+  return c < block.owned_count() ? block.owned[c] : block.ghosts[c - block.owned_count()];
+}
 
 // Largest |eigenvalue| of the distributed operator (owned rows, columns owned then ghosts) by
 // the power iteration of spectral_radius_estimate, with the start vector of the node set's
 // numbering: the same estimate on any number of processes (to rounding).
 double distributed_spectral_radius(const ProcessGroup& group, const DistributedBlock& block, const SparseMatrix& a,
                                    int iterations = 80);
+// The same for an operator given as y = A x on the owned rows (A does its own halo exchange).
+double distributed_spectral_radius(const ProcessGroup& group, const DistributedBlock& block,
+                                   const std::function<void(const Fields& x, Fields& y)>& a, int iterations = 80);
 
 }  // namespace meshfree

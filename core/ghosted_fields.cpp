@@ -29,7 +29,11 @@ GhostedFields::~GhostedFields() {
 void GhostedFields::assign(const Fields& u) {
   if (u.rows() != owned_ || u.cols() != components_)
     throw RunError("GhostedFields::assign: the fields are not owned rows x components");
-  std::copy(u.data(), u.data() + u.size(), local_);
+  assign(u.data());
+}
+
+void GhostedFields::assign(const double* owned) {
+  std::copy(owned, owned + static_cast<std::size_t>(owned_) * components_, local_);
   update();
 }
 

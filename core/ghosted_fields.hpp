@@ -24,6 +24,8 @@ class GhostedFields {
   const double* data() const { return local_; }
   // Copies the owned rows from u (owned x components) and fetches the ghosts.
   void assign(const Fields& u);
+  // The same from owned x components values, row-major.
+  void assign(const double* owned);
   void update();
 
  private:

@@ -62,9 +62,12 @@ ImexTableau imex_tableau(TimeScheme scheme) {
   throw RunError("imex_tableau: " + time_scheme_name(scheme) + " is not an IMEX scheme");
 }
 
-SparseMatrix identity_matrix(Index n) {
-  SparseMatrix m(n, n);
-  m.setIdentity();
+SparseMatrix identity_matrix(Index n, Index cols) {
+  SparseMatrix m(n, cols < n ? n : cols);
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i) t.emplace_back(i, i, 1.0);
+  m.setFromTriplets(t.begin(), t.end());
   m.makeCompressed();
   return m;
 }
@@ -92,9 +95,14 @@ ImexIntegrator::ImexIntegrator(TimeScheme scheme, Eigen::Index rows, Eigen::Inde
       x_(rows) {
   const SparseMatrix& L = implicit_.linear;
   const SparseMatrix& C = implicit_.constraint;
-  if (L.rows() != rows || L.cols() != rows || C.rows() != rows || C.cols() != rows)
+  const bool split = implicit_.block && implicit_.block->split;
+  if (split && (!implicit_.group || implicit_.block->owned_count() != rows))
+    throw RunError("ImexIntegrator: a split run needs its process group and " + std::to_string(rows) + " owned rows");
+  const Index columns = split ? implicit_.block->column_count() : rows;
+  if (L.rows() != rows || L.cols() != columns || C.rows() != rows || C.cols() != columns)
     throw RunError("ImexIntegrator: the implicit operator and the boundary rows must be " + std::to_string(rows) +
-                   " x " + std::to_string(rows));
+                   " x " + std::to_string(columns));
+  if (split) ghosted_ = std::make_unique<GhostedFields>(*implicit_.group, *implicit_.block, static_cast<int>(cols));
   // C and L on their union pattern, so that each system C - a dt L is one pass over two arrays.
   constraint_in_pattern_ = C + 0.0 * L;
   linear_in_pattern_ = 0.0 * C + L;
@@ -157,7 +165,10 @@ LinearSolver& ImexIntegrator::solver_for(double dt) {
   } else {
     LinearSolverParams params = solver_params_;
     if (params.kind == LinearSolverKind::Iterative) params.components = static_cast<int>(rhs_.cols());
-    slot->solver = std::make_unique<LinearSolver>(PETSC_COMM_SELF, system_, params);
+    if (ghosted_)
+      slot->solver = std::make_unique<LinearSolver>(*implicit_.group, *implicit_.block, system_, params);
+    else
+      slot->solver = std::make_unique<LinearSolver>(PETSC_COMM_SELF, system_, params);
   }
   slot->dt = dt;
   slot->last_use = uses_;
@@ -180,7 +191,7 @@ void ImexIntegrator::step(double t, double dt, Fields& u) {
   }
   // L u enters the stages only through a_i0 and b_0 (zero in the ARS schemes) and the first
   // stage's guess while no history is there: one product with L a step saved.
-  if (first_stage_implicit_ || history_steps_ < 2) apply(implicit_.linear, u, k_[0]);
+  if (first_stage_implicit_ || history_steps_ < 2) apply_linear(u, k_[0]);
   for (int i = 1; i < s; ++i) {
     const double ti = t + tab_.c[i] * dt;
     rhs_ = u;
@@ -244,6 +255,15 @@ void ImexIntegrator::step(double t, double dt, Fields& u) {
     if (tab_.bi[j] != 0.0) u.noalias() += (dt * tab_.bi[j]) * k_[j];
   }
   constrain_(t + dt, u);
+}
+
+void ImexIntegrator::apply_linear(const Fields& u, Fields& out) {
+  if (!ghosted_) {
+    apply(implicit_.linear, u, out);
+    return;
+  }
+  ghosted_->assign(u);
+  apply_interleaved(implicit_.linear, ghosted_->data(), out.data(), static_cast<int>(u.cols()));
 }
 
 void ImexIntegrator::implicit_from_stage(double inverse_scale, Fields& k) const {

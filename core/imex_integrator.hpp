@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/ghosted_fields.hpp"
 #include "core/linear_solver.hpp"
 #include "core/time_integrator.hpp"
 
@@ -43,10 +44,16 @@ struct ImplicitPart {
   SparseMatrix constraint;  // C: N x N (see above)
   // Writes the boundary data at time t into the constrained rows of rhs (every column).
   std::function<void(double t, Fields& rhs)> boundary_data;
+  // A distributed run's split (core/distributed_block), or none: then L and C are a process's
+  // owned rows x (owned + halo) columns, the fields its owned rows, and the stage systems are
+  // solved on all processes at once (core/linear_solver).
+  const ProcessGroup* group = nullptr;
+  const DistributedBlock* block = nullptr;
 };
 
-// The n x n identity (the boundary rows of an all-Dirichlet system, the free rows of any).
-SparseMatrix identity_matrix(Index n);
+// The n x n identity (the boundary rows of an all-Dirichlet system, the free rows of any);
+// with cols > n, n x cols (a process's rows, the halo's columns after them).
+SparseMatrix identity_matrix(Index n, Index cols = -1);
 // The stage solver the cases use: GMRES (rtol 1e-8) on all fields of a stage at once, with
 // ILU(0) of the matrix sparsified to its diagonal and 6 largest entries a row (the whole
 // matrix if that needs more than 30 iterations). The stage matrices C - a dt nu lap are
@@ -81,6 +88,7 @@ class ImexIntegrator : public TimeStepper {
     std::unique_ptr<LinearSolver> solver;
   };
   LinearSolver& solver_for(double dt);
+  void apply_linear(const Fields& u, Fields& out);  // L u (with the halo exchange when split)
   void implicit_from_stage(double inverse_scale, Fields& k) const;
   ImexTableau tab_;
   std::string name_;
@@ -97,6 +105,7 @@ class ImexIntegrator : public TimeStepper {
   int history_next_ = 0, history_steps_ = 0;
   double history_dt_ = 0.0, history_t_ = 0.0;
   Fields rhs_, stage_;
+  std::unique_ptr<GhostedFields> ghosted_;  // split runs: u with its halo for L u
   Eigen::VectorXd b_, x_;  // one field, for a direct solver
   std::vector<char> free_row_;  // rows where L acts (C is the identity there)
   bool stiffly_accurate_ = false;  // the step's result is its last stage

@@ -29,7 +29,12 @@ PetscErrorCode LinearSolver::shell_mult(Mat shell, Vec x, Vec y) {
   PetscScalar* ya = nullptr;
   PetscCall(VecGetArrayRead(x, &xa));
   PetscCall(VecGetArrayWrite(y, &ya));
-  apply_interleaved(self->system_, xa, ya, self->params_.components);
+  if (self->ghosted_) {
+    self->ghosted_->assign(xa);
+    apply_interleaved(self->system_, self->ghosted_->data(), ya, self->params_.components);
+  } else {
+    apply_interleaved(self->system_, xa, ya, self->params_.components);
+  }
   PetscCall(VecRestoreArrayWrite(y, &ya));
   PetscCall(VecRestoreArrayRead(x, &xa));
   return 0;
@@ -41,6 +46,37 @@ LinearSolver::LinearSolver(MPI_Comm comm, const SparseMatrix& a, const LinearSol
       b_(std::make_unique<PetscVector>(comm, vector_size(a, params))),
       x_(std::make_unique<PetscVector>(comm, vector_size(a, params))) {
   if (!a.isCompressed() || a.rows() != a.cols()) throw RunError("LinearSolver: the matrix must be square and compressed");
+  set_up(a);
+}
+
+LinearSolver::LinearSolver(const ProcessGroup& group, const DistributedBlock& block, const SparseMatrix& a,
+                           const LinearSolverParams& params)
+    : comm_(group.comm),
+      params_(params),
+      block_(&block),
+      b_(std::make_unique<PetscVector>(group.comm, vector_size(a, params))),
+      x_(std::make_unique<PetscVector>(group.comm, vector_size(a, params))) {
+  if (!a.isCompressed() || a.rows() != block.owned_count() || a.cols() != block.column_count())
+    throw RunError("LinearSolver: the distributed matrix must be compressed, owned rows x (owned + halo) columns");
+  const std::vector<long> counts = group.gather(block.owned_count());
+  for (int p = 0; p < group.rank; ++p) first_row_ += static_cast<PetscInt>(counts[p]);
+  for (Index c = 0; c < block.owned_count(); ++c) node_column_.push_back(first_row_ + static_cast<PetscInt>(c));
+  node_column_.insert(node_column_.end(), block.ghost_global.begin(), block.ghost_global.end());
+  if (params.kind == LinearSolverKind::Iterative) ghosted_ = std::make_unique<GhostedFields>(group, block, params.components);
+  set_up(a);
+}
+
+std::unique_ptr<PetscMatrix> LinearSolver::assembled(const SparseMatrix& m) const {
+  if (!block_) return std::make_unique<PetscMatrix>(comm_, m);
+  // Local column j * c + k (node j, field k) is global column node_column_[j] * c + k.
+  const Index c = m.rows() / block_->owned_count();
+  std::vector<PetscInt> columns(static_cast<std::size_t>(m.cols()));
+  for (Index j = 0; j < block_->column_count(); ++j)
+    for (Index k = 0; k < c; ++k) columns[j * c + k] = node_column_[j] * static_cast<PetscInt>(c) + static_cast<PetscInt>(k);
+  return std::make_unique<PetscMatrix>(comm_, m, first_row_ * static_cast<PetscInt>(c), columns);
+}
+
+void LinearSolver::set_up(const SparseMatrix& a) {
   PetscInt keep = params_.preconditioner_keep;
   PetscBool given = PETSC_FALSE;
   petsc_check(PetscOptionsGetInt(nullptr, params_.prefix.empty() ? nullptr : params_.prefix.c_str(), "-sparsify",
@@ -53,12 +89,12 @@ LinearSolver::LinearSolver(MPI_Comm comm, const SparseMatrix& a, const LinearSol
   if (params_.preconditioner_keep < 0)
     throw RunError("LinearSolver: preconditioner_keep = " + std::to_string(params_.preconditioner_keep) + " is negative");
 
-  petsc_check(KSPCreate(comm, &ksp_), "KSPCreate");
+  petsc_check(KSPCreate(comm_, &ksp_), "KSPCreate");
   if (!params_.prefix.empty()) petsc_check(KSPSetOptionsPrefix(ksp_, params_.prefix.c_str()), "KSPSetOptionsPrefix");
   PC pc = nullptr;
   petsc_check(KSPGetPC(ksp_, &pc), "KSPGetPC");
   if (params_.kind == LinearSolverKind::Direct) {
-    matrix_ = std::make_unique<PetscMatrix>(comm, a);
+    matrix_ = assembled(a);
     operator_ = matrix_->mat();
     petsc_check(PetscObjectReference(reinterpret_cast<PetscObject>(operator_)), "PetscObjectReference");
     petsc_check(KSPSetOperators(ksp_, operator_, operator_), "KSPSetOperators");
@@ -68,7 +104,7 @@ LinearSolver::LinearSolver(MPI_Comm comm, const SparseMatrix& a, const LinearSol
   } else {
     system_ = a;
     const PetscInt n = static_cast<PetscInt>(a.rows()) * params_.components;
-    petsc_check(MatCreateShell(comm, n, n, n, n, this, &operator_), "MatCreateShell");
+    petsc_check(MatCreateShell(comm_, n, n, PETSC_DETERMINE, PETSC_DETERMINE, this, &operator_), "MatCreateShell");
     petsc_check(MatShellSetOperation(operator_, MATOP_MULT, reinterpret_cast<void (*)(void)>(&LinearSolver::shell_mult)),
                 "MatShellSetOperation");
     set_preconditioner_matrix();
@@ -76,7 +112,7 @@ LinearSolver::LinearSolver(MPI_Comm comm, const SparseMatrix& a, const LinearSol
     petsc_check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE), "KSPSetInitialGuessNonzero");
     petsc_check(KSPSetTolerances(ksp_, params_.rtol, 0.0, PETSC_DEFAULT, params_.max_iterations),
                 "KSPSetTolerances");
-    petsc_check(PCSetType(pc, PCILU), "PCSetType");
+    petsc_check(PCSetType(pc, block_ ? PCBJACOBI : PCILU), "PCSetType");  // bjacobi: ILU(0) a block
   }
   const PetscErrorCode options = KSPSetFromOptions(ksp_);
   if (options != 0) {
@@ -99,10 +135,10 @@ void LinearSolver::set_preconditioner_matrix() {
   // new values may keep other entries (a few entries a row: cheap beside the factorisation).
   if (params_.components == 1 && params_.preconditioner_keep == 0) {
     if (matrix_) matrix_->set_values(system_);
-    else matrix_ = std::make_unique<PetscMatrix>(comm_, system_);
+    else matrix_ = assembled(system_);
   } else {
     const int keep = params_.preconditioner_keep > 0 ? params_.preconditioner_keep : INT_MAX;
-    matrix_ = std::make_unique<PetscMatrix>(comm_, sparsified_operator(system_, keep, params_.components));
+    matrix_ = assembled(sparsified_operator(system_, keep, params_.components));
   }
   petsc_check(KSPSetOperators(ksp_, operator_, matrix_->mat()), "KSPSetOperators");
 }
@@ -122,7 +158,7 @@ void LinearSolver::set_values(const SparseMatrix& a) {
 void LinearSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x,
                          const char* stage) {
   PetscInt size = 0;
-  petsc_check(VecGetSize(b_->vec(), &size), "VecGetSize");
+  petsc_check(VecGetLocalSize(b_->vec(), &size), "VecGetLocalSize");
   if (b.size() != size || x.size() != size)
     throw RunError(std::string(stage) + ": the right-hand side has " + std::to_string(b.size()) + " entries, the system " +
                    std::to_string(size));

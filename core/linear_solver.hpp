@@ -10,7 +10,10 @@
 // or needs more than kSparsifiedIterationLimit iterations, the preconditioner is rebuilt on the
 // whole matrix for good, and a failed solve repeated). Invariant: a solve that
 // does not converge throws RunError naming the stage and PETSc's reason; nothing is returned
-// as a solution.
+// as a solution. Distributed (core/distributed_block): the matrix is a process's owned rows with
+// the halo's columns after them; the shell's product fetches the halo (core/ghosted_fields),
+// the assembled copy is an MPIAIJ matrix, and the default preconditioner is block Jacobi with
+// ILU(0) in each process's block (PETSc's ILU is serial), e.g. -imex_pc_type hypre for AMG.
 #pragma once
 
 #include <petscksp.h>
@@ -18,6 +21,8 @@
 #include <memory>
 #include <string>
 
+#include "core/distributed_block.hpp"
+#include "core/ghosted_fields.hpp"
 #include "core/petsc_matrix.hpp"
 
 namespace meshfree {
@@ -43,6 +48,10 @@ struct LinearSolverParams {
 class LinearSolver {
  public:
   LinearSolver(MPI_Comm comm, const SparseMatrix& a, const LinearSolverParams& params);
+  // Distributed: a is this process's rows, block.owned_count() x block.column_count(); b and x
+  // of solve() hold the owned rows' entries. Collective: every process builds and solves at once.
+  LinearSolver(const ProcessGroup& group, const DistributedBlock& block, const SparseMatrix& a,
+               const LinearSolverParams& params);
   ~LinearSolver();
   LinearSolver(const LinearSolver&) = delete;
   LinearSolver& operator=(const LinearSolver&) = delete;
@@ -61,9 +70,17 @@ class LinearSolver {
 
  private:
   static PetscErrorCode shell_mult(Mat shell, Vec x, Vec y);
+  void set_up(const SparseMatrix& a);
   void set_preconditioner_matrix();
+  // An assembled PETSc matrix of m (one field, or `components` interleaved), distributed when
+  // the solver is.
+  std::unique_ptr<PetscMatrix> assembled(const SparseMatrix& m) const;
   MPI_Comm comm_;
   LinearSolverParams params_;
+  const DistributedBlock* block_ = nullptr;         // distributed: this process's rows
+  std::unique_ptr<GhostedFields> ghosted_;          // distributed: the shell's halo
+  PetscInt first_row_ = 0;                          // distributed: global index of owned row 0
+  std::vector<PetscInt> node_column_;               // distributed: global node of each local column
   SparseMatrix system_;                            // iterative: the matrix the shell applies
   std::unique_ptr<PetscMatrix> matrix_;            // the assembled matrix the PC is built on
   Mat operator_ = nullptr;                         // iterative: the shell; direct: matrix_'s

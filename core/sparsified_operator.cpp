@@ -13,7 +13,8 @@ SparseMatrix sparsified_operator(const SparseMatrix& a, int keep, int components
   if (keep < 1 || components < 1)
     throw RunError("sparsified_operator: keep (" + std::to_string(keep) + ") and components (" +
                    std::to_string(components) + ") must be at least 1");
-  if (a.rows() != a.cols()) throw RunError("sparsified_operator: the matrix must be square");
+  if (a.cols() < a.rows())
+    throw RunError("sparsified_operator: the matrix must be square, or a process's rows with its halo's columns after them");
   const Index n = a.rows();
   std::vector<Eigen::Triplet<double, int>> entries;
   const long long per_row = std::min<long long>(keep, a.cols()) + 1;
@@ -50,7 +51,7 @@ SparseMatrix sparsified_operator(const SparseMatrix& a, int keep, int components
         entries.emplace_back(row, off[k].col * components + c, off[k].value);
     }
   }
-  SparseMatrix p(n * components, n * components);
+  SparseMatrix p(n * components, static_cast<Index>(a.cols()) * components);
   p.setFromTriplets(entries.begin(), entries.end());
   p.makeCompressed();
   return p;

@@ -18,6 +18,7 @@
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/line_profile.hpp"
+#include "problems/distributed_limits.hpp"
 #include "problems/run_record.hpp"
 
 namespace meshfree {
@@ -36,26 +37,11 @@ void Burgers3dParams::validate() const {
   require_memory_fits(double(n) * n * n, 3, MemoryModel::Explicit, method.method == "rbf-fd", "--n", std::to_string(n));
 }
 
-namespace {
-
-// What a run on more than one process cannot do yet (InputError on every process).
-void require_distributable(const Burgers3dParams& p, int processes) {
-  const std::string on = " on " + std::to_string(processes) + " processes";
-  if (is_imex(p.time.scheme))
-    throw InputError("invalid parameter --scheme = " + time_scheme_name(p.time.scheme) + on +
-                     ": the distributed run has explicit schemes only so far (euler, rk3, rk4)");
-  if (p.checkpoint.interval > 0.0 || !p.checkpoint.restart.empty())
-    throw InputError("invalid parameter --checkpoint-interval / --restart" + on +
-                     ": distributed runs write no checkpoints yet; run without them");
-}
-
-}  // namespace
-
 Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   const ProcessGroup group(PETSC_COMM_WORLD);
   RunRecord record("burgers3d", params.out, group.is_root());
   params.validate();
-  if (group.size > 1) require_distributable(params, group.size);
+  require_distributable(params.checkpoint, group.size);
   std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
   if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);
@@ -147,7 +133,9 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   if (imex) {
     ImplicitPart part;
     part.linear = std::move(nu_lap);
-    part.constraint = identity_matrix(n);
+    part.constraint = identity_matrix(n, block.column_count());
+    part.group = &group;
+    part.block = &block;
     part.boundary_data = [&](double t, Fields& b) {
       for (Index i : boundary) b.row(i).setConstant(exact_at(i, t));
     };
@@ -267,7 +255,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
   time.on_interrupt = [&](double t, long steps) {
     sample(t, true, steps);
-    save_checkpoint(t, steps);
+    if (!block.split) save_checkpoint(t, steps);  // a split run writes no checkpoints yet
   };
   if (group.size > 1) time.agree = [&group](int status) { return group.max(status); };
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
@@ -282,12 +270,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   s["metrics"]["steps"] = steps_before + stats.steps;
   record_largest_step(s["parameters"]["time"], params.time, stats.largest_step);
   s["metrics"]["stepper"] = stepper_json(*integrator);
-  if (group.size > 1) {
-    std::vector<double> peaks(static_cast<std::size_t>(group.size), 0.0);
-    peaks[group.rank] = peak_memory_mb();
-    group.sum_in_place(peaks);
-    s["processes"]["peak_memory_mb"] = peaks;
-  }
+  if (group.size > 1) s["processes"]["peak_memory_mb"] = process_peaks_mb(group);
   s["metrics"]["node_steps_per_second"] =
       static_cast<double>(stats.steps) * static_cast<double>(block.global_count) /
       std::max(1e-9, s["timings"]["solve"].get<double>());

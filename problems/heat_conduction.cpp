@@ -4,8 +4,11 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "core/boundary_conditions.hpp"
+#include "core/distributed_boundary.hpp"
+#include "core/ghosted_fields.hpp"
 #include "core/errors.hpp"
 #include "core/memory_estimate.hpp"
 #include "core/imex_integrator.hpp"
@@ -14,8 +17,10 @@
 #include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/distributed_profile.hpp"
 #include "problems/error_norms.hpp"
 #include "problems/line_profile.hpp"
+#include "problems/distributed_limits.hpp"
 #include "problems/run_record.hpp"
 
 namespace meshfree {
@@ -79,86 +84,112 @@ void HeatParams::validate() const {
 }
 
 HeatResult run_heat(const HeatParams& params) {
-  RunRecord record("heat", params.out);
+  const ProcessGroup group(PETSC_COMM_WORLD);
+  RunRecord record("heat", params.out, group.is_root());
   params.validate();
-  const OutputLock lock(params.out);  // one run per folder, for the whole run
+  require_distributable(params.checkpoint, group.size);
+  std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
+  if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);
   HeatResult result;
 
-  // 1. Nodes and boundary conditions.
+  // 1. Nodes and boundary conditions; this process's rows (core/distributed_block): the owned
+  // block of the split, the first rows of `row_nodes` (all nodes on one process). The halo
+  // covers the Laplacian's stencils and the Neumann rows' gradient stencils.
   NodeSet nodes = layout_nodes(params.layout, params.grading, params.n);
   tag_heat_boundaries(nodes);
-  record.lap("setup");
-
-  // 2. Operators: the Laplacian for the interior, the gradient for the Neumann rows.
   auto engine = make_engine(params.method, 2);
-  const Op lap_op[] = {Op::Laplacian};
-  const Operators D = build_operators(nodes, *engine, lap_op);
   const MethodParams neumann_method = neumann_row_method(params.method);
   auto neumann_engine = make_engine(neumann_method, 2);
-  const Operators G = neumann_gradient_operators(nodes, *neumann_engine, params.layout == NodeLayout::Scattered);
-  BoundaryInsertion bc(nodes, G);
+  const WeightEngine* engines[] = {engine.get(), neumann_engine.get()};
+  const DistributedBlock block = make_distributed_block(group, nodes, engines);
+  const NodeSet& row_nodes = block.split ? block.local : nodes;
+  const Index n = block.owned_count();
+  record.lap("setup");
+
+  // 2. Operators: the Laplacian for the interior, the gradient for the Neumann rows (on
+  // scattered nodes decoupled from each other, core/boundary_conditions).
+  const Op lap_op[] = {Op::Laplacian};
+  const Op grad_ops[] = {Op::Dx, Op::Dy};
+  const std::vector<SparseMatrix> D = owned_row_operators(block, nodes, *engine, lap_op);
+  const std::vector<SparseMatrix> G =
+      owned_row_operators(block, nodes, *neumann_engine, grad_ops, 1,
+                          params.layout == NodeLayout::Scattered ? StencilFilter(decouple_neumann_members) : StencilFilter());
+  DistributedBoundaryInsertion bc(group, block, nodes, row_nodes, G);
   std::vector<Index> boundary = bc.dirichlet();
   boundary.insert(boundary.end(), bc.neumann().begin(), bc.neumann().end());
-  const SparseMatrix lap = without_rows(D[Op::Laplacian], boundary);
+  const SparseMatrix lap = without_rows(D[0], boundary);
   // The step limit of the operator the loop really applies: the Laplacian after the boundary
   // values are eliminated (homogeneous data), whose spectrum the Neumann rows change.
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nodes.size());
-  Fields work(nodes.size(), 1);
-  const StabilityRadii radii{spectral_radius_estimate(
-                                 [&](const Fields& x, Fields& y) {
-                                   work = x;
-                                   bc.apply(work.col(0), zero);
-                                   apply(lap, work, y);
-                                 },
-                                 nodes.size()),
+  GhostedFields ghosted(group, block, 1);
+  Fields work(n, 1);
+  const StabilityRadii radii{distributed_spectral_radius(group, block,
+                                                         [&](const Fields& x, Fields& y) {
+                                                           work = x;
+                                                           bc.apply(work, true);
+                                                           ghosted.assign(work);
+                                                           apply_interleaved(lap, ghosted.data(), y.data(), 1);
+                                                         }),
                              0.0};
   const double dt = params.time.dt > 0.0 ? params.time.dt
                                          : stable_time_step(params.time.scheme, radii, params.time.safety);
   record.lap("operator_build");
 
   // 3. Initial state with the boundary values inserted, and the integrator: explicit (the
-  // Laplacian on the right-hand side) or IMEX (the Laplacian implicit, the Dirichlet and
-  // Neumann rows part of each stage's system, their data the tag values).
-  Fields T = Fields::Constant(nodes.size(), 1, -1.0);
-  bc.apply(T.col(0));
-  auto constrain = [&](double, Fields& u) { bc.apply(u.col(0)); };
+  // Laplacian on the right-hand side; its product reads the halo, which `ghosted` fetches) or
+  // IMEX (the Laplacian implicit, the Dirichlet and Neumann rows part of each stage's system,
+  // their data the tag values; on several processes one distributed system).
+  Fields T = Fields::Constant(n, 1, -1.0);
+  bc.apply(T);
+  auto constrain = [&](double, Fields& u) { bc.apply(u); };
   std::unique_ptr<TimeStepper> integrator;
   if (is_imex(params.time.scheme)) {
     ImplicitPart part;
     part.linear = lap;
-    part.constraint = with_boundary_rows(identity_matrix(nodes.size()), nodes, G);
-    part.boundary_data = [&bc, &boundary](double, Fields& b) {
-      for (Index i : boundary) b(i, 0) = bc.tag_values()[i];
+    part.constraint = with_boundary_rows(identity_matrix(n, block.column_count()), row_nodes, G);
+    part.boundary_data = [&row_nodes, &boundary](double, Fields& b) {
+      for (Index i : boundary) b(i, 0) = row_nodes.tag(i).value;
     };
-    integrator = std::make_unique<ImexIntegrator>(params.time.scheme, nodes.size(), 1, nullptr, std::move(part),
-                                                  constrain, imex_solver_params());
+    part.group = &group;
+    part.block = &block;
+    integrator = std::make_unique<ImexIntegrator>(params.time.scheme, n, 1, nullptr, std::move(part), constrain,
+                                                  imex_solver_params());
   } else {
     integrator = std::make_unique<ExplicitIntegrator>(
-        params.time.scheme, nodes.size(), 1, [&](double, const Fields& u, Fields& dudt) { apply(lap, u, dudt); },
+        params.time.scheme, n, 1,
+        [&](double, const Fields& u, Fields& dudt) {
+          ghosted.assign(u);
+          apply_interleaved(lap, ghosted.data(), dudt.data(), 1);
+        },
         constrain);
   }
 
-  // 4. Outputs at each output time; a restart goes on with the series it continues.
+  // 4. Outputs at each output time; a restart goes on with the series it continues. Norms and
+  // profiles are reduced over the processes; the first one writes the CSVs, and every one its
+  // VTK piece (its owned nodes) when the run is split.
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "heat");
-  VtkSeriesWriter vtk(params.out, "heat", params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt);
+  std::optional<VtkSeriesWriter> vtk;
+  std::optional<NodeSet> piece;
+  if (block.split) piece.emplace(owned_node_set(block, nodes));
+  if (group.is_root() || block.split)
+    vtk.emplace(params.out, "heat", params.vtk_cells, restart ? std::optional<double>(restart->time) : std::nullopt,
+                &group);
   auto line = [&](int axis) {
-    return params.layout == NodeLayout::Grid ? grid_line_profile(nodes, axis, 0.5)
-                                             : scattered_line_profile(nodes, axis, 0.5, params.n);
+    return DistributedProfile(params.layout == NodeLayout::Grid ? grid_line_profile(nodes, axis, 0.5)
+                                                                : scattered_line_profile(nodes, axis, 0.5, params.n),
+                              group, block);
   };
-  const LineProfile along_y = line(0);  // x = 0.5
-  const LineProfile along_x = line(1);  // y = 0.5
+  const DistributedProfile along_y = line(0);  // x = 0.5
+  const DistributedProfile along_x = line(1);  // y = 0.5
   CsvTable profiles({"t", "line", "s", "T", "T_exact"},
                     {"meshfree heat: temperature profiles along x = 0.5 (s = y) and y = 0.5 (s = x)"});
   CsvTable errors_csv({"t", "max_all", "rms_all", "max_interior", "rms_interior"},
                       {"meshfree heat: error against the series solution (SPEC 6.2)"});
-  Eigen::VectorXd exact(nodes.size());
+  Eigen::VectorXd exact(n);
   Json errors_json = Json::array();
   auto write_frame = [&](double t) {
-    for (Index i = 0; i < nodes.size(); ++i)
-      exact[i] = HeatExact::temperature(nodes.coord(i, 0), nodes.coord(i, 1), t);
-    const ErrorNorms e = error_norms(nodes, T.col(0), exact);
+    for (Index i = 0; i < n; ++i) exact[i] = HeatExact::temperature(row_nodes.coord(i, 0), row_nodes.coord(i, 1), t);
+    const ErrorNorms e = error_norms(group, row_nodes, T.col(0), exact);
     // The solution spans [-1, 1]: an error above half of that is no result, even when every
     // value stays inside the range (e.g. a support radius as wide as the square).
     if (t > 0.0 && e.max_all > 1.0)
@@ -172,14 +203,15 @@ HeatResult run_heat(const HeatParams& params) {
                            {"max_interior", e.max_interior}, {"rms_interior", e.rms_interior}});
     for (const auto* line : {&along_y, &along_x}) {
       const std::vector<double> num = line->sample(T.col(0)), ex = line->sample(exact);
-      const std::string name = line->axis == 0 ? "x=0.5" : "y=0.5";
-      for (std::size_t k = 0; k < num.size(); ++k) profiles.add_row({t, name, line->s[k], num[k], ex[k]});
+      const std::string name = line->line().axis == 0 ? "x=0.5" : "y=0.5";
+      for (std::size_t k = 0; k < num.size(); ++k) profiles.add_row({t, name, line->line().s[k], num[k], ex[k]});
     }
     if (params.write_vtk) {
       PointFields f;
       f.scalars = {{"T", T.col(0)}, {"T_exact", exact}, {"T_error", T.col(0) - exact}};
-      vtk.write(t, nodes, f);
+      vtk->write(t, piece ? *piece : nodes, f);
     }
+    if (!group.is_root()) return;
     profiles.write(params.out / "profiles.csv");
     errors_csv.write(params.out / "errors.csv");
     std::printf("heat: t = %-8.4g max error %.3e  rms %.3e\n", t, e.max_all, e.rms_all);
@@ -190,7 +222,7 @@ HeatResult run_heat(const HeatParams& params) {
   s["parameters"] = {{"n", params.n},
                      {"layout", node_layout_name(params.layout)},
                      {"grading", grading_name(params.grading)},
-                     {"nodes", nodes.size()},
+                     {"nodes", block.global_count},
                      {"method", method_json(params.method, *engine)},
                      {"neumann_rows", method_json(neumann_method, *neumann_engine)},
                      {"time", time_json(params.time, dt)},
@@ -199,6 +231,7 @@ HeatResult run_heat(const HeatParams& params) {
                      {"boundary", "T = 1 on x = 0, x = 1, y = 0; dT/dy = 0 on y = 1"},
                      {"out", params.out.string()}};
   s["metrics"]["laplacian_spectral_radius"] = radii.diffusion;
+  s["processes"] = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}};
 
   // 5. Checkpoints: the temperature, the time and step, and the records so far.
   long steps_before = 0;  // steps of the run a restart continues
@@ -229,12 +262,13 @@ HeatResult run_heat(const HeatParams& params) {
   time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
   time.on_interrupt = [&](double t, long steps) {
     write_frame(t);
-    save_checkpoint(t, steps);
+    if (!block.split) save_checkpoint(t, steps);  // a split run writes no checkpoints yet
   };
+  if (group.size > 1) time.agree = [&group](int status) { return group.max(status); };
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   const TimeLoopStats stats = record.run([&] {
     if (time.output_times.empty()) return TimeLoopStats{};  // the checkpoint was the run's end
-    return run_time_loop(time, dt, *integrator, T, nodes, {"T"}, [&](double t, bool output, long steps) {
+    return run_time_loop(time, dt, *integrator, T, row_nodes, {"T"}, [&](double t, bool output, long steps) {
       if (output) write_frame(t);
       if (holds_time(saves, t)) save_checkpoint(t, steps);
     });
@@ -244,6 +278,7 @@ HeatResult run_heat(const HeatParams& params) {
   record_largest_step(s["parameters"]["time"], params.time, stats.largest_step);
   s["metrics"]["rhs_evaluations"] = integrator->evaluations();
   s["metrics"]["stepper"] = stepper_json(*integrator);
+  if (group.size > 1) s["processes"]["peak_memory_mb"] = process_peaks_mb(group);
   record.finish();
   result.summary = s;
   return result;

@@ -41,6 +41,13 @@ double peak_memory_mb() {
   return getrusage(RUSAGE_SELF, &usage) == 0 ? static_cast<double>(usage.ru_maxrss) / 1024.0 : 0.0;
 }
 
+std::vector<double> process_peaks_mb(const ProcessGroup& group) {
+  std::vector<double> peaks(static_cast<std::size_t>(group.size), 0.0);
+  peaks[static_cast<std::size_t>(group.rank)] = peak_memory_mb();
+  group.sum_in_place(peaks);
+  return peaks;
+}
+
 void RunRecord::fail(const RunError& error) {
   summary_["status"] = dynamic_cast<const Interrupted*>(&error) ? "interrupted" : "failed";
   const std::string message = error.what();

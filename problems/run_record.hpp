@@ -9,7 +9,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "core/distributed_block.hpp"
 #include "core/engine_registry.hpp"
 #include "core/errors.hpp"
 #include "core/time_loop.hpp"
@@ -63,6 +65,8 @@ class RunRecord {
 
 // This process's peak resident memory so far, in MB (0 if the system cannot say).
 double peak_memory_mb();
+// Every process's peak_memory_mb(), in process order, on every process (collective).
+std::vector<double> process_peaks_mb(const ProcessGroup& group);
 
 // The effective parameters of a method as the engine uses them.
 Json method_json(const MethodParams& p, const WeightEngine& engine);

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Distributed runs (issue 15): burgers3d on 2 processes (mpirun -np 2, one thread each) gives
-# the 1-process run's numbers to 1e-10 (relative): every L1 error sample and every velocity on
-# the diagonal, for RBF-FD and GSPH; summary.json records 2 processes whose owned nodes add up
-# to the node count. A bad option under mpirun exits 2 on both processes within seconds,
+# Distributed runs (issue 15): burgers3d and heat on 2 processes (mpirun -np 2, one thread
+# each) give the 1-process run's numbers to 1e-10 (relative), for RBF-FD and GSPH, explicit and
+# IMEX (at a stage tolerance of 1e-13), and heat on 3 processes too: burgers3d
+# every L1 error sample, every velocity on the diagonal and u at every node of the last VTK frame;
+# heat (grid and scattered layouts, whose Neumann side is split between the processes) every
+# error norm, every profile value and T at every node of the last frame; summary.json records
+# 2 processes whose owned nodes add up to the node count. A bad option under mpirun exits 2 on both processes within seconds,
 # reported once; a case that does not run distributed yet says so and exits 2; the VTK series
 # is one piece per process and frame with a .pvtu each, listed in the .pvd; a diverging run
 # exits 3 on both processes and SIGTERM stops both with the summary "interrupted".
@@ -15,8 +18,8 @@ fail() { echo "expect_distributed: $*"; exit 1; }
 command -v mpirun >/dev/null || fail "no mpirun (Debian's openmpi-bin comes with petsc-dev)"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
 mpi() { timeout 300 mpirun --oversubscribe -np "$@"; }
-compare() {  # compare DIR1 DIR2 FILE: every number equal to 1e-10 relative (1e-14 absolute)
-  /usr/bin/python3 - "$1/$3" "$2/$3" <<'P' || fail "$3 differs between 1 and 2 processes"
+compare() {  # compare DIR1 DIR2 FILE [TOL]: every number within TOL (1e-10) of max(|x|, |y|, 1e-4)
+  /usr/bin/python3 - "$1/$3" "$2/$3" "${4:-1e-10}" <<'P' || fail "$3 differs between $1 and $2"
 import csv, sys
 def rows(p):
     return [r for r in csv.reader(open(p)) if r and not r[0].startswith("#")]
@@ -29,7 +32,7 @@ for ra, rb in zip(a[1:], b[1:]):
         x, y = float(x), float(y)
         worst = max(worst, abs(x - y) / max(abs(x), abs(y), 1e-4))
 print(f"{sys.argv[1].split('/')[-1]}: {len(a) - 1} rows, largest relative difference {worst:.2e}")
-sys.exit(0 if worst <= 1e-10 else 1)
+sys.exit(0 if worst <= float(sys.argv[3]) else 1)
 P
 }
 for method in rbf-fd gsph; do
@@ -56,9 +59,61 @@ rc=$?
 [ "$rc" -eq 2 ] || fail "a bad --nu under mpirun exited $rc, expected 2: $(cat "$out/err")"
 [ "$(grep -c 'invalid parameter --nu = -1' "$out/err")" -eq 1 ] || fail "the bad --nu is not reported once: $(cat "$out/err")"
 [ $(( $(date +%s) - start )) -le 30 ] || fail "the bad input took more than 30 s to stop both processes"
-mpi 2 "$exe" heat --n 11 --out "$out/heat" >/dev/null 2>"$out/err"
+mpi 2 "$exe" poiseuille --n 11 --out "$out/poiseuille" >/dev/null 2>"$out/err"
 rc=$?
-[ "$rc" -eq 2 ] && grep -q "does not run distributed yet" "$out/err" || fail "heat under mpirun exited $rc: $(cat "$out/err")"
+[ "$rc" -eq 2 ] && grep -q "does not run distributed yet" "$out/err" || fail "poiseuille under mpirun exited $rc: $(cat "$out/err")"
+fields() {  # fields A B NAME: the field NAME of the VTK files A and B agrees to 1e-10 at every node
+  /usr/bin/python3 "$(dirname "$0")/vtu_fields.py" "$1" "$2" "$3" 1e-10 || fail "$3 of $1 and $2 differ"
+}
+# heat: the Laplacian's and the Neumann rows' stencils both set the halo; the joint Neumann
+# solve along y = 1 couples nodes of both processes.
+for layout in grid scattered; do
+  for method in rbf-fd gsph; do
+    args=(heat --n 21 --layout "$layout" --method "$method" --kernel W3)
+    "$exe" "${args[@]}" --threads 1 --out "$out/heat.$layout.$method.1" >/dev/null 2>"$out/err" ||
+      fail "heat $layout $method on 1 process: $(cat "$out/err")"
+    mpi 2 "$exe" "${args[@]}" --threads 1 --out "$out/heat.$layout.$method.2" >"$out/log" 2>"$out/err" ||
+      fail "heat $layout $method on 2 processes: $(cat "$out/err")"
+    compare "$out/heat.$layout.$method.1" "$out/heat.$layout.$method.2" errors.csv
+    compare "$out/heat.$layout.$method.1" "$out/heat.$layout.$method.2" profiles.csv
+    fields "$out/heat.$layout.$method.1/heat_0003.vtu" "$out/heat.$layout.$method.2/heat_0003.pvtu" T
+    [ "$(grep -c 'max error' "$out/log")" -eq 4 ] || fail "heat: the log is not printed once (by the first process)"
+    grep -q '"count": 2' "$out/heat.$layout.$method.2/summary.json" || fail "heat: summary.json lacks the process count"
+  done
+done
+# IMEX on 2 processes: the stage systems are one MPIAIJ system (GMRES with block Jacobi, where
+# one process has ILU): at a stage tolerance of 1e-13 the fields agree to 1e-10, and the error
+# norms (differences of nearly equal numbers) to 1e-8.
+imex=(--scheme imex-ars343 --threads 1 -imex_ksp_rtol 1e-13)
+"$exe" heat --n 21 --dt 1e-3 "${imex[@]}" --out "$out/heat.imex.1" >/dev/null 2>"$out/err" || fail "heat IMEX: $(cat "$out/err")"
+mpi 2 "$exe" heat --n 21 --dt 1e-3 "${imex[@]}" --out "$out/heat.imex.2" >/dev/null 2>"$out/err" ||
+  fail "heat IMEX on 2 processes: $(cat "$out/err")"
+compare "$out/heat.imex.1" "$out/heat.imex.2" errors.csv 1e-8
+compare "$out/heat.imex.1" "$out/heat.imex.2" profiles.csv
+fields "$out/heat.imex.1/heat_0003.vtu" "$out/heat.imex.2/heat_0003.pvtu" T
+grep -q 'gmres+bjacobi' "$out/heat.imex.2/summary.json" || fail "heat IMEX on 2 processes: not the block Jacobi solve"
+args=(burgers3d --n 13 --nu 0.25 --times 0.05,0.1 --no-vtk "${imex[@]}")
+"$exe" "${args[@]}" --out "$out/b3.imex.1" >/dev/null 2>"$out/err" || fail "burgers3d IMEX: $(cat "$out/err")"
+mpi 2 "$exe" "${args[@]}" --out "$out/b3.imex.2" >/dev/null 2>"$out/err" || fail "burgers3d IMEX on 2 processes: $(cat "$out/err")"
+compare "$out/b3.imex.1" "$out/b3.imex.2" l1_error.csv 1e-8
+compare "$out/b3.imex.1" "$out/b3.imex.2" diagonal_profiles.csv
+# Two processes split the square along y, so one of them owns the whole Neumann side; on three
+# the side is split between two of them (checked), and the joint solve spans processes.
+for method in rbf-fd gsph; do
+  mpi 3 "$exe" heat --n 21 --method "$method" --kernel W3 --threads 1 --out "$out/heat.3.$method" >/dev/null 2>"$out/err" ||
+    fail "heat $method on 3 processes: $(cat "$out/err")"
+  compare "$out/heat.grid.$method.1" "$out/heat.3.$method" errors.csv
+  fields "$out/heat.grid.$method.1/heat_0003.vtu" "$out/heat.3.$method/heat_0003.pvtu" T
+  /usr/bin/python3 - "$(dirname "$0")" "$out/heat.3.$method" <<'P' || fail "heat on 3 processes: the Neumann side is not split"
+import sys
+sys.path.insert(0, sys.argv[1])
+import vtu_fields
+owners = [sum(1 for p in vtu_fields.fields(f"{sys.argv[2]}/heat_0003_{k}.vtu")["Points"] if abs(p[1] - 1) < 1e-12)
+          for k in range(3)]
+print("Neumann side nodes per process:", owners)
+sys.exit(0 if sum(1 for c in owners if c) >= 2 else 1)
+P
+done
 # VTK: one piece per process and frame, a .pvtu naming both, the .pvd listing the .pvtu files.
 mpi 2 "$exe" burgers3d --n 13 --nu 0.1 --times 0.05,0.1 --threads 1 --out "$out/vtk" >/dev/null 2>"$out/err" ||
   fail "a distributed run with VTK failed: $(cat "$out/err")"
@@ -81,6 +136,9 @@ for f in frames:
 assert not os.path.exists(os.path.join(d, ".pieces")), "the staging folder is left"
 print("vtk pieces:", frames)
 P
+"$exe" burgers3d --n 13 --nu 0.1 --times 0.05,0.1 --threads 1 --out "$out/vtk.1" >/dev/null 2>"$out/err" ||
+  fail "the 1-process run with VTK failed: $(cat "$out/err")"
+fields "$out/vtk.1/burgers3d_0002.vtu" "$out/vtk/burgers3d_0002.pvtu" u
 # A diverging run stops both processes with exit 3 (each names what it saw), none hangs.
 start=$(date +%s)
 mpi 2 "$exe" burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10 --threads 1 --no-vtk --out "$out/diverge" >/dev/null 2>"$out/err"

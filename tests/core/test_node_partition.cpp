@@ -122,3 +122,41 @@ TEST_CASE("a process's owned rows built on its local node set equal the global o
     }
   }
 }
+
+TEST_CASE("a block for two engines holds both engines' stencils and gives each engine's owned rows",
+          "[core][partition]") {
+  // heat's split: the Laplacian's engine and the Neumann rows' (a lower RBF-FD degree, smaller
+  // stencils). The halo is the union; each engine's owned rows equal its whole-set rows, also
+  // for the engine whose stencils do not set the halo's extent.
+  NodeSet nodes = shuffled(uniform_grid(2, 21), 5);
+  perturb_interior(nodes, 0.15, 11);
+  MethodParams wide, narrow;
+  wide.method = narrow.method = "rbf-fd";
+  wide.rbf_fd.poly_degree = 4;
+  narrow.rbf_fd.poly_degree = 2;
+  const auto e_wide = make_engine(wide, 2), e_narrow = make_engine(narrow, 2);
+  const WeightEngine* engines[] = {e_narrow.get(), e_wide.get()};
+  const Op ops[] = {Op::Dx};
+  const Operators whole_narrow = build_operators(nodes, *e_narrow, ops);
+  const Operators whole_wide = build_operators(nodes, *e_wide, ops);
+  const DistributedBlock alone = make_block(nodes, *e_narrow, 3, 1);
+  for (int part = 0; part < 3; ++part) {
+    INFO("part " << part << " of 3");
+    const DistributedBlock b = make_block(nodes, engines, 3, part);
+    REQUIRE(b.local_stencils.size() == 2);
+    if (part == 1) CHECK(b.ghosts.size() > alone.ghosts.size());  // the wider engine's halo
+    for (int e = 0; e < 2; ++e) {
+      const SparseMatrix& g = (e == 0 ? whole_narrow : whole_wide)[Op::Dx];
+      const std::vector<SparseMatrix> mine = owned_row_operators(b, nodes, *(e == 0 ? e_narrow : e_wide), ops, e);
+      double worst = 0.0;
+      for (Index r = 0; r < b.owned_count(); ++r) {
+        const Index i = b.owned[r];
+        REQUIRE(mine[0].outerIndexPtr()[r + 1] - mine[0].outerIndexPtr()[r] ==
+                g.outerIndexPtr()[i + 1] - g.outerIndexPtr()[i]);
+        for (SparseMatrix::InnerIterator it(mine[0], r); it; ++it)
+          worst = std::max(worst, std::abs(it.value() - g.coeff(i, column_node(b, it.col()))));
+      }
+      CHECK(worst < 1e-8);  // weights of size 1/dx = 20
+    }
+  }
+}
