@@ -149,6 +149,10 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
 
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes,
                                         std::span<const WeightEngine* const> engines) {
+  // Every process owns some rows (an empty block has nothing to split and nothing to solve).
+  if (nodes.size() < static_cast<Index>(group.size))
+    throw InputError("invalid number of processes " + std::to_string(group.size) + " (mpirun -np) for " +
+                     std::to_string(nodes.size()) + " nodes: at most one process a node");
   DistributedBlock b = make_block(nodes, engines, group.size, group.rank);
   b.owned_counts = group.gather(b.owned_count());
   b.ghost_counts = group.gather(static_cast<long>(b.ghosts.size()));

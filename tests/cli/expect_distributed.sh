@@ -114,6 +114,10 @@ print("Neumann side nodes per process:", owners)
 sys.exit(0 if sum(1 for c in owners if c) >= 2 else 1)
 P
 done
+# ... and the IMEX stage systems with the Neumann rows of two processes in them.
+mpi 3 "$exe" heat --n 21 --dt 1e-3 "${imex[@]}" --out "$out/heat.imex.3" >/dev/null 2>"$out/err" ||
+  fail "heat IMEX on 3 processes: $(cat "$out/err")"
+fields "$out/heat.imex.1/heat_0003.vtu" "$out/heat.imex.3/heat_0003.pvtu" T
 # VTK: one piece per process and frame, a .pvtu naming both, the .pvd listing the .pvtu files.
 mpi 2 "$exe" burgers3d --n 13 --nu 0.1 --times 0.05,0.1 --threads 1 --out "$out/vtk" >/dev/null 2>"$out/err" ||
   fail "a distributed run with VTK failed: $(cat "$out/err")"
