@@ -41,6 +41,10 @@ struct ProcessGroup {
   void sum_in_place(std::vector<double>& v) const;
   // Every process's value, on every process.
   std::vector<long> gather(long local) const;
+  // Runs fn on the first process only (a file the run writes once); an exception there is
+  // thrown on every process, as a RunError with its message, so that no process waits for one
+  // that stopped. Collective. On one process: fn itself, its exceptions unchanged.
+  void on_root(const std::function<void()>& fn) const;
 };
 
 struct DistributedBlock {
@@ -70,6 +74,13 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes,
                                         std::span<const WeightEngine* const> engines);
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine);
+
+// Every process's owned rows of a field, on the first process in node-set order
+// (global_count x columns: a checkpoint's array), empty elsewhere. Collective.
+Fields gather_rows(const ProcessGroup& group, const DistributedBlock& block, const Fields& owned);
+// The owned rows of a node-set-ordered array (e.g. a checkpoint's, read on every process);
+// RunError if it is not global_count rows.
+Fields owned_rows(const DistributedBlock& block, const Fields& whole);
 
 // A change of stencils applied row by row before the weights (it may only drop members), in
 // the numbering of the node set it is given: the whole set's on one process, the local set's

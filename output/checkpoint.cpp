@@ -49,6 +49,11 @@ void collect_differences(const Json& a, const Json& b, const std::string& prefix
       if (!a.contains(k) || !b.contains(k)) out.push_back(path);
       else collect_differences(a[k], b[k], path, out);
     }
+  } else if (a.is_number() && b.is_number() && (a.is_number_float() || b.is_number_float())) {
+    // Floating values to 12 digits: a step chosen from a power iteration (stable_time_step)
+    // differs in its last bits between process counts, whose sums run in another order.
+    const double x = a.get<double>(), y = b.get<double>();
+    if (!(std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y)))) out.push_back(prefix);
   } else if (a != b) {
     out.push_back(prefix);
   }

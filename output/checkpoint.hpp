@@ -43,7 +43,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& dir, const std::string& 
 
 // The keys (dotted paths) where two parameter records differ, ignoring those that only say
 // where the run writes or how long it runs (out, output_times, largest_step, threads, checkpoint
-// and output intervals).
+// and output intervals); floating values count as equal to 12 significant digits.
 std::vector<std::string> differing_parameters(const Json& a, const Json& b);
 // InputError naming the differing parameters with both values when the restart's parameters
 // are not the checkpoint's.

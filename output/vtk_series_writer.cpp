@@ -68,8 +68,9 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
                                  std::optional<double> resume_time, const ProcessGroup* pieces)
     : dir_(std::move(dir)), pieces_(pieces && pieces->size > 1 ? pieces : nullptr), case_(std::move(case_name)),
       cell_mode_(cells) {
-  if (pieces_ && resume_time) throw RunError("VtkSeriesWriter: a distributed series cannot resume yet");
-  // A restart keeps the frames of the run it continues up to its checkpoint's time.
+  // A restart keeps the frames of the run it continues up to its checkpoint's time (every
+  // process reads the same .pvd, so all number the next frame alike); a kept .pvtu keeps the
+  // pieces it names, whatever the number of processes that wrote them.
   std::set<std::string> keep;
   if (resume_time) {
     std::ifstream in(pvd_path());
@@ -83,6 +84,13 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
         break;
       frames_.emplace_back(t, file);
       keep.insert(file);
+      if (file.size() > 5 && file.compare(file.size() - 5, 5, ".pvtu") == 0) {
+        std::ifstream pin(dir_ / file);
+        const std::string ptext((std::istreambuf_iterator<char>(pin)), std::istreambuf_iterator<char>());
+        const std::regex source("<Piece Source=\"([^\"/]+)\"");
+        for (auto p = std::sregex_iterator(ptext.begin(), ptext.end(), source); p != std::sregex_iterator(); ++p)
+          keep.insert((*p)[1].str());
+      }
     }
   }
   // VTK's own console messages off: every write's result and error code are checked and
@@ -93,7 +101,7 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
   // run of ours is writing them.
   // Frames of a distributed run are <case>_NNNN.pvtu and <case>_NNNN_<p>.vtu.
   std::error_code ec;
-  if (!pieces_ || pieces_->is_root()) {
+  auto clean = [&] {
     const std::regex frame_name(std::regex_replace(case_, std::regex(R"([.^$|()\[\]{}*+?\\-])"), R"(\$&)") +
                                 R"(_[0-9]{4}(_[0-9]+)?\.p?vtu)");
     for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
@@ -102,8 +110,9 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
     }
     std::filesystem::remove(pvd_path(), ec);
     if (!frames_.empty()) write_pvd();
-  }
-  if (pieces_) MPI_Barrier(pieces_->comm);
+  };
+  if (pieces_) pieces_->on_root(clean);  // a failure there stops every process
+  else clean();
 }
 
 std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
@@ -201,7 +210,7 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
   if (pieces_) {
     const std::string pvtu = write_pieces(file.substr(0, file.size() - 4), grid);
     frames_.emplace_back(time, pvtu);
-    if (pieces_->is_root()) write_pvd();
+    pieces_->on_root([&] { write_pvd(); });
     return dir_ / pvtu;
   }
   write_atomically(dir_ / file, [&](const std::filesystem::path& tmp) {
@@ -260,11 +269,11 @@ std::string VtkSeriesWriter::write_pieces(const std::string& frame, vtkUnstructu
   const int failed = pieces_->max(failure.empty() ? 0 : 1);
   if (failed && failure.empty()) failure = "another process could not write its piece of " + frame;
   if (!failure.empty()) throw RunError(failure);
-  if (pieces_->is_root()) {
+  pieces_->on_root([&] {
     std::filesystem::rename(summary, dir_ / (frame + ".pvtu"), ec);
     if (ec) throw RunError("could not move " + summary.string() + " into " + dir_.string() + ": " + ec.message());
     std::filesystem::remove(staging, ec);
-  }
+  });
   return frame + ".pvtu";
 }
 

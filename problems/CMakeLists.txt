@@ -2,7 +2,6 @@ add_library(meshfree_problems
   derivative_study.cpp
   error_norms.cpp
   distributed_profile.cpp
-  distributed_limits.cpp
   method_label.cpp
   run_record.cpp
   line_profile.cpp

@@ -18,7 +18,6 @@
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/line_profile.hpp"
-#include "problems/distributed_limits.hpp"
 #include "problems/run_record.hpp"
 
 namespace meshfree {
@@ -41,7 +40,6 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   const ProcessGroup group(PETSC_COMM_WORLD);
   RunRecord record("burgers3d", params.out, group.is_root());
   params.validate();
-  require_distributable(params.checkpoint, group.size);
   std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
   if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);
@@ -207,11 +205,12 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
       f.scalars = {{"u", V.col(0)}, {"u_exact", exact}};
       vtk->write(t, piece ? *piece : nodes, f);
     }
-    if (!group.is_root()) return;
-    l1_csv.write(params.out / "l1_error.csv");
-    diag_csv.write(params.out / "diagonal_profiles.csv");
-    std::printf("burgers3d: t = %-6.4g L1 error u %.3e v %.3e w %.3e\n", t, e.u, e.v, e.w);
-    std::fflush(stdout);
+    group.on_root([&] {  // a failed write stops every process
+      l1_csv.write(params.out / "l1_error.csv");
+      diag_csv.write(params.out / "diagonal_profiles.csv");
+      std::printf("burgers3d: t = %-6.4g L1 error u %.3e v %.3e w %.3e\n", t, e.u, e.v, e.w);
+      std::fflush(stdout);
+    });
   };
 
   // Sampling stops must not shorten the step: sample no more often than once per step.
@@ -235,18 +234,18 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   auto save_checkpoint = [&](double t, long steps) {
     Checkpoint cp("burgers3d", t, steps_before + steps, s["parameters"]);
     cp.history = {{"l1_csv", l1_csv.rows_json()}, {"diagonal", diag_csv.rows_json()}, {"l1", l1_json}};
-    cp.arrays["V"] = V;
-    write_checkpoint(params.out, cp);
+    cp.arrays["V"] = gather_rows(group, block, V);  // node-set order: any process count restarts it
+    group.on_root([&] { write_checkpoint(params.out, cp); });
   };
   if (restart) {
     require_same_parameters(*restart, s["parameters"]);
-    V = restart->arrays.at("V");
+    V = owned_rows(block, restart->arrays.at("V"));
     l1_csv.set_rows_json(restart->history.at("l1_csv"));
     diag_csv.set_rows_json(restart->history.at("diagonal"));
     l1_json = restart->history.at("l1");
     steps_before = restart->step;
     resume_time_loop(time, restart->time);
-    print_restart("burgers3d", params.checkpoint, *restart, n);
+    print_restart("burgers3d", params.checkpoint, *restart, block.global_count);
   } else {
     sample(0.0, true, 0);
   }
@@ -255,7 +254,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
   time.on_interrupt = [&](double t, long steps) {
     sample(t, true, steps);
-    if (!block.split) save_checkpoint(t, steps);  // a split run writes no checkpoints yet
+    save_checkpoint(t, steps);
   };
   if (group.size > 1) time.agree = [&group](int status) { return group.max(status); };
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);

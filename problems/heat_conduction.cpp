@@ -20,7 +20,6 @@
 #include "problems/distributed_profile.hpp"
 #include "problems/error_norms.hpp"
 #include "problems/line_profile.hpp"
-#include "problems/distributed_limits.hpp"
 #include "problems/run_record.hpp"
 
 namespace meshfree {
@@ -87,7 +86,6 @@ HeatResult run_heat(const HeatParams& params) {
   const ProcessGroup group(PETSC_COMM_WORLD);
   RunRecord record("heat", params.out, group.is_root());
   params.validate();
-  require_distributable(params.checkpoint, group.size);
   std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
   if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);
@@ -211,11 +209,12 @@ HeatResult run_heat(const HeatParams& params) {
       f.scalars = {{"T", T.col(0)}, {"T_exact", exact}, {"T_error", T.col(0) - exact}};
       vtk->write(t, piece ? *piece : nodes, f);
     }
-    if (!group.is_root()) return;
-    profiles.write(params.out / "profiles.csv");
-    errors_csv.write(params.out / "errors.csv");
-    std::printf("heat: t = %-8.4g max error %.3e  rms %.3e\n", t, e.max_all, e.rms_all);
-    std::fflush(stdout);
+    group.on_root([&] {  // a failed write stops every process
+      profiles.write(params.out / "profiles.csv");
+      errors_csv.write(params.out / "errors.csv");
+      std::printf("heat: t = %-8.4g max error %.3e  rms %.3e\n", t, e.max_all, e.rms_all);
+      std::fflush(stdout);
+    });
   };
 
   Json& s = record.summary();
@@ -238,14 +237,14 @@ HeatResult run_heat(const HeatParams& params) {
   auto save_checkpoint = [&](double t, long steps) {
     Checkpoint cp("heat", t, steps_before + steps, s["parameters"]);
     cp.history = {{"errors_csv", errors_csv.rows_json()}, {"profiles", profiles.rows_json()}, {"errors", errors_json}};
-    cp.arrays["T"] = T;
-    write_checkpoint(params.out, cp);
+    cp.arrays["T"] = gather_rows(group, block, T);  // node-set order: any process count restarts it
+    group.on_root([&] { write_checkpoint(params.out, cp); });
   };
   TimeLoopParams time = params.time;
   time.physical = {-1.0, 1.0, "maximum principle: T stays between its initial value -1 and its boundary value 1"};
   if (restart) {
     require_same_parameters(*restart, s["parameters"]);
-    T = restart->arrays.at("T");
+    T = owned_rows(block, restart->arrays.at("T"));
     errors_csv.set_rows_json(restart->history.at("errors_csv"));
     profiles.set_rows_json(restart->history.at("profiles"));
     errors_json = restart->history.at("errors");
@@ -262,7 +261,7 @@ HeatResult run_heat(const HeatParams& params) {
   time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
   time.on_interrupt = [&](double t, long steps) {
     write_frame(t);
-    if (!block.split) save_checkpoint(t, steps);  // a split run writes no checkpoints yet
+    save_checkpoint(t, steps);
   };
   if (group.size > 1) time.agree = [&group](int status) { return group.max(status); };
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);

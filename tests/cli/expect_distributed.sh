@@ -8,7 +8,9 @@
 # 2 processes whose owned nodes add up to the node count. A bad option under mpirun exits 2 on both processes within seconds,
 # reported once; a case that does not run distributed yet says so and exits 2; the VTK series
 # is one piece per process and frame with a .pvtu each, listed in the .pvd; a diverging run
-# exits 3 on both processes and SIGTERM stops both with the summary "interrupted".
+# exits 3 on both processes and SIGTERM stops both with the summary "interrupted". Checkpoints
+# are in node-set order: a 2-process burgers3d checkpoint restarts on 1 and on 3 processes, a
+# 3-process heat checkpoint on 2, and each ends with the uninterrupted 1-process run's numbers.
 # Usage: expect_distributed.sh EXE OUT
 set -u
 exe=$1 out=$2
@@ -143,6 +145,31 @@ P
 "$exe" burgers3d --n 13 --nu 0.1 --times 0.05,0.1 --threads 1 --out "$out/vtk.1" >/dev/null 2>"$out/err" ||
   fail "the 1-process run with VTK failed: $(cat "$out/err")"
 fields "$out/vtk.1/burgers3d_0002.vtu" "$out/vtk/burgers3d_0002.pvtu" u
+# Checkpoints written by one process count, restarted on another (the last checkpoint of a
+# finished run is at 0.09 of 0.1, or 0.06 of heat's 0.08).
+ck=(burgers3d --n 13 --nu 0.1 --times 0.05,0.1 --checkpoint-interval 0.03 --threads 1)
+"$exe" "${ck[@]}" --out "$out/ck.ref" >/dev/null 2>"$out/err" || fail "burgers3d with checkpoints: $(cat "$out/err")"
+mpi 2 "$exe" "${ck[@]}" --out "$out/ck.2" >/dev/null 2>"$out/err" || fail "burgers3d with checkpoints on 2: $(cat "$out/err")"
+for p in 1 3; do
+  cp -r "$out/ck.2" "$out/ck.2to$p"
+  mpi "$p" "$exe" "${ck[@]}" --restart "$out/ck.2to$p" --out "$out/ck.2to$p" >"$out/log" 2>"$out/err" ||
+    fail "restart of a 2-process checkpoint on $p: $(cat "$out/err")"
+  grep -q "restarted from .* at t = 0.09 (step [0-9]*, 2197 nodes)" "$out/log" || fail "restart on $p: $(cat "$out/log")"
+  compare "$out/ck.ref" "$out/ck.2to$p" l1_error.csv
+  compare "$out/ck.ref" "$out/ck.2to$p" diagonal_profiles.csv
+  # The last frame is a .vtu on 1 process, a .pvtu of 3 pieces on 3 (the .pvd lists both kinds).
+  fields "$out/ck.ref/burgers3d_0002.vtu" "$(ls "$out/ck.2to$p"/burgers3d_0002.*vtu)" u
+  grep -q 'burgers3d_0001.pvtu' "$out/ck.2to$p/burgers3d.pvd" || fail "the restart on $p lost the earlier frames"
+done
+ck=(heat --n 21 --method gsph --kernel W3 --checkpoint-interval 0.03 --threads 1)
+"$exe" "${ck[@]}" --out "$out/hk.ref" >/dev/null 2>"$out/err" || fail "heat with checkpoints: $(cat "$out/err")"
+mpi 3 "$exe" "${ck[@]}" --out "$out/hk.3" >/dev/null 2>"$out/err" || fail "heat with checkpoints on 3: $(cat "$out/err")"
+mpi 2 "$exe" "${ck[@]}" --restart "$out/hk.3" --out "$out/hk.3" >"$out/log" 2>"$out/err" ||
+  fail "restart of a 3-process heat checkpoint on 2: $(cat "$out/err")"
+grep -q "restarted from .* at t = 0.06" "$out/log" || fail "heat restart on 2: $(cat "$out/log")"
+compare "$out/hk.ref" "$out/hk.3" errors.csv
+compare "$out/hk.ref" "$out/hk.3" profiles.csv
+fields "$out/hk.ref/heat_0003.vtu" "$out/hk.3/heat_0003.pvtu" T
 # A diverging run stops both processes with exit 3 (each names what it saw), none hangs.
 start=$(date +%s)
 mpi 2 "$exe" burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10 --threads 1 --no-vtk --out "$out/diverge" >/dev/null 2>"$out/err"
