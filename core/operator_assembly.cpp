@@ -1,7 +1,9 @@
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 
 #include "core/errors.hpp"
@@ -67,26 +69,51 @@ std::vector<Index> reusable_rows(const NodeSet& nodes, const Stencils& stencils,
   return row;
 }
 
-// Translates: for each node, an earlier node whose stencil is the same list of offsets (in
-// units of the node's spacing, to 1e-10 of it, in stencil order) at the same spacing, or -1.
-// Such rows of an engine with local weights are equal, so only the first of each class is
-// computed (on a tensor grid a few hundred of them); the choice depends only on the node set,
-// never on the thread schedule. Rows in skip (copied from a previous build) take no part.
-std::vector<Index> translated_rows(const NodeSet& nodes, const Stencils& stencils, const std::vector<Index>& skip) {
+// Translates: for each node, an earlier node whose stencil is the same set of offsets (in units
+// of the node's spacing, to 1e-10 of it) at the same spacing, or -1. Such rows of an engine
+// with local weights are equal, so only the first of each class is computed (on a tensor grid
+// a few hundred of them); the choice depends only on the node set, never on the thread
+// schedule. The offsets are compared sorted, so a numbering that lists a stencil's members in
+// another order (a distributed run's local set, in Morton order) still finds its translates;
+// order gets each row's member positions in that sorted order (row i's k-th sorted member is
+// stencil position order[offsets[i] + k]). Rows in skip (copied from a previous build) take no part.
+std::vector<Index> translated_rows(const NodeSet& nodes, const Stencils& stencils, const std::vector<Index>& skip,
+                                   std::vector<int>& order) {
   const Index n = nodes.size();
   const int d = nodes.dim();
   constexpr double kQuantum = 1e-10;
-  auto offset = [&](Index i, Index j, int a) {
-    return std::llround((nodes.coord(j, a) - nodes.coord(i, a)) / (nodes.spacing(i) * kQuantum));
+  using Offset = std::array<long long, 3>;
+  auto offset = [&](Index i, Index j) {
+    Offset o{0, 0, 0};
+    for (int a = 0; a < d; ++a)
+      o[a] = std::llround((nodes.coord(j, a) - nodes.coord(i, a)) / (nodes.spacing(i) * kQuantum));
+    return o;
   };
+  order.resize(stencils.indices.size());
   std::vector<std::uint64_t> hash(n);
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    std::uint64_t h = std::hash<double>{}(nodes.spacing(i)) ^ (0x9e3779b97f4a7c15ULL * stencils.of(i).size());
-    for (Index j : stencils.of(i))
-      for (int a = 0; a < d; ++a)
-        h = (h ^ static_cast<std::uint64_t>(offset(i, j, a))) * 0x100000001b3ULL;
-    hash[i] = h;
+#pragma omp parallel
+  {
+    std::vector<Offset> off;
+#pragma omp for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      const auto st = stencils.of(i);
+      int* ord = order.data() + stencils.offsets[i];
+      off.resize(st.size());
+      for (std::size_t k = 0; k < st.size(); ++k) {
+        off[k] = offset(i, st[k]);
+        ord[k] = static_cast<int>(k);
+      }
+      // Last axis first: a tensor grid numbered with x fastest lists its stencils in this order
+      // already (no sort then).
+      const auto by_offset = [&](int a, int b) {
+        return std::tie(off[a][2], off[a][1], off[a][0]) < std::tie(off[b][2], off[b][1], off[b][0]);
+      };
+      if (!std::is_sorted(ord, ord + st.size(), by_offset)) std::sort(ord, ord + st.size(), by_offset);
+      std::uint64_t h = std::hash<double>{}(nodes.spacing(i)) ^ (0x9e3779b97f4a7c15ULL * st.size());
+      for (std::size_t k = 0; k < st.size(); ++k)
+        for (int a = 0; a < d; ++a) h = (h ^ static_cast<std::uint64_t>(off[ord[k]][a])) * 0x100000001b3ULL;
+      hash[i] = h;
+    }
   }
   std::unordered_map<std::uint64_t, Index> first;
   first.reserve(static_cast<std::size_t>(n));
@@ -102,8 +129,9 @@ std::vector<Index> translated_rows(const NodeSet& nodes, const Stencils& stencil
     if (r < 0) continue;
     const auto a = stencils.of(i), b = stencils.of(r);
     bool same = a.size() == b.size() && nodes.spacing(i) == nodes.spacing(r);
-    for (std::size_t k = 0; k < a.size() && same; ++k)
-      for (int c = 0; c < d && same; ++c) same = offset(i, a[k], c) == offset(r, b[k], c);
+    const int* oa = order.data() + stencils.offsets[i];
+    const int* ob = order.data() + stencils.offsets[r];
+    for (std::size_t k = 0; k < a.size() && same; ++k) same = offset(i, a[oa[k]]) == offset(r, b[ob[k]]);
     if (!same) rep[i] = -1;  // a hash collision: computed on its own
   }
   return rep;
@@ -155,7 +183,8 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
     copy_row = reusable_rows(nodes, stencils, *previous, old_of);
   }
   std::vector<Index> translate;
-  if (engine.weights_are_local()) translate = translated_rows(nodes, stencils, copy_row);
+  std::vector<int> sorted_position;  // per row, its members in offset order (translated_rows)
+  if (engine.weights_are_local()) translate = translated_rows(nodes, stencils, copy_row, sorted_position);
   Index copied = 0;
   Index bad_node = -1;
   std::string bad_what;
@@ -199,7 +228,11 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
       const std::size_t to = static_cast<std::size_t>(stencils.offsets[i]);
       const std::size_t from = static_cast<std::size_t>(stencils.offsets[r]);
       const std::size_t len = static_cast<std::size_t>(stencils.offsets[i + 1]) - to;
-      for (std::size_t o = 0; o < ops.size(); ++o) std::copy_n(values[o] + from, len, values[o] + to);
+      // The k-th member in offset order of row i takes the weight of row r's k-th.
+      const int* oi = sorted_position.data() + to;
+      const int* orr = sorted_position.data() + from;
+      for (std::size_t o = 0; o < ops.size(); ++o)
+        for (std::size_t k = 0; k < len; ++k) values[o][to + oi[k]] = values[o][from + orr[k]];
     }
   }
   if (bad_node >= 0) {
