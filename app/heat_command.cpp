@@ -15,7 +15,8 @@ Runner add_heat(CLI::App& app) {
       app, "heat",
       "2D heat conduction, T = 1 on three sides, dT/dy = 0 on y = 1, T0 = -1 (paper Figure 2). "
       "Writes heat.pvd (T, T_exact, T_error), profiles.csv (x = 0.5 and y = 0.5), errors.csv "
-      "and summary.json.",
+      "and summary.json. Runs on P processes under mpirun -np P (every scheme and checkpoints; "
+      "the VTK frames are then one piece per process with a heat_NNNN.pvtu each).",
       [](CLI::App& sub, HeatParams& p) {
         sub.add_option("--n", p.n, "Nodes per side (scattered: as dense as the n x n grid)")->capture_default_str();
         const std::map<std::string, NodeLayout> layouts{{"grid", NodeLayout::Grid}, {"scattered", NodeLayout::Scattered}};

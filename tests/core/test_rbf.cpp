@@ -5,6 +5,9 @@
 // stencils (a tensor grid) share one computed row, equal to what each row computes alone.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <random>
+
 #include "core/engine_registry.hpp"
 #include "core/neighbour_search.hpp"
 #include "core/node_generators.hpp"
@@ -112,13 +115,23 @@ TEST_CASE("RBF-FD error falls at the expected order", "[core][rbf-fd]") {
 
 TEST_CASE("Translated stencils share their weights, equal to each row's own local system", "[core][rbf-fd]") {
   // A 3D tensor grid: rows whose stencils are translates copy one computed row. Every row must
-  // still equal what its own local system gives; a perturbed grid has no translates.
+  // still equal what its own local system gives; a perturbed grid has no translates. The same
+  // grid numbered at random (as a distributed run's local set is, in Morton order) lists each
+  // stencil's members in another order and must still find its translates.
   MethodParams p;
   p.method = "rbf-fd";
   const NodeSet grid = uniform_grid(3, 13);
   NodeSet shaken = uniform_grid(3, 13);
   perturb_interior(shaken, 0.2, 5);
-  for (const NodeSet* nodes : std::vector<const NodeSet*>{&grid, &shaken}) {
+  NodeSet shuffled(3);
+  {
+    std::vector<Index> perm(static_cast<std::size_t>(grid.size()));
+    for (Index i = 0; i < grid.size(); ++i) perm[i] = i;
+    std::mt19937 rng(7);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    for (Index k : perm) shuffled.add(grid.point(k), grid.spacing(k), grid.volume(k), grid.tag(k));
+  }
+  for (const NodeSet* nodes : std::vector<const NodeSet*>{&grid, &shaken, &shuffled}) {
     auto engine = make_engine(p, 3);
     const NeighbourSearch search(*nodes);
     const Stencils stencils = build_stencils(*nodes, search, *engine);
@@ -129,7 +142,8 @@ TEST_CASE("Translated stencils share their weights, equal to each row's own loca
     CHECK(stats.computed == nodes->size());
     // 13^3 grid: 7^3 distance classes to the faces, a few more where ties in the nearest-node
     // cap break the symmetry (measured: 380 local systems for 2197 rows).
-    if (nodes == &grid) CHECK(nodes->size() - stats.translated < 400);
+    // Shuffled: measured the same 1817 shared rows (order-dependent keys shared almost none).
+    if (nodes != &shaken) CHECK(nodes->size() - stats.translated < 400);
     else CHECK(stats.translated == 0);
     LocalWorkspace ws;
     double worst = 0.0;
@@ -143,7 +157,8 @@ TEST_CASE("Translated stencils share their weights, equal to each row's own loca
           worst = std::max(worst, std::abs(D[op].coeff(i, st[k]) - w(op_index(op), static_cast<Eigen::Index>(k))) / scale);
       }
     }
-    INFO((nodes == &grid ? "grid" : "perturbed") << ": " << stats.translated << " rows shared");
+    INFO((nodes == &grid ? "grid" : nodes == &shuffled ? "shuffled" : "perturbed") << ": " << stats.translated
+                                                                                     << " rows shared");
     CHECK(worst < 1e-11);
   }
 }
