@@ -25,13 +25,6 @@ double ProcessGroup::sum(double local) const {
   return out;
 }
 
-double ProcessGroup::max(double local) const {
-  if (size == 1) return local;
-  double out = 0.0;
-  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
-  return out;
-}
-
 int ProcessGroup::max(int local) const {
   if (size == 1) return local;
   int out = 0;

@@ -35,7 +35,6 @@ struct ProcessGroup {
   explicit ProcessGroup(MPI_Comm c);
   bool is_root() const { return rank == 0; }
   double sum(double local) const;
-  double max(double local) const;
   int max(int local) const;
   // Element-wise sums of v over the processes, in place, on every process.
   void sum_in_place(std::vector<double>& v) const;

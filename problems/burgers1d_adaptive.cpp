@@ -259,7 +259,7 @@ Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
       resume_pending = false;
       // The checkpoint's step is the interrupted segment's: it resumes that segment only. After a
       // pending stop the next segment chooses its step afresh, as the uninterrupted run did there
-      // (reusing it made about one SIGTERM restart in ten end 4e-10 away from the uninterrupted run).
+      // (reusing it: 2 of 33 SIGTERM restarts of tests/cli ended 4e-10 away from the uninterrupted run).
       if (pending) resume_dt = 0.0;
       const NodeSet& nodes = *disc->nodes;
       if (!pending) {

@@ -142,7 +142,7 @@ TEST_CASE("Translated stencils share their weights, equal to each row's own loca
     CHECK(stats.computed == nodes->size());
     // 13^3 grid: 7^3 distance classes to the faces, a few more where ties in the nearest-node
     // cap break the symmetry (measured: 380 local systems for 2197 rows).
-    // Shuffled: measured the same 1817 shared rows (order-dependent keys shared almost none).
+    // Shuffled: measured the same 1817 shared rows as the ordered grid.
     if (nodes != &shaken) CHECK(nodes->size() - stats.translated < 400);
     else CHECK(stats.translated == 0);
     LocalWorkspace ws;
