@@ -4,6 +4,7 @@
 //   meshfree cavity --re 1000 --n 129 --grading chebyshev --method rbf --rbf-support 4   (paper Figure 9)
 //   meshfree cavity --re 1000 --n 129 --grading chebyshev              (the same with GSPH-W3)
 //   meshfree cavity --re 100 --n 33 --method rbf-fd --out runs/cavity100
+//   mpirun -np 2 meshfree cavity --re 1000 --n 129 --threads 1   (Newton on 2 processes)
 #include "app/case_command.hpp"
 #include "app/flow_options.hpp"
 #include "app/grading_option.hpp"
@@ -20,7 +21,9 @@ Runner add_cavity(CLI::App& app) {
       "vorticity), centerline_u.csv, centerline_v.csv and summary.json with the deviation from "
       "Ghia et al. (Re 100, 1000) and Erturk et al. (Re 1000). The lid corners' Stokes singularity "
       "is subtracted by default; GSPH-W4 takes kappa 1.05 when --kappa is 0 (1.1-1.4 diverge "
-      "here) and the MQ-RBF support defaults to 2 dx.",
+      "here) and the MQ-RBF support defaults to 2 dx. The Newton solve runs on P processes "
+      "under mpirun -np P (one distributed system; the VTK frame is then one piece per process "
+      "with a cavity_0000.pvtu).",
       [](CLI::App& sub, CavityParams& p) {
         sub.add_option("--re", p.re, "Reynolds number U L / nu")->capture_default_str();
         sub.add_option("--n", p.n, "Nodes per side")->capture_default_str();

@@ -37,6 +37,13 @@ void ProcessGroup::sum_in_place(std::vector<double>& v) const {
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, comm);
 }
 
+double ProcessGroup::max(double local) const {
+  if (size == 1) return local;
+  double out = 0.0;
+  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return out;
+}
+
 std::vector<long> ProcessGroup::gather(long local) const {
   std::vector<long> all(static_cast<std::size_t>(size), local);
   if (size > 1) MPI_Allgather(&local, 1, MPI_LONG, all.data(), 1, MPI_LONG, comm);

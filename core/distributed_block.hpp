@@ -36,6 +36,7 @@ struct ProcessGroup {
   bool is_root() const { return rank == 0; }
   double sum(double local) const;
   int max(int local) const;
+  double max(double local) const;
   // Element-wise sums of v over the processes, in place, on every process.
   void sum_in_place(std::vector<double>& v) const;
   // Every process's value, on every process.

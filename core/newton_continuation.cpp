@@ -29,11 +29,13 @@ ContinuationResult solve_with_continuation(NewtonSolver& newton, Eigen::VectorXd
     step.report = newton.solve(x);
     step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     steps.push_back(step);
-    std::printf("%s: parameter %.6g  Newton %s in %d steps (%d linear, %d factorisations), residual %.2e, %.2f s\n",
-                stage.c_str(), next, step.report.converged ? "converged" : "failed", step.report.iterations,
-                step.report.linear_iterations, step.report.factorizations,
-                step.report.residuals.empty() ? NAN : step.report.residuals.back(), step.seconds);
-    std::fflush(stdout);
+    if (newton.is_root()) {
+      std::printf("%s: parameter %.6g  Newton %s in %d steps (%d linear, %d factorisations), residual %.2e, %.2f s\n",
+                  stage.c_str(), next, step.report.converged ? "converged" : "failed", step.report.iterations,
+                  step.report.linear_iterations, step.report.factorizations,
+                  step.report.residuals.empty() ? NAN : step.report.residuals.back(), step.seconds);
+      std::fflush(stdout);
+    }
     if (step.report.converged) {
       reached = next;
       last_good = x;

@@ -19,16 +19,24 @@ void NewtonParams::validate() const {
 }
 
 NewtonSolver::NewtonSolver(MPI_Comm comm, NonlinearSystem& system, const NewtonParams& params)
-    : system_(system), params_(params) {
+    : comm_(comm), system_(system), params_(params) {
   params_.validate();
+  MPI_Comm_rank(comm, &rank_);
   const Index n = system.size();
   xe_ = Eigen::VectorXd::Zero(n);
   fe_.resize(n);
   system_.jacobian(xe_, j_);  // the pattern
-  if (j_.rows() != n || j_.cols() != n) throw RunError("NewtonSolver: the Jacobian is not square of the system's size");
   j_.makeCompressed();
-  a_ = std::make_unique<PetscMatrix>(comm, j_);
-  p_ = std::make_unique<PetscMatrix>(comm, j_);
+  const std::vector<PetscInt>& columns = system_.global_columns();
+  if (columns.empty()) {
+    if (j_.rows() != n || j_.cols() != n) throw RunError("NewtonSolver: the Jacobian is not square of the system's size");
+    a_ = std::make_unique<PetscMatrix>(comm, j_);
+    p_ = std::make_unique<PetscMatrix>(comm, j_);
+  } else {
+    if (j_.rows() != n) throw RunError("NewtonSolver: the Jacobian does not have the system's rows");
+    a_ = std::make_unique<PetscMatrix>(comm, j_, system_.first_row(), columns);
+    p_ = std::make_unique<PetscMatrix>(comm, j_, system_.first_row(), columns);
+  }
   x_ = std::make_unique<PetscVector>(comm, n);
   f_ = std::make_unique<PetscVector>(comm, n);
   petsc_check(SNESCreate(comm, &snes_), "SNESCreate");
@@ -141,8 +149,9 @@ PetscErrorCode NewtonSolver::converged_test(SNES snes, PetscInt it, PetscReal, P
   PetscCall(SNESGetFunction(snes, &f, nullptr, nullptr));
   const PetscScalar* fa = nullptr;
   PetscCall(VecGetArrayRead(f, &fa));
-  const double measure = self->system_.residual_measure(Eigen::Map<const Eigen::VectorXd>(fa, self->system_.size()));
+  double measure = self->system_.residual_measure(Eigen::Map<const Eigen::VectorXd>(fa, self->system_.size()));
   PetscCall(VecRestoreArrayRead(f, &fa));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &measure, 1, MPI_DOUBLE, MPI_MAX, self->comm_));
   if (self->history_) self->history_->push_back(measure);
   if (measure < self->params_.tol) *reason = SNES_CONVERGED_FNORM_ABS;
   else if (it >= self->params_.max_iterations) *reason = SNES_DIVERGED_MAX_IT;

@@ -5,7 +5,9 @@
 // solve needed more than refactor_after iterations or failed. Every choice is a PETSc option
 // too (-ksp_type preonly -pc_type lu refactorises every step; -pc_factor_mat_solver_type
 // superlu_dist, -snes_monitor, ...). Convergence is the system's own dimensionless residual
-// measure below tol. Invariant: solve() returns a report, throwing only for PETSc failures.
+// measure below tol (its maximum over the processes in a distributed run, whose Jacobian is an
+// MPIAIJ matrix and whose LU is MUMPS's parallel one). Invariant: solve() returns a report,
+// throwing only for PETSc failures.
 #pragma once
 
 #include <petscsnes.h>
@@ -29,6 +31,14 @@ class NonlinearSystem {
   virtual void jacobian(const Eigen::Ref<const Eigen::VectorXd>& x, SparseMatrix& j) = 0;
   // A dimensionless size of the residual (e.g. max |F_i| / scale_i); converged below tol.
   virtual double residual_measure(const Eigen::Ref<const Eigen::VectorXd>& f) const { return f.cwiseAbs().maxCoeff(); }
+  // Distributed (the solver's comm has more than one process): size() is this process's rows,
+  // the global rows first_row().. of the system, and the Jacobian's column c is global column
+  // global_columns()[c] (the owned unknowns are this process's rows). Empty: serial, square.
+  virtual PetscInt first_row() const { return 0; }
+  virtual const std::vector<PetscInt>& global_columns() const {
+    static const std::vector<PetscInt> none;
+    return none;
+  }
 };
 
 struct NewtonParams {
@@ -65,12 +75,16 @@ class NewtonSolver {
   // Rebuild the factorisation at the next Jacobian (e.g. after a large parameter change).
   void refresh_preconditioner() { refresh_ = true; }
   int total_factorizations() const { return factorizations_; }
+  // The first process of the solver's comm (the one that prints the solves' progress).
+  bool is_root() const { return rank_ == 0; }
 
  private:
   static PetscErrorCode form_function(SNES, Vec x, Vec f, void* ctx);
   static PetscErrorCode form_jacobian(SNES, Vec x, Mat a, Mat p, void* ctx);
   static PetscErrorCode converged_test(SNES, PetscInt it, PetscReal xnorm, PetscReal snorm, PetscReal fnorm,
                                        SNESConvergedReason* reason, void* ctx);
+  MPI_Comm comm_;
+  int rank_ = 0;
   NonlinearSystem& system_;
   NewtonParams params_;
   SNES snes_ = nullptr;

@@ -1,10 +1,15 @@
 #include "core/steady_flow_system.hpp"
 
+#include <petscmat.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <unordered_map>
 
 #include "core/errors.hpp"
+#include "core/petsc_matrix.hpp"
+#include "core/petsc_session.hpp"
 
 namespace meshfree {
 
@@ -31,10 +36,12 @@ struct ValueAccumulator {
 
 SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
                                    std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
-                                   const ActiveScalar* scalar, const BackgroundFlow* background)
+                                   const ActiveScalar* scalar, const BackgroundFlow* background,
+                                   const FlowPartition& partition)
     : nodes_(nodes),
       ops_(ops),
-      n_(nodes.size()),
+      partition_(partition),
+      split_(partition.block != nullptr && partition.block->split),
       fields_(scalar ? 4 : 3),
       has_scalar_(scalar != nullptr),
       has_background_(background != nullptr),
@@ -43,8 +50,25 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, c
       force_(params.body_force) {
   params.validate();
   if (nodes.dim() != 2) throw InputError("SteadyFlowSystem: 2D node sets only");
-  if (walls.empty()) throw InputError("SteadyFlowSystem: the flow needs wall nodes (one of them pins p)");
-  pin_ = walls.front();  // as IncompressibleFlow's projection
+  if (split_ && partition.group == nullptr) throw RunError("SteadyFlowSystem: a split partition needs its process group");
+  if (split_ && scalar)
+    throw InputError("SteadyFlowSystem: the active scalar (natconv) does not run on several processes yet");
+  n_ = split_ ? partition.block->owned_count() : nodes.size();
+  ncol_ = split_ ? partition.block->column_count() : n_;
+  jcol_ = ncol_;
+  if (split_) {
+    // The pin: the wall node of smallest node-set index over all processes.
+    const DistributedBlock& b = *partition.block;
+    int mine = -int(b.global_count) - 1;  // minus the smallest owned wall node here
+    for (Index i : walls) mine = std::max(mine, -int(b.owned[i]));
+    const int pinned = -partition.group->max(mine);
+    if (pinned > b.global_count) throw InputError("SteadyFlowSystem: the flow needs wall nodes (one of them pins p)");
+    for (Index i : walls)
+      if (b.owned[i] == pinned) pin_ = i;
+  } else {
+    if (walls.empty()) throw InputError("SteadyFlowSystem: the flow needs wall nodes (one of them pins p)");
+    pin_ = walls.front();  // as IncompressibleFlow's projection
+  }
   kind_.assign(n_, Row::Interior);
   wall_slot_.assign(n_, -1);
   wall_u_ = Eigen::VectorXd::Zero(n_);
@@ -67,10 +91,20 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, c
       momentum_rows.push_back(i);
     }
   }
-  const SparseMatrix& dx = ops.get(Op::Dx);
-  const SparseMatrix& dy = ops.get(Op::Dy);
-  ops.get(Op::Laplacian);  // throws now, naming the operator, if it was not built
-  {
+  dx_ = &ops.get(Op::Dx);
+  dy_ = &ops.get(Op::Dy);
+  lap_ = &ops.get(Op::Laplacian);  // throws now, naming the operator, if it was not built
+  for (const SparseMatrix* m : {dx_, dy_, lap_})
+    if (m->rows() != n_ || m->cols() != ncol_)
+      throw RunError("SteadyFlowSystem: the operators are not the rows' (" + std::to_string(n_) + " x " +
+                     std::to_string(ncol_) + ")");
+  const SparseMatrix& dx = *dx_;
+  const SparseMatrix& dy = *dy_;
+  if (split_) {
+    wdx_ = select_rows(dx, momentum_rows);
+    wdy_ = select_rows(dy, momentum_rows);
+    distributed_wall_products(momentum_rows);
+  } else {
     const SparseMatrix wdx = select_rows(dx, momentum_rows), wdy = select_rows(dy, momentum_rows);
     wxx_ = wdx * dx;
     wxy_ = wdx * dy;
@@ -105,7 +139,72 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, c
   }
   for (Eigen::VectorXd* w : {&ut_, &vt_, &gux_, &guy_, &gvx_, &gvy_, &gtx_, &gty_, &lu_, &lv_, &lt_, &px_, &py_})
     *w = Eigen::VectorXd::Zero(n_);
+  if (split_) {
+    ghosted_state_ = std::make_unique<GhostedFields>(*partition.group, *partition.block, 3);
+    ghosted_vorticity_ = std::make_unique<GhostedFields>(*partition.group, *partition.block, 1);
+    for (Eigen::VectorXd* w : {&uc_, &vc_, &pc_}) *w = Eigen::VectorXd::Zero(ncol_);
+    vort_ = Eigen::VectorXd::Zero(n_);
+  }
   build_pattern();
+}
+
+void SteadyFlowSystem::distributed_wall_products(const std::vector<Index>& momentum_rows) {
+  const DistributedBlock& b = *partition_.block;
+  const ProcessGroup& g = *partition_.group;
+  // Global node numbers: this process's first new index, and every process's offset.
+  std::vector<PetscInt> offset(std::size_t(g.size) + 1, 0);
+  for (int r = 0; r < g.size; ++r) offset[r + 1] = offset[r] + PetscInt(b.owned_counts[r]);
+  const PetscInt first = offset[g.rank];
+  std::vector<PetscInt> node_global(static_cast<std::size_t>(ncol_));
+  for (Index c = 0; c < ncol_; ++c)
+    node_global[c] = c < n_ ? first + PetscInt(c) : PetscInt(b.ghost_global[c - n_]);
+  std::unordered_map<PetscInt, Index> column_of;
+  for (Index c = 0; c < ncol_; ++c) column_of.emplace(node_global[c], c);
+  // The products of the distributed Dx and Dy; each wall row's entries in Jacobian node
+  // columns, the halo's stencil members appended after the operators' columns.
+  const PetscMatrix dx(g.comm, *dx_, first, node_global), dy(g.comm, *dy_, first, node_global);
+  const PetscMatrix* factor[2] = {&dx, &dy};
+  SparseMatrix* product[2][2] = {{&wxx_, &wxy_}, {&wyx_, &wyy_}};
+  std::vector<Eigen::Triplet<double, int>> entries[2][2];
+  for (int a = 0; a < 2; ++a)
+    for (int c = 0; c < 2; ++c) {
+      Mat ab = nullptr;
+      petsc_check(MatMatMult(factor[a]->mat(), factor[c]->mat(), MAT_INITIAL_MATRIX, PETSC_DEFAULT, &ab),
+                  "MatMatMult (the wall rows' second derivatives)");
+      for (std::size_t k = 0; k < momentum_rows.size(); ++k) {
+        const PetscInt row = first + PetscInt(momentum_rows[k]);
+        PetscInt count = 0;
+        const PetscInt* cols = nullptr;
+        const PetscScalar* vals = nullptr;
+        petsc_check(MatGetRow(ab, row, &count, &cols, &vals), "MatGetRow");
+        for (PetscInt e = 0; e < count; ++e) {
+          auto [it, added] = column_of.emplace(cols[e], jcol_);
+          if (added) {
+            node_global.push_back(cols[e]);
+            ++jcol_;
+          }
+          entries[a][c].emplace_back(int(k), int(it->second), vals[e]);
+        }
+        petsc_check(MatRestoreRow(ab, row, &count, &cols, &vals), "MatRestoreRow");
+      }
+      MatDestroy(&ab);
+    }
+  for (int a = 0; a < 2; ++a)
+    for (int c = 0; c < 2; ++c) {
+      product[a][c]->resize(Index(momentum_rows.size()), jcol_);
+      product[a][c]->setFromTriplets(entries[a][c].begin(), entries[a][c].end());
+    }
+  // The unknowns' global numbering: process r's rows are its nodes' [u; v; p], so field f of
+  // global node m (owned by r) is fields * offset[r] + f * count[r] + (m - offset[r]).
+  first_row_ = PetscInt(fields_) * first;
+  global_columns_.resize(std::size_t(fields_ * jcol_));
+  for (Index c = 0; c < jcol_; ++c) {
+    const PetscInt m = node_global[c];
+    const int r = int(std::upper_bound(offset.begin(), offset.end(), m) - offset.begin()) - 1;
+    const PetscInt count = offset[r + 1] - offset[r];
+    for (int f = 0; f < fields_; ++f)
+      global_columns_[std::size_t(f * jcol_ + c)] = PetscInt(fields_) * offset[r] + f * count + (m - offset[r]);
+  }
 }
 
 void SteadyFlowSystem::set_residual_scales(double velocity, double momentum, double scalar) {
@@ -133,10 +232,25 @@ void SteadyFlowSystem::unpack(const Eigen::VectorXd& x, Fields& v, Eigen::Vector
 }
 
 void SteadyFlowSystem::gradients(const Eigen::Ref<const Eigen::VectorXd>& x) {
-  const SparseMatrix& dx = ops_.get(Op::Dx);
-  const SparseMatrix& dy = ops_.get(Op::Dy);
-  const SparseMatrix& lap = ops_.get(Op::Laplacian);
-  const auto u = x.segment(0, n_), v = x.segment(n_, n_), p = x.segment(2 * n_, n_);
+  const SparseMatrix& dx = *dx_;
+  const SparseMatrix& dy = *dy_;
+  const SparseMatrix& lap = *lap_;
+  if (split_) {  // the owned and the halo's values
+    double* local = ghosted_state_->data();
+    for (Index i = 0; i < n_; ++i)
+      for (int f = 0; f < 3; ++f) local[3 * i + f] = x[f * n_ + i];
+    ghosted_state_->update();
+    local = ghosted_state_->data();
+    for (Index c = 0; c < ncol_; ++c) {
+      uc_[c] = local[3 * c];
+      vc_[c] = local[3 * c + 1];
+      pc_[c] = local[3 * c + 2];
+    }
+  }
+  using Column = Eigen::Ref<const Eigen::VectorXd>;
+  const Column u = split_ ? Column(uc_) : Column(x.segment(0, n_));
+  const Column v = split_ ? Column(vc_) : Column(x.segment(n_, n_));
+  const Column p = split_ ? Column(pc_) : Column(x.segment(2 * n_, n_));
   gux_.noalias() = dx * u;
   guy_.noalias() = dy * u;
   gvx_.noalias() = dx * v;
@@ -145,9 +259,15 @@ void SteadyFlowSystem::gradients(const Eigen::Ref<const Eigen::VectorXd>& x) {
   lv_.noalias() = lap * v;
   px_.noalias() = dx * p;
   py_.noalias() = dy * p;
-  ut_ = u + background_.velocity.col(0);
-  vt_ = v + background_.velocity.col(1);
-  if (momentum_walls_) {
+  ut_ = u.head(n_) + background_.velocity.col(0);
+  vt_ = v.head(n_) + background_.velocity.col(1);
+  if (momentum_walls_ && split_) {  // the owned vorticity, its halo fetched, and its wall-row derivatives
+    vort_ = gvx_ - guy_;
+    ghosted_vorticity_->assign(vort_.data());
+    const Eigen::Map<const Eigen::VectorXd> omega(ghosted_vorticity_->data(), ncol_);
+    wl_u_ = -(wdy_ * omega);
+    wl_v_ = wdx_ * omega;
+  } else if (momentum_walls_) {
     wl_u_ = wyy_ * u - wyx_ * v;  // -(d omega / dy) at the wall rows, omega = v_x - u_y
     wl_v_ = wxx_ * v - wxy_ * u;  //  (d omega / dx)
   }
@@ -204,10 +324,11 @@ void SteadyFlowSystem::residual(const Eigen::Ref<const Eigen::VectorXd>& x, Eige
 
 template <class Sink>
 void SteadyFlowSystem::jacobian_row(Index r, Sink& sink) const {
-  const Index n = n_, field = r / n, i = r % n;
-  const SparseMatrix& dx = ops_.get(Op::Dx);
-  const SparseMatrix& dy = ops_.get(Op::Dy);
-  const SparseMatrix& lap = ops_.get(Op::Laplacian);
+  // Rows are field * n_ + i, columns field * jcol_ + c (c < n_: the owned node c).
+  const Index field = r / n_, i = r % n_, n = jcol_;
+  const SparseMatrix& dx = *dx_;
+  const SparseMatrix& dy = *dy_;
+  const SparseMatrix& lap = *lap_;
   const Fields& bg = background_.gradient;
   const double gu[2] = {gux_[i] + bg(i, 0), guy_[i] + bg(i, 1)};  // grad of the total u
   const double gv[2] = {gvx_[i] + bg(i, 2), gvy_[i] + bg(i, 3)};
@@ -270,7 +391,7 @@ void SteadyFlowSystem::jacobian_row(Index r, Sink& sink) const {
 }
 
 void SteadyFlowSystem::build_pattern() {
-  const Index m = size();
+  const Index m = size(), columns = fields_ * jcol_;
   std::vector<int> outer(m + 1, 0), inner;
   std::vector<int> cols;
   ColumnCollector collect{&cols};
@@ -283,7 +404,7 @@ void SteadyFlowSystem::build_pattern() {
     outer[r + 1] = int(inner.size());
   }
   std::vector<double> zeros(inner.size(), 0.0);
-  pattern_ = Eigen::Map<const SparseMatrix>(m, m, Index(inner.size()), outer.data(), inner.data(), zeros.data());
+  pattern_ = Eigen::Map<const SparseMatrix>(m, columns, Index(inner.size()), outer.data(), inner.data(), zeros.data());
   pattern_.makeCompressed();
 }
 
@@ -296,7 +417,7 @@ void SteadyFlowSystem::jacobian(const Eigen::Ref<const Eigen::VectorXd>& x, Spar
   double* values = j.valuePtr();
 #pragma omp parallel if (m >= kParallelRows)
   {
-    std::vector<int> slot(m, -1);
+    std::vector<int> slot(std::size_t(j.cols()), -1);
 #pragma omp for schedule(static)
     for (Index r = 0; r < m; ++r) {
       for (int k = outer[r]; k < outer[r + 1]; ++k) {

@@ -10,24 +10,47 @@
 // (V: an optional background Stokes flow, the subtracted corner singularity.) The unknowns are
 // stacked by field, [u; v; p; T], N each. The Jacobian is exact, assembled from the operators'
 // rows (products of diagonal matrices with Dx, Dy, L), into a pattern fixed at construction.
+// Distributed (issue 15, a FlowPartition given): the rows are a process's owned nodes (the
+// first rows of the block's local set), the operators its owned rows (core/distributed_block),
+// the unknowns its owned nodes' [u; v; p], and the residual fetches the halo's values through
+// PETSc ghosted vectors. The wall rows' rotational term is Dx or Dy of the vorticity: its
+// residual takes the owned rows' vorticity and one more halo exchange; its Jacobian rows
+// (products of two operators) come from PETSc's MatMatMult of the distributed operators, so
+// they reach the halo's own stencil members, which the Jacobian's columns then include.
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <vector>
 
+#include "core/distributed_block.hpp"
+#include "core/ghosted_fields.hpp"
 #include "core/incompressible_flow.hpp"
 #include "core/newton_solver.hpp"
 
 namespace meshfree {
 
+// The processes and this process's block of a distributed steady solve.
+struct FlowPartition {
+  const ProcessGroup* group = nullptr;
+  const DistributedBlock* block = nullptr;
+};
+
 class SteadyFlowSystem : public NonlinearSystem {
  public:
   // The same arguments as IncompressibleFlow (params.nu, body_force and wall_pressure are used).
+  // With a partition that splits the nodes: nodes is the block's local set, ops its owned rows,
+  // walls the owned wall nodes (local indices), the background its owned rows; the pressure is
+  // pinned at the wall node of smallest node-set index (the serial walls.front() of a wall list
+  // in node-set order). No active scalar there yet (InputError).
   SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
                    std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
-                   const ActiveScalar* scalar = nullptr, const BackgroundFlow* background = nullptr);
+                   const ActiveScalar* scalar = nullptr, const BackgroundFlow* background = nullptr,
+                   const FlowPartition& partition = {});
 
   Index size() const override { return fields_ * n_; }
+  PetscInt first_row() const override { return first_row_; }
+  const std::vector<PetscInt>& global_columns() const override { return global_columns_; }
   Index nodes() const { return n_; }
   int fields() const { return fields_; }
   void residual(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> f) override;
@@ -43,10 +66,11 @@ class SteadyFlowSystem : public NonlinearSystem {
   void set_buoyancy(const Eigen::Vector2d& b) { buoyancy_ = b; }
   double viscosity() const { return nu_; }
 
-  // The state as the march holds it (N x 2 or N x 3 fields, and p / rho) and back.
+  // The state as the march holds it (N x 2 or N x 3 fields, and p / rho; the owned rows when
+  // distributed) and back.
   Eigen::VectorXd pack(const Fields& v, const Eigen::VectorXd& p) const;
   void unpack(const Eigen::VectorXd& x, Fields& v, Eigen::VectorXd& p) const;
-  Index pinned_node() const { return pin_; }
+  Index pinned_node() const { return pin_; }  // -1: on another process
 
  private:
   enum class Row : char { Interior, Wall, WallMomentum, Pin };
@@ -55,9 +79,21 @@ class SteadyFlowSystem : public NonlinearSystem {
   template <class Sink>
   void jacobian_row(Index r, Sink& sink) const;
   void build_pattern();
+  void distributed_wall_products(const std::vector<Index>& momentum_rows);
   const NodeSet& nodes_;
   const Operators& ops_;
+  const SparseMatrix *dx_ = nullptr, *dy_ = nullptr, *lap_ = nullptr;
   Index n_ = 0;
+  // Columns: ncol_ of the operators (owned, then the halo; n_ on one process); jcol_ of the
+  // Jacobian's node columns (ncol_, then the halo's stencil members the wall products reach).
+  Index ncol_ = 0, jcol_ = 0;
+  FlowPartition partition_;
+  bool split_ = false;
+  PetscInt first_row_ = 0;                  // this process's first row of the global system
+  std::vector<PetscInt> global_columns_;    // Jacobian column (field * jcol_ + c) -> global; empty serially
+  std::unique_ptr<GhostedFields> ghosted_state_, ghosted_vorticity_;
+  SparseMatrix wdx_, wdy_;                  // the wall rows of Dx and Dy (distributed residual)
+  Eigen::VectorXd uc_, vc_, pc_, vort_;     // distributed: owned + halo values
   int fields_ = 3;
   bool has_scalar_ = false, has_background_ = false, momentum_walls_ = false;
   double nu_ = 1.0, kappa_ = 0.0, t_ref_ = 0.0;
@@ -70,7 +106,8 @@ class SteadyFlowSystem : public NonlinearSystem {
   Eigen::VectorXd wall_u_, wall_v_, scalar_value_;
   Eigen::Matrix<double, Eigen::Dynamic, 2> normal_;
   BackgroundFlow background_;
-  // The wall rows of Dx and Dy times Dx and Dy (the rotational viscous term at wall nodes).
+  // The wall rows of Dx and Dy times Dx and Dy (the rotational viscous term at wall nodes), in
+  // the Jacobian's node columns.
   SparseMatrix wxx_, wxy_, wyx_, wyy_;
   SparseMatrix neumann_rows_;
   double velocity_scale_ = 1.0, momentum_scale_ = 1.0, scalar_scale_ = 1.0;

@@ -14,6 +14,7 @@
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/cavity_domain.hpp"
+#include "problems/distributed_profile.hpp"
 #include "problems/line_profile.hpp"
 #include "problems/reference_table.hpp"
 #include "problems/run_record.hpp"
@@ -61,25 +62,29 @@ PointFields cavity_frame(const CavityDomain& domain, const Fields& w, const Eige
 
 // Newton on the steady equations (core/steady_flow_system), grid-sequenced: Re continuation
 // from rest on the coarsest level, then each finer level from the interpolated solution.
-SolveOutcome solve_newton(const CavityParams& params, std::unique_ptr<CavityDomain>& domain, CavityState& state,
-                          RunRecord& record) {
+// On several processes every level is split over them (one distributed system, MPIAIJ Jacobian).
+SolveOutcome solve_newton(const CavityParams& params, const ProcessGroup& group, std::unique_ptr<CavityDomain>& domain,
+                          CavityState& state, RunRecord& record) {
   const double speed = std::abs(params.lid_velocity);
-  const GridSequenceParams seq{"cavity", sequencing_levels(params.n, params.newton_coarsest), params.continuation_start,
-                               params.re, 2.0, params.newton};
+  const GridSequenceParams seq{"cavity",    sequencing_levels(params.n, params.newton_coarsest),
+                               params.continuation_start, params.re, 2.0, params.newton, group.comm};
   SteadyLevel<CavityDomain> level;
   const SolveOutcome out = solve_grid_sequence<CavityDomain>(
-      seq, level, record, [&](int n) { return std::make_unique<CavityDomain>(params, n); },
+      seq, level, record, [&](int n) { return std::make_unique<CavityDomain>(params, n, group); },
       [&](CavityDomain& d) {
         FlowParams fp = params.flow;
         fp.nu = speed / params.re;
         auto system = std::make_unique<SteadyFlowSystem>(
-            d.nodes(), d.operators(), d.walls(), [&d](Index i) { return d.wall_velocity(i); }, fp, nullptr,
-            d.background());
+            d.row_nodes(), d.operators(), d.walls(), [&d](Index i) { return d.wall_velocity(i); }, fp, nullptr,
+            d.background(), d.partition());
         system->set_residual_scales(speed, speed * speed, 1.0);
         return system;
       },
       [](CavityDomain&, const SteadyFlowSystem& system) { return Eigen::VectorXd(Eigen::VectorXd::Zero(system.size())); },
-      [&](SteadyFlowSystem& system, double re) { system.set_viscosity(speed / re); });
+      [&](SteadyFlowSystem& system, double re) { system.set_viscosity(speed / re); },
+      [&](const CavityDomain& from, const Eigen::VectorXd& x, const CavityDomain& to) {
+        return transfer_stacked_fields(group, from.block(), from.nodes(), x, to.block(), to.nodes());
+      });
   level.system->unpack(level.x, state.w, state.p);
   level.system.reset();
   domain = std::move(level.domain);
@@ -274,12 +279,13 @@ std::vector<CenterlineTable> reference_tables(const CavityParams& params) {
 void centerline_results(const CavityParams& params, const CavityDomain& domain, const CavityState& state,
                         const std::vector<CenterlineTable>& refs, CavityResult& result, Json& dev) {
   const double U = params.lid_velocity, speed = std::abs(U);
-  const LineProfile vertical = grid_line_profile(domain.nodes(), 0, 0.5);    // x = 0.5: u(y)
-  const LineProfile horizontal = grid_line_profile(domain.nodes(), 1, 0.5);  // y = 0.5: v(x)
+  const DistributedProfile vertical(grid_line_profile(domain.nodes(), 0, 0.5), domain.group(), domain.block());  // x = 0.5: u(y)
+  const DistributedProfile horizontal(grid_line_profile(domain.nodes(), 1, 0.5), domain.group(), domain.block());  // y = 0.5: v(x)
   const double sign = U > 0 ? 1.0 : -1.0;
   const Fields final_velocity = domain.total_velocity(state.w);
   std::vector<double> uy = vertical.sample(final_velocity.col(0)), vx = horizontal.sample(final_velocity.col(1));
-  std::vector<double> xs = horizontal.s;
+  const std::vector<double>& ys = vertical.line().s;
+  std::vector<double> xs = horizontal.line().s;
   for (double& val : uy) val *= sign / speed;
   for (double& val : vx) val /= speed;
   if (U < 0) {
@@ -288,14 +294,16 @@ void centerline_results(const CavityParams& params, const CavityDomain& domain, 
     std::reverse(xs.begin(), xs.end());
   }
   CsvTable cu({"y", "u"}, {"meshfree cavity: u/U on x = 0.5 (lid moving in +x convention)"});
-  for (std::size_t k = 0; k < uy.size(); ++k) cu.add_row({vertical.s[k], uy[k]});
+  for (std::size_t k = 0; k < uy.size(); ++k) cu.add_row({ys[k], uy[k]});
   CsvTable cv({"x", "v"}, {"meshfree cavity: v/U on y = 0.5 (lid moving in +x convention)"});
   for (std::size_t k = 0; k < vx.size(); ++k) cv.add_row({xs[k], vx[k]});
-  cu.write(params.out / "centerline_u.csv");
-  cv.write(params.out / "centerline_v.csv");
+  domain.group().on_root([&] {
+    cu.write(params.out / "centerline_u.csv");
+    cv.write(params.out / "centerline_v.csv");
+  });
   dev = Json::array();
   for (const auto& ref : refs) {
-    const std::vector<double> ui = interpolate_profile(vertical.s, uy, ref.y);
+    const std::vector<double> ui = interpolate_profile(ys, uy, ref.y);
     const std::vector<double> vi = interpolate_profile(xs, vx, ref.x);
     ProfileDeviation d{ref.source, 0.0, 0.0};
     for (std::size_t k = 0; k < ui.size(); ++k) d.max_u = std::max(d.max_u, std::abs(ui[k] - ref.u[k]));
@@ -303,7 +311,7 @@ void centerline_results(const CavityParams& params, const CavityDomain& domain, 
     result.deviations.push_back(d);
     dev.push_back({{"source", d.source}, {"max_abs_u", d.max_u}, {"max_abs_v", d.max_v}, {"points", ref.y.size()}});
   }
-  const ProfileExtremum umin = profile_extremum(vertical.s, uy, false), vmax = profile_extremum(xs, vx, true),
+  const ProfileExtremum umin = profile_extremum(ys, uy, false), vmax = profile_extremum(xs, vx, true),
                         vmin = profile_extremum(xs, vx, false);
   result.y_u_min = umin.s;
   result.u_min = umin.value;
@@ -318,9 +326,13 @@ void centerline_results(const CavityParams& params, const CavityDomain& domain, 
 }  // namespace
 
 CavityResult run_cavity(const CavityParams& params) {
-  RunRecord record("cavity", params.out);
+  const ProcessGroup group(PETSC_COMM_WORLD);
+  RunRecord record("cavity", params.out, group.is_root());
   params.validate();
-  const OutputLock lock(params.out);  // one run per folder, for the whole run
+  require_param(group.size == 1 || params.solver == SteadySolver::Newton, "--solver", steady_solver_name(params.solver),
+                "newton on more than one process (the march runs on one process)");
+  std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
+  if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);
   CavityResult result;
   const double speed = std::abs(params.lid_velocity), nu = speed / params.re;
@@ -333,17 +345,18 @@ CavityResult run_cavity(const CavityParams& params) {
   CavityState state;
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "cavity");
   VtkSeriesWriter vtk(params.out, "cavity", params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt);
+                      restart ? std::optional<double>(restart->time) : std::nullopt, &group);
   SolveOutcome outcome;
   if (params.solver == SteadySolver::Newton) {
-    outcome = record.run([&] { return solve_newton(params, domain, state, record); });
+    outcome = record.run([&] { return solve_newton(params, group, domain, state, record); });
   } else {
-    domain = std::make_unique<CavityDomain>(params, params.n);
+    domain = std::make_unique<CavityDomain>(params, params.n, group);
     outcome = march_to_steady(params, *domain, state, record, vtk, restart);
   }
   record.summary()["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   if (params.solver == SteadySolver::Newton && params.write_vtk)
-    vtk.write(0.0, domain->nodes(), cavity_frame(*domain, state.w, state.p, nu));
+    vtk.write(0.0, domain->block().split ? owned_node_set(domain->block(), domain->nodes()) : domain->nodes(),
+              cavity_frame(*domain, state.w, state.p, nu));
   result.steady = outcome.steady;
   result.time = outcome.time;
   result.steps = outcome.steps;
@@ -359,13 +372,20 @@ CavityResult run_cavity(const CavityParams& params) {
                      {"method", method_json(domain->method(), domain->engine())}, {"out", params.out.string()}};
   s["parameters"].update(outcome.parameters);
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
-                  {"final_rate", outcome.final_rate}, {"max_divergence", max_interior_divergence(domain->operators(), state.w, domain->walls())},
+                  {"final_rate", outcome.final_rate},
+                  {"max_divergence", max_interior_divergence(group, domain->apply(Op::Dx, state.w.col(0)) +
+                                                                        domain->apply(Op::Dy, state.w.col(1)),
+                                                             domain->walls())},
                   {"deviation", dev}, {"u_min", result.u_min}, {"y_u_min", result.y_u_min},
                   {"v_max", result.v_max}, {"x_v_max", result.x_v_max},
                   {"v_min", result.v_min}, {"x_v_min", result.x_v_min}};
   s["metrics"].update(outcome.metrics);
+  s["processes"] = {{"count", group.size}, {"owned_nodes", domain->block().owned_counts},
+                    {"halo_nodes", domain->block().ghost_counts}};
+  if (group.size > 1) s["processes"]["peak_memory_mb"] = process_peaks_mb(group);
   for (const auto& d : result.deviations)
-    std::printf("cavity: deviation from %s: max |u| %.4f, max |v| %.4f\n", d.source.c_str(), d.max_u, d.max_v);
+    if (group.is_root())
+      std::printf("cavity: deviation from %s: max |u| %.4f, max |v| %.4f\n", d.source.c_str(), d.max_u, d.max_v);
   if (!result.steady) record.summary()["status_note"] = "max_time reached before steady state";
   record.finish();
   result.summary = s;

@@ -10,19 +10,30 @@ const Eigen::Vector2d kApex[2] = {{0.0, 1.0}, {1.0, 1.0}};
 
 }  // namespace
 
-CavityDomain::CavityDomain(const CavityParams& params, int n)
+CavityDomain::CavityDomain(const CavityParams& params, int n, const ProcessGroup& group)
     : lid_(params.lid_velocity),
       subtract_(params.subtract_corner_singularity),
+      group_(group),
       nodes_(graded_grid(params.grading, 2, n)),
-      walls_(nodes_.nodes_of_kind(BoundaryKind::Dirichlet)),
       corners_{CornerStokesFlow({0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, params.lid_velocity),
                CornerStokesFlow({1.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}, -params.lid_velocity)},
       method_(params.method) {
+  // GSPH-W4's default kappa 1.25 keeps the Laplacian stable but not the cavity: measured at
+  // Re 100, 33^2, kappa 1.1, 1.25, 1.3 and 1.4 all diverged within 0.1-2 time units at a node
+  // beside a bottom corner, whatever dt; kappa 1.05 (the other stable window of SPEC §3's
+  // spectrum scan) runs. So the cavity's W4 default is 1.05.
+  if (method_.method == "gsph" && method_.gsph.kernel == KernelType::W4 && method_.gsph.kappa == 0.0)
+    method_.gsph.kappa = 1.05;
+  engine_ = make_engine(method_, 2);
+  block_ = make_distributed_block(group, nodes_, *engine_);
+  const NodeSet& rows = row_nodes();
+  for (Index i = 0; i < block_.owned_count(); ++i)
+    if (rows.tag(i).kind == BoundaryKind::Dirichlet) walls_.push_back(i);
   if (subtract_) {
-    background_.velocity.resize(nodes_.size(), 2);
-    background_.gradient.resize(nodes_.size(), 4);
-    for (Index i = 0; i < nodes_.size(); ++i) {
-      const Eigen::Vector2d x(nodes_.coord(i, 0), nodes_.coord(i, 1));
+    background_.velocity.resize(block_.owned_count(), 2);
+    background_.gradient.resize(block_.owned_count(), 4);
+    for (Index i = 0; i < block_.owned_count(); ++i) {
+      const Eigen::Vector2d x(rows.coord(i, 0), rows.coord(i, 1));
       const Eigen::Vector2d u = background_velocity(i);
       background_.velocity(i, 0) = u[0];
       background_.velocity(i, 1) = u[1];
@@ -32,20 +43,27 @@ CavityDomain::CavityDomain(const CavityParams& params, int n)
     // The gradient is infinite at the apexes (wall nodes, never used there).
     background_.gradient = background_.gradient.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
   }
-  // GSPH-W4's default kappa 1.25 keeps the Laplacian stable but not the cavity: measured at
-  // Re 100, 33^2, kappa 1.1, 1.25, 1.3 and 1.4 all diverged within 0.1-2 time units at a node
-  // beside a bottom corner, whatever dt; kappa 1.05 (the other stable window of SPEC §3's
-  // spectrum scan) runs. So the cavity's W4 default is 1.05.
-  if (method_.method == "gsph" && method_.gsph.kernel == KernelType::W4 && method_.gsph.kappa == 0.0)
-    method_.gsph.kappa = 1.05;
-  engine_ = make_engine(method_, 2);
   const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  ops_ = build_operators(nodes_, *engine_, wanted);
+  if (block_.split) {
+    const std::vector<SparseMatrix> m = owned_row_operators(block_, nodes_, *engine_, wanted);
+    Operators::Matrices mats;
+    for (std::size_t k = 0; k < m.size(); ++k) mats[op_index(wanted[k])] = std::make_shared<const SparseMatrix>(m[k]);
+    ops_ = Operators(block_.local, mats);
+    ghosted_ = std::make_unique<GhostedFields>(group_, block_, 1);
+  } else {
+    ops_ = build_operators(nodes_, *engine_, wanted);
+  }
+}
+
+Eigen::VectorXd CavityDomain::apply(Op op, const Eigen::VectorXd& owned) const {
+  if (!block_.split) return ops_[op] * owned;
+  ghosted_->assign(owned.data());
+  return ops_[op] * Eigen::Map<const Eigen::VectorXd>(ghosted_->data(), block_.column_count());
 }
 
 Eigen::Vector2d CavityDomain::physical_wall_velocity(Index i) const {
   // The lid: y = 1, corners excluded.
-  const BoundaryTag& t = nodes_.tag(i);
+  const BoundaryTag& t = row_nodes().tag(i);
   const bool lid = t.on_side(1, true) && !t.on_side(0, false) && !t.on_side(0, true);
   return Eigen::Vector2d(lid ? lid_ : 0.0, 0.0);
 }
@@ -53,7 +71,7 @@ Eigen::Vector2d CavityDomain::physical_wall_velocity(Index i) const {
 Eigen::Vector2d CavityDomain::background_velocity(Index i) const {
   // At an apex node the singular part's value is taken as the physical one, so that w is
   // continuous there.
-  const Eigen::Vector2d x(nodes_.coord(i, 0), nodes_.coord(i, 1));
+  const Eigen::Vector2d x(row_nodes().coord(i, 0), row_nodes().coord(i, 1));
   Eigen::Vector2d v = Eigen::Vector2d::Zero();
   for (int c = 0; c < 2; ++c) v += (x - kApex[c]).norm() < 1e-12 ? physical_wall_velocity(i) : corners_[c].velocity(x);
   return v;
@@ -78,8 +96,8 @@ Fields CavityDomain::total_velocity(const Fields& w) const {
 Eigen::VectorXd CavityDomain::total_pressure(const Eigen::VectorXd& p, double nu) const {
   Eigen::VectorXd out = p;
   if (!subtract_) return out;
-  for (Index i = 0; i < nodes_.size(); ++i) {
-    const Eigen::Vector2d x(nodes_.coord(i, 0), nodes_.coord(i, 1));
+  for (Index i = 0; i < rows(); ++i) {
+    const Eigen::Vector2d x(row_nodes().coord(i, 0), row_nodes().coord(i, 1));
     const double ps = corners_[0].pressure(x, nu) + corners_[1].pressure(x, nu);
     if (std::isfinite(ps)) out[i] += ps;
   }
@@ -87,7 +105,7 @@ Eigen::VectorXd CavityDomain::total_pressure(const Eigen::VectorXd& p, double nu
 }
 
 Eigen::VectorXd CavityDomain::vorticity(const Fields& w) const {
-  Eigen::VectorXd vort = ops_[Op::Dx] * w.col(1) - ops_[Op::Dy] * w.col(0);
+  Eigen::VectorXd vort = apply(Op::Dx, w.col(1)) - apply(Op::Dy, w.col(0));
   if (subtract_) vort += background_.gradient.col(2) - background_.gradient.col(1);
   return vort;
 }

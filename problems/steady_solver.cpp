@@ -10,6 +10,20 @@
 
 namespace meshfree {
 
+namespace {
+
+// max |d_i| over the rows that are not walls.
+double max_off_walls(const Eigen::VectorXd& d, const std::vector<Index>& walls) {
+  std::vector<char> wall(d.size(), 0);
+  for (Index i : walls) wall[i] = 1;
+  double m = 0.0;
+  for (Index i = 0; i < d.size(); ++i)
+    if (!wall[i]) m = std::max(m, std::abs(d[i]));
+  return m;
+}
+
+}  // namespace
+
 void validate_steady_run(SteadySolver solver, const CheckpointParams& checkpoint, const MethodParams& method, int n) {
   checkpoint.validate();
   require_param(solver == SteadySolver::March || checkpoint.interval == 0.0, "--checkpoint-interval", checkpoint.interval,
@@ -44,7 +58,7 @@ ContinuationResult solve_grid_level(NewtonSolver& newton, Eigen::VectorXd& x,
                                     double growth, int max_solves, const std::string& stage, bool finest) {
   ContinuationResult r = solve_with_continuation(newton, x, set_parameter, start, target, growth, max_solves, stage);
   if (r.reached == 0.0 || (finest && !r.at_target())) throw RunError(continuation_failure(stage, target, r));
-  if (!r.at_target()) {
+  if (!r.at_target() && newton.is_root()) {
     std::printf("%s: stopped at %.6g; the next level continues from there\n", stage.c_str(), r.reached);
     std::fflush(stdout);
   }
@@ -74,14 +88,28 @@ Eigen::VectorXd transfer_stacked_fields(const NodeSet& from, const Eigen::Vector
   return out;
 }
 
+Eigen::VectorXd transfer_stacked_fields(const ProcessGroup& group, const DistributedBlock& from_block,
+                                        const NodeSet& from, const Eigen::VectorXd& x,
+                                        const DistributedBlock& to_block, const NodeSet& to) {
+  if (!from_block.split && !to_block.split) return transfer_stacked_fields(from, x, to);
+  const Index n = from.size(), owned = from_block.owned_count(), fields = owned > 0 ? x.size() / owned : 0;
+  if (owned == 0 || fields * owned != x.size())
+    throw RunError("transfer_stacked_fields: the state is not a stack of owned-row fields");
+  std::vector<double> whole(static_cast<std::size_t>(fields * n), 0.0);
+  for (Index f = 0; f < fields; ++f)
+    for (Index i = 0; i < owned; ++i) whole[std::size_t(f * n + from_block.owned[i])] = x[f * owned + i];
+  group.sum_in_place(whole);
+  return transfer_stacked_fields(from, Eigen::Map<const Eigen::VectorXd>(whole.data(), fields * n),
+                                 owned_node_set(to_block, to));
+}
+
+double max_interior_divergence(const ProcessGroup& group, const Eigen::VectorXd& divergence,
+                               const std::vector<Index>& walls) {
+  return group.max(max_off_walls(divergence, walls));
+}
+
 double max_interior_divergence(const Operators& ops, const Fields& v, const std::vector<Index>& walls) {
-  const Eigen::VectorXd div = ops[Op::Dx] * v.col(0) + ops[Op::Dy] * v.col(1);
-  std::vector<char> wall(div.size(), 0);
-  for (Index i : walls) wall[i] = 1;
-  double m = 0.0;
-  for (Index i = 0; i < div.size(); ++i)
-    if (!wall[i]) m = std::max(m, std::abs(div[i]));
-  return m;
+  return max_off_walls(ops[Op::Dx] * v.col(0) + ops[Op::Dy] * v.col(1), walls);
 }
 
 }  // namespace meshfree

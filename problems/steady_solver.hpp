@@ -57,9 +57,19 @@ struct SolveOutcome {
 
 // A state of stacked fields [f0; f1; ...] (N each) moved to another node set, field by field.
 Eigen::VectorXd transfer_stacked_fields(const NodeSet& from, const Eigen::VectorXd& x, const NodeSet& to);
+// The same for distributed states (each process's owned rows, stacked by field): the coarser
+// state is summed whole onto every process (one reduction of its values: the grid sequence's
+// coarser levels are a quarter of the finer's size), then interpolated at the owned nodes of
+// `to_block`. On one process: the serial transfer.
+Eigen::VectorXd transfer_stacked_fields(const ProcessGroup& group, const DistributedBlock& from_block,
+                                        const NodeSet& from, const Eigen::VectorXd& x,
+                                        const DistributedBlock& to_block, const NodeSet& to);
 
 // max |Dx u + Dy v| over the nodes that are not walls.
 double max_interior_divergence(const Operators& ops, const Fields& v, const std::vector<Index>& walls);
+// The same from the divergence's owned rows, the maximum over the processes.
+double max_interior_divergence(const ProcessGroup& group, const Eigen::VectorXd& divergence,
+                               const std::vector<Index>& walls);
 
 // A grid sequence's setting: the case's name (for the stage names), the node counts of the
 // levels (sequencing_levels), the continuation parameter's start (coarsest level), target and
@@ -69,6 +79,7 @@ struct GridSequenceParams {
   std::vector<int> levels;
   double start = 1.0, target = 1.0, growth = 2.0;
   NewtonParams newton;
+  MPI_Comm comm = PETSC_COMM_SELF;  // the processes the Newton solves run on
 };
 
 // The finest level solved so far: its domain, its system (which refers to the domain) and the state.
@@ -83,12 +94,16 @@ struct SteadyLevel {
 // target, each finer level from the coarser solution interpolated (adapt/solution_transfer) and
 // continued from the parameter the coarser level reached. Domain has nodes(). The record gets an
 // operator_build lap per domain and a solve lap per level; level holds the finest at the end.
+// transfer moves a coarser level's state to the next (empty: transfer_stacked_fields of the
+// domains' node sets).
 template <class Domain>
-SolveOutcome solve_grid_sequence(const GridSequenceParams& p, SteadyLevel<Domain>& level, RunRecord& record,
-                                 const std::function<std::unique_ptr<Domain>(int n)>& make_domain,
-                                 const std::function<std::unique_ptr<SteadyFlowSystem>(Domain&)>& make_system,
-                                 const std::function<Eigen::VectorXd(Domain&, const SteadyFlowSystem&)>& rest_state,
-                                 const std::function<void(SteadyFlowSystem&, double)>& set_parameter) {
+SolveOutcome solve_grid_sequence(
+    const GridSequenceParams& p, SteadyLevel<Domain>& level, RunRecord& record,
+    const std::function<std::unique_ptr<Domain>(int n)>& make_domain,
+    const std::function<std::unique_ptr<SteadyFlowSystem>(Domain&)>& make_system,
+    const std::function<Eigen::VectorXd(Domain&, const SteadyFlowSystem&)>& rest_state,
+    const std::function<void(SteadyFlowSystem&, double)>& set_parameter,
+    const std::function<Eigen::VectorXd(const Domain& from, const Eigen::VectorXd& x, const Domain& to)>& transfer = {}) {
   SolveOutcome out;
   Json log = Json::array();
   SteadyNewtonTotals totals;
@@ -97,13 +112,14 @@ SolveOutcome solve_grid_sequence(const GridSequenceParams& p, SteadyLevel<Domain
     std::unique_ptr<Domain> domain = make_domain(p.levels[l]);
     record.lap("operator_build");
     std::unique_ptr<SteadyFlowSystem> system = make_system(*domain);
-    Eigen::VectorXd x = level.domain ? transfer_stacked_fields(level.domain->nodes(), level.x, domain->nodes())
-                                     : rest_state(*domain, *system);
+    Eigen::VectorXd x = !level.domain ? rest_state(*domain, *system)
+                        : transfer          ? transfer(*level.domain, level.x, *domain)
+                                            : transfer_stacked_fields(level.domain->nodes(), level.x, domain->nodes());
     level.system.reset();  // before the domain it refers to
     level.domain = std::move(domain);
     level.system = std::move(system);
     SteadyFlowSystem& sys = *level.system;
-    NewtonSolver newton(PETSC_COMM_SELF, sys, p.newton);
+    NewtonSolver newton(p.comm, sys, p.newton);
     const std::string stage = p.name + " newton " + std::to_string(p.levels[l]) + "^2";
     const ContinuationResult r = solve_grid_level(
         newton, x, [&](double value) { set_parameter(sys, value); }, l == 0 ? std::min(p.start, p.target) : reached,
