@@ -84,9 +84,9 @@ int main(int argc, char** argv) {
   }
   if (processes > 1) {
     const std::string name = app.get_subcommands().empty() ? "" : app.get_subcommands()[0]->get_name();
-    if (name != "burgers3d" && name != "heat" && name != "cavity")
+    if (name != "burgers3d" && name != "heat" && name != "cavity" && name != "natconv")
       return input_error(("meshfree " + name + " on " + std::to_string(processes) +
-                          " processes: this case does not run distributed yet (so far: burgers3d, heat, cavity with "
+                          " processes: this case does not run distributed yet (so far: burgers3d, heat, cavity and natconv with "
                           "--solver newton); run it as one "
                           "process, without mpirun" +
                           (name.find("adaptive") != std::string::npos

@@ -65,7 +65,7 @@ SparseMatrix normal_rows(const NodeSet& nodes, const std::vector<const SparseMat
         t.emplace_back(static_cast<int>(r), it.col(), nrm[a] * it.value());
     }
   }
-  SparseMatrix m(static_cast<Index>(rows.size()), nodes.size());
+  SparseMatrix m(static_cast<Index>(rows.size()), grad[0]->cols());
   m.setFromTriplets(t.begin(), t.end());
   return m;
 }
@@ -75,6 +75,11 @@ SparseMatrix normal_rows(const NodeSet& nodes, const std::vector<const SparseMat
 SparseMatrix normal_derivative_rows(const NodeSet& nodes, const Operators& ops,
                                     const std::vector<Index>& rows) {
   return normal_rows(nodes, gradient_of(nodes, ops), rows);
+}
+
+SparseMatrix normal_derivative_rows(const NodeSet& nodes, std::span<const SparseMatrix> grad,
+                                    const std::vector<Index>& rows) {
+  return normal_rows(nodes, gradient_of(nodes, grad), rows);
 }
 
 BoundaryInsertion::BoundaryInsertion(const NodeSet& nodes, const Operators& ops)

@@ -18,6 +18,10 @@ namespace meshfree {
 // one row per listed node.
 SparseMatrix normal_derivative_rows(const NodeSet& nodes, const Operators& ops,
                                     const std::vector<Index>& rows);
+// The same from the gradient matrices d/dx_a, a < dim, with their columns (e.g. a distributed
+// run's owned rows, core/distributed_block).
+SparseMatrix normal_derivative_rows(const NodeSet& nodes, std::span<const SparseMatrix> grad,
+                                    const std::vector<Index>& rows);
 
 class BoundaryInsertion {
  public:

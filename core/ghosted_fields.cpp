@@ -37,6 +37,13 @@ void GhostedFields::assign(const double* owned) {
   update();
 }
 
+Eigen::VectorXd GhostedFields::product(const SparseMatrix& op, const Eigen::VectorXd& owned) {
+  if (components_ != 1 || owned.size() != owned_ || op.cols() < owned_)
+    throw RunError("GhostedFields::product: not a one-component field of the owned rows");
+  assign(owned.data());
+  return op * Eigen::Map<const Eigen::VectorXd>(local_, op.cols());
+}
+
 void GhostedFields::update() {
   // The local form shares the vector's storage; it is handed back to PETSc for the exchange.
   petsc_check(VecRestoreArray(local_form_, &local_), "VecRestoreArray");

@@ -9,6 +9,7 @@
 
 #include "core/distributed_block.hpp"
 #include "core/fields.hpp"
+#include "core/operators.hpp"
 
 namespace meshfree {
 
@@ -27,6 +28,9 @@ class GhostedFields {
   // The same from owned x components values, row-major.
   void assign(const double* owned);
   void update();
+  // op (owned rows x (owned + ghosts)) times the one-component field whose owned rows are given:
+  // assigns them, fetches the ghosts and multiplies.
+  Eigen::VectorXd product(const SparseMatrix& op, const Eigen::VectorXd& owned);
 
  private:
   Vec global_ = nullptr, local_form_ = nullptr;

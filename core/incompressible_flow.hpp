@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "core/boundary_conditions.hpp"
@@ -58,6 +59,9 @@ struct ActiveScalar {
   Eigen::Vector2d buoyancy = Eigen::Vector2d::Zero();
   double reference = 0.0;
   BoundaryInsertion* bc = nullptr;  // required; must outlive the flow
+  // A distributed steady solve's instead of bc (core/steady_flow_system): the owned rows of
+  // the Neumann rows' gradient d/dx, d/dy; the conditions are the row nodes' tags.
+  std::span<const SparseMatrix> neumann_gradient;
 };
 
 // A steady, divergence-free field V with nu lap V = grad P exactly (a Stokes solution known in

@@ -51,8 +51,6 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, c
   params.validate();
   if (nodes.dim() != 2) throw InputError("SteadyFlowSystem: 2D node sets only");
   if (split_ && partition.group == nullptr) throw RunError("SteadyFlowSystem: a split partition needs its process group");
-  if (split_ && scalar)
-    throw InputError("SteadyFlowSystem: the active scalar (natconv) does not run on several processes yet");
   n_ = split_ ? partition.block->owned_count() : nodes.size();
   ncol_ = split_ ? partition.block->column_count() : n_;
   jcol_ = ncol_;
@@ -122,27 +120,44 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, c
     background_.gradient = Fields::Zero(n_, 4);
   }
   if (has_scalar_) {
-    if (scalar->bc == nullptr) throw InputError("SteadyFlowSystem: the active scalar needs its boundary insertion");
+    if (scalar->bc == nullptr && !split_)
+      throw InputError("SteadyFlowSystem: the active scalar needs its boundary insertion");
+    if (split_ && scalar->neumann_gradient.size() != 2)
+      throw InputError("SteadyFlowSystem: a distributed active scalar needs the Neumann rows' gradient");
     kappa_ = scalar->diffusivity;
     buoyancy_ = scalar->buoyancy;
     t_ref_ = scalar->reference;
     scalar_kind_.assign(n_, ScalarRow::Interior);
     neumann_slot_.assign(n_, -1);
-    for (Index i : scalar->bc->dirichlet()) scalar_kind_[i] = ScalarRow::Dirichlet;
-    const std::vector<Index>& neu = scalar->bc->neumann();
+    std::vector<Index> neu;
+    if (split_) {  // the owned rows' conditions, from their tags
+      scalar_value_ = Eigen::VectorXd::Zero(n_);
+      for (Index i = 0; i < n_; ++i) {
+        const BoundaryTag& tag = nodes.tag(i);
+        scalar_value_[i] = tag.value;
+        if (tag.kind == BoundaryKind::Dirichlet) scalar_kind_[i] = ScalarRow::Dirichlet;
+        if (tag.kind == BoundaryKind::Neumann) neu.push_back(i);
+      }
+      neumann_rows_ = normal_derivative_rows(nodes, scalar->neumann_gradient, neu);
+    } else {
+      for (Index i : scalar->bc->dirichlet()) scalar_kind_[i] = ScalarRow::Dirichlet;
+      neu = scalar->bc->neumann();
+      neumann_rows_ = scalar->bc->neumann_rows();
+      scalar_value_ = scalar->bc->tag_values();
+    }
     for (std::size_t k = 0; k < neu.size(); ++k) {
       scalar_kind_[neu[k]] = ScalarRow::Neumann;
       neumann_slot_[neu[k]] = Index(k);
     }
-    neumann_rows_ = scalar->bc->neumann_rows();
-    scalar_value_ = scalar->bc->tag_values();
+    if (neumann_rows_.rows() > 0 && neumann_rows_.cols() != ncol_)
+      throw RunError("SteadyFlowSystem: the Neumann rows do not have the operators' columns");
   }
   for (Eigen::VectorXd* w : {&ut_, &vt_, &gux_, &guy_, &gvx_, &gvy_, &gtx_, &gty_, &lu_, &lv_, &lt_, &px_, &py_})
     *w = Eigen::VectorXd::Zero(n_);
   if (split_) {
-    ghosted_state_ = std::make_unique<GhostedFields>(*partition.group, *partition.block, 3);
+    ghosted_state_ = std::make_unique<GhostedFields>(*partition.group, *partition.block, fields_);
     ghosted_vorticity_ = std::make_unique<GhostedFields>(*partition.group, *partition.block, 1);
-    for (Eigen::VectorXd* w : {&uc_, &vc_, &pc_}) *w = Eigen::VectorXd::Zero(ncol_);
+    for (Eigen::VectorXd* w : {&uc_, &vc_, &pc_, &tc_}) *w = Eigen::VectorXd::Zero(ncol_);
     vort_ = Eigen::VectorXd::Zero(n_);
   }
   build_pattern();
@@ -236,16 +251,15 @@ void SteadyFlowSystem::gradients(const Eigen::Ref<const Eigen::VectorXd>& x) {
   const SparseMatrix& dy = *dy_;
   const SparseMatrix& lap = *lap_;
   if (split_) {  // the owned and the halo's values
+    const int m = fields_;
     double* local = ghosted_state_->data();
     for (Index i = 0; i < n_; ++i)
-      for (int f = 0; f < 3; ++f) local[3 * i + f] = x[f * n_ + i];
+      for (int f = 0; f < m; ++f) local[m * i + f] = x[f * n_ + i];
     ghosted_state_->update();
     local = ghosted_state_->data();
-    for (Index c = 0; c < ncol_; ++c) {
-      uc_[c] = local[3 * c];
-      vc_[c] = local[3 * c + 1];
-      pc_[c] = local[3 * c + 2];
-    }
+    Eigen::VectorXd* column[4] = {&uc_, &vc_, &pc_, &tc_};
+    for (Index c = 0; c < ncol_; ++c)
+      for (int f = 0; f < m; ++f) (*column[f])[c] = local[m * c + f];
   }
   using Column = Eigen::Ref<const Eigen::VectorXd>;
   const Column u = split_ ? Column(uc_) : Column(x.segment(0, n_));
@@ -272,7 +286,7 @@ void SteadyFlowSystem::gradients(const Eigen::Ref<const Eigen::VectorXd>& x) {
     wl_v_ = wxx_ * v - wxy_ * u;  //  (d omega / dx)
   }
   if (has_scalar_) {
-    const auto t = x.segment(3 * n_, n_);
+    const Column t = split_ ? Column(tc_) : Column(x.segment(3 * n_, n_));
     gtx_.noalias() = dx * t;
     gty_.noalias() = dy * t;
     lt_.noalias() = lap * t;

@@ -16,7 +16,9 @@
 // PETSc ghosted vectors. The wall rows' rotational term is Dx or Dy of the vorticity: its
 // residual takes the owned rows' vorticity and one more halo exchange; its Jacobian rows
 // (products of two operators) come from PETSc's MatMatMult of the distributed operators, so
-// they reach the halo's own stencil members, which the Jacobian's columns then include.
+// they reach the halo's own stencil members, which the Jacobian's columns then include. The
+// scalar's conditions then come from the owned rows' tags, its Neumann rows from the
+// ActiveScalar's neumann_gradient.
 #pragma once
 
 #include <functional>
@@ -42,7 +44,7 @@ class SteadyFlowSystem : public NonlinearSystem {
   // With a partition that splits the nodes: nodes is the block's local set, ops its owned rows,
   // walls the owned wall nodes (local indices), the background its owned rows; the pressure is
   // pinned at the wall node of smallest node-set index (the serial walls.front() of a wall list
-  // in node-set order). No active scalar there yet (InputError).
+  // in node-set order). The scalar's conditions are the owned rows' tags there.
   SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
                    std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
                    const ActiveScalar* scalar = nullptr, const BackgroundFlow* background = nullptr,
@@ -93,7 +95,7 @@ class SteadyFlowSystem : public NonlinearSystem {
   std::vector<PetscInt> global_columns_;    // Jacobian column (field * jcol_ + c) -> global; empty serially
   std::unique_ptr<GhostedFields> ghosted_state_, ghosted_vorticity_;
   SparseMatrix wdx_, wdy_;                  // the wall rows of Dx and Dy (distributed residual)
-  Eigen::VectorXd uc_, vc_, pc_, vort_;     // distributed: owned + halo values
+  Eigen::VectorXd uc_, vc_, pc_, tc_, vort_;  // distributed: owned + halo values
   int fields_ = 3;
   bool has_scalar_ = false, has_background_ = false, momentum_walls_ = false;
   double nu_ = 1.0, kappa_ = 0.0, t_ref_ = 0.0;

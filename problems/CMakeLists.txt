@@ -16,6 +16,7 @@ add_library(meshfree_problems
   cavity_domain.cpp
   cavity.cpp
   natconv_domain.cpp
+  split_domain.cpp
   natural_convection.cpp
 )
 target_include_directories(meshfree_problems PUBLIC ${PROJECT_SOURCE_DIR})

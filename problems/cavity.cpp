@@ -355,7 +355,7 @@ CavityResult run_cavity(const CavityParams& params) {
   }
   record.summary()["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   if (params.solver == SteadySolver::Newton && params.write_vtk)
-    vtk.write(0.0, domain->block().split ? owned_node_set(domain->block(), domain->nodes()) : domain->nodes(),
+    vtk.write(0.0, domain->piece(),
               cavity_frame(*domain, state.w, state.p, nu));
   result.steady = outcome.steady;
   result.time = outcome.time;

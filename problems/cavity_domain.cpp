@@ -11,10 +11,9 @@ const Eigen::Vector2d kApex[2] = {{0.0, 1.0}, {1.0, 1.0}};
 }  // namespace
 
 CavityDomain::CavityDomain(const CavityParams& params, int n, const ProcessGroup& group)
-    : lid_(params.lid_velocity),
+    : SplitDomain(group, graded_grid(params.grading, 2, n)),
+      lid_(params.lid_velocity),
       subtract_(params.subtract_corner_singularity),
-      group_(group),
-      nodes_(graded_grid(params.grading, 2, n)),
       corners_{CornerStokesFlow({0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, params.lid_velocity),
                CornerStokesFlow({1.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}, -params.lid_velocity)},
       method_(params.method) {
@@ -25,10 +24,9 @@ CavityDomain::CavityDomain(const CavityParams& params, int n, const ProcessGroup
   if (method_.method == "gsph" && method_.gsph.kernel == KernelType::W4 && method_.gsph.kappa == 0.0)
     method_.gsph.kappa = 1.05;
   engine_ = make_engine(method_, 2);
-  block_ = make_distributed_block(group, nodes_, *engine_);
+  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  split(*engine_, nullptr, wanted, [](const BoundaryTag& t) { return t.kind == BoundaryKind::Dirichlet; });
   const NodeSet& rows = row_nodes();
-  for (Index i = 0; i < block_.owned_count(); ++i)
-    if (rows.tag(i).kind == BoundaryKind::Dirichlet) walls_.push_back(i);
   if (subtract_) {
     background_.velocity.resize(block_.owned_count(), 2);
     background_.gradient.resize(block_.owned_count(), 4);
@@ -43,22 +41,6 @@ CavityDomain::CavityDomain(const CavityParams& params, int n, const ProcessGroup
     // The gradient is infinite at the apexes (wall nodes, never used there).
     background_.gradient = background_.gradient.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
   }
-  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  if (block_.split) {
-    const std::vector<SparseMatrix> m = owned_row_operators(block_, nodes_, *engine_, wanted);
-    Operators::Matrices mats;
-    for (std::size_t k = 0; k < m.size(); ++k) mats[op_index(wanted[k])] = std::make_shared<const SparseMatrix>(m[k]);
-    ops_ = Operators(block_.local, mats);
-    ghosted_ = std::make_unique<GhostedFields>(group_, block_, 1);
-  } else {
-    ops_ = build_operators(nodes_, *engine_, wanted);
-  }
-}
-
-Eigen::VectorXd CavityDomain::apply(Op op, const Eigen::VectorXd& owned) const {
-  if (!block_.split) return ops_[op] * owned;
-  ghosted_->assign(owned.data());
-  return ops_[op] * Eigen::Map<const Eigen::VectorXd>(ghosted_->data(), block_.column_count());
 }
 
 Eigen::Vector2d CavityDomain::physical_wall_velocity(Index i) const {

@@ -11,33 +11,18 @@
 #include <array>
 #include <memory>
 
-#include "core/distributed_block.hpp"
 #include "core/engine_registry.hpp"
-#include "core/ghosted_fields.hpp"
 #include "core/incompressible_flow.hpp"
 #include "problems/cavity.hpp"
 #include "problems/corner_stokes_flow.hpp"
+#include "problems/split_domain.hpp"
 
 namespace meshfree {
 
-class CavityDomain {
+class CavityDomain : public SplitDomain {
  public:
   CavityDomain(const CavityParams& params, int n, const ProcessGroup& group);
-  CavityDomain(const CavityDomain&) = delete;
-  CavityDomain& operator=(const CavityDomain&) = delete;
 
-  const NodeSet& nodes() const { return nodes_; }  // the whole node set
-  // The rows' nodes: the node set, or the block's local set (owned rows first) when split.
-  const NodeSet& row_nodes() const { return block_.split ? block_.local : nodes_; }
-  Index rows() const { return block_.owned_count(); }
-  const DistributedBlock& block() const { return block_; }
-  const ProcessGroup& group() const { return group_; }
-  // The partition the steady system takes (empty on one process).
-  FlowPartition partition() const { return block_.split ? FlowPartition{&group_, &block_} : FlowPartition{}; }
-  // op applied to an owned-rows field (the halo fetched when split).
-  Eigen::VectorXd apply(Op op, const Eigen::VectorXd& owned) const;
-  const std::vector<Index>& walls() const { return walls_; }  // row indices
-  const Operators& operators() const { return ops_; }
   const WeightEngine& engine() const { return *engine_; }
   const MethodParams& method() const { return method_; }
   // The background flow, or null when the singularity is not subtracted.
@@ -55,16 +40,10 @@ class CavityDomain {
   Eigen::Vector2d background_velocity(Index i) const;
   double lid_ = 1.0;
   bool subtract_ = true;
-  const ProcessGroup& group_;
-  NodeSet nodes_;
-  DistributedBlock block_;
-  std::unique_ptr<GhostedFields> ghosted_;
-  std::vector<Index> walls_;
   std::array<CornerStokesFlow, 2> corners_;
   BackgroundFlow background_;
   MethodParams method_;
   std::unique_ptr<WeightEngine> engine_;
-  Operators ops_;
 };
 
 }  // namespace meshfree

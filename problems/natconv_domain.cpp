@@ -24,16 +24,32 @@ std::vector<Index> tag_natconv_boundaries(NodeSet& nodes) {
   return walls;
 }
 
-NatconvDomain::NatconvDomain(const NatconvParams& params, int n) : nodes_(graded_grid(params.grading, 2, n)) {
-  walls_ = tag_natconv_boundaries(nodes_);
+NatconvDomain::NatconvDomain(const NatconvParams& params, int n, const ProcessGroup& group)
+    : SplitDomain(group, graded_grid(params.grading, 2, n)) {
+  tag_natconv_boundaries(nodes_);  // every boundary node is a wall
   engine_ = make_engine(params.method, 2);
-  const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  ops_ = build_operators(nodes_, *engine_, ops_wanted);
   // The temperature's Neumann rows use neumann_row_method's gradient (engine_registry.hpp).
-  auto neumann_engine = make_engine(neumann_row_method(params.method), 2);
+  neumann_engine_ = make_engine(neumann_row_method(params.method), 2);
+  const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  split(*engine_, neumann_engine_.get(), ops_wanted, [](const BoundaryTag& t) { return t.kind != BoundaryKind::Interior; });
   const Op grad_ops[] = {Op::Dx, Op::Dy};
-  neumann_ops_ = build_operators(nodes_, *neumann_engine, grad_ops);
-  t_bc_ = std::make_unique<BoundaryInsertion>(nodes_, neumann_ops_);
+  if (!block_.split) {
+    neumann_ops_ = build_operators(nodes_, *neumann_engine_, grad_ops);
+    t_bc_ = std::make_unique<BoundaryInsertion>(nodes_, neumann_ops_);
+    return;
+  }
+  neumann_gradient_ = owned_row_operators(block_, nodes_, *neumann_engine_, grad_ops, 1);
+  t_bc_split_ = std::make_unique<DistributedBoundaryInsertion>(group, block_, nodes_, block_.local, neumann_gradient_);
+}
+
+void NatconvDomain::insert_temperature(Fields& t) {
+  if (block_.split) t_bc_split_->apply(t);
+  else t_bc_->apply(t.col(0));
+}
+
+BoundaryInsertion& NatconvDomain::temperature_bc() {
+  if (!t_bc_) throw RunError("NatconvDomain: the serial insertion of a split domain");
+  return *t_bc_;
 }
 
 ActiveScalar NatconvDomain::temperature(double ra, double pr) {
@@ -42,6 +58,7 @@ ActiveScalar NatconvDomain::temperature(double ra, double pr) {
   t.buoyancy = Eigen::Vector2d(0.0, ra * pr);
   t.reference = 0.5;
   t.bc = t_bc_.get();
+  t.neumann_gradient = neumann_gradient_;
   return t;
 }
 

@@ -13,6 +13,7 @@
 #include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/distributed_profile.hpp"
 #include "problems/line_profile.hpp"
 #include "problems/natconv_domain.hpp"
 #include "problems/reference_table.hpp"
@@ -88,32 +89,38 @@ PointFields natconv_frame(const Fields& v, const Eigen::VectorXd& p) {
 }
 
 // Newton on the steady Boussinesq equations, grid-sequenced with Ra continuation on the
-// coarsest level from the conducting fluid at rest.
-SolveOutcome solve_newton(const NatconvParams& params, std::unique_ptr<NatconvDomain>& domain, NatconvState& state,
-                          RunRecord& record) {
+// coarsest level from the conducting fluid at rest. On several processes every level is split
+// over them (one distributed system).
+SolveOutcome solve_newton(const NatconvParams& params, const ProcessGroup& group, std::unique_ptr<NatconvDomain>& domain,
+                          NatconvState& state, RunRecord& record) {
   // Residual scales: the buoyant velocity V = 0.2 sqrt(Ra) (de Vahl Davis's v_max) in alpha/L.
   const double v_scale = std::max(1.0, 0.2 * std::sqrt(params.ra));
   const GridSequenceParams seq{"natconv", sequencing_levels(params.n, params.newton_coarsest),
-                               params.continuation_start, params.ra, 4.0, params.newton};
+                               params.continuation_start, params.ra, 4.0, params.newton, group.comm};
   SteadyLevel<NatconvDomain> level;
   const SolveOutcome out = solve_grid_sequence<NatconvDomain>(
-      seq, level, record, [&](int n) { return std::make_unique<NatconvDomain>(params, n); },
+      seq, level, record, [&](int n) { return std::make_unique<NatconvDomain>(params, n, group); },
       [&](NatconvDomain& d) {
         FlowParams fp = params.flow;
         fp.nu = params.pr;
         const ActiveScalar temperature = d.temperature(params.ra, params.pr);
         auto system = std::make_unique<SteadyFlowSystem>(
-            d.nodes(), d.operators(), d.walls(), [](Index) { return Eigen::Vector2d::Zero(); }, fp, &temperature);
+            d.row_nodes(), d.operators(), d.walls(), [](Index) { return Eigen::Vector2d::Zero(); }, fp, &temperature,
+            nullptr, d.partition());
         system->set_residual_scales(v_scale, v_scale * v_scale, v_scale);
         return system;
       },
       [](NatconvDomain& d, const SteadyFlowSystem& system) {
-        Fields v = Fields::Zero(d.nodes().size(), 3);  // at rest, T = 1/2 inside
-        v.col(2).setConstant(0.5);
-        d.temperature_bc().apply(v.col(2));
-        return system.pack(v, Eigen::VectorXd::Zero(d.nodes().size()));
+        Fields v = Fields::Zero(d.rows(), 3);  // at rest, T = 1/2 inside
+        Fields t = Fields::Constant(d.rows(), 1, 0.5);
+        d.insert_temperature(t);
+        v.col(2) = t.col(0);
+        return system.pack(v, Eigen::VectorXd::Zero(d.rows()));
       },
-      [&](SteadyFlowSystem& system, double ra) { system.set_buoyancy(Eigen::Vector2d(0.0, ra * params.pr)); });
+      [&](SteadyFlowSystem& system, double ra) { system.set_buoyancy(Eigen::Vector2d(0.0, ra * params.pr)); },
+      [&](const NatconvDomain& from, const Eigen::VectorXd& x, const NatconvDomain& to) {
+        return transfer_stacked_fields(group, from.block(), from.nodes(), x, to.block(), to.nodes());
+      });
   level.system->unpack(level.x, state.v, state.p);
   level.system.reset();
   domain = std::move(level.domain);
@@ -255,9 +262,13 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
 }  // namespace
 
 NatconvResult run_natconv(const NatconvParams& params) {
-  RunRecord record("natconv", params.out);
+  const ProcessGroup group(PETSC_COMM_WORLD);
+  RunRecord record("natconv", params.out, group.is_root());
   params.validate();
-  const OutputLock lock(params.out);  // one run per folder, for the whole run
+  require_param(group.size == 1 || params.solver == SteadySolver::Newton, "--solver", steady_solver_name(params.solver),
+                "newton on more than one process (the march runs on one process)");
+  std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
+  if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);
   NatconvResult result;
   const std::filesystem::path ref_dir = params.reference_dir.empty() ? reference_directory() : params.reference_dir;
@@ -270,13 +281,15 @@ NatconvResult run_natconv(const NatconvParams& params) {
   NatconvState solved;
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "natconv");
   VtkSeriesWriter vtk(params.out, "natconv", params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt);
+                      restart ? std::optional<double>(restart->time) : std::nullopt, &group);
   SolveOutcome outcome;
   if (params.solver == SteadySolver::Newton) {
-    outcome = record.run([&] { return solve_newton(params, domain, solved, record); });
-    if (params.write_vtk) vtk.write(0.0, domain->nodes(), natconv_frame(solved.v, solved.p));
+    outcome = record.run([&] { return solve_newton(params, group, domain, solved, record); });
+    if (params.write_vtk)
+      vtk.write(0.0, domain->piece(),
+                natconv_frame(solved.v, solved.p));
   } else {
-    domain = std::make_unique<NatconvDomain>(params, params.n);
+    domain = std::make_unique<NatconvDomain>(params, params.n, group);
     outcome = march_to_steady(params, *domain, solved, record, vtk, restart);
   }
   record.summary()["checkpoint"] = checkpoint_json(params.checkpoint, restart);
@@ -284,34 +297,37 @@ NatconvResult run_natconv(const NatconvParams& params) {
   result.time = outcome.time;
   result.steps = outcome.steps;
   const NodeSet& nodes = domain->nodes();
-  const Operators& D = domain->operators();
   const Fields& state = solved.v;
-  const LineProfile vertical = grid_line_profile(nodes, 0, 0.5);    // x = 0.5: u(y)
-  const LineProfile horizontal = grid_line_profile(nodes, 1, 0.5);  // y = 0.5: v(x)
-  const LineProfile hot = grid_line_profile(nodes, 0, 0.0), cold = grid_line_profile(nodes, 0, 1.0);
+  auto line = [&](int axis, double at) {
+    return DistributedProfile(grid_line_profile(nodes, axis, at), group, domain->block());
+  };
+  const DistributedProfile vertical = line(0, 0.5);    // x = 0.5: u(y)
+  const DistributedProfile horizontal = line(1, 0.5);  // y = 0.5: v(x)
+  const DistributedProfile hot = line(0, 0.0), cold = line(0, 1.0);
+  const std::vector<double>&ys = vertical.line().s, &xs = horizontal.line().s, &hs = hot.line().s;
 
   // 4. Centreline extrema (interpolated on the lines) and Nusselt numbers.
   const std::vector<double> uy = vertical.sample(state.col(0)), vx = horizontal.sample(state.col(1));
-  const ProfileExtremum umax = profile_extremum(vertical.s, uy, true), vmax = profile_extremum(horizontal.s, vx, true);
+  const ProfileExtremum umax = profile_extremum(ys, uy, true), vmax = profile_extremum(xs, vx, true);
   result.u_centerline = uy;
   result.v_centerline = vx;
   result.u_max = umax.value;
   result.y_umax = umax.s;
   result.v_max = vmax.value;
   result.x_vmax = vmax.s;
-  const Eigen::VectorXd dTdx = D[Op::Dx] * state.col(2);
+  const Eigen::VectorXd dTdx = domain->apply(Op::Dx, state.col(2));
   const Eigen::VectorXd flux = (state.col(0).array() * state.col(2).array()).matrix() - dTdx;  // u T - dT/dx
   std::vector<double> nu_hot = hot.sample(-dTdx), nu_cold = cold.sample(-dTdx), nu_mid = vertical.sample(flux);
-  result.nu_hot = line_mean(hot.s, nu_hot);
-  result.nu_cold = line_mean(cold.s, nu_cold);
-  result.nu_mid = line_mean(vertical.s, nu_mid);
+  result.nu_hot = line_mean(hs, nu_hot);
+  result.nu_cold = line_mean(cold.line().s, nu_cold);
+  result.nu_mid = line_mean(ys, nu_mid);
 
   CsvTable cu({"y", "u"}, {"meshfree natconv: u on x = 0.5 (velocity unit alpha/L)"});
-  for (std::size_t k = 0; k < uy.size(); ++k) cu.add_row({vertical.s[k], uy[k]});
+  for (std::size_t k = 0; k < uy.size(); ++k) cu.add_row({ys[k], uy[k]});
   CsvTable cv({"x", "v"}, {"meshfree natconv: v on y = 0.5 (velocity unit alpha/L)"});
-  for (std::size_t k = 0; k < vx.size(); ++k) cv.add_row({horizontal.s[k], vx[k]});
+  for (std::size_t k = 0; k < vx.size(); ++k) cv.add_row({xs[k], vx[k]});
   CsvTable cn({"y", "Nu_hot", "Nu_cold"}, {"meshfree natconv: local Nusselt number -dT/dx on x = 0 and x = 1"});
-  for (std::size_t k = 0; k < hot.s.size(); ++k) cn.add_row({hot.s[k], nu_hot[k], nu_cold[k]});
+  for (std::size_t k = 0; k < hs.size(); ++k) cn.add_row({hs[k], nu_hot[k], nu_cold[k]});
   const Json method = method_json(params.method, domain->engine());
   const std::string label = method.contains("kernel") ? params.method.method + "-" + method["kernel"].get<std::string>()
                                                       : params.method.method;
@@ -329,28 +345,38 @@ NatconvResult run_natconv(const NatconvParams& params) {
     if (std::isfinite(row.nu)) r["rel_dev_nu_avg"] = (result.nu_hot - row.nu) / row.nu;
     pub.push_back(r);
   }
-  cu.write(params.out / "centerline_u.csv");
-  cv.write(params.out / "centerline_v.csv");
-  cn.write(params.out / "nusselt.csv");
-  table.write(params.out / "table1.csv");
+  group.on_root([&] {  // a failed write stops every process
+    cu.write(params.out / "centerline_u.csv");
+    cv.write(params.out / "centerline_v.csv");
+    cn.write(params.out / "nusselt.csv");
+    table.write(params.out / "table1.csv");
+  });
 
   Json& s = record.summary();
   s["parameters"] = {{"ra", params.ra}, {"pr", params.pr}, {"n", params.n}, {"nodes", nodes.size()},
                      {"grading", grading_name(params.grading)}, {"method", method}, {"out", params.out.string()}};
   s["parameters"].update(outcome.parameters);
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
-                  {"final_rate", outcome.final_rate}, {"max_divergence", max_interior_divergence(D, state, domain->walls())},
+                  {"final_rate", outcome.final_rate},
+                  {"max_divergence", max_interior_divergence(group, domain->apply(Op::Dx, state.col(0)) +
+                                                                        domain->apply(Op::Dy, state.col(1)),
+                                                             domain->walls())},
                   {"u_max", result.u_max}, {"y_umax", result.y_umax}, {"v_max", result.v_max},
                   {"x_vmax", result.x_vmax}, {"nu_avg_hot", result.nu_hot}, {"nu_avg_cold", result.nu_cold},
                   {"nu_avg_mid", result.nu_mid}, {"published", pub}};
   s["metrics"].update(outcome.metrics);
-  std::printf("natconv: Ra %.0e  u_max %.3f at y %.4f  v_max %.3f at x %.4f  Nu hot %.3f cold %.3f mid %.3f\n",
-              params.ra, result.u_max, result.y_umax, result.v_max, result.x_vmax, result.nu_hot, result.nu_cold,
-              result.nu_mid);
-  for (const auto& row : published)
-    std::printf("natconv:   %-16s u_max %.3f (%+.2f%%)  v_max %.3f (%+.2f%%)\n", row.source.c_str(), row.u_max,
-                100.0 * (result.u_max - row.u_max) / row.u_max, row.v_max,
-                100.0 * (result.v_max - row.v_max) / row.v_max);
+  s["processes"] = {{"count", group.size}, {"owned_nodes", domain->block().owned_counts},
+                    {"halo_nodes", domain->block().ghost_counts}};
+  if (group.size > 1) s["processes"]["peak_memory_mb"] = process_peaks_mb(group);
+  if (group.is_root()) {
+    std::printf("natconv: Ra %.0e  u_max %.3f at y %.4f  v_max %.3f at x %.4f  Nu hot %.3f cold %.3f mid %.3f\n",
+                params.ra, result.u_max, result.y_umax, result.v_max, result.x_vmax, result.nu_hot, result.nu_cold,
+                result.nu_mid);
+    for (const auto& row : published)
+      std::printf("natconv:   %-16s u_max %.3f (%+.2f%%)  v_max %.3f (%+.2f%%)\n", row.source.c_str(), row.u_max,
+                  100.0 * (result.u_max - row.u_max) / row.u_max, row.v_max,
+                  100.0 * (result.v_max - row.v_max) / row.v_max);
+  }
   if (!result.steady) s["status_note"] = "max_time reached before steady state";
   record.finish();
   result.summary = s;

@@ -10,20 +10,6 @@
 
 namespace meshfree {
 
-namespace {
-
-// max |d_i| over the rows that are not walls.
-double max_off_walls(const Eigen::VectorXd& d, const std::vector<Index>& walls) {
-  std::vector<char> wall(d.size(), 0);
-  for (Index i : walls) wall[i] = 1;
-  double m = 0.0;
-  for (Index i = 0; i < d.size(); ++i)
-    if (!wall[i]) m = std::max(m, std::abs(d[i]));
-  return m;
-}
-
-}  // namespace
-
 void validate_steady_run(SteadySolver solver, const CheckpointParams& checkpoint, const MethodParams& method, int n) {
   checkpoint.validate();
   require_param(solver == SteadySolver::March || checkpoint.interval == 0.0, "--checkpoint-interval", checkpoint.interval,
@@ -105,11 +91,12 @@ Eigen::VectorXd transfer_stacked_fields(const ProcessGroup& group, const Distrib
 
 double max_interior_divergence(const ProcessGroup& group, const Eigen::VectorXd& divergence,
                                const std::vector<Index>& walls) {
-  return group.max(max_off_walls(divergence, walls));
-}
-
-double max_interior_divergence(const Operators& ops, const Fields& v, const std::vector<Index>& walls) {
-  return max_off_walls(ops[Op::Dx] * v.col(0) + ops[Op::Dy] * v.col(1), walls);
+  std::vector<char> wall(divergence.size(), 0);
+  for (Index i : walls) wall[i] = 1;
+  double m = 0.0;
+  for (Index i = 0; i < divergence.size(); ++i)
+    if (!wall[i]) m = std::max(m, std::abs(divergence[i]));
+  return group.max(m);
 }
 
 }  // namespace meshfree

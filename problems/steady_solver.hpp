@@ -65,9 +65,8 @@ Eigen::VectorXd transfer_stacked_fields(const ProcessGroup& group, const Distrib
                                         const NodeSet& from, const Eigen::VectorXd& x,
                                         const DistributedBlock& to_block, const NodeSet& to);
 
-// max |Dx u + Dy v| over the nodes that are not walls.
-double max_interior_divergence(const Operators& ops, const Fields& v, const std::vector<Index>& walls);
-// The same from the divergence's owned rows, the maximum over the processes.
+// max |Dx u + Dy v| over the nodes that are not walls, from the divergence's owned rows (all
+// rows on one process): the maximum over the processes.
 double max_interior_divergence(const ProcessGroup& group, const Eigen::VectorXd& divergence,
                                const std::vector<Index>& walls);
 

@@ -175,10 +175,10 @@ add_test(NAME cli.restart_heat_two_threads
   COMMAND ${CMAKE_COMMAND} -E env THREADS=2 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_restart.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart_heat_two_threads "--scheme rk4" heat --n 101 --method rbf-fd --times 0.02,0.04
     --checkpoint-interval 0.01)
-# Issue 15: the cavity's Newton solve on 2 and 3 processes equals the 1-process solve.
-add_test(NAME cli.distributed_cavity
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_distributed_cavity.sh $<TARGET_FILE:meshfree>
-    ${CMAKE_CURRENT_BINARY_DIR}/scratch/distributed_cavity)
+# Issue 15: the Newton solves of the cavity and natconv on 2 and 3 processes equal the 1-process ones.
+add_test(NAME cli.distributed_steady
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_distributed_steady.sh $<TARGET_FILE:meshfree>
+    ${CMAKE_CURRENT_BINARY_DIR}/scratch/distributed_steady)
 # Issue 15: burgers3d on 2 processes (mpirun) equals the 1-process run; bad input exits 2 on both.
 add_test(NAME cli.distributed_burgers3d
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_distributed.sh $<TARGET_FILE:meshfree>

@@ -7,8 +7,8 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS
 rm -rf "$out"
 mkdir -p "$out"
 mpi() { timeout 300 mpirun --oversubscribe -np "$@"; }
-compare() {  # compare DIR1 DIR2 FILE [TOL]: every number within TOL (1e-10) of max(|x|, |y|, 1e-4)
-  /usr/bin/python3 - "$1/$3" "$2/$3" "${4:-1e-10}" <<'P' || fail "$3 differs between $1 and $2"
+compare() {  # compare DIR1 DIR2 FILE [TOL] [FLOOR]: every number within TOL (1e-10) of max(|x|, |y|, FLOOR (1e-4))
+  /usr/bin/python3 - "$1/$3" "$2/$3" "${4:-1e-10}" "${5:-1e-4}" <<'P' || fail "$3 differs between $1 and $2"
 import csv, sys
 def rows(p):
     return [r for r in csv.reader(open(p)) if r and not r[0].startswith("#")]
@@ -19,7 +19,7 @@ for ra, rb in zip(a[1:], b[1:]):
     for x, y in zip(ra, rb):
         if x == y: continue
         x, y = float(x), float(y)
-        worst = max(worst, abs(x - y) / max(abs(x), abs(y), 1e-4))
+        worst = max(worst, abs(x - y) / max(abs(x), abs(y), float(sys.argv[4])))
 print(f"{sys.argv[1].split('/')[-1]}: {len(a) - 1} rows, largest relative difference {worst:.2e}")
 sys.exit(0 if worst <= float(sys.argv[3]) else 1)
 P

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# The steady cases solved by Newton on 2 and 3 processes (issue 15): one distributed system
+# whose Jacobian is an MPIAIJ matrix factorised by MUMPS. The lid-driven cavity at Re 1000 on
+# 33^2 with GSPH-W3 (its default) and RBF-FD, and natural convection at Ra 1e5 on 33^2 with
+# RBF-FD and GSPH-W3: every field at every node, the centreline (and Nusselt) profiles and the
+# deviations from the published tables equal the 1-process run's to 1e-10 (relative); so does
+# a grid sequence 21^2 -> 41^2 (the coarse state moved across processes); summary.json records
+# the processes; the progress is printed once. --solver march under mpirun exits 2, naming
+# the option.
+# Usage: expect_distributed_steady.sh EXE OUT
+set -u
+exe=$1 out=$2
+fail() { echo "expect_distributed_steady: $*"; exit 1; }
+. "$(dirname "$0")/distributed_helpers.sh"
+same_run() {  # same_run CASE A B: fields, profiles and published deviations of runs A and B agree
+  local name=$1 a=$2 b=$3 f csv
+  local names=(u v p vorticity) profiles=(centerline_u.csv centerline_v.csv)
+  [ "$name" = natconv ] && names=(u v p T) profiles=(centerline_u.csv centerline_v.csv nusselt.csv table1.csv)
+  for f in "${names[@]}"; do fields "$a/${name}_0000.vtu" "$b/${name}_0000.pvtu" "$f"; done
+  # natconv's velocities reach ~70 (unit alpha/L): its profiles are compared relative to at
+  # least that unit (1.4 % of the largest), where the centre's small values (u = 0.011 at y = 0.5)
+  # would otherwise count as 1e-4.
+  local floor=1e-4
+  [ "$name" = natconv ] && floor=1
+  for csv in "${profiles[@]}"; do compare "$a" "$b" "$csv" 1e-10 "$floor"; done
+  /usr/bin/python3 - "$a/summary.json" "$b/summary.json" <<'P' || fail "the summaries of $a and $b disagree"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+p = b["processes"]
+assert a["status"] == b["status"] == "ok", (a["status"], b["status"])
+assert sum(p["owned_nodes"]) == b["parameters"]["nodes"] == a["parameters"]["nodes"], p
+assert len(p["owned_nodes"]) == p["count"] > 1 and all(h > 0 for h in p["halo_nodes"]), p
+published = lambda s: s["metrics"].get("deviation", s["metrics"].get("published", []))
+for da, db in zip(published(a), published(b)):
+    for k, x in da.items():
+        if isinstance(x, float):
+            assert abs(x - db[k]) <= 1e-10 * abs(x), (k, x, db[k])
+print("published deviations", [{k: x for k, x in d.items() if k.startswith(("max_abs", "rel_dev"))} for d in published(b)],
+      "Newton steps", a["metrics"]["newton"]["newton_iterations"], b["metrics"]["newton"]["newton_iterations"],
+      "processes", p["owned_nodes"], p["halo_nodes"])
+P
+}
+for method in gsph rbf-fd; do
+  args=(cavity --n 33 --re 1000 --method "$method" --threads 1)
+  "$exe" "${args[@]}" --out "$out/$method.1" >/dev/null 2>"$out/err" || fail "$method on 1 process: $(cat "$out/err")"
+  mpi 2 "$exe" "${args[@]}" --out "$out/$method.2" >"$out/log" 2>"$out/err" || fail "$method on 2 processes: $(cat "$out/err")"
+  same_run cavity "$out/$method.1" "$out/$method.2"
+  [ "$(grep -c 'parameter 1000 ' "$out/log")" -eq 1 ] || fail "$method: the progress is not printed once: $(cat "$out/log")"
+done
+mpi 3 "$exe" cavity --n 33 --re 1000 --method rbf-fd --threads 1 --out "$out/rbf-fd.3" >/dev/null 2>"$out/err" ||
+  fail "rbf-fd on 3 processes: $(cat "$out/err")"
+same_run cavity "$out/rbf-fd.1" "$out/rbf-fd.3"
+args=(cavity --n 41 --newton-coarsest 21 --re 400 --threads 1)
+"$exe" "${args[@]}" --out "$out/sequence.1" >/dev/null 2>"$out/err" || fail "the grid sequence on 1 process: $(cat "$out/err")"
+mpi 2 "$exe" "${args[@]}" --out "$out/sequence.2" >"$out/log" 2>"$out/err" ||
+  fail "the grid sequence on 2 processes: $(cat "$out/err")"
+grep -q "newton 21^2" "$out/log" && grep -q "newton 41^2" "$out/log" || fail "no grid sequence 21^2 -> 41^2: $(cat "$out/log")"
+same_run cavity "$out/sequence.1" "$out/sequence.2"
+# natconv: the temperature's Neumann rows (adiabatic y = 0, 1) use a second engine's gradient,
+# and both engines' stencils set the halo.
+for method in rbf-fd gsph; do
+  args=(natconv --n 33 --ra 1e5 --method "$method" --kernel W3 --threads 1)
+  "$exe" "${args[@]}" --out "$out/natconv.$method.1" >/dev/null 2>"$out/err" ||
+    fail "natconv $method on 1 process: $(cat "$out/err")"
+  for p in 2 3; do
+    mpi "$p" "$exe" "${args[@]}" --out "$out/natconv.$method.$p" >/dev/null 2>"$out/err" ||
+      fail "natconv $method on $p processes: $(cat "$out/err")"
+    same_run natconv "$out/natconv.$method.1" "$out/natconv.$method.$p"
+  done
+done
+for name in cavity natconv; do
+  mpi 2 "$exe" "$name" --n 33 --solver march --out "$out/march" >/dev/null 2>"$out/err"
+  rc=$?
+  [ "$rc" -eq 2 ] && [ "$(grep -c 'invalid parameter --solver = march' "$out/err")" -eq 1 ] ||
+    fail "$name --solver march under mpirun exited $rc: $(cat "$out/err")"
+done
+echo "expect_distributed_steady: ok"
