@@ -14,7 +14,8 @@ Runner add_derivative_study(CLI::App& app) {
       "derivative-study",
       "Errors of du/dx and of the Laplacian of u = sin(x)cos(y^2) on uniform n x n nodes (paper "
       "Figure 1). Writes errors.csv, summary.json and derivative-study.pvd (VTK frame k holds "
-      "n = n_k; its time value is n).");
+      "n = n_k; its time value is n). Runs on P processes under mpirun -np P (each builds its "
+      "rows' weights; the VTK frames are then one piece per process with a .pvtu each).");
   struct State {
     DerivativeStudyParams params;
     MethodOptions method;

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <map>
 #include <omp.h>
+#include <petscsys.h>
 
+#include "core/distributed_block.hpp"
 #include "core/errors.hpp"
 #include "core/node_generators.hpp"
 #include "core/operators.hpp"
@@ -13,6 +15,7 @@
 #include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/distributed_profile.hpp"
 #include "problems/error_norms.hpp"
 #include "problems/method_label.hpp"
 #include "problems/run_record.hpp"
@@ -56,29 +59,34 @@ double seconds_since(clock_type::time_point t0) {
 
 DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) {
   const auto t_start = clock_type::now();
+  const ProcessGroup group(PETSC_COMM_WORLD);
   params.validate();
-  const OutputLock lock(params.out);  // one run per folder, for the whole run
-  if (!params.run_config.empty()) write_text_atomically(params.out / "run.toml", params.run_config);
+  std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
+  if (group.is_root()) lock.emplace(params.out);
+  group.on_root([&] {
+    if (!params.run_config.empty()) write_text_atomically(params.out / "run.toml", params.run_config);
+  });
 
   DerivativeStudyResult result;
   Json methods_json = Json::object();
   std::map<std::string, std::vector<double>> h_of, err_dx, err_lap, err_dx_all, err_lap_all;
   double t_build = 0.0, t_eval = 0.0, t_setup = 0.0;
-  VtkSeriesWriter vtk(params.out, "derivative-study", params.vtk_cells);
+  VtkSeriesWriter vtk(params.out, "derivative-study", params.vtk_cells, std::nullopt, &group);
+  Json processes = Json::array();  // per node count: the owned and halo nodes of every process
 
   std::printf("derivative-study: u = sin(x) cos(y^2) on [0,1]^2, %zu method(s), %zu size(s), %d thread(s)\n",
               params.methods.size(), params.n.size(), omp_get_max_threads());
   std::printf("%-12s %5s %10s %11s %11s %11s %11s %9s\n", "method", "n", "h", "dx max int",
               "dx max all", "lap max int", "lap max all", "build s");
+  // On several processes each owns a block of the rows (core/distributed_block; the split
+  // depends on the nodes only, so every method's owned rows are the same): it builds their
+  // weights and multiplies them with u at its owned and halo nodes, computed from their
+  // coordinates; the norms are reduced over the processes.
   for (int n : params.n) {
     auto t0 = clock_type::now();
     const NodeSet nodes = uniform_grid(2, n);
-    const DerivativeStudyField::Samples field = DerivativeStudyField::sample(nodes);
-    const Eigen::VectorXd& u = field.u;
-    const Eigen::VectorXd& dudx = field.dudx;
-    const Eigen::VectorXd& lap = field.laplacian;
+    std::optional<NodeSet> piece;  // the owned nodes when split
     PointFields fields;
-    fields.scalars = {{"u", u}, {"dudx_exact", dudx}, {"laplacian_exact", lap}};
     t_setup += seconds_since(t0);
     for (const auto& label : params.methods) {
       const MethodParams mp = parse_method_label(label, params.base);
@@ -86,20 +94,42 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
       methods_json[label] = method_json(mp, *engine);
       const Op ops[] = {Op::Dx, Op::Laplacian};
       t0 = clock_type::now();
-      Stencils stencils;
-      const Operators D = build_operators(nodes, *engine, ops, nullptr, &stencils);
-      const double build = seconds_since(t0);
+      const DistributedBlock block = make_distributed_block(group, nodes, *engine);
+      const NodeSet& row_nodes = block.split ? block.local : nodes;
+      std::vector<SparseMatrix> D;
+      double mean_stencil = 0.0;
+      if (block.split) {
+        D = owned_row_operators(block, nodes, *engine, ops);
+        double members = 0.0;
+        for (Index i = 0; i < block.owned_count(); ++i) members += double(block.local_stencils[0].of(i).size());
+        mean_stencil = group.sum(members) / double(nodes.size());
+      } else {
+        Stencils stencils;
+        const Operators built = build_operators(nodes, *engine, ops, nullptr, &stencils);
+        D = {built[Op::Dx], built[Op::Laplacian]};
+        mean_stencil = stencils.mean_size();
+      }
+      const double build = group.max(seconds_since(t0));  // the slowest process's
       t_build += build;
       t0 = clock_type::now();
-      const Eigen::VectorXd dx_num = D[Op::Dx] * u;
-      const Eigen::VectorXd lap_num = D[Op::Laplacian] * u;
-      const ErrorNorms e_dx = error_norms(nodes, dx_num, dudx);
-      const ErrorNorms e_lap = error_norms(nodes, lap_num, lap);
+      if (fields.scalars.empty()) {
+        const DerivativeStudyField::Samples owned = DerivativeStudyField::sample(row_nodes);
+        const Index m = block.owned_count();
+        fields.scalars = {{"u", owned.u.head(m)}, {"dudx_exact", owned.dudx.head(m)},
+                          {"laplacian_exact", owned.laplacian.head(m)}};
+        if (block.split) piece.emplace(owned_node_set(block, nodes));
+        processes.push_back({{"n", n}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}});
+      }
+      const Eigen::VectorXd u = DerivativeStudyField::sample(row_nodes).u.head(block.column_count());
+      const Eigen::VectorXd dx_num = D[0] * u;
+      const Eigen::VectorXd lap_num = D[1] * u;
+      const ErrorNorms e_dx = error_norms(group, row_nodes, dx_num, fields.scalars[1].second);
+      const ErrorNorms e_lap = error_norms(group, row_nodes, lap_num, fields.scalars[2].second);
       t_eval += seconds_since(t0);
       const double h = 1.0 / (n - 1);
       for (const auto& [opname, e] : {std::pair{"dx", e_dx}, std::pair{"laplacian", e_lap}})
         result.rows.push_back({label, opname, n, h, e.max_all, e.rms_all, e.max_interior,
-                               e.rms_interior, build, stencils.mean_size()});
+                               e.rms_interior, build, mean_stencil});
       h_of[label].push_back(h);
       err_dx[label].push_back(e_dx.max_interior);
       err_lap[label].push_back(e_lap.max_interior);
@@ -111,7 +141,7 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
                   e_dx.max_interior, e_dx.max_all, e_lap.max_interior, e_lap.max_all, build);
       std::fflush(stdout);
     }
-    if (params.write_vtk) vtk.write(static_cast<double>(n), nodes, fields);
+    if (params.write_vtk) vtk.write(static_cast<double>(n), piece ? *piece : nodes, fields);
   }
 
   CsvTable csv({"method", "n", "h", "operator", "max_all", "rms_all", "max_interior",
@@ -121,7 +151,6 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
   for (const auto& r : result.rows)
     csv.add_row({r.method, static_cast<long long>(r.n), r.h, r.op, r.max_all, r.rms_all,
                  r.max_interior, r.rms_interior, r.build_seconds, r.mean_stencil});
-  csv.write(params.out / "errors.csv");
 
   Json orders = Json::object();
   for (const auto& label : params.methods)
@@ -145,12 +174,16 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
                      {"out", params.out.string()},
                      {"vtk", params.write_vtk}};
   s["metrics"] = {{"errors", table}, {"observed_order", orders}};
+  s["processes"] = {{"count", group.size}, {"per_size", processes}};
   s["timings"] = {{"setup", t_setup}, {"operator_build", t_build}, {"solve", t_eval},
                   {"total", seconds_since(t_start)}};
   s["files"] = {"errors.csv", "summary.json"};
   if (params.write_vtk) s["files"].push_back(vtk.pvd_path().filename().string());
-  write_json(params.out / "summary.json", s);
-  std::printf("wrote %s\n", (params.out / "errors.csv").c_str());
+  group.on_root([&] {  // a failed write stops every process
+    csv.write(params.out / "errors.csv");
+    write_json(params.out / "summary.json", s);
+    std::printf("wrote %s\n", (params.out / "errors.csv").c_str());
+  });
   return result;
 }
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Distributed runs (issue 15): burgers3d and heat on 2 processes (mpirun -np 2, one thread
+# Distributed runs (issue 15): burgers3d, heat and derivative-study on 2 processes (mpirun -np 2, one thread
 # each) give the 1-process run's numbers to 1e-10 (relative), for RBF-FD and GSPH, explicit and
 # IMEX (at a stage tolerance of 1e-13), and heat on 3 processes too: burgers3d
 # every L1 error sample, every velocity on the diagonal and u at every node of the last VTK frame;
@@ -43,6 +43,36 @@ rc=$?
 mpi 2 "$exe" poiseuille --n 11 --out "$out/poiseuille" >/dev/null 2>"$out/err"
 rc=$?
 [ "$rc" -eq 2 ] && grep -q "does not run distributed yet" "$out/err" || fail "poiseuille under mpirun exited $rc: $(cat "$out/err")"
+# derivative-study: every method's errors at two sizes and mean stencil sizes (not the build
+# times) equal the 1-process run's, on 2 and 3 processes; the exact field in the VTK pieces too.
+# An error norm is a small difference of O(1) numbers (|du/dx| <= 1, |lap u| <= 5 here): it is
+# compared relative to the field's scale, at least 1, as the VTK fields are (RBF-FD's weights
+# from local systems numbered in another order differ by ~1e-12 of the Laplacian there).
+args=(derivative-study --n 11,21 --threads 1)
+"$exe" "${args[@]}" --out "$out/study.1" >/dev/null 2>"$out/err" || fail "derivative-study on 1 process: $(cat "$out/err")"
+for p in 2 3; do
+  mpi "$p" "$exe" "${args[@]}" --out "$out/study.$p" >/dev/null 2>"$out/err" ||
+    fail "derivative-study on $p processes: $(cat "$out/err")"
+  /usr/bin/python3 - "$out/study.1/errors.csv" "$out/study.$p/errors.csv" <<'P' || fail "derivative-study on $p processes differs"
+import csv, sys
+def rows(p):
+    r = [x for x in csv.reader(open(p)) if x and not x[0].startswith("#")]
+    return [dict(zip(r[0], x)) for x in r[1:]]
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
+assert len(a) == len(b) == 24, (len(a), len(b))
+worst = 0.0
+for ra, rb in zip(a, b):
+    assert ra["method"] == rb["method"] and ra["operator"] == rb["operator"] and ra["n"] == rb["n"], (ra, rb)
+    for k in ("max_all", "rms_all", "max_interior", "rms_interior", "mean_stencil_size"):
+        x, y = float(ra[k]), float(rb[k])
+        worst = max(worst, abs(x - y) / max(abs(x), abs(y), 1.0))
+print(f"derivative-study: {len(a)} rows, largest relative difference {worst:.2e}")
+sys.exit(0 if worst <= 1e-10 else 1)
+P
+  for f in laplacian_exact dudx_gsph-W3 laplacian_rbf-fd; do
+    fields "$out/study.1/derivative-study_0001.vtu" "$out/study.$p/derivative-study_0001.pvtu" "$f"
+  done
+done
 # heat: the Laplacian's and the Neumann rows' stencils both set the halo; the joint Neumann
 # solve along y = 1 couples nodes of both processes.
 for layout in grid scattered; do
