@@ -21,9 +21,10 @@ Runner add_cavity(CLI::App& app) {
       "vorticity), centerline_u.csv, centerline_v.csv and summary.json with the deviation from "
       "Ghia et al. (Re 100, 1000) and Erturk et al. (Re 1000). The lid corners' Stokes singularity "
       "is subtracted by default; GSPH-W4 takes kappa 1.05 when --kappa is 0 (1.1-1.4 diverge "
-      "here) and the MQ-RBF support defaults to 2 dx. The Newton solve runs on P processes "
-      "under mpirun -np P (one distributed system; the VTK frame is then one piece per process "
-      "with a cavity_0000.pvtu).",
+      "here) and the MQ-RBF support defaults to 2 dx. Runs on P processes under mpirun -np P: "
+      "Newton as one distributed system, the march with --extrapolation-interval 0 (checkpoints "
+      "restart on any process count); the VTK frames are then one piece per process with a "
+      ".pvtu each.",
       [](CLI::App& sub, CavityParams& p) {
         sub.add_option("--re", p.re, "Reynolds number U L / nu")->capture_default_str();
         sub.add_option("--n", p.n, "Nodes per side")->capture_default_str();

@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     if (name != "burgers3d" && name != "heat" && name != "cavity" && name != "natconv" && name != "derivative-study")
       return input_error(("meshfree " + name + " on " + std::to_string(processes) +
                           " processes: this case does not run distributed yet (so far: burgers3d, heat, "
-                          "derivative-study, and cavity and natconv with --solver newton); run it as one "
+                          "derivative-study, cavity, and natconv with --solver newton); run it as one "
                           "process, without mpirun" +
                           (name.find("adaptive") != std::string::npos
                                ? " (the adaptive cases change their node sets, which the distributed runs do not "

@@ -3,6 +3,7 @@ add_library(meshfree_core
   distributed_block.cpp
   distributed_boundary.cpp
   ghosted_fields.cpp
+  global_columns.cpp
   node_set.cpp
   node_generators.cpp
   derivative_ops.cpp

@@ -37,6 +37,21 @@ void ProcessGroup::sum_in_place(std::vector<double>& v) const {
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, comm);
 }
 
+Index pinned_wall(const FlowPartition& partition, const std::vector<Index>& walls) {
+  if (!partition.split()) {
+    if (walls.empty()) throw InputError("the flow needs wall nodes (one of them pins p)");
+    return walls.front();
+  }
+  const DistributedBlock& b = *partition.block;
+  int mine = -static_cast<int>(b.global_count) - 1;  // minus the smallest owned wall node here
+  for (Index i : walls) mine = std::max(mine, -static_cast<int>(b.owned[i]));
+  const int pinned = -partition.group->max(mine);
+  if (pinned > b.global_count) throw InputError("the flow needs wall nodes (one of them pins p)");
+  for (Index i : walls)
+    if (b.owned[i] == pinned) return i;
+  return -1;
+}
+
 double ProcessGroup::max(double local) const {
   if (size == 1) return local;
   double out = 0.0;

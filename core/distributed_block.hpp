@@ -75,6 +75,19 @@ DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet
                                         std::span<const WeightEngine* const> engines);
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine);
 
+// The processes and this process's block of a distributed solver (empty: one process, all rows).
+struct FlowPartition {
+  const ProcessGroup* group = nullptr;
+  const DistributedBlock* block = nullptr;
+  bool split() const { return block != nullptr && block->split; }
+};
+
+// The wall row that pins the pressure: walls.front() on one process (walls: rows); split, the
+// owned wall row of smallest node-set index over all processes (walls.front() of a wall list
+// in node-set order), or -1 on the other processes. InputError if there is no wall at all.
+// Collective when split.
+Index pinned_wall(const FlowPartition& partition, const std::vector<Index>& walls);
+
 // Every process's owned rows of a field, on the first process in node-set order
 // (global_count x columns: a checkpoint's array), empty elsewhere. Collective.
 Fields gather_rows(const ProcessGroup& group, const DistributedBlock& block, const Fields& owned);

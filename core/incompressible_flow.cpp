@@ -32,9 +32,10 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
                                        const std::vector<Index>& walls,
                                        std::function<Eigen::Vector2d(Index)> wall_velocity,
                                        const FlowParams& params, const ActiveScalar* scalar,
-                                       const BackgroundFlow* background)
+                                       const BackgroundFlow* background, const FlowPartition& partition)
     : nodes_(nodes),
       ops_(ops),
+      partition_(partition),
       walls_(walls),
       wall_velocity_(std::move(wall_velocity)),
       params_(params),
@@ -42,36 +43,44 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       scalar_(scalar ? *scalar : ActiveScalar{}),
       has_background_(background != nullptr),
       background_(background ? *background : BackgroundFlow{}),
-      projection_(nodes, ops, walls, walls.empty() ? 0 : walls.front()),
-      v_(Fields::Zero(nodes.size(), scalar ? 3 : 2)),
-      gx_(nodes.size(), scalar ? 3 : 2),
-      gy_(nodes.size(), scalar ? 3 : 2),
-      lap_(nodes.size(), scalar ? 3 : 2),
-      p_(Eigen::VectorXd::Zero(nodes.size())),
-      px_(nodes.size()),
-      py_(nodes.size()) {
+      projection_(nodes, ops, walls,
+                  partition.split() || !walls.empty() ? pinned_wall(partition, walls) : 0, partition),
+      v_(Fields::Zero(ops.get(Op::Dx).rows(), scalar ? 3 : 2)),
+      gx_(v_.rows(), v_.cols()),
+      gy_(v_.rows(), v_.cols()),
+      lap_(v_.rows(), v_.cols()),
+      p_(Eigen::VectorXd::Zero(v_.rows())),
+      px_(v_.rows()),
+      py_(v_.rows()) {
   params_.validate();
+  const bool split = partition_.split();
+  const Index n = v_.rows();  // the rows: every node, or the owned ones
+  if (split && has_scalar_)
+    throw InputError("IncompressibleFlow: the active scalar (natconv's march) does not run on several processes yet");
   if (has_scalar_) {
     if (scalar_.bc == nullptr) throw InputError("IncompressibleFlow: the active scalar needs its boundary insertion");
     require_param(scalar_.diffusivity > 0.0 && std::isfinite(scalar_.diffusivity), "scalar diffusivity",
                   scalar_.diffusivity, "> 0");
   }
   if (has_background_) {
-    if (background_.velocity.rows() != nodes.size() || background_.velocity.cols() != 2 ||
-        background_.gradient.rows() != nodes.size() || background_.gradient.cols() != 4)
+    if (background_.velocity.rows() != n || background_.velocity.cols() != 2 || background_.gradient.rows() != n ||
+        background_.gradient.cols() != 4)
       throw InputError("IncompressibleFlow: the background flow must be N x 2 (velocity) and N x 4 (gradient)");
     // Values may be infinite at a singular corner (a wall node, whose rows are imposed).
     background_.velocity = background_.velocity.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
     background_.gradient = background_.gradient.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
   }
   const SparseMatrix lap = without_rows(ops.get(Op::Laplacian), walls);
-  rho_lap_ = spectral_radius_estimate(lap);
-  rho_dx_ = spectral_radius_estimate(without_rows(ops.get(Op::Dx), walls));
-  rho_dy_ = spectral_radius_estimate(without_rows(ops.get(Op::Dy), walls));
+  auto radius = [&](const SparseMatrix& a) {
+    return split ? distributed_spectral_radius(*partition_.group, *partition_.block, a) : spectral_radius_estimate(a);
+  };
+  rho_lap_ = radius(lap);
+  rho_dx_ = radius(without_rows(ops.get(Op::Dx), walls));
+  rho_dy_ = radius(without_rows(ops.get(Op::Dy), walls));
   {
-    std::vector<char> wall(nodes.size(), 0);
+    std::vector<char> wall(n, 0);
     for (Index i : walls_) wall[i] = 1;
-    for (Index i = 0; i < nodes.size(); ++i)
+    for (Index i = 0; i < n; ++i)
       if (!wall[i]) interior_.push_back(i);
   }
   min_dx_ = nodes.min_spacing();
@@ -82,6 +91,11 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       const Eigen::Matrix2d g = Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(&background_.gradient(i, 0));
       background_rate_ = std::max(background_rate_, g.norm());
     }
+    if (split) background_rate_ = partition_.group->max(background_rate_);
+  }
+  if (split) {
+    ghosted_v_ = std::make_unique<GhostedFields>(*partition_.group, *partition_.block, int(v_.cols()));
+    ghosted_f_ = std::make_unique<GhostedFields>(*partition_.group, *partition_.block, 1);
   }
   if (has_scalar_) {
     // The scalar's diffusion limit from the Laplacian it really sees: boundary values
@@ -122,11 +136,10 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
     wall_gy_.resize(w, v_.cols());
     wall_vx_.resize(w);
     wall_vy_.resize(w);
-    vort_.resize(nodes.size());
-    wall_gn_ = Eigen::VectorXd::Zero(nodes.size());
+    vort_.resize(n);
+    wall_gn_ = Eigen::VectorXd::Zero(n);
   }
   impose_walls(v_);
-  const Index n = nodes.size();
   try {
     // Operators built from one set of stencils share a pattern: one pass over it then gives
     // the gradient and Laplacian of every component (the loop is memory-bound).
@@ -148,7 +161,11 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
                      ": the IMEX predictor does not carry the active scalar (temperature) yet; use rk3 or rk4");
   ImplicitPart part;
   part.linear = params_.nu * lap;
-  part.constraint = identity_matrix(n);
+  part.constraint = identity_matrix(n, lap.cols());
+  if (split) {
+    part.group = partition_.group;
+    part.block = partition_.block;
+  }
   part.boundary_data = [this](double, Fields& b) {
     for (Index i : walls_) {
       const Eigen::Vector2d w = wall_velocity_(i);
@@ -198,13 +215,13 @@ inline void node_rhs(const RhsTerms& c, Index i, const double* vi, const double*
   }
 }
 
+// vd: the values the rows read, M a node (the owned rows first, then the halo's when split).
 template <int M, bool Background>
-void fused_rhs(const OperatorBundle& b, const RhsTerms& c, const Fields& v, Fields& dvdt) {
+void fused_rhs(const OperatorBundle& b, const RhsTerms& c, const double* vd, Fields& dvdt) {
   const Index n = b.rows();
   const int* outer = b.outer();
   const int* inner = b.inner();
   const double *wx = b.values(0), *wy = b.values(1), *wl = b.values(2);
-  const double* vd = v.data();
   double* out = dvdt.data();
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
   for (Index i = 0; i < n; ++i) {
@@ -245,16 +262,30 @@ void IncompressibleFlow::rhs(const Fields& v, Fields& dvdt) {
                    scalar_.buoyancy[0],
                    scalar_.buoyancy[1],
                    scalar_.reference};
+  const double* vd = with_halo(v);
   if (bundle_) {
-    if (has_scalar_) has_background_ ? fused_rhs<3, true>(*bundle_, c, v, dvdt) : fused_rhs<3, false>(*bundle_, c, v, dvdt);
-    else has_background_ ? fused_rhs<2, true>(*bundle_, c, v, dvdt) : fused_rhs<2, false>(*bundle_, c, v, dvdt);
+    if (has_scalar_) has_background_ ? fused_rhs<3, true>(*bundle_, c, vd, dvdt) : fused_rhs<3, false>(*bundle_, c, vd, dvdt);
+    else has_background_ ? fused_rhs<2, true>(*bundle_, c, vd, dvdt) : fused_rhs<2, false>(*bundle_, c, vd, dvdt);
     return;
   }
-  apply(ops_.get(Op::Dx), v, gx_);
-  apply(ops_.get(Op::Dy), v, gy_);
-  apply(ops_.get(Op::Laplacian), v, lap_);
+  const int m = int(v.cols());
+  apply_interleaved(ops_.get(Op::Dx), vd, gx_.data(), m);
+  apply_interleaved(ops_.get(Op::Dy), vd, gy_.data(), m);
+  apply_interleaved(ops_.get(Op::Laplacian), vd, lap_.data(), m);
   if (has_scalar_) has_background_ ? separate_rhs<3, true>(c, v, gx_, gy_, lap_, dvdt) : separate_rhs<3, false>(c, v, gx_, gy_, lap_, dvdt);
   else has_background_ ? separate_rhs<2, true>(c, v, gx_, gy_, lap_, dvdt) : separate_rhs<2, false>(c, v, gx_, gy_, lap_, dvdt);
+}
+
+const double* IncompressibleFlow::with_halo(const Fields& v) const {
+  if (!partition_.split()) return v.data();
+  ghosted_v_->assign(v);
+  return ghosted_v_->data();
+}
+
+const double* IncompressibleFlow::with_halo(const Eigen::VectorXd& f) const {
+  if (!partition_.split()) return f.data();
+  ghosted_f_->assign(f.data());
+  return ghosted_f_->data();
 }
 
 void IncompressibleFlow::impose_walls(Fields& v) const {
@@ -272,12 +303,16 @@ void IncompressibleFlow::wall_normal_gradient() {
   // rotational form lap v = -curl curl v = (-d(omega)/dy, d(omega)/dx), which drops the
   // divergence part grad(div v) that the wall rows do not control (with it the coupling is
   // unstable).
-  vort_.noalias() = ops_.get(Op::Dx) * v_.col(1);
-  vort_.noalias() -= ops_.get(Op::Dy) * v_.col(0);
-  apply(wall_dx_, v_, wall_gx_);
-  apply(wall_dy_, v_, wall_gy_);
-  wall_vx_.noalias() = wall_dx_ * vort_;
-  wall_vy_.noalias() = wall_dy_ * vort_;
+  const int m = int(v_.cols());
+  const double* vd = with_halo(v_);
+  apply_interleaved(ops_.get(Op::Dx), vd, gx_.data(), m);
+  apply_interleaved(ops_.get(Op::Dy), vd, gy_.data(), m);
+  vort_ = gx_.col(1) - gy_.col(0);
+  apply_interleaved(wall_dx_, vd, wall_gx_.data(), m);
+  apply_interleaved(wall_dy_, vd, wall_gy_.data(), m);
+  const double* wd = with_halo(vort_);
+  apply_interleaved(wall_dx_, wd, wall_vx_.data(), 1);
+  apply_interleaved(wall_dy_, wd, wall_vy_.data(), 1);
   for (std::size_t k = 0; k < walls_.size(); ++k) {
     const Index i = walls_[k];
     const BoundaryTag& tag = nodes_.tag(i);
@@ -315,6 +350,7 @@ StabilityRadii IncompressibleFlow::local_radii() const {
     }
     advection = std::max(advection, std::abs(u0) * rho_dx_ + std::abs(u1) * rho_dy_);
   }
+  if (partition_.split()) advection = partition_.group->max(advection);
   return {step_radii(0.0).diffusion, advection + background_rate_};
 }
 
@@ -330,8 +366,9 @@ int IncompressibleFlow::step(double t, double dt) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   // Predictor with the old pressure gradient (incremental pressure correction, SPEC §5).
-  px_.noalias() = ops_.get(Op::Dx) * p_;
-  py_.noalias() = ops_.get(Op::Dy) * p_;
+  const double* pd = with_halo(p_);
+  apply_interleaved(ops_.get(Op::Dx), pd, px_.data(), 1);
+  apply_interleaved(ops_.get(Op::Dy), pd, py_.data(), 1);
   if (params_.wall_pressure == WallPressure::Momentum) wall_normal_gradient();
   integrator_->step(t, dt, v_);
   const Clock::time_point predicted = Clock::now();

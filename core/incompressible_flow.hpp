@@ -4,6 +4,10 @@
 // direct sparse solve by default, the paper's iteration as the alternative). Pressure is
 // carried as p/rho. Optionally one active scalar (temperature) is advected and diffused in the
 // same Runge-Kutta stages and drives a Boussinesq body force b (T - T_ref) (paper eqs 9-10).
+// Distributed (issue 15, a partition that splits the nodes): nodes is the block's local set,
+// the operators, walls, background and state are the owned rows, every product reads the halo
+// through ghosted vectors, the step limits are the whole operators' (power iterations over
+// the processes), and the projection is the distributed direct one; no active scalar there yet.
 // Invariant: after step() the velocity is divergence-free at the non-wall nodes (to solver
 // accuracy, or to the iteration's tolerance).
 #pragma once
@@ -87,7 +91,8 @@ class IncompressibleFlow {
   // background: optional; wall_velocity then gives the walls' w = v - V.
   IncompressibleFlow(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
                      std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
-                     const ActiveScalar* scalar = nullptr, const BackgroundFlow* background = nullptr);
+                     const ActiveScalar* scalar = nullptr, const BackgroundFlow* background = nullptr,
+                     const FlowPartition& partition = {});
 
   // One time step; returns the pressure iterations used (0 for the direct solve).
   int step(double t, double dt);
@@ -120,8 +125,13 @@ class IncompressibleFlow {
   void rhs(const Fields& v, Fields& dvdt);  // the predictor's right-hand side
   void impose_walls(Fields& v) const;
   void wall_normal_gradient();  // wall_gn_ from the momentum rows at the wall nodes
+  // The values products read: v's (or p's) owned rows and, split, the halo's (fetched).
+  const double* with_halo(const Fields& v) const;
+  const double* with_halo(const Eigen::VectorXd& f) const;
   const NodeSet& nodes_;
   const Operators& ops_;
+  FlowPartition partition_;
+  std::unique_ptr<GhostedFields> ghosted_v_, ghosted_f_;
   std::vector<Index> walls_;
   std::vector<Index> interior_;  // the non-wall nodes
   std::function<Eigen::Vector2d(Index)> wall_velocity_;

@@ -4,14 +4,25 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/global_columns.hpp"
+#include "core/petsc_session.hpp"
 
 namespace meshfree {
 
 PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& ops,
-                                       const std::vector<Index>& walls, Index pin)
-    : ops_(ops), wall_(nodes.size(), 0), pin_(pin), walls_(walls) {
+                                       const std::vector<Index>& walls, Index pin, const FlowPartition& partition)
+    : ops_(ops),
+      partition_(partition),
+      n_(partition.split() ? partition.block->owned_count() : nodes.size()),
+      wall_(n_, 0),
+      pin_(pin),
+      walls_(walls) {
   if (nodes.dim() != 2) throw InputError("PressureProjection: 2D node sets only");
   for (Index w : walls) wall_[w] = 1;
+  if (partition_.split()) {
+    build_distributed(nodes);
+    return;
+  }
   const SparseMatrix& gx = ops.get(Op::Dx);
   const SparseMatrix& gy = ops.get(Op::Dy);
   // P G: gradient rows kept at non-wall nodes only.
@@ -74,22 +85,99 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
   gy_.resize(nodes.size());
 }
 
-void PressureProjection::divergence(const Fields& v) {
-  div_.noalias() = ops_.get(Op::Dx) * v.col(0);
-  div_.noalias() += ops_.get(Op::Dy) * v.col(1);
+PressureProjection::~PressureProjection() {
+  if (ksp_) KSPDestroy(&ksp_);
 }
 
+void PressureProjection::build_distributed(const NodeSet& nodes) {
+  const ProcessGroup& group = *partition_.group;
+  const SparseMatrix& gx = ops_.get(Op::Dx);
+  const SparseMatrix& gy = ops_.get(Op::Dy);
+  SparseMatrix pgx = gx, pgy = gy;  // P G: the gradient's rows at non-wall nodes only
+  for (Index i : walls_) {
+    for (SparseMatrix::InnerIterator it(pgx, i); it; ++it) it.valueRef() = 0.0;
+    for (SparseMatrix::InnerIterator it(pgy, i); it; ++it) it.valueRef() = 0.0;
+  }
+  GlobalColumns columns(group, *partition_.block);
+  std::vector<Index> interior;
+  for (Index i = 0; i < n_; ++i)
+    if (!wall_[i] && i != pin_) interior.push_back(i);
+  std::vector<Eigen::Triplet<double, int>> products, t;
+  product_rows(columns.distributed(gx), columns.distributed(pgx), 1.0, interior, columns, products);
+  product_rows(columns.distributed(gy), columns.distributed(pgy), 1.0, interior, columns, products);
+  for (const auto& e : products) t.emplace_back(int(interior[e.row()]), e.col(), e.value());
+  for (Index i : walls_) {
+    if (i == pin_) {
+      t.emplace_back(int(i), int(i), 1.0);
+      continue;
+    }
+    const Eigen::Vector3d& nrm = nodes.tag(i).normal;
+    for (SparseMatrix::InnerIterator it(gx, i); it; ++it) t.emplace_back(int(i), it.col(), nrm[0] * it.value());
+    for (SparseMatrix::InnerIterator it(gy, i); it; ++it) t.emplace_back(int(i), it.col(), nrm[1] * it.value());
+  }
+  SparseMatrix m(n_, columns.size());
+  m.setFromTriplets(t.begin(), t.end());
+  m.makeCompressed();
+  a_ = std::make_unique<PetscMatrix>(group.comm, m, columns.first(), columns.global());
+  rhs_ = std::make_unique<PetscVector>(group.comm, n_);
+  sol_ = std::make_unique<PetscVector>(group.comm, n_);
+  // A direct solve: MUMPS's parallel LU, factorised once here (-pressure_ options apply).
+  PC pc = nullptr;
+  petsc_check(KSPCreate(group.comm, &ksp_), "KSPCreate");
+  petsc_check(KSPSetOptionsPrefix(ksp_, "pressure_"), "KSPSetOptionsPrefix");
+  petsc_check(KSPSetOperators(ksp_, a_->mat(), a_->mat()), "KSPSetOperators");
+  petsc_check(KSPSetType(ksp_, KSPPREONLY), "KSPSetType");
+  petsc_check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+  petsc_check(PCSetType(pc, PCLU), "PCSetType");
+  petsc_check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
+  petsc_check(KSPSetFromOptions(ksp_), "KSPSetFromOptions (-pressure_ options)");
+  petsc_check(KSPSetUp(ksp_), "KSPSetUp (the pressure matrix D.P.G's factorisation)");
+  ghosted_v_ = std::make_unique<GhostedFields>(group, *partition_.block, 2);
+  ghosted_f_ = std::make_unique<GhostedFields>(group, *partition_.block, 1);
+  work_.resize(n_, 2);
+  div_.resize(n_);
+  gx_.resize(n_);
+  gy_.resize(n_);
+}
+
+void PressureProjection::divergence_of(const Fields& v, Eigen::VectorXd& div) const {
+  if (!partition_.split()) {
+    div.noalias() = ops_.get(Op::Dx) * v.col(0);
+    div.noalias() += ops_.get(Op::Dy) * v.col(1);
+    return;
+  }
+  ghosted_v_->assign(v);  // u, v (the distributed flow has no scalar column)
+  apply_interleaved(ops_.get(Op::Dx), ghosted_v_->data(), work_.data(), 2);
+  div = work_.col(0);
+  apply_interleaved(ops_.get(Op::Dy), ghosted_v_->data(), work_.data(), 2);
+  div += work_.col(1);
+}
+
+void PressureProjection::gradient(const Eigen::VectorXd& f, Eigen::VectorXd& fx, Eigen::VectorXd& fy) const {
+  if (!partition_.split()) {
+    fx.noalias() = ops_.get(Op::Dx) * f;
+    fy.noalias() = ops_.get(Op::Dy) * f;
+    return;
+  }
+  ghosted_f_->assign(f.data());
+  const Eigen::Map<const Eigen::VectorXd> all(ghosted_f_->data(), partition_.block->column_count());
+  fx.noalias() = ops_.get(Op::Dx) * all;
+  fy.noalias() = ops_.get(Op::Dy) * all;
+}
+
+void PressureProjection::divergence(const Fields& v) { divergence_of(v, div_); }
+
 double PressureProjection::max_divergence(const Fields& v) const {
-  const Eigen::VectorXd d = ops_.get(Op::Dx) * v.col(0) + ops_.get(Op::Dy) * v.col(1);
+  Eigen::VectorXd d;
+  divergence_of(v, d);
   double m = 0.0;
   for (Index i = 0; i < d.size(); ++i)
     if (!wall_[i]) m = std::max(m, std::abs(d[i]));
-  return m;
+  return partition_.split() ? partition_.group->max(m) : m;
 }
 
 void PressureProjection::correct_velocity(Fields& v, double dt) {
-  gx_.noalias() = ops_.get(Op::Dx) * phi_;
-  gy_.noalias() = ops_.get(Op::Dy) * phi_;
+  gradient(phi_, gx_, gy_);
   for (Index i = 0; i < div_.size(); ++i)
     if (!wall_[i]) {
       v(i, 0) -= dt * gx_[i];
@@ -104,7 +192,14 @@ const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt, const E
     else if (wall_[i]) div_[i] = wall_normal_gradient ? (*wall_normal_gradient)[i] : 0.0;
     else div_[i] /= dt;
   }
-  phi_ = lu_.solve(div_);
+  if (partition_.split()) {
+    rhs_->copy_from(div_);
+    petsc_check(KSPSolve(ksp_, rhs_->vec(), sol_->vec()), "KSPSolve (the pressure projection)");
+    phi_.resize(n_);
+    sol_->copy_to(phi_);
+  } else {
+    phi_ = lu_.solve(div_);
+  }
   correct_velocity(v, dt);
   return phi_;
 }
@@ -122,6 +217,9 @@ void PressureProjection::wall_values(const Eigen::VectorXd* target) {
 
 int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double gamma, double tol,
                                 int max_iterations, const Eigen::VectorXd* wall_normal_gradient) {
+  if (partition_.split())
+    throw InputError("invalid parameter --pressure = iterate: on several processes the pressure is solved directly "
+                     "(--pressure direct)");
   for (int k = 0; k < max_iterations; ++k) {
     divergence(v);
     double m = 0.0;

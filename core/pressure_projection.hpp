@@ -3,21 +3,36 @@
 // wall nodes and one pinned node, factorised once with a sparse LU while the nodes do not
 // change. With phi = A^-1 (D.u*/dt), u = u* - dt P G phi is divergence-free at every non-wall
 // node to solver accuracy; the paper's iteration (Dp = -gamma D.u, u -= dt G Dp) converges to
-// the same phi, and is kept as the selectable alternative.
+// the same phi, and is kept as the selectable alternative. Distributed (issue 15, a partition
+// that splits the nodes): the rows are the owned nodes, A's interior rows come from PETSc's
+// MatMatMult of the distributed operators, A is factorised once by MUMPS's parallel LU, and
+// the divergence and the correction read the halo through ghosted vectors (the direct
+// projection only).
 #pragma once
 
+#include <petscksp.h>
+
 #include <Eigen/SparseLU>
+#include <memory>
 #include <vector>
 
+#include "core/distributed_block.hpp"
 #include "core/fields.hpp"
+#include "core/ghosted_fields.hpp"
+#include "core/petsc_matrix.hpp"
 
 namespace meshfree {
 
 class PressureProjection {
  public:
   // walls: nodes whose velocity is prescribed (their rows become n.grad phi = 0, with the
-  // tag's outward normal); pin: the node whose phi is fixed at zero.
-  PressureProjection(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls, Index pin);
+  // tag's outward normal); pin: the node whose phi is fixed at zero. Split: nodes is the block's
+  // local set, ops and walls the owned rows', pin an owned row or -1 (pinned elsewhere).
+  PressureProjection(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls, Index pin,
+                     const FlowPartition& partition = {});
+  ~PressureProjection();
+  PressureProjection(const PressureProjection&) = delete;
+  PressureProjection& operator=(const PressureProjection&) = delete;
 
   // Projects the N x 2 velocity in place (non-wall nodes) and returns the pressure increment
   // phi (to be added to p / rho, i.e. p += rho * phi). wall_normal_gradient, when given (size
@@ -29,14 +44,25 @@ class PressureProjection {
   // solve's. Returns the iterations used; throws RunError if max_iterations is reached.
   int iterate(Fields& velocity, Eigen::VectorXd& p_over_rho, double dt, double gamma, double tol,
               int max_iterations, const Eigen::VectorXd* wall_normal_gradient = nullptr);
-  double max_divergence(const Fields& velocity) const;  // over non-wall nodes
+  double max_divergence(const Fields& velocity) const;  // over non-wall nodes (all processes)
 
  private:
   void divergence(const Fields& velocity);
   void correct_velocity(Fields& velocity, double dt);  // v -= dt G phi at non-wall nodes
   // phi at the wall nodes from their rows n.G phi = target, given the interior phi.
   void wall_values(const Eigen::VectorXd* wall_normal_gradient);
+  void build_distributed(const NodeSet& nodes);
+  // grad f at the owned rows (x and y), the halo fetched when split.
+  void gradient(const Eigen::VectorXd& f, Eigen::VectorXd& fx, Eigen::VectorXd& fy) const;
+  void divergence_of(const Fields& v, Eigen::VectorXd& div) const;
   const Operators& ops_;
+  FlowPartition partition_;
+  Index n_ = 0;
+  std::unique_ptr<GhostedFields> ghosted_v_, ghosted_f_;
+  mutable Fields work_;                      // split: the gradient of the velocity's components
+  std::unique_ptr<PetscMatrix> a_;
+  std::unique_ptr<PetscVector> rhs_, sol_;
+  KSP ksp_ = nullptr;
   std::vector<char> wall_;
   Index pin_;
   std::vector<Index> walls_;

@@ -1,15 +1,11 @@
 #include "core/steady_flow_system.hpp"
 
-#include <petscmat.h>
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <unordered_map>
 
 #include "core/errors.hpp"
-#include "core/petsc_matrix.hpp"
-#include "core/petsc_session.hpp"
+#include "core/global_columns.hpp"
 
 namespace meshfree {
 
@@ -54,19 +50,7 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, c
   n_ = split_ ? partition.block->owned_count() : nodes.size();
   ncol_ = split_ ? partition.block->column_count() : n_;
   jcol_ = ncol_;
-  if (split_) {
-    // The pin: the wall node of smallest node-set index over all processes.
-    const DistributedBlock& b = *partition.block;
-    int mine = -int(b.global_count) - 1;  // minus the smallest owned wall node here
-    for (Index i : walls) mine = std::max(mine, -int(b.owned[i]));
-    const int pinned = -partition.group->max(mine);
-    if (pinned > b.global_count) throw InputError("SteadyFlowSystem: the flow needs wall nodes (one of them pins p)");
-    for (Index i : walls)
-      if (b.owned[i] == pinned) pin_ = i;
-  } else {
-    if (walls.empty()) throw InputError("SteadyFlowSystem: the flow needs wall nodes (one of them pins p)");
-    pin_ = walls.front();  // as IncompressibleFlow's projection
-  }
+  pin_ = pinned_wall(partition, walls);  // as IncompressibleFlow's projection
   kind_.assign(n_, Row::Interior);
   wall_slot_.assign(n_, -1);
   wall_u_ = Eigen::VectorXd::Zero(n_);
@@ -164,46 +148,16 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, c
 }
 
 void SteadyFlowSystem::distributed_wall_products(const std::vector<Index>& momentum_rows) {
-  const DistributedBlock& b = *partition_.block;
-  const ProcessGroup& g = *partition_.group;
-  // Global node numbers: this process's first new index, and every process's offset.
-  std::vector<PetscInt> offset(std::size_t(g.size) + 1, 0);
-  for (int r = 0; r < g.size; ++r) offset[r + 1] = offset[r] + PetscInt(b.owned_counts[r]);
-  const PetscInt first = offset[g.rank];
-  std::vector<PetscInt> node_global(static_cast<std::size_t>(ncol_));
-  for (Index c = 0; c < ncol_; ++c)
-    node_global[c] = c < n_ ? first + PetscInt(c) : PetscInt(b.ghost_global[c - n_]);
-  std::unordered_map<PetscInt, Index> column_of;
-  for (Index c = 0; c < ncol_; ++c) column_of.emplace(node_global[c], c);
-  // The products of the distributed Dx and Dy; each wall row's entries in Jacobian node
-  // columns, the halo's stencil members appended after the operators' columns.
-  const PetscMatrix dx(g.comm, *dx_, first, node_global), dy(g.comm, *dy_, first, node_global);
+  // The products of the distributed Dx and Dy at the wall rows, in Jacobian node columns: the
+  // operators' columns, then the halo's stencil members the products reach.
+  GlobalColumns columns(*partition_.group, *partition_.block);
+  const PetscMatrix dx = columns.distributed(*dx_), dy = columns.distributed(*dy_);
   const PetscMatrix* factor[2] = {&dx, &dy};
   SparseMatrix* product[2][2] = {{&wxx_, &wxy_}, {&wyx_, &wyy_}};
   std::vector<Eigen::Triplet<double, int>> entries[2][2];
   for (int a = 0; a < 2; ++a)
-    for (int c = 0; c < 2; ++c) {
-      Mat ab = nullptr;
-      petsc_check(MatMatMult(factor[a]->mat(), factor[c]->mat(), MAT_INITIAL_MATRIX, PETSC_DEFAULT, &ab),
-                  "MatMatMult (the wall rows' second derivatives)");
-      for (std::size_t k = 0; k < momentum_rows.size(); ++k) {
-        const PetscInt row = first + PetscInt(momentum_rows[k]);
-        PetscInt count = 0;
-        const PetscInt* cols = nullptr;
-        const PetscScalar* vals = nullptr;
-        petsc_check(MatGetRow(ab, row, &count, &cols, &vals), "MatGetRow");
-        for (PetscInt e = 0; e < count; ++e) {
-          auto [it, added] = column_of.emplace(cols[e], jcol_);
-          if (added) {
-            node_global.push_back(cols[e]);
-            ++jcol_;
-          }
-          entries[a][c].emplace_back(int(k), int(it->second), vals[e]);
-        }
-        petsc_check(MatRestoreRow(ab, row, &count, &cols, &vals), "MatRestoreRow");
-      }
-      MatDestroy(&ab);
-    }
+    for (int c = 0; c < 2; ++c) product_rows(*factor[a], *factor[c], 1.0, momentum_rows, columns, entries[a][c]);
+  jcol_ = columns.size();
   for (int a = 0; a < 2; ++a)
     for (int c = 0; c < 2; ++c) {
       product[a][c]->resize(Index(momentum_rows.size()), jcol_);
@@ -211,11 +165,12 @@ void SteadyFlowSystem::distributed_wall_products(const std::vector<Index>& momen
     }
   // The unknowns' global numbering: process r's rows are its nodes' [u; v; p], so field f of
   // global node m (owned by r) is fields * offset[r] + f * count[r] + (m - offset[r]).
-  first_row_ = PetscInt(fields_) * first;
+  const std::vector<PetscInt>& offset = columns.offsets();
+  first_row_ = PetscInt(fields_) * columns.first();
   global_columns_.resize(std::size_t(fields_ * jcol_));
   for (Index c = 0; c < jcol_; ++c) {
-    const PetscInt m = node_global[c];
-    const int r = int(std::upper_bound(offset.begin(), offset.end(), m) - offset.begin()) - 1;
+    const PetscInt m = columns.global()[c];
+    const int r = columns.owner(m);
     const PetscInt count = offset[r + 1] - offset[r];
     for (int f = 0; f < fields_; ++f)
       global_columns_[std::size_t(f * jcol_ + c)] = PetscInt(fields_) * offset[r] + f * count + (m - offset[r]);

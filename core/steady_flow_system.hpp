@@ -32,11 +32,6 @@
 
 namespace meshfree {
 
-// The processes and this process's block of a distributed steady solve.
-struct FlowPartition {
-  const ProcessGroup* group = nullptr;
-  const DistributedBlock* block = nullptr;
-};
 
 class SteadyFlowSystem : public NonlinearSystem {
  public:

@@ -133,6 +133,23 @@ void check_physical_range(const Fields& u, const NodeSet& nodes, const std::vect
   throw RunError(msg.str());
 }
 
+bool checked_step(const std::function<void()>& check, const std::function<int(int)>& agree, long step, double t) {
+  std::optional<RunError> failure;
+  try {
+    check();
+  } catch (const RunError& e) {
+    if (!agree) throw;
+    failure = e;
+  }
+  const int mine = failure ? 1 : interrupt_signal() != 0 ? 2 : 0;
+  const int status = agree ? agree(mine) : mine;
+  if (failure) throw *failure;
+  if (status == 1)
+    throw RunError("run stopped at step " + std::to_string(step) + ", t = " + std::to_string(t) +
+                   ": the fields of another process failed their check (its message says where)");
+  return status == 2;
+}
+
 TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper& integrator,
                             Fields& u, const NodeSet& nodes, const std::vector<std::string>& names,
                             const std::function<void(double t, bool is_output, long steps)>& on_stop) {
@@ -183,19 +200,13 @@ TimeLoopStats run_time_loop(const TimeLoopParams& params, double dt, TimeStepper
       stats.largest_step = std::max(stats.largest_step, h);
       if (params.agree) {
         // Every process learns the worst status of the step, and all stop together.
-        std::optional<RunError> failure;
-        try {
-          check_fields(u, nodes, names, stats.steps, t, params.bound);
-          check_physical_range(u, nodes, names, stats.steps, t, params.physical);
-        } catch (const RunError& e) {
-          failure = e;
-        }
-        const int status = params.agree(failure ? 1 : interrupt_signal() != 0 ? 2 : 0);
-        if (failure) throw *failure;
-        if (status == 1)
-          throw RunError("run stopped at step " + std::to_string(stats.steps) + ", t = " + std::to_string(t) +
-                         ": the fields of another process failed their check (its message says where)");
-        if (status == 2) {
+        const bool interrupted = checked_step(
+            [&] {
+              check_fields(u, nodes, names, stats.steps, t, params.bound);
+              check_physical_range(u, nodes, names, stats.steps, t, params.physical);
+            },
+            params.agree, stats.steps, t);
+        if (interrupted) {
           if (params.on_interrupt) params.on_interrupt(t, stats.steps);
           const int sig = interrupt_signal() != 0 ? interrupt_signal() : 15;
           throw Interrupted("interrupted by a signal in the time loop at step " + std::to_string(stats.steps) +

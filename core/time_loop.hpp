@@ -82,6 +82,12 @@ void check_fields(const Fields& u, const NodeSet& nodes, const std::vector<std::
 void check_physical_range(const Fields& u, const NodeSet& nodes, const std::vector<std::string>& names, long step,
                           double t, const TimeLoopParams::Range& range);
 
+// One step's checks in a march: check() throws RunError for bad fields; with agree (a
+// distributed run, as TimeLoopParams::agree) every process learns the worst status, so that
+// all stop at the same step: this process's failure is rethrown, another's becomes a RunError
+// naming the step and time. Returns true when a signal arrived (on any process).
+bool checked_step(const std::function<void()>& check, const std::function<int(int)>& agree, long step, double t);
+
 // Advances u from start_time to the last output time with step dt (shortened to land on every output
 // and sample time; IMEX schemes take equal steps between stops). on_stop(t, is_output, steps)
 // runs at each such time, steps counting this call's steps.

@@ -91,16 +91,23 @@ SolveOutcome solve_newton(const CavityParams& params, const ProcessGroup& group,
   return out;
 }
 
-// The explicit march of IncompressibleFlow to max|dv/dt| L/U^2 < steady_tol.
+// The explicit march of IncompressibleFlow to max|dv/dt| L/U^2 < steady_tol. On several
+// processes every step's rate, checks and signals are agreed over them, so all stop together.
 SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& domain, CavityState& state,
                              RunRecord& record, VtkSeriesWriter& vtk, const std::optional<Checkpoint>& restart) {
   SolveOutcome out;
   const double U = params.lid_velocity, speed = std::abs(U), nu = speed / params.re;
-  const NodeSet& nodes = domain.nodes();
+  const ProcessGroup& group = domain.group();
+  const DistributedBlock& block = domain.block();
+  const NodeSet& nodes = domain.row_nodes();
+  const NodeSet piece = domain.piece();
   FlowParams fp = params.flow;
   fp.nu = nu;
   IncompressibleFlow flow(nodes, domain.operators(), domain.walls(),
-                          [&domain](Index i) { return domain.wall_velocity(i); }, fp, nullptr, domain.background());
+                          [&domain](Index i) { return domain.wall_velocity(i); }, fp, nullptr, domain.background(),
+                          domain.partition());
+  std::function<int(int)> agree;
+  if (group.size > 1) agree = [&group](int status) { return group.max(status); };
   const double lid_dt = flow.stable_dt(params.safety, speed);
   const bool local_dt = is_local_step_limit(params.step_limit, params.grading == Grading::Uniform);
   double dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
@@ -110,7 +117,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   double last_vtk = -1.0;  // the closing frame is not written again when the loop's last one was at t
   auto write_vtk = [&](double t) {
     if (!params.write_vtk || t == last_vtk) return;
-    vtk.write(t / time_unit, nodes, cavity_frame(domain, flow.velocity(), flow.pressure(), nu));
+    vtk.write(t / time_unit, piece, cavity_frame(domain, flow.velocity(), flow.pressure(), nu));
     last_vtk = t;
   };
   double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
@@ -147,17 +154,19 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
                   {"extrapolation",
                    {{"next", ex.next}, {"residual", ex.residual}, {"rate_at_jump", ex.rate_at_jump}, {"jumps", ex.jumps},
                     {"checking", ex.checking}, {"off", ex.off}}}};
-    cp.arrays["w"] = flow.velocity();
-    cp.arrays["p"] = flow.pressure();
+    // Node-set order (gathered on the first process): any process count restarts it. The
+    // extrapolation's snapshots are whole states, kept on one process only (it is off on several).
+    cp.arrays["w"] = gather_rows(group, block, flow.velocity());
+    cp.arrays["p"] = gather_rows(group, block, Fields(flow.pressure()));
     cp.arrays["snapshots"] = ex.snapshots;
     cp.arrays["before_jump"] = ex.before_jump;
-    write_checkpoint(params.out, cp);
+    group.on_root([&] { write_checkpoint(params.out, cp); });
   };
   if (restart) {
     require_same_parameters(*restart, physical);
     const Json& h = restart->history;
-    flow.velocity() = restart->arrays.at("w");
-    flow.pressure() = restart->arrays.at("p");
+    flow.velocity() = owned_rows(block, restart->arrays.at("w"));
+    flow.pressure() = owned_rows(block, restart->arrays.at("p")).col(0);
     t = h.at("t").get<double>();
     rate = h.at("rate").get<double>();
     next_vtk = h.at("next_vtk").get<double>();
@@ -180,7 +189,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
     out.steps = restart->step;
     dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
     last_vtk = t;  // the frame at the checkpoint's time is in the series
-    print_restart("cavity", params.checkpoint, *restart, nodes.size());
+    print_restart("cavity", params.checkpoint, *restart, block.global_count);
   } else {
     write_vtk(0.0);
   }
@@ -191,8 +200,11 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
       pressure_iterations += flow.step(t, dt);
       t += dt;
       ++out.steps;
-      check_fields(flow.velocity(), nodes, {"u", "v"}, out.steps, t, 1e3 * speed, "reduce --safety");
+      const bool interrupted = checked_step(
+          [&] { check_fields(flow.velocity(), nodes, {"u", "v"}, out.steps, t, 1e3 * speed, "reduce --safety"); },
+          agree, out.steps, t);
       rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / (dt * speed * speed);
+      if (group.size > 1) rate = group.max(rate);
       if (local_dt) {
         dt = flow.local_stable_dt(params.safety);
         dt_min = std::min(dt_min, dt);
@@ -236,10 +248,13 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
         save_checkpoint();
         while (next_save * time_unit <= t) next_save += params.checkpoint.interval;
       }
-      if (interrupt_signal() != 0) {
+      if (interrupted) {
         write_vtk(t);
         save_checkpoint();
         throw_if_interrupted("the cavity march", out.steps, t / time_unit);
+        throw Interrupted("interrupted by a signal to another process in the cavity march at step " +
+                              std::to_string(out.steps) + ", t = " + std::to_string(t / time_unit),
+                          15);
       }
     }
     return 0;
@@ -329,8 +344,9 @@ CavityResult run_cavity(const CavityParams& params) {
   const ProcessGroup group(PETSC_COMM_WORLD);
   RunRecord record("cavity", params.out, group.is_root());
   params.validate();
-  require_param(group.size == 1 || params.solver == SteadySolver::Newton, "--solver", steady_solver_name(params.solver),
-                "newton on more than one process (the march runs on one process)");
+  require_param(group.size == 1 || params.solver == SteadySolver::Newton || params.extrapolation.interval == 0.0,
+                "--extrapolation-interval", params.extrapolation.interval,
+                "0 for the march on more than one process (the extrapolation holds whole states)");
   std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
   if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);

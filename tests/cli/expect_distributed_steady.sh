@@ -5,8 +5,9 @@
 # RBF-FD and GSPH-W3: every field at every node, the centreline (and Nusselt) profiles and the
 # deviations from the published tables equal the 1-process run's to 1e-10 (relative); so does
 # a grid sequence 21^2 -> 41^2 (the coarse state moved across processes); summary.json records
-# the processes; the progress is printed once. --solver march under mpirun exits 2, naming
-# the option.
+# the processes; the progress is printed once. The cavity's march runs distributed too (and
+# its checkpoints restart on another process count); with its extrapolation, or natconv's
+# march, mpirun exits 2 naming the option.
 # Usage: expect_distributed_steady.sh EXE OUT
 set -u
 exe=$1 out=$2
@@ -68,10 +69,37 @@ for method in rbf-fd gsph; do
     same_run natconv "$out/natconv.$method.1" "$out/natconv.$method.$p"
   done
 done
-for name in cavity natconv; do
-  mpi 2 "$exe" "$name" --n 33 --solver march --out "$out/march" >/dev/null 2>"$out/err"
-  rc=$?
-  [ "$rc" -eq 2 ] && [ "$(grep -c 'invalid parameter --solver = march' "$out/err")" -eq 1 ] ||
-    fail "$name --solver march under mpirun exited $rc: $(cat "$out/err")"
+# The cavity's march (explicit RK, distributed direct projection) without the extrapolation:
+# 178 steps to t = 5 on 2 (GSPH-W3) and 3 (RBF-FD) processes; then a checkpoint written on 2
+# processes finishes on 1, and one written on 1 finishes on 2, each on the uninterrupted
+# run's last frame.
+for case in "gsph 2" "rbf-fd 3"; do
+  read -r method p <<<"$case"
+  args=(cavity --n 33 --re 100 --solver march --extrapolation-interval 0 --max-time 5 --method "$method" --threads 1)
+  "$exe" "${args[@]}" --out "$out/march.$method.1" >/dev/null 2>"$out/err" || fail "march $method on 1 process: $(cat "$out/err")"
+  mpi "$p" "$exe" "${args[@]}" --out "$out/march.$method.$p" >/dev/null 2>"$out/err" ||
+    fail "march $method on $p processes: $(cat "$out/err")"
+  for f in u v p vorticity; do fields "$out/march.$method.1/cavity_0001.vtu" "$out/march.$method.$p/cavity_0001.pvtu" "$f"; done
+  compare "$out/march.$method.1" "$out/march.$method.$p" centerline_u.csv
 done
+args=(cavity --n 21 --re 100 --solver march --extrapolation-interval 0 --threads 1)
+"$exe" "${args[@]}" --max-time 4 --out "$out/restart.whole" >/dev/null 2>"$out/err" || fail "the uninterrupted march: $(cat "$out/err")"
+mpi 2 "$exe" "${args[@]}" --max-time 2 --checkpoint-interval 1 --out "$out/restart.2to1" >/dev/null 2>"$out/err" &&
+  "$exe" "${args[@]}" --max-time 4 --restart "$out/restart.2to1" --out "$out/restart.2to1" >/dev/null 2>"$out/err" ||
+  fail "the march checkpointed on 2 processes and restarted on 1: $(cat "$out/err")"
+"$exe" "${args[@]}" --max-time 2 --checkpoint-interval 1 --out "$out/restart.1to2" >/dev/null 2>"$out/err" &&
+  mpi 2 "$exe" "${args[@]}" --max-time 4 --restart "$out/restart.1to2" --out "$out/restart.1to2" >/dev/null 2>"$out/err" ||
+  fail "the march checkpointed on 1 process and restarted on 2: $(cat "$out/err")"
+for f in u v p; do
+  fields "$out/restart.whole/cavity_0001.vtu" "$out/restart.2to1/cavity_0002.vtu" "$f"
+  fields "$out/restart.whole/cavity_0001.vtu" "$out/restart.1to2/cavity_0002.pvtu" "$f"
+done
+mpi 2 "$exe" cavity --n 33 --solver march --out "$out/march" >/dev/null 2>"$out/err"
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(grep -c 'invalid parameter --extrapolation-interval = 3' "$out/err")" -eq 1 ] ||
+  fail "the march with its extrapolation under mpirun exited $rc: $(cat "$out/err")"
+mpi 2 "$exe" natconv --n 33 --solver march --out "$out/march" >/dev/null 2>"$out/err"
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(grep -c 'invalid parameter --solver = march' "$out/err")" -eq 1 ] ||
+  fail "natconv --solver march under mpirun exited $rc: $(cat "$out/err")"
 echo "expect_distributed_steady: ok"
