@@ -84,9 +84,10 @@ int main(int argc, char** argv) {
   }
   if (processes > 1) {
     const std::string name = app.get_subcommands().empty() ? "" : app.get_subcommands()[0]->get_name();
-    if (name != "burgers3d" && name != "heat" && name != "cavity" && name != "natconv" && name != "derivative-study")
+    if (name != "burgers3d" && name != "heat" && name != "cavity" && name != "natconv" && name != "derivative-study" &&
+        name != "poiseuille")
       return input_error(("meshfree " + name + " on " + std::to_string(processes) +
-                          " processes: this case does not run distributed yet (so far: burgers3d, heat, "
+                          " processes: this case does not run distributed yet (so far: burgers3d, heat, poiseuille, "
                           "derivative-study, cavity, and natconv with --solver newton); run it as one "
                           "process, without mpirun" +
                           (name.find("adaptive") != std::string::npos

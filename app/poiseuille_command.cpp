@@ -14,7 +14,9 @@ Runner add_poiseuille(CLI::App& app) {
   return add_case<PoiseuilleParams, false>(
       app, "poiseuille",
       "2D Poiseuille start-up flow between walls, periodic in x (paper Figure 5), to twice the "
-      "steady-state time. Writes poiseuille.pvd (u, u_exact, p), profiles.csv and summary.json.",
+      "steady-state time. Writes poiseuille.pvd (u, u_exact, p), profiles.csv and summary.json. "
+      "Runs on P processes under mpirun -np P (checkpoints restart on any process count; the VTK "
+      "frames are then one piece per process with a .pvtu each).",
       [](CLI::App& sub, PoiseuilleParams& p) {
         sub.add_option("--re", p.re, "Reynolds number u_max L / nu (paper: 0.0125, 5, 10, 100)")->capture_default_str();
         sub.add_option("--n", p.n, "Nodes across the channel, walls included (the periodic columns: as many, at least 12)")->capture_default_str();

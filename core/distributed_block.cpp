@@ -144,17 +144,27 @@ std::vector<Index> new_members(const Stencils& stencils, const std::vector<char>
 
 DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* const> engines, int parts, int part) {
   if (engines.empty()) throw RunError("make_block: no engine");
-  DistributedBlock b;
-  b.global_count = nodes.size();
   if (parts == 1) {
+    DistributedBlock b;
+    b.global_count = nodes.size();
     b.owned.resize(static_cast<std::size_t>(nodes.size()));
     for (Index i = 0; i < nodes.size(); ++i) b.owned[i] = i;
     return b;
   }
   if (part < 0 || part >= parts) throw RunError("make_block: part " + std::to_string(part) + " of " + std::to_string(parts));
-  b.split = true;
   const NodePartition partition = partition_nodes(nodes, parts);
-  b.owned.assign(partition.order.begin() + partition.offsets[part], partition.order.begin() + partition.offsets[part + 1]);
+  return block_owning(nodes, engines,
+                      std::vector<Index>(partition.order.begin() + partition.offsets[part],
+                                         partition.order.begin() + partition.offsets[part + 1]),
+                      &partition.new_index);
+}
+
+DistributedBlock block_owning(const NodeSet& nodes, std::span<const WeightEngine* const> engines,
+                              std::vector<Index> owned, const std::vector<Index>* new_index) {
+  DistributedBlock b;
+  b.global_count = nodes.size();
+  b.split = true;
+  b.owned = std::move(owned);
   // The stencils come from the whole node set: the owned rows' (their members outside the
   // block are the ghosts) and the ghosts' (the nodes their h depends on), for every engine.
   const NeighbourSearch search(nodes);
@@ -181,8 +191,10 @@ DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* 
     outer.insert(outer.end(), more.begin(), more.end());
   }
   std::sort(outer.begin(), outer.end());
-  b.ghost_global.reserve(b.ghosts.size());
-  for (Index i : b.ghosts) b.ghost_global.push_back(static_cast<int>(partition.new_index[i]));
+  if (new_index) {
+    b.ghost_global.reserve(b.ghosts.size());
+    for (Index i : b.ghosts) b.ghost_global.push_back(static_cast<int>((*new_index)[i]));
+  }
 
   // The local node set (owned, ghosts, outer) and its stencils in local numbering; the outer
   // nodes' rows hold only themselves and are not active.
@@ -234,6 +246,14 @@ DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine) {
   const WeightEngine* one[] = {&engine};
   return make_distributed_block(group, nodes, one);
+}
+
+NodeSet node_subset(const NodeSet& nodes, std::span<const Index> list) {
+  NodeSet out(nodes.dim());
+  out.reserve(static_cast<Index>(list.size()));
+  Eigen::VectorXd axis(nodes.dim());
+  for (Index i : list) copy_node(nodes, i, out, axis);
+  return out;
 }
 
 NodeSet owned_node_set(const DistributedBlock& block, const NodeSet& nodes) {

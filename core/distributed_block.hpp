@@ -70,6 +70,12 @@ struct DistributedBlock {
 // the per-process counts stay empty).
 DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* const> engines, int parts, int part);
 DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, int parts, int part);
+// The block that owns the listed nodes (in that order) of the node set, split: its halo, local
+// set and stencils as make_block's; the ghosts' global indices from new_index (node set index
+// -> new index), or none when it is null (a block whose columns the caller renumbers, e.g. on
+// a periodic extension, core/periodic_operators).
+DistributedBlock block_owning(const NodeSet& nodes, std::span<const WeightEngine* const> engines,
+                              std::vector<Index> owned, const std::vector<Index>* new_index);
 // This process's block, with every process's owned and ghost counts.
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes,
                                         std::span<const WeightEngine* const> engines);
@@ -99,6 +105,9 @@ Fields owned_rows(const DistributedBlock& block, const Fields& whole);
 // the numbering of the node set it is given: the whole set's on one process, the local set's
 // otherwise (e.g. decouple_neumann_members of core/boundary_conditions).
 using StencilFilter = std::function<void(const NodeSet& nodes, Stencils& stencils)>;
+
+// The listed nodes of a node set, in that order, with their spacings and tags.
+NodeSet node_subset(const NodeSet& nodes, std::span<const Index> list);
 
 // The owned nodes alone, in owned-row order (a VTK piece): the node set itself on one process.
 NodeSet owned_node_set(const DistributedBlock& block, const NodeSet& nodes);

@@ -25,21 +25,27 @@ std::vector<T> gather_all(const ProcessGroup& group, const std::vector<T>& mine,
 }  // namespace
 
 DistributedBoundaryInsertion::DistributedBoundaryInsertion(const ProcessGroup& group, const DistributedBlock& block,
-                                                           const NodeSet& nodes, const NodeSet& row_nodes,
-                                                           std::span<const SparseMatrix> grad)
+                                                           const NodeSet& row_nodes, std::span<const SparseMatrix> grad)
     : group_(group), ghosted_(group, block, 1) {
   const Index n = block.owned_count();
-  if (static_cast<int>(grad.size()) < nodes.dim())
+  const int dim = row_nodes.dim();
+  if (static_cast<int>(grad.size()) < dim)
     throw RunError("DistributedBoundaryInsertion: " + std::to_string(grad.size()) + " gradient operators for " +
-                   std::to_string(nodes.dim()) + " dimensions");
+                   std::to_string(dim) + " dimensions");
   for (const SparseMatrix& g : grad)
     if (g.rows() != n || g.cols() != block.column_count())
       throw RunError("DistributedBoundaryInsertion: a gradient operator is not owned rows x (owned + ghosts)");
-  // The joint system's numbering: the whole set's Neumann nodes in node-set order.
-  std::vector<Index> number(static_cast<std::size_t>(nodes.size()), -1);
-  Index total = 0;
-  for (Index i = 0; i < nodes.size(); ++i)
-    if (nodes.tag(i).kind == BoundaryKind::Neumann) number[i] = total++;
+  // The joint system's numbering: every process's Neumann nodes in node-set order.
+  std::vector<int> mine;
+  for (Index r = 0; r < n; ++r)
+    if (row_nodes.tag(r).kind == BoundaryKind::Neumann) mine.push_back(static_cast<int>(block.owned[r]));
+  std::vector<int> all_neumann = gather_all(group, mine, MPI_INT);
+  std::sort(all_neumann.begin(), all_neumann.end());
+  const Index total = static_cast<Index>(all_neumann.size());
+  auto number = [&](Index node) -> Index {
+    const auto it = std::lower_bound(all_neumann.begin(), all_neumann.end(), static_cast<int>(node));
+    return it != all_neumann.end() && *it == node ? static_cast<Index>(it - all_neumann.begin()) : -1;
+  };
   std::vector<int> entry_index;   // (row, column) pairs of the joint block, this process's rows
   std::vector<double> entry_value;
   std::vector<Eigen::Triplet<double>> coupling;
@@ -59,9 +65,9 @@ DistributedBoundaryInsertion::DistributedBoundaryInsertion(const ProcessGroup& g
     const Index q = static_cast<Index>(neumann_.size());
     neumann_.push_back(r);
     neumann_value_.push_back(tag.value);
-    neumann_number_.push_back(number[block.owned[r]]);
+    neumann_number_.push_back(number(block.owned[r]));
     // n . grad of this row, summed over the axes in axis order (as the serial rows are).
-    for (int a = 0; a < nodes.dim(); ++a) {
+    for (int a = 0; a < dim; ++a) {
       if (tag.normal[a] == 0.0) continue;
       for (SparseMatrix::InnerIterator it(grad[a], r); it; ++it) {
         if (!marked[it.col()]) {
@@ -73,7 +79,7 @@ DistributedBoundaryInsertion::DistributedBoundaryInsertion(const ProcessGroup& g
     }
     std::sort(touched.begin(), touched.end());
     for (int c : touched) {
-      const Index k = number[column_node(block, c)];
+      const Index k = number(column_node(block, c));
       if (k >= 0) {
         entry_index.push_back(static_cast<int>(neumann_number_.back()));
         entry_index.push_back(static_cast<int>(k));
@@ -88,10 +94,6 @@ DistributedBoundaryInsertion::DistributedBoundaryInsertion(const ProcessGroup& g
   }
   coupling_.resize(static_cast<Index>(neumann_.size()), block.column_count());
   coupling_.setFromTriplets(coupling.begin(), coupling.end());
-  const long total_here = group.sum(static_cast<double>(neumann_.size())) + 0.5;
-  if (total_here != total)
-    throw RunError("DistributedBoundaryInsertion: the processes own " + std::to_string(total_here) + " of " +
-                   std::to_string(total) + " Neumann nodes");
   neumann_rhs_ = Eigen::VectorXd::Zero(total);
   neumann_values_ = Eigen::VectorXd::Zero(total);
   if (total == 0) return;
@@ -108,14 +110,22 @@ DistributedBoundaryInsertion::DistributedBoundaryInsertion(const ProcessGroup& g
                    "the prescribed normal derivative)");
 }
 
-void DistributedBoundaryInsertion::apply(Fields& f, bool homogeneous) {
-  for (std::size_t k = 0; k < dirichlet_.size(); ++k) f(dirichlet_[k], 0) = homogeneous ? 0.0 : dirichlet_value_[k];
+void DistributedBoundaryInsertion::apply(Fields& f, bool homogeneous) { insert(f, nullptr, homogeneous); }
+
+void DistributedBoundaryInsertion::apply(Fields& f, const Eigen::VectorXd& values) {
+  if (values.size() != f.rows()) throw RunError("DistributedBoundaryInsertion::apply: one value per owned row");
+  insert(f, &values, false);
+}
+
+void DistributedBoundaryInsertion::insert(Fields& f, const Eigen::VectorXd* values, bool homogeneous) {
+  for (std::size_t k = 0; k < dirichlet_.size(); ++k)
+    f(dirichlet_[k], 0) = homogeneous ? 0.0 : values ? (*values)[dirichlet_[k]] : dirichlet_value_[k];
   if (neumann_rhs_.size() == 0) return;
   ghosted_.assign(f);  // the Dirichlet values above included
   const double* x = ghosted_.data();
   neumann_rhs_.setZero();
   for (Index q = 0; q < coupling_.rows(); ++q) {
-    double s = homogeneous ? 0.0 : neumann_value_[q];
+    double s = homogeneous ? 0.0 : values ? (*values)[neumann_[q]] : neumann_value_[q];
     for (SparseMatrix::InnerIterator it(coupling_, q); it; ++it) s -= it.value() * x[it.col()];
     neumann_rhs_[neumann_number_[q]] = s;
   }

@@ -21,16 +21,19 @@ namespace meshfree {
 
 class DistributedBoundaryInsertion {
  public:
-  // nodes: the whole node set (its Neumann nodes number the joint system); row_nodes: the set
-  // whose first block.owned_count() nodes are the owned rows (block.local, or nodes on one
-  // process); grad: the owned rows of d/dx_a, a < dim (owned x (owned + ghosts)).
-  DistributedBoundaryInsertion(const ProcessGroup& group, const DistributedBlock& block, const NodeSet& nodes,
-                               const NodeSet& row_nodes, std::span<const SparseMatrix> grad);
+  // row_nodes: the set whose first block.owned_count() nodes are the owned rows, their tags
+  // the conditions (block.local, or the node set on one process); grad: the owned rows of
+  // d/dx_a, a < dim (owned x (owned + ghosts)). The joint system numbers the Neumann nodes of
+  // all processes in node-set order.
+  DistributedBoundaryInsertion(const ProcessGroup& group, const DistributedBlock& block, const NodeSet& row_nodes,
+                               std::span<const SparseMatrix> grad);
 
   // Boundary values of the one-column field f (owned rows) from the node tags; homogeneous:
   // zero data (for the step limit of the operator with the boundary values eliminated).
   // Collective: every process calls it at once.
   void apply(Fields& f, bool homogeneous = false);
+  // The same with the data given per owned row (read at the Dirichlet and Neumann rows).
+  void apply(Fields& f, const Eigen::VectorXd& values);
 
   // Owned rows with a boundary condition (Dirichlet, then Neumann).
   const std::vector<Index>& dirichlet() const { return dirichlet_; }
@@ -46,6 +49,8 @@ class DistributedBoundaryInsertion {
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
   Eigen::VectorXd neumann_rhs_, neumann_values_;
   GhostedFields ghosted_;
+  // values: per owned row, or null for the tags' (zero when homogeneous).
+  void insert(Fields& f, const Eigen::VectorXd* values, bool homogeneous);
 };
 
 }  // namespace meshfree

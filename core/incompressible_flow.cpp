@@ -84,6 +84,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       if (!wall[i]) interior_.push_back(i);
   }
   min_dx_ = nodes.min_spacing();
+  if (split) min_dx_ = -partition_.group->max(-min_dx_);  // the whole set's
   if (has_background_) {
     // The convection w.grad V acts on w like a local rate |grad V| (large near a singular
     // corner, above all on graded nodes): it joins the advection radius of the step limit.
@@ -117,16 +118,17 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
     // The iteration multiplies the divergence by (1 + dt gamma D.G): it converges only for
     // gamma < 2 / (dt rho(D.G)), which for the meshfree operators is below the paper's
     // dx^2 / (4 dt) (rho(D.G) is about 20/dx^2 for the local RBF, not 8/dx^2).
-    Fields tx(nodes.size(), 1), ty(nodes.size(), 1), sx(nodes.size(), 1);
-    rho_div_grad_ = spectral_radius_estimate(
-        [&](const Fields& x, Fields& y) {
-          apply(ops.get(Op::Dx), x, tx);
-          apply(ops.get(Op::Dy), x, ty);
-          apply(ops.get(Op::Dx), tx, y);
-          apply(ops.get(Op::Dy), ty, sx);
-          y += sx;
-        },
-        nodes.size());
+    Fields tx(n, 1), ty(n, 1), sx(n, 1);
+    auto div_grad = [&](const Fields& x, Fields& y) {
+      // (D.G) x; split, each product reads the halo of its input.
+      apply_interleaved(ops.get(Op::Dx), with_halo(x.data()), tx.data(), 1);
+      apply_interleaved(ops.get(Op::Dy), with_halo(x.data()), ty.data(), 1);
+      apply_interleaved(ops.get(Op::Dx), with_halo(tx.data()), y.data(), 1);
+      apply_interleaved(ops.get(Op::Dy), with_halo(ty.data()), sx.data(), 1);
+      y += sx;
+    };
+    rho_div_grad_ = split ? distributed_spectral_radius(*partition_.group, *partition_.block, div_grad)
+                          : spectral_radius_estimate(div_grad, n);
   }
   if (params_.wall_pressure == WallPressure::Momentum) {
     wall_dx_ = select_rows(ops.get(Op::Dx), walls_);
@@ -282,9 +284,9 @@ const double* IncompressibleFlow::with_halo(const Fields& v) const {
   return ghosted_v_->data();
 }
 
-const double* IncompressibleFlow::with_halo(const Eigen::VectorXd& f) const {
-  if (!partition_.split()) return f.data();
-  ghosted_f_->assign(f.data());
+const double* IncompressibleFlow::with_halo(const double* owned) const {
+  if (!partition_.split()) return owned;
+  ghosted_f_->assign(owned);
   return ghosted_f_->data();
 }
 
@@ -310,7 +312,7 @@ void IncompressibleFlow::wall_normal_gradient() {
   vort_ = gx_.col(1) - gy_.col(0);
   apply_interleaved(wall_dx_, vd, wall_gx_.data(), m);
   apply_interleaved(wall_dy_, vd, wall_gy_.data(), m);
-  const double* wd = with_halo(vort_);
+  const double* wd = with_halo(vort_.data());
   apply_interleaved(wall_dx_, wd, wall_vx_.data(), 1);
   apply_interleaved(wall_dy_, wd, wall_vy_.data(), 1);
   for (std::size_t k = 0; k < walls_.size(); ++k) {
@@ -366,7 +368,7 @@ int IncompressibleFlow::step(double t, double dt) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   // Predictor with the old pressure gradient (incremental pressure correction, SPEC §5).
-  const double* pd = with_halo(p_);
+  const double* pd = with_halo(p_.data());
   apply_interleaved(ops_.get(Op::Dx), pd, px_.data(), 1);
   apply_interleaved(ops_.get(Op::Dy), pd, py_.data(), 1);
   if (params_.wall_pressure == WallPressure::Momentum) wall_normal_gradient();

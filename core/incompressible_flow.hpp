@@ -125,9 +125,9 @@ class IncompressibleFlow {
   void rhs(const Fields& v, Fields& dvdt);  // the predictor's right-hand side
   void impose_walls(Fields& v) const;
   void wall_normal_gradient();  // wall_gn_ from the momentum rows at the wall nodes
-  // The values products read: v's (or p's) owned rows and, split, the halo's (fetched).
+  // The values products read: v's (or one field's) owned rows and, split, the halo's (fetched).
   const double* with_halo(const Fields& v) const;
-  const double* with_halo(const Eigen::VectorXd& f) const;
+  const double* with_halo(const double* owned) const;
   const NodeSet& nodes_;
   const Operators& ops_;
   FlowPartition partition_;

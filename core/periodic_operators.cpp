@@ -1,5 +1,7 @@
 #include "core/periodic_operators.hpp"
 
+#include <algorithm>
+
 #include "core/errors.hpp"
 
 namespace meshfree {
@@ -32,13 +34,20 @@ PeriodicExtension periodic_extension(const NodeSet& nodes, const PeriodicAxis& p
   return ext;
 }
 
-Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
-                                   const PeriodicAxis& pa) {
-  // Reach: the largest stencil radius, with room for nearest-node fallbacks.
+namespace {
+
+// The extension's reach: the largest stencil radius, with room for nearest-node fallbacks.
+double periodic_reach(const NodeSet& nodes, WeightEngine& engine) {
   double reach = 0.0;
   for (Index i = 0; i < nodes.size(); ++i) reach = std::max(reach, engine.stencil_rule(nodes, i).radius);
-  reach *= 1.5;
-  const PeriodicExtension ext = periodic_extension(nodes, pa, reach);
+  return 1.5 * reach;
+}
+
+}  // namespace
+
+Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
+                                   const PeriodicAxis& pa) {
+  const PeriodicExtension ext = periodic_extension(nodes, pa, periodic_reach(nodes, engine));
   const Operators full = build_operators(ext.nodes, engine, ops);
   const Index n = nodes.size();
   Operators::Matrices mats;
@@ -54,6 +63,67 @@ Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, s
     mats[k] = std::move(folded);
   }
   return Operators(nodes, std::move(mats));
+}
+
+PeriodicRows distributed_periodic_operators(const ProcessGroup& group, const NodeSet& nodes, WeightEngine& engine,
+                                            std::span<const Op> ops, const PeriodicAxis& pa) {
+  PeriodicRows out;
+  if (group.size == 1) {
+    out.block = make_distributed_block(group, nodes, engine);
+    const Operators whole = build_periodic_operators(nodes, engine, ops, pa);
+    for (Op op : ops) out.ops.push_back(whole.get(op));
+    return out;
+  }
+  if (nodes.size() < static_cast<Index>(group.size))
+    throw InputError("invalid number of processes " + std::to_string(group.size) + " (mpirun -np) for " +
+                     std::to_string(nodes.size()) + " nodes: at most one process a node");
+  out = periodic_rows_of_part(nodes, engine, ops, pa, group.size, group.rank);
+  out.block.owned_counts = group.gather(static_cast<long>(out.block.owned_count()));
+  out.block.ghost_counts = group.gather(static_cast<long>(out.block.ghosts.size()));
+  return out;
+}
+
+PeriodicRows periodic_rows_of_part(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
+                                   const PeriodicAxis& pa, int parts, int part) {
+  PeriodicRows out;
+  // The extension's first N nodes are the node set itself: the owned rows keep their indices.
+  const PeriodicExtension ext = periodic_extension(nodes, pa, periodic_reach(nodes, engine));
+  const NodePartition partition = partition_nodes(nodes, parts);
+  std::vector<Index> owned(partition.order.begin() + partition.offsets[part],
+                           partition.order.begin() + partition.offsets[part + 1]);
+  const WeightEngine* engines[] = {&engine};
+  const DistributedBlock on_ext = block_owning(ext.nodes, engines, owned, nullptr);
+  const std::vector<SparseMatrix> rows = owned_row_operators(on_ext, ext.nodes, engine, ops);
+  // Fold: each column of the extension's block stands for a node of the set; the nodes that
+  // are not owned are the halo, ascending.
+  DistributedBlock& b = out.block;
+  b.split = true;
+  b.global_count = nodes.size();
+  b.owned = std::move(owned);
+  std::vector<Index> position(static_cast<std::size_t>(nodes.size()), -1);
+  for (Index k = 0; k < b.owned_count(); ++k) position[b.owned[k]] = k;
+  std::vector<Index> origin(static_cast<std::size_t>(on_ext.column_count()));
+  for (Index c = 0; c < on_ext.column_count(); ++c) {
+    origin[c] = ext.origin[column_node(on_ext, c)];
+    if (position[origin[c]] < 0) b.ghosts.push_back(origin[c]);
+  }
+  std::sort(b.ghosts.begin(), b.ghosts.end());
+  b.ghosts.erase(std::unique(b.ghosts.begin(), b.ghosts.end()), b.ghosts.end());
+  for (std::size_t g = 0; g < b.ghosts.size(); ++g) {
+    position[b.ghosts[g]] = b.owned_count() + static_cast<Index>(g);
+    b.ghost_global.push_back(static_cast<int>(partition.new_index[b.ghosts[g]]));
+  }
+  std::vector<Index> listed = b.owned;
+  listed.insert(listed.end(), b.ghosts.begin(), b.ghosts.end());
+  b.local = node_subset(nodes, listed);
+  for (const SparseMatrix& m : rows) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (Index i = 0; i < m.rows(); ++i)
+      for (SparseMatrix::InnerIterator it(m, i); it; ++it) t.emplace_back(i, position[origin[it.col()]], it.value());
+    SparseMatrix& folded = out.ops.emplace_back(m.rows(), b.column_count());
+    folded.setFromTriplets(t.begin(), t.end());  // sums a node and its images
+  }
+  return out;
 }
 
 }  // namespace meshfree

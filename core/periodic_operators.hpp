@@ -2,11 +2,15 @@
 // copies of the nodes within one support radius of either end are added on the other side, the
 // stencils and weights are built on the extended set by any engine, and the image columns are
 // folded back onto the nodes they copy. The node set itself must not contain both ends: with
-// period P, positions lie in [lo, lo + P).
+// period P, positions lie in [lo, lo + P). Distributed (issue 15): a process builds its owned
+// rows on the extension (its owned nodes, their members with the images among them, and the
+// members' members) and folds the image columns onto the nodes they copy, which then make
+// the halo.
 #pragma once
 
 #include <span>
 
+#include "core/distributed_block.hpp"
 #include "core/operators.hpp"
 
 namespace meshfree {
@@ -27,5 +31,18 @@ PeriodicExtension periodic_extension(const NodeSet& nodes, const PeriodicAxis& p
 // Operators for nodes (N x N) with periodic coupling across the axis.
 Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
                                    const PeriodicAxis& periodic);
+
+// This process's block of the periodic node set (the halo: the nodes the folded rows read;
+// local: the owned nodes, then the ghosts, no further members) and the ops' owned rows in its
+// columns. On one process: the whole set's block and build_periodic_operators' matrices.
+struct PeriodicRows {
+  DistributedBlock block;
+  std::vector<SparseMatrix> ops;
+};
+PeriodicRows distributed_periodic_operators(const ProcessGroup& group, const NodeSet& nodes, WeightEngine& engine,
+                                            std::span<const Op> ops, const PeriodicAxis& periodic);
+// Part `part` of the set split in parts > 1 (no communication; the per-process counts stay empty).
+PeriodicRows periodic_rows_of_part(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
+                                   const PeriodicAxis& periodic, int parts, int part);
 
 }  // namespace meshfree

@@ -19,8 +19,9 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
       walls_(walls) {
   if (nodes.dim() != 2) throw InputError("PressureProjection: 2D node sets only");
   for (Index w : walls) wall_[w] = 1;
+  nodes_ = &nodes;
   if (partition_.split()) {
-    build_distributed(nodes);
+    build_distributed();
     return;
   }
   const SparseMatrix& gx = ops.get(Op::Dx);
@@ -89,8 +90,19 @@ PressureProjection::~PressureProjection() {
   if (ksp_) KSPDestroy(&ksp_);
 }
 
-void PressureProjection::build_distributed(const NodeSet& nodes) {
+void PressureProjection::build_distributed() {
   const ProcessGroup& group = *partition_.group;
+  ghosted_v_ = std::make_unique<GhostedFields>(group, *partition_.block, 2);
+  ghosted_f_ = std::make_unique<GhostedFields>(group, *partition_.block, 1);
+  work_.resize(n_, 2);
+  div_.resize(n_);
+  gx_.resize(n_);
+  gy_.resize(n_);
+}
+
+void PressureProjection::factorise_distributed() {
+  const ProcessGroup& group = *partition_.group;
+  const NodeSet& nodes = *nodes_;
   const SparseMatrix& gx = ops_.get(Op::Dx);
   const SparseMatrix& gy = ops_.get(Op::Dy);
   SparseMatrix pgx = gx, pgy = gy;  // P G: the gradient's rows at non-wall nodes only
@@ -132,12 +144,22 @@ void PressureProjection::build_distributed(const NodeSet& nodes) {
   petsc_check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
   petsc_check(KSPSetFromOptions(ksp_), "KSPSetFromOptions (-pressure_ options)");
   petsc_check(KSPSetUp(ksp_), "KSPSetUp (the pressure matrix D.P.G's factorisation)");
-  ghosted_v_ = std::make_unique<GhostedFields>(group, *partition_.block, 2);
-  ghosted_f_ = std::make_unique<GhostedFields>(group, *partition_.block, 1);
-  work_.resize(n_, 2);
-  div_.resize(n_);
-  gx_.resize(n_);
-  gy_.resize(n_);
+}
+
+void PressureProjection::distributed_wall_insertion() {
+  // The wall rows n.G phi = target as Neumann rows, the pinned node as phi = 0: the owned rows'
+  // tags say so in a copy of the rows' node set.
+  NodeSet tagged = *nodes_;
+  for (Index i = 0; i < n_; ++i) {
+    BoundaryTag t = tagged.tag(i);
+    t.kind = !wall_[i] ? BoundaryKind::Interior : i == pin_ ? BoundaryKind::Dirichlet : BoundaryKind::Neumann;
+    t.value = 0.0;
+    tagged.set_tag(i, t);
+  }
+  const SparseMatrix grad[] = {ops_.get(Op::Dx), ops_.get(Op::Dy)};
+  wall_insertion_ = std::make_unique<DistributedBoundaryInsertion>(*partition_.group, *partition_.block, tagged, grad);
+  phi_column_.resize(n_, 1);
+  wall_data_ = Eigen::VectorXd::Zero(n_);
 }
 
 void PressureProjection::divergence_of(const Fields& v, Eigen::VectorXd& div) const {
@@ -193,6 +215,7 @@ const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt, const E
     else div_[i] /= dt;
   }
   if (partition_.split()) {
+    if (!ksp_) factorise_distributed();
     rhs_->copy_from(div_);
     petsc_check(KSPSolve(ksp_, rhs_->vec(), sol_->vec()), "KSPSolve (the pressure projection)");
     phi_.resize(n_);
@@ -205,6 +228,14 @@ const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt, const E
 }
 
 void PressureProjection::wall_values(const Eigen::VectorXd* target) {
+  if (partition_.split()) {
+    if (!wall_insertion_) distributed_wall_insertion();
+    for (Index i : walls_) wall_data_[i] = target && i != pin_ ? (*target)[i] : 0.0;
+    phi_column_.col(0) = phi_;
+    wall_insertion_->apply(phi_column_, wall_data_);
+    phi_ = phi_column_.col(0);
+    return;
+  }
   wall_rhs_.noalias() = -(wall_rows_ * phi_);
   for (std::size_t k = 0; k < walls_.size(); ++k) {
     const Index i = walls_[k];
@@ -217,9 +248,6 @@ void PressureProjection::wall_values(const Eigen::VectorXd* target) {
 
 int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double gamma, double tol,
                                 int max_iterations, const Eigen::VectorXd* wall_normal_gradient) {
-  if (partition_.split())
-    throw InputError("invalid parameter --pressure = iterate: on several processes the pressure is solved directly "
-                     "(--pressure direct)");
   for (int k = 0; k < max_iterations; ++k) {
     divergence(v);
     double m = 0.0;
@@ -227,6 +255,7 @@ int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double
       if (wall_[i]) div_[i] = 0.0;
       m = std::max(m, std::abs(div_[i]));
     }
+    if (partition_.split()) m = partition_.group->max(m);
     if (m < tol) return k;
 
     // dp = -gamma div;  u <- u - dt grad(dp);  p <- p + dp  (SPEC §5: minus sign in step 2)

@@ -6,8 +6,9 @@
 // the same phi, and is kept as the selectable alternative. Distributed (issue 15, a partition
 // that splits the nodes): the rows are the owned nodes, A's interior rows come from PETSc's
 // MatMatMult of the distributed operators, A is factorised once by MUMPS's parallel LU, and
-// the divergence and the correction read the halo through ghosted vectors (the direct
-// projection only).
+// the divergence and the correction read the halo through ghosted vectors; the iteration's
+// wall values solve the wall rows jointly over the processes (core/distributed_boundary, the
+// walls as Neumann rows and the pinned node as a Dirichlet one). Each is set up at its first use.
 #pragma once
 
 #include <petscksp.h>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "core/distributed_block.hpp"
+#include "core/distributed_boundary.hpp"
 #include "core/fields.hpp"
 #include "core/ghosted_fields.hpp"
 #include "core/petsc_matrix.hpp"
@@ -51,7 +53,9 @@ class PressureProjection {
   void correct_velocity(Fields& velocity, double dt);  // v -= dt G phi at non-wall nodes
   // phi at the wall nodes from their rows n.G phi = target, given the interior phi.
   void wall_values(const Eigen::VectorXd* wall_normal_gradient);
-  void build_distributed(const NodeSet& nodes);
+  void build_distributed();
+  void factorise_distributed();       // the direct solve's matrix and MUMPS factors
+  void distributed_wall_insertion();  // the iteration's wall rows
   // grad f at the owned rows (x and y), the halo fetched when split.
   void gradient(const Eigen::VectorXd& f, Eigen::VectorXd& fx, Eigen::VectorXd& fy) const;
   void divergence_of(const Fields& v, Eigen::VectorXd& div) const;
@@ -60,9 +64,13 @@ class PressureProjection {
   Index n_ = 0;
   std::unique_ptr<GhostedFields> ghosted_v_, ghosted_f_;
   mutable Fields work_;                      // split: the gradient of the velocity's components
+  const NodeSet* nodes_ = nullptr;    // the rows' nodes (their tags' normals)
   std::unique_ptr<PetscMatrix> a_;
   std::unique_ptr<PetscVector> rhs_, sol_;
   KSP ksp_ = nullptr;
+  std::unique_ptr<DistributedBoundaryInsertion> wall_insertion_;
+  Fields phi_column_;
+  Eigen::VectorXd wall_data_;
   std::vector<char> wall_;
   Index pin_;
   std::vector<Index> walls_;

@@ -113,7 +113,7 @@ HeatResult run_heat(const HeatParams& params) {
   const std::vector<SparseMatrix> G =
       owned_row_operators(block, nodes, *neumann_engine, grad_ops, 1,
                           params.layout == NodeLayout::Scattered ? StencilFilter(decouple_neumann_members) : StencilFilter());
-  DistributedBoundaryInsertion bc(group, block, nodes, row_nodes, G);
+  DistributedBoundaryInsertion bc(group, block, row_nodes, G);
   std::vector<Index> boundary = bc.dirichlet();
   boundary.insert(boundary.end(), bc.neumann().begin(), bc.neumann().end());
   const SparseMatrix lap = without_rows(D[0], boundary);

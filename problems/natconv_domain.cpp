@@ -39,7 +39,7 @@ NatconvDomain::NatconvDomain(const NatconvParams& params, int n, const ProcessGr
     return;
   }
   neumann_gradient_ = owned_row_operators(block_, nodes_, *neumann_engine_, grad_ops, 1);
-  t_bc_split_ = std::make_unique<DistributedBoundaryInsertion>(group, block_, nodes_, block_.local, neumann_gradient_);
+  t_bc_split_ = std::make_unique<DistributedBoundaryInsertion>(group, block_, block_.local, neumann_gradient_);
 }
 
 void NatconvDomain::insert_temperature(Fields& t) {

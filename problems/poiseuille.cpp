@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "core/errors.hpp"
 #include "core/memory_estimate.hpp"
@@ -53,9 +54,11 @@ double PoiseuilleExact::velocity(double y, double t, double nu, double f, double
 }
 
 PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
-  RunRecord record("poiseuille", params.out);
+  const ProcessGroup group(PETSC_COMM_WORLD);
+  RunRecord record("poiseuille", params.out, group.is_root());
   params.validate();
-  const OutputLock lock(params.out);  // one run per folder, for the whole run
+  std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
+  if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);
   PoiseuilleResult result;
   const double L = params.length, nu = params.nu(), umax = params.u_max(), tau = L * L / nu;
@@ -69,7 +72,6 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   std::vector<double> xs(static_cast<std::size_t>(columns));
   for (int k = 0; k < columns; ++k) xs[static_cast<std::size_t>(k)] = L * k / params.n;
   NodeSet nodes = tensor_grid({xs, uniform_axis(0.0, L, params.n)});
-  std::vector<Index> walls;
   for (Index i = 0; i < nodes.size(); ++i) {
     BoundaryTag t = nodes.tag(i);
     const bool low = t.on_side(1, false), high = t.on_side(1, true);
@@ -78,7 +80,6 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
       t.kind = BoundaryKind::Dirichlet;
       t.value = 0.0;
       t.normal = Eigen::Vector3d(0.0, high ? 1.0 : -1.0, 0.0);
-      walls.push_back(i);
     } else {
       t = BoundaryTag{};
     }
@@ -88,12 +89,26 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
 
   // 2. Periodic operators and the flow solver.
   auto engine = make_engine(params.method, 2);
+  // This process's rows (core/periodic_operators: on several processes its owned block, the
+  // halo of the folded rows), the first rows of row_nodes; the walls among them.
   const Op ops_wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  const Operators D = build_periodic_operators(nodes, *engine, ops_wanted, {0, 0.0, period});
+  const PeriodicRows rows_built = distributed_periodic_operators(group, nodes, *engine, ops_wanted, {0, 0.0, period});
+  const DistributedBlock& block = rows_built.block;
+  const NodeSet& row_nodes = block.split ? block.local : nodes;
+  const Index n_rows = block.owned_count();
+  Operators::Matrices mats;
+  for (std::size_t k = 0; k < rows_built.ops.size(); ++k)
+    mats[op_index(ops_wanted[k])] = std::make_shared<const SparseMatrix>(rows_built.ops[k]);
+  const Operators D(row_nodes, mats);
+  std::vector<Index> walls;
+  for (Index i = 0; i < n_rows; ++i)
+    if (row_nodes.tag(i).kind == BoundaryKind::Dirichlet) walls.push_back(i);
   FlowParams fp = params.flow;
   fp.nu = nu;
   fp.body_force = Eigen::Vector2d(params.force, 0.0);
-  IncompressibleFlow flow(nodes, D, walls, [](Index) { return Eigen::Vector2d::Zero(); }, fp);
+  const FlowPartition partition = block.split ? FlowPartition{&group, &block} : FlowPartition{};
+  IncompressibleFlow flow(row_nodes, D, walls, [](Index) { return Eigen::Vector2d::Zero(); }, fp, nullptr, nullptr,
+                          partition);
   const double dt = params.dt > 0.0 ? params.dt : flow.stable_dt(params.safety, umax);
   record.lap("operator_build");
 
@@ -101,42 +116,55 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   std::vector<Index> column;  // the nodes at x = 0, by y
   for (Index i = 0; i < nodes.size(); ++i)
     if (nodes.coord(i, 0) == 0.0) column.push_back(i);
+  // The owned rows of the column (row, position in the column), whose values the profile sums.
+  std::vector<std::pair<Index, std::size_t>> column_rows;
+  for (Index k = 0; k < n_rows; ++k) {
+    const Index g = block.owned[k];
+    if (nodes.coord(g, 0) == 0.0) column_rows.emplace_back(k, static_cast<std::size_t>(g / columns));
+  }
+  std::vector<double> column_u(column.size());
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "poiseuille");
   VtkSeriesWriter vtk(params.out, "poiseuille", params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt);
+                      restart ? std::optional<double>(restart->time) : std::nullopt, &group);
+  const NodeSet piece = block.split ? owned_node_set(block, nodes) : NodeSet(1);
   CsvTable profiles({"t", "y", "u", "u_exact"},
                     {"meshfree poiseuille: u(y) at x = 0 with the series solution (SPEC 6.4), SI units"});
-  Eigen::VectorXd exact(nodes.size());
-  // Exact values by row: the nodes of row r share y.
-  std::vector<std::vector<Index>> rows(column.size());
-  for (Index i = 0; i < nodes.size(); ++i) rows[static_cast<std::size_t>(i / columns)].push_back(i);
+  Eigen::VectorXd exact(n_rows);
+  // Exact values by grid row (node g is in row g / columns): the nodes of a row share y.
+  std::vector<double> row_exact(column.size());
   auto relative_error = [&](double t) {
+    for (std::size_t r = 0; r < column.size(); ++r)
+      row_exact[r] = PoiseuilleExact::velocity(nodes.coord(column[r], 1), t, nu, params.force, L);
     double e = 0.0;
-    for (const auto& r : rows) {
-      const double ue = PoiseuilleExact::velocity(nodes.coord(r[0], 1), t, nu, params.force, L);
-      for (Index i : r) {
-        exact[i] = ue;
-        e = std::max(e, std::abs(flow.velocity()(i, 0) - ue));
-        e = std::max(e, std::abs(flow.velocity()(i, 1)));
-      }
+    for (Index k = 0; k < n_rows; ++k) {
+      const double ue = row_exact[static_cast<std::size_t>(block.owned[k] / columns)];
+      exact[k] = ue;
+      e = std::max(e, std::abs(flow.velocity()(k, 0) - ue));
+      e = std::max(e, std::abs(flow.velocity()(k, 1)));
     }
-    return e / umax;
+    return (group.size > 1 ? group.max(e) : e) / umax;
   };
   Json outputs_json = Json::array();
   auto write_output = [&](double t) {
     const double err = relative_error(t);
-    for (Index c : column) profiles.add_row({t, nodes.coord(c, 1), flow.velocity()(c, 0), exact[c]});
+    std::fill(column_u.begin(), column_u.end(), 0.0);
+    for (const auto& [k, r] : column_rows) column_u[r] = flow.velocity()(k, 0);
+    group.sum_in_place(column_u);
+    for (std::size_t r = 0; r < column.size(); ++r)
+      profiles.add_row({t, nodes.coord(column[r], 1), column_u[r], row_exact[r]});
     outputs_json.push_back({{"t", t}, {"t_over_tau", t / tau}, {"max_relative_error", err}});
     if (params.write_vtk) {
       PointFields f;
       f.scalars = {{"u", flow.velocity().col(0)}, {"u_exact", exact}, {"p", params.rho * flow.pressure()}};
       Eigen::MatrixXd vel = flow.velocity().transpose();
       f.vectors = {{"velocity", vel}};
-      vtk.write(t, nodes, f);
+      vtk.write(t, block.split ? piece : nodes, f);
     }
-    profiles.write(params.out / "profiles.csv");
-    std::printf("poiseuille: t = %.4g s (%.3f L^2/nu)  max |u - u_exact| / u_max = %.3e\n", t, t / tau, err);
-    std::fflush(stdout);
+    group.on_root([&] {  // a failed write stops every process
+      profiles.write(params.out / "profiles.csv");
+      std::printf("poiseuille: t = %.4g s (%.3f L^2/nu)  max |u - u_exact| / u_max = %.3e\n", t, t / tau, err);
+      std::fflush(stdout);
+    });
   };
   Json& s = record.summary();
   s["parameters"] = {{"re", params.re}, {"n", params.n}, {"columns", columns}, {"nodes", nodes.size()},
@@ -156,15 +184,15 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
     cp.history = {{"next_output", next_output}, {"end_time", end_time}, {"next_save", next_save},
                   {"steady_time", result.steady_time}, {"max_relative_error", result.max_relative_error},
                   {"profiles", profiles.rows_json()}, {"outputs", outputs_json}};
-    cp.arrays["v"] = flow.velocity();
-    cp.arrays["p"] = flow.pressure();
-    write_checkpoint(params.out, cp);
+    cp.arrays["v"] = gather_rows(group, block, flow.velocity());  // node-set order: any process count restarts it
+    cp.arrays["p"] = gather_rows(group, block, Fields(flow.pressure()));
+    group.on_root([&] { write_checkpoint(params.out, cp); });
   };
   if (restart) {
     require_same_parameters(*restart, s["parameters"]);
     const Json& h = restart->history;
-    flow.velocity() = restart->arrays.at("v");
-    flow.pressure() = restart->arrays.at("p");
+    flow.velocity() = owned_rows(block, restart->arrays.at("v"));
+    flow.pressure() = owned_rows(block, restart->arrays.at("p")).col(0);
     t = restart->time;
     result.steps = restart->step;
     next_output = h.at("next_output").get<double>();
@@ -179,6 +207,8 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
     write_output(0.0);
   }
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
+  std::function<int(int)> agree;
+  if (group.size > 1) agree = [&group](int status) { return group.max(status); };
   record.run([&] {
     while (t < end_time - 1e-12 * tau) {
       const double target = std::min(next_output, end_time);
@@ -187,9 +217,12 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
       flow.step(t, h);
       t = (h == target - t) ? target : t + h;
       ++result.steps;
-      check_fields(flow.velocity(), nodes, {"u", "v"}, result.steps, t, 1e3 * umax);
+      const bool interrupted = checked_step(
+          [&] { check_fields(flow.velocity(), row_nodes, {"u", "v"}, result.steps, t, 1e3 * umax); }, agree,
+          result.steps, t);
       result.max_relative_error = std::max(result.max_relative_error, relative_error(t));
-      const double rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / h * tau / umax;
+      double rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / h * tau / umax;
+      if (group.size > 1) rate = group.max(rate);
       if (result.steady_time == 0.0 && rate < params.steady_tol) {
         result.steady_time = t;
         end_time = 2.0 * t;
@@ -202,10 +235,13 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
         save_checkpoint();
         while (next_save <= t) next_save += params.checkpoint.interval * tau;
       }
-      if (interrupt_signal() != 0) {
+      if (interrupted) {
         if (t < target - 1e-12 * tau) write_output(t);
         save_checkpoint();
         throw_if_interrupted("the poiseuille march", result.steps, t);
+        throw Interrupted("interrupted by a signal to another process in the poiseuille march at step " +
+                              std::to_string(result.steps) + ", t = " + std::to_string(t),
+                          15);
       }
     }
     if (result.steady_time == 0.0)
@@ -218,6 +254,8 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
                   {"steps", result.steps}, {"max_relative_error_over_run", result.max_relative_error},
                   {"final_relative_error", result.final_relative_error},
                   {"max_divergence", flow.max_divergence()}, {"outputs", outputs_json}};
+  s["processes"] = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}};
+  if (group.size > 1) s["processes"]["peak_memory_mb"] = process_peaks_mb(group);
   record.finish();
   result.summary = s;
   return result;

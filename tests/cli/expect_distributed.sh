@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Distributed runs (issue 15): burgers3d, heat and derivative-study on 2 processes (mpirun -np 2, one thread
+# Distributed runs (issue 15): burgers3d, heat, poiseuille and derivative-study on 2 processes (mpirun -np 2, one thread
 # each) give the 1-process run's numbers to 1e-10 (relative), for RBF-FD and GSPH, explicit and
 # IMEX (at a stage tolerance of 1e-13), and heat on 3 processes too: burgers3d
 # every L1 error sample, every velocity on the diagonal and u at every node of the last VTK frame;
@@ -40,9 +40,42 @@ rc=$?
 [ "$rc" -eq 2 ] || fail "a bad --nu under mpirun exited $rc, expected 2: $(cat "$out/err")"
 [ "$(grep -c 'invalid parameter --nu = -1' "$out/err")" -eq 1 ] || fail "the bad --nu is not reported once: $(cat "$out/err")"
 [ $(( $(date +%s) - start )) -le 30 ] || fail "the bad input took more than 30 s to stop both processes"
-mpi 2 "$exe" poiseuille --n 11 --out "$out/poiseuille" >/dev/null 2>"$out/err"
+mpi 2 "$exe" burgers2d-adaptive --out "$out/adaptive" >/dev/null 2>"$out/err"
 rc=$?
-[ "$rc" -eq 2 ] && grep -q "does not run distributed yet" "$out/err" || fail "poiseuille under mpirun exited $rc: $(cat "$out/err")"
+[ "$rc" -eq 2 ] && grep -q "does not run distributed yet" "$out/err" ||
+  fail "burgers2d-adaptive under mpirun exited $rc: $(cat "$out/err")"
+# poiseuille: the periodic channel's folded rows (their image columns are the halo) and the
+# paper's pressure iteration, whose wall values are one joint solve over the processes; 2
+# processes with GSPH-W3, 3 with RBF-FD, to the end (steady, then as long again): u and p at
+# every node of the last frame, the profiles and the error record; then a checkpoint from 2
+# processes (at t = 2 L^2/nu) finishes on 1 with the uninterrupted run's last frame.
+for case in "gsph 2" "rbf-fd 3"; do
+  read -r method p <<<"$case"
+  args=(poiseuille --n 21 --method "$method" --kernel W3 --threads 1)
+  "$exe" "${args[@]}" --out "$out/pois.$method.1" >/dev/null 2>"$out/err" || fail "poiseuille $method on 1 process: $(cat "$out/err")"
+  mpi "$p" "$exe" "${args[@]}" --out "$out/pois.$method.$p" >/dev/null 2>"$out/err" ||
+    fail "poiseuille $method on $p processes: $(cat "$out/err")"
+  last=$(cd "$out/pois.$method.1" && ls poiseuille_*.vtu | tail -1)
+  for f in u u_exact p; do fields "$out/pois.$method.1/$last" "$out/pois.$method.$p/${last%.vtu}.pvtu" "$f"; done
+  compare "$out/pois.$method.1" "$out/pois.$method.$p" profiles.csv 1e-10 1e-2
+  /usr/bin/python3 - "$out/pois.$method.1/summary.json" "$out/pois.$method.$p/summary.json" <<'P' || fail "poiseuille $method: the summaries disagree"
+import json, sys
+a, b = (json.load(open(p))["metrics"] for p in sys.argv[1:])
+assert a["steps"] == b["steps"] and a["steady_time"] == b["steady_time"], (a["steps"], b["steps"])
+for k in ("max_relative_error_over_run", "final_relative_error"):
+    assert abs(a[k] - b[k]) <= 1e-10, (k, a[k], b[k])  # relative to u_max already
+print("poiseuille: steps", a["steps"], "final relative errors", a["final_relative_error"], b["final_relative_error"])
+P
+done
+args=(poiseuille --n 21 --threads 1)
+# The run ends at 2.83 L^2/nu; its last checkpoint (every 1 L^2/nu) is at t = 2.
+mpi 2 "$exe" "${args[@]}" --checkpoint-interval 1 --out "$out/pois.restart" >/dev/null 2>"$out/err" ||
+  fail "poiseuille with checkpoints on 2 processes: $(cat "$out/err")"
+"$exe" "${args[@]}" --restart "$out/pois.restart" --out "$out/pois.restart" >"$out/log" 2>"$out/err" ||
+  fail "poiseuille restarted on 1 process: $(cat "$out/err")"
+grep -q "restarted from .* at t = 2 " "$out/log" || fail "poiseuille did not restart at t = 2: $(cat "$out/log")"
+last=$(cd "$out/pois.gsph.1" && ls poiseuille_*.vtu | tail -1)
+fields "$out/pois.gsph.1/$last" "$out/pois.restart/$last" u
 # derivative-study: every method's errors at two sizes and mean stencil sizes (not the build
 # times) equal the 1-process run's, on 2 and 3 processes; the exact field in the VTK pieces too.
 # An error norm is a small difference of O(1) numbers (|du/dx| <= 1, |lap u| <= 5 here): it is

@@ -14,6 +14,7 @@
 #include "core/node_generators.hpp"
 #include "core/distributed_block.hpp"
 #include "core/node_partition.hpp"
+#include "core/periodic_operators.hpp"
 #include "core/operators.hpp"
 
 using namespace meshfree;
@@ -158,5 +159,54 @@ TEST_CASE("a block for two engines holds both engines' stencils and gives each e
       }
       CHECK(worst < 1e-8);  // weights of size 1/dx = 20
     }
+  }
+}
+
+TEST_CASE("a periodic block's folded rows equal the periodic operator's rows, the images' columns its halo",
+          "[core][partition][periodic]") {
+  // A channel periodic in x (poiseuille's layout: 14 columns on a period of 1, 15 rows), split 3
+  // ways: each part builds its rows on the periodic extension and folds the image columns onto
+  // their nodes (core/periodic_operators). The rows must be the serial periodic operator's, the
+  // parts must cover every node once, and a part that owns nodes at x = 0 must hold nodes at
+  // x near 1 in its halo (the images' columns), for RBF-FD and GSPH-W3.
+  std::vector<double> xs(14);
+  for (int k = 0; k < 14; ++k) xs[static_cast<std::size_t>(k)] = k / 14.0;
+  const NodeSet nodes = tensor_grid({xs, uniform_axis(0.0, 1.0, 15)});
+  const PeriodicAxis periodic{0, 0.0, 1.0};
+  for (const char* name : {"rbf-fd", "gsph"}) {
+    MethodParams method;
+    method.method = name;
+    method.gsph.kernel = KernelType::W3;
+    const auto engine = make_engine(method, 2);
+    const Op ops[] = {Op::Dx, Op::Laplacian};
+    const Operators whole = build_periodic_operators(nodes, *engine, ops, periodic);
+    std::vector<int> covered(nodes.size(), 0);
+    for (int part = 0; part < 3; ++part) {
+      INFO(name << ", part " << part);
+      const PeriodicRows rows = periodic_rows_of_part(nodes, *engine, ops, periodic, 3, part);
+      const DistributedBlock& b = rows.block;
+      REQUIRE(rows.ops.size() == 2);
+      for (Index i : b.owned) ++covered[i];
+      bool owns_left_edge = false, halo_at_right_edge = false;
+      for (Index i : b.owned) owns_left_edge |= nodes.coord(i, 0) == 0.0;
+      for (Index g : b.ghosts) halo_at_right_edge |= nodes.coord(g, 0) > 0.8;
+      if (owns_left_edge) CHECK(halo_at_right_edge);
+      double worst = 0.0;
+      for (int o = 0; o < 2; ++o) {
+        const SparseMatrix& g = whole[ops[o]];
+        REQUIRE(rows.ops[o].cols() == b.column_count());
+        for (Index r = 0; r < b.owned_count(); ++r) {
+          const Index i = b.owned[r];
+          REQUIRE(rows.ops[o].outerIndexPtr()[r + 1] - rows.ops[o].outerIndexPtr()[r] ==
+                  g.outerIndexPtr()[i + 1] - g.outerIndexPtr()[i]);
+          double scale = 0.0;
+          for (SparseMatrix::InnerIterator it(g, i); it; ++it) scale = std::max(scale, std::abs(it.value()));
+          for (SparseMatrix::InnerIterator it(rows.ops[o], r); it; ++it)
+            worst = std::max(worst, std::abs(it.value() - g.coeff(i, column_node(b, it.col()))) / scale);
+        }
+      }
+      CHECK(worst < 1e-10);
+    }
+    CHECK(std::all_of(covered.begin(), covered.end(), [](int c) { return c == 1; }));
   }
 }
