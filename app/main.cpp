@@ -87,9 +87,8 @@ int main(int argc, char** argv) {
     if (name != "burgers3d" && name != "heat" && name != "cavity" && name != "natconv" && name != "derivative-study" &&
         name != "poiseuille")
       return input_error(("meshfree " + name + " on " + std::to_string(processes) +
-                          " processes: this case does not run distributed yet (so far: burgers3d, heat, poiseuille, "
-                          "derivative-study, cavity, and natconv with --solver newton); run it as one "
-                          "process, without mpirun" +
+                          " processes: this case does not run distributed yet (burgers3d, heat, poiseuille, "
+                          "derivative-study, cavity and natconv do); run it as one process, without mpirun" +
                           (name.find("adaptive") != std::string::npos
                                ? " (the adaptive cases change their node sets, which the distributed runs do not "
                                  "split yet)"

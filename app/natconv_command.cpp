@@ -16,8 +16,8 @@ Runner add_natconv(CLI::App& app) {
       "Natural convection in a differentially heated square cavity (paper Table 1), Boussinesq, "
       "Pr 0.71, at steady state (Newton on the steady equations by default, or marched). Writes natconv.pvd (u, v, T, p), centerline_u.csv, "
       "centerline_v.csv, nusselt.csv, table1.csv (ours beside de Vahl Davis and the paper) and "
-      "summary.json. The Newton solve runs on P processes under mpirun -np P (one distributed "
-      "system; the VTK frame is then one piece per process with a natconv_0000.pvtu).",
+      "summary.json. Runs on P processes under mpirun -np P (Newton as one distributed system, "
+      "or the march; the VTK frames are then one piece per process with a .pvtu each).",
       [](CLI::App& sub, NatconvParams& p) {
         sub.add_option("--ra", p.ra, "Rayleigh number (paper: 1e4, 1e5, 1e6)")->capture_default_str();
         sub.add_option("--pr", p.pr, "Prandtl number")->capture_default_str();

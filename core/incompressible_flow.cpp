@@ -55,10 +55,9 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   params_.validate();
   const bool split = partition_.split();
   const Index n = v_.rows();  // the rows: every node, or the owned ones
-  if (split && has_scalar_)
-    throw InputError("IncompressibleFlow: the active scalar (natconv's march) does not run on several processes yet");
   if (has_scalar_) {
-    if (scalar_.bc == nullptr) throw InputError("IncompressibleFlow: the active scalar needs its boundary insertion");
+    if (split ? scalar_.distributed_bc == nullptr : scalar_.bc == nullptr)
+      throw InputError("IncompressibleFlow: the active scalar needs its boundary insertion");
     require_param(scalar_.diffusivity > 0.0 && std::isfinite(scalar_.diffusivity), "scalar diffusivity",
                   scalar_.diffusivity, "> 0");
   }
@@ -101,18 +100,28 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   if (has_scalar_) {
     // The scalar's diffusion limit from the Laplacian it really sees: boundary values
     // eliminated (homogeneous data), which the Neumann rows change.
-    std::vector<Index> fixed = scalar_.bc->dirichlet();
-    fixed.insert(fixed.end(), scalar_.bc->neumann().begin(), scalar_.bc->neumann().end());
+    std::vector<Index> fixed = split ? scalar_.distributed_bc->dirichlet() : scalar_.bc->dirichlet();
+    const std::vector<Index>& neumann = split ? scalar_.distributed_bc->neumann() : scalar_.bc->neumann();
+    fixed.insert(fixed.end(), neumann.begin(), neumann.end());
     const SparseMatrix lap_t = without_rows(ops.get(Op::Laplacian), fixed);
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nodes.size());
-    Fields work(nodes.size(), 1);
-    rho_scalar_ = spectral_radius_estimate(
-        [&](const Fields& x, Fields& y) {
-          work = x;
-          scalar_.bc->apply(work.col(0), zero);
-          apply(lap_t, work, y);
-        },
-        nodes.size());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    Fields work(n, 1);
+    if (split) {
+      scalar_column_.resize(n, 1);
+      rho_scalar_ = distributed_spectral_radius(*partition_.group, *partition_.block, [&](const Fields& x, Fields& y) {
+        work = x;
+        scalar_.distributed_bc->apply(work, true);
+        apply_interleaved(lap_t, with_halo(work.data()), y.data(), 1);
+      });
+    } else {
+      rho_scalar_ = spectral_radius_estimate(
+          [&](const Fields& x, Fields& y) {
+            work = x;
+            scalar_.bc->apply(work.col(0), zero);
+            apply(lap_t, work, y);
+          },
+          n);
+    }
   }
   if (params_.pressure == PressureMode::Iterate) {
     // The iteration multiplies the divergence by (1 + dt gamma D.G): it converges only for
@@ -296,7 +305,13 @@ void IncompressibleFlow::impose_walls(Fields& v) const {
     v(i, 0) = w[0];
     v(i, 1) = w[1];
   }
-  if (has_scalar_) scalar_.bc->apply(v.col(2));
+  if (has_scalar_ && partition_.split()) {
+    scalar_column_.col(0) = v.col(2);
+    scalar_.distributed_bc->apply(scalar_column_);
+    v.col(2) = scalar_column_.col(0);
+  } else if (has_scalar_) {
+    scalar_.bc->apply(v.col(2));
+  }
 }
 
 void IncompressibleFlow::wall_normal_gradient() {

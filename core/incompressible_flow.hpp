@@ -7,7 +7,8 @@
 // Distributed (issue 15, a partition that splits the nodes): nodes is the block's local set,
 // the operators, walls, background and state are the owned rows, every product reads the halo
 // through ghosted vectors, the step limits are the whole operators' (power iterations over
-// the processes), and the projection is the distributed direct one; no active scalar there yet.
+// the processes), the projection is the distributed one, and an active scalar's boundary
+// values come from its distributed insertion.
 // Invariant: after step() the velocity is divergence-free at the non-wall nodes (to solver
 // accuracy, or to the iteration's tolerance).
 #pragma once
@@ -66,6 +67,8 @@ struct ActiveScalar {
   // A distributed steady solve's instead of bc (core/steady_flow_system): the owned rows of
   // the Neumann rows' gradient d/dx, d/dy; the conditions are the row nodes' tags.
   std::span<const SparseMatrix> neumann_gradient;
+  // A distributed march's instead of bc: the owned rows' insertion; must outlive the flow.
+  DistributedBoundaryInsertion* distributed_bc = nullptr;
 };
 
 // A steady, divergence-free field V with nu lap V = grad P exactly (a Stokes solution known in
@@ -132,6 +135,7 @@ class IncompressibleFlow {
   const Operators& ops_;
   FlowPartition partition_;
   std::unique_ptr<GhostedFields> ghosted_v_, ghosted_f_;
+  mutable Fields scalar_column_;  // split: T's owned rows for its insertion
   std::vector<Index> walls_;
   std::vector<Index> interior_;  // the non-wall nodes
   std::function<Eigen::Vector2d(Index)> wall_velocity_;

@@ -95,6 +95,7 @@ void PressureProjection::build_distributed() {
   ghosted_v_ = std::make_unique<GhostedFields>(group, *partition_.block, 2);
   ghosted_f_ = std::make_unique<GhostedFields>(group, *partition_.block, 1);
   work_.resize(n_, 2);
+  velocity_.resize(n_, 2);
   div_.resize(n_);
   gx_.resize(n_);
   gy_.resize(n_);
@@ -168,7 +169,12 @@ void PressureProjection::divergence_of(const Fields& v, Eigen::VectorXd& div) co
     div.noalias() += ops_.get(Op::Dy) * v.col(1);
     return;
   }
-  ghosted_v_->assign(v);  // u, v (the distributed flow has no scalar column)
+  if (v.cols() == 2) {
+    ghosted_v_->assign(v);
+  } else {  // u, v of a state with a scalar column
+    velocity_ = v.leftCols(2);
+    ghosted_v_->assign(velocity_);
+  }
   apply_interleaved(ops_.get(Op::Dx), ghosted_v_->data(), work_.data(), 2);
   div = work_.col(0);
   apply_interleaved(ops_.get(Op::Dy), ghosted_v_->data(), work_.data(), 2);

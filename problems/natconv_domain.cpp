@@ -59,6 +59,7 @@ ActiveScalar NatconvDomain::temperature(double ra, double pr) {
   t.reference = 0.5;
   t.bc = t_bc_.get();
   t.neumann_gradient = neumann_gradient_;
+  t.distributed_bc = t_bc_split_.get();
   return t;
 }
 

@@ -127,19 +127,28 @@ SolveOutcome solve_newton(const NatconvParams& params, const ProcessGroup& group
   return out;
 }
 
-// The explicit march of IncompressibleFlow with the temperature, to steady state.
+// The explicit march of IncompressibleFlow with the temperature, to steady state. On several
+// processes every step's rate, checks and signals are agreed over them, so all stop together.
 SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain, NatconvState& out_state,
                              RunRecord& record, VtkSeriesWriter& vtk, const std::optional<Checkpoint>& restart) {
   SolveOutcome out;
-  const NodeSet& nodes = domain.nodes();
+  const ProcessGroup& group = domain.group();
+  const DistributedBlock& block = domain.block();
+  const NodeSet& nodes = domain.row_nodes();
+  const NodeSet piece = domain.piece();
   ActiveScalar temperature = domain.temperature(params.ra, params.pr);
   FlowParams fp = params.flow;
   fp.nu = params.pr;
   IncompressibleFlow flow(nodes, domain.operators(), domain.walls(), [](Index) { return Eigen::Vector2d::Zero(); }, fp,
-                          &temperature);
+                          &temperature, nullptr, domain.partition());
+  std::function<int(int)> agree;
+  if (group.size > 1) agree = [&group](int status) { return group.max(status); };
   Fields& state = flow.velocity();
-  state.col(2).setConstant(0.5);
-  domain.temperature_bc().apply(state.col(2));
+  {
+    Fields t = Fields::Constant(state.rows(), 1, 0.5);
+    domain.insert_temperature(t);
+    state.col(2) = t.col(0);
+  }
   // The velocity scale for the advective limit: de Vahl Davis's v_max is 0.2-0.22 sqrt(Ra) Pr-free
   // for Ra 1e4-1e6; the step is re-chosen whenever the flow gets faster than assumed.
   double v_scale = 0.3 * std::sqrt(params.ra);
@@ -151,7 +160,7 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   double last_vtk = -1.0;  // the closing frame is not written again when the loop's last one was at t
   auto write_vtk = [&](double t) {
     if (!params.write_vtk || t == last_vtk) return;
-    vtk.write(t, nodes, natconv_frame(state, flow.pressure()));
+    vtk.write(t, piece, natconv_frame(state, flow.pressure()));
     last_vtk = t;
   };
   double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
@@ -169,15 +178,15 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
     cp.history = {{"rate", rate},           {"next_vtk", next_vtk}, {"next_report", next_report},
                   {"next_save", next_save}, {"dt", dt},             {"dt_min", dt_min},
                   {"dt_max", dt_max},       {"v_scale", v_scale},   {"pressure_iterations", pressure_iterations}};
-    cp.arrays["state"] = state;
-    cp.arrays["p"] = flow.pressure();
-    write_checkpoint(params.out, cp);
+    cp.arrays["state"] = gather_rows(group, block, state);  // node-set order: any process count restarts it
+    cp.arrays["p"] = gather_rows(group, block, Fields(flow.pressure()));
+    group.on_root([&] { write_checkpoint(params.out, cp); });
   };
   if (restart) {
     require_same_parameters(*restart, physical);
     const Json& h = restart->history;
-    state = restart->arrays.at("state");
-    flow.pressure() = restart->arrays.at("p");
+    state = owned_rows(block, restart->arrays.at("state"));
+    flow.pressure() = owned_rows(block, restart->arrays.at("p")).col(0);
     t = restart->time;
     rate = h.at("rate").get<double>();
     next_vtk = h.at("next_vtk").get<double>();
@@ -190,7 +199,7 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
     pressure_iterations = h.at("pressure_iterations").get<int>();
     out.steps = restart->step;
     last_vtk = t;
-    print_restart("natconv", params.checkpoint, *restart, nodes.size());
+    print_restart("natconv", params.checkpoint, *restart, block.global_count);
   } else {
     write_vtk(0.0);
   }
@@ -201,12 +210,19 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
       pressure_iterations += flow.step(t, dt);
       t += dt;
       ++out.steps;
-      check_fields(state, nodes, {"u", "v", "T"}, out.steps, t, bound, "reduce --safety");
+      const bool interrupted = checked_step(
+          [&] { check_fields(state, nodes, {"u", "v", "T"}, out.steps, t, bound, "reduce --safety"); }, agree,
+          out.steps, t);
       double dv = 0.0, dT = 0.0, vmax = 0.0;
       for (Index i = 0; i < state.rows(); ++i) {
         dv = std::max({dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});
         dT = std::max(dT, std::abs(state(i, 2) - previous(i, 2)));
         vmax = std::max({vmax, std::abs(state(i, 0)), std::abs(state(i, 1))});
+      }
+      if (group.size > 1) {
+        dv = group.max(dv);
+        dT = group.max(dT);
+        vmax = group.max(vmax);
       }
       rate = std::max(dv / std::max(vmax, 1.0), dT) / dt;
       progress.update(t, out.steps, rate);
@@ -237,10 +253,13 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
         save_checkpoint();
         while (next_save <= t) next_save += params.checkpoint.interval;
       }
-      if (interrupt_signal() != 0) {
+      if (interrupted) {
         write_vtk(t);
         save_checkpoint();
         throw_if_interrupted("the natconv march", out.steps, t);
+        throw Interrupted("interrupted by a signal to another process in the natconv march at step " +
+                              std::to_string(out.steps) + ", t = " + std::to_string(t),
+                          15);
       }
     }
     return 0;
@@ -265,8 +284,6 @@ NatconvResult run_natconv(const NatconvParams& params) {
   const ProcessGroup group(PETSC_COMM_WORLD);
   RunRecord record("natconv", params.out, group.is_root());
   params.validate();
-  require_param(group.size == 1 || params.solver == SteadySolver::Newton, "--solver", steady_solver_name(params.solver),
-                "newton on more than one process (the march runs on one process)");
   std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
   if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);

@@ -5,9 +5,9 @@
 # RBF-FD and GSPH-W3: every field at every node, the centreline (and Nusselt) profiles and the
 # deviations from the published tables equal the 1-process run's to 1e-10 (relative); so does
 # a grid sequence 21^2 -> 41^2 (the coarse state moved across processes); summary.json records
-# the processes; the progress is printed once. The cavity's march runs distributed too (and
-# its checkpoints restart on another process count); with its extrapolation, or natconv's
-# march, mpirun exits 2 naming the option.
+# the processes; the progress is printed once. The cavity's and natconv's marches run
+# distributed too (the cavity's checkpoints restart on another process count); with the
+# cavity's extrapolation mpirun exits 2 naming the option.
 # Usage: expect_distributed_steady.sh EXE OUT
 set -u
 exe=$1 out=$2
@@ -98,8 +98,15 @@ mpi 2 "$exe" cavity --n 33 --solver march --out "$out/march" >/dev/null 2>"$out/
 rc=$?
 [ "$rc" -eq 2 ] && [ "$(grep -c 'invalid parameter --extrapolation-interval = 3' "$out/err")" -eq 1 ] ||
   fail "the march with its extrapolation under mpirun exited $rc: $(cat "$out/err")"
-mpi 2 "$exe" natconv --n 33 --solver march --out "$out/march" >/dev/null 2>"$out/err"
-rc=$?
-[ "$rc" -eq 2 ] && [ "$(grep -c 'invalid parameter --solver = march' "$out/err")" -eq 1 ] ||
-  fail "natconv --solver march under mpirun exited $rc: $(cat "$out/err")"
+# natconv's march: the temperature's distributed insertion in every stage, 65 steps to t = 0.05
+# on 2 (GSPH-W3) and 3 (RBF-FD) processes.
+for case in "gsph 2" "rbf-fd 3"; do
+  read -r method p <<<"$case"
+  args=(natconv --n 33 --ra 1e4 --solver march --max-time 0.05 --method "$method" --kernel W3 --threads 1)
+  "$exe" "${args[@]}" --out "$out/natmarch.$method.1" >/dev/null 2>"$out/err" ||
+    fail "natconv march $method on 1 process: $(cat "$out/err")"
+  mpi "$p" "$exe" "${args[@]}" --out "$out/natmarch.$method.$p" >/dev/null 2>"$out/err" ||
+    fail "natconv march $method on $p processes: $(cat "$out/err")"
+  for f in u v T p; do fields "$out/natmarch.$method.1/natconv_0001.vtu" "$out/natmarch.$method.$p/natconv_0001.pvtu" "$f"; done
+done
 echo "expect_distributed_steady: ok"
