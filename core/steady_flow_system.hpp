@@ -12,7 +12,7 @@
 // rows (products of diagonal matrices with Dx, Dy, L), into a pattern fixed at construction.
 // Distributed (issue 15, a FlowPartition given): the rows are a process's owned nodes (the
 // first rows of the block's local set), the operators its owned rows (core/distributed_block),
-// the unknowns its owned nodes' [u; v; p], and the residual fetches the halo's values through
+// the unknowns its owned nodes' [u; v; p(; T)], and the residual fetches the halo's values through
 // PETSc ghosted vectors. The wall rows' rotational term is Dx or Dy of the vorticity: its
 // residual takes the owned rows' vorticity and one more halo exchange; its Jacobian rows
 // (products of two operators) come from PETSc's MatMatMult of the distributed operators, so
@@ -31,7 +31,6 @@
 #include "core/newton_solver.hpp"
 
 namespace meshfree {
-
 
 class SteadyFlowSystem : public NonlinearSystem {
  public:
