@@ -37,7 +37,7 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, c
     : nodes_(nodes),
       ops_(ops),
       partition_(partition),
-      split_(partition.block != nullptr && partition.block->split),
+      split_(partition.split()),
       fields_(scalar ? 4 : 3),
       has_scalar_(scalar != nullptr),
       has_background_(background != nullptr),

@@ -17,6 +17,7 @@ add_library(meshfree_problems
   cavity.cpp
   natconv_domain.cpp
   split_domain.cpp
+  march_agreement.cpp
   natural_convection.cpp
 )
 target_include_directories(meshfree_problems PUBLIC ${PROJECT_SOURCE_DIR})

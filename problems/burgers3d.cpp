@@ -18,6 +18,7 @@
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/line_profile.hpp"
+#include "problems/march_agreement.hpp"
 #include "problems/run_record.hpp"
 
 namespace meshfree {
@@ -256,7 +257,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
     sample(t, true, steps);
     save_checkpoint(t, steps);
   };
-  if (group.size > 1) time.agree = [&group](int status) { return group.max(status); };
+  time.agree = step_agreement(group);
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   const TimeLoopStats stats = record.run([&] {
     if (time.output_times.empty()) return TimeLoopStats{};

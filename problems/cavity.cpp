@@ -16,6 +16,7 @@
 #include "problems/cavity_domain.hpp"
 #include "problems/distributed_profile.hpp"
 #include "problems/line_profile.hpp"
+#include "problems/march_agreement.hpp"
 #include "problems/reference_table.hpp"
 #include "problems/run_record.hpp"
 #include "problems/steady_solver.hpp"
@@ -106,8 +107,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   IncompressibleFlow flow(nodes, domain.operators(), domain.walls(),
                           [&domain](Index i) { return domain.wall_velocity(i); }, fp, nullptr, domain.background(),
                           domain.partition());
-  std::function<int(int)> agree;
-  if (group.size > 1) agree = [&group](int status) { return group.max(status); };
+  const std::function<int(int)> agree = step_agreement(group);
   const double lid_dt = flow.stable_dt(params.safety, speed);
   const bool local_dt = is_local_step_limit(params.step_limit, params.grading == Grading::Uniform);
   double dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
@@ -251,10 +251,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
       if (interrupted) {
         write_vtk(t);
         save_checkpoint();
-        throw_if_interrupted("the cavity march", out.steps, t / time_unit);
-        throw Interrupted("interrupted by a signal to another process in the cavity march at step " +
-                              std::to_string(out.steps) + ", t = " + std::to_string(t / time_unit),
-                          15);
+        throw_interrupted("the cavity march", out.steps, t / time_unit);
       }
     }
     return 0;
@@ -389,16 +386,12 @@ CavityResult run_cavity(const CavityParams& params) {
   s["parameters"].update(outcome.parameters);
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
                   {"final_rate", outcome.final_rate},
-                  {"max_divergence", max_interior_divergence(group, domain->apply(Op::Dx, state.w.col(0)) +
-                                                                        domain->apply(Op::Dy, state.w.col(1)),
-                                                             domain->walls())},
+                  {"max_divergence", domain->max_divergence(state.w)},
                   {"deviation", dev}, {"u_min", result.u_min}, {"y_u_min", result.y_u_min},
                   {"v_max", result.v_max}, {"x_v_max", result.x_v_max},
                   {"v_min", result.v_min}, {"x_v_min", result.x_v_min}};
   s["metrics"].update(outcome.metrics);
-  s["processes"] = {{"count", group.size}, {"owned_nodes", domain->block().owned_counts},
-                    {"halo_nodes", domain->block().ghost_counts}};
-  if (group.size > 1) s["processes"]["peak_memory_mb"] = process_peaks_mb(group);
+  s["processes"] = processes_json(group, domain->block());
   for (const auto& d : result.deviations)
     if (group.is_root())
       std::printf("cavity: deviation from %s: max |u| %.4f, max |v| %.4f\n", d.source.c_str(), d.max_u, d.max_v);

@@ -20,6 +20,7 @@
 #include "problems/distributed_profile.hpp"
 #include "problems/error_norms.hpp"
 #include "problems/line_profile.hpp"
+#include "problems/march_agreement.hpp"
 #include "problems/run_record.hpp"
 
 namespace meshfree {
@@ -263,7 +264,7 @@ HeatResult run_heat(const HeatParams& params) {
     write_frame(t);
     save_checkpoint(t, steps);
   };
-  if (group.size > 1) time.agree = [&group](int status) { return group.max(status); };
+  time.agree = step_agreement(group);
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   const TimeLoopStats stats = record.run([&] {
     if (time.output_times.empty()) return TimeLoopStats{};  // the checkpoint was the run's end

@@ -15,6 +15,7 @@
 #include "output/vtk_series_writer.hpp"
 #include "problems/distributed_profile.hpp"
 #include "problems/line_profile.hpp"
+#include "problems/march_agreement.hpp"
 #include "problems/natconv_domain.hpp"
 #include "problems/reference_table.hpp"
 #include "problems/run_record.hpp"
@@ -141,8 +142,7 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   fp.nu = params.pr;
   IncompressibleFlow flow(nodes, domain.operators(), domain.walls(), [](Index) { return Eigen::Vector2d::Zero(); }, fp,
                           &temperature, nullptr, domain.partition());
-  std::function<int(int)> agree;
-  if (group.size > 1) agree = [&group](int status) { return group.max(status); };
+  const std::function<int(int)> agree = step_agreement(group);
   Fields& state = flow.velocity();
   {
     Fields t = Fields::Constant(state.rows(), 1, 0.5);
@@ -256,10 +256,7 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
       if (interrupted) {
         write_vtk(t);
         save_checkpoint();
-        throw_if_interrupted("the natconv march", out.steps, t);
-        throw Interrupted("interrupted by a signal to another process in the natconv march at step " +
-                              std::to_string(out.steps) + ", t = " + std::to_string(t),
-                          15);
+        throw_interrupted("the natconv march", out.steps, t);
       }
     }
     return 0;
@@ -375,16 +372,12 @@ NatconvResult run_natconv(const NatconvParams& params) {
   s["parameters"].update(outcome.parameters);
   s["metrics"] = {{"steady", result.steady}, {"time", result.time}, {"steps", result.steps},
                   {"final_rate", outcome.final_rate},
-                  {"max_divergence", max_interior_divergence(group, domain->apply(Op::Dx, state.col(0)) +
-                                                                        domain->apply(Op::Dy, state.col(1)),
-                                                             domain->walls())},
+                  {"max_divergence", domain->max_divergence(state)},
                   {"u_max", result.u_max}, {"y_umax", result.y_umax}, {"v_max", result.v_max},
                   {"x_vmax", result.x_vmax}, {"nu_avg_hot", result.nu_hot}, {"nu_avg_cold", result.nu_cold},
                   {"nu_avg_mid", result.nu_mid}, {"published", pub}};
   s["metrics"].update(outcome.metrics);
-  s["processes"] = {{"count", group.size}, {"owned_nodes", domain->block().owned_counts},
-                    {"halo_nodes", domain->block().ghost_counts}};
-  if (group.size > 1) s["processes"]["peak_memory_mb"] = process_peaks_mb(group);
+  s["processes"] = processes_json(group, domain->block());
   if (group.is_root()) {
     std::printf("natconv: Ra %.0e  u_max %.3f at y %.4f  v_max %.3f at x %.4f  Nu hot %.3f cold %.3f mid %.3f\n",
                 params.ra, result.u_max, result.y_umax, result.v_max, result.x_vmax, result.nu_hot, result.nu_cold,

@@ -16,6 +16,7 @@
 #include "output/output_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/march_agreement.hpp"
 #include "problems/run_record.hpp"
 
 namespace meshfree {
@@ -207,8 +208,7 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
     write_output(0.0);
   }
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
-  std::function<int(int)> agree;
-  if (group.size > 1) agree = [&group](int status) { return group.max(status); };
+  const std::function<int(int)> agree = step_agreement(group);
   record.run([&] {
     while (t < end_time - 1e-12 * tau) {
       const double target = std::min(next_output, end_time);
@@ -238,10 +238,7 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
       if (interrupted) {
         if (t < target - 1e-12 * tau) write_output(t);
         save_checkpoint();
-        throw_if_interrupted("the poiseuille march", result.steps, t);
-        throw Interrupted("interrupted by a signal to another process in the poiseuille march at step " +
-                              std::to_string(result.steps) + ", t = " + std::to_string(t),
-                          15);
+        throw_interrupted("the poiseuille march", result.steps, t);
       }
     }
     if (result.steady_time == 0.0)
@@ -254,8 +251,7 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
                   {"steps", result.steps}, {"max_relative_error_over_run", result.max_relative_error},
                   {"final_relative_error", result.final_relative_error},
                   {"max_divergence", flow.max_divergence()}, {"outputs", outputs_json}};
-  s["processes"] = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}};
-  if (group.size > 1) s["processes"]["peak_memory_mb"] = process_peaks_mb(group);
+  s["processes"] = processes_json(group, block);
   record.finish();
   result.summary = s;
   return result;

@@ -41,6 +41,12 @@ double peak_memory_mb() {
   return getrusage(RUSAGE_SELF, &usage) == 0 ? static_cast<double>(usage.ru_maxrss) / 1024.0 : 0.0;
 }
 
+Json processes_json(const ProcessGroup& group, const DistributedBlock& block) {
+  Json p = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}};
+  if (group.size > 1) p["peak_memory_mb"] = process_peaks_mb(group);
+  return p;
+}
+
 std::vector<double> process_peaks_mb(const ProcessGroup& group) {
   std::vector<double> peaks(static_cast<std::size_t>(group.size), 0.0);
   peaks[static_cast<std::size_t>(group.rank)] = peak_memory_mb();

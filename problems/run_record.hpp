@@ -67,6 +67,9 @@ class RunRecord {
 double peak_memory_mb();
 // Every process's peak_memory_mb(), in process order, on every process (collective).
 std::vector<double> process_peaks_mb(const ProcessGroup& group);
+// summary.json's "processes" of a run at its end: count, every process's owned and halo nodes
+// and, on more than one process, their peak memory (collective).
+Json processes_json(const ProcessGroup& group, const DistributedBlock& block);
 
 // The effective parameters of a method as the engine uses them.
 Json method_json(const MethodParams& p, const WeightEngine& engine);

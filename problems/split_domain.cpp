@@ -1,5 +1,8 @@
 #include "problems/split_domain.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace meshfree {
 
 void SplitDomain::split(WeightEngine& engine, const WeightEngine* also, std::span<const Op> ops,
@@ -18,6 +21,16 @@ void SplitDomain::split(WeightEngine& engine, const WeightEngine* also, std::spa
   for (std::size_t k = 0; k < m.size(); ++k) mats[op_index(ops[k])] = std::make_shared<const SparseMatrix>(m[k]);
   ops_ = Operators(block_.local, mats);
   ghosted_ = std::make_unique<GhostedFields>(group_, block_, 1);
+}
+
+double SplitDomain::max_divergence(const Fields& v) const {
+  const Eigen::VectorXd div = apply(Op::Dx, v.col(0)) + apply(Op::Dy, v.col(1));
+  std::vector<char> wall(static_cast<std::size_t>(div.size()), 0);
+  for (Index i : walls_) wall[i] = 1;
+  double m = 0.0;
+  for (Index i = 0; i < div.size(); ++i)
+    if (!wall[i]) m = std::max(m, std::abs(div[i]));
+  return group_.max(m);
 }
 
 Eigen::VectorXd SplitDomain::apply(Op op, const Eigen::VectorXd& owned) const {

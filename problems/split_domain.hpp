@@ -35,6 +35,9 @@ class SplitDomain {
   const Operators& operators() const { return ops_; }
   // op applied to an owned-rows field (the halo fetched when split).
   Eigen::VectorXd apply(Op op, const Eigen::VectorXd& owned) const;
+  // max |Dx u + Dy v| over the rows that are not walls, on all processes (collective); v: the
+  // owned rows, u and v its first columns.
+  double max_divergence(const Fields& v) const;
 
  protected:
   SplitDomain(const ProcessGroup& group, NodeSet nodes) : group_(group), nodes_(std::move(nodes)) {}

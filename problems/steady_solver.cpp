@@ -89,14 +89,4 @@ Eigen::VectorXd transfer_stacked_fields(const ProcessGroup& group, const Distrib
                                  owned_node_set(to_block, to));
 }
 
-double max_interior_divergence(const ProcessGroup& group, const Eigen::VectorXd& divergence,
-                               const std::vector<Index>& walls) {
-  std::vector<char> wall(divergence.size(), 0);
-  for (Index i : walls) wall[i] = 1;
-  double m = 0.0;
-  for (Index i = 0; i < divergence.size(); ++i)
-    if (!wall[i]) m = std::max(m, std::abs(divergence[i]));
-  return group.max(m);
-}
-
 }  // namespace meshfree

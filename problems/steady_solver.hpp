@@ -65,10 +65,6 @@ Eigen::VectorXd transfer_stacked_fields(const ProcessGroup& group, const Distrib
                                         const NodeSet& from, const Eigen::VectorXd& x,
                                         const DistributedBlock& to_block, const NodeSet& to);
 
-// max |Dx u + Dy v| over the nodes that are not walls, from the divergence's owned rows (all
-// rows on one process): the maximum over the processes.
-double max_interior_divergence(const ProcessGroup& group, const Eigen::VectorXd& divergence,
-                               const std::vector<Index>& walls);
 
 // A grid sequence's setting: the case's name (for the stage names), the node counts of the
 // levels (sequencing_levels), the continuation parameter's start (coarsest level), target and
