@@ -32,6 +32,10 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
       ->capture_default_str();
   app.add_option("--gsph-form", form, "GSPH system: joint (gradient+Hessian) | sequential (paper eqs 2-3)")
       ->capture_default_str();
+  app.add_option("--gsph-order", params.gsph.order,
+                 "GSPH gradient's Taylor order at interior nodes: 2 (the paper's, exact on quadratics) | 3 (cubic terms "
+                 "with third kernel derivatives as test functions: exact on cubics; the Hessian and Laplacian stay order 2)")
+      ->capture_default_str();
   app.add_option("--grad-h", grad_h, "GSPH/SPH grad-h term of paper eq 11: auto (on when h varies) | on | off")
       ->capture_default_str();
   app.add_option("--kernel-shape", shape,

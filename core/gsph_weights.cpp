@@ -67,6 +67,9 @@ double GsphParams::effective_kappa(int dim) const {
 void GsphParams::validate() const {
   require_param(kappa == 0.0 || (kappa > 0.0 && kappa <= 5.0), "--kappa", kappa,
                 "in (0, 5] (0 selects the kernel's default)");
+  require_param(order == 2 || order == 3, "--gsph-order", order, "2 or 3");
+  if (order == 3 && form != GsphForm::Joint)
+    throw InputError("invalid parameter --gsph-order = 3: needs --gsph-form joint (the sequential form is order 2)");
 }
 
 void kernel_gradient(const Kernel& kernel, int dim, const double* r, double h,
@@ -84,6 +87,10 @@ namespace {
 
 using Eigen::MatrixXd;
 
+// The cubic moment matrix (in offsets scaled by h) counts as singular below this reciprocal
+// condition number; the node then keeps the order-2 gradient.
+constexpr double kCubicRcond = 1e-10;
+
 // The node's axis scales dx_a,i / dx_i (all 1 for an isotropic kernel or a square cell).
 std::array<double, 3> axis_scales(const NodeSet& nodes, Index i, KernelShape shape) {
   std::array<double, 3> s{1.0, 1.0, 1.0};
@@ -92,9 +99,20 @@ std::array<double, 3> axis_scales(const NodeSet& nodes, Index i, KernelShape sha
   return s;
 }
 
+// The index triples a <= b <= c of the third derivatives in dim dimensions (4 in 2D, 10 in 3D).
+std::vector<std::array<int, 3>> third_derivative_triples(int dim) {
+  std::vector<std::array<int, 3>> t;
+  for (int a = 0; a < dim; ++a)
+    for (int b = a; b < dim; ++b)
+      for (int c = b; c < dim; ++c) t.push_back({a, b, c});
+  return t;
+}
+
 // The local moment systems of node i, in the stretched offsets s = S^-1 r scaled by h:
-// psi (m x n): the weighting functions times V_j at each stencil node (zero at the node itself);
-// basis (n x m): the Taylor monomials s/h, (s_a/h)^2/2, s_a s_b/h^2 at each stencil node.
+// psi (m x n): the weighting functions times V_j at each stencil node (zero at the node itself):
+// grad W, then the second derivatives of W, then (cubic) its third derivatives;
+// basis (n x m): the Taylor monomials s/h, (s_a/h)^2/2, s_a s_b/h^2, then (cubic) the third-order
+// terms s_a s_b s_c/h^3 over the multiplicities (1/6 for aaa, 1/2 for aab, 1 for abc).
 struct LocalMoments {
   MatrixXd psi, basis;
   Eigen::Index self = -1;
@@ -102,12 +120,14 @@ struct LocalMoments {
 
 LocalMoments local_moments(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                            const Kernel& kernel, double h, const double* grad_h,
-                           const std::array<double, 3>& scale) {
+                           const std::array<double, 3>& scale, bool cubic = false) {
   const int d = nodes.dim();
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
+  const auto triples = cubic ? third_derivative_triples(d) : std::vector<std::array<int, 3>>{};
+  const int c3 = static_cast<int>(triples.size());
   const Eigen::Index n = static_cast<Eigen::Index>(stencil.size());
-  LocalMoments lm{MatrixXd::Zero(d + p, n), MatrixXd::Zero(n, d + p)};
+  LocalMoments lm{MatrixXd::Zero(d + p + c3, n), MatrixXd::Zero(n, d + p + c3)};
   double r[3], e[3], g[3];
   for (Eigen::Index k = 0; k < n; ++k) {
     const Index j = stencil[k];
@@ -135,6 +155,18 @@ LocalMoments local_moments(const NodeSet& nodes, Index i, std::span<const Index>
       const double delta = a == b ? 1.0 : 0.0;
       lm.psi(d + l, k) = (w2 * e[a] * e[b] + w1 / rho * (delta - e[a] * e[b])) * vj;
       lm.basis(k, d + l) = (a == b ? 0.5 : 1.0) * r[a] * r[b] / (h * h);
+    }
+    if (c3 == 0) continue;
+    // d3/dx_a dx_b dx_c W(rho) = W''' e_a e_b e_c
+    //   + (W'' - W'/rho)/rho (delta_ab e_c + delta_ac e_b + delta_bc e_a - 3 e_a e_b e_c)
+    const double w3 = kernel.d3w_dr3(rho, h, d), mixed = (w2 - w1 / rho) / rho;
+    for (int l = 0; l < c3; ++l) {
+      const int a = triples[l][0], b = triples[l][1], c = triples[l][2];
+      const double eee = e[a] * e[b] * e[c];
+      const double deltas = (a == b ? e[c] : 0.0) + (a == c ? e[b] : 0.0) + (b == c ? e[a] : 0.0);
+      lm.psi(d + p + l, k) = (w3 * eee + mixed * (deltas - 3.0 * eee)) * vj;
+      const double multiplicity = a == c ? 1.0 / 6.0 : (a == b || b == c) ? 0.5 : 1.0;
+      lm.basis(k, d + p + l) = multiplicity * r[a] * r[b] * r[c] / (h * h * h);
     }
   }
   return lm;
@@ -218,26 +250,28 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
   double gh_s[3];
   if (gh)
     for (int a = 0; a < d; ++a) gh_s[a] = gh[a] * sc[a];
-  const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, gh ? gh_s : nullptr, sc);
+  const bool cubic = params().order == 3 && params().form == GsphForm::Joint && !nodes.is_boundary(i);
+  const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, gh ? gh_s : nullptr, sc, cubic);
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
+  const auto psi = lm.psi.topRows(d + p);
+  const auto basis = lm.basis.leftCols(d + p);
   MatrixXd w;  // (d + p) x n: rows of g*h, then H*h^2
   // Paper eq 2: gradient alone; eq 3: Hessian from the residual delta f - r.g (least squares,
   // minimum norm, when least_squares_hessian).
   auto sequential = [&](bool least_squares_hessian) {
-    const MatrixXd g = solve_moments(lm.psi.topRows(d) * lm.basis.leftCols(d),
-                                     lm.psi.topRows(d), i, "gradient");
-    const MatrixXd psi2 = lm.psi.bottomRows(p);
-    const MatrixXd rhs2 = psi2 - (psi2 * lm.basis.leftCols(d)) * g;
-    w.resize(d + p, lm.psi.cols());
+    const MatrixXd g = solve_moments(psi.topRows(d) * basis.leftCols(d), psi.topRows(d), i, "gradient");
+    const MatrixXd psi2 = psi.bottomRows(p);
+    const MatrixXd rhs2 = psi2 - (psi2 * basis.leftCols(d)) * g;
+    w.resize(d + p, psi.cols());
     w.topRows(d) = g;
-    const MatrixXd a2 = psi2 * lm.basis.rightCols(p);
+    const MatrixXd a2 = psi2 * basis.rightCols(p);
     w.bottomRows(p) = least_squares_hessian ? MatrixXd(a2.completeOrthogonalDecomposition().solve(rhs2))
                                             : solve_moments(a2, rhs2, i, "Hessian");
   };
   if (params().form == GsphForm::Joint) {
     try {
-      w = solve_moments(lm.psi * lm.basis, lm.psi, i, "joint gradient-Hessian");
+      w = solve_moments(psi * basis, psi, i, "joint gradient-Hessian");
     } catch (const StencilError&) {
       // A boundary node of a scattered layout whose support (beside the wall's own nodes, which
       // the decoupled Neumann stencils drop) holds one row of interior nodes: there r_n and r_n^2
@@ -248,6 +282,12 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
     }
   } else {
     sequential(false);
+  }
+  if (cubic) {
+    // The cubic system's gradient rows replace the joint ones where it is well determined
+    // (interior nodes with at least as many independent neighbours as its d + p + c unknowns).
+    Eigen::PartialPivLU<MatrixXd> lu(lm.psi * lm.basis);
+    if (lu.rcond() > kCubicRcond) w.topRows(d) = lu.solve(lm.psi).topRows(d);
   }
   close_differences(w, lm.self);
   // Paper eq 1: f_i = sum_j f_j W_ij V_j / sum_j W_ij V_j (the node itself included).

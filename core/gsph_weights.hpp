@@ -32,6 +32,12 @@ std::string kernel_shape_name(KernelShape shape);
 
 struct GsphParams {
   KernelType kernel = KernelType::W4;
+  // Taylor order of the gradient rows at interior nodes: 2, the paper's joint system (exact on
+  // quadratics); 3 adds the cubic Taylor terms with the third kernel derivatives as test
+  // functions (exact on cubics; on a symmetric stencil its error is O(h^4)). Boundary nodes, and
+  // interior ones whose cubic moment matrix is singular, keep order 2; the Hessian and the
+  // Laplacian rows are order 2's either way (their stability was measured for them).
+  int order = 2;
   double kappa = 0.0;  // h = kappa * dx; 0 selects default_kappa(kernel, dim)
   GsphForm form = GsphForm::Joint;
   GradHMode grad_h = GradHMode::Auto;

@@ -12,7 +12,7 @@
 
 namespace meshfree {
 
-// Shared form of all kernels: W, dW/dr, d2W/dr2 and dW/dh from the shape f(q) and the
+// Shared form of all kernels: W, dW/dr, d2W/dr2, d3W/dr3 and dW/dh from the shape f(q) and the
 // normalisation C_d of the kernel type K.
 template <class K>
 struct KernelFunctions {
@@ -22,6 +22,9 @@ struct KernelFunctions {
   static double dw_dr(double r, double h, int dim) { return alpha(h, dim) * K::df(r / h) / h; }
   static double d2w_dr2(double r, double h, int dim) {
     return alpha(h, dim) * K::d2f(r / h) / (h * h);
+  }
+  static double d3w_dr3(double r, double h, int dim) {
+    return alpha(h, dim) * K::d3f(r / h) / (h * h * h);
   }
   // dW/dh at fixed r: d/dh [C h^-d f(r/h)] = -(C / h^(d+1)) (d f(q) + q f'(q)).
   static double dw_dh(double r, double h, int dim) {
@@ -52,6 +55,11 @@ struct KernelW3 : KernelFunctions<KernelW3> {
     if (q < 2.0) return 1.5 * (2.0 - q);
     return 0.0;
   }
+  static double d3f(double q) {
+    if (q < 1.0) return 4.5;
+    if (q < 2.0) return -1.5;
+    return 0.0;
+  }
 };
 
 struct KernelW4 : KernelFunctions<KernelW4> {
@@ -73,6 +81,10 @@ struct KernelW4 : KernelFunctions<KernelW4> {
     if (q > 2.0) return 0.0;
     return -9.0 / 4.0 + 19.0 / 4.0 * q - 15.0 / 8.0 * q * q;
   }
+  static double d3f(double q) {
+    if (q > 2.0) return 0.0;
+    return 19.0 / 4.0 - 15.0 / 4.0 * q;
+  }
 };
 
 struct KernelW5 : KernelFunctions<KernelW5> {
@@ -88,6 +100,7 @@ struct KernelW5 : KernelFunctions<KernelW5> {
   static double f(double q) { return sum(q, 5, 1.0); }
   static double df(double q) { return sum(q, 4, -5.0); }
   static double d2f(double q) { return sum(q, 3, 20.0); }
+  static double d3f(double q) { return sum(q, 2, -60.0); }
 
  private:
   static double sum(double q, int power, double factor) {
@@ -114,15 +127,17 @@ class Kernel {
   double w(double r, double h, int dim) const { return call<W>(r, h, dim); }
   double dw_dr(double r, double h, int dim) const { return call<DW>(r, h, dim); }
   double d2w_dr2(double r, double h, int dim) const { return call<D2W>(r, h, dim); }
+  double d3w_dr3(double r, double h, int dim) const { return call<D3W>(r, h, dim); }
   double dw_dh(double r, double h, int dim) const { return call<DWH>(r, h, dim); }
 
  private:
-  enum Which { W, DW, D2W, DWH };
+  enum Which { W, DW, D2W, D3W, DWH };
   template <Which which, class K>
   static double eval(double r, double h, int dim) {
     if constexpr (which == W) return K::w(r, h, dim);
     if constexpr (which == DW) return K::dw_dr(r, h, dim);
     if constexpr (which == D2W) return K::d2w_dr2(r, h, dim);
+    if constexpr (which == D3W) return K::d3w_dr3(r, h, dim);
     if constexpr (which == DWH) return K::dw_dh(r, h, dim);
   }
   template <Which which>

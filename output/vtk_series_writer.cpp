@@ -93,6 +93,15 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
       }
     }
   }
+  // Every process has read the .pvd before the first one rewrites it below (without this, a
+  // process late to read it found it removed, numbered its frames from 0 and overwrote the
+  // first frame's piece: seen on a 2 -> 3 process restart under load).
+  if (pieces_) {
+    MPI_Barrier(pieces_->comm);
+    const int count = static_cast<int>(frames_.size());
+    if (pieces_->max(count) != count || pieces_->max(-count) != -count)
+      throw RunError("the processes read different frame lists from " + pvd_path().string());
+  }
   // VTK's own console messages off: every write's result and error code are checked and
   // reported as our error (exit 3) instead.
   vtkObject::GlobalWarningDisplayOff();

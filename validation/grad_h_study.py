@@ -57,18 +57,22 @@ def grad_h_study(r, figdir):
             cells[g] = _burgers_cell(d) if d is not None else (None, _diverged_step(r, label))
         rows.append(("adaptive 1D Burgers (max error over max abs u)", f"{method}-W4", cells))
     # The 2D adaptive front with GSPH-W3 (its positive Laplacian on the adapted nodes, issue 16).
+    # With --gsph-order 3 the gradient is exact on cubics, and the front's error is no longer the
+    # gradient's: the row shows what the grad-h term costs then.
     front = ["--nu", "0.01", "--n0", "17", "--times", "0.25"] if r.quick else []
-    cells = {}
-    for g in ["on", "off"]:
-        label = f"gradh_burgers2d_gsph_{g}" + ("_quick" if r.quick else "")
-        d = r.run(label, ["burgers2d-adaptive", "--method", "gsph", "--kernel", "W3", "--grad-h", g, "--no-vtk"] + front,
-                  cost=0.5 if r.quick else 3)
-        if d is not None:
-            m = read_summary(d)["metrics"]
-            cells[g] = (m["max_error"], f"max error {m['max_error']:.3e} with {m['max_nodes']} nodes")
-        else:
-            cells[g] = (None, _diverged_step(r, label))
-    rows.append(("adaptive 2D Burgers front (max error)", "gsph-W3", cells))
+    for order in ["2", "3"]:
+        cells = {}
+        for g in ["on", "off"]:
+            label = f"gradh_burgers2d_gsph_{g}" + ("" if order == "2" else "_o3") + ("_quick" if r.quick else "")
+            d = r.run(label, ["burgers2d-adaptive", "--method", "gsph", "--kernel", "W3", "--gsph-order", order,
+                              "--grad-h", g, "--no-vtk"] + front, cost=0.5 if r.quick else 3)
+            if d is not None:
+                m = read_summary(d)["metrics"]
+                cells[g] = (m["max_error"], f"max error {m['max_error']:.3e} with {m['max_nodes']} nodes")
+            else:
+                cells[g] = (None, _diverged_step(r, label))
+        rows.append(("adaptive 2D Burgers front (max error)",
+                     "gsph-W3" + ("" if order == "2" else ", --gsph-order 3"), cells))
     lines = ["| case | method | grad-h on | grad-h off |", "|---|---|---|---|"]
     for case, method, cells in rows:
         lines.append(f"| {case} | {method} | {cells['on'][1]} | {cells['off'][1]} |")

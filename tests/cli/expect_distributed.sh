@@ -199,6 +199,11 @@ for p in 1 3; do
   # The last frame is a .vtu on 1 process, a .pvtu of 3 pieces on 3 (the .pvd lists both kinds).
   fields "$out/ck.ref/burgers3d_0002.vtu" "$(ls "$out/ck.2to$p"/burgers3d_0002.*vtu)" u
   grep -q 'burgers3d_0001.pvtu' "$out/ck.2to$p/burgers3d.pvd" || fail "the restart on $p lost the earlier frames"
+  # The kept frames are the 2-process run's files, untouched (a process that numbered its frames
+  # from 0 once overwrote the first frame's piece).
+  for f in "$out/ck.2"/burgers3d_000[01]*; do
+    cmp -s "$f" "$out/ck.2to$p/${f##*/}" || fail "the restart on $p changed the kept frame file ${f##*/}"
+  done
 done
 ck=(heat --n 21 --method gsph --kernel W3 --checkpoint-interval 0.03 --threads 1)
 "$exe" "${ck[@]}" --out "$out/hk.ref" >/dev/null 2>"$out/err" || fail "heat with checkpoints: $(cat "$out/err")"

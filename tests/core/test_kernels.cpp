@@ -76,11 +76,13 @@ TEMPLATE_TEST_CASE("kernel derivatives match finite differences", "[core][kernel
       const double r = q * h;
       const double fd1 = (TestType::w(r + eps, h, dim) - TestType::w(r - eps, h, dim)) / (2 * eps);
       const double fd2 = (TestType::dw_dr(r + eps, h, dim) - TestType::dw_dr(r - eps, h, dim)) / (2 * eps);
+      const double fd3 = (TestType::d2w_dr2(r + eps, h, dim) - TestType::d2w_dr2(r - eps, h, dim)) / (2 * eps);
       const double fdh = (TestType::w(r, h + eps, dim) - TestType::w(r, h - eps, dim)) / (2 * eps);
       const double scale = TestType::alpha(h, dim);
       INFO("dim " << dim << " q " << q);
       CHECK(TestType::dw_dr(r, h, dim) == Approx(fd1).margin(1e-7 * scale));
       CHECK(TestType::d2w_dr2(r, h, dim) == Approx(fd2).margin(1e-6 * scale));
+      CHECK(TestType::d3w_dr3(r, h, dim) == Approx(fd3).margin(1e-5 * scale));
       CHECK(TestType::dw_dh(r, h, dim) == Approx(fdh).margin(1e-7 * scale));
     }
   }
@@ -93,6 +95,7 @@ TEST_CASE("runtime kernel dispatch matches the value types", "[core][kernels]") 
     const double r = 0.7, h = 0.45;
     if (k.type() == KernelType::W3) CHECK(k.dw_dh(r, h, 2) == KernelW3::dw_dh(r, h, 2));
     if (k.type() == KernelType::W4) CHECK(k.d2w_dr2(r, h, 3) == KernelW4::d2w_dr2(r, h, 3));
+    if (k.type() == KernelType::W5) CHECK(k.d3w_dr3(r, h, 2) == KernelW5::d3w_dr3(r, h, 2));
     if (k.type() == KernelType::W5) CHECK(k.w(r, h, 1) == KernelW5::w(r, h, 1));
   }
   CHECK(Kernel::from_name("W5").support() == 3.0);

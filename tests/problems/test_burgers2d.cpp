@@ -13,16 +13,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Burgers2dResult front(int n0, bool adaptive, const std::string& method = "rbf-fd") {
+Burgers2dResult front(int n0, bool adaptive, const std::string& method = "rbf-fd", int gsph_order = 2) {
   Burgers2dParams p;
   p.method.method = method;
   p.method.gsph.kernel = KernelType::W3;
+  p.method.gsph.order = gsph_order;
   p.nu = 0.01;
   p.n0 = n0;
   p.adaptive = adaptive;
   p.time.output_times = {0.25};
   p.write_vtk = false;
-  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("burgers2d_" + method + std::to_string(n0) + (adaptive ? "a" : "u"));
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("burgers2d_" + method + std::to_string(n0) + (adaptive ? "a" : "u") +
+          "_o" + std::to_string(gsph_order));
   fs::remove_all(p.out);
   return run_burgers2d_adaptive(p);
 }
@@ -60,6 +62,21 @@ TEST_CASE("adaptive 2D Burgers front with GSPH-W3 on the CGAL-adapted nodes", "[
   CHECK(g.max_nodes < 17 * 17 * 8);
   CHECK(g.max_error < 2e-2);
   CHECK(g.snapshots.back().l1_area_error < 3e-4);
+}
+
+TEST_CASE("GSPH's order-3 gradient brings the adapted 2D front within 3x RBF-FD's error", "[problems][burgers2d][gsph-scattered]") {
+  // Issue 16. Measured (the setting above): GSPH-W3 --gsph-order 3 1657 nodes, max error 2.34e-3,
+  // area-weighted L1 7.1e-5, against RBF-FD's 1559 nodes, 1.38e-3 and 4.2e-5 (1.7x), where the
+  // order-2 gradient gives 1.45e-2 (10.5x): the front's error was the gradient's.
+  const Burgers2dResult g3 = front(17, true, "gsph", 3);
+  const Burgers2dResult g2 = front(17, true, "gsph", 2);
+  const Burgers2dResult r = front(17, true, "rbf-fd");
+  INFO("gsph-W3 order 3: " << g3.max_nodes << " nodes, max error " << g3.max_error << "; order 2: " << g2.max_nodes
+                           << ", " << g2.max_error << "; rbf-fd: " << r.max_nodes << ", " << r.max_error);
+  CHECK(g3.max_nodes < 1.2 * r.max_nodes);
+  CHECK(g3.max_error < 3.0 * r.max_error);
+  CHECK(g2.max_error > 3.0 * g3.max_error);
+  CHECK(g3.snapshots.back().l1_area_error < 2.0 * r.snapshots.back().l1_area_error);
 }
 
 TEST_CASE("adaptive 3D Burgers front (burgers3d-adaptive) on CGAL 3D insertion and removal", "[problems][burgers3d-adaptive]") {
