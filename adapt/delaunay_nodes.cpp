@@ -238,11 +238,20 @@ template <int Dim>
 NodeSet DelaunayNodes<Dim>::node_set() const {
   const Impl& m = *impl_;
   const double unit = finest_spacing();
-  std::vector<double> volume(m.order.size(), 0.0);
+  // The barycentric dual volume of a vertex, summed exactly: in lattice units a simplex's
+  // measure times Dim! is an integer (its determinant), so the sums do not depend on the order in
+  // which CGAL lists the cells, which changes when the triangulation changes elsewhere (summed in
+  // doubles, an unchanged node's volume and spacing moved in their last bits, and the operator
+  // rows copied across an adaptation no longer equalled rows built afresh).
+  const double factorial = Dim == 2 ? 2.0 : 6.0;
+  std::vector<double> determinants(m.order.size(), 0.0);
   Cgal<Dim>::for_each_simplex(m.dt, [&](double measure, const auto& corners) {
-    const double share = measure * std::pow(unit, Dim) / (Dim + 1);
-    for (const auto& v : corners) volume[v->info().index] += share;
+    const double det = std::round(measure * factorial);
+    for (const auto& v : corners) determinants[v->info().index] += det;
   });
+  std::vector<double> volume(m.order.size());
+  const double scale = std::pow(unit, Dim) / (factorial * (Dim + 1));
+  for (std::size_t i = 0; i < volume.size(); ++i) volume[i] = determinants[i] * scale;
   Eigen::MatrixXd points(Dim, static_cast<Eigen::Index>(m.order.size()));
   for (std::size_t i = 0; i < m.order.size(); ++i)
     for (int a = 0; a < Dim; ++a) points(a, static_cast<Eigen::Index>(i)) = lo_ + m.order[i]->point()[a] * unit;

@@ -29,7 +29,7 @@ Index Operators::rows() const { return nodes_ ? nodes_->size() : 0; }
 namespace {
 
 // For each node, the row of the previous build it can copy (-1: compute it): the same position
-// and spacing (to 1e-12 of dx), a stencil of the same size whose members all sit where members
+// and spacing (exactly), a stencil of the same size whose members all sit where members
 // of the old stencil sat with the same spacings. old_of[k] maps new stencil entries to old
 // column indices for the copy.
 std::vector<Index> reusable_rows(const NodeSet& nodes, const Stencils& stencils, const PreviousBuild& prev,
@@ -41,8 +41,11 @@ std::vector<Index> reusable_rows(const NodeSet& nodes, const Stencils& stencils,
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const std::vector<Index> nn = search.nearest(nodes.point_data(i), 1);
-    if (!nn.empty() && (old.point(nn[0]) - nodes.point(i)).norm() <= 1e-12 * nodes.spacing(i) &&
-        std::abs(old.spacing(nn[0]) - nodes.spacing(i)) <= 1e-12 * nodes.spacing(i))
+    // Exactly the same position and spacing: a row is copied only where computing it afresh would
+    // give the same numbers (an adapted node set's spacings, from summed dual volumes, move in
+    // their last bits when the triangulation around them changes; such rows are recomputed, so
+    // that incremental and full rebuilds, and a restart, agree bit for bit).
+    if (!nn.empty() && old.point(nn[0]) == nodes.point(i) && old.spacing(nn[0]) == nodes.spacing(i))
       match[i] = nn[0];
   }
   old_of.assign(stencils.indices.size(), -1);
@@ -192,6 +195,7 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
   {
     Eigen::MatrixXd w;
     LocalWorkspace ws;
+    std::vector<Index> canonical;  // the stencil in offset order (local weights)
 #pragma omp for schedule(dynamic, 64) reduction(+ : copied)
     for (Index i = 0; i < stencils.active_rows(); ++i) {
       const auto st = stencils.of(i);
@@ -205,8 +209,20 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
         continue;
       }
       w.setZero(kOpCount, static_cast<Eigen::Index>(st.size()));
+      // Local weights are computed on the stencil in offset order, so that a row depends on its
+      // stencil's geometry alone, not on how the node set numbers its members: a row copied from
+      // an earlier build (or a translate's) then equals the row computed afresh bit for bit
+      // wherever the offsets are exact (the adaptive cases' dyadic lattices), and a restart
+      // continues the incremental rebuilds' run exactly.
+      const int* ord = sorted_position.empty() ? nullptr : sorted_position.data() + start;
+      std::span<const Index> members = st;
+      if (ord) {
+        canonical.resize(st.size());
+        for (std::size_t k = 0; k < st.size(); ++k) canonical[k] = st[ord[k]];
+        members = canonical;
+      }
       try {
-        engine.compute(nodes, i, st, w, ws);
+        engine.compute(nodes, i, members, w, ws);
       } catch (const StencilError& e) {
 #pragma omp critical(assembly_error)
         if (bad_node < 0 || e.node < bad_node) {
@@ -217,7 +233,7 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
       }
       for (std::size_t o = 0; o < ops.size(); ++o)
         for (std::size_t k = 0; k < st.size(); ++k)
-          values[o][start + k] = w(op_index(ops[o]), static_cast<Eigen::Index>(k));
+          values[o][start + (ord ? static_cast<std::size_t>(ord[k]) : k)] = w(op_index(ops[o]), static_cast<Eigen::Index>(k));
     }
   }
   if (!translate.empty() && bad_node < 0) {

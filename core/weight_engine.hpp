@@ -18,13 +18,16 @@ namespace meshfree {
 struct Stencils;
 
 // Per-thread scratch storage for the local systems, reused from node to node so that building
-// the operators does not allocate per node. Matrices only grow.
+// the operators allocates only when the stencil size changes. Each block is the whole matrix,
+// resized to exactly rows x cols: a larger matrix's block would have its leading dimension, and
+// Eigen's vectorised reductions (which peel by alignment) would then round a row's weights
+// according to the largest stencil the thread had seen before, so that a row recomputed after
+// adaptation or on a restart could differ from the first build's in its last bits.
 struct LocalWorkspace {
   Eigen::MatrixXd system, rhs, solution, coords;
-  // Top-left rows x cols block of m, growing m if needed (contents undefined).
+  // m as a rows x cols block (contents undefined).
   static Eigen::Block<Eigen::MatrixXd> block(Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols) {
-    if (m.rows() < rows || m.cols() < cols)
-      m.resize(std::max(rows, m.rows()), std::max(cols, m.cols()));
+    if (m.rows() != rows || m.cols() != cols) m.resize(rows, cols);
     return m.topLeftCorner(rows, cols);
   }
 };

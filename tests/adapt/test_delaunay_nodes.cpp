@@ -110,7 +110,10 @@ TEST_CASE("Delaunay node set respects the level bound of the pass", "[adapt][del
   CHECK(nodes.volumes().sum() == Approx(1.0).epsilon(1e-12));
 }
 
-TEST_CASE("incremental operator rebuild after a refinement pass equals a full rebuild", "[adapt][delaunay]") {
+TEST_CASE("incremental operator rebuild after a refinement pass equals a full rebuild bit for bit", "[adapt][delaunay]") {
+  // Bit for bit, so that a restart (which builds every row afresh) continues the run exactly:
+  // copied rows need the exact position and spacing, and local weights are computed on the
+  // stencil in offset order (core/operator_assembly.cpp).
   const Op want[] = {Op::Dx, Op::Dy, Op::Dxx, Op::Dyy, Op::Dxy, Op::Laplacian};
   for (const std::string method : {"rbf-fd", "rbf", "gsph"}) {
     MethodParams mp;
@@ -141,8 +144,47 @@ TEST_CASE("incremental operator rebuild after a refinement pass equals a full re
       const double scale = Eigen::Map<const Eigen::VectorXd>(full[op].valuePtr(), full[op].nonZeros()).cwiseAbs().maxCoeff();
       double worst = 0.0;
       for (int k = 0; k < diff.nonZeros(); ++k) worst = std::max(worst, std::abs(diff.valuePtr()[k]));
-      CHECK(worst <= 1e-10 * scale);
+      INFO(op_name(op) << ": largest difference " << worst << " of " << scale);
+      CHECK(worst == 0.0);
     }
+  }
+}
+
+TEST_CASE("incremental operator rebuild on a 3D Delaunay node set equals a full rebuild bit for bit", "[adapt][delaunay]") {
+  // Before the exact criterion, rows were copied where the spacing (from summed dual volumes)
+  // had moved in its last bits, and these runs differed by 1e-15 from a full rebuild's. Bit for
+  // bit needs exact offsets between stencil members: a dyadic lattice (n0 = 2^k + 1 on [0, 1],
+  // the adaptive cases' defaults); on 13^3 (spacing 1/12) translates differ in their last bits.
+  const Op want[] = {Op::Dx, Op::Dy, Op::Dz, Op::Laplacian};
+  MethodParams mp;
+  mp.method = "rbf-fd";
+  DelaunayNodes3d mesh(17, 0.0, 1.0, 1);  // dyadic: exact offsets (see the comment above)
+  AdaptParams p;
+  p.max_levels = 1;
+  auto ball = [](const NodeSet& nodes, const Eigen::Vector3d& c, double r) {
+    Eigen::VectorXd ind(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i) ind[i] = (nodes.point(i) - c).norm() < r ? 100.0 : 0.0;
+    return ind;
+  };
+  mesh.adapt(ball(mesh.node_set(), Eigen::Vector3d(0.3, 0.3, 0.3), 0.2), p);
+  const NodeSet before = mesh.node_set();
+  auto engine = make_engine(mp, 3);
+  Stencils old_stencils;
+  const Operators old_ops = build_operators(before, *engine, want, nullptr, &old_stencils);
+  mesh.adapt(ball(before, Eigen::Vector3d(0.75, 0.75, 0.75), 0.15), p);
+  const NodeSet after = mesh.node_set();
+  const Operators full = build_operators(after, *engine, want);
+  const PreviousBuild prev{&before, &old_stencils, &old_ops};
+  ReuseStats reuse;
+  const Operators incremental = build_operators(after, *engine, want, nullptr, nullptr, &prev, &reuse);
+  INFO(reuse.copied << " rows copied, " << reuse.computed << " computed of " << after.size());
+  CHECK(reuse.copied > after.size() / 5);
+  for (Op op : want) {
+    const SparseMatrix diff = full[op] - incremental[op];
+    double worst = 0.0;
+    for (int k = 0; k < diff.nonZeros(); ++k) worst = std::max(worst, std::abs(diff.valuePtr()[k]));
+    INFO(op_name(op));
+    CHECK(worst == 0.0);
   }
 }
 
