@@ -192,6 +192,25 @@ void close_differences(MatrixXd& w, Eigen::Index self) {
   w.col(self) = -w.rowwise().sum();
 }
 
+// Replaces the kernel-derivative test functions by the kernel times the Taylor monomials,
+// psi_l(r_j) = W(|s_j|) V_j basis_l(r_j): the moment matrix becomes the Gram matrix
+// B^T diag(W V) B of a kernel-weighted least-squares fit, symmetric positive definite wherever
+// the stencil determines the Taylor terms. Used at boundary nodes of scattered and adapted node
+// sets, whose one-sided stencils made the derivative test functions' system nearly singular for
+// W4 (a Neumann row with self weight -0.45/dx against 15.8/dx off the diagonal, `heat --layout
+// scattered --kernel W4 --n 31`), see docs/methods.md.
+void weighted_least_squares_moments(LocalMoments& lm, const NodeSet& nodes, Index i, std::span<const Index> stencil,
+                                    const Kernel& kernel, double h, const std::array<double, 3>& scale) {
+  const int d = nodes.dim();
+  for (Eigen::Index k = 0; k < lm.basis.rows(); ++k) {
+    if (k == lm.self) continue;
+    double rho2 = 0.0;
+    for (int a = 0; a < d; ++a) rho2 += std::pow((nodes.coord(stencil[k], a) - nodes.coord(i, a)) / scale[a], 2);
+    const double wv = kernel.w(std::sqrt(rho2), h, d) * nodes.volume(stencil[k]);
+    lm.psi.col(k) = wv * lm.basis.row(k).transpose();
+  }
+}
+
 }  // namespace
 
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
@@ -251,7 +270,9 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
   if (gh)
     for (int a = 0; a < d; ++a) gh_s[a] = gh[a] * sc[a];
   const bool cubic = params().order == 3 && params().form == GsphForm::Joint && !nodes.is_boundary(i);
-  const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, gh ? gh_s : nullptr, sc, cubic);
+  LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, gh ? gh_s : nullptr, sc, cubic);
+  if (nodes.is_boundary(i) && !nodes.is_tensor_grid() && params().form == GsphForm::Joint)
+    weighted_least_squares_moments(lm, nodes, i, stencil, kernel(), h, sc);
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
   const auto psi = lm.psi.topRows(d + p);
@@ -286,8 +307,13 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
   if (cubic) {
     // The cubic system's gradient rows replace the joint ones where it is well determined
     // (interior nodes with at least as many independent neighbours as its d + p + c unknowns).
-    Eigen::PartialPivLU<MatrixXd> lu(lm.psi * lm.basis);
-    if (lu.rcond() > kCubicRcond) w.topRows(d) = lu.solve(lm.psi).topRows(d);
+    // Full pivoting: the partial-pivoting estimate passed a 3D system (22 neighbours, 19
+    // unknowns) whose solution was NaN.
+    const Eigen::FullPivLU<MatrixXd> lu(lm.psi * lm.basis);
+    if (lu.isInvertible() && lu.rcond() > kCubicRcond) {
+      const MatrixXd g = lu.solve(lm.psi).topRows(d);
+      if (g.allFinite()) w.topRows(d) = g;
+    }
   }
   close_differences(w, lm.self);
   // Paper eq 1: f_i = sum_j f_j W_ij V_j / sum_j W_ij V_j (the node itself included).

@@ -223,6 +223,9 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
       }
       try {
         engine.compute(nodes, i, members, w, ws);
+        // A row with a NaN or an infinity (a local system singular beyond what the engine's own
+        // check saw) stops the build naming its node, instead of turning the run into NaN.
+        if (!w.allFinite()) throw StencilError{i, "non-finite weights (a singular local system)"};
       } catch (const StencilError& e) {
 #pragma omp critical(assembly_error)
         if (bad_node < 0 || e.node < bad_node) {

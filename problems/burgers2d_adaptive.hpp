@@ -30,7 +30,7 @@ struct Burgers2dParams {
   double adapt_interval = 0.01;  // time between adaptation passes
   bool adaptive = true;          // false: the uniform n0 x n0 lattice throughout
   bool incremental_rebuild = true;  // copy the operator rows whose stencils did not change
-  MethodParams method;           // RBF-FD, >= 25 nodes (GSPH: its positive Laplacian; 10-20x the error, 1.7-5x with --gsph-order 3)
+  MethodParams method;           // RBF-FD, >= 25 nodes (GSPH: its positive Laplacian; 10-14x the error, 1.7-3.1x with --gsph-order 3)
   TimeLoopParams time;           // output times default to 0.25, 0.5, ..., 1.5
   std::filesystem::path out = "runs/burgers2d-adaptive";
   VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells

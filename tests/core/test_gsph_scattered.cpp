@@ -10,7 +10,10 @@
 #include <random>
 
 #include "adapt/delaunay_nodes.hpp"
+#include "adapt/graded_layouts.hpp"
+#include "adapt/node_layouts.hpp"
 #include "adapt/spacing_layout.hpp"
+#include "core/boundary_conditions.hpp"
 #include "core/engine_registry.hpp"
 #include "core/operators.hpp"
 #include "support/laplacian_spectrum.hpp"
@@ -169,5 +172,45 @@ TEST_CASE("GSPH on scattered nodes: d/dx converges at order >= 1.8, the Laplacia
     CHECK(order[1] >= 1.3);
     CHECK(order[2] >= 1.5);
     CHECK(order[3] >= 0.8);
+  }
+}
+
+TEST_CASE("GSPH Neumann rows on scattered layouts are led by their own node", "[core][gsph-scattered]") {
+  // Boundary nodes of scattered and adapted node sets take the kernel-weighted least-squares
+  // moments (test functions W times the Taylor monomials). Measured over the dT/dy rows of heat's
+  // Neumann side (y = 1), decoupled from each other, at n = 21 / 31 / 41 density: the smallest
+  // self weight over the sum of the others' magnitudes W3 0.50 / 0.50 / 0.51, W4 0.40 / 0.40 /
+  // 0.26, W5 0.47 / 0.43 / 0.34. With the kernel-derivative test functions W4 went to -0.03
+  // (node 89 of the n = 31 layout: -0.45/dx against 15.8/dx), and heat stopped at step 1.
+  for (int n : {21, 31, 41}) {
+    NodeSet nodes = layout_nodes(NodeLayout::Scattered, Grading::Uniform, n);
+    for (Index i = 0; i < nodes.size(); ++i) {
+      if (!nodes.is_boundary(i)) continue;
+      BoundaryTag t = nodes.tag(i);
+      const bool neumann = t.on_side(1, true) && !t.on_side(0, false) && !t.on_side(0, true);
+      t.kind = neumann ? BoundaryKind::Neumann : BoundaryKind::Dirichlet;
+      if (neumann) t.normal = Eigen::Vector3d(0.0, 1.0, 0.0);
+      nodes.set_tag(i, t);
+    }
+    for (KernelType k : kKernels) {
+      auto engine = make_engine(gsph(k), 2);
+      const Operators g = neumann_gradient_operators(nodes, *engine, true);
+      const SparseMatrix& dy = g[Op::Dy];
+      double worst = 1e300;
+      int rows = 0;
+      for (Index i = 0; i < nodes.size(); ++i) {
+        if (nodes.tag(i).kind != BoundaryKind::Neumann) continue;
+        double self = 0.0, off = 0.0;
+        for (SparseMatrix::InnerIterator it(dy, i); it; ++it) {
+          if (it.col() == i) self = it.value();
+          else off += std::abs(it.value());
+        }
+        worst = std::min(worst, self / off);
+        ++rows;
+      }
+      INFO(Kernel(k).name() << " n " << n << ": " << rows << " Neumann rows, smallest self / sum |off| " << worst);
+      CHECK(rows > n / 2);
+      CHECK(worst > 0.2);
+    }
   }
 }

@@ -49,7 +49,7 @@ TEST_CASE("adaptive 2D Burgers front beats a uniform grid with four times the no
 
 TEST_CASE("adaptive 2D Burgers front with GSPH-W3 on the CGAL-adapted nodes", "[problems][burgers2d][gsph-scattered]") {
   // Issue 16: GSPH runs where the adaptivity goes. Measured (the setting above, W3 at its
-  // default kappa, the positive Laplacian): 1653 nodes, max error 1.45e-2, area-weighted L1
+  // default kappa, the positive Laplacian): 1578 nodes, max error 1.45e-2, area-weighted L1
   // 2.0e-4, against RBF-FD's 1.38e-3 and 4.2e-5 (GSPH's second-order gradient against the
   // cubic RBF-FD across a front about ten spacings wide). With the paper's Taylor Laplacian the
   // run leaves the range [0, 1] within the first steps.
@@ -65,8 +65,8 @@ TEST_CASE("adaptive 2D Burgers front with GSPH-W3 on the CGAL-adapted nodes", "[
 }
 
 TEST_CASE("GSPH's order-3 gradient brings the adapted 2D front within 3x RBF-FD's error", "[problems][burgers2d][gsph-scattered]") {
-  // Issue 16. Measured (the setting above): GSPH-W3 --gsph-order 3 1657 nodes, max error 2.34e-3,
-  // area-weighted L1 7.1e-5, against RBF-FD's 1559 nodes, 1.38e-3 and 4.2e-5 (1.7x), where the
+  // Issue 16. Measured (the setting above): GSPH-W3 --gsph-order 3 1582 nodes, max error 2.33e-3,
+  // area-weighted L1 6.1e-5, against RBF-FD's 1559 nodes, 1.38e-3 and 4.2e-5 (1.7x), where the
   // order-2 gradient gives 1.45e-2 (10.5x): the front's error was the gradient's.
   const Burgers2dResult g3 = front(17, true, "gsph", 3);
   const Burgers2dResult g2 = front(17, true, "gsph", 2);
@@ -81,7 +81,7 @@ TEST_CASE("GSPH's order-3 gradient brings the adapted 2D front within 3x RBF-FD'
 
 TEST_CASE("adaptive 3D Burgers front (burgers3d-adaptive) on CGAL 3D insertion and removal", "[problems][burgers3d-adaptive]") {
   // Issue 16. Measured (9^3 lattice, 1 level, nu = 0.02, t = 0.2): RBF-FD 1173 nodes, max error
-  // 3.29e-2 (2.91e-2 in an earlier version), volume-weighted L1 7.0e-4; GSPH-W3 1665 nodes, 1.29e-1 and 1.1e-3. The uniform 17^3
+  // 3.29e-2 (2.91e-2 in an earlier version), volume-weighted L1 7.0e-4; GSPH-W3 1440 nodes, 1.26e-1 and 1.3e-3. The uniform 17^3
   // lattice (the finest spacing everywhere, 4913 nodes): RBF-FD 2.79e-2 and 1.9e-4.
   for (const char* method : {"rbf-fd", "gsph"}) {
     Burgers3dAdaptiveParams p;
