@@ -113,6 +113,13 @@ std::vector<std::array<int, 3>> third_derivative_triples(int dim) {
 // grad W, then the second derivatives of W, then (cubic) its third derivatives;
 // basis (n x m): the Taylor monomials s/h, (s_a/h)^2/2, s_a s_b/h^2, then (cubic) the third-order
 // terms s_a s_b s_c/h^3 over the multiplicities (1/6 for aaa, 1/2 for aab, 1 for abc).
+// least_squares: the test functions are instead the kernel times the monomials, psi_l(r_j) =
+// W(|s_j|) V_j basis_l(r_j), so that the moment matrix is the Gram matrix B^T diag(W V) B of a
+// kernel-weighted least-squares fit, symmetric positive definite wherever the stencil determines
+// the Taylor terms. GSPH takes them at boundary nodes of scattered and adapted node sets, whose
+// one-sided stencils made the kernel-derivative system nearly singular for W4 (a Neumann row
+// with self weight -0.45/dx against 15.8/dx off the diagonal, `heat --layout scattered --kernel W4
+// --n 31`; docs/methods.md).
 struct LocalMoments {
   MatrixXd psi, basis;
   Eigen::Index self = -1;
@@ -120,7 +127,7 @@ struct LocalMoments {
 
 LocalMoments local_moments(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                            const Kernel& kernel, double h, const double* grad_h,
-                           const std::array<double, 3>& scale, bool cubic = false) {
+                           const std::array<double, 3>& scale, bool cubic = false, bool least_squares = false) {
   const int d = nodes.dim();
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
@@ -156,18 +163,20 @@ LocalMoments local_moments(const NodeSet& nodes, Index i, std::span<const Index>
       lm.psi(d + l, k) = (w2 * e[a] * e[b] + w1 / rho * (delta - e[a] * e[b])) * vj;
       lm.basis(k, d + l) = (a == b ? 0.5 : 1.0) * r[a] * r[b] / (h * h);
     }
-    if (c3 == 0) continue;
-    // d3/dx_a dx_b dx_c W(rho) = W''' e_a e_b e_c
-    //   + (W'' - W'/rho)/rho (delta_ab e_c + delta_ac e_b + delta_bc e_a - 3 e_a e_b e_c)
-    const double w3 = kernel.d3w_dr3(rho, h, d), mixed = (w2 - w1 / rho) / rho;
-    for (int l = 0; l < c3; ++l) {
-      const int a = triples[l][0], b = triples[l][1], c = triples[l][2];
-      const double eee = e[a] * e[b] * e[c];
-      const double deltas = (a == b ? e[c] : 0.0) + (a == c ? e[b] : 0.0) + (b == c ? e[a] : 0.0);
-      lm.psi(d + p + l, k) = (w3 * eee + mixed * (deltas - 3.0 * eee)) * vj;
-      const double multiplicity = a == c ? 1.0 / 6.0 : (a == b || b == c) ? 0.5 : 1.0;
-      lm.basis(k, d + p + l) = multiplicity * r[a] * r[b] * r[c] / (h * h * h);
+    if (c3 > 0) {
+      // d3/dx_a dx_b dx_c W(rho) = W''' e_a e_b e_c
+      //   + (W'' - W'/rho)/rho (delta_ab e_c + delta_ac e_b + delta_bc e_a - 3 e_a e_b e_c)
+      const double w3 = kernel.d3w_dr3(rho, h, d), mixed = (w2 - w1 / rho) / rho;
+      for (int l = 0; l < c3; ++l) {
+        const int a = triples[l][0], b = triples[l][1], c = triples[l][2];
+        const double eee = e[a] * e[b] * e[c];
+        const double deltas = (a == b ? e[c] : 0.0) + (a == c ? e[b] : 0.0) + (b == c ? e[a] : 0.0);
+        lm.psi(d + p + l, k) = (w3 * eee + mixed * (deltas - 3.0 * eee)) * vj;
+        const double multiplicity = a == c ? 1.0 / 6.0 : (a == b || b == c) ? 0.5 : 1.0;
+        lm.basis(k, d + p + l) = multiplicity * r[a] * r[b] * r[c] / (h * h * h);
+      }
     }
+    if (least_squares) lm.psi.col(k) = kernel.w(rho, h, d) * vj * lm.basis.row(k).transpose();
   }
   return lm;
 }
@@ -190,25 +199,6 @@ void close_differences(MatrixXd& w, Eigen::Index self) {
   if (self < 0) return;
   w.col(self).setZero();
   w.col(self) = -w.rowwise().sum();
-}
-
-// Replaces the kernel-derivative test functions by the kernel times the Taylor monomials,
-// psi_l(r_j) = W(|s_j|) V_j basis_l(r_j): the moment matrix becomes the Gram matrix
-// B^T diag(W V) B of a kernel-weighted least-squares fit, symmetric positive definite wherever
-// the stencil determines the Taylor terms. Used at boundary nodes of scattered and adapted node
-// sets, whose one-sided stencils made the derivative test functions' system nearly singular for
-// W4 (a Neumann row with self weight -0.45/dx against 15.8/dx off the diagonal, `heat --layout
-// scattered --kernel W4 --n 31`), see docs/methods.md.
-void weighted_least_squares_moments(LocalMoments& lm, const NodeSet& nodes, Index i, std::span<const Index> stencil,
-                                    const Kernel& kernel, double h, const std::array<double, 3>& scale) {
-  const int d = nodes.dim();
-  for (Eigen::Index k = 0; k < lm.basis.rows(); ++k) {
-    if (k == lm.self) continue;
-    double rho2 = 0.0;
-    for (int a = 0; a < d; ++a) rho2 += std::pow((nodes.coord(stencil[k], a) - nodes.coord(i, a)) / scale[a], 2);
-    const double wv = kernel.w(std::sqrt(rho2), h, d) * nodes.volume(stencil[k]);
-    lm.psi.col(k) = wv * lm.basis.row(k).transpose();
-  }
 }
 
 }  // namespace
@@ -270,9 +260,8 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
   if (gh)
     for (int a = 0; a < d; ++a) gh_s[a] = gh[a] * sc[a];
   const bool cubic = params().order == 3 && params().form == GsphForm::Joint && !nodes.is_boundary(i);
-  LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, gh ? gh_s : nullptr, sc, cubic);
-  if (nodes.is_boundary(i) && !nodes.is_tensor_grid() && params().form == GsphForm::Joint)
-    weighted_least_squares_moments(lm, nodes, i, stencil, kernel(), h, sc);
+  const bool least_squares = nodes.is_boundary(i) && !nodes.is_tensor_grid() && params().form == GsphForm::Joint;
+  const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, gh ? gh_s : nullptr, sc, cubic, least_squares);
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
   const auto psi = lm.psi.topRows(d + p);

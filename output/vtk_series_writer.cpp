@@ -93,11 +93,11 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
       }
     }
   }
-  // Every process has read the .pvd before the first one rewrites it below (without this, a
-  // process late to read it found it removed, numbered its frames from 0 and overwrote the
-  // first frame's piece: seen on a 2 -> 3 process restart under load).
+  // Every process has read the .pvd before the first one rewrites it below: the agreement on the
+  // frame count is a collective, so none passes it before all have read (without it, a process
+  // late to read the .pvd found it removed, numbered its frames from 0 and overwrote the first
+  // frame's piece: seen on a 2 -> 3 process restart under load).
   if (pieces_) {
-    MPI_Barrier(pieces_->comm);
     const int count = static_cast<int>(frames_.size());
     if (pieces_->max(count) != count || pieces_->max(-count) != -count)
       throw RunError("the processes read different frame lists from " + pvd_path().string());

@@ -86,9 +86,9 @@ Json method_json(const MethodParams& p, const WeightEngine& engine) {
     j["kappa"] = engine.radius_parameter_value();
     j["support_radius_dx"] = Kernel(p.gsph.kernel).support() * engine.radius_parameter_value();
     j["gsph_form"] = p.gsph.form == GsphForm::Joint ? "joint" : "sequential";
-    if (p.method == "gsph") j["gsph_order"] = p.gsph.order;
     j["grad_h"] = p.gsph.grad_h == GradHMode::Auto ? "auto" : p.gsph.grad_h == GradHMode::On ? "on" : "off";
     if (p.method == "gsph") {
+      j["gsph_order"] = p.gsph.order;
       j["kernel_shape"] = kernel_shape_name(p.gsph.shape);
       j["gsph_laplacian"] = gsph_laplacian_name(p.gsph.laplacian);
     }

@@ -31,6 +31,14 @@ double min_distance(const NodeSet& nodes) {
   return d;
 }
 
+// The largest |a_ij - b_ij| of two operators.
+double largest_difference(const SparseMatrix& a, const SparseMatrix& b) {
+  const SparseMatrix diff = a - b;
+  double worst = 0.0;
+  for (int k = 0; k < diff.nonZeros(); ++k) worst = std::max(worst, std::abs(diff.valuePtr()[k]));
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("Delaunay node set refines inside the marked disc and coarsens back", "[adapt][delaunay]") {
@@ -140,12 +148,8 @@ TEST_CASE("incremental operator rebuild after a refinement pass equals a full re
       CHECK(reuse.computed > 0);
     }
     for (Op op : want) {
-      const SparseMatrix diff = full[op] - incremental[op];
-      const double scale = Eigen::Map<const Eigen::VectorXd>(full[op].valuePtr(), full[op].nonZeros()).cwiseAbs().maxCoeff();
-      double worst = 0.0;
-      for (int k = 0; k < diff.nonZeros(); ++k) worst = std::max(worst, std::abs(diff.valuePtr()[k]));
-      INFO(op_name(op) << ": largest difference " << worst << " of " << scale);
-      CHECK(worst == 0.0);
+      INFO(op_name(op));
+      CHECK(largest_difference(full[op], incremental[op]) == 0.0);
     }
   }
 }
@@ -180,11 +184,8 @@ TEST_CASE("incremental operator rebuild on a 3D Delaunay node set equals a full 
   INFO(reuse.copied << " rows copied, " << reuse.computed << " computed of " << after.size());
   CHECK(reuse.copied > after.size() / 5);
   for (Op op : want) {
-    const SparseMatrix diff = full[op] - incremental[op];
-    double worst = 0.0;
-    for (int k = 0; k < diff.nonZeros(); ++k) worst = std::max(worst, std::abs(diff.valuePtr()[k]));
     INFO(op_name(op));
-    CHECK(worst == 0.0);
+    CHECK(largest_difference(full[op], incremental[op]) == 0.0);
   }
 }
 
