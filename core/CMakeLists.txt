@@ -1,5 +1,6 @@
 add_library(meshfree_core
   node_partition.cpp
+  graph_partition.cpp
   distributed_block.cpp
   distributed_boundary.cpp
   ghosted_fields.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -140,7 +141,36 @@ std::vector<Index> new_members(const Stencils& stencils, const std::vector<char>
   return out;
 }
 
+// Every process owns some rows (an empty block has nothing to split and nothing to solve).
+void check_process_count(const ProcessGroup& group, const NodeSet& nodes) {
+  if (nodes.size() < static_cast<Index>(group.size))
+    throw InputError("invalid number of processes " + std::to_string(group.size) + " (mpirun -np) for " +
+                     std::to_string(nodes.size()) + " nodes: at most one process a node");
+}
+
 }  // namespace
+
+Stencils merged_stencils(std::span<const Stencils> each) {
+  if (each.empty()) throw RunError("merged_stencils: no stencils");
+  if (each.size() == 1) return each.front();
+  Stencils out;
+  out.version = each.front().version;
+  out.offsets.assign(1, 0);
+  std::vector<Index> row;
+  for (Index r = 0; r < each.front().size(); ++r) {
+    row.clear();
+    for (const Stencils& st : each) {
+      if (st.size() != each.front().size()) throw RunError("merged_stencils: the stencils differ in rows");
+      const auto m = st.of(r);
+      row.insert(row.end(), m.begin(), m.end());
+    }
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    out.indices.insert(out.indices.end(), row.begin(), row.end());
+    out.offsets.push_back(static_cast<int>(out.indices.size()));
+  }
+  return out;
+}
 
 DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* const> engines, int parts, int part) {
   if (engines.empty()) throw RunError("make_block: no engine");
@@ -153,10 +183,12 @@ DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* 
   }
   if (part < 0 || part >= parts) throw RunError("make_block: part " + std::to_string(part) + " of " + std::to_string(parts));
   const NodePartition partition = partition_nodes(nodes, parts);
-  return block_owning(nodes, engines,
-                      std::vector<Index>(partition.order.begin() + partition.offsets[part],
-                                         partition.order.begin() + partition.offsets[part + 1]),
-                      &partition.new_index);
+  DistributedBlock b = block_owning(nodes, engines,
+                                    std::vector<Index>(partition.order.begin() + partition.offsets[part],
+                                                       partition.order.begin() + partition.offsets[part + 1]),
+                                    &partition.new_index);
+  b.partitioner = "morton";
+  return b;
 }
 
 DistributedBlock block_owning(const NodeSet& nodes, std::span<const WeightEngine* const> engines,
@@ -231,21 +263,48 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
   return make_block(nodes, one, parts, part);
 }
 
+GraphPartition distributed_partition(const ProcessGroup& group, const NodeSet& nodes,
+                                    std::span<const WeightEngine* const> engines) {
+  if (engines.empty()) throw RunError("distributed_partition: no engine");
+  check_process_count(group, nodes);
+  const NodePartition initial = partition_nodes(nodes, group.size);
+  if (group.size == 1) return {initial, "none"};
+  // Each process gives its Morton rows' stencils, all engines' together.
+  const NeighbourSearch search(nodes);
+  const std::vector<Index> rows(initial.order.begin() + initial.offsets[group.rank],
+                                initial.order.begin() + initial.offsets[group.rank + 1]);
+  std::vector<Stencils> each;
+  for (const WeightEngine* e : engines) each.push_back(build_stencils(nodes, search, *e, rows));
+  return refine_partition(group.comm, initial, merged_stencils(each), group.size);
+}
+
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes,
-                                        std::span<const WeightEngine* const> engines) {
-  // Every process owns some rows (an empty block has nothing to split and nothing to solve).
-  if (nodes.size() < static_cast<Index>(group.size))
-    throw InputError("invalid number of processes " + std::to_string(group.size) + " (mpirun -np) for " +
-                     std::to_string(nodes.size()) + " nodes: at most one process a node");
-  DistributedBlock b = make_block(nodes, engines, group.size, group.rank);
+                                        std::span<const WeightEngine* const> engines, const GraphPartition* split) {
+  if (engines.empty()) throw RunError("make_distributed_block: no engine");
+  check_process_count(group, nodes);
+  DistributedBlock b;
+  if (group.size == 1) {
+    b = make_block(nodes, engines, 1, 0);
+  } else {
+    std::optional<GraphPartition> own;
+    if (!split) split = &own.emplace(distributed_partition(group, nodes, engines));
+    const NodePartition& p = split->partition;
+    if (p.parts() != group.size || static_cast<Index>(p.order.size()) != nodes.size())
+      throw RunError("make_distributed_block: the split is not of this node set and process count");
+    b = block_owning(nodes, engines,
+                     std::vector<Index>(p.order.begin() + p.offsets[group.rank], p.order.begin() + p.offsets[group.rank + 1]),
+                     &p.new_index);
+    b.partitioner = split->partitioner;
+  }
   b.owned_counts = group.gather(b.owned_count());
   b.ghost_counts = group.gather(static_cast<long>(b.ghosts.size()));
   return b;
 }
 
-DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine) {
+DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine,
+                                        const GraphPartition* split) {
   const WeightEngine* one[] = {&engine};
-  return make_distributed_block(group, nodes, one);
+  return make_distributed_block(group, nodes, one, split);
 }
 
 NodeSet node_subset(const NodeSet& nodes, std::span<const Index> list) {

@@ -1,6 +1,7 @@
 // DistributedBlock: one process's share of a node set in a distributed run (issue 15). The
-// nodes are split along a Morton curve (core/node_partition) into one contiguous block of new
-// indices per process; this process owns one block, reads the values of its halo (the nodes
+// nodes are split into one contiguous block of new indices per process: the Morton curve's
+// split (core/node_partition) refined by PETSc's MatPartitioning (PT-Scotch) on the stencil
+// graph (core/graph_partition); this process owns one block, reads the values of its halo (the nodes
 // outside it that its rows' stencils hold, the "ghosts") and builds its weights on a local node
 // set: the owned nodes, the ghosts and the ghosts' own stencil members (GSPH's h of a ghost
 // follows the ghost's stencil), with the stencils the whole node set gives them (a search on
@@ -18,9 +19,11 @@
 
 #include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/fields.hpp"
+#include "core/graph_partition.hpp"
 #include "core/node_partition.hpp"
 #include "core/operators.hpp"
 #include "core/stencils.hpp"
@@ -61,13 +64,16 @@ struct DistributedBlock {
   // process.
   std::vector<Stencils> local_stencils;
   bool split = false;               // more than one process
+  // How the split was made: PETSc's MatPartitioning type on the stencil graph ("ptscotch"),
+  // "morton" where that left a part empty or for make_block's, "none" on one process.
+  std::string partitioner = "none";
 
   Index owned_count() const { return static_cast<Index>(owned.size()); }
   Index column_count() const { return owned_count() + static_cast<Index>(ghosts.size()); }
 };
 
-// Part `part` of the node set split in `parts` for the engines' stencils (no communication;
-// the per-process counts stay empty).
+// Part `part` of the node set's Morton split in `parts` for the engines' stencils (no
+// communication; the per-process counts stay empty).
 DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* const> engines, int parts, int part);
 DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, int parts, int part);
 // The block that owns the listed nodes (in that order) of the node set, split: its halo, local
@@ -76,10 +82,21 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
 // a periodic extension, core/periodic_operators).
 DistributedBlock block_owning(const NodeSet& nodes, std::span<const WeightEngine* const> engines,
                               std::vector<Index> owned, const std::vector<Index>* new_index);
-// This process's block, with every process's owned and ghost counts.
+// The union of several stencil sets of the same rows, row by row (members ascending).
+Stencils merged_stencils(std::span<const Stencils> each);
+// The split of a distributed run: the Morton split refined by MatPartitioning on the graph of
+// the engines' stencils (core/graph_partition); the Morton split itself, unrefined, on one
+// process. Collective.
+GraphPartition distributed_partition(const ProcessGroup& group, const NodeSet& nodes,
+                                     std::span<const WeightEngine* const> engines);
+// This process's block, with every process's owned and ghost counts: of the given split (e.g.
+// one split shared by several engines' blocks, so that they own the same rows), or of
+// distributed_partition(group, nodes, engines). Collective.
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes,
-                                        std::span<const WeightEngine* const> engines);
-DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine);
+                                        std::span<const WeightEngine* const> engines,
+                                        const GraphPartition* split = nullptr);
+DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes, const WeightEngine& engine,
+                                        const GraphPartition* split = nullptr);
 
 // The processes and this process's block of a distributed solver (empty: one process, all rows).
 struct FlowPartition {

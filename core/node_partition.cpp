@@ -54,10 +54,19 @@ NodePartition partition_nodes(const NodeSet& nodes, int parts) {
     }
     key[i] = k;
   }
+  std::vector<Index> order(n);
+  std::iota(order.begin(), order.end(), Index{0});
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return key[a] < key[b]; });
+  return partition_nodes_in_order(std::move(order), parts);
+}
+
+NodePartition partition_nodes_in_order(std::vector<Index> order, int parts) {
+  const Index n = static_cast<Index>(order.size());
+  if (parts < 1 || parts > n)
+    throw InputError("invalid number of parts " + std::to_string(parts) + " for " + std::to_string(n) +
+                     " nodes: must be 1 to the node count");
   NodePartition p;
-  p.order.resize(n);
-  std::iota(p.order.begin(), p.order.end(), Index{0});
-  std::stable_sort(p.order.begin(), p.order.end(), [&](Index a, Index b) { return key[a] < key[b]; });
+  p.order = std::move(order);
   p.new_index.resize(n);
   for (Index k = 0; k < n; ++k) p.new_index[p.order[k]] = k;
   p.offsets.resize(parts + 1);

@@ -26,6 +26,9 @@ struct NodePartition {
 
 // parts in 1..size; InputError otherwise (a part without nodes owns nothing to compute).
 NodePartition partition_nodes(const NodeSet& nodes, int parts);
+// The nodes in the given order (a permutation of the node set's indices) cut into `parts`
+// contiguous blocks of near-equal size.
+NodePartition partition_nodes_in_order(std::vector<Index> order, int parts);
 
 // The halo of part p: the node-set indices, ascending, of the nodes outside p that the
 // stencils of p's nodes hold (stencils in the node set's numbering).

@@ -3,6 +3,9 @@
 #include <algorithm>
 
 #include "core/errors.hpp"
+#include "core/graph_partition.hpp"
+#include "core/neighbour_search.hpp"
+#include "core/stencils.hpp"
 
 namespace meshfree {
 
@@ -43,52 +46,10 @@ double periodic_reach(const NodeSet& nodes, WeightEngine& engine) {
   return 1.5 * reach;
 }
 
-}  // namespace
-
-Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
-                                   const PeriodicAxis& pa) {
-  const PeriodicExtension ext = periodic_extension(nodes, pa, periodic_reach(nodes, engine));
-  const Operators full = build_operators(ext.nodes, engine, ops);
-  const Index n = nodes.size();
-  Operators::Matrices mats;
-  for (int k = 0; k < kOpCount; ++k) {
-    const Op op = static_cast<Op>(k);
-    if (!full.has(op)) continue;
-    const SparseMatrix& m = full.get(op);
-    std::vector<Eigen::Triplet<double>> t;
-    for (Index i = 0; i < n; ++i)
-      for (SparseMatrix::InnerIterator it(m, i); it; ++it) t.emplace_back(i, ext.origin[it.col()], it.value());
-    auto folded = std::make_shared<SparseMatrix>(n, n);
-    folded->setFromTriplets(t.begin(), t.end());  // sums a node and its images
-    mats[k] = std::move(folded);
-  }
-  return Operators(nodes, std::move(mats));
-}
-
-PeriodicRows distributed_periodic_operators(const ProcessGroup& group, const NodeSet& nodes, WeightEngine& engine,
-                                            std::span<const Op> ops, const PeriodicAxis& pa) {
-  PeriodicRows out;
-  if (group.size == 1) {
-    out.block = make_distributed_block(group, nodes, engine);
-    const Operators whole = build_periodic_operators(nodes, engine, ops, pa);
-    for (Op op : ops) out.ops.push_back(whole.get(op));
-    return out;
-  }
-  if (nodes.size() < static_cast<Index>(group.size))
-    throw InputError("invalid number of processes " + std::to_string(group.size) + " (mpirun -np) for " +
-                     std::to_string(nodes.size()) + " nodes: at most one process a node");
-  out = periodic_rows_of_part(nodes, engine, ops, pa, group.size, group.rank);
-  out.block.owned_counts = group.gather(static_cast<long>(out.block.owned_count()));
-  out.block.ghost_counts = group.gather(static_cast<long>(out.block.ghosts.size()));
-  return out;
-}
-
-PeriodicRows periodic_rows_of_part(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
-                                   const PeriodicAxis& pa, int parts, int part) {
+PeriodicRows rows_of_part(const NodeSet& nodes, const PeriodicExtension& ext, WeightEngine& engine,
+                          std::span<const Op> ops, const NodePartition& partition, int part) {
   PeriodicRows out;
   // The extension's first N nodes are the node set itself: the owned rows keep their indices.
-  const PeriodicExtension ext = periodic_extension(nodes, pa, periodic_reach(nodes, engine));
-  const NodePartition partition = partition_nodes(nodes, parts);
   std::vector<Index> owned(partition.order.begin() + partition.offsets[part],
                            partition.order.begin() + partition.offsets[part + 1]);
   const WeightEngine* engines[] = {&engine};
@@ -123,6 +84,74 @@ PeriodicRows periodic_rows_of_part(const NodeSet& nodes, WeightEngine& engine, s
     SparseMatrix& folded = out.ops.emplace_back(m.rows(), b.column_count());
     folded.setFromTriplets(t.begin(), t.end());  // sums a node and its images
   }
+  return out;
+}
+
+}  // namespace
+
+Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
+                                   const PeriodicAxis& pa) {
+  const PeriodicExtension ext = periodic_extension(nodes, pa, periodic_reach(nodes, engine));
+  const Operators full = build_operators(ext.nodes, engine, ops);
+  const Index n = nodes.size();
+  Operators::Matrices mats;
+  for (int k = 0; k < kOpCount; ++k) {
+    const Op op = static_cast<Op>(k);
+    if (!full.has(op)) continue;
+    const SparseMatrix& m = full.get(op);
+    std::vector<Eigen::Triplet<double>> t;
+    for (Index i = 0; i < n; ++i)
+      for (SparseMatrix::InnerIterator it(m, i); it; ++it) t.emplace_back(i, ext.origin[it.col()], it.value());
+    auto folded = std::make_shared<SparseMatrix>(n, n);
+    folded->setFromTriplets(t.begin(), t.end());  // sums a node and its images
+    mats[k] = std::move(folded);
+  }
+  return Operators(nodes, std::move(mats));
+}
+
+PeriodicRows distributed_periodic_operators(const ProcessGroup& group, const NodeSet& nodes, WeightEngine& engine,
+                                            std::span<const Op> ops, const PeriodicAxis& pa) {
+  PeriodicRows out;
+  if (group.size == 1) {
+    out.block = make_distributed_block(group, nodes, engine);
+    const Operators whole = build_periodic_operators(nodes, engine, ops, pa);
+    for (Op op : ops) out.ops.push_back(whole.get(op));
+    return out;
+  }
+  if (nodes.size() < static_cast<Index>(group.size))
+    throw InputError("invalid number of processes " + std::to_string(group.size) + " (mpirun -np) for " +
+                     std::to_string(nodes.size()) + " nodes: at most one process a node");
+  // The Morton split refined on the stencil graph (core/graph_partition), the stencils taken
+  // on the periodic extension and folded onto the nodes they stand for.
+  const PeriodicExtension ext = periodic_extension(nodes, pa, periodic_reach(nodes, engine));
+  const NodePartition initial = partition_nodes(nodes, group.size);
+  const std::vector<Index> rows(initial.order.begin() + initial.offsets[group.rank],
+                                initial.order.begin() + initial.offsets[group.rank + 1]);
+  const Stencils on_ext = build_stencils(ext.nodes, NeighbourSearch(ext.nodes), engine, rows);
+  Stencils folded;
+  folded.offsets.assign(1, 0);
+  std::vector<Index> row;
+  for (Index r = 0; r < on_ext.size(); ++r) {
+    row.clear();
+    for (Index j : on_ext.of(r)) row.push_back(ext.origin[j]);
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    folded.indices.insert(folded.indices.end(), row.begin(), row.end());
+    folded.offsets.push_back(static_cast<int>(folded.indices.size()));
+  }
+  const GraphPartition gp = refine_partition(group.comm, initial, folded, group.size);
+  out = rows_of_part(nodes, ext, engine, ops, gp.partition, group.rank);
+  out.block.partitioner = gp.partitioner;
+  out.block.owned_counts = group.gather(static_cast<long>(out.block.owned_count()));
+  out.block.ghost_counts = group.gather(static_cast<long>(out.block.ghosts.size()));
+  return out;
+}
+
+PeriodicRows periodic_rows_of_part(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
+                                   const PeriodicAxis& pa, int parts, int part) {
+  PeriodicRows out = rows_of_part(nodes, periodic_extension(nodes, pa, periodic_reach(nodes, engine)), engine, ops,
+                                  partition_nodes(nodes, parts), part);
+  out.block.partitioner = "morton";
   return out;
 }
 

@@ -228,7 +228,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
                      {"sample_interval", interval},
                      {"out", params.out.string()}};
   s["metrics"]["spectral_radius"] = {{"laplacian", rho_lap}, {"gradient_sum", rho_grad}};
-  s["processes"] = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}};
+  s["processes"] = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}, {"partitioner", block.partitioner}};
 
   // 5. Checkpoints: the velocity, the time and step, and the records so far.
   long steps_before = 0;

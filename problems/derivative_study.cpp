@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <omp.h>
 #include <petscsys.h>
 
@@ -78,15 +79,16 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
               params.methods.size(), params.n.size(), omp_get_max_threads());
   std::printf("%-12s %5s %10s %11s %11s %11s %11s %9s\n", "method", "n", "h", "dx max int",
               "dx max all", "lap max int", "lap max all", "build s");
-  // On several processes each owns a block of the rows (core/distributed_block; the split
-  // depends on the nodes only, so every method's owned rows are the same): it builds their
-  // weights and multiplies them with u at its owned and halo nodes, computed from their
-  // coordinates; the norms are reduced over the processes.
+  // On several processes each owns a block of the rows (core/distributed_block; one split per
+  // n, made on the first method's stencil graph, so that every method's owned rows are the same
+  // and fill one VTK piece): it builds their weights and multiplies them with u at its owned
+  // and halo nodes, computed from their coordinates; the norms are reduced over the processes.
   for (int n : params.n) {
     auto t0 = clock_type::now();
     const NodeSet nodes = uniform_grid(2, n);
     std::optional<NodeSet> piece;  // the owned nodes when split
     PointFields fields;
+    std::optional<GraphPartition> split;
     t_setup += seconds_since(t0);
     for (const auto& label : params.methods) {
       const MethodParams mp = parse_method_label(label, params.base);
@@ -94,7 +96,11 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
       methods_json[label] = method_json(mp, *engine);
       const Op ops[] = {Op::Dx, Op::Laplacian};
       t0 = clock_type::now();
-      const DistributedBlock block = make_distributed_block(group, nodes, *engine);
+      if (!split) {
+        const WeightEngine* first[] = {engine.get()};
+        split.emplace(distributed_partition(group, nodes, first));
+      }
+      const DistributedBlock block = make_distributed_block(group, nodes, *engine, &*split);
       const NodeSet& row_nodes = block.split ? block.local : nodes;
       std::vector<SparseMatrix> D;
       double mean_stencil = 0.0;
@@ -118,7 +124,7 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
         fields.scalars = {{"u", owned.u.head(m)}, {"dudx_exact", owned.dudx.head(m)},
                           {"laplacian_exact", owned.laplacian.head(m)}};
         if (block.split) piece.emplace(owned_node_set(block, nodes));
-        processes.push_back({{"n", n}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}});
+        processes.push_back({{"n", n}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}, {"partitioner", block.partitioner}});
       }
       const Eigen::VectorXd u = DerivativeStudyField::sample(row_nodes).u.head(block.column_count());
       const Eigen::VectorXd dx_num = D[0] * u;

@@ -231,7 +231,7 @@ HeatResult run_heat(const HeatParams& params) {
                      {"boundary", "T = 1 on x = 0, x = 1, y = 0; dT/dy = 0 on y = 1"},
                      {"out", params.out.string()}};
   s["metrics"]["laplacian_spectral_radius"] = radii.diffusion;
-  s["processes"] = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}};
+  s["processes"] = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}, {"partitioner", block.partitioner}};
 
   // 5. Checkpoints: the temperature, the time and step, and the records so far.
   long steps_before = 0;  // steps of the run a restart continues

@@ -42,7 +42,7 @@ double peak_memory_mb() {
 }
 
 Json processes_json(const ProcessGroup& group, const DistributedBlock& block) {
-  Json p = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}};
+  Json p = {{"count", group.size}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}, {"partitioner", block.partitioner}};
   if (group.size > 1) p["peak_memory_mb"] = process_peaks_mb(group);
   return p;
 }

@@ -5,7 +5,8 @@
 # every L1 error sample, every velocity on the diagonal and u at every node of the last VTK frame;
 # heat (grid and scattered layouts, whose Neumann side is split between the processes) every
 # error norm, every profile value and T at every node of the last frame; summary.json records
-# 2 processes whose owned nodes add up to the node count. A bad option under mpirun exits 2 on both processes within seconds,
+# 2 processes whose owned nodes add up to the node count, split by PT-Scotch on the stencil graph
+# (the Morton split, -mat_partitioning_type current, gives the same numbers with a larger halo). A bad option under mpirun exits 2 on both processes within seconds,
 # reported once; a case that does not run distributed yet says so and exits 2; the VTK series
 # is one piece per process and frame with a .pvtu each, listed in the .pvd; a diverging run
 # exits 3 on both processes and SIGTERM stops both with the summary "interrupted". Checkpoints
@@ -30,10 +31,24 @@ p = s["processes"]
 assert s["status"] == "ok" and p["count"] == 2 and len(p["owned_nodes"]) == 2, p
 assert sum(p["owned_nodes"]) == s["parameters"]["nodes"] == 13 ** 3, p
 assert all(h > 0 for h in p["halo_nodes"]), p
+assert p["partitioner"] == "ptscotch", p  # the stencil graph's split (core/graph_partition)
 print("processes", p)
 P
   [ "$(grep -c 'L1 error' "$out/log")" -eq 3 ] || fail "$method: the log is not printed once (by the first process)"
 done
+# The unrefined Morton split (PETSc's -mat_partitioning_type current) gives the same numbers;
+# PT-Scotch's split of the 13^3 stencil graph has the smaller halo.
+mpi 2 "$exe" "${args[@]}" --threads 1 --out "$out/gsph.morton" -mat_partitioning_type current >/dev/null 2>"$out/err" ||
+  fail "gsph on 2 processes, Morton split: $(cat "$out/err")"
+compare "$out/gsph.1" "$out/gsph.morton" l1_error.csv
+compare "$out/gsph.1" "$out/gsph.morton" diagonal_profiles.csv
+/usr/bin/python3 - "$out/gsph.2/summary.json" "$out/gsph.morton/summary.json" <<'P' || fail "the PT-Scotch split's halo is not smaller than the Morton split's"
+import json, sys
+scotch, morton = (json.load(open(p))["processes"] for p in sys.argv[1:])
+assert morton["partitioner"] == "current", morton
+print("halo nodes: PT-Scotch", scotch["halo_nodes"], "Morton", morton["halo_nodes"])
+assert sum(scotch["halo_nodes"]) < sum(morton["halo_nodes"]), (scotch, morton)
+P
 start=$(date +%s)
 mpi 2 "$exe" burgers3d --n 13 --nu -1 --out "$out/bad" >/dev/null 2>"$out/err"
 rc=$?
@@ -123,14 +138,16 @@ for layout in grid scattered; do
   done
 done
 # IMEX on 2 processes: the stage systems are one MPIAIJ system (GMRES with block Jacobi, where
-# one process has ILU): at a stage tolerance of 1e-13 the fields agree to 1e-10, and the error
-# norms (differences of nearly equal numbers) to 1e-8.
+# one process has ILU): at a stage tolerance of 1e-13 the fields agree to 1e-10 of their scale
+# (T is O(1): profile values near T = 0 are compared relative to 1, as the VTK fields are; the
+# solve's residual is 1e-13 of the field, whichever way the preconditioner's blocks fall), and
+# the error norms (differences of nearly equal numbers) to 1e-8.
 imex=(--scheme imex-ars343 --threads 1 -imex_ksp_rtol 1e-13)
 "$exe" heat --n 21 --dt 1e-3 "${imex[@]}" --out "$out/heat.imex.1" >/dev/null 2>"$out/err" || fail "heat IMEX: $(cat "$out/err")"
 mpi 2 "$exe" heat --n 21 --dt 1e-3 "${imex[@]}" --out "$out/heat.imex.2" >/dev/null 2>"$out/err" ||
   fail "heat IMEX on 2 processes: $(cat "$out/err")"
 compare "$out/heat.imex.1" "$out/heat.imex.2" errors.csv 1e-8
-compare "$out/heat.imex.1" "$out/heat.imex.2" profiles.csv
+compare "$out/heat.imex.1" "$out/heat.imex.2" profiles.csv 1e-10 1
 fields "$out/heat.imex.1/heat_0003.vtu" "$out/heat.imex.2/heat_0003.pvtu" T
 grep -q 'gmres+bjacobi' "$out/heat.imex.2/summary.json" || fail "heat IMEX on 2 processes: not the block Jacobi solve"
 args=(burgers3d --n 13 --nu 0.25 --times 0.05,0.1 --no-vtk "${imex[@]}")

@@ -3,7 +3,8 @@
 // of near-equal size, the halos hold every stencil member outside the block (checked against
 // the stencils directly) and nothing else, and the Morton order keeps halos small (a random
 // split's halo is most of the set); a block's owned rows built on its local node set (owned,
-// ghosts and the ghosts' stencils) equal the whole operator's rows, for RBF-FD and GSPH.
+// ghosts and the ghosts' stencils) equal the whole operator's rows, for RBF-FD and GSPH; and
+// PT-Scotch's split of the stencil graph (core/graph_partition) beats the Morton split's cut.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <random>
@@ -13,6 +14,7 @@
 #include "core/errors.hpp"
 #include "core/node_generators.hpp"
 #include "core/distributed_block.hpp"
+#include "core/graph_partition.hpp"
 #include "core/node_partition.hpp"
 #include "core/periodic_operators.hpp"
 #include "core/operators.hpp"
@@ -75,6 +77,51 @@ TEST_CASE("a partition covers every node once and its halos hold every stencil m
   }
   CHECK_THROWS_AS(partition_nodes(nodes, 0), InputError);
   CHECK_THROWS_AS(partition_nodes(nodes, nodes.size() + 1), InputError);
+}
+
+TEST_CASE("PT-Scotch's split of the stencil graph covers every node once, balanced, with a smaller cut than Morton's",
+          "[core][partition]") {
+  // core/graph_partition on one process asked for several parts (a run gives one process a
+  // part): on the shuffled 3D lattice, with RBF-FD's stencils, every node is in one part, each
+  // part is a contiguous block of new indices in Morton order, the parts' sizes are within
+  // PT-Scotch's 1 % imbalance (2 % asserted) and the cut (stencil entries across parts) is
+  // smaller than the Morton split's at every part count.
+  const NodeSet nodes = shuffled(uniform_grid(3, 17), 11);
+  MethodParams method;
+  method.method = "rbf-fd";
+  const auto engine = make_engine(method, 3);
+  const Stencils stencils = build_stencils(nodes, NeighbourSearch(nodes), *engine);
+  const NodePartition initial = partition_nodes(nodes, 1);
+  Stencils in_morton_order;  // the one process's rows: the Morton order's
+  in_morton_order.offsets.assign(1, 0);
+  for (Index k = 0; k < nodes.size(); ++k) {
+    const auto m = stencils.of(initial.order[k]);
+    in_morton_order.indices.insert(in_morton_order.indices.end(), m.begin(), m.end());
+    in_morton_order.offsets.push_back(static_cast<int>(in_morton_order.indices.size()));
+  }
+  for (int parts : {2, 4, 8, 16}) {
+    INFO(parts << " parts");
+    const GraphPartition g = refine_partition(MPI_COMM_SELF, initial, in_morton_order, parts);
+    REQUIRE(g.partitioner == "ptscotch");
+    const NodePartition& p = g.partition;
+    REQUIRE(p.parts() == parts);
+    std::vector<int> owners(nodes.size(), 0);
+    for (int q = 0; q < parts; ++q) {
+      CHECK(std::abs(double(p.owned(q)) - double(nodes.size()) / parts) <= 0.02 * nodes.size() / parts + 1);
+      for (Index k = p.offsets[q]; k < p.offsets[q + 1]; ++k) {
+        ++owners[p.order[k]];
+        CHECK(p.new_index[p.order[k]] == k);
+        if (k > p.offsets[q]) CHECK(initial.new_index[p.order[k - 1]] < initial.new_index[p.order[k]]);
+      }
+    }
+    CHECK(std::all_of(owners.begin(), owners.end(), [](int c) { return c == 1; }));
+    const long cut = cut_entries(p, stencils), morton = cut_entries(partition_nodes(nodes, parts), stencils);
+    INFO("cut entries: PT-Scotch " << cut << ", Morton " << morton);
+    CHECK(cut < morton);
+  }
+  // One part: nothing to refine.
+  CHECK(refine_partition(MPI_COMM_SELF, initial, in_morton_order, 1).partitioner == "none");
+  CHECK_THROWS_AS(refine_partition(MPI_COMM_SELF, initial, in_morton_order, 0), InputError);
 }
 
 TEST_CASE("a process's owned rows built on its local node set equal the global operator's rows", "[core][partition]") {
