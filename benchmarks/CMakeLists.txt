@@ -1,3 +1,6 @@
 add_executable(bench_operators bench_operators.cpp)
 target_link_libraries(bench_operators PRIVATE meshfree_core CLI11::CLI11)
 set_target_properties(bench_operators PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_executable(bench_partition bench_partition.cpp)
+target_link_libraries(bench_partition PRIVATE meshfree_core CLI11::CLI11)
+set_target_properties(bench_partition PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

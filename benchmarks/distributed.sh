@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Benchmark of issue 15: burgers3d RBF-FD on 1 and 2 processes (mpirun, one thread each), in one
-# invocation: wall time, speed-up, the share of the time loop (or solve) PETSc spends in
+# invocation, the 2-process run with PT-Scotch's split and with the Morton split (their halos and
+# set-up times): wall time, speed-up, the share of the time loop (or solve) PETSc spends in
 # scatters (VecScatterBegin/End from -log_view: the ghost updates, and the solvers' own), and
 # the peak memory of each process; then the largest size, serially with two threads against 2 processes, for the
 # memory a process needs (the operators and fields are per process, the coordinates global);
@@ -72,6 +73,20 @@ pair() {
   return 0
 }
 [ "$n" -gt 0 ] && pair scale 1 burgers3d --n "$n" --method rbf-fd --times "$t"
+if [ "$n" -gt 0 ]; then
+  # The same on 2 processes split along the Morton curve alone (PT-Scotch's refinement off), and
+  # the two splits' halos and set-up times.
+  read -r w m c s l p < <(run scalem 2 1 burgers3d --n "$n" --method rbf-fd --times "$t" -mat_partitioning_type current)
+  row "... 2 processes, Morton split (-mat_partitioning_type current)" "$w" "$p" "$m" "$c" "$s" "$l"
+  /usr/bin/python3 - "$out/scale2/summary.json" "$out/scalem/summary.json" <<'P'
+import json, sys
+for label, path in zip(("PT-Scotch", "Morton"), sys.argv[1:]):
+    s = json.load(open(path))
+    p = s["processes"]
+    print(f"{label} split ({p['partitioner']}): halo nodes {p['halo_nodes']}, owned {p['owned_nodes']}, "
+          f"set-up {s['timings']['setup']:.2f} s, operator build {s['timings']['operator_build']:.2f} s")
+P
+fi
 [ "$n_large" -gt 0 ] && pair big 2 burgers3d --n "$n_large" --method rbf-fd --times "$t_large"
 [ "$n_imex" -gt 0 ] && pair imex 1 burgers3d --n "$n_imex" --nu 0.25 --method rbf-fd --scheme imex-ars343
 [ "$n_cavity" -gt 0 ] && pair cavity 1 cavity --n "$n_cavity" --re 1000

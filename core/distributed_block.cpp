@@ -269,13 +269,14 @@ GraphPartition distributed_partition(const ProcessGroup& group, const NodeSet& n
   check_process_count(group, nodes);
   const NodePartition initial = partition_nodes(nodes, group.size);
   if (group.size == 1) return {initial, "none"};
-  // Each process gives its Morton rows' stencils, all engines' together.
+  // Each process gives its Morton rows' stencils, all engines' together, thinned to the nearest
+  // members (core/graph_partition).
   const NeighbourSearch search(nodes);
   const std::vector<Index> rows(initial.order.begin() + initial.offsets[group.rank],
                                 initial.order.begin() + initial.offsets[group.rank + 1]);
   std::vector<Stencils> each;
   for (const WeightEngine* e : engines) each.push_back(build_stencils(nodes, search, *e, rows));
-  return refine_partition(group.comm, initial, merged_stencils(each), group.size);
+  return refine_partition(group.comm, initial, nearest_members(nodes, merged_stencils(each), rows), group.size);
 }
 
 DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet& nodes,

@@ -150,6 +150,26 @@ GraphPartition refine_partition(MPI_Comm comm, const NodePartition& initial, con
   return out;
 }
 
+Stencils nearest_members(const NodeSet& nodes, const Stencils& stencils, std::span<const Index> rows) {
+  if (static_cast<Index>(rows.size()) != stencils.size()) throw RunError("nearest_members: one row a stencil");
+  std::size_t keep = 1;
+  for (int a = 0; a < nodes.dim(); ++a) keep *= 3;
+  Stencils out;
+  out.offsets.assign(1, 0);
+  std::vector<std::pair<double, Index>> by_distance;
+  for (Index r = 0; r < stencils.size(); ++r) {
+    by_distance.clear();
+    for (Index j : stencils.of(r)) by_distance.emplace_back((nodes.point(j) - nodes.point(rows[r])).squaredNorm(), j);
+    const std::size_t k = std::min(keep, by_distance.size());
+    std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<std::ptrdiff_t>(k), by_distance.end());
+    const std::size_t from = out.indices.size();
+    for (std::size_t m = 0; m < k; ++m) out.indices.push_back(by_distance[m].second);
+    std::sort(out.indices.begin() + static_cast<std::ptrdiff_t>(from), out.indices.end());
+    out.offsets.push_back(static_cast<int>(out.indices.size()));
+  }
+  return out;
+}
+
 long cut_entries(const NodePartition& partition, const Stencils& stencils) {
   long cut = 0;
   for (Index i = 0; i < stencils.size(); ++i) {

@@ -1,6 +1,6 @@
 // The node partition of a distributed run (issue 15): the Morton split of core/node_partition
 // refined by PETSc's MatPartitioning on the stencil graph (node i and j adjacent when either's
-// stencil holds the other), PT-Scotch by default. Each process gives the stencils of its
+// stencil holds the other; nearest_members below thins it), PT-Scotch by default. Each process gives the stencils of its
 // Morton block's rows; the graph is symmetrised by PETSc (A + Aᵀ) and partitioned in `parts`
 // parts; each part's nodes keep their Morton order, so every part is one contiguous block of
 // new indices, as NodePartition requires. The partitioner is PETSc's -mat_partitioning_type
@@ -10,9 +10,11 @@
 
 #include <mpi.h>
 
+#include <span>
 #include <string>
 
 #include "core/node_partition.hpp"
+#include "core/node_set.hpp"
 #include "core/stencils.hpp"
 
 namespace meshfree {
@@ -27,6 +29,13 @@ struct GraphPartition {
 // node set's numbering). parts: the number of parts wanted (the process count in a run; more
 // on one process for a study of the cut).
 GraphPartition refine_partition(MPI_Comm comm, const NodePartition& initial, const Stencils& rows, int parts);
+
+// The graph the split is made on: each row's 3^dim nearest stencil members (itself included;
+// ties by index), a quarter of a 3D RBF-FD stencil. Its split cuts the full stencils nearly as
+// well (a split of a geometric graph is a surface either way: on 61^3 with RBF-FD stencils, 2 to
+// 512 parts, the full cut within 2-6 % of the full graph's split, benchmarks/bench_partition)
+// in a tenth of the time at 2 parts (0.7 s against 8.2 s) and a quarter of the memory.
+Stencils nearest_members(const NodeSet& nodes, const Stencils& stencils, std::span<const Index> rows);
 
 // Stencil entries (i, j) whose two nodes are in different parts: the graph's cut, counted once
 // per direction in which a stencil holds the other node.

@@ -127,7 +127,8 @@ PeriodicRows distributed_periodic_operators(const ProcessGroup& group, const Nod
   const NodePartition initial = partition_nodes(nodes, group.size);
   const std::vector<Index> rows(initial.order.begin() + initial.offsets[group.rank],
                                 initial.order.begin() + initial.offsets[group.rank + 1]);
-  const Stencils on_ext = build_stencils(ext.nodes, NeighbourSearch(ext.nodes), engine, rows);
+  const Stencils on_ext =
+      nearest_members(ext.nodes, build_stencils(ext.nodes, NeighbourSearch(ext.nodes), engine, rows), rows);
   Stencils folded;
   folded.offsets.assign(1, 0);
   std::vector<Index> row;

@@ -156,9 +156,11 @@ mpi 2 "$exe" "${args[@]}" --out "$out/b3.imex.2" >/dev/null 2>"$out/err" || fail
 compare "$out/b3.imex.1" "$out/b3.imex.2" l1_error.csv 1e-8
 compare "$out/b3.imex.1" "$out/b3.imex.2" diagonal_profiles.csv
 # Two processes split the square along y, so one of them owns the whole Neumann side; on three
-# the side is split between two of them (checked), and the joint solve spans processes.
+# the Morton split (-mat_partitioning_type current; PT-Scotch may leave the side to one) cuts the
+# side between two of them (checked), and the joint solve spans processes.
 for method in rbf-fd gsph; do
-  mpi 3 "$exe" heat --n 21 --method "$method" --kernel W3 --threads 1 --out "$out/heat.3.$method" >/dev/null 2>"$out/err" ||
+  mpi 3 "$exe" heat --n 21 --method "$method" --kernel W3 --threads 1 --out "$out/heat.3.$method" \
+    -mat_partitioning_type current >/dev/null 2>"$out/err" ||
     fail "heat $method on 3 processes: $(cat "$out/err")"
   compare "$out/heat.grid.$method.1" "$out/heat.3.$method" errors.csv
   fields "$out/heat.grid.$method.1/heat_0003.vtu" "$out/heat.3.$method/heat_0003.pvtu" T

@@ -84,8 +84,9 @@ TEST_CASE("PT-Scotch's split of the stencil graph covers every node once, balanc
   // core/graph_partition on one process asked for several parts (a run gives one process a
   // part): on the shuffled 3D lattice, with RBF-FD's stencils, every node is in one part, each
   // part is a contiguous block of new indices in Morton order, the parts' sizes are within
-  // PT-Scotch's 1 % imbalance (2 % asserted) and the cut (stencil entries across parts) is
-  // smaller than the Morton split's at every part count.
+  // PT-Scotch's 1 % imbalance (2 % asserted) and the cut of the full stencils (entries across
+  // parts) is smaller than the Morton split's at every part count, though the split is made on
+  // the stencils' nearest members (core/graph_partition's nearest_members, as runs do).
   const NodeSet nodes = shuffled(uniform_grid(3, 17), 11);
   MethodParams method;
   method.method = "rbf-fd";
@@ -99,9 +100,13 @@ TEST_CASE("PT-Scotch's split of the stencil graph covers every node once, balanc
     in_morton_order.indices.insert(in_morton_order.indices.end(), m.begin(), m.end());
     in_morton_order.offsets.push_back(static_cast<int>(in_morton_order.indices.size()));
   }
+  // The graph a run splits: the 27 nearest members of each stencil.
+  const Stencils graph = nearest_members(nodes, in_morton_order, initial.order);
+  CHECK(graph.max_size() == 27);
+  CHECK(graph.min_size() == 27);  // every RBF-FD stencil holds more than 27 nodes
   for (int parts : {2, 4, 8, 16}) {
     INFO(parts << " parts");
-    const GraphPartition g = refine_partition(MPI_COMM_SELF, initial, in_morton_order, parts);
+    const GraphPartition g = refine_partition(MPI_COMM_SELF, initial, graph, parts);
     REQUIRE(g.partitioner == "ptscotch");
     const NodePartition& p = g.partition;
     REQUIRE(p.parts() == parts);
