@@ -34,14 +34,17 @@ Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, s
 
 // This process's block of the periodic node set (the halo: the nodes the folded rows read;
 // local: the owned nodes, then the ghosts, no further members) and the ops' owned rows in its
-// columns. On one process: the whole set's block and build_periodic_operators' matrices.
+// columns. Split by PT-Scotch on the stencil graph of the periodic extension, folded onto the
+// nodes (core/graph_partition). On one process: the whole set's block and
+// build_periodic_operators' matrices. Collective.
 struct PeriodicRows {
   DistributedBlock block;
   std::vector<SparseMatrix> ops;
 };
 PeriodicRows distributed_periodic_operators(const ProcessGroup& group, const NodeSet& nodes, WeightEngine& engine,
                                             std::span<const Op> ops, const PeriodicAxis& periodic);
-// Part `part` of the set split in parts > 1 (no communication; the per-process counts stay empty).
+// Part `part` of the set's Morton split in parts > 1 (no communication; the per-process counts
+// stay empty).
 PeriodicRows periodic_rows_of_part(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
                                    const PeriodicAxis& periodic, int parts, int part);
 
