@@ -22,7 +22,7 @@ Runner add_cavity(CLI::App& app) {
       "Ghia et al. (Re 100, 1000) and Erturk et al. (Re 1000). The lid corners' Stokes singularity "
       "is subtracted by default; GSPH-W4 takes kappa 1.05 when --kappa is 0 (1.1-1.4 diverge "
       "here) and the MQ-RBF support defaults to 2 dx. Runs on P processes under mpirun -np P: "
-      "Newton as one distributed system, the march with --extrapolation-interval 0 (checkpoints "
+      "Newton as one distributed system, or the march (checkpoints "
       "restart on any process count); the VTK frames are then one piece per process with a "
       ".pvtu each.",
       [](CLI::App& sub, CavityParams& p) {

@@ -125,7 +125,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   int pressure_iterations = 0;
   // Steady-state extrapolation works on the whole state: velocity (w) and pressure.
   const Index nv = flow.velocity().size(), np = flow.pressure().size();
-  SteadyStateExtrapolation extrapolation(params.extrapolation);
+  SteadyStateExtrapolation extrapolation(params.extrapolation, group.comm);
   Eigen::VectorXd packed(nv + np);
 
   // Checkpoints at the end of a step: the state, the clocks and the extrapolation's snapshots;
@@ -139,6 +139,33 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
                          {"safety", params.safety}, {"step_limit", local_dt ? "local" : "lid"},
                          {"extrapolation", {{"interval", params.extrapolation.interval},
                                             {"window", params.extrapolation.window}}}};
+  // The extrapolation's states (one a column, packed as `packed`: the velocity rows, then the
+  // pressure, this process's rows) in node-set order on the first process, and back. Collective.
+  auto gathered_states = [&](const Eigen::MatrixXd& states) {
+    const Index m = block.owned_count(), n = block.global_count;
+    if (states.rows() == 0) return Eigen::MatrixXd(0, states.cols());  // none (before_jump before a jump)
+    Eigen::MatrixXd whole(group.is_root() ? 3 * n : 0, states.cols());
+    for (Eigen::Index j = 0; j < states.cols(); ++j) {
+      const Fields w = gather_rows(group, block, Eigen::Map<const Fields>(states.col(j).data(), m, 2));
+      const Fields p = gather_rows(group, block, Fields(states.col(j).tail(m)));
+      if (group.is_root()) whole.col(j) << Eigen::Map<const Eigen::VectorXd>(w.data(), 2 * n), Eigen::Map<const Eigen::VectorXd>(p.data(), n);
+    }
+    return whole;
+  };
+  auto owned_states = [&](const Eigen::MatrixXd& whole) {
+    const Index m = block.owned_count(), n = block.global_count;
+    if (whole.rows() == 0) return Eigen::MatrixXd(0, whole.cols());
+    if (whole.rows() != 3 * n)
+      throw RunError("cavity restart: the extrapolation's snapshots have " + std::to_string(whole.rows()) +
+                     " rows, not 3 x " + std::to_string(n));
+    Eigen::MatrixXd states(3 * m, whole.cols());
+    for (Eigen::Index j = 0; j < whole.cols(); ++j) {
+      const Fields w = owned_rows(block, Eigen::Map<const Fields>(whole.col(j).data(), n, 2));
+      const Fields p = owned_rows(block, Fields(whole.col(j).tail(n)));
+      states.col(j) << Eigen::Map<const Eigen::VectorXd>(w.data(), 2 * m), Eigen::Map<const Eigen::VectorXd>(p.data(), m);
+    }
+    return states;
+  };
   double next_save = params.checkpoint.interval;  // in L/U
   auto save_checkpoint = [&] {
     Checkpoint cp("cavity", t / time_unit, out.steps, physical);
@@ -154,12 +181,12 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
                   {"extrapolation",
                    {{"next", ex.next}, {"residual", ex.residual}, {"rate_at_jump", ex.rate_at_jump}, {"jumps", ex.jumps},
                     {"checking", ex.checking}, {"off", ex.off}}}};
-    // Node-set order (gathered on the first process): any process count restarts it. The
-    // extrapolation's snapshots are whole states, kept on one process only (it is off on several).
+    // Node-set order (gathered on the first process): any process count restarts it; the
+    // extrapolation's snapshots too, each as [u; v; p] over the node set.
     cp.arrays["w"] = gather_rows(group, block, flow.velocity());
     cp.arrays["p"] = gather_rows(group, block, Fields(flow.pressure()));
-    cp.arrays["snapshots"] = ex.snapshots;
-    cp.arrays["before_jump"] = ex.before_jump;
+    cp.arrays["snapshots"] = gathered_states(ex.snapshots);
+    cp.arrays["before_jump"] = gathered_states(ex.before_jump);
     group.on_root([&] { write_checkpoint(params.out, cp); });
   };
   if (restart) {
@@ -183,8 +210,8 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
     ex.jumps = e.at("jumps").get<int>();
     ex.checking = e.at("checking").get<bool>();
     ex.off = e.at("off").get<bool>();
-    ex.snapshots = restart->arrays.at("snapshots");
-    ex.before_jump = restart->arrays.at("before_jump");
+    ex.snapshots = owned_states(restart->arrays.at("snapshots"));
+    ex.before_jump = owned_states(restart->arrays.at("before_jump"));
     extrapolation.set_state(ex);
     out.steps = restart->step;
     dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
@@ -341,9 +368,6 @@ CavityResult run_cavity(const CavityParams& params) {
   const ProcessGroup group(PETSC_COMM_WORLD);
   RunRecord record("cavity", params.out, group.is_root());
   params.validate();
-  require_param(group.size == 1 || params.solver == SteadySolver::Newton || params.extrapolation.interval == 0.0,
-                "--extrapolation-interval", params.extrapolation.interval,
-                "0 for the march on more than one process (the extrapolation holds whole states)");
   std::optional<OutputLock> lock;  // one run per folder, for the whole run (the first process writes)
   if (group.is_root()) lock.emplace(params.out);
   record.begin(params.run_config);

@@ -6,8 +6,8 @@
 # deviations from the published tables equal the 1-process run's to 1e-10 (relative); so does
 # a grid sequence 21^2 -> 41^2 (the coarse state moved across processes); summary.json records
 # the processes; the progress is printed once. The cavity's and natconv's marches run
-# distributed too (the cavity's checkpoints restart on another process count); with the
-# cavity's extrapolation mpirun exits 2 naming the option.
+# distributed too, the cavity's with and without its steady-state extrapolation (its
+# checkpoints restart on another process count, the extrapolation's snapshots too).
 # Usage: expect_distributed_steady.sh EXE OUT
 set -u
 exe=$1 out=$2
@@ -94,10 +94,36 @@ for f in u v p; do
   fields "$out/restart.whole/cavity_0001.vtu" "$out/restart.2to1/cavity_0002.vtu" "$f"
   fields "$out/restart.whole/cavity_0001.vtu" "$out/restart.1to2/cavity_0002.pvtu" "$f"
 done
-mpi 2 "$exe" cavity --n 33 --solver march --out "$out/march" >/dev/null 2>"$out/err"
-rc=$?
-[ "$rc" -eq 2 ] && [ "$(grep -c 'invalid parameter --extrapolation-interval = 3' "$out/err")" -eq 1 ] ||
-  fail "the march with its extrapolation under mpirun exited $rc: $(cat "$out/err")"
+# The march with its steady-state extrapolation (RRE; norms summed over the processes, the
+# least squares one tall-skinny QR): on 2 processes the same jump at the same time (t = 7.02 on
+# 33^2, RBF-FD) and the 1-process run's fields to 1e-10; then checkpoints at t = 5, mid-window
+# (five snapshots held, in node-set order), from 2 processes finished on 1 and from 1 on 2: the
+# jump at t = 7.19 and the uninterrupted run's last frame to 1e-10.
+args=(cavity --n 33 --re 100 --solver march --extrapolation-interval 1 --method rbf-fd --threads 1)
+"$exe" "${args[@]}" --out "$out/rre.1" >"$out/rre.1.log" 2>"$out/err" || fail "the march with RRE on 1 process: $(cat "$out/err")"
+mpi 2 "$exe" "${args[@]}" --out "$out/rre.2" >"$out/rre.2.log" 2>"$out/err" ||
+  fail "the march with RRE on 2 processes: $(cat "$out/err")"
+jumps=$(grep 'extrapolated towards' "$out/rre.1.log")
+[ -n "$jumps" ] && [ "$jumps" = "$(grep 'extrapolated towards' "$out/rre.2.log")" ] ||
+  fail "RRE on 2 processes did not jump as on 1: $(grep extrapolat "$out/rre.1.log" "$out/rre.2.log")"
+last=$(cd "$out/rre.1" && ls cavity_*.vtu | tail -1)
+for f in u v p; do fields "$out/rre.1/$last" "$out/rre.2/${last%.vtu}.pvtu" "$f"; done
+args=(cavity --n 21 --re 100 --solver march --extrapolation-interval 1 --threads 1)
+"$exe" "${args[@]}" --max-time 12 --out "$out/rre.whole" >"$out/log" 2>"$out/err" || fail "the uninterrupted RRE march: $(cat "$out/err")"
+jump=$(grep 'extrapolated towards' "$out/log")
+[ -n "$jump" ] || fail "the 21^2 RRE march did not jump"
+mpi 2 "$exe" "${args[@]}" --max-time 5 --checkpoint-interval 1 --out "$out/rre.2to1" >/dev/null 2>"$out/err" &&
+  "$exe" "${args[@]}" --max-time 12 --restart "$out/rre.2to1" --out "$out/rre.2to1" >"$out/log.2to1" 2>"$out/err" ||
+  fail "the RRE march checkpointed on 2 processes and restarted on 1: $(cat "$out/err")"
+"$exe" "${args[@]}" --max-time 5 --checkpoint-interval 1 --out "$out/rre.1to2" >/dev/null 2>"$out/err" &&
+  mpi 2 "$exe" "${args[@]}" --max-time 12 --restart "$out/rre.1to2" --out "$out/rre.1to2" >"$out/log.1to2" 2>"$out/err" ||
+  fail "the RRE march checkpointed on 1 process and restarted on 2: $(cat "$out/err")"
+[ "$jump" = "$(grep 'extrapolated towards' "$out/log.2to1")" ] && [ "$jump" = "$(grep 'extrapolated towards' "$out/log.1to2")" ] ||
+  fail "the restarted RRE marches did not jump as the uninterrupted one"
+for f in u v p; do
+  fields "$out/rre.whole/cavity_0001.vtu" "$out/rre.2to1/cavity_0002.vtu" "$f"
+  fields "$out/rre.whole/cavity_0001.vtu" "$out/rre.1to2/cavity_0002.pvtu" "$f"
+done
 # natconv's march: the temperature's distributed insertion in every stage, 65 steps to t = 0.05
 # on 2 (GSPH-W3) and 3 (RBF-FD) processes.
 for case in "gsph 2" "rbf-fd 3"; do
