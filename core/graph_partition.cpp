@@ -34,6 +34,18 @@ const char* default_partitioner() {
 #endif
 }
 
+// The MatPartitioning types of this PETSc build, for the message about a bad one.
+std::string available_partitioners() {
+  std::string list = "current, average, square or hierarch";
+#if defined(PETSC_HAVE_PTSCOTCH)
+  list = "ptscotch, " + list;
+#endif
+#if defined(PETSC_HAVE_PARMETIS)
+  list = "parmetis, " + list;
+#endif
+  return list;
+}
+
 // The symmetric adjacency of this process's rows (no diagonal), as PETSc's MPIAdj wants it:
 // the pattern of the stencils plus its transpose, summed by PETSc.
 Mat symmetric_adjacency(MPI_Comm comm, const NodePartition& initial, const Stencils& rows, int rank) {
@@ -110,7 +122,15 @@ GraphPartition refine_partition(MPI_Comm comm, const NodePartition& initial, con
   petsc_check(MatPartitioningSetAdjacency(mp.obj, adj.obj), "MatPartitioningSetAdjacency");
   petsc_check(MatPartitioningSetNParts(mp.obj, parts), "MatPartitioningSetNParts");
   petsc_check(MatPartitioningSetType(mp.obj, default_partitioner()), "MatPartitioningSetType");
-  petsc_check(MatPartitioningSetFromOptions(mp.obj), "MatPartitioningSetFromOptions (-mat_partitioning_type)");
+  // A partitioner this PETSc does not have is a bad input (the same on every process).
+  char wanted[64] = "";
+  PetscBool set = PETSC_FALSE;
+  petsc_check(PetscOptionsGetString(nullptr, nullptr, "-mat_partitioning_type", wanted, sizeof wanted, &set),
+              "PetscOptionsGetString");
+  if (set && MatPartitioningSetType(mp.obj, wanted) != 0)
+    throw InputError(std::string("invalid parameter -mat_partitioning_type = ") + wanted + ": must be " +
+                     available_partitioners());
+  petsc_check(MatPartitioningSetFromOptions(mp.obj), "MatPartitioningSetFromOptions");
   MatPartitioningType type = nullptr;
   petsc_check(MatPartitioningGetType(mp.obj, &type), "MatPartitioningGetType");
   out.partitioner = type;

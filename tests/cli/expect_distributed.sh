@@ -55,6 +55,10 @@ rc=$?
 [ "$rc" -eq 2 ] || fail "a bad --nu under mpirun exited $rc, expected 2: $(cat "$out/err")"
 [ "$(grep -c 'invalid parameter --nu = -1' "$out/err")" -eq 1 ] || fail "the bad --nu is not reported once: $(cat "$out/err")"
 [ $(( $(date +%s) - start )) -le 30 ] || fail "the bad input took more than 30 s to stop both processes"
+mpi 2 "$exe" burgers3d --n 13 --out "$out/bad" -mat_partitioning_type bogus >/dev/null 2>"$out/err"
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(grep -c 'invalid parameter -mat_partitioning_type = bogus' "$out/err")" -eq 1 ] ||
+  fail "an unknown partitioner under mpirun exited $rc, expected 2, reported once: $(cat "$out/err")"
 mpi 2 "$exe" burgers2d-adaptive --out "$out/adaptive" >/dev/null 2>"$out/err"
 rc=$?
 [ "$rc" -eq 2 ] && grep -q "does not run distributed yet" "$out/err" ||
