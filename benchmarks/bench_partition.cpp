@@ -54,15 +54,10 @@ int main(int argc, char** argv) {
   method.method = "rbf-fd";
   const NodeSet nodes = uniform_grid(3, n);
   const auto engine = make_engine(method, 3);
-  const Stencils stencils = build_stencils(nodes, NeighbourSearch(nodes), *engine);
+  const NeighbourSearch search(nodes);
+  const Stencils stencils = build_stencils(nodes, search, *engine);
   const NodePartition one = partition_nodes(nodes, 1);
-  Stencils in_order;  // the one process's rows, in the Morton order
-  in_order.offsets.assign(1, 0);
-  for (Index k = 0; k < nodes.size(); ++k) {
-    const auto m = stencils.of(one.order[k]);
-    in_order.indices.insert(in_order.indices.end(), m.begin(), m.end());
-    in_order.offsets.push_back(static_cast<int>(in_order.indices.size()));
-  }
+  Stencils in_order = build_stencils(nodes, search, *engine, one.order);  // the one process's rows, in Morton order
   if (graph == "nearest") in_order = nearest_members(nodes, in_order, one.order);
   std::printf("%d^3 = %lld nodes, RBF-FD stencils (mean %.1f nodes), PT-Scotch on the %s graph\n", n,
               static_cast<long long>(nodes.size()), stencils.mean_size(), graph.c_str());

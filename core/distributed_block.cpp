@@ -141,14 +141,13 @@ std::vector<Index> new_members(const Stencils& stencils, const std::vector<char>
   return out;
 }
 
-// Every process owns some rows (an empty block has nothing to split and nothing to solve).
+}  // namespace
+
 void check_process_count(const ProcessGroup& group, const NodeSet& nodes) {
   if (nodes.size() < static_cast<Index>(group.size))
     throw InputError("invalid number of processes " + std::to_string(group.size) + " (mpirun -np) for " +
                      std::to_string(nodes.size()) + " nodes: at most one process a node");
 }
-
-}  // namespace
 
 Stencils merged_stencils(std::span<const Stencils> each) {
   if (each.empty()) throw RunError("merged_stencils: no stencils");

@@ -82,6 +82,9 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
 // a periodic extension, core/periodic_operators).
 DistributedBlock block_owning(const NodeSet& nodes, std::span<const WeightEngine* const> engines,
                               std::vector<Index> owned, const std::vector<Index>* new_index);
+// InputError unless every process can own a node (an empty block has nothing to split and
+// nothing to solve).
+void check_process_count(const ProcessGroup& group, const NodeSet& nodes);
 // The union of several stencil sets of the same rows, row by row (members ascending).
 Stencils merged_stencils(std::span<const Stencils> each);
 // The split of a distributed run: the Morton split refined by MatPartitioning on the graph of

@@ -105,9 +105,7 @@ GraphPartition refine_partition(MPI_Comm comm, const NodePartition& initial, con
   MPI_Comm_size(comm, &size);
   if (initial.parts() != size) throw RunError("refine_partition: the initial split is not one part a process");
   const Index n = static_cast<Index>(initial.order.size());
-  if (parts < 1 || parts > n)
-    throw InputError("invalid number of parts " + std::to_string(parts) + " for " + std::to_string(n) +
-                     " nodes: must be 1 to the node count");
+  require_part_count(parts, n);
   GraphPartition out;
   if (parts == 1) {
     out.partition = partition_nodes_in_order(initial.order, 1);

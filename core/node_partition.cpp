@@ -29,11 +29,15 @@ int NodePartition::owner(Index new_idx) const {
   return static_cast<int>(it - offsets.begin()) - 1;
 }
 
-NodePartition partition_nodes(const NodeSet& nodes, int parts) {
-  const Index n = nodes.size();
+void require_part_count(int parts, Index n) {
   if (parts < 1 || parts > n)
     throw InputError("invalid number of parts " + std::to_string(parts) + " for " + std::to_string(n) +
                      " nodes: must be 1 to the node count");
+}
+
+NodePartition partition_nodes(const NodeSet& nodes, int parts) {
+  const Index n = nodes.size();
+  require_part_count(parts, n);
   const int dim = nodes.dim();
   std::vector<double> lo(dim, INFINITY), hi(dim, -INFINITY);
   for (Index i = 0; i < n; ++i)
@@ -62,9 +66,7 @@ NodePartition partition_nodes(const NodeSet& nodes, int parts) {
 
 NodePartition partition_nodes_in_order(std::vector<Index> order, int parts) {
   const Index n = static_cast<Index>(order.size());
-  if (parts < 1 || parts > n)
-    throw InputError("invalid number of parts " + std::to_string(parts) + " for " + std::to_string(n) +
-                     " nodes: must be 1 to the node count");
+  require_part_count(parts, n);
   NodePartition p;
   p.order = std::move(order);
   p.new_index.resize(n);

@@ -24,7 +24,9 @@ struct NodePartition {
   int owner(Index new_idx) const;  // the part that owns a new index
 };
 
-// parts in 1..size; InputError otherwise (a part without nodes owns nothing to compute).
+// InputError unless parts is in 1..n (a part without nodes owns nothing to compute).
+void require_part_count(int parts, Index n);
+// The Morton split; parts in 1..size.
 NodePartition partition_nodes(const NodeSet& nodes, int parts);
 // The nodes in the given order (a permutation of the node set's indices) cut into `parts`
 // contiguous blocks of near-equal size.

@@ -118,9 +118,7 @@ PeriodicRows distributed_periodic_operators(const ProcessGroup& group, const Nod
     for (Op op : ops) out.ops.push_back(whole.get(op));
     return out;
   }
-  if (nodes.size() < static_cast<Index>(group.size))
-    throw InputError("invalid number of processes " + std::to_string(group.size) + " (mpirun -np) for " +
-                     std::to_string(nodes.size()) + " nodes: at most one process a node");
+  check_process_count(group, nodes);
   // The Morton split refined on the stencil graph (core/graph_partition), the stencils taken
   // on the periodic extension and folded onto the nodes they stand for.
   const PeriodicExtension ext = periodic_extension(nodes, pa, periodic_reach(nodes, engine));

@@ -123,7 +123,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
   Fields previous = flow.velocity();
   int pressure_iterations = 0;
-  // Steady-state extrapolation works on the whole state: velocity (w) and pressure.
+  // Steady-state extrapolation works on the state, velocity (w) and pressure: this process's rows.
   const Index nv = flow.velocity().size(), np = flow.pressure().size();
   SteadyStateExtrapolation extrapolation(params.extrapolation, group.comm);
   Eigen::VectorXd packed(nv + np);

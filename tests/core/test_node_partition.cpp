@@ -91,14 +91,14 @@ TEST_CASE("PT-Scotch's split of the stencil graph covers every node once, balanc
   MethodParams method;
   method.method = "rbf-fd";
   const auto engine = make_engine(method, 3);
-  const Stencils stencils = build_stencils(nodes, NeighbourSearch(nodes), *engine);
+  const NeighbourSearch search(nodes);
+  const Stencils stencils = build_stencils(nodes, search, *engine);
   const NodePartition initial = partition_nodes(nodes, 1);
-  Stencils in_morton_order;  // the one process's rows: the Morton order's
-  in_morton_order.offsets.assign(1, 0);
+  // The one process's rows: the Morton order's.
+  const Stencils in_morton_order = build_stencils(nodes, search, *engine, initial.order);
   for (Index k = 0; k < nodes.size(); ++k) {
-    const auto m = stencils.of(initial.order[k]);
-    in_morton_order.indices.insert(in_morton_order.indices.end(), m.begin(), m.end());
-    in_morton_order.offsets.push_back(static_cast<int>(in_morton_order.indices.size()));
+    const auto a = in_morton_order.of(k), b = stencils.of(initial.order[k]);
+    if (!std::equal(a.begin(), a.end(), b.begin(), b.end())) { FAIL_CHECK("row " << k << " differs"); break; }
   }
   // The graph a run splits: the 27 nearest members of each stencil.
   const Stencils graph = nearest_members(nodes, in_morton_order, initial.order);
