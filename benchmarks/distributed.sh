@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Benchmark of issue 15: burgers3d RBF-FD on 1 and 2 processes (mpirun, one thread each), in one
-# invocation, the 2-process run with PT-Scotch's split and with the Morton split (their halos and
-# set-up times): wall time, speed-up, the share of the time loop (or solve) PETSc spends in
+# invocation, the 2-process run with its default split (each process generates its box of the
+# grid, core/grid_block), then with the stencil graph's splits of the whole grid, PT-Scotch's and
+# the Morton curve's (their halos and set-up times): wall time, speed-up, the share of the time loop (or solve) PETSc spends in
 # scatters (VecScatterBegin/End from -log_view: the ghost updates, and the solvers' own), and
 # the peak memory of each process; then the largest size, serially with two threads against 2 processes, for the
-# memory a process needs (the operators and fields are per process, the coordinates global);
+# memory a process needs (operators, fields and coordinates are per process);
 # then the IMEX run of issue 14 (41^3, nu 0.25, ARS(3,4,3) to t = 1.5) on 1 and 2 processes,
 # whose stage systems are one distributed GMRES solve; then the cavity at Re 1000 by Newton
 # (GSPH-W3, grid-sequenced from 33^2) on 1 and 2 processes, one MPIAIJ Jacobian factorised by
@@ -74,13 +75,15 @@ pair() {
 }
 [ "$n" -gt 0 ] && pair scale 1 burgers3d --n "$n" --method rbf-fd --times "$t"
 if [ "$n" -gt 0 ]; then
-  # The same on 2 processes split along the Morton curve alone (PT-Scotch's refinement off), and
-  # the two splits' halos and set-up times.
+  # The same on 2 processes split by the stencil graph of the whole grid: PT-Scotch's split, and
+  # the Morton curve's alone; the three splits' halos and set-up times.
+  read -r w m c s l p < <(run scales 2 1 burgers3d --n "$n" --method rbf-fd --times "$t" -mat_partitioning_type ptscotch)
+  row "... 2 processes, PT-Scotch split (-mat_partitioning_type ptscotch)" "$w" "$p" "$m" "$c" "$s" "$l"
   read -r w m c s l p < <(run scalem 2 1 burgers3d --n "$n" --method rbf-fd --times "$t" -mat_partitioning_type current)
   row "... 2 processes, Morton split (-mat_partitioning_type current)" "$w" "$p" "$m" "$c" "$s" "$l"
-  /usr/bin/python3 - "$out/scale2/summary.json" "$out/scalem/summary.json" <<'P'
+  /usr/bin/python3 - "$out/scale2/summary.json" "$out/scales/summary.json" "$out/scalem/summary.json" <<'P'
 import json, sys
-for label, path in zip(("PT-Scotch", "Morton"), sys.argv[1:]):
+for label, path in zip(("Generated boxes", "PT-Scotch", "Morton"), sys.argv[1:]):
     s = json.load(open(path))
     p = s["processes"]
     print(f"{label} split ({p['partitioner']}): halo nodes {p['halo_nodes']}, owned {p['owned_nodes']}, "

@@ -1,6 +1,7 @@
 add_library(meshfree_core
   node_partition.cpp
   graph_partition.cpp
+  grid_block.cpp
   distributed_block.cpp
   distributed_boundary.cpp
   ghosted_fields.cpp

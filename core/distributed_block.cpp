@@ -191,7 +191,8 @@ DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* 
 }
 
 DistributedBlock block_owning(const NodeSet& nodes, std::span<const WeightEngine* const> engines,
-                              std::vector<Index> owned, const std::vector<Index>* new_index) {
+                              std::vector<Index> owned, const std::vector<Index>* new_index,
+                              std::vector<RowSearch>* searched) {
   DistributedBlock b;
   b.global_count = nodes.size();
   b.split = true;
@@ -202,7 +203,21 @@ DistributedBlock block_owning(const NodeSet& nodes, std::span<const WeightEngine
   std::vector<char> known(static_cast<std::size_t>(nodes.size()), 0);
   for (Index i : b.owned) known[i] = 1;
   std::vector<Stencils> owned_st, ghost_st;
-  for (const WeightEngine* e : engines) owned_st.push_back(build_stencils(nodes, search, *e, b.owned));
+  std::vector<RowSearch> rows_searched;
+  auto keep_search = [&](std::size_t from) {  // over the engines, row by row: the largest reach, any tie
+    if (!searched) return;
+    if (searched->size() < from + rows_searched.size()) searched->resize(from + rows_searched.size());
+    for (std::size_t r = 0; r < rows_searched.size(); ++r) {
+      RowSearch& s = (*searched)[from + r];
+      s.reach = std::max(s.reach, rows_searched[r].reach);
+      s.tied = s.tied || rows_searched[r].tied;
+    }
+  };
+  if (searched) searched->clear();
+  for (const WeightEngine* e : engines) {
+    owned_st.push_back(build_stencils(nodes, search, *e, b.owned, searched ? &rows_searched : nullptr));
+    keep_search(0);
+  }
   for (const Stencils& st : owned_st) {
     const std::vector<Index> more = new_members(st, known);
     for (Index i : more) known[i] = 1;
@@ -214,7 +229,10 @@ DistributedBlock block_owning(const NodeSet& nodes, std::span<const WeightEngine
     for (Index i = 0; i < nodes.size(); ++i)
       if (known[i] && !owned_flag[i]) b.ghosts.push_back(i);
   }
-  for (const WeightEngine* e : engines) ghost_st.push_back(build_stencils(nodes, search, *e, b.ghosts));
+  for (const WeightEngine* e : engines) {
+    ghost_st.push_back(build_stencils(nodes, search, *e, b.ghosts, searched ? &rows_searched : nullptr));
+    keep_search(b.owned.size());
+  }
   std::vector<Index> outer;
   for (const Stencils& st : ghost_st) {
     const std::vector<Index> more = new_members(st, known);

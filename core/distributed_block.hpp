@@ -11,8 +11,9 @@
 // the local set is the node set itself, in its own order, and every result is the serial one.
 // A case whose rows use more than one engine (heat: the Laplacian's and the Neumann rows'
 // gradient) gives them all: the halo covers every engine's stencils, and each engine has its
-// own local stencils. The global coordinates are on every process (they decide the split and
-// the halos): 40 bytes a node, so up to about 10^7 nodes a process.
+// own local stencils. Here the global coordinates are on every process (they decide the split
+// and the halos): 40 bytes a node, so up to about 10^7 nodes a process; a grid's processes can
+// generate their parts alone instead (core/grid_block).
 #pragma once
 
 #include <mpi.h>
@@ -65,7 +66,8 @@ struct DistributedBlock {
   std::vector<Stencils> local_stencils;
   bool split = false;               // more than one process
   // How the split was made: PETSc's MatPartitioning type on the stencil graph ("ptscotch"),
-  // "morton" where that left a part empty or for make_block's, "none" on one process.
+  // "morton" where that left a part empty or for make_block's, "grid" for the generated boxes
+  // of a grid (core/grid_block), "none" on one process.
   std::string partitioner = "none";
 
   Index owned_count() const { return static_cast<Index>(owned.size()); }
@@ -79,9 +81,11 @@ DistributedBlock make_block(const NodeSet& nodes, const WeightEngine& engine, in
 // The block that owns the listed nodes (in that order) of the node set, split: its halo, local
 // set and stencils as make_block's; the ghosts' global indices from new_index (node set index
 // -> new index), or none when it is null (a block whose columns the caller renumbers, e.g. on
-// a periodic extension, core/periodic_operators).
+// a periodic extension, core/periodic_operators). With `searched`: how each owned, then each
+// ghost row was searched (build_stencils'), the largest reach and any tie over the engines.
 DistributedBlock block_owning(const NodeSet& nodes, std::span<const WeightEngine* const> engines,
-                              std::vector<Index> owned, const std::vector<Index>* new_index);
+                              std::vector<Index> owned, const std::vector<Index>* new_index,
+                              std::vector<RowSearch>* searched = nullptr);
 // InputError unless every process can own a node (an empty block has nothing to split and
 // nothing to solve).
 void check_process_count(const ProcessGroup& group, const NodeSet& nodes);

@@ -58,13 +58,16 @@ std::vector<Index> NeighbourSearch::within(const double* query, double radius) c
   return out;
 }
 
-std::vector<Index> NeighbourSearch::nearest(const double* query, Index k) const {
+std::vector<Index> NeighbourSearch::nearest(const double* query, Index k, bool* tied) const {
   check_version();
   k = std::min(k, nodes_.size());
-  std::vector<Index> idx(k);
-  std::vector<double> d2(k);
-  const auto n = tree_->index.knnSearch(query, static_cast<std::size_t>(k), idx.data(), d2.data());
-  idx.resize(n);
+  // With `tied`, one node more: is it exactly as far as the k-th?
+  const std::size_t ask = static_cast<std::size_t>(tied && k < nodes_.size() ? k + 1 : k);
+  std::vector<Index> idx(ask);
+  std::vector<double> d2(ask);
+  const auto n = tree_->index.knnSearch(query, ask, idx.data(), d2.data());
+  if (tied) *tied = k > 0 && n == static_cast<std::size_t>(k) + 1 && d2[k] == d2[k - 1];
+  idx.resize(std::min<std::size_t>(n, static_cast<std::size_t>(k)));
   return idx;
 }
 

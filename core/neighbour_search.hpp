@@ -19,8 +19,10 @@ class NeighbourSearch {
 
   // Indices of all nodes with |x_j - query| <= radius, sorted by distance. Thread-safe.
   std::vector<Index> within(const double* query, double radius) const;
-  // The k nearest nodes (k clipped to the set size), sorted by distance. Thread-safe.
-  std::vector<Index> nearest(const double* query, Index k) const;
+  // The k nearest nodes (k clipped to the set size), sorted by distance. Nodes exactly as far
+  // as the k-th are picked by the tree's traversal, so another node set holding the same points
+  // may pick others; `tied` (if given) says whether that happened. Thread-safe.
+  std::vector<Index> nearest(const double* query, Index k, bool* tied = nullptr) const;
 
   const NodeSet& nodes() const { return nodes_; }
 

@@ -1,8 +1,10 @@
 #include "core/node_generators.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "core/errors.hpp"
 
@@ -44,16 +46,27 @@ AxisCell axis_cells(const std::vector<double>& x) {
 }  // namespace
 
 NodeSet tensor_grid(const std::vector<std::vector<double>>& axes) {
+  std::array<int, 3> lo{0, 0, 0}, hi{1, 1, 1};
+  for (std::size_t a = 0; a < axes.size() && a < 3; ++a) hi[a] = static_cast<int>(axes[a].size());
+  return tensor_grid_box(axes, lo, hi);
+}
+
+NodeSet tensor_grid_box(const std::vector<std::vector<double>>& axes, const std::array<int, 3>& lo,
+                        const std::array<int, 3>& hi) {
   const int dim = static_cast<int>(axes.size());
   require_param(dim >= 1 && dim <= 3, "dim", dim, "1, 2 or 3");
   std::vector<AxisCell> cells;
   Index total = 1;
-  for (const auto& ax : axes) {
+  for (int a = 0; a < dim; ++a) {
+    const auto& ax = axes[a];
     require_param(ax.size() >= 2, "nodes per axis", ax.size(), ">= 2");
     for (std::size_t k = 1; k < ax.size(); ++k)
       if (!(ax[k] > ax[k - 1])) throw InputError("tensor_grid: axis coordinates must increase");
+    if (lo[a] < 0 || hi[a] > static_cast<int>(ax.size()) || lo[a] >= hi[a])
+      throw RunError("tensor_grid_box: index range [" + std::to_string(lo[a]) + ", " + std::to_string(hi[a]) +
+                     ") outside the axis of " + std::to_string(ax.size()) + " nodes");
     cells.push_back(axis_cells(ax));
-    total *= static_cast<Index>(ax.size());
+    total *= hi[a] - lo[a];
   }
   NodeSet nodes(dim);
   nodes.reserve(total);
@@ -66,8 +79,9 @@ NodeSet tensor_grid(const std::vector<std::vector<double>>& axes) {
     BoundaryTag tag;
     for (int a = 0; a < dim; ++a) {
       const int n = static_cast<int>(axes[a].size());
-      k[a] = static_cast<int>(rest % n);
-      rest /= n;
+      const int width = hi[a] - lo[a];
+      k[a] = lo[a] + static_cast<int>(rest % width);
+      rest /= width;
       x[a] = axes[a][k[a]];
       axis_dx[a] = cells[a].step[k[a]];
       dx = std::max(dx, axis_dx[a]);

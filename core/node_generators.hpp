@@ -5,6 +5,7 @@
 // re-tag them with their own conditions.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -18,6 +19,11 @@ std::vector<double> uniform_axis(double lo, double hi, int n);
 // Tensor product of strictly increasing axis coordinate lists (one per dimension). Node order
 // is x fastest. dx_i is the largest local axis step, V_i the product of the axis cell widths.
 NodeSet tensor_grid(const std::vector<std::vector<double>>& axes);
+// The nodes of the same tensor grid whose axis indices lie in [lo[a], hi[a]) (a box of index
+// ranges; entries past dim are ignored), x fastest: each node exactly as tensor_grid makes it
+// (coordinates, spacings, volume, tag), so a distributed run generates its part alone.
+NodeSet tensor_grid_box(const std::vector<std::vector<double>>& axes, const std::array<int, 3>& lo,
+                        const std::array<int, 3>& hi);
 
 // n^dim uniform nodes on [lo, hi]^dim.
 NodeSet uniform_grid(int dim, int n, double lo = 0.0, double hi = 1.0);

@@ -28,22 +28,41 @@ double Stencils::mean_size() const {
 
 namespace {
 
-// The stencil of node i by the engine's rule (ascending node-set indices).
-std::vector<Index> stencil_of(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine, Index i) {
+// The stencil of node i by the engine's rule (ascending node-set indices), and how it was
+// searched: the distance within which every search looked (a node farther away cannot change
+// it), and whether a k-nearest search had to pick among equidistant nodes.
+std::vector<Index> stencil_of(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine, Index i,
+                              RowSearch& searched) {
+  double& reach = searched.reach;
   const StencilRule rule = engine.stencil_rule(nodes, i);
+  auto farthest = [&](const std::vector<Index>& row) {
+    double far = 0.0;
+    for (Index j : row) far = std::max(far, (nodes.point(j) - nodes.point(i)).norm());
+    return far;
+  };
+  auto within = [&](double r) {
+    reach = std::max(reach, r * (1.0 + 1e-9));  // within's own widening, and some
+    return search.within(nodes.point_data(i), r);
+  };
+  auto nearest = [&](Index k) {
+    bool tied = false;
+    std::vector<Index> row = search.nearest(nodes.point_data(i), k, &tied);
+    reach = std::max(reach, farthest(row) * (1.0 + 1e-9));
+    searched.tied = searched.tied || tied;
+    return row;
+  };
+  searched = RowSearch{};
   double radius = rule.radius;
-  std::vector<Index> row = search.within(nodes.point_data(i), radius);
+  std::vector<Index> row = within(radius);
   bool capped = false;
   if (rule.min_nodes > 0 && static_cast<Index>(row.size()) < rule.min_nodes) {
-    row = search.nearest(nodes.point_data(i), rule.min_nodes);
+    row = nearest(rule.min_nodes);
     if (rule.widen > 0.0 && !row.empty()) {
-      double far = 0.0;
-      for (Index j : row) far = std::max(far, (nodes.point(j) - nodes.point(i)).norm());
-      radius = rule.widen * far;
-      row = search.within(nodes.point_data(i), radius);
+      radius = rule.widen * farthest(row);
+      row = within(radius);
     }
   } else if (rule.max_nodes > 0 && static_cast<Index>(row.size()) > rule.max_nodes) {
-    row = search.nearest(nodes.point_data(i), rule.max_nodes);
+    row = nearest(rule.max_nodes);
     capped = true;
   }
   // Growth where the engine cannot use the stencil: a 1.25 times wider radius, or, for a
@@ -52,10 +71,10 @@ std::vector<Index> stencil_of(const NodeSet& nodes, const NeighbourSearch& searc
                      !engine.stencil_acceptable(nodes, i, row);
        ++grow) {
     if (capped) {
-      row = search.nearest(nodes.point_data(i), static_cast<Index>(std::ceil(1.25 * row.size())));
+      row = nearest(static_cast<Index>(std::ceil(1.25 * row.size())));
     } else {
       radius *= 1.25;
-      row = search.within(nodes.point_data(i), radius);
+      row = within(radius);
     }
   }
   std::sort(row.begin(), row.end());
@@ -71,16 +90,19 @@ Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search, con
 }
 
 Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine,
-                        std::span<const Index> which) {
+                        std::span<const Index> which, std::vector<RowSearch>* searched) {
   if (&search.nodes() != &nodes) throw RunError("build_stencils: search built on another node set");
   const Index n = static_cast<Index>(which.size());
   std::vector<std::vector<Index>> rows(n);
+  if (searched) searched->assign(static_cast<std::size_t>(n), RowSearch{});
   Index bad_node = -1;
   Index bad_count = 0, bad_required = 0;
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index r = 0; r < n; ++r) {
     const Index i = which[r];
-    std::vector<Index> row = stencil_of(nodes, search, engine, i);
+    RowSearch row_search;
+    std::vector<Index> row = stencil_of(nodes, search, engine, i, row_search);
+    if (searched) (*searched)[r] = row_search;
     const Index required = engine.stencil_rule(nodes, i).required_nodes;
     if (static_cast<Index>(row.size()) < required) {
 #pragma omp critical(stencil_error)

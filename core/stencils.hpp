@@ -36,8 +36,15 @@ struct Stencils {
 Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
                         const WeightEngine& engine);
 // The stencils of the listed nodes only (row r is node which[r]'s; members in the node set's
-// numbering): what a process of a distributed run needs to find its halo.
+// numbering): what a process of a distributed run needs to find its halo. With `searched`, also
+// how each row was searched (below).
+struct RowSearch {
+  double reach = 0.0;  // the distance within which the row's searches looked
+  bool tied = false;   // a k-nearest search cut through nodes exactly as far as its k-th
+};
+// A row that is not tied is the same in any node set that holds every node within its reach,
+// e.g. a generated part of a grid (core/grid_block); a tied one may differ.
 Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine,
-                        std::span<const Index> which);
+                        std::span<const Index> which, std::vector<RowSearch>* searched = nullptr);
 
 }  // namespace meshfree

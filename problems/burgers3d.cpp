@@ -10,6 +10,7 @@
 #include "core/distributed_block.hpp"
 #include "core/errors.hpp"
 #include "core/ghosted_fields.hpp"
+#include "core/grid_block.hpp"
 #include "core/memory_estimate.hpp"
 #include "core/imex_integrator.hpp"
 #include "core/node_generators.hpp"
@@ -50,10 +51,19 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   // 1. Nodes: every face node is Dirichlet with the exact solution (values set per stage).
   // This process's rows: the owned block of the split (all nodes on one process); row i of
   // the fields is node i of `row_nodes` (the local node set, whose first nodes are the owned ones).
-  const NodeSet nodes = uniform_grid(3, params.n);
+  // Split, each process generates its box of the grid and its halo (core/grid_block), and no
+  // process holds the whole grid, unless a -mat_partitioning_type asks for the stencil graph's
+  // split (core/graph_partition), or a stencil's tie makes the boxes' stencils uncertain: these
+  // need the whole grid on every process.
+  const std::vector<double> axis = uniform_axis(0.0, 1.0, params.n);
   auto engine = make_engine(params.method, 3);
-  const DistributedBlock block = make_distributed_block(group, nodes, *engine);
-  const NodeSet& row_nodes = block.split ? block.local : nodes;
+  const WeightEngine* engines[] = {engine.get()};
+  std::optional<DistributedBlock> generated;
+  if (group.size > 1 && !graph_partitioner_requested()) generated = make_grid_block(group, {axis, axis, axis}, engines);
+  std::optional<NodeSet> whole;
+  if (!generated) whole.emplace(uniform_grid(3, params.n));
+  const DistributedBlock block = generated ? std::move(*generated) : make_distributed_block(group, *whole, engines);
+  const NodeSet& row_nodes = block.split ? block.local : *whole;
   const Index n = block.owned_count();
   std::vector<Index> boundary;
   for (Index i = 0; i < n; ++i)
@@ -72,7 +82,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   SparseMatrix nu_lap;
   const OperatorBundle bundle = [&] {
     const Op ops[] = {Op::Dx, Op::Dy, Op::Dz, Op::Laplacian};
-    const std::vector<SparseMatrix> D = owned_row_operators(block, nodes, *engine, ops);
+    const std::vector<SparseMatrix> D = owned_row_operators(block, row_nodes, *engine, ops);
     const SparseMatrix dx = without_rows(D[0], boundary);
     const SparseMatrix dy = without_rows(D[1], boundary);
     const SparseMatrix dz = without_rows(D[2], boundary);
@@ -151,20 +161,19 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   // One VTK piece per process (its owned nodes, their own Delaunay cells) and a .pvtu a frame.
   std::optional<VtkSeriesWriter> vtk;
   std::optional<NodeSet> piece;
-  if (block.split) piece.emplace(owned_node_set(block, nodes));
+  if (block.split) piece.emplace(owned_node_set(block, row_nodes));
   if (group.is_root() || block.split)
     vtk.emplace(params.out, "burgers3d", params.vtk_cells, restart ? std::optional<double>(restart->time) : std::nullopt,
                 &group);
-  const std::vector<Index> diagonal = diagonal_nodes(nodes);
-  // The diagonal nodes this process owns, as (position on the diagonal, owned row).
+  // The diagonal x = y = z is grid node (k, k, k), node-set index k (1 + n + n^2); the ones
+  // this process owns, as (k, owned row).
+  const Index diagonal_stride = 1 + params.n + static_cast<Index>(params.n) * params.n;
   std::vector<std::pair<std::size_t, Index>> own_diagonal;
-  {
-    std::vector<Index> row_of(static_cast<std::size_t>(nodes.size()), -1);
-    for (Index r = 0; r < n; ++r) row_of[block.owned[r]] = r;
-    for (std::size_t k = 0; k < diagonal.size(); ++k)
-      if (row_of[diagonal[k]] >= 0) own_diagonal.emplace_back(k, row_of[diagonal[k]]);
-  }
-  std::vector<double> diagonal_values(3 * diagonal.size());
+  for (Index r = 0; r < n; ++r)
+    if (block.owned[r] % diagonal_stride == 0)
+      own_diagonal.emplace_back(static_cast<std::size_t>(block.owned[r] / diagonal_stride), r);
+  const std::size_t diagonal_size = axis.size();
+  std::vector<double> diagonal_values(3 * diagonal_size);
   CsvTable l1_csv({"t", "l1_u", "l1_v", "l1_w"},
                   {"meshfree burgers3d: L1 error = mean |v_c - v_exact| over all nodes (SPEC 6.3)"});
   CsvTable diag_csv({"t", "s", "u", "v", "w", "u_exact"},
@@ -192,11 +201,9 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
     for (const auto& [k, r] : own_diagonal)
       for (int c = 0; c < 3; ++c) diagonal_values[3 * k + c] = V(r, c);
     group.sum_in_place(diagonal_values);
-    for (std::size_t k = 0; k < diagonal.size(); ++k) {
-      const Index i = diagonal[k];
-      const double ex = Burgers3dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), nodes.coord(i, 2), t, nu);
-      diag_csv.add_row({t, nodes.coord(i, 0), diagonal_values[3 * k], diagonal_values[3 * k + 1],
-                        diagonal_values[3 * k + 2], ex});
+    for (std::size_t k = 0; k < diagonal_size; ++k) {
+      const double x = axis[k], ex = Burgers3dExact::velocity(x, x, x, t, nu);
+      diag_csv.add_row({t, x, diagonal_values[3 * k], diagonal_values[3 * k + 1], diagonal_values[3 * k + 2], ex});
     }
     if (params.write_vtk) {
       PointFields f;
@@ -204,7 +211,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
       for (Index i = 0; i < n; ++i) vel_exact.col(i).setConstant(exact[i]);
       f.vectors = {{"velocity", vel}, {"velocity_exact", vel_exact}};
       f.scalars = {{"u", V.col(0)}, {"u_exact", exact}};
-      vtk->write(t, piece ? *piece : nodes, f);
+      vtk->write(t, piece ? *piece : row_nodes, f);
     }
     group.on_root([&] {  // a failed write stops every process
       l1_csv.write(params.out / "l1_error.csv");

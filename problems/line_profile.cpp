@@ -109,16 +109,4 @@ ProfileExtremum profile_extremum(const std::vector<double>& s, const std::vector
   return {q[m] + ds, g[m] + d * ds + c * ds * ds};
 }
 
-std::vector<Index> diagonal_nodes(const NodeSet& nodes) {
-  std::vector<Index> out;
-  for (Index i = 0; i < nodes.size(); ++i) {
-    bool on = true;
-    for (int a = 1; a < nodes.dim(); ++a)
-      on = on && std::abs(nodes.coord(i, a) - nodes.coord(i, 0)) < 1e-12;
-    if (on) out.push_back(i);
-  }
-  std::sort(out.begin(), out.end(), [&](Index a, Index b) { return nodes.coord(a, 0) < nodes.coord(b, 0); });
-  return out;
-}
-
 }  // namespace meshfree

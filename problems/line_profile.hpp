@@ -48,7 +48,4 @@ struct ProfileExtremum {
 };
 ProfileExtremum profile_extremum(const std::vector<double>& s, const std::vector<double>& f, bool maximum);
 
-// Nodes on the diagonal x = y (= z) of a uniform box grid, ordered by x.
-std::vector<Index> diagonal_nodes(const NodeSet& nodes);
-
 }  // namespace meshfree

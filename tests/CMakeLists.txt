@@ -3,6 +3,7 @@ add_executable(meshfree_tests
   core/test_kernels.cpp
   core/test_node_set.cpp
   core/test_node_partition.cpp
+  core/test_grid_block.cpp
   core/test_neighbour_search.cpp
   core/test_gsph_exactness.cpp
   core/test_rbf.cpp

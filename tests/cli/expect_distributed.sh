@@ -5,8 +5,10 @@
 # every L1 error sample, every velocity on the diagonal and u at every node of the last VTK frame;
 # heat (grid and scattered layouts, whose Neumann side is split between the processes) every
 # error norm, every profile value and T at every node of the last frame; summary.json records
-# 2 processes whose owned nodes add up to the node count, split by PT-Scotch on the stencil graph
-# (the Morton split, -mat_partitioning_type current, gives the same numbers with a larger halo). A bad option under mpirun exits 2 on both processes within seconds,
+# 2 processes whose owned nodes add up to the node count; burgers3d's processes generate their
+# boxes of the grid (core/grid_block), and the stencil graph's splits (-mat_partitioning_type
+# ptscotch, or current: the Morton curve's) give the same numbers, PT-Scotch with a smaller halo
+# than Morton's, the boxes with no larger one. A bad option under mpirun exits 2 on both processes within seconds,
 # reported once; a case that does not run distributed yet says so and exits 2; the VTK series
 # is one piece per process and frame with a .pvtu each, listed in the .pvd; a diverging run
 # exits 3 on both processes and SIGTERM stops both with the summary "interrupted". Checkpoints
@@ -31,24 +33,29 @@ p = s["processes"]
 assert s["status"] == "ok" and p["count"] == 2 and len(p["owned_nodes"]) == 2, p
 assert sum(p["owned_nodes"]) == s["parameters"]["nodes"] == 13 ** 3, p
 assert all(h > 0 for h in p["halo_nodes"]), p
-assert p["partitioner"] == "ptscotch", p  # the stencil graph's split (core/graph_partition)
+assert p["partitioner"] == "grid", p  # each process generated its box (core/grid_block)
 print("processes", p)
 P
   [ "$(grep -c 'L1 error' "$out/log")" -eq 3 ] || fail "$method: the log is not printed once (by the first process)"
 done
-# The unrefined Morton split (PETSc's -mat_partitioning_type current) gives the same numbers;
-# PT-Scotch's split of the 13^3 stencil graph has the smaller halo.
-mpi 2 "$exe" "${args[@]}" --threads 1 --out "$out/gsph.morton" -mat_partitioning_type current >/dev/null 2>"$out/err" ||
-  fail "gsph on 2 processes, Morton split: $(cat "$out/err")"
-compare "$out/gsph.1" "$out/gsph.morton" l1_error.csv
-compare "$out/gsph.1" "$out/gsph.morton" diagonal_profiles.csv
-/usr/bin/python3 - "$out/gsph.2/summary.json" "$out/gsph.morton/summary.json" <<'P' || fail "the PT-Scotch split's halo is not smaller than the Morton split's"
+# The stencil graph's splits of the whole grid (core/graph_partition): PT-Scotch's and the
+# unrefined Morton split (PETSc's -mat_partitioning_type current) give the same numbers; on the
+# 13^3 graph PT-Scotch's halo is smaller than Morton's, and the generated boxes' no larger.
+for split in ptscotch current; do
+  mpi 2 "$exe" "${args[@]}" --threads 1 --out "$out/gsph.$split" -mat_partitioning_type $split >/dev/null 2>"$out/err" ||
+    fail "gsph on 2 processes, split $split: $(cat "$out/err")"
+  compare "$out/gsph.1" "$out/gsph.$split" l1_error.csv
+  compare "$out/gsph.1" "$out/gsph.$split" diagonal_profiles.csv
+done
+/usr/bin/python3 - "$out/gsph.2/summary.json" "$out/gsph.ptscotch/summary.json" "$out/gsph.current/summary.json" <<'P' ||
 import json, sys
-scotch, morton = (json.load(open(p))["processes"] for p in sys.argv[1:])
-assert morton["partitioner"] == "current", morton
-print("halo nodes: PT-Scotch", scotch["halo_nodes"], "Morton", morton["halo_nodes"])
+grid, scotch, morton = (json.load(open(p))["processes"] for p in sys.argv[1:])
+assert (scotch["partitioner"], morton["partitioner"]) == ("ptscotch", "current"), (scotch, morton)
+print("halo nodes: boxes", grid["halo_nodes"], "PT-Scotch", scotch["halo_nodes"], "Morton", morton["halo_nodes"])
 assert sum(scotch["halo_nodes"]) < sum(morton["halo_nodes"]), (scotch, morton)
+assert sum(grid["halo_nodes"]) <= sum(morton["halo_nodes"]), (grid, morton)
 P
+  fail "the halos: PT-Scotch's is not smaller than Morton's, or the boxes' is larger"
 start=$(date +%s)
 mpi 2 "$exe" burgers3d --n 13 --nu -1 --out "$out/bad" >/dev/null 2>"$out/err"
 rc=$?
