@@ -12,8 +12,9 @@ Runner add_burgers3d(CLI::App& app) {
       "3D Burgers equation on the unit cube against its exact travelling-front solution (paper "
       "Figures 3-4). Writes burgers3d.pvd (velocity, velocity_exact), l1_error.csv, "
       "diagonal_profiles.csv and summary.json. Runs on P processes under mpirun -np P (every "
-      "scheme and checkpoints; the VTK frames are then one piece per process with a "
-      "burgers3d_NNNN.pvtu each).",
+      "scheme and checkpoints; each process generates only its own box of the grid, unless a "
+      "-mat_partitioning_type option asks to split the whole grid's stencil graph; the VTK "
+      "frames are then one piece per process with a burgers3d_NNNN.pvtu each).",
       [](CLI::App& sub, Burgers3dParams& p) {
         sub.add_option("--n", p.n, "Nodes per side")->capture_default_str();
         sub.add_option("--nu", p.nu, "Viscosity (paper: 0.25 and 0.05)")->capture_default_str();
