@@ -36,6 +36,15 @@ Index GridSplit::box_size(int part) const {
   return static_cast<Index>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
 }
 
+namespace {
+
+// The position of axis indices k in the box [lo, hi), x fastest.
+Index index_in_box(const std::array<int, 3>& k, const std::array<int, 3>& lo, const std::array<int, 3>& hi) {
+  return (k[0] - lo[0]) + static_cast<Index>(hi[0] - lo[0]) * ((k[1] - lo[1]) + (hi[1] - lo[1]) * (k[2] - lo[2]));
+}
+
+}  // namespace
+
 Index GridSplit::flat(const std::array<int, 3>& k) const {
   return k[0] + axis_nodes(0) * (k[1] + axis_nodes(1) * k[2]);
 }
@@ -47,7 +56,7 @@ Index GridSplit::new_index(const std::array<int, 3>& k) const {
   const int part = c[0] + procs[0] * (c[1] + procs[1] * c[2]);
   std::array<int, 3> lo{}, hi{};
   box(part, lo, hi);
-  return offsets[part] + (k[0] - lo[0]) + (hi[0] - lo[0]) * ((k[1] - lo[1]) + (hi[1] - lo[1]) * (k[2] - lo[2]));
+  return offsets[part] + index_in_box(k, lo, hi);
 }
 
 GridSplit split_grid(std::vector<std::vector<double>> axes, int parts) {
@@ -141,12 +150,11 @@ DistributedBlock grid_block(const GridSplit& split, int part, std::span<const We
     }
     const NodeSet box_nodes = tensor_grid_box(split.axes, elo, ehi);
     const std::array<int, 3> w{ehi[0] - elo[0], ehi[1] - elo[1], ehi[2] - elo[2]};
-    auto box_index = [&](int k0, int k1, int k2) { return (k0 - elo[0]) + w[0] * ((k1 - elo[1]) + w[1] * (k2 - elo[2])); };
     std::vector<Index> owned;
     owned.reserve(static_cast<std::size_t>(split.box_size(part)));
     for (int k2 = lo[2]; k2 < hi[2]; ++k2)
       for (int k1 = lo[1]; k1 < hi[1]; ++k1)
-        for (int k0 = lo[0]; k0 < hi[0]; ++k0) owned.push_back(box_index(k0, k1, k2));
+        for (int k0 = lo[0]; k0 < hi[0]; ++k0) owned.push_back(index_in_box({k0, k1, k2}, elo, ehi));
     std::vector<RowSearch> searched;
     DistributedBlock b = block_owning(box_nodes, engines, std::move(owned), nullptr, &searched);
     // A margin that every search fits in, or the whole grid (bounded: the margin doubles up to

@@ -31,7 +31,12 @@ TEST_CASE("the process grid of a grid split has the smallest cut and covers ever
   for (int p = 0; p < s.parts(); ++p) {
     std::array<int, 3> lo{}, hi{};
     s.box(p, lo, hi);
-    CHECK(s.box_size(p) >= 9 * 9 * 9 / 12 - 9 * 9);
+    // Each axis range holds floor or ceil of n / p_a nodes (9 = 4 + 5 in x and y, 3 + 3 + 3 in z).
+    for (int a = 0; a < 3; ++a) {
+      CHECK(hi[a] - lo[a] >= 9 / s.procs[a]);
+      CHECK(hi[a] - lo[a] <= (9 + s.procs[a] - 1) / s.procs[a]);
+    }
+    CHECK(s.box_size(p) == (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]));
     for (int k2 = lo[2]; k2 < hi[2]; ++k2)
       for (int k1 = lo[1]; k1 < hi[1]; ++k1)
         for (int k0 = lo[0]; k0 < hi[0]; ++k0) {
