@@ -88,40 +88,6 @@ void ProcessGroup::on_root(const std::function<void()>& fn) const {
   throw RunError(is_root() ? error : "the first process failed: " + error);
 }
 
-Fields gather_rows(const ProcessGroup& group, const DistributedBlock& block, const Fields& owned) {
-  if (owned.rows() != block.owned_count()) throw RunError("gather_rows: the field is not the owned rows");
-  if (!block.split) return owned;
-  const int m = static_cast<int>(owned.cols());
-  const std::vector<long> counts = group.gather(block.owned_count());
-  std::vector<int> rows_of(counts.begin(), counts.end()), row_offsets(counts.size(), 0), value_counts, value_offsets;
-  for (std::size_t p = 1; p < counts.size(); ++p) row_offsets[p] = row_offsets[p - 1] + rows_of[p - 1];
-  for (std::size_t p = 0; p < counts.size(); ++p) {
-    value_counts.push_back(rows_of[p] * m);
-    value_offsets.push_back(row_offsets[p] * m);
-  }
-  const std::vector<long> mine(block.owned.begin(), block.owned.end());
-  std::vector<long> index(group.is_root() ? static_cast<std::size_t>(block.global_count) : 0);
-  std::vector<double> values(group.is_root() ? static_cast<std::size_t>(block.global_count) * m : 0);
-  MPI_Gatherv(mine.data(), static_cast<int>(mine.size()), MPI_LONG, index.data(), rows_of.data(), row_offsets.data(),
-              MPI_LONG, 0, group.comm);
-  MPI_Gatherv(owned.data(), static_cast<int>(owned.size()), MPI_DOUBLE, values.data(), value_counts.data(),
-              value_offsets.data(), MPI_DOUBLE, 0, group.comm);
-  if (!group.is_root()) return Fields();
-  Fields whole(block.global_count, m);
-  for (std::size_t k = 0; k < index.size(); ++k)
-    for (int c = 0; c < m; ++c) whole(index[k], c) = values[k * m + c];
-  return whole;
-}
-
-Fields owned_rows(const DistributedBlock& block, const Fields& whole) {
-  if (whole.rows() != block.global_count)
-    throw RunError("owned_rows: " + std::to_string(whole.rows()) + " rows for a node set of " +
-                   std::to_string(block.global_count));
-  Fields out(block.owned_count(), whole.cols());
-  for (Index r = 0; r < block.owned_count(); ++r) out.row(r) = whole.row(block.owned[r]);
-  return out;
-}
-
 namespace {
 
 // Appends node i of `from` to `to` with its spacing, axis spacings, volume and tag.

@@ -118,13 +118,6 @@ struct FlowPartition {
 // Collective when split.
 Index pinned_wall(const FlowPartition& partition, const std::vector<Index>& walls);
 
-// Every process's owned rows of a field, on the first process in node-set order
-// (global_count x columns: a checkpoint's array), empty elsewhere. Collective.
-Fields gather_rows(const ProcessGroup& group, const DistributedBlock& block, const Fields& owned);
-// The owned rows of a node-set-ordered array (e.g. a checkpoint's, read on every process);
-// RunError if it is not global_count rows.
-Fields owned_rows(const DistributedBlock& block, const Fields& whole);
-
 // A change of stencils applied row by row before the weights (it may only drop members), in
 // the numbering of the node set it is given: the whole set's on one process, the local set's
 // otherwise (e.g. decouple_neumann_members of core/boundary_conditions).

@@ -5,6 +5,7 @@ add_library(meshfree_output
   json_summary.cpp
   vtk_series_writer.cpp
   checkpoint.cpp
+  node_array_file.cpp
 )
 target_include_directories(meshfree_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshfree_output PUBLIC meshfree_core meshfree_adapt nlohmann_json::nlohmann_json

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <set>
 
+#include "core/distributed_block.hpp"
 #include "core/errors.hpp"
 #include "output/atomic_file.hpp"
 
@@ -76,7 +77,9 @@ const Json* find_path(const Json& j, const std::string& path) {
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& dir) { return dir / "checkpoint.cbor"; }
 
-void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& cp) {
+namespace {
+
+Json checkpoint_json(const Checkpoint& cp) {
   Json j;
   j["format"] = "meshfree checkpoint 1";
   j["case"] = cp.case_name;
@@ -87,6 +90,10 @@ void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& cp) {
   Json arrays = Json::object();
   for (const auto& [name, m] : cp.arrays) arrays[name] = matrix_to_json(m);
   j["arrays"] = std::move(arrays);
+  return j;
+}
+
+void write_cbor(const std::filesystem::path& dir, const Json& j) {
   const std::vector<std::uint8_t> bytes = Json::to_cbor(j);
   write_atomically(checkpoint_path(dir), [&](const std::filesystem::path& tmp) {
     errno = 0;
@@ -97,6 +104,57 @@ void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& cp) {
       throw RunError("cannot write the checkpoint " + checkpoint_path(dir).string() + " (" +
                      (errno != 0 ? std::strerror(errno) : "write failed") + ")");
   });
+}
+
+// The node file the checkpoint in dir names ("" if none, or no readable checkpoint).
+std::string named_node_file(const std::filesystem::path& dir) {
+  std::ifstream in(checkpoint_path(dir), std::ios::binary);
+  if (!in) return {};
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const Json j = Json::from_cbor(bytes, true, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("node_file") || !j["node_file"].is_string()) return {};
+  return j["node_file"].get<std::string>();
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& cp) { write_cbor(dir, checkpoint_json(cp)); }
+
+void write_checkpoint(const ProcessGroup& group, const DistributedBlock& block, const std::filesystem::path& dir,
+                      const Checkpoint& cp) {
+  // The node file the present checkpoint does not name.
+  int which = 0;
+  group.on_root([&] { which = named_node_file(dir) == "checkpoint.nodes.0" ? 1 : 0; });
+  MPI_Bcast(&which, 1, MPI_INT, 0, group.comm);
+  const std::string name = "checkpoint.nodes." + std::to_string(which);
+  const std::string other = "checkpoint.nodes." + std::to_string(1 - which);
+  std::vector<std::pair<std::string, const Fields*>> arrays;
+  for (const auto& [field, values] : cp.node_fields) arrays.emplace_back(field, &values);
+  const std::vector<NodeArrayEntry> entries =
+      write_node_arrays(group.comm, dir / name, block.owned, block.global_count, arrays);
+  group.on_root([&] {
+    Json j = checkpoint_json(cp);
+    j["node_file"] = name;
+    j["node_rows"] = block.global_count;
+    Json fields = Json::object();
+    for (const NodeArrayEntry& e : entries) fields[e.name] = {{"columns", e.columns}, {"offset", e.offset}};
+    j["node_arrays"] = std::move(fields);
+    write_cbor(dir, j);
+    std::error_code ignored;  // the previous checkpoint's node file, now named by no checkpoint
+    std::filesystem::remove(dir / other, ignored);
+  });
+}
+
+Fields read_node_field(const ProcessGroup& group, const DistributedBlock& block, const Checkpoint& cp,
+                       const std::string& name) {
+  const auto it = cp.node_entries.find(name);
+  if (it == cp.node_entries.end())
+    throw InputError("invalid parameter --restart: the checkpoint holds no field " + name +
+                     " (it was written by another version of meshfree)");
+  if (cp.node_rows != block.global_count)
+    throw InputError("invalid parameter --restart: the checkpoint is of " + std::to_string(cp.node_rows) +
+                     " nodes, this run has " + std::to_string(block.global_count));
+  return read_node_array(group.comm, cp.node_file, it->second, block.owned, block.global_count);
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& dir, const std::string& case_name) {
@@ -120,6 +178,16 @@ Checkpoint read_checkpoint(const std::filesystem::path& dir, const std::string& 
   cp.parameters = j.at("parameters");
   cp.history = j.at("history");
   for (auto it = j.at("arrays").begin(); it != j.at("arrays").end(); ++it) cp.arrays[it.key()] = matrix_from_json(*it);
+  if (j.contains("node_file")) {
+    const std::string file = j.at("node_file").get<std::string>();
+    if (file != "checkpoint.nodes.0" && file != "checkpoint.nodes.1")
+      throw InputError("invalid parameter --restart = " + dir.string() + ": " + path.string() +
+                       " names the node file " + file + ", not checkpoint.nodes.0 or .1");
+    cp.node_file = dir / file;
+    cp.node_rows = j.at("node_rows").get<Index>();
+    for (auto it = j.at("node_arrays").begin(); it != j.at("node_arrays").end(); ++it)
+      cp.node_entries[it.key()] = {it.key(), it->at("columns").get<int>(), it->at("offset").get<std::int64_t>()};
+  }
   return cp;
 }
 

@@ -242,12 +242,12 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   auto save_checkpoint = [&](double t, long steps) {
     Checkpoint cp("burgers3d", t, steps_before + steps, s["parameters"]);
     cp.history = {{"l1_csv", l1_csv.rows_json()}, {"diagonal", diag_csv.rows_json()}, {"l1", l1_json}};
-    cp.arrays["V"] = gather_rows(group, block, V);  // node-set order: any process count restarts it
-    group.on_root([&] { write_checkpoint(params.out, cp); });
+    cp.node_fields["V"] = V;  // the owned rows: every process writes its own
+    write_checkpoint(group, block, params.out, cp);
   };
   if (restart) {
     require_same_parameters(*restart, s["parameters"]);
-    V = owned_rows(block, restart->arrays.at("V"));
+    V = read_node_field(group, block, *restart, "V");
     l1_csv.set_rows_json(restart->history.at("l1_csv"));
     diag_csv.set_rows_json(restart->history.at("diagonal"));
     l1_json = restart->history.at("l1");

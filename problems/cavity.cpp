@@ -140,30 +140,32 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
                          {"extrapolation", {{"interval", params.extrapolation.interval},
                                             {"window", params.extrapolation.window}}}};
   // The extrapolation's states (one a column, packed as `packed`: the velocity rows, then the
-  // pressure, this process's rows) in node-set order on the first process, and back. Collective.
-  auto gathered_states = [&](const Eigen::MatrixXd& states) {
-    const Index m = block.owned_count(), n = block.global_count;
-    if (states.rows() == 0) return Eigen::MatrixXd(0, states.cols());  // none (before_jump before a jump)
-    Eigen::MatrixXd whole(group.is_root() ? 3 * n : 0, states.cols());
-    for (Eigen::Index j = 0; j < states.cols(); ++j) {
-      const Fields w = gather_rows(group, block, Eigen::Map<const Fields>(states.col(j).data(), m, 2));
-      const Fields p = gather_rows(group, block, Fields(states.col(j).tail(m)));
-      if (group.is_root()) whole.col(j) << Eigen::Map<const Eigen::VectorXd>(w.data(), 2 * n), Eigen::Map<const Eigen::VectorXd>(p.data(), n);
-    }
-    return whole;
+  // pressure, this process's rows) as a field of the owned nodes, a row (u, v, p) per state
+  // (none: no columns), and back; the node file then holds them in node-set order, so any
+  // process count restarts them.
+  auto states_field = [&](const Eigen::MatrixXd& states) {
+    const Index m = block.owned_count();
+    Fields f(m, states.rows() == 0 ? 0 : 3 * states.cols());
+    for (Eigen::Index j = 0; j < f.cols() / 3; ++j)
+      for (Index r = 0; r < m; ++r) {
+        f(r, 3 * j) = states(2 * r, j);
+        f(r, 3 * j + 1) = states(2 * r + 1, j);
+        f(r, 3 * j + 2) = states(2 * m + r, j);
+      }
+    return f;
   };
-  auto owned_states = [&](const Eigen::MatrixXd& whole) {
-    const Index m = block.owned_count(), n = block.global_count;
-    if (whole.rows() == 0) return Eigen::MatrixXd(0, whole.cols());
-    if (whole.rows() != 3 * n)
-      throw RunError("cavity restart: the extrapolation's snapshots have " + std::to_string(whole.rows()) +
-                     " rows, not 3 x " + std::to_string(n));
-    Eigen::MatrixXd states(3 * m, whole.cols());
-    for (Eigen::Index j = 0; j < whole.cols(); ++j) {
-      const Fields w = owned_rows(block, Eigen::Map<const Fields>(whole.col(j).data(), n, 2));
-      const Fields p = owned_rows(block, Fields(whole.col(j).tail(n)));
-      states.col(j) << Eigen::Map<const Eigen::VectorXd>(w.data(), 2 * m), Eigen::Map<const Eigen::VectorXd>(p.data(), m);
-    }
+  auto field_states = [&](const Fields& f) {
+    const Index m = block.owned_count();
+    if (f.cols() % 3 != 0)
+      throw InputError("invalid parameter --restart: the extrapolation's snapshots have " + std::to_string(f.cols()) +
+                       " values a node, not 3 a snapshot");
+    Eigen::MatrixXd states(f.cols() == 0 ? 0 : 3 * m, f.cols() / 3);
+    for (Eigen::Index j = 0; j < states.cols(); ++j)
+      for (Index r = 0; r < m; ++r) {
+        states(2 * r, j) = f(r, 3 * j);
+        states(2 * r + 1, j) = f(r, 3 * j + 1);
+        states(2 * m + r, j) = f(r, 3 * j + 2);
+      }
     return states;
   };
   double next_save = params.checkpoint.interval;  // in L/U
@@ -181,19 +183,18 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
                   {"extrapolation",
                    {{"next", ex.next}, {"residual", ex.residual}, {"rate_at_jump", ex.rate_at_jump}, {"jumps", ex.jumps},
                     {"checking", ex.checking}, {"off", ex.off}}}};
-    // Node-set order (gathered on the first process): any process count restarts it; the
-    // extrapolation's snapshots too, each as [u; v; p] over the node set.
-    cp.arrays["w"] = gather_rows(group, block, flow.velocity());
-    cp.arrays["p"] = gather_rows(group, block, Fields(flow.pressure()));
-    cp.arrays["snapshots"] = gathered_states(ex.snapshots);
-    cp.arrays["before_jump"] = gathered_states(ex.before_jump);
-    group.on_root([&] { write_checkpoint(params.out, cp); });
+    // Each process writes its own rows, in node-set order: any process count restarts it.
+    cp.node_fields["w"] = flow.velocity();
+    cp.node_fields["p"] = Fields(flow.pressure());
+    cp.node_fields["snapshots"] = states_field(ex.snapshots);
+    cp.node_fields["before_jump"] = states_field(ex.before_jump);
+    write_checkpoint(group, block, params.out, cp);
   };
   if (restart) {
     require_same_parameters(*restart, physical);
     const Json& h = restart->history;
-    flow.velocity() = owned_rows(block, restart->arrays.at("w"));
-    flow.pressure() = owned_rows(block, restart->arrays.at("p")).col(0);
+    flow.velocity() = read_node_field(group, block, *restart, "w");
+    flow.pressure() = read_node_field(group, block, *restart, "p").col(0);
     t = h.at("t").get<double>();
     rate = h.at("rate").get<double>();
     next_vtk = h.at("next_vtk").get<double>();
@@ -210,8 +211,9 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
     ex.jumps = e.at("jumps").get<int>();
     ex.checking = e.at("checking").get<bool>();
     ex.off = e.at("off").get<bool>();
-    ex.snapshots = owned_states(restart->arrays.at("snapshots"));
-    ex.before_jump = owned_states(restart->arrays.at("before_jump"));
+    ex.snapshots = field_states(read_node_field(group, block, *restart, "snapshots"));
+    const Eigen::MatrixXd before_jump = field_states(read_node_field(group, block, *restart, "before_jump"));
+    if (before_jump.cols() > 0) ex.before_jump = before_jump.col(0);
     extrapolation.set_state(ex);
     out.steps = restart->step;
     dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;

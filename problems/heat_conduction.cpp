@@ -238,14 +238,14 @@ HeatResult run_heat(const HeatParams& params) {
   auto save_checkpoint = [&](double t, long steps) {
     Checkpoint cp("heat", t, steps_before + steps, s["parameters"]);
     cp.history = {{"errors_csv", errors_csv.rows_json()}, {"profiles", profiles.rows_json()}, {"errors", errors_json}};
-    cp.arrays["T"] = gather_rows(group, block, T);  // node-set order: any process count restarts it
-    group.on_root([&] { write_checkpoint(params.out, cp); });
+    cp.node_fields["T"] = T;  // the owned rows: every process writes its own
+    write_checkpoint(group, block, params.out, cp);
   };
   TimeLoopParams time = params.time;
   time.physical = {-1.0, 1.0, "maximum principle: T stays between its initial value -1 and its boundary value 1"};
   if (restart) {
     require_same_parameters(*restart, s["parameters"]);
-    T = owned_rows(block, restart->arrays.at("T"));
+    T = read_node_field(group, block, *restart, "T");
     errors_csv.set_rows_json(restart->history.at("errors_csv"));
     profiles.set_rows_json(restart->history.at("profiles"));
     errors_json = restart->history.at("errors");

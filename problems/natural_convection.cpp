@@ -178,15 +178,15 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
     cp.history = {{"rate", rate},           {"next_vtk", next_vtk}, {"next_report", next_report},
                   {"next_save", next_save}, {"dt", dt},             {"dt_min", dt_min},
                   {"dt_max", dt_max},       {"v_scale", v_scale},   {"pressure_iterations", pressure_iterations}};
-    cp.arrays["state"] = gather_rows(group, block, state);  // node-set order: any process count restarts it
-    cp.arrays["p"] = gather_rows(group, block, Fields(flow.pressure()));
-    group.on_root([&] { write_checkpoint(params.out, cp); });
+    cp.node_fields["state"] = state;  // the owned rows: every process writes its own
+    cp.node_fields["p"] = Fields(flow.pressure());
+    write_checkpoint(group, block, params.out, cp);
   };
   if (restart) {
     require_same_parameters(*restart, physical);
     const Json& h = restart->history;
-    state = owned_rows(block, restart->arrays.at("state"));
-    flow.pressure() = owned_rows(block, restart->arrays.at("p")).col(0);
+    state = read_node_field(group, block, *restart, "state");
+    flow.pressure() = read_node_field(group, block, *restart, "p").col(0);
     t = restart->time;
     rate = h.at("rate").get<double>();
     next_vtk = h.at("next_vtk").get<double>();

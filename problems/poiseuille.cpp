@@ -185,15 +185,15 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
     cp.history = {{"next_output", next_output}, {"end_time", end_time}, {"next_save", next_save},
                   {"steady_time", result.steady_time}, {"max_relative_error", result.max_relative_error},
                   {"profiles", profiles.rows_json()}, {"outputs", outputs_json}};
-    cp.arrays["v"] = gather_rows(group, block, flow.velocity());  // node-set order: any process count restarts it
-    cp.arrays["p"] = gather_rows(group, block, Fields(flow.pressure()));
-    group.on_root([&] { write_checkpoint(params.out, cp); });
+    cp.node_fields["v"] = flow.velocity();  // the owned rows: every process writes its own
+    cp.node_fields["p"] = Fields(flow.pressure());
+    write_checkpoint(group, block, params.out, cp);
   };
   if (restart) {
     require_same_parameters(*restart, s["parameters"]);
     const Json& h = restart->history;
-    flow.velocity() = owned_rows(block, restart->arrays.at("v"));
-    flow.pressure() = owned_rows(block, restart->arrays.at("p")).col(0);
+    flow.velocity() = read_node_field(group, block, *restart, "v");
+    flow.pressure() = read_node_field(group, block, *restart, "p").col(0);
     t = restart->time;
     result.steps = restart->step;
     next_output = h.at("next_output").get<double>();

@@ -23,6 +23,7 @@ add_executable(meshfree_tests
   core/test_steady_flow_system.cpp
   output/test_vtk_writer.cpp
   output/test_output_lock.cpp
+  output/test_node_array_file.cpp
   problems/test_derivative_study.cpp
   problems/test_heat.cpp
   problems/test_burgers3d.cpp
