@@ -3,6 +3,7 @@ add_library(meshfree_core
   graph_partition.cpp
   grid_block.cpp
   distributed_block.cpp
+  node_values.cpp
   distributed_boundary.cpp
   ghosted_fields.cpp
   global_columns.cpp

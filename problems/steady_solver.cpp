@@ -6,6 +6,7 @@
 
 #include "adapt/solution_transfer.hpp"
 #include "core/errors.hpp"
+#include "core/node_values.hpp"
 #include "core/memory_estimate.hpp"
 
 namespace meshfree {
@@ -69,8 +70,9 @@ Json newton_level_json(int n, Index nodes, const ContinuationResult& result, Ste
 Eigen::VectorXd transfer_stacked_fields(const NodeSet& from, const Eigen::VectorXd& x, const NodeSet& to) {
   const Index n = from.size(), fields = x.size() / n;
   if (fields * n != x.size()) throw RunError("transfer_stacked_fields: the state is not a stack of node fields");
+  const SparseMatrix t = transfer_matrix(from, to);
   Eigen::VectorXd out(fields * to.size());
-  for (Index f = 0; f < fields; ++f) out.segment(f * to.size(), to.size()) = transfer_field(from, x.segment(f * n, n), to);
+  for (Index f = 0; f < fields; ++f) out.segment(f * to.size(), to.size()) = t * x.segment(f * n, n);
   return out;
 }
 
@@ -78,15 +80,26 @@ Eigen::VectorXd transfer_stacked_fields(const ProcessGroup& group, const Distrib
                                         const NodeSet& from, const Eigen::VectorXd& x,
                                         const DistributedBlock& to_block, const NodeSet& to) {
   if (!from_block.split && !to_block.split) return transfer_stacked_fields(from, x, to);
-  const Index n = from.size(), owned = from_block.owned_count(), fields = owned > 0 ? x.size() / owned : 0;
+  const Index owned = from_block.owned_count(), fields = owned > 0 ? x.size() / owned : 0;
   if (owned == 0 || fields * owned != x.size())
     throw RunError("transfer_stacked_fields: the state is not a stack of owned-row fields");
-  std::vector<double> whole(static_cast<std::size_t>(fields * n), 0.0);
-  for (Index f = 0; f < fields; ++f)
-    for (Index i = 0; i < owned; ++i) whole[std::size_t(f * n + from_block.owned[i])] = x[f * owned + i];
-  group.sum_in_place(whole);
-  return transfer_stacked_fields(from, Eigen::Map<const Eigen::VectorXd>(whole.data(), fields * n),
-                                 owned_node_set(to_block, to));
+  // The transfer's rows of this process's nodes of `to` (each row is the serial one), and the
+  // coarser nodes they read, fetched from their owners: no process holds the whole state.
+  SparseMatrix t = transfer_matrix(from, owned_node_set(to_block, to));
+  std::vector<Index> read(t.innerIndexPtr(), t.innerIndexPtr() + t.nonZeros());
+  std::sort(read.begin(), read.end());
+  read.erase(std::unique(read.begin(), read.end()), read.end());
+  for (Eigen::Index k = 0; k < t.nonZeros(); ++k)  // columns renumbered in the same order
+    t.innerIndexPtr()[k] = static_cast<int>(std::lower_bound(read.begin(), read.end(), t.innerIndexPtr()[k]) - read.begin());
+  const Eigen::Map<const SparseMatrix> rows_read(t.rows(), static_cast<Eigen::Index>(read.size()), t.nonZeros(),
+                                                 t.outerIndexPtr(), t.innerIndexPtr(), t.valuePtr());
+  Fields mine(owned, fields);
+  for (Index f = 0; f < fields; ++f) mine.col(f) = x.segment(f * owned, owned);
+  const Fields values = values_at_nodes(group, from_block, mine, read);
+  const Index rows = t.rows();
+  Eigen::VectorXd out(fields * rows);
+  for (Index f = 0; f < fields; ++f) out.segment(f * rows, rows) = rows_read * Eigen::VectorXd(values.col(f));
+  return out;
 }
 
 }  // namespace meshfree

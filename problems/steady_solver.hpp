@@ -57,10 +57,10 @@ struct SolveOutcome {
 
 // A state of stacked fields [f0; f1; ...] (N each) moved to another node set, field by field.
 Eigen::VectorXd transfer_stacked_fields(const NodeSet& from, const Eigen::VectorXd& x, const NodeSet& to);
-// The same for distributed states (each process's owned rows, stacked by field): the coarser
-// state is summed whole onto every process (one reduction of its values: the grid sequence's
-// coarser levels are a quarter of the finer's size), then interpolated at the owned nodes of
-// `to_block`. On one process: the serial transfer.
+// The same for distributed states (each process's owned rows, stacked by field): each process
+// builds the transfer's rows of its owned nodes of `to_block` (those of the serial transfer)
+// and fetches the coarser values they read from their owners (core/node_values), so no process
+// holds the whole coarser state. On one process: the serial transfer.
 Eigen::VectorXd transfer_stacked_fields(const ProcessGroup& group, const DistributedBlock& from_block,
                                         const NodeSet& from, const Eigen::VectorXd& x,
                                         const DistributedBlock& to_block, const NodeSet& to);

@@ -41,6 +41,7 @@ add_executable(meshfree_tests
   adapt/test_node_layouts.cpp
   adapt/test_delaunay_nodes.cpp
   adapt/test_spacing_layout.cpp
+  adapt/test_solution_transfer.cpp
 )
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOXML)
