@@ -65,7 +65,67 @@ NodeCells tetrahedron_cells(const NodeSet& nodes) {
 
 }  // namespace
 
+std::optional<std::array<Index, 3>> flat_grid_size(const NodeSet& nodes) {
+  if (!nodes.is_tensor_grid() || nodes.size() == 0) return std::nullopt;
+  const int dim = nodes.dim();
+  std::array<std::vector<double>, 3> axes;
+  std::array<Index, 3> size{1, 1, 1};
+  long long count = 1;
+  for (int a = 0; a < dim; ++a) {
+    std::vector<double>& x = axes[static_cast<std::size_t>(a)];
+    x.reserve(static_cast<std::size_t>(nodes.size()));
+    for (Index i = 0; i < nodes.size(); ++i) x.push_back(nodes.coord(i, a));
+    std::sort(x.begin(), x.end());
+    x.erase(std::unique(x.begin(), x.end()), x.end());
+    size[static_cast<std::size_t>(a)] = static_cast<Index>(x.size());
+    count *= static_cast<long long>(x.size());
+  }
+  if (count != nodes.size()) return std::nullopt;
+  for (Index f = 0; f < nodes.size(); ++f) {
+    Index rest = f;
+    for (int a = 0; a < dim; ++a) {
+      const Index n = size[static_cast<std::size_t>(a)];
+      if (nodes.coord(f, a) != axes[static_cast<std::size_t>(a)][static_cast<std::size_t>(rest % n)]) return std::nullopt;
+      rest /= n;
+    }
+  }
+  return size;
+}
+
+NodeCells tensor_grid_cells(int dim, const std::array<Index, 3>& size, std::span<const Index> lowest,
+                            const std::function<Index(Index)>& number) {
+  const Index n0 = size[0], n1 = size[1], n2 = size[2];
+  NodeCells c;
+  c.points_per_cell = dim == 2 ? 3 : 4;
+  const Index step[3] = {1, n0, n0 * n1};
+  for (Index f : lowest) {
+    const Index i = f % n0, j = (f / n0) % n1, k = f / (n0 * n1);
+    if (i + 1 >= n0 || j + 1 >= n1 || (dim == 3 && k + 1 >= n2)) continue;  // no cell beyond the last plane
+    if (dim == 2) {
+      const Index a = number(f), b = number(f + 1), d = number(f + n0), e = number(f + 1 + n0);
+      c.connectivity.insert(c.connectivity.end(), {a, b, e, a, e, d});
+      continue;
+    }
+    // Kuhn's split: one tetrahedron per order (p, q, r) of the axes, along the path from the
+    // lowest corner through +e_p, +e_q to the highest; odd orders are swapped to keep the
+    // orientation positive.
+    static constexpr int orders[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+    for (int o = 0; o < 6; ++o) {
+      const Index v1 = f + step[orders[o][0]], v2 = v1 + step[orders[o][1]], v3 = v2 + step[orders[o][2]];
+      if (o < 3) c.connectivity.insert(c.connectivity.end(), {number(f), number(v1), number(v2), number(v3)});
+      else c.connectivity.insert(c.connectivity.end(), {number(f), number(v2), number(v1), number(v3)});
+    }
+  }
+  return c;
+}
+
 NodeCells delaunay_cells(const NodeSet& nodes) {
+  if (nodes.dim() >= 2)
+    if (const std::optional<std::array<Index, 3>> size = flat_grid_size(nodes)) {
+      std::vector<Index> all(static_cast<std::size_t>(nodes.size()));
+      std::iota(all.begin(), all.end(), Index{0});
+      return tensor_grid_cells(nodes.dim(), *size, all, [](Index f) { return f; });
+    }
   switch (nodes.dim()) {
     case 1: return line_cells(nodes);
     case 2: return triangle_cells(nodes);

@@ -10,7 +10,9 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkXMLPUnstructuredGridWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -27,6 +29,7 @@
 
 #include "adapt/delaunay_cells.hpp"
 #include "core/errors.hpp"
+#include "core/node_values.hpp"
 #include "output/atomic_file.hpp"
 
 namespace meshfree {
@@ -124,8 +127,112 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
   else clean();
 }
 
-std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
-                                             const PointFields& fields) {
+void VtkSeriesWriter::close_seams(const DistributedBlock& block, const std::array<Index, 3>& grid_size) {
+  if (!pieces_ || pieces_->size == 1 || !block.split) return;
+  seam_block_.emplace();  // what the seams need of the block: its owned nodes
+  seam_block_->owned = block.owned;
+  seam_block_->global_count = block.global_count;
+  seam_block_->split = true;
+  grid_size_ = grid_size;
+  seam_.clear();
+  seam_cells_ = NodeCells{};
+}
+
+void VtkSeriesWriter::close_seams(const DistributedBlock& block, const NodeSet& whole) {
+  const std::optional<std::array<Index, 3>> size = whole.dim() >= 2 ? flat_grid_size(whole) : std::nullopt;
+  if (size) close_seams(block, *size);
+  else seam_block_.reset();  // not a grid: each piece its own nodes' cells
+}
+
+std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes, const PointFields& fields) {
+  if (!seam_block_ || cell_mode_ == VtkCells::Vertex) return write_frame(time, nodes, fields, nodes.size());
+  const DistributedBlock& block = *seam_block_;
+  const Index m = block.owned_count(), dim = nodes.dim();
+  if (nodes.size() != m) throw RunError("VtkSeriesWriter: the piece is not the block's owned nodes");
+  const Index n0 = grid_size_[0], n1 = grid_size_[1];
+  if (seam_cells_.points_per_cell == 0) {
+    // The corners of the cells whose lowest corner this piece owns; those of other pieces
+    // follow the owned rows.
+    std::vector<std::pair<Index, Index>> own;  // (node-set index, owned row), sorted
+    own.reserve(static_cast<std::size_t>(m));
+    for (Index r = 0; r < m; ++r) own.emplace_back(block.owned[r], r);
+    std::sort(own.begin(), own.end());
+    auto owned_row = [&](Index f) {
+      const auto it = std::lower_bound(own.begin(), own.end(), std::pair<Index, Index>(f, -1));
+      return it != own.end() && it->first == f ? it->second : Index{-1};
+    };
+    const Index step[3] = {1, n0, n0 * n1};
+    for (Index f : block.owned)
+      for (int corner = 1; corner < (1 << dim); ++corner) {
+        Index g = f;
+        bool inside = true;
+        for (int a = 0; a < dim; ++a)
+          if (corner >> a & 1) {
+            inside = inside && (f / step[a]) % grid_size_[static_cast<std::size_t>(a)] + 1 < grid_size_[static_cast<std::size_t>(a)];
+            g += step[a];
+          }
+        if (inside && owned_row(g) < 0) seam_.push_back(g);
+      }
+    std::sort(seam_.begin(), seam_.end());
+    seam_.erase(std::unique(seam_.begin(), seam_.end()), seam_.end());
+    seam_cells_ = tensor_grid_cells(static_cast<int>(dim), grid_size_, block.owned, [&](Index f) {
+      const Index r = owned_row(f);
+      return r >= 0 ? r : m + static_cast<Index>(std::lower_bound(seam_.begin(), seam_.end(), f) - seam_.begin());
+    });
+  }
+  // Every value a point carries, packed a row a node: coordinates, spacing, boundary kind, the
+  // scalars, the vectors (3 each), the integers.
+  Index columns = dim + 2 + static_cast<Index>(fields.scalars.size() + 3 * fields.vectors.size() + fields.integers.size());
+  Fields packed(m, columns);
+  for (Index r = 0; r < m; ++r) {
+    Index c = 0;
+    for (int a = 0; a < dim; ++a) packed(r, c++) = nodes.coord(r, a);
+    packed(r, c++) = nodes.spacing(r);
+    packed(r, c++) = static_cast<double>(nodes.tag(r).kind);
+    for (const auto& [name, v] : fields.scalars) packed(r, c++) = v.size() == m ? v[r] : 0.0;
+    for (const auto& [name, v] : fields.vectors)
+      for (Eigen::Index k = 0; k < 3; ++k) packed(r, c++) = v.cols() == m && k < v.rows() ? v(k, r) : 0.0;
+    for (const auto& [name, v] : fields.integers) packed(r, c++) = v.size() == m ? v[r] : 0.0;
+  }
+  const Fields seam = values_at_nodes(*pieces_, block, packed, seam_);
+  const Index s = seam.rows();
+  NodeSet piece = nodes;
+  PointFields all;
+  Index c = dim + 2;
+  for (const auto& [name, v] : fields.scalars) {
+    if (v.size() != m) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
+    Eigen::VectorXd w(m + s);
+    w << v, seam.col(c++);
+    all.scalars.emplace_back(name, std::move(w));
+  }
+  for (const auto& [name, v] : fields.vectors) {
+    if (v.cols() != m || v.rows() > 3) throw RunError("VtkSeriesWriter: vector field " + name + " has the wrong shape");
+    Eigen::MatrixXd w = Eigen::MatrixXd::Zero(v.rows(), m + s);
+    w.leftCols(m) = v;
+    for (Eigen::Index k = 0; k < v.rows(); ++k) w.row(k).tail(s) = seam.col(c + k).transpose();
+    c += 3;
+    all.vectors.emplace_back(name, std::move(w));
+  }
+  for (const auto& [name, v] : fields.integers) {
+    if (v.size() != m) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
+    Eigen::VectorXi w(m + s);
+    w.head(m) = v;
+    for (Index k = 0; k < s; ++k) w[m + k] = static_cast<int>(std::lround(seam(k, c)));
+    ++c;
+    all.integers.emplace_back(name, std::move(w));
+  }
+  piece.reserve(m + s);
+  for (Index k = 0; k < s; ++k) {
+    BoundaryTag tag;
+    tag.kind = static_cast<BoundaryKind>(std::lround(seam(k, dim + 1)));
+    const double dx = seam(k, dim);
+    piece.add(seam.row(k).head(dim).transpose(), dx, std::pow(dx, static_cast<double>(dim)), tag);
+  }
+  return write_frame(time, piece, all, m);
+}
+
+std::filesystem::path VtkSeriesWriter::write_frame(double time, const NodeSet& nodes, const PointFields& fields,
+                                                   Index duplicates_from) {
   const Index n = nodes.size();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -136,27 +243,30 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
     points->SetPoint(i, p);
   }
   // Cells of the node set (adapt/delaunay_cells), computed once per node set: frames of the
-  // same nodes share them.
-  const std::uint64_t key = node_set_fingerprint(nodes);
-  if (cell_mode_ == VtkCells::Vertex) {
+  // same nodes share them; a piece of a grid has its cells across the seams (write()).
+  const bool seams = seam_block_ && cell_mode_ != VtkCells::Vertex;
+  const std::uint64_t key = seams ? 0 : node_set_fingerprint(nodes);
+  if (!seams && cell_mode_ == VtkCells::Vertex) {
     cells_ = NodeCells{};
-  } else if (key != cells_key_) {
+  } else if (!seams && key != cells_key_) {
     cells_ = delaunay_cells(nodes);
     cells_key_ = key;
   }
+  const NodeCells& cell_list = seams ? seam_cells_ : cells_;
   vtkNew<vtkCellArray> cells;
   int type = VTK_VERTEX;
-  if (cells_.points_per_cell == 0) {
+  if (cell_list.points_per_cell == 0) {
     for (Index i = 0; i < n; ++i) {
       const vtkIdType id = i;
       cells->InsertNextCell(1, &id);
     }
   } else {
-    type = cells_.points_per_cell == 2 ? VTK_LINE : cells_.points_per_cell == 3 ? VTK_TRIANGLE : VTK_TETRA;
+    const int per = cell_list.points_per_cell;
+    type = per == 2 ? VTK_LINE : per == 3 ? VTK_TRIANGLE : VTK_TETRA;
     vtkIdType ids[4];
-    for (Index c = 0; c < cells_.count(); ++c) {
-      for (int k = 0; k < cells_.points_per_cell; ++k) ids[k] = cells_.connectivity[std::size_t(c) * cells_.points_per_cell + k];
-      cells->InsertNextCell(cells_.points_per_cell, ids);
+    for (Index c = 0; c < cell_list.count(); ++c) {
+      for (int k = 0; k < per; ++k) ids[k] = cell_list.connectivity[std::size_t(c) * per + k];
+      cells->InsertNextCell(per, ids);
     }
   }
   vtkNew<vtkUnstructuredGrid> grid;
@@ -190,6 +300,13 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
   }
   pd->AddArray(kind);
   pd->AddArray(dx);
+  if (duplicates_from < n) {  // other pieces' points: ParaView counts them once
+    vtkNew<vtkUnsignedCharArray> ghost;
+    ghost->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghost->SetNumberOfTuples(n);
+    for (Index i = 0; i < n; ++i) ghost->SetValue(i, i < duplicates_from ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+    pd->AddArray(ghost);
+  }
   for (const auto& [name, v] : fields.integers) {
     if (v.size() != n) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
     vtkNew<vtkIntArray> a;

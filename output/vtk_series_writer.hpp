@@ -7,10 +7,13 @@
 // one process) writes one piece per process and frame, <case>_NNNN_<p>.vtu, with VTK's parallel
 // XML writer, and the first process the <case>_NNNN.pvtu that lists them; the .pvd lists the
 // .pvtu files. Each process writes its piece into a staging folder and moves it when done; the
-// .pvtu follows once every piece is in place.
+// .pvtu follows once every piece is in place. Pieces of a tensor grid (close_seams) carry the
+// grid's cells whose lowest corner they own, with the corners other pieces own as duplicate
+// points (vtkGhostType), so that the pieces' cells tile the grid without seams.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -54,11 +57,24 @@ class VtkSeriesWriter {
   // collective: a failed piece fails the frame on every process), and the path is the .pvtu.
   std::filesystem::path write(double time, const NodeSet& nodes, const PointFields& fields);
 
+  // The pieces are parts of a tensor grid of grid_size nodes whose node-set index is the flat
+  // index i + n0 (j + n1 k) (adapt/delaunay_cells' flat_grid_size): write() is then given the
+  // block's owned nodes in its owned order, and each frame's piece adds the corners of its cells
+  // that other processes own, with their values fetched from them (core/node_values).
+  // Collective at each write; nothing on one process.
+  void close_seams(const DistributedBlock& block, const std::array<Index, 3>& grid_size);
+  // The same when `whole` (the node set the block splits) is a tensor grid in flat order;
+  // otherwise the pieces keep their own nodes' cells (a seam between pieces).
+  void close_seams(const DistributedBlock& block, const NodeSet& whole);
+
   std::filesystem::path pvd_path() const { return dir_ / (case_ + ".pvd"); }
   std::size_t frames() const { return frames_.size(); }
 
  private:
   void write_pvd() const;
+  // The frame of these nodes and fields; nodes from `duplicates_from` on are other pieces'
+  // corners (cells: seam_cells_).
+  std::filesystem::path write_frame(double time, const NodeSet& nodes, const PointFields& fields, Index duplicates_from);
   std::string write_pieces(const std::string& frame, vtkUnstructuredGrid* grid);
   std::filesystem::path dir_;
   const ProcessGroup* pieces_ = nullptr;  // null or one process: a plain series
@@ -67,6 +83,10 @@ class VtkSeriesWriter {
   std::vector<std::pair<double, std::string>> frames_;
   std::uint64_t cells_key_ = 0;  // fingerprint of the node set cells_ belong to
   NodeCells cells_;
+  std::optional<DistributedBlock> seam_block_;  // close_seams' block's owned nodes
+  std::array<Index, 3> grid_size_{1, 1, 1};
+  std::vector<Index> seam_;  // node-set indices of the other pieces' corners this piece's cells need
+  NodeCells seam_cells_;     // the piece's cells, owned rows then seam_ numbered
 };
 
 }  // namespace meshfree

@@ -165,6 +165,7 @@ Burgers3dResult run_burgers3d(const Burgers3dParams& params) {
   if (group.is_root() || block.split)
     vtk.emplace(params.out, "burgers3d", params.vtk_cells, restart ? std::optional<double>(restart->time) : std::nullopt,
                 &group);
+  if (vtk && block.split) vtk->close_seams(block, {params.n, params.n, params.n});  // block.owned: flat grid indices
   // The diagonal x = y = z is grid node (k, k, k), node-set index k (1 + n + n^2); the ones
   // this process owns, as (k, owned row).
   const Index diagonal_stride = 1 + params.n + static_cast<Index>(params.n) * params.n;

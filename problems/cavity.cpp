@@ -102,6 +102,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   const DistributedBlock& block = domain.block();
   const NodeSet& nodes = domain.row_nodes();
   const NodeSet piece = domain.piece();
+  vtk.close_seams(domain.block(), domain.nodes());
   FlowParams fp = params.flow;
   fp.nu = nu;
   IncompressibleFlow flow(nodes, domain.operators(), domain.walls(),
@@ -393,9 +394,10 @@ CavityResult run_cavity(const CavityParams& params) {
     outcome = march_to_steady(params, *domain, state, record, vtk, restart);
   }
   record.summary()["checkpoint"] = checkpoint_json(params.checkpoint, restart);
-  if (params.solver == SteadySolver::Newton && params.write_vtk)
-    vtk.write(0.0, domain->piece(),
-              cavity_frame(*domain, state.w, state.p, nu));
+  if (params.solver == SteadySolver::Newton && params.write_vtk) {
+    vtk.close_seams(domain->block(), domain->nodes());
+    vtk.write(0.0, domain->piece(), cavity_frame(*domain, state.w, state.p, nu));
+  }
   result.steady = outcome.steady;
   result.time = outcome.time;
   result.steps = outcome.steps;

@@ -124,6 +124,7 @@ DerivativeStudyResult run_derivative_study(const DerivativeStudyParams& params) 
         fields.scalars = {{"u", owned.u.head(m)}, {"dudx_exact", owned.dudx.head(m)},
                           {"laplacian_exact", owned.laplacian.head(m)}};
         if (block.split) piece.emplace(owned_node_set(block, nodes));
+        vtk.close_seams(block, nodes);
         processes.push_back({{"n", n}, {"owned_nodes", block.owned_counts}, {"halo_nodes", block.ghost_counts}, {"partitioner", block.partitioner}});
       }
       const Eigen::VectorXd u = DerivativeStudyField::sample(row_nodes).u.head(block.column_count());

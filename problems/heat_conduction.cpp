@@ -173,6 +173,7 @@ HeatResult run_heat(const HeatParams& params) {
   if (group.is_root() || block.split)
     vtk.emplace(params.out, "heat", params.vtk_cells, restart ? std::optional<double>(restart->time) : std::nullopt,
                 &group);
+  if (vtk) vtk->close_seams(block, nodes);
   auto line = [&](int axis) {
     return DistributedProfile(params.layout == NodeLayout::Grid ? grid_line_profile(nodes, axis, 0.5)
                                                                 : scattered_line_profile(nodes, axis, 0.5, params.n),

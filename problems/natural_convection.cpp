@@ -137,6 +137,7 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   const DistributedBlock& block = domain.block();
   const NodeSet& nodes = domain.row_nodes();
   const NodeSet piece = domain.piece();
+  vtk.close_seams(domain.block(), domain.nodes());
   ActiveScalar temperature = domain.temperature(params.ra, params.pr);
   FlowParams fp = params.flow;
   fp.nu = params.pr;
@@ -299,9 +300,10 @@ NatconvResult run_natconv(const NatconvParams& params) {
   SolveOutcome outcome;
   if (params.solver == SteadySolver::Newton) {
     outcome = record.run([&] { return solve_newton(params, group, domain, solved, record); });
-    if (params.write_vtk)
-      vtk.write(0.0, domain->piece(),
-                natconv_frame(solved.v, solved.p));
+    if (params.write_vtk) {
+      vtk.close_seams(domain->block(), domain->nodes());
+      vtk.write(0.0, domain->piece(), natconv_frame(solved.v, solved.p));
+    }
   } else {
     domain = std::make_unique<NatconvDomain>(params, params.n, group);
     outcome = march_to_steady(params, *domain, solved, record, vtk, restart);

@@ -128,6 +128,7 @@ PoiseuilleResult run_poiseuille(const PoiseuilleParams& params) {
   VtkSeriesWriter vtk(params.out, "poiseuille", params.vtk_cells,
                       restart ? std::optional<double>(restart->time) : std::nullopt, &group);
   const NodeSet piece = block.split ? owned_node_set(block, nodes) : NodeSet(1);
+  vtk.close_seams(block, nodes);
   CsvTable profiles({"t", "y", "u", "u_exact"},
                     {"meshfree poiseuille: u(y) at x = 0 with the series solution (SPEC 6.4), SI units"});
   Eigen::VectorXd exact(n_rows);

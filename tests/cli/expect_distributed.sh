@@ -182,6 +182,7 @@ import vtu_fields
 owners = [sum(1 for p in vtu_fields.fields(f"{sys.argv[2]}/heat_0003_{k}.vtu")["Points"] if abs(p[1] - 1) < 1e-12)
           for k in range(3)]
 print("Neumann side nodes per process:", owners)
+print(vtu_fields.tiling(f"{sys.argv[2]}/heat_0003.pvtu", 1.0, 2 * 20 ** 2))  # 3 pieces of the square, no seam
 sys.exit(0 if sum(1 for c in owners if c) >= 2 else 1)
 P
 done
@@ -192,9 +193,11 @@ fields "$out/heat.imex.1/heat_0003.vtu" "$out/heat.imex.3/heat_0003.pvtu" T
 # VTK: one piece per process and frame, a .pvtu naming both, the .pvd listing the .pvtu files.
 mpi 2 "$exe" burgers3d --n 13 --nu 0.1 --times 0.05,0.1 --threads 1 --out "$out/vtk" >/dev/null 2>"$out/err" ||
   fail "a distributed run with VTK failed: $(cat "$out/err")"
-/usr/bin/python3 - "$out/vtk" <<'P' || fail "the VTK pieces are not a complete series"
+/usr/bin/python3 - "$out/vtk" "$(dirname "$0")" <<'P' || fail "the VTK pieces are not a complete series"
 import os, re, sys
 d = sys.argv[1]
+sys.path.insert(0, sys.argv[2])
+import vtu_fields
 pvd = open(os.path.join(d, "burgers3d.pvd")).read()
 frames = re.findall(r'file="([^"]+)"', pvd)
 assert frames == [f"burgers3d_{k:04d}.pvtu" for k in range(3)], frames
@@ -203,11 +206,11 @@ for f in frames:
     pieces = re.findall(r'<Piece Source="([^"]+)"', text)
     assert pieces == [f[:-5] + "_0.vtu", f[:-5] + "_1.vtu"], pieces
     assert 'Name="velocity"' in text and 'Name="u_exact"' in text, text[:400]
-    points = 0
-    for p in pieces:
-        head = open(os.path.join(d, p), "rb").read(4000).decode("latin-1")
-        points += int(re.search(r'NumberOfPoints="([0-9]+)"', head).group(1))
-    assert points == 13 ** 3, points
+    # Each node once as its owner's (the copies of other pieces' nodes that close the cells
+    # across the seam are marked as duplicates), and the cells tile the cube: 6 Kuhn
+    # tetrahedra a grid cell, total volume 1.
+    assert len(vtu_fields.fields(os.path.join(d, f))["Points"]) == 13 ** 3
+    print(f, vtu_fields.tiling(os.path.join(d, f), 1.0, 6 * 12 ** 3))
 assert not os.path.exists(os.path.join(d, ".pieces")), "the staging folder is left"
 print("vtk pieces:", frames)
 P

@@ -51,6 +51,9 @@ done
 mpi 3 "$exe" cavity --n 33 --re 1000 --method rbf-fd --threads 1 --out "$out/rbf-fd.3" >/dev/null 2>"$out/err" ||
   fail "rbf-fd on 3 processes: $(cat "$out/err")"
 same_run cavity "$out/rbf-fd.1" "$out/rbf-fd.3"
+# The 3 pieces of the finest level tile the square without a seam, copies carrying their owners' values.
+/usr/bin/python3 "$(dirname "$0")/vtu_fields.py" --tiling "$out/rbf-fd.3/cavity_0000.pvtu" 1 $((2 * 32 * 32)) ||
+  fail "the cavity's VTK pieces on 3 processes do not tile the square"
 args=(cavity --n 41 --newton-coarsest 21 --re 400 --threads 1)
 "$exe" "${args[@]}" --out "$out/sequence.1" >/dev/null 2>"$out/err" || fail "the grid sequence on 1 process: $(cat "$out/err")"
 mpi 2 "$exe" "${args[@]}" --out "$out/sequence.2" >"$out/log" 2>"$out/err" ||
