@@ -127,21 +127,56 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
   else clean();
 }
 
-void VtkSeriesWriter::close_seams(const DistributedBlock& block, const std::array<Index, 3>& grid_size) {
-  if (!pieces_ || pieces_->size == 1 || !block.split) return;
+void VtkSeriesWriter::piece_cells(const DistributedBlock& block, const NodeCells& cells) {
   seam_block_.emplace();  // what the seams need of the block: its owned nodes
   seam_block_->owned = block.owned;
   seam_block_->global_count = block.global_count;
   seam_block_->split = true;
-  grid_size_ = grid_size;
+  // The cells' nodes other pieces own follow the owned rows, in node-set order.
+  const Index m = block.owned_count();
+  std::vector<std::pair<Index, Index>> own;  // (node-set index, owned row), sorted
+  own.reserve(static_cast<std::size_t>(m));
+  for (Index r = 0; r < m; ++r) own.emplace_back(block.owned[r], r);
+  std::sort(own.begin(), own.end());
+  auto owned_row = [&](Index f) {
+    const auto it = std::lower_bound(own.begin(), own.end(), std::pair<Index, Index>(f, -1));
+    return it != own.end() && it->first == f ? it->second : Index{-1};
+  };
   seam_.clear();
-  seam_cells_ = NodeCells{};
+  for (Index f : cells.connectivity)
+    if (owned_row(f) < 0) seam_.push_back(f);
+  std::sort(seam_.begin(), seam_.end());
+  seam_.erase(std::unique(seam_.begin(), seam_.end()), seam_.end());
+  seam_cells_ = cells;
+  for (Index& f : seam_cells_.connectivity) {
+    const Index r = owned_row(f);
+    f = r >= 0 ? r : m + static_cast<Index>(std::lower_bound(seam_.begin(), seam_.end(), f) - seam_.begin());
+  }
+}
+
+void VtkSeriesWriter::close_seams(const DistributedBlock& block, const std::array<Index, 3>& grid_size) {
+  if (!pieces_ || pieces_->size == 1 || !block.split) return;
+  const int dim = grid_size[2] > 1 ? 3 : 2;
+  piece_cells(block, tensor_grid_cells(dim, grid_size, block.owned, [](Index f) { return f; }));
 }
 
 void VtkSeriesWriter::close_seams(const DistributedBlock& block, const NodeSet& whole) {
-  const std::optional<std::array<Index, 3>> size = whole.dim() >= 2 ? flat_grid_size(whole) : std::nullopt;
-  if (size) close_seams(block, *size);
-  else seam_block_.reset();  // not a grid: each piece its own nodes' cells
+  if (!pieces_ || pieces_->size == 1 || !block.split || whole.dim() < 2) return;
+  if (const std::optional<std::array<Index, 3>> size = flat_grid_size(whole)) return close_seams(block, *size);
+  // Any other layout: the whole set's Delaunay cells (every process triangulates the same
+  // points in the same order, so they agree), each to the piece that owns its lowest node.
+  std::vector<char> mine(static_cast<std::size_t>(whole.size()), 0);
+  for (Index i : block.owned) mine[static_cast<std::size_t>(i)] = 1;
+  const NodeCells all = delaunay_cells(whole);
+  NodeCells kept;
+  kept.points_per_cell = all.points_per_cell;
+  const std::size_t per = static_cast<std::size_t>(all.points_per_cell);
+  for (std::size_t c = 0; c < static_cast<std::size_t>(all.count()); ++c) {
+    const auto first = all.connectivity.begin() + static_cast<std::ptrdiff_t>(c * per);
+    if (mine[static_cast<std::size_t>(*std::min_element(first, first + static_cast<std::ptrdiff_t>(per)))])
+      kept.connectivity.insert(kept.connectivity.end(), first, first + static_cast<std::ptrdiff_t>(per));
+  }
+  piece_cells(block, kept);
 }
 
 std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes, const PointFields& fields) {
@@ -149,37 +184,6 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes, 
   const DistributedBlock& block = *seam_block_;
   const Index m = block.owned_count(), dim = nodes.dim();
   if (nodes.size() != m) throw RunError("VtkSeriesWriter: the piece is not the block's owned nodes");
-  const Index n0 = grid_size_[0], n1 = grid_size_[1];
-  if (seam_cells_.points_per_cell == 0) {
-    // The corners of the cells whose lowest corner this piece owns; those of other pieces
-    // follow the owned rows.
-    std::vector<std::pair<Index, Index>> own;  // (node-set index, owned row), sorted
-    own.reserve(static_cast<std::size_t>(m));
-    for (Index r = 0; r < m; ++r) own.emplace_back(block.owned[r], r);
-    std::sort(own.begin(), own.end());
-    auto owned_row = [&](Index f) {
-      const auto it = std::lower_bound(own.begin(), own.end(), std::pair<Index, Index>(f, -1));
-      return it != own.end() && it->first == f ? it->second : Index{-1};
-    };
-    const Index step[3] = {1, n0, n0 * n1};
-    for (Index f : block.owned)
-      for (int corner = 1; corner < (1 << dim); ++corner) {
-        Index g = f;
-        bool inside = true;
-        for (int a = 0; a < dim; ++a)
-          if (corner >> a & 1) {
-            inside = inside && (f / step[a]) % grid_size_[static_cast<std::size_t>(a)] + 1 < grid_size_[static_cast<std::size_t>(a)];
-            g += step[a];
-          }
-        if (inside && owned_row(g) < 0) seam_.push_back(g);
-      }
-    std::sort(seam_.begin(), seam_.end());
-    seam_.erase(std::unique(seam_.begin(), seam_.end()), seam_.end());
-    seam_cells_ = tensor_grid_cells(static_cast<int>(dim), grid_size_, block.owned, [&](Index f) {
-      const Index r = owned_row(f);
-      return r >= 0 ? r : m + static_cast<Index>(std::lower_bound(seam_.begin(), seam_.end(), f) - seam_.begin());
-    });
-  }
   // Every value a point carries, packed a row a node: coordinates, spacing, boundary kind, the
   // scalars, the vectors (3 each), the integers.
   Index columns = dim + 2 + static_cast<Index>(fields.scalars.size() + 3 * fields.vectors.size() + fields.integers.size());

@@ -63,8 +63,10 @@ class VtkSeriesWriter {
   // that other processes own, with their values fetched from them (core/node_values).
   // Collective at each write; nothing on one process.
   void close_seams(const DistributedBlock& block, const std::array<Index, 3>& grid_size);
-  // The same when `whole` (the node set the block splits) is a tensor grid in flat order;
-  // otherwise the pieces keep their own nodes' cells (a seam between pieces).
+  // The same for `whole`, the node set the block splits: as above when it is a tensor grid in
+  // flat order; any other layout takes the whole set's Delaunay cells (the same on every
+  // process), each in the piece that owns its lowest node (O(N) cells on every process, as the
+  // whole set is).
   void close_seams(const DistributedBlock& block, const NodeSet& whole);
 
   std::filesystem::path pvd_path() const { return dir_ / (case_ + ".pvd"); }
@@ -75,6 +77,8 @@ class VtkSeriesWriter {
   // The frame of these nodes and fields; nodes from `duplicates_from` on are other pieces'
   // corners (cells: seam_cells_).
   std::filesystem::path write_frame(double time, const NodeSet& nodes, const PointFields& fields, Index duplicates_from);
+  // The piece's cells from cells in node-set numbering: seam_ and seam_cells_.
+  void piece_cells(const DistributedBlock& block, const NodeCells& cells);
   std::string write_pieces(const std::string& frame, vtkUnstructuredGrid* grid);
   std::filesystem::path dir_;
   const ProcessGroup* pieces_ = nullptr;  // null or one process: a plain series
@@ -84,7 +88,6 @@ class VtkSeriesWriter {
   std::uint64_t cells_key_ = 0;  // fingerprint of the node set cells_ belong to
   NodeCells cells_;
   std::optional<DistributedBlock> seam_block_;  // close_seams' block's owned nodes
-  std::array<Index, 3> grid_size_{1, 1, 1};
   std::vector<Index> seam_;  // node-set indices of the other pieces' corners this piece's cells need
   NodeCells seam_cells_;     // the piece's cells, owned rows then seam_ numbered
 };

@@ -147,6 +147,14 @@ for layout in grid scattered; do
     [ "$(grep -c 'max error' "$out/log")" -eq 4 ] || fail "heat: the log is not printed once (by the first process)"
     grep -q '"count": 2' "$out/heat.$layout.$method.2/summary.json" || fail "heat: summary.json lacks the process count"
   done
+  # The two pieces tile the square with the 1-process run's cells: the grid's, or on the
+  # scattered layout the whole set's Delaunay triangles, each in the piece of its lowest node.
+  /usr/bin/python3 - "$(dirname "$0")" "$out/heat.$layout.gsph" <<'P' || fail "heat $layout: the VTK pieces do not tile the square"
+import sys
+sys.path.insert(0, sys.argv[1])
+import vtu_fields
+print(vtu_fields.tiling(f"{sys.argv[2]}.2/heat_0003.pvtu", 1.0, len(vtu_fields.cells(f"{sys.argv[2]}.1/heat_0003.vtu"))))
+P
 done
 # IMEX on 2 processes: the stage systems are one MPIAIJ system (GMRES with block Jacobi, where
 # one process has ILU): at a stage tolerance of 1e-13 the fields agree to 1e-10 of their scale
