@@ -41,14 +41,15 @@ Fields values_at_nodes(const ProcessGroup& group, const DistributedBlock& block,
   // The owned rows, then the vector in node-set order (a node's m values together).
   Vec mine = nullptr, natural = nullptr, got = nullptr;
   const PetscInt local = static_cast<PetscInt>(owned.size());
-  petsc_check(VecCreateMPIWithArray(group.comm, 1, local, PETSC_DECIDE, const_cast<double*>(owned.data()), &mine), "VecCreateMPIWithArray");
+  petsc_check(VecCreateMPIWithArray(group.comm, 1, local, PETSC_DECIDE, const_cast<double*>(owned.data()), &mine),
+              "VecCreateMPIWithArray");
   petsc_check(VecCreateMPI(group.comm, PETSC_DECIDE, static_cast<PetscInt>(block.global_count * m), &natural),
               "VecCreateMPI (node-set order)");
   PetscInt first = 0;
   petsc_check(VecGetOwnershipRange(mine, &first, nullptr), "VecGetOwnershipRange");
   std::vector<PetscInt> place(static_cast<std::size_t>(local));
   for (Index r = 0; r < block.owned_count(); ++r)
-    for (Index c = 0; c < m; ++c) place[static_cast<std::size_t>(r * m + c)] = static_cast<PetscInt>(block.owned[r] * m + c);
+    for (Index c = 0; c < m; ++c) place[static_cast<std::size_t>(r * m + c)] = static_cast<PetscInt>(block.owned[r]) * m + c;
   IS all_mine = nullptr, at_place = nullptr, wanted = nullptr;
   petsc_check(ISCreateStride(group.comm, local, first, 1, &all_mine), "ISCreateStride");
   petsc_check(ISCreateGeneral(group.comm, local, place.data(), PETSC_USE_POINTER, &at_place), "ISCreateGeneral");
@@ -56,7 +57,7 @@ Fields values_at_nodes(const ProcessGroup& group, const DistributedBlock& block,
   // The asked rows, into this process's vector.
   std::vector<PetscInt> want(static_cast<std::size_t>(out.size()));
   for (std::size_t k = 0; k < nodes.size(); ++k)
-    for (Index c = 0; c < m; ++c) want[k * m + c] = static_cast<PetscInt>(nodes[k] * m + c);
+    for (Index c = 0; c < m; ++c) want[k * m + c] = static_cast<PetscInt>(nodes[k]) * m + c;
   petsc_check(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, static_cast<PetscInt>(out.size()), out.data(), &got),
               "VecCreateSeqWithArray");
   petsc_check(ISCreateGeneral(PETSC_COMM_SELF, static_cast<PetscInt>(want.size()), want.data(), PETSC_USE_POINTER, &wanted),

@@ -1,6 +1,7 @@
 #include "output/vtk_series_writer.hpp"
 
 #include <vtkCellArray.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
@@ -12,7 +13,6 @@
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkDataSetAttributes.h>
 #include <vtkXMLPUnstructuredGridWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -184,19 +184,26 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes, 
   const DistributedBlock& block = *seam_block_;
   const Index m = block.owned_count(), dim = nodes.dim();
   if (nodes.size() != m) throw RunError("VtkSeriesWriter: the piece is not the block's owned nodes");
+  for (const auto& [name, v] : fields.scalars)
+    if (v.size() != m) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
+  for (const auto& [name, v] : fields.vectors)
+    if (v.cols() != m || v.rows() > 3) throw RunError("VtkSeriesWriter: vector field " + name + " has the wrong shape");
+  for (const auto& [name, v] : fields.integers)
+    if (v.size() != m) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
   // Every value a point carries, packed a row a node: coordinates, spacing, boundary kind, the
-  // scalars, the vectors (3 each), the integers.
-  Index columns = dim + 2 + static_cast<Index>(fields.scalars.size() + 3 * fields.vectors.size() + fields.integers.size());
+  // scalars, the vectors (3 each), the integers; the other pieces' nodes' rows come from them.
+  const Index columns =
+      dim + 2 + static_cast<Index>(fields.scalars.size() + 3 * fields.vectors.size() + fields.integers.size());
   Fields packed(m, columns);
   for (Index r = 0; r < m; ++r) {
     Index c = 0;
     for (int a = 0; a < dim; ++a) packed(r, c++) = nodes.coord(r, a);
     packed(r, c++) = nodes.spacing(r);
     packed(r, c++) = static_cast<double>(nodes.tag(r).kind);
-    for (const auto& [name, v] : fields.scalars) packed(r, c++) = v.size() == m ? v[r] : 0.0;
+    for (const auto& [name, v] : fields.scalars) packed(r, c++) = v[r];
     for (const auto& [name, v] : fields.vectors)
-      for (Eigen::Index k = 0; k < 3; ++k) packed(r, c++) = v.cols() == m && k < v.rows() ? v(k, r) : 0.0;
-    for (const auto& [name, v] : fields.integers) packed(r, c++) = v.size() == m ? v[r] : 0.0;
+      for (Eigen::Index k = 0; k < 3; ++k) packed(r, c++) = k < v.rows() ? v(k, r) : 0.0;
+    for (const auto& [name, v] : fields.integers) packed(r, c++) = v[r];
   }
   const Fields seam = values_at_nodes(*pieces_, block, packed, seam_);
   const Index s = seam.rows();
@@ -204,13 +211,11 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes, 
   PointFields all;
   Index c = dim + 2;
   for (const auto& [name, v] : fields.scalars) {
-    if (v.size() != m) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
     Eigen::VectorXd w(m + s);
     w << v, seam.col(c++);
     all.scalars.emplace_back(name, std::move(w));
   }
   for (const auto& [name, v] : fields.vectors) {
-    if (v.cols() != m || v.rows() > 3) throw RunError("VtkSeriesWriter: vector field " + name + " has the wrong shape");
     Eigen::MatrixXd w = Eigen::MatrixXd::Zero(v.rows(), m + s);
     w.leftCols(m) = v;
     for (Eigen::Index k = 0; k < v.rows(); ++k) w.row(k).tail(s) = seam.col(c + k).transpose();
@@ -218,7 +223,6 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes, 
     all.vectors.emplace_back(name, std::move(w));
   }
   for (const auto& [name, v] : fields.integers) {
-    if (v.size() != m) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
     Eigen::VectorXi w(m + s);
     w.head(m) = v;
     for (Index k = 0; k < s; ++k) w[m + k] = static_cast<int>(std::lround(seam(k, c)));
@@ -247,7 +251,7 @@ std::filesystem::path VtkSeriesWriter::write_frame(double time, const NodeSet& n
     points->SetPoint(i, p);
   }
   // Cells of the node set (adapt/delaunay_cells), computed once per node set: frames of the
-  // same nodes share them; a piece of a grid has its cells across the seams (write()).
+  // same nodes share them; a distributed piece has the cells close_seams gave it.
   const bool seams = seam_block_ && cell_mode_ != VtkCells::Vertex;
   const std::uint64_t key = seams ? 0 : node_set_fingerprint(nodes);
   if (!seams && cell_mode_ == VtkCells::Vertex) {
