@@ -1,6 +1,7 @@
 #include "core/periodic_operators.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 #include "core/errors.hpp"
 #include "core/graph_partition.hpp"
@@ -91,20 +92,26 @@ PeriodicRows rows_of_part(const NodeSet& nodes, const PeriodicExtension& ext, We
 
 Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
                                    const PeriodicAxis& pa) {
+  // The node set's own rows only, on the extension (the images' rows are not needed, and those
+  // at the extension's ends are one-sided), folded as a one-part split's.
+  if (ops.empty()) throw RunError("build_periodic_operators: no operator asked for");
   const PeriodicExtension ext = periodic_extension(nodes, pa, periodic_reach(nodes, engine));
-  const Operators full = build_operators(ext.nodes, engine, ops);
   const Index n = nodes.size();
+  std::vector<Index> all(static_cast<std::size_t>(n));
+  std::iota(all.begin(), all.end(), Index{0});
+  const WeightEngine* engines[] = {&engine};
+  const DistributedBlock on_ext = block_owning(ext.nodes, engines, all, nullptr);
+  const std::vector<SparseMatrix> rows = owned_row_operators(on_ext, ext.nodes, engine, ops);
   Operators::Matrices mats;
-  for (int k = 0; k < kOpCount; ++k) {
-    const Op op = static_cast<Op>(k);
-    if (!full.has(op)) continue;
-    const SparseMatrix& m = full.get(op);
+  for (std::size_t k = 0; k < ops.size(); ++k) {
+    const SparseMatrix& m = rows[k];
     std::vector<Eigen::Triplet<double>> t;
     for (Index i = 0; i < n; ++i)
-      for (SparseMatrix::InnerIterator it(m, i); it; ++it) t.emplace_back(i, ext.origin[it.col()], it.value());
+      for (SparseMatrix::InnerIterator it(m, i); it; ++it)
+        t.emplace_back(i, ext.origin[column_node(on_ext, static_cast<Index>(it.col()))], it.value());
     auto folded = std::make_shared<SparseMatrix>(n, n);
     folded->setFromTriplets(t.begin(), t.end());  // sums a node and its images
-    mats[k] = std::move(folded);
+    mats[static_cast<int>(ops[k])] = std::move(folded);
   }
   return Operators(nodes, std::move(mats));
 }

@@ -28,7 +28,9 @@ struct PeriodicExtension {
 };
 PeriodicExtension periodic_extension(const NodeSet& nodes, const PeriodicAxis& periodic, double reach);
 
-// Operators for nodes (N x N) with periodic coupling across the axis.
+// Operators for nodes (N x N) with periodic coupling across the axis: the node set's own rows
+// built on the periodic extension (the images' rows are not built), columns folded onto the
+// nodes they stand for. ops must not be empty.
 Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
                                    const PeriodicAxis& periodic);
 
