@@ -225,6 +225,16 @@ P
 "$exe" burgers3d --n 13 --nu 0.1 --times 0.05,0.1 --threads 1 --out "$out/vtk.1" >/dev/null 2>"$out/err" ||
   fail "the 1-process run with VTK failed: $(cat "$out/err")"
 fields "$out/vtk.1/burgers3d_0002.vtu" "$out/vtk/burgers3d_0002.pvtu" u
+# A node file that cannot be written (a folder in its place) fails the run on both processes
+# (exit 3, no hang), naming the file; summary.json says failed.
+mkdir -p "$out/ck.fail/checkpoint.nodes.0"
+mpi 2 "$exe" burgers3d --n 13 --nu 0.1 --times 0.1 --checkpoint-interval 0.05 --threads 1 --out "$out/ck.fail" \
+  >/dev/null 2>"$out/err"
+rc=$?
+[ "$rc" -eq 3 ] || fail "an unwritable checkpoint node file: exit $rc, expected 3: $(cat "$out/err")"
+[ "$(grep -c 'cannot open the checkpoint .*checkpoint.nodes.0' "$out/err")" -eq 2 ] ||
+  fail "an unwritable checkpoint node file: not reported by both processes: $(cat "$out/err")"
+grep -q '"status": "failed"' "$out/ck.fail/summary.json" || fail "an unwritable checkpoint node file: summary.json is not failed"
 # Checkpoints written by one process count, restarted on another (the last checkpoint of a
 # finished run is at 0.09 of 0.1, or 0.06 of heat's 0.08).
 ck=(burgers3d --n 13 --nu 0.1 --times 0.05,0.1 --checkpoint-interval 0.03 --threads 1)
@@ -246,6 +256,13 @@ for p in 1 3; do
     cmp -s "$f" "$out/ck.2to$p/${f##*/}" || fail "the restart on $p changed the kept frame file ${f##*/}"
   done
 done
+# A checkpoint whose node file is gone is a bad --restart (exit 2 on both processes).
+cp -r "$out/ck.2" "$out/ck.nofile"
+rm -f "$out/ck.nofile"/checkpoint.nodes.*
+mpi 2 "$exe" "${ck[@]}" --restart "$out/ck.nofile" --out "$out/ck.nofile" >/dev/null 2>"$out/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "invalid parameter --restart: cannot open" "$out/err" ||
+  fail "a restart without the node file: exit $rc: $(cat "$out/err")"
 ck=(heat --n 21 --method gsph --kernel W3 --checkpoint-interval 0.03 --threads 1)
 "$exe" "${ck[@]}" --out "$out/hk.ref" >/dev/null 2>"$out/err" || fail "heat with checkpoints: $(cat "$out/err")"
 mpi 3 "$exe" "${ck[@]}" --out "$out/hk.3" >/dev/null 2>"$out/err" || fail "heat with checkpoints on 3: $(cat "$out/err")"
