@@ -93,26 +93,19 @@ PeriodicRows rows_of_part(const NodeSet& nodes, const PeriodicExtension& ext, We
 Operators build_periodic_operators(const NodeSet& nodes, WeightEngine& engine, std::span<const Op> ops,
                                    const PeriodicAxis& pa) {
   // The node set's own rows only, on the extension (the images' rows are not needed, and those
-  // at the extension's ends are one-sided), folded as a one-part split's.
+  // at the extension's ends are one-sided): the rows of a one-part split, folded.
   if (ops.empty()) throw RunError("build_periodic_operators: no operator asked for");
-  const PeriodicExtension ext = periodic_extension(nodes, pa, periodic_reach(nodes, engine));
   const Index n = nodes.size();
-  std::vector<Index> all(static_cast<std::size_t>(n));
-  std::iota(all.begin(), all.end(), Index{0});
-  const WeightEngine* engines[] = {&engine};
-  const DistributedBlock on_ext = block_owning(ext.nodes, engines, all, nullptr);
-  const std::vector<SparseMatrix> rows = owned_row_operators(on_ext, ext.nodes, engine, ops);
+  NodePartition whole;
+  whole.order.resize(static_cast<std::size_t>(n));
+  std::iota(whole.order.begin(), whole.order.end(), Index{0});
+  whole.new_index = whole.order;
+  whole.offsets = {0, n};
+  PeriodicRows rows = rows_of_part(nodes, periodic_extension(nodes, pa, periodic_reach(nodes, engine)), engine, ops,
+                                   whole, 0);
   Operators::Matrices mats;
-  for (std::size_t k = 0; k < ops.size(); ++k) {
-    const SparseMatrix& m = rows[k];
-    std::vector<Eigen::Triplet<double>> t;
-    for (Index i = 0; i < n; ++i)
-      for (SparseMatrix::InnerIterator it(m, i); it; ++it)
-        t.emplace_back(i, ext.origin[column_node(on_ext, static_cast<Index>(it.col()))], it.value());
-    auto folded = std::make_shared<SparseMatrix>(n, n);
-    folded->setFromTriplets(t.begin(), t.end());  // sums a node and its images
-    mats[static_cast<int>(ops[k])] = std::move(folded);
-  }
+  for (std::size_t k = 0; k < ops.size(); ++k)
+    mats[static_cast<int>(ops[k])] = std::make_shared<SparseMatrix>(std::move(rows.ops[k]));
   return Operators(nodes, std::move(mats));
 }
 

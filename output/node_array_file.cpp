@@ -61,22 +61,26 @@ struct OpenFile {
   }
 };
 
-// The owned rows in ascending node-set order (a file view's displacements must not decrease):
-// the permutation, and the file type that selects those rows of an array of `columns` values a
-// row. The caller frees the type.
+// The owned rows in ascending node-set order (a file view's displacements must not decrease).
+std::vector<std::size_t> ascending(std::span<const Index> owned) {
+  std::vector<std::size_t> order(owned.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return owned[a] < owned[b]; });
+  return order;
+}
+
+// The file type that selects the owned rows (in `order`, ascending) of an array of `columns`
+// values a row; freed with the view.
 struct RowView {
-  std::vector<std::size_t> order;  // order[k]: the owned row written k-th
   MPI_Datatype file_type = MPI_DATATYPE_NULL;
   MPI_Datatype row_type = MPI_DATATYPE_NULL;
-  RowView(std::span<const Index> owned, int columns) : order(owned.size()) {
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return owned[a] < owned[b]; });
-    std::vector<MPI_Aint> displacements(owned.size());
+  RowView(std::span<const Index> owned, const std::vector<std::size_t>& order, int columns) {
+    std::vector<MPI_Aint> displacements(order.size());
     for (std::size_t k = 0; k < order.size(); ++k)
       displacements[k] = static_cast<MPI_Aint>(owned[order[k]]) * columns * static_cast<MPI_Aint>(sizeof(double));
     MPI_Type_contiguous(columns, MPI_DOUBLE, &row_type);
     MPI_Type_commit(&row_type);
-    MPI_Type_create_hindexed_block(static_cast<int>(owned.size()), 1, displacements.data(), row_type, &file_type);
+    MPI_Type_create_hindexed_block(static_cast<int>(order.size()), 1, displacements.data(), row_type, &file_type);
     MPI_Type_commit(&file_type);
   }
   ~RowView() {
@@ -121,15 +125,16 @@ std::vector<NodeArrayEntry> write_node_arrays(MPI_Comm comm, const std::filesyst
   agree(comm, rc == MPI_SUCCESS ? "" : "cannot open the checkpoint " + path.string() + " (" + mpi_error_text(rc) + ")");
   const OpenFile open{comm, file, "cannot write the checkpoint " + path.string()};
   open.check(MPI_File_set_size(file, static_cast<MPI_Offset>(end)));  // a longer earlier file is cut
+  const std::vector<std::size_t> order = ascending(owned);
   std::vector<double> packed;
   for (std::size_t e = 0; e < arrays.size(); ++e) {
     const Fields& a = *arrays[e].second;
     const int columns = static_cast<int>(a.cols());
     if (columns == 0) continue;
-    const RowView view(owned, columns);
+    const RowView view(owned, order, columns);
     packed.resize(static_cast<std::size_t>(a.size()));
-    for (std::size_t k = 0; k < view.order.size(); ++k)
-      std::copy_n(a.row(static_cast<Index>(view.order[k])).data(), columns,
+    for (std::size_t k = 0; k < order.size(); ++k)
+      std::copy_n(a.row(static_cast<Index>(order[k])).data(), columns,
                   packed.begin() + static_cast<std::ptrdiff_t>(k * columns));
     open.check(MPI_File_set_view(file, static_cast<MPI_Offset>(entries[e].offset), MPI_DOUBLE, view.file_type, "native",
                                  MPI_INFO_NULL));
@@ -157,7 +162,8 @@ Fields read_node_array(MPI_Comm comm, const std::filesystem::path& path, const N
     open.fail("invalid parameter --restart: " + path.string() + " holds " + std::to_string(size) + " bytes, the array " +
               entry.name + " needs " + std::to_string(need));
   if (entry.columns > 0) {
-    const RowView view(owned, entry.columns);
+    const std::vector<std::size_t> order = ascending(owned);
+    const RowView view(owned, order, entry.columns);
     std::vector<double> packed(static_cast<std::size_t>(out.size()));
     MPI_Status status;
     open.check(MPI_File_set_view(file, static_cast<MPI_Offset>(entry.offset), MPI_DOUBLE, view.file_type, "native",
@@ -167,9 +173,9 @@ Fields read_node_array(MPI_Comm comm, const std::filesystem::path& path, const N
     MPI_Get_count(&status, MPI_DOUBLE, &got);
     open.check(MPI_SUCCESS, got == static_cast<int>(packed.size()) ? "" : "invalid parameter --restart: " + path.string() +
                                                                              " ends inside the array " + entry.name);
-    for (std::size_t k = 0; k < view.order.size(); ++k)
+    for (std::size_t k = 0; k < order.size(); ++k)
       std::copy_n(packed.begin() + static_cast<std::ptrdiff_t>(k * entry.columns), entry.columns,
-                  out.row(static_cast<Index>(view.order[k])).data());
+                  out.row(static_cast<Index>(order[k])).data());
   }
   open.close();
   return out;
