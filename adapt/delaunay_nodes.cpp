@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <optional>
 #include <string>
 
 #include "adapt/box_nodes.hpp"
@@ -23,6 +24,7 @@ namespace {
 struct VertexInfo {
   int desired = 0;  // the level the indicator asks for (before grading)
   int graded = 0;   // after grading
+  int before = -1;  // graded at the previous refinement round (-1: inserted since)
   Index index = -1; // position in node_set() order
 };
 
@@ -145,8 +147,16 @@ struct DelaunayNodes<Dim>::Impl {
     reorder();
   }
 
-  // Keeps each vertex's levels (desired, graded).
+  // Makes the triangulation the function of the point set that rebuild() gives, keeping each
+  // vertex's levels (desired, graded). In 3D CGAL already keeps it so: its insertion and removal
+  // break co-spherical ties by the symbolic perturbation of Devillers and Teillaud (in xyz order
+  // of the points), which makes the Delaunay triangulation unique, whatever the history; only
+  // the numbering is redone. CGAL's 2D triangulation has no such perturbation: rebuilt.
   void canonicalise() {
+    if constexpr (Dim == 3) {
+      reorder();
+      return;
+    }
     std::vector<std::pair<Point, VertexInfo>> pts;
     for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) pts.emplace_back(v->point(), v->info());
     rebuild(std::move(pts));
@@ -168,35 +178,61 @@ struct DelaunayNodes<Dim>::Impl {
     C::for_each_neighbour(dt, v, f);
   }
 
-  // graded = desired raised until neighbours differ by at most one.
+  // graded = desired raised until neighbours differ by at most one: the least such levels,
+  // found by a work list from the vertices that can raise a neighbour (graded 2 and above; a
+  // level only rises, at most to max_levels, so each vertex is listed at most max_levels times).
   void grade() {
-    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) v->info().graded = v->info().desired;
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
-        int need = v->info().graded;
-        for_each_neighbour(v, [&](Vertex w) { need = std::max(need, w->info().graded - 1); });
-        if (need > v->info().graded) {
-          v->info().graded = need;
-          changed = true;
-        }
-      }
+    std::vector<Vertex> work;
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+      v->info().graded = v->info().desired;
+      if (v->info().graded >= 2) work.push_back(v);
+    }
+    while (!work.empty()) {
+      const Vertex v = work.back();
+      work.pop_back();
+      const int floor = v->info().graded - 1;
+      for_each_neighbour(v, [&](Vertex w) {
+        if (w->info().graded >= floor) return;
+        w->info().graded = floor;
+        if (floor >= 2) work.push_back(w);
+      });
     }
   }
 
-  // Midpoints of the edges that the graded levels ask to split.
-  std::vector<Point> split_points() const {
+  // The midpoint of edge (a, b) when the graded levels ask to split it.
+  std::optional<Point> split_point(Vertex a, Vertex b) const {
+    std::array<double, 3> m{0.0, 0.0, 0.0};
+    for (int k = 0; k < Dim; ++k) {
+      const long long s = std::llround(a->point()[k] + b->point()[k]);
+      if (s & 1LL) return std::nullopt;  // finer than the finest lattice
+      m[k] = static_cast<double>(s / 2);
+    }
+    const Point p = C::point(m);
+    if (level(p) <= std::max(a->info().graded, b->info().graded)) return p;
+    return std::nullopt;
+  }
+
+  // Midpoints of the edges that the graded levels ask to split, in the order of the points.
+  // first: every edge. Afterwards only the edges at a vertex inserted or regraded since the
+  // previous round: any other edge was there then with the same levels at its ends, and was
+  // either not asked for or split (a point inserted at an edge's midpoint removes the edge).
+  std::vector<Point> split_points(bool first) const {
     std::vector<Point> out;
-    C::for_each_edge(dt, [&](Vertex a, Vertex b) {
-      std::array<double, 3> m{0.0, 0.0, 0.0};
-      for (int k = 0; k < Dim; ++k) {
-        const long long s = std::llround(a->point()[k] + b->point()[k]);
-        if (s & 1LL) return;  // finer than the finest lattice
-        m[k] = static_cast<double>(s / 2);
-      }
-      const Point p = C::point(m);
-      if (level(p) <= std::max(a->info().graded, b->info().graded)) out.push_back(p);
+    auto add = [&](Vertex a, Vertex b) {
+      if (const auto p = split_point(a, b)) out.push_back(*p);
+    };
+    if (first) {
+      C::for_each_edge(dt, add);
+    } else {
+      for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+        if (v->info().graded != v->info().before) for_each_neighbour(v, [&](Vertex w) { add(v, w); });
+    }
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+      for (int k = Dim - 1; k >= 0; --k)
+        if (a[k] != b[k]) return a[k] < b[k];
+      return false;
     });
+    out.erase(std::unique(out.begin(), out.end()), out.end());  // an edge seen from both ends
     return out;
   }
 };
@@ -276,6 +312,19 @@ std::vector<std::vector<Index>> DelaunayNodes<Dim>::neighbours() const {
 }
 
 template <int Dim>
+std::vector<std::vector<Index>> DelaunayNodes<Dim>::simplices() const {
+  std::vector<std::vector<Index>> out;
+  Cgal<Dim>::for_each_simplex(impl_->dt, [&](double, const auto& corners) {
+    std::vector<Index> s;
+    for (const auto& v : corners) s.push_back(v->info().index);
+    std::sort(s.begin(), s.end());
+    out.push_back(std::move(s));
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+template <int Dim>
 typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(const Eigen::Ref<const Eigen::VectorXd>& indicator,
                                                               const AdaptParams& params) {
   using Vertex = typename Impl::Vertex;
@@ -322,13 +371,9 @@ typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(const Eigen::Ref<c
   //    of bounded level, so this ends).
   for (int round = 0; round < 4 * (max_levels_ + 1); ++round) {
     m.grade();
-    auto pts = m.split_points();
+    const std::vector<typename Impl::Point> pts = m.split_points(round == 0);
     if (pts.empty()) break;
-    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {  // an order of the points, not of the edges
-      for (int k = Dim - 1; k >= 0; --k)
-        if (a[k] != b[k]) return a[k] < b[k];
-      return false;
-    });
+    for (auto v = m.dt.finite_vertices_begin(); v != m.dt.finite_vertices_end(); ++v) v->info().before = v->info().graded;
     for (const auto& p : pts) {
       const std::size_t before = m.dt.number_of_vertices();
       const Vertex v = m.dt.insert(p);

@@ -39,6 +39,9 @@ class DelaunayNodes {
   // The neighbours of each node in the triangulation, in node_set() order.
   std::vector<std::vector<Index>> neighbours() const;
 
+  // The triangulation's simplices, each as its ascending node_set() indices, in ascending order.
+  std::vector<std::vector<Index>> simplices() const;
+
   struct Change {
     int inserted = 0, removed = 0;
   };

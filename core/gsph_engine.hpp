@@ -22,6 +22,11 @@ class GsphWeights final : public KernelEngineBase {
                Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
   // On scattered and adapted nodes: false where no positive Laplacian exists on the stencil.
   bool stencil_acceptable(const NodeSet& nodes, Index i, std::span<const Index> stencil) const override;
+  // A row reads, beyond its stencil's positions and volumes and its own node's data, h_i and
+  // grad h_i only (compute below), so a kept stencil with these unchanged is the same row.
+  bool same_row_inputs(const WeightEngine& previous, Index old, Index i) const override {
+    return same_h_at(previous, old, i);
+  }
 
  private:
   bool uses_positive_laplacian(const NodeSet& nodes, Index i) const;

@@ -204,7 +204,8 @@ void close_differences(MatrixXd& w, Eigen::Index self) {
 }  // namespace
 
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
-                                            const Kernel& kernel, const Eigen::VectorXd& h) {
+                                            const Kernel& kernel, const Eigen::VectorXd& h,
+                                            const std::function<const double*(Index, const Eigen::VectorXd&)>* kept) {
   const Index n = nodes.size();
   const int d = nodes.dim();
   SmoothingLengthField f;
@@ -218,6 +219,12 @@ SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils
 #pragma omp parallel for schedule(dynamic, 128)
   for (Index i = 0; i < stencils.active_rows(); ++i) {
     const auto st = stencils.of(i);
+    if (kept) {
+      if (const double* g = (*kept)(i, f.h)) {
+        for (int a = 0; a < d; ++a) f.grad(a, i) = g[a];
+        continue;
+      }
+    }
     try {
       LocalMoments lm = local_moments(nodes, i, st, kernel, f.h[i], nullptr, axis_scales(nodes, i, KernelShape::Isotropic));
       MatrixXd A = lm.psi.topRows(d) * lm.basis.leftCols(d);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 
 #include "core/kernels.hpp"
@@ -67,9 +68,12 @@ struct SmoothingLengthField {
   Eigen::MatrixXd grad;  // dim x N
   bool variable = false;
 };
-// grad h is computed at the stencils' active rows only (zero at the others).
+// grad h is computed at the stencils' active rows only (zero at the others). `kept` (if given)
+// returns, for a node whose gradient is known already (a rebuild after an adaptation; given h),
+// that gradient (dim values), else nullptr.
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
-                                            const Kernel& kernel, const Eigen::VectorXd& h);
+                                            const Kernel& kernel, const Eigen::VectorXd& h,
+                                            const std::function<const double*(Index, const Eigen::VectorXd&)>* kept = nullptr);
 
 // Kernel gradient with respect to x_i of W(x_i - x_j, h_i), gather form, for r = x_j - x_i;
 // adds dW/dh * grad_h when grad_h is given (paper eq 11).

@@ -35,12 +35,46 @@ double KernelEngineBase::stencil_smoothing_length(const NodeSet& nodes, Index i,
 }
 
 void KernelEngineBase::prepare(const NodeSet& nodes, const Stencils& stencils) {
+  set_h_field(nodes, stencils, nullptr);
+}
+
+void KernelEngineBase::prepare_after_change(const NodeSet& nodes, const Stencils& stencils, const History& history) {
+  const auto* prev = dynamic_cast<const KernelEngineBase*>(history.engine);
+  const Index n = nodes.size();
+  if (!prev || prev == this || prev->name() != name() || prev->kappa_ != kappa_ || !prev->h_field_.variable ||
+      static_cast<Index>(history.old_of_new.size()) != n || static_cast<Index>(history.stencil_kept.size()) != n) {
+    prepare(nodes, stencils);
+    return;
+  }
+  const std::function<const double*(Index, const Eigen::VectorXd&)> kept = [&](Index i,
+                                                                              const Eigen::VectorXd& h) -> const double* {
+    const Index old = history.old_of_new[i];
+    if (!history.stencil_kept[i] || old < 0 || old >= prev->h_field_.h.size()) return nullptr;
+    for (Index j : stencils.of(i)) {
+      const Index oj = history.old_of_new[j];
+      if (oj < 0 || prev->h_field_.h[oj] != h[j]) return nullptr;
+    }
+    return prev->h_field_.grad.col(old).data();
+  };
+  set_h_field(nodes, stencils, &kept);
+}
+
+bool KernelEngineBase::same_h_at(const WeightEngine& previous, Index old, Index i) const {
+  const auto* prev = dynamic_cast<const KernelEngineBase*>(&previous);
+  if (!prev || prev == this || prev->use_grad_h_ != use_grad_h_ || old < 0 || old >= prev->h_field_.h.size() ||
+      prev->h_field_.h[old] != h_field_.h[i])
+    return false;
+  return !use_grad_h_ || prev->h_field_.grad.col(old) == h_field_.grad.col(i);
+}
+
+void KernelEngineBase::set_h_field(const NodeSet& nodes, const Stencils& stencils,
+                                   const std::function<const double*(Index, const Eigen::VectorXd&)>* kept) {
   // Per-node h: where the builder widened a node's stencil (too few nodes in its nominal
   // support, or a local system that needed more), h follows the stencil.
   Eigen::VectorXd h(nodes.size());
   for (Index i = 0; i < nodes.size(); ++i) h[i] = stencil_smoothing_length(nodes, i, stencils.of(i));
   try {
-    h_field_ = smoothing_length_field(nodes, stencils, kernel_, h);
+    h_field_ = smoothing_length_field(nodes, stencils, kernel_, h, kept);
   } catch (const StencilError& e) {
     std::ostringstream msg;
     msg << "invalid parameter --kappa = " << kappa_ << ": " << name() << " cannot build the gradient of h at node "

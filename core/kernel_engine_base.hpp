@@ -7,6 +7,7 @@
 
 #include "core/gsph_weights.hpp"
 
+#include <functional>
 #include <span>
 
 namespace meshfree {
@@ -18,6 +19,9 @@ class KernelEngineBase : public WeightEngine {
   std::string radius_parameter() const override { return "--kappa"; }
   double radius_parameter_value() const override { return kappa_; }
   void prepare(const NodeSet& nodes, const Stencils& stencils) override;
+  // grad h kept from the previous engine at nodes whose stencil was kept and whose stencil
+  // members' h are unchanged (then every input of the gradient is the same).
+  void prepare_after_change(const NodeSet& nodes, const Stencils& stencils, const History& history) override;
   bool grad_h_active() const { return use_grad_h_; }
   const GsphParams& params() const { return params_; }
 
@@ -39,8 +43,12 @@ class KernelEngineBase : public WeightEngine {
   // grad h at node i when the term is on, else nullptr; throws if prepare() saw another version.
   const double* grad_h(const NodeSet& nodes, Index i) const;
   const Kernel& kernel() const { return kernel_; }
+  // True when `previous` is another kernel engine whose node `old` had this engine's h and
+  // grad h (or neither used grad h) at node i.
+  bool same_h_at(const WeightEngine& previous, Index old, Index i) const;
 
  private:
+  void set_h_field(const NodeSet& nodes, const Stencils& stencils, const std::function<const double*(Index, const Eigen::VectorXd&)>* kept);
   GsphParams params_;
   Kernel kernel_;
   double kappa_;

@@ -36,18 +36,16 @@ std::vector<Index> reusable_rows(const NodeSet& nodes, const Stencils& stencils,
                                  std::vector<Index>& old_of) {
   const NodeSet& old = *prev.nodes;
   const Index n = nodes.size();
-  std::vector<Index> match(n, -1), row(n, -1);
-  const NeighbourSearch search(old);
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    const std::vector<Index> nn = search.nearest(nodes.point_data(i), 1);
-    // Exactly the same position and spacing: a row is copied only where computing it afresh would
-    // give the same numbers (an adapted node set's spacings, from summed dual volumes, move in
-    // their last bits when the triangulation around them changes; such rows are recomputed, so
-    // that incremental and full rebuilds, and a restart, agree bit for bit).
-    if (!nn.empty() && old.point(nn[0]) == nodes.point(i) && old.spacing(nn[0]) == nodes.spacing(i))
-      match[i] = nn[0];
-  }
+  std::vector<Index> match = prev.old_of_new.empty()
+                                 ? same_positions(nodes, old)
+                                 : std::vector<Index>(prev.old_of_new.begin(), prev.old_of_new.end());
+  std::vector<Index> row(n, -1);
+  // Exactly the same position and spacing: a row is copied only where computing it afresh would
+  // give the same numbers (an adapted node set's spacings, from summed dual volumes, move in
+  // their last bits when the triangulation around them changes; such rows are recomputed, so
+  // that incremental and full rebuilds, and a restart, agree bit for bit).
+  for (Index i = 0; i < n; ++i)
+    if (match[i] >= 0 && old.spacing(match[i]) != nodes.spacing(i)) match[i] = -1;
   old_of.assign(stencils.indices.size(), -1);
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
@@ -68,6 +66,28 @@ std::vector<Index> reusable_rows(const NodeSet& nodes, const Stencils& stencils,
     if (!std::equal(sorted.begin(), sorted.end(), old_st.begin())) continue;
     std::copy(mapped.begin(), mapped.end(), old_of.begin() + stencils.offsets[i]);
     row[i] = j;
+  }
+  return row;
+}
+
+// For an engine whose weights are not local: the rows whose stencil was kept and whose other
+// inputs the engine finds unchanged (WeightEngine::same_row_inputs) copy the previous row.
+std::vector<Index> rows_with_same_inputs(const Stencils& stencils, const PreviousBuild& prev,
+                                         const WeightEngine& engine, std::vector<Index>& old_of) {
+  const Index n = stencils.size();
+  std::vector<Index> row(static_cast<std::size_t>(n), -1);
+  old_of.assign(stencils.indices.size(), -1);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    const Index j = prev.old_of_new[i];
+    if (!prev.stencil_kept[i] || j < 0 || !engine.same_row_inputs(*prev.engine, j, i)) continue;
+    const auto st = stencils.of(i);
+    bool ok = true;
+    for (std::size_t k = 0; k < st.size(); ++k) {
+      old_of[stencils.offsets[i] + k] = prev.old_of_new[st[k]];
+      ok = ok && prev.old_of_new[st[k]] >= 0;
+    }
+    if (ok) row[i] = j;
   }
   return row;
 }
@@ -150,6 +170,19 @@ double old_weight(const SparseMatrix& m, Index j, Index c) {
 
 }  // namespace
 
+std::vector<Index> same_positions(const NodeSet& nodes, const NodeSet& old) {
+  const Index n = nodes.size();
+  std::vector<Index> match(static_cast<std::size_t>(n), -1);
+  if (old.size() == 0) return match;
+  const NeighbourSearch search(old);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const std::vector<Index> nn = search.nearest(nodes.point_data(i), 1);
+    if (!nn.empty() && old.point(nn[0]) == nodes.point(i)) match[i] = nn[0];
+  }
+  return match;
+}
+
 Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, WeightEngine& engine,
                              std::span<const Op> requested, const PreviousBuild* previous, ReuseStats* reuse) {
   if (stencils.version != nodes.version() || stencils.size() != nodes.size())
@@ -160,7 +193,13 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
     if (!engine.provides(op))
       throw InputError("method " + engine.name() + " does not provide operator " + op_name(op));
 
-  engine.prepare(nodes, stencils);
+  const bool history = previous && previous->engine && previous->engine != &engine &&
+                       static_cast<Index>(previous->stencil_kept.size()) == nodes.size() &&
+                       static_cast<Index>(previous->old_of_new.size()) == nodes.size();
+  if (history)
+    engine.prepare_after_change(nodes, stencils, {previous->engine, previous->old_of_new, previous->stencil_kept});
+  else
+    engine.prepare(nodes, stencils);
   const Index n = nodes.size();
   const std::size_t nnz = stencils.indices.size();
   // Every operator shares the stencil pattern: lay it out once per matrix and let the threads
@@ -184,6 +223,9 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
   if (previous && engine.weights_are_local()) {
     for (Op op : ops) old_mats.push_back(&previous->ops->get(op));
     copy_row = reusable_rows(nodes, stencils, *previous, old_of);
+  } else if (history && stencils.active_rows() == n) {
+    for (Op op : ops) old_mats.push_back(&previous->ops->get(op));
+    copy_row = rows_with_same_inputs(stencils, *previous, engine, old_of);
   }
   std::vector<Index> translate;
   std::vector<int> sorted_position;  // per row, its members in offset order (translated_rows)
@@ -281,9 +323,24 @@ Operators build_operators(const NodeSet& nodes, WeightEngine& engine, std::span<
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   const NeighbourSearch search(nodes);
-  Stencils stencils = build_stencils(nodes, search, engine);
+  Stencils stencils;
+  PreviousBuild prev;
+  std::vector<Index> old_of_new;
+  std::vector<char> kept;
+  if (previous && previous->nodes && previous->stencils) {
+    prev = *previous;
+    if (prev.old_of_new.empty()) {
+      old_of_new = same_positions(nodes, *prev.nodes);
+      prev.old_of_new = old_of_new;
+    }
+    stencils = rebuild_stencils(nodes, search, engine, *prev.nodes, *prev.stencils, prev.old_of_new, &kept);
+    prev.stencil_kept = kept;
+  } else {
+    stencils = build_stencils(nodes, search, engine);
+  }
   const auto t1 = clock::now();
-  Operators result = assemble_operators(nodes, stencils, engine, ops, previous, reuse);
+  Operators result = assemble_operators(nodes, stencils, engine, ops, previous ? &prev : nullptr, reuse);
+  if (reuse) reuse->stencils_kept = static_cast<Index>(std::count(kept.begin(), kept.end(), char(1)));
   const auto t2 = clock::now();
   if (timings) {
     timings->search = std::chrono::duration<double>(t1 - t0).count();

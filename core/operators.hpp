@@ -46,15 +46,29 @@ struct BuildTimings {
 // node, stencil members and spacings are unchanged are copied from it instead of recomputed,
 // when the engine's weights are local (WeightEngine::weights_are_local). The previous node set,
 // its stencils and operators (built for it, with every op requested now) must be alive and unchanged.
+// build_operators also keeps the previous stencils where nothing within their reach changed
+// (rebuild_stencils, core/stencils.hpp), for every engine; given the previous engine (another
+// object, of the same method and parameters, still prepared for the old set), an engine whose
+// weights are not local (GSPH) keeps its per-node data and the rows of kept stencils whose
+// inputs are unchanged (WeightEngine::prepare_after_change, same_row_inputs).
 struct PreviousBuild {
   const NodeSet* nodes = nullptr;
   const Stencils* stencils = nullptr;
   const Operators* ops = nullptr;
+  // For each new node, the old node at its position (-1: none); empty: found by a KD-tree.
+  std::span<const Index> old_of_new;
+  const WeightEngine* engine = nullptr;
+  // Set by build_operators for assemble_operators: 1 where the row's stencil was kept.
+  std::span<const char> stencil_kept;
 };
+
+// For each node of `nodes`, the node of `old` at exactly its position, or -1.
+std::vector<Index> same_positions(const NodeSet& nodes, const NodeSet& old);
 
 struct ReuseStats {
   Index copied = 0, computed = 0;
   Index translated = 0;  // of the computed rows, copies of an equal stencil's (a translate's)
+  Index stencils_kept = 0;  // stencil rows kept from the previous build (not searched again)
 };
 
 // Assembles the requested operators (default: all of this dimension) in parallel with OpenMP.

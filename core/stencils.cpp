@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <string>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -86,7 +88,106 @@ std::vector<Index> stencil_of(const NodeSet& nodes, const NeighbourSearch& searc
 Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine) {
   std::vector<Index> all(static_cast<std::size_t>(nodes.size()));
   for (Index i = 0; i < nodes.size(); ++i) all[i] = i;
-  return build_stencils(nodes, search, engine, all);
+  std::vector<RowSearch> searched;
+  Stencils s = build_stencils(nodes, search, engine, all, &searched);
+  s.searched = std::move(searched);
+  return s;
+}
+
+namespace {
+
+// Everything a node carries besides its index, compared exactly.
+bool same_node(const NodeSet& a, Index i, const NodeSet& b, Index j) {
+  if (a.spacing(i) != b.spacing(j) || a.volume(i) != b.volume(j)) return false;
+  for (int k = 0; k < a.dim(); ++k)
+    if (a.coord(i, k) != b.coord(j, k) || a.axis_spacing(i, k) != b.axis_spacing(j, k)) return false;
+  const BoundaryTag &s = a.tag(i), &t = b.tag(j);
+  return s.kind == t.kind && s.value == t.value && s.normal == t.normal && s.sides == t.sides;
+}
+
+}  // namespace
+
+Stencils rebuild_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine,
+                          const NodeSet& old, const Stencils& old_stencils, std::span<const Index> old_of_new,
+                          std::vector<char>* kept) {
+  const Index n = nodes.size();
+  if (kept) kept->assign(static_cast<std::size_t>(n), 0);
+  if (static_cast<Index>(old_of_new.size()) != n)
+    throw RunError("rebuild_stencils: old_of_new has " + std::to_string(old_of_new.size()) + " entries for " +
+                   std::to_string(n) + " nodes");
+  // Rules that read the whole set (GSPH's tensor-grid form, anisotropic kernels) may change
+  // every row: then every row is searched.
+  if (old_stencils.size() != old.size() || old_stencils.version != old.version() ||
+      old_stencils.searched.size() != static_cast<std::size_t>(old.size()) || old_stencils.active_rows() != old.size() ||
+      old.dim() != nodes.dim() || old.is_tensor_grid() != nodes.is_tensor_grid() ||
+      old.has_anisotropic_spacing() != nodes.has_anisotropic_spacing())
+    return build_stencils(nodes, search, engine);
+  std::vector<Index> new_of_old(static_cast<std::size_t>(old.size()), -1);
+  std::vector<char> same(static_cast<std::size_t>(n), 0);
+  for (Index i = 0; i < n; ++i) {
+    const Index j = old_of_new[i];
+    if (j < 0) continue;
+    if (j >= old.size() || new_of_old[j] >= 0)
+      throw RunError("rebuild_stencils: old_of_new is not a one-to-one map into the old node set");
+    new_of_old[j] = i;
+    same[i] = same_node(nodes, i, old, j);
+  }
+  // The changed places: new or changed nodes, and old nodes that are gone or changed.
+  NodeSet changed(nodes.dim());
+  for (Index i = 0; i < n; ++i)
+    if (!same[i]) changed.add(nodes.point(i), 1.0, 1.0);
+  for (Index j = 0; j < old.size(); ++j)
+    if (new_of_old[j] < 0 || !same[new_of_old[j]]) changed.add(old.point(j), 1.0, 1.0);
+  const std::unique_ptr<NeighbourSearch> near_change =
+      changed.size() ? std::make_unique<NeighbourSearch>(changed) : nullptr;
+  // Keep row i (old row j) when nothing changed within the old row's reach.
+  std::vector<char> keep(static_cast<std::size_t>(n), 0);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (!same[i]) continue;
+    const RowSearch& how = old_stencils.searched[old_of_new[i]];
+    if (how.tied) continue;
+    if (near_change) {
+      const std::vector<Index> c = near_change->nearest(nodes.point_data(i), 1);
+      if (!c.empty() && (changed.point(c[0]) - nodes.point(i)).norm() <= how.reach) continue;
+    }
+    keep[i] = 1;
+  }
+  std::vector<Index> fresh;
+  for (Index i = 0; i < n; ++i)
+    if (!keep[i]) fresh.push_back(i);
+  std::vector<RowSearch> fresh_searched;
+  const Stencils computed = build_stencils(nodes, search, engine, fresh, &fresh_searched);
+  // Assemble: kept rows from the old stencils (members renumbered, ascending), the others computed.
+  std::vector<std::vector<Index>> rows(static_cast<std::size_t>(n));
+  Stencils s;
+  s.version = nodes.version();
+  s.searched.resize(static_cast<std::size_t>(n));
+  for (std::size_t r = 0; r < fresh.size(); ++r) {
+    const auto st = computed.of(static_cast<Index>(r));
+    rows[fresh[r]].assign(st.begin(), st.end());
+    s.searched[fresh[r]] = fresh_searched[r];
+  }
+  bool complete = true;
+#pragma omp parallel for schedule(static) reduction(&& : complete)
+  for (Index i = 0; i < n; ++i) {
+    if (!keep[i]) continue;
+    const Index j = old_of_new[i];
+    std::vector<Index>& row = rows[i];
+    for (Index m : old_stencils.of(j)) {
+      complete = complete && new_of_old[m] >= 0;  // within the reach, so unchanged
+      row.push_back(new_of_old[m]);
+    }
+    std::sort(row.begin(), row.end());
+    s.searched[i] = old_stencils.searched[j];
+  }
+  if (!complete) throw RunError("rebuild_stencils: a kept row lost a member");
+  s.offsets.resize(static_cast<std::size_t>(n) + 1, 0);
+  for (Index i = 0; i < n; ++i) s.offsets[i + 1] = s.offsets[i] + static_cast<int>(rows[i].size());
+  s.indices.resize(static_cast<std::size_t>(s.offsets[n]));
+  for (Index i = 0; i < n; ++i) std::copy(rows[i].begin(), rows[i].end(), s.indices.begin() + s.offsets[i]);
+  if (kept) *kept = std::move(keep);
+  return s;
 }
 
 Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine,

@@ -12,6 +12,12 @@
 
 namespace meshfree {
 
+// How a stencil row was searched (build_stencils below).
+struct RowSearch {
+  double reach = 0.0;  // the distance within which the row's searches looked
+  bool tied = false;   // a k-nearest search cut through nodes exactly as far as its k-th
+};
+
 struct Stencils {
   std::uint64_t version = 0;
   std::vector<int> offsets;    // size N + 1
@@ -19,6 +25,9 @@ struct Stencils {
   // Rows [0, active) need weights; the others (a distributed run's outer halo, whose stencils
   // are cut off) only carry positions for their neighbours' rows. -1: every row.
   Index active = -1;
+  // How each row was searched (RowSearch below), kept by build_stencils of the whole set so that
+  // a rebuild after an adaptation can keep the rows nothing near them changed (rebuild_stencils).
+  std::vector<RowSearch> searched;
   Index active_rows() const { return active < 0 ? size() : active; }
 
   Index size() const { return offsets.empty() ? 0 : static_cast<Index>(offsets.size()) - 1; }
@@ -38,13 +47,20 @@ Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
 // The stencils of the listed nodes only (row r is node which[r]'s; members in the node set's
 // numbering): what a process of a distributed run needs to find its halo. With `searched`, also
 // how each row was searched (below).
-struct RowSearch {
-  double reach = 0.0;  // the distance within which the row's searches looked
-  bool tied = false;   // a k-nearest search cut through nodes exactly as far as its k-th
-};
 // A row that is not tied is the same in any node set that holds every node within its reach,
 // e.g. a generated part of a grid (core/grid_block); a tied one may differ.
 Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine,
                         std::span<const Index> which, std::vector<RowSearch>* searched = nullptr);
+
+// The stencils of every node of a changed node set (after an adaptation pass), equal to
+// build_stencils(nodes, search, engine), with the rows of the previous set kept where nothing
+// within their reach changed: node i at old node old_of_new[i]'s position (-1: a new node), with
+// the same spacings, volume and tag, a row that was not tied, and no node inserted, removed or
+// changed within its reach. Only the other rows are searched, so the cost follows the changed
+// nodes. `kept` (if given) gets 1 for each kept row, 0 for the others. old_stencils must be a
+// whole-set build of `old`.
+Stencils rebuild_stencils(const NodeSet& nodes, const NeighbourSearch& search, const WeightEngine& engine,
+                          const NodeSet& old, const Stencils& old_stencils, std::span<const Index> old_of_new,
+                          std::vector<char>* kept = nullptr);
 
 }  // namespace meshfree

@@ -69,6 +69,27 @@ class WeightEngine {
   // Derive per-node data that needs the stencils of every node (GSPH's grad h). Default: none.
   virtual void prepare(const NodeSet& nodes, const Stencils& stencils);
 
+  // What a rebuild after an adaptation knows of the previous build (core/operators.hpp,
+  // PreviousBuild): the previous engine (another object, of the same method and parameters,
+  // prepared for the old set), each new node's old node (-1: new), and whether its stencil was
+  // kept (core/stencils.hpp rebuild_stencils: the same members, positions, spacings, volumes and
+  // tags as before).
+  struct History {
+    const WeightEngine* engine = nullptr;
+    std::span<const Index> old_of_new;
+    std::span<const char> stencil_kept;
+  };
+  // prepare() after an adaptation: the same result, keeping the previous engine's per-node data
+  // where it cannot have changed (GSPH's grad h where h is unchanged over the stencil).
+  // Default: prepare().
+  virtual void prepare_after_change(const NodeSet& nodes, const Stencils& stencils, const History&) {
+    prepare(nodes, stencils);
+  }
+  // For an engine whose weights are not local: true when row i reads the same per-node data
+  // beyond its stencil's nodes as the previous engine's row `old` did (GSPH: h_i and grad h_i),
+  // so that with its stencil kept the row is the previous one. Default: false.
+  virtual bool same_row_inputs(const WeightEngine& /*previous*/, Index /*old*/, Index /*i*/) const { return false; }
+
   // Weights for node i: out(op_index(op), k) multiplies f at stencil[k], for every op provided
   // in this dimension. out has kOpCount rows and stencil.size() columns, zero on entry.
   // Throws StencilError when the local system is singular.

@@ -88,6 +88,27 @@ double front_velocity(const NodeSet& nodes, Index i, double t, double nu) {
   else return Burgers3dExact::velocity(nodes.coord(i, 0), nodes.coord(i, 1), nodes.coord(i, 2), t, nu);
 }
 
+// Where an adaptation pass spends its time (summary.json metrics.adaptation.phase_seconds).
+struct PhaseSeconds {
+  double marking = 0.0;      // indicator, desired and graded levels, CGAL removal and insertion
+  double node_set = 0.0;     // node positions, dual volumes and spacings from the triangulation
+  double stencils = 0.0;     // KD-tree and stencils
+  double weights = 0.0;      // rows copied, translated or computed, and assembly
+  double step_bounds = 0.0;  // boundary rows and spectral-radius estimates
+  double transfer = 0.0;     // the solution moved to the new nodes
+  int passes = 0;            // adaptation passes timed here
+  long changed_nodes = 0;    // nodes inserted and removed by these passes
+  Json json() const {
+    return {{"marking", marking}, {"node_set", node_set}, {"stencils", stencils},      {"weights", weights},
+            {"step_bounds", step_bounds}, {"transfer", transfer}, {"passes", passes},
+            {"changed_nodes", changed_nodes}};
+  }
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // Everything that depends on the node set, rebuilt together after each change.
 template <int Dim>
 struct Discretisation {
@@ -98,20 +119,25 @@ struct Discretisation {
   SparseMatrix lap;
   std::vector<Index> boundary;
   double rho_grad = 0.0, rho_lap = 0.0;
+  std::unique_ptr<WeightEngine> engine;  // kept for the next rebuild (GSPH's h and grad h)
 
   // previous: the discretisation before the change, whose unchanged rows are copied (or null).
   Discretisation(const DelaunayNodes<Dim>& mesh, const MethodParams& method, const Discretisation* previous,
-                 ReuseStats& reuse)
-      : nodes(mesh.node_set()) {
-    auto engine = make_engine(method, Dim);
+                 ReuseStats& reuse, PhaseSeconds& phases)
+      : nodes(timed(phases.node_set, [&] { return mesh.node_set(); })) {
+    engine = make_engine(method, Dim);
     std::vector<Op> want;
     for (int a = 0; a < Dim; ++a) want.push_back(first_derivative(a));
     for (int a = 0; a < Dim; ++a)
       for (int b = a; b < Dim; ++b) want.push_back(second_derivative(a, b));
     want.push_back(Op::Laplacian);
     PreviousBuild prev;
-    if (previous) prev = {&previous->nodes, &previous->stencils, &previous->ops};
-    ops = build_operators(nodes, *engine, want, nullptr, &stencils, previous ? &prev : nullptr, &reuse);
+    if (previous) prev = {&previous->nodes, &previous->stencils, &previous->ops, {}, previous->engine.get(), {}};
+    BuildTimings build;
+    ops = build_operators(nodes, *engine, want, &build, &stencils, previous ? &prev : nullptr, &reuse);
+    phases.stencils += build.search;
+    phases.weights += build.weights;
+    const auto start = std::chrono::steady_clock::now();
     boundary = nodes.nodes_of_kind(BoundaryKind::Dirichlet);
     for (int a = 0; a < Dim; ++a) {
       grad[a] = without_rows(ops[first_derivative(a)], boundary);
@@ -119,17 +145,29 @@ struct Discretisation {
     }
     lap = without_rows(ops[Op::Laplacian], boundary);
     rho_lap = spectral_radius_estimate(lap);
+    phases.step_bounds += seconds_since(start);
+  }
+
+ private:
+  template <class F>
+  static auto timed(double& sum, F&& f) {
+    const auto start = std::chrono::steady_clock::now();
+    auto out = f();
+    sum += seconds_since(start);
+    return out;
   }
 };
 
 template <int Dim>
 std::unique_ptr<Discretisation<Dim>> rebuild(const DelaunayNodes<Dim>& mesh, const MethodParams& method, double t,
-                                             const Discretisation<Dim>* previous, ReuseStats& total) {
+                                             const Discretisation<Dim>* previous, ReuseStats& total,
+                                             PhaseSeconds& phases) {
   try {
     ReuseStats reuse;
-    auto d = std::make_unique<Discretisation<Dim>>(mesh, method, previous, reuse);
+    auto d = std::make_unique<Discretisation<Dim>>(mesh, method, previous, reuse, phases);
     total.copied += reuse.copied;
     total.computed += reuse.computed;
+    total.stencils_kept += reuse.stencils_kept;
     return d;
   } catch (const InputError& e) {
     throw RunError("building the operators at t = " + std::to_string(t) + " (" + std::to_string(mesh.size()) +
@@ -161,7 +199,8 @@ Burgers2dResult run_front(const Burgers2dParams& params) {
   //    until the node set stops changing (at most one level per pass).
   DelaunayNodes<Dim> mesh(params.n0, 0.0, 1.0, levels);
   ReuseStats rows;
-  auto disc = rebuild<Dim>(mesh, params.method, 0.0, nullptr, rows);
+  PhaseSeconds setup_phases, phases;  // the setup's, and the march's adaptation passes'
+  auto disc = rebuild<Dim>(mesh, params.method, 0.0, nullptr, rows, setup_phases);
   int passes = 0;
   for (int pass = 0; params.adaptive && pass <= levels; ++pass) {
     const Fields v0 = exact_fields(disc->nodes, 0.0);
@@ -170,8 +209,11 @@ Burgers2dResult run_front(const Burgers2dParams& params) {
     if (c.inserted + c.removed == 0) break;
     result.inserted += c.inserted;
     result.removed += c.removed;
+    setup_phases.changed_nodes += c.inserted + c.removed;
+    ++setup_phases.passes;
     ++passes;
-    disc = rebuild<Dim>(mesh, params.method, 0.0, params.incremental_rebuild ? disc.get() : nullptr, rows);
+    disc = rebuild<Dim>(mesh, params.method, 0.0, params.incremental_rebuild ? disc.get() : nullptr, rows,
+                        setup_phases);
   }
   Fields V = exact_fields(disc->nodes, 0.0);
   record.lap("setup");
@@ -271,7 +313,7 @@ Burgers2dResult run_front(const Burgers2dParams& params) {
     require_same_parameters(*restart, s["parameters"]);
     const Json& h = restart->history;
     mesh.restore(restart->arrays.at("lattice"));
-    disc = rebuild<Dim>(mesh, params.method, restart->time, nullptr, rows);
+    disc = rebuild<Dim>(mesh, params.method, restart->time, nullptr, rows, setup_phases);
     V = restart->arrays.at("V");
     if (V.rows() != disc->nodes.size()) throw InputError("invalid parameter --restart: V and the nodes differ in size");
     err_csv.set_rows_json(h.at("errors_csv"));
@@ -376,21 +418,25 @@ Burgers2dResult run_front(const Burgers2dParams& params) {
       if (params.adaptive && stop >= t_adapt + params.adapt_interval - 1e-12) {
         t_adapt = stop;
         ++passes;
+        ++phases.passes;
         const auto start = std::chrono::steady_clock::now();
         const typename DelaunayNodes<Dim>::Change c =
             mesh.adapt(indicator.evaluate(nodes, disc->ops, V.col(0)), adapt);
+        phases.marking += seconds_since(start);
         if (c.inserted + c.removed > 0) {
           result.inserted += c.inserted;
           result.removed += c.removed;
-          std::unique_ptr<Discretisation<Dim>> next =
-              rebuild<Dim>(mesh, params.method, stop, params.incremental_rebuild ? disc.get() : nullptr, rows);
-          Fields moved(next->nodes.size(), Dim);
-          for (int k = 0; k < Dim; ++k) moved.col(k) = transfer_field(nodes, V.col(k), next->nodes);
+          phases.changed_nodes += c.inserted + c.removed;
+          std::unique_ptr<Discretisation<Dim>> next = rebuild<Dim>(
+              mesh, params.method, stop, params.incremental_rebuild ? disc.get() : nullptr, rows, phases);
+          const auto moving = std::chrono::steady_clock::now();
+          const Fields moved = transfer_matrix(nodes, next->nodes) * V;  // one interpolation for every component
+          phases.transfer += seconds_since(moving);
           disc = std::move(next);
           tally.retire(stepper);  // its operators were those of the old nodes
           V = moved;
         }
-        adapt_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        adapt_seconds += seconds_since(start);
         record_nodes(stop);
       }
       if (output) {
@@ -417,7 +463,10 @@ Burgers2dResult run_front(const Burgers2dParams& params) {
                                 {"seconds", adapt_seconds},
                                 {"incremental_rebuild", params.incremental_rebuild},
                                 {"rows_copied", rows.copied},
-                                {"rows_computed", rows.computed}};
+                                {"rows_computed", rows.computed},
+                                {"stencil_rows_kept", rows.stencils_kept},
+                                {"phase_seconds", phases.json()},
+                                {"setup_phase_seconds", setup_phases.json()}};
   record.finish();
   result.summary = s;
   return result;

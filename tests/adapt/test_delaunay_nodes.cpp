@@ -128,25 +128,31 @@ TEST_CASE("incremental operator rebuild after a refinement pass equals a full re
     mp.method = method;
     DelaunayNodes2d mesh(17, 0.0, 1.0, 2);
     const NodeSet before = mesh.node_set();
-    auto engine = make_engine(mp, 2);
+    auto old_engine = make_engine(mp, 2), engine = make_engine(mp, 2);
     Stencils old_stencils;
-    const Operators old_ops = build_operators(before, *engine, want, nullptr, &old_stencils);
+    const Operators old_ops = build_operators(before, *old_engine, want, nullptr, &old_stencils);
     AdaptParams p;
     p.max_levels = 2;
     mesh.adapt(disc_indicator(before, 0.15), p);
     const NodeSet after = mesh.node_set();
-    const Operators full = build_operators(after, *engine, want);
-    const PreviousBuild prev{&before, &old_stencils, &old_ops};
+    Stencils full_stencils, kept_stencils;
+    const Operators full = build_operators(after, *engine, want, nullptr, &full_stencils);
+    const PreviousBuild prev{&before, &old_stencils, &old_ops, {}, old_engine.get(), {}};
     ReuseStats reuse;
-    const Operators incremental = build_operators(after, *engine, want, nullptr, nullptr, &prev, &reuse);
-    INFO(method << ": " << reuse.copied << " rows copied, " << reuse.computed << " computed of " << after.size());
+    const Operators incremental = build_operators(after, *engine, want, nullptr, &kept_stencils, &prev, &reuse);
+    INFO(method << ": " << reuse.copied << " rows copied, " << reuse.computed << " computed, "
+                << reuse.stencils_kept << " stencils kept of " << after.size());
     CHECK(reuse.copied + reuse.computed == after.size());
-    if (method == "gsph") {
-      CHECK(reuse.copied == 0);  // h_j and grad h of the neighbours enter the weights
-    } else {
-      CHECK(reuse.copied > after.size() / 4);
-      CHECK(reuse.computed > 0);
-    }
+    // The stencils kept from the previous set (core/stencils.hpp rebuild_stencils) are the ones
+    // a search gives, for every engine; a third of the set or more is far from the refined disc.
+    CHECK(kept_stencils.offsets == full_stencils.offsets);
+    CHECK(kept_stencils.indices == full_stencils.indices);
+    CHECK(reuse.stencils_kept > after.size() / 4);
+    CHECK(reuse.stencils_kept < after.size());
+    // GSPH copies a kept stencil's row where h_i and grad h_i are unchanged (grad h reads the
+    // neighbours' h): fewer rows than the local engines, which need only the positions.
+    CHECK(reuse.copied > after.size() / (method == "gsph" ? 5 : 4));
+    CHECK(reuse.computed > 0);
     for (Op op : want) {
       INFO(op_name(op));
       CHECK(largest_difference(full[op], incremental[op]) == 0.0);
@@ -177,12 +183,18 @@ TEST_CASE("incremental operator rebuild on a 3D Delaunay node set equals a full 
   const Operators old_ops = build_operators(before, *engine, want, nullptr, &old_stencils);
   mesh.adapt(ball(before, Eigen::Vector3d(0.75, 0.75, 0.75), 0.15), p);
   const NodeSet after = mesh.node_set();
-  const Operators full = build_operators(after, *engine, want);
-  const PreviousBuild prev{&before, &old_stencils, &old_ops};
+  Stencils full_stencils, kept_stencils;
+  const Operators full = build_operators(after, *engine, want, nullptr, &full_stencils);
+  const PreviousBuild prev{&before, &old_stencils, &old_ops, {}, nullptr, {}};
   ReuseStats reuse;
-  const Operators incremental = build_operators(after, *engine, want, nullptr, nullptr, &prev, &reuse);
-  INFO(reuse.copied << " rows copied, " << reuse.computed << " computed of " << after.size());
+  const Operators incremental = build_operators(after, *engine, want, nullptr, &kept_stencils, &prev, &reuse);
+  INFO(reuse.copied << " rows copied, " << reuse.computed << " computed, " << reuse.stencils_kept
+                    << " stencils kept of " << after.size());
   CHECK(reuse.copied > after.size() / 5);
+  CHECK(kept_stencils.offsets == full_stencils.offsets);
+  CHECK(kept_stencils.indices == full_stencils.indices);
+  CHECK(reuse.stencils_kept > after.size() / 5);
+  CHECK(reuse.stencils_kept < after.size());
   for (Op op : want) {
     INFO(op_name(op));
     CHECK(largest_difference(full[op], incremental[op]) == 0.0);
@@ -268,4 +280,37 @@ TEST_CASE("direct levels (the scaled indicator's rule): one pass reaches the lev
       CHECK(mesh.size() == 81);
     }
   }
+}
+
+TEST_CASE("3D Delaunay node set: the triangulation kept through insertions and removals is the one built afresh",
+          "[adapt][delaunay]") {
+  // CGAL's 3D insertion and removal break the lattice's co-spherical ties by a symbolic
+  // perturbation, so the triangulation is a function of the points alone; DelaunayNodes3d keeps
+  // it between passes (no rebuild), and its volumes and simplices must equal a fresh build's.
+  AdaptParams p;
+  p.max_levels = 2;
+  DelaunayNodes3d mesh(5, 0.0, 1.0, 2);
+  auto ball = [](const NodeSet& nodes, const Eigen::Vector3d& c, double r) {
+    Eigen::VectorXd ind(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i) ind[i] = (nodes.point(i) - c).norm() < r ? 100.0 : 0.0;
+    return ind;
+  };
+  // Refine about one centre, then move it: the second centre's passes insert and remove.
+  const std::vector<Eigen::Vector3d> centres = {{0.3, 0.4, 0.5}, {0.3, 0.4, 0.5}, {0.6, 0.5, 0.4},
+                                                {0.7, 0.6, 0.4}, {0.7, 0.6, 0.4}};
+  int inserted = 0, removed = 0;
+  for (const Eigen::Vector3d& c : centres) {
+    const auto change = mesh.adapt(ball(mesh.node_set(), c, 0.3), p);
+    inserted += change.inserted;
+    removed += change.removed;
+    DelaunayNodes3d fresh(5, 0.0, 1.0, 2);
+    fresh.restore(mesh.lattice_points());
+    REQUIRE(fresh.size() == mesh.size());
+    CHECK(fresh.simplices() == mesh.simplices());
+    const NodeSet a = mesh.node_set(), b = fresh.node_set();
+    CHECK((a.volumes() - b.volumes()).cwiseAbs().maxCoeff() == 0.0);
+  }
+  INFO("inserted " << inserted << ", removed " << removed);
+  CHECK(inserted > 100);
+  CHECK(removed > 20);
 }
