@@ -27,7 +27,7 @@ void add_front_options(CLI::App& sub, Burgers2dParams& p, const char* lattice) {
   sub.add_option("--adapt-interval", p.adapt_interval, "Time between adaptation passes")->capture_default_str();
   sub.add_flag("!--uniform", p.adaptive, std::string("No adaptation: the uniform ") + lattice + " lattice (comparison run)");
   sub.add_flag("!--full-rebuild", p.incremental_rebuild,
-               "Recompute every operator row after a change (default: copy the rows whose stencils did not change)");
+               "Search every stencil and recompute every operator row after a change (default: keep the stencils and rows nothing near them changed; the same numbers)");
   sub.add_flag("!--no-vtk", p.write_vtk, "Do not write the VTK series");
 }
 

@@ -46,18 +46,18 @@ for label, runs in (("^2", [(n0, f"n{n0}", f"f{n0}") for n0 in (9, 17, 33)]),
         print(f"{n0:>3}{label}    {mean_nodes:10.0f} {a['passes']:6d} {full:12.4f} {inc:12.4f} {full / inc:9.2f} "
               f"{100 * copied:10.0f}% {1e6 * inc / mean_nodes:13.2f} {1e3 * a['seconds'] / changed:10.3f} "
               f"{a['seconds'] / s['timings']['total']:11.2f}")
-print("\n3D incremental rebuild by phase (seconds a pass; rebuild = marking + node_set + stencils + weights + transfer)")
+print("\nIncremental rebuild by phase (seconds a pass; rebuild = marking + node_set + stencils + weights + transfer)")
 print(f"{'lattice':8} {'mean nodes':>10} {'changed/pass':>12} {'rebuild s':>9} {'ms/changed':>10} {'us/node':>8} "
       f"{'marking':>8} {'stencils':>8} {'weights':>8} {'transfer':>8} {'bounds s':>8} {'us/node':>8}")
-for n0 in (9, 17, 25):
-    s, a, _ = cycle(f"c{n0}")
+for label, n0, run in [("^2", n0, f"n{n0}") for n0 in (9, 17, 33)] + [("^3", n0, f"c{n0}") for n0 in (9, 17, 25)]:
+    s, a, _ = cycle(run)
     ph = a["phase_seconds"]
     passes = max(1, ph["passes"])
-    rows = [r for r in csv.reader(l for l in open(os.path.join(out, f"c{n0}", "node_count.csv")) if not l.startswith("#"))][1:]
+    rows = [r for r in csv.reader(l for l in open(os.path.join(out, run, "node_count.csv")) if not l.startswith("#"))][1:]
     mean_nodes = sum(float(r[1]) for r in rows) / len(rows)
     changed = ph["changed_nodes"] / passes
     rebuild = sum(ph[k] for k in ("marking", "node_set", "stencils", "weights", "transfer")) / passes
-    print(f"{n0:>3}^3    {mean_nodes:10.0f} {changed:12.0f} {rebuild:9.4f} {1e3 * rebuild / max(1, changed):10.3f} "
+    print(f"{n0:>3}{label}    {mean_nodes:10.0f} {changed:12.0f} {rebuild:9.4f} {1e3 * rebuild / max(1, changed):10.3f} "
           f"{1e6 * rebuild / mean_nodes:8.1f} {ph['marking'] / passes:8.4f} {ph['stencils'] / passes:8.4f} "
           f"{ph['weights'] / passes:8.4f} {ph['transfer'] / passes:8.4f} {ph['step_bounds'] / passes:8.4f} "
           f"{1e6 * ph['step_bounds'] / passes / mean_nodes:8.1f}")
