@@ -108,3 +108,47 @@ TEST_CASE("adaptive 3D Burgers front (burgers3d-adaptive) on CGAL 3D insertion a
     CHECK(r.snapshots.back().l1_area_error < (gsph ? 1.5e-3 : 1e-3));
   }
 }
+
+TEST_CASE("adaptive fronts: the incremental cycle keeps most stencils and rows and gives the full rebuild's run",
+          "[problems][burgers3d-adaptive]") {
+  // Issue 16 (cost of a pass proportional to the changed nodes): stencils kept where nothing
+  // within their reach changed, GSPH's grad h and rows where h and grad h did not change, the 3D
+  // triangulation kept between passes. The run must be the full rebuild's, number for number.
+  // Measured (9^3, 2 levels, nu 0.02, t = 0.1; counts over every build, the setup's included):
+  // RBF-FD keeps 5648 stencils of 12,859 rows (44 %) and copies 6328 rows (49 %); GSPH-W3 keeps
+  // 31,846 of 71,801 (44 %) and copies 31,656 (44 %). A full rebuild keeps and copies none.
+  for (const char* method : {"rbf-fd", "gsph"}) {
+    auto run = [&](bool incremental) {
+      Burgers3dAdaptiveParams p;
+      p.method.method = method;
+      p.method.gsph.kernel = KernelType::W3;
+      p.nu = 0.02;
+      p.n0 = 9;
+      p.adapt.max_levels = 2;
+      p.time.output_times = {0.05, 0.1};
+      p.incremental_rebuild = incremental;
+      p.write_vtk = false;
+      p.out = fs::path(MESHFREE_TEST_SCRATCH) / (std::string("burgers3d_cycle_") + method + (incremental ? "_i" : "_f"));
+      fs::remove_all(p.out);
+      return run_burgers3d_adaptive(p);
+    };
+    const Burgers2dResult inc = run(true), full = run(false);
+    const Json& a = inc.summary["metrics"]["adaptation"];
+    const Json& b = full.summary["metrics"]["adaptation"];
+    const double total_rows = a["rows_copied"].get<double>() + a["rows_computed"].get<double>();
+    INFO(method << ": " << a["stencil_rows_kept"] << " stencils kept, " << a["rows_copied"] << " rows copied of "
+                << total_rows << "; " << a["phase_seconds"]["changed_nodes"] << " nodes changed in "
+                << a["phase_seconds"]["passes"] << " passes");
+    REQUIRE(inc.snapshots.size() == full.snapshots.size());
+    for (std::size_t k = 0; k < inc.snapshots.size(); ++k) {
+      CHECK(inc.snapshots[k].nodes == full.snapshots[k].nodes);
+      CHECK(inc.snapshots[k].max_error == full.snapshots[k].max_error);
+      CHECK(inc.snapshots[k].l1_area_error == full.snapshots[k].l1_area_error);
+    }
+    CHECK(a["phase_seconds"]["changed_nodes"].get<long>() > 0);
+    CHECK(b["rows_copied"].get<double>() == 0.0);
+    CHECK(b["stencil_rows_kept"].get<double>() == 0.0);
+    CHECK(a["stencil_rows_kept"].get<double>() > 0.3 * total_rows);
+    CHECK(a["rows_copied"].get<double>() > 0.25 * total_rows);
+  }
+}
