@@ -31,6 +31,10 @@ double Burgers2dExact::velocity(double x, double y, double t, double nu) {
 
 Burgers2dParams::Burgers2dParams() {
   method.method = "rbf-fd";
+  // GSPH-W3 by default, as for the cavity and natconv: on the adapted 2D front W4 leaves [0, 1]
+  // (t = 0.19 at its kappa 1.25 beside the inflow corner; t = 0.50 at kappa 1.05), while W3 and
+  // W5 run to the end (docs/methods.md).
+  method.gsph.kernel = KernelType::W3;
   // Measured at nu = 0.005 (t = 0.5): threshold 20 leaves the front's tails on the h0 lattice
   // (max error 4.8e-3 with 6276 nodes), threshold 5 resolves them (1.4e-3 with 7210 nodes).
   adapt.threshold = 5.0;
