@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "problems/burgers2d_adaptive.hpp"
 
@@ -27,6 +29,23 @@ Burgers2dResult front(int n0, bool adaptive, const std::string& method = "rbf-fd
           "_o" + std::to_string(gsph_order));
   fs::remove_all(p.out);
   return run_burgers2d_adaptive(p);
+}
+
+// The small 3D front of the tests: 9^3 lattice, nu = 0.02, GSPH with W3.
+Burgers2dResult front3d(const std::string& method, int levels, std::vector<double> times, bool incremental,
+                        const std::string& name) {
+  Burgers3dAdaptiveParams p;
+  p.method.method = method;
+  p.method.gsph.kernel = KernelType::W3;
+  p.nu = 0.02;
+  p.n0 = 9;
+  p.adapt.max_levels = levels;
+  p.time.output_times = std::move(times);
+  p.incremental_rebuild = incremental;
+  p.write_vtk = false;
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) / name;
+  fs::remove_all(p.out);
+  return run_burgers3d_adaptive(p);
 }
 
 }  // namespace
@@ -83,18 +102,9 @@ TEST_CASE("adaptive 3D Burgers front (burgers3d-adaptive) on CGAL 3D insertion a
   // Issue 16. Measured (9^3 lattice, 1 level, nu = 0.02, t = 0.2): RBF-FD 1173 nodes, max error
   // 3.29e-2 (2.91e-2 in an earlier version), volume-weighted L1 7.0e-4; GSPH-W3 1440 nodes, 1.26e-1 and 1.3e-3. The uniform 17^3
   // lattice (the finest spacing everywhere, 4913 nodes): RBF-FD 2.79e-2 and 1.9e-4.
-  for (const char* method : {"rbf-fd", "gsph"}) {
-    Burgers3dAdaptiveParams p;
-    p.method.method = method;
-    p.method.gsph.kernel = KernelType::W3;
-    p.nu = 0.02;
-    p.n0 = 9;
-    p.adapt.max_levels = 1;
-    p.time.output_times = {0.1, 0.2};
-    p.write_vtk = false;
-    p.out = fs::path(MESHFREE_TEST_SCRATCH) / (std::string("burgers3d_adaptive_") + method);
-    fs::remove_all(p.out);
-    const Burgers2dResult r = run_burgers3d_adaptive(p);
+  for (const std::string method : {"rbf-fd", "gsph"}) {
+    const std::string name = "burgers3d_adaptive_" + method;
+    const Burgers2dResult r = front3d(method, 1, {0.1, 0.2}, true, name);
     REQUIRE(r.snapshots.size() == 3);
     INFO(method << ": " << r.max_nodes << " nodes, max error " << r.max_error << ", L1(volume) "
                 << r.snapshots.back().l1_area_error);
@@ -102,8 +112,8 @@ TEST_CASE("adaptive 3D Burgers front (burgers3d-adaptive) on CGAL 3D insertion a
     CHECK(r.max_nodes > 9 * 9 * 9);
     CHECK(r.max_nodes < 17 * 17 * 17 / 2);
     CHECK(r.summary["parameters"]["insertion"].get<std::string>().find("triangulation_3") != std::string::npos);
-    CHECK(fs::exists(p.out / "node_count.csv"));
-    const bool gsph = std::string(method) == "gsph";
+    CHECK(fs::exists(fs::path(MESHFREE_TEST_SCRATCH) / name / "node_count.csv"));
+    const bool gsph = method == "gsph";
     CHECK(r.max_error < (gsph ? 0.15 : 0.035));
     CHECK(r.snapshots.back().l1_area_error < (gsph ? 1.5e-3 : 1e-3));
   }
@@ -117,22 +127,9 @@ TEST_CASE("adaptive fronts: the incremental cycle keeps most stencils and rows a
   // Measured (9^3, 2 levels, nu 0.02, t = 0.1; counts over every build, the setup's included):
   // RBF-FD keeps 5648 stencils of 12,859 rows (44 %) and copies 6328 rows (49 %); GSPH-W3 keeps
   // 31,846 of 71,801 (44 %) and copies 31,656 (44 %). A full rebuild keeps and copies none.
-  for (const char* method : {"rbf-fd", "gsph"}) {
-    auto run = [&](bool incremental) {
-      Burgers3dAdaptiveParams p;
-      p.method.method = method;
-      p.method.gsph.kernel = KernelType::W3;
-      p.nu = 0.02;
-      p.n0 = 9;
-      p.adapt.max_levels = 2;
-      p.time.output_times = {0.05, 0.1};
-      p.incremental_rebuild = incremental;
-      p.write_vtk = false;
-      p.out = fs::path(MESHFREE_TEST_SCRATCH) / (std::string("burgers3d_cycle_") + method + (incremental ? "_i" : "_f"));
-      fs::remove_all(p.out);
-      return run_burgers3d_adaptive(p);
-    };
-    const Burgers2dResult inc = run(true), full = run(false);
+  for (const std::string method : {"rbf-fd", "gsph"}) {
+    const Burgers2dResult inc = front3d(method, 2, {0.05, 0.1}, true, "burgers3d_cycle_" + method + "_i");
+    const Burgers2dResult full = front3d(method, 2, {0.05, 0.1}, false, "burgers3d_cycle_" + method + "_f");
     const Json& a = inc.summary["metrics"]["adaptation"];
     const Json& b = full.summary["metrics"]["adaptation"];
     const double total_rows = a["rows_copied"].get<double>() + a["rows_computed"].get<double>();
