@@ -34,7 +34,8 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
       ->capture_default_str();
   app.add_option("--gsph-order", params.gsph.order,
                  "GSPH gradient's Taylor order at interior nodes: 2 (the paper's, exact on quadratics) | 3 (cubic terms "
-                 "with third kernel derivatives as test functions: exact on cubics; the Hessian and Laplacian stay order 2)")
+                 "with third kernel derivatives as test functions: exact on cubics; the Hessian and Laplacian stay order 2, see "
+                 "--gsph-laplacian quartic)")
       ->capture_default_str();
   app.add_option("--grad-h", grad_h, "GSPH/SPH grad-h term of paper eq 11: auto (on when h varies) | on | off")
       ->capture_default_str();
@@ -44,7 +45,8 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
   app.add_option("--gsph-laplacian", laplacian,
                  "GSPH Laplacian: auto (taylor on tensor grids and in 1D, positive on scattered and adapted 2D/3D nodes) | "
                  "taylor (trace of the GSPH Hessian, paper eqs 1-3) | positive (kernel pair sum tilted to be exact on "
-                 "quadratics with positive weights: stable on any node set)")
+                 "quadratics with positive weights: stable on any node set) | quartic (the positive one, made exact on quartics "
+                 "at nodes whose stencil is point-symmetric: order 4 there; with --gsph-order 3 on the fronts)")
       ->capture_default_str();
   app.add_option("--rbf-q", params.mq.q, "MQ exponent q in (r^2+c^2)^q")->capture_default_str();
   app.add_option("--rbf-c", params.mq.c_factor, "MQ shape parameter c in units of dx")

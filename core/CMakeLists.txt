@@ -14,6 +14,7 @@ add_library(meshfree_core
   stencils.cpp
   gsph_weights.cpp
   positive_laplacian.cpp
+  fourth_order_laplacian.cpp
   kernel_engine_base.cpp
   sph_weights.cpp
   multiquadric_rbf.cpp

@@ -31,9 +31,11 @@ class GsphWeights final : public KernelEngineBase {
  private:
   bool uses_positive_laplacian(const NodeSet& nodes, Index i) const;
   // The positive Laplacian's weights on f_j - f_i (stencil order, 0 at the node itself), or
-  // nullopt where none exists.
+  // nullopt where none exists; quartic: made fourth order where the stencil is point-symmetric
+  // (core/fourth_order_laplacian.hpp).
   std::optional<Eigen::VectorXd> positive_weights(const NodeSet& nodes, Index i, std::span<const Index> stencil,
-                                                  double h, const std::array<double, 3>& sc) const;
+                                                  double h, const std::array<double, 3>& sc,
+                                                  bool quartic = false) const;
 };
 
 }  // namespace meshfree

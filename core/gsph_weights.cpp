@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/fourth_order_laplacian.hpp"
 #include "core/positive_laplacian.hpp"
 #include "core/stencils.hpp"
 
@@ -43,7 +44,8 @@ GsphLaplacian gsph_laplacian_from_name(const std::string& name) {
   if (name == "auto") return GsphLaplacian::Auto;
   if (name == "taylor") return GsphLaplacian::Taylor;
   if (name == "positive") return GsphLaplacian::Positive;
-  throw InputError("invalid parameter --gsph-laplacian = " + name + ": must be auto, taylor or positive");
+  if (name == "quartic") return GsphLaplacian::Quartic;
+  throw InputError("invalid parameter --gsph-laplacian = " + name + ": must be auto, taylor, positive or quartic");
 }
 
 std::string gsph_laplacian_name(GsphLaplacian laplacian) {
@@ -51,6 +53,7 @@ std::string gsph_laplacian_name(GsphLaplacian laplacian) {
     case GsphLaplacian::Auto: return "auto";
     case GsphLaplacian::Taylor: return "taylor";
     case GsphLaplacian::Positive: return "positive";
+    case GsphLaplacian::Quartic: return "quartic";
   }
   return "auto";
 }
@@ -330,7 +333,7 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
     if (a == b) out.row(op_index(Op::Laplacian)) += w.row(d + l) * f;
   }
   if (uses_positive_laplacian(nodes, i)) {
-    const auto pw = positive_weights(nodes, i, stencil, h, sc);
+    const auto pw = positive_weights(nodes, i, stencil, h, sc, params().laplacian_on(nodes) == GsphLaplacian::Quartic);
     if (!pw) throw StencilError{i, "no positive Laplacian stencil exact on quadratics (the node is not surrounded by its stencil)"};
     Eigen::Index self = -1;
     for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(stencil.size()); ++k)
@@ -343,7 +346,8 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
 }
 
 bool GsphWeights::uses_positive_laplacian(const NodeSet& nodes, Index i) const {
-  return params().laplacian_on(nodes) == GsphLaplacian::Positive && !nodes.is_boundary(i);
+  const GsphLaplacian l = params().laplacian_on(nodes);
+  return (l == GsphLaplacian::Positive || l == GsphLaplacian::Quartic) && !nodes.is_boundary(i);
 }
 
 bool GsphWeights::stencil_acceptable(const NodeSet& nodes, Index i, std::span<const Index> stencil) const {
@@ -355,7 +359,8 @@ bool GsphWeights::stencil_acceptable(const NodeSet& nodes, Index i, std::span<co
 
 std::optional<Eigen::VectorXd> GsphWeights::positive_weights(const NodeSet& nodes, Index i,
                                                              std::span<const Index> stencil, double h,
-                                                             const std::array<double, 3>& sc) const {
+                                                             const std::array<double, 3>& sc,
+                                                             bool quartic) const {
   const int d = nodes.dim();
   const Eigen::Index n = static_cast<Eigen::Index>(stencil.size());
   Eigen::MatrixXd offsets(d, n);
@@ -376,8 +381,9 @@ std::optional<Eigen::VectorXd> GsphWeights::positive_weights(const NodeSet& node
     prior[c] = std::max(0.0, -kernel().dw_dr(rho, h, d) / rho) * nodes.volume(j);
     column[k] = c++;
   }
-  const auto w = positive_laplacian_weights(offsets.leftCols(c), prior.head(c));
+  auto w = positive_laplacian_weights(offsets.leftCols(c), prior.head(c));
   if (!w) return std::nullopt;
+  if (quartic && point_symmetric(offsets.leftCols(c))) *w = fourth_order_laplacian_weights(offsets.leftCols(c), *w);
   Eigen::VectorXd out = Eigen::VectorXd::Zero(n);
   for (Eigen::Index k = 0; k < n; ++k)
     if (column[k] >= 0) out[k] = (*w)[column[k]] / (h * h);

@@ -19,8 +19,10 @@ enum class GradHMode { Auto, On, Off };  // Auto: on when h varies over the node
 // Auto, Taylor on tensor grids and in 1D (stable there at the default kappa, SPEC §5, and the
 // paper's), Positive on scattered and adapted nodes in 2D and 3D, where Taylor's spectrum
 // reaches into the right half plane at every kappa (tests/core/test_stability.cpp).
-enum class GsphLaplacian { Auto, Taylor, Positive };
-// "auto" | "taylor" | "positive"; throws InputError naming --gsph-laplacian otherwise.
+// Quartic, the positive one made exact on quartics (order 4) at nodes whose stencil is
+// point-symmetric (core/fourth_order_laplacian.hpp), and positive elsewhere.
+enum class GsphLaplacian { Auto, Taylor, Positive, Quartic };
+// "auto" | "taylor" | "positive" | "quartic"; throws InputError naming --gsph-laplacian otherwise.
 GsphLaplacian gsph_laplacian_from_name(const std::string& name);
 std::string gsph_laplacian_name(GsphLaplacian laplacian);
 // Isotropic: W(|r|, h_i). Axes: W(|S_i^-1 r|, h_i) with S_i = diag(dx_a,i / dx_i), the kernel
@@ -37,7 +39,8 @@ struct GsphParams {
   // quadratics); 3 adds the cubic Taylor terms with the third kernel derivatives as test
   // functions (exact on cubics; on a symmetric stencil its error is O(h^4)). Boundary nodes, and
   // interior ones whose cubic moment matrix is singular, keep order 2; the Hessian and the
-  // Laplacian rows are order 2's either way (their stability was measured for them).
+  // Laplacian rows are order 2's either way (their stability was measured for them; a fourth-order
+  // Laplacian is GsphLaplacian::Quartic).
   int order = 2;
   double kappa = 0.0;  // h = kappa * dx; 0 selects default_kappa(kernel, dim)
   GsphForm form = GsphForm::Joint;

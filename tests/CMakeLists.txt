@@ -10,6 +10,7 @@ add_executable(meshfree_tests
   core/test_stability.cpp
   core/test_gsph_scattered.cpp
   core/test_gsph_cubic_gradient.cpp
+  core/test_fourth_order_laplacian.cpp
   core/test_variable_h.cpp
   core/test_kernel_shape.cpp
   core/test_boundary_conditions.cpp

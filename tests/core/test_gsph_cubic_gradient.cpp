@@ -10,19 +10,14 @@
 #include "core/engine_registry.hpp"
 #include "core/node_generators.hpp"
 #include "core/operators.hpp"
+#include "support/gsph_method.hpp"
 
 using namespace meshfree;
 
 namespace {
 
-MethodParams gsph(KernelType k, int order) {
-  MethodParams p;
-  p.gsph.kernel = k;
-  p.gsph.order = order;
-  return p;
-}
-
-constexpr KernelType kKernels[] = {KernelType::W3, KernelType::W4, KernelType::W5};
+constexpr auto& kKernels = test::kGsphKernels;
+MethodParams gsph(KernelType k, int order) { return test::gsph_method(k, GsphLaplacian::Auto, order); }
 
 NodeSet scattered(double h0) {
   return spacing_function_layout([=](double x, double y) {

@@ -15,7 +15,10 @@
 #include "adapt/spacing_layout.hpp"
 #include "core/boundary_conditions.hpp"
 #include "core/engine_registry.hpp"
+#include "core/fourth_order_laplacian.hpp"
+#include "core/node_generators.hpp"
 #include "core/operators.hpp"
+#include "support/gsph_method.hpp"
 #include "support/laplacian_spectrum.hpp"
 
 using namespace meshfree;
@@ -51,14 +54,8 @@ NodeSet random_adapted(unsigned seed) {
   return mesh.node_set();
 }
 
-MethodParams gsph(KernelType k, GsphLaplacian lap = GsphLaplacian::Auto) {
-  MethodParams p;
-  p.gsph.kernel = k;
-  p.gsph.laplacian = lap;
-  return p;
-}
-
-constexpr KernelType kKernels[] = {KernelType::W3, KernelType::W4, KernelType::W5};
+constexpr auto& kKernels = test::kGsphKernels;
+MethodParams gsph(KernelType k, GsphLaplacian lap = GsphLaplacian::Auto) { return test::gsph_method(k, lap); }
 
 }  // namespace
 
@@ -212,5 +209,42 @@ TEST_CASE("GSPH Neumann rows on scattered layouts are led by their own node", "[
       CHECK(rows > n / 2);
       CHECK(worst > 0.2);
     }
+  }
+}
+
+TEST_CASE("GSPH's quartic Laplacian keeps the heat operator stable on adapted nodes and grids",
+          "[core][stability][gsph-scattered][gsph-quartic]") {
+  // The fourth-order rows (core/fourth_order_laplacian.hpp) are not positive; they are taken at
+  // the point-symmetric stencils only (on these adapted sets their uniform parts: at least 30 %,
+  // 24 % and 9 % of the interior nodes for W3, W4, W5). Measured max Re lambda dx^2 over the five
+  // seeds: W3 -0.0126, W4 -0.0126, W5 -0.0125; on the 21^2 grid -0.049 for each.
+  for (KernelType k : kKernels) {
+    double worst = -1e300;
+    double least_share = 1.0;
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const NodeSet nodes = random_adapted(seed);
+      worst = std::max(worst, max_real_eigenvalue(nodes, gsph(k, GsphLaplacian::Quartic)));
+      // the share of interior nodes with a point-symmetric stencil (the fourth-order rows)
+      auto engine = make_engine(gsph(k, GsphLaplacian::Quartic), 2);
+      Stencils st;
+      build_operators(nodes, *engine, {}, nullptr, &st);
+      Index symmetric = 0, interior = 0;
+      for (Index i = 0; i < nodes.size(); ++i) {
+        if (nodes.is_boundary(i)) continue;
+        ++interior;
+        const auto s = st.of(i);
+        Eigen::MatrixXd off(2, static_cast<Eigen::Index>(s.size()));
+        for (std::size_t c = 0; c < s.size(); ++c)
+          for (int a = 0; a < 2; ++a) off(a, static_cast<Eigen::Index>(c)) = (nodes.coord(s[c], a) - nodes.coord(i, a)) / nodes.spacing(i);
+        symmetric += point_symmetric(off);
+      }
+      least_share = std::min(least_share, static_cast<double>(symmetric) / static_cast<double>(interior));
+    }
+    const double grid = max_real_eigenvalue(uniform_grid(2, 21), gsph(k, GsphLaplacian::Quartic));
+    INFO(Kernel(k).name() << ": adapted " << worst << " (symmetric stencils: at least " << least_share
+                          << " of the interior), 21^2 grid " << grid);
+    CHECK(least_share > 0.05);
+    CHECK(worst <= 1e-8);
+    CHECK(grid <= 1e-8);
   }
 }

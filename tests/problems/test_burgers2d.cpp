@@ -15,18 +15,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Burgers2dResult front(int n0, bool adaptive, const std::string& method = "rbf-fd", int gsph_order = 2) {
+Burgers2dResult front(int n0, bool adaptive, const std::string& method = "rbf-fd", int gsph_order = 2,
+                      GsphLaplacian laplacian = GsphLaplacian::Auto) {
   Burgers2dParams p;
   p.method.method = method;
   p.method.gsph.kernel = KernelType::W3;
   p.method.gsph.order = gsph_order;
+  p.method.gsph.laplacian = laplacian;
   p.nu = 0.01;
   p.n0 = n0;
   p.adaptive = adaptive;
   p.time.output_times = {0.25};
   p.write_vtk = false;
   p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("burgers2d_" + method + std::to_string(n0) + (adaptive ? "a" : "u") +
-          "_o" + std::to_string(gsph_order));
+          "_o" + std::to_string(gsph_order) + "_" + gsph_laplacian_name(laplacian));
   fs::remove_all(p.out);
   return run_burgers2d_adaptive(p);
 }
@@ -96,6 +98,24 @@ TEST_CASE("GSPH's order-3 gradient brings the adapted 2D front within 3x RBF-FD'
   CHECK(g3.max_error < 3.0 * r.max_error);
   CHECK(g2.max_error > 3.0 * g3.max_error);
   CHECK(g3.snapshots.back().l1_area_error < 2.0 * r.snapshots.back().l1_area_error);
+}
+
+TEST_CASE("GSPH's adapted 2D front with the quartic Laplacian is more accurate than RBF-FD's",
+          "[problems][burgers2d][gsph-scattered][gsph-quartic]") {
+  // Issue 16. Measured (the setting above): GSPH-W3 --gsph-order 3 --gsph-laplacian quartic 1578
+  // nodes, max error 7.5e-4, area-weighted L1 3.3e-5, against RBF-FD's 1559 nodes, 1.38e-3 and
+  // 4.2e-5, and the positive Laplacian's 2.33e-3 and 6.1e-5: with the gradient exact on cubics,
+  // the order-2 Laplacian's error was what remained.
+  const Burgers2dResult q = front(17, true, "gsph", 3, GsphLaplacian::Quartic);
+  const Burgers2dResult p = front(17, true, "gsph", 3);
+  const Burgers2dResult r = front(17, true, "rbf-fd");
+  INFO("gsph-W3 order 3, quartic: " << q.max_nodes << " nodes, max error " << q.max_error << "; positive: "
+                                   << p.max_nodes << ", " << p.max_error << "; rbf-fd: " << r.max_nodes << ", "
+                                   << r.max_error);
+  CHECK(q.max_nodes < 1.1 * r.max_nodes);
+  CHECK(q.max_error < 0.7 * r.max_error);
+  CHECK(q.max_error < 0.5 * p.max_error);
+  CHECK(q.snapshots.back().l1_area_error < r.snapshots.back().l1_area_error);
 }
 
 TEST_CASE("adaptive 3D Burgers front (burgers3d-adaptive) on CGAL 3D insertion and removal", "[problems][burgers3d-adaptive]") {
