@@ -483,6 +483,19 @@ def burgers2d(r, figdir):
     text = (f"Adaptive front: {ma['max_nodes']} nodes at most, max error {ma['max_error']:.2e}; uniform "
             f"{n_uniform}^2 = {n_uniform ** 2} nodes: {mu['max_error']:.2e}." +
             ("" if r.quick else " Both step with IMEX (--scheme imex-ars343)."))
+    # GSPH on the same front (issue 16: within 3x RBF-FD's max error at the same node counts):
+    # W3 with the gradient exact on cubics and the fourth-order Laplacian at symmetric stencils.
+    gsph = ["--method", "gsph", "--kernel", "W3", "--gsph-order", "3", "--gsph-laplacian", "quartic"]
+    g = r.run("burgers2d_adaptive_gsph_o3_quartic", base + (["--n0", "17"] if r.quick else []) + gsph, cost=3)
+    if g is None:
+        return checks + [Check("burgers2d", "gsph-W3 order 3 quartic run", float("nan"), 0.0)], [], text
+    mg = read_summary(g)["metrics"]
+    checks.append(Check("burgers2d", "gsph-W3 order 3 quartic: largest node count over RBF-FD's",
+                        mg["max_nodes"] / ma["max_nodes"], None))
+    checks.append(Check("burgers2d", "gsph-W3 order 3 quartic: max error over RBF-FD's", mg["max_error"] / ma["max_error"],
+                        3.0, "<=", "exact front"))
+    text += (f" GSPH-W3 (--gsph-order 3 --gsph-laplacian quartic): {mg['max_nodes']} nodes at most, max error "
+             f"{mg['max_error']:.2e}, {mg['max_error'] / ma['max_error']:.2f}x RBF-FD's.")
     return checks, [], text
 
 
