@@ -59,20 +59,22 @@ def grad_h_study(r, figdir):
     # The 2D adaptive front with GSPH-W3 (its positive Laplacian on the adapted nodes, issue 16).
     # With --gsph-order 3 the gradient is exact on cubics, and the front's error is no longer the
     # gradient's: the row shows what the grad-h term costs then.
+    # With --gsph-laplacian quartic as well, the Laplacian is fourth order at the symmetric stencils.
     front = ["--nu", "0.01", "--n0", "17", "--times", "0.25"] if r.quick else []
-    for order in ["2", "3"]:
+    variants = {"2": ("", [], ""), "3": ("_o3", [], ", --gsph-order 3"),
+                "3q": ("_o3q", ["--gsph-laplacian", "quartic"], ", --gsph-order 3 --gsph-laplacian quartic")}
+    for order, (suffix, extra, shown) in variants.items():
         cells = {}
         for g in ["on", "off"]:
-            label = f"gradh_burgers2d_gsph_{g}" + ("" if order == "2" else "_o3") + ("_quick" if r.quick else "")
-            d = r.run(label, ["burgers2d-adaptive", "--method", "gsph", "--kernel", "W3", "--gsph-order", order,
-                              "--grad-h", g, "--no-vtk"] + front, cost=0.5 if r.quick else 3)
+            label = f"gradh_burgers2d_gsph_{g}" + suffix + ("_quick" if r.quick else "")
+            d = r.run(label, ["burgers2d-adaptive", "--method", "gsph", "--kernel", "W3", "--gsph-order", order[0],
+                              "--grad-h", g, "--no-vtk"] + extra + front, cost=0.5 if r.quick else 3)
             if d is not None:
                 m = read_summary(d)["metrics"]
                 cells[g] = (m["max_error"], f"max error {m['max_error']:.3e} with {m['max_nodes']} nodes")
             else:
                 cells[g] = (None, _diverged_step(r, label))
-        rows.append(("adaptive 2D Burgers front (max error)",
-                     "gsph-W3" + ("" if order == "2" else ", --gsph-order 3"), cells))
+        rows.append(("adaptive 2D Burgers front (max error)", "gsph-W3" + shown, cells))
     lines = ["| case | method | grad-h on | grad-h off |", "|---|---|---|---|"]
     for case, method, cells in rows:
         lines.append(f"| {case} | {method} | {cells['on'][1]} | {cells['off'][1]} |")
