@@ -66,6 +66,35 @@ TEST_CASE("heat conduction errors at t = 0.08 fall with n", "[problems][heat]") 
   }
 }
 
+TEST_CASE("heat conduction with GSPH's quartic Laplacian converges at order 3", "[problems][heat][gsph-quartic]") {
+  // Issue 16 (--gsph-laplacian quartic): fourth order at the interior's symmetric stencils, the
+  // positive row beside the walls. Measured, W3, max error at t = 0.08 for n = 21, 41, 81:
+  // quartic 8.5e-4, 1.08e-4, 1.35e-5 (order 3.0); the default (Taylor) 1.96e-3, 4.9e-4, 1.24e-4
+  // (order 2.0); RBF-FD 3.9e-3, 9.7e-4, 2.4e-4.
+  std::vector<double> h, quartic, taylor;
+  for (int n : {21, 41}) {
+    for (GsphLaplacian lap : {GsphLaplacian::Quartic, GsphLaplacian::Auto}) {
+      HeatParams p;
+      p.n = n;
+      p.method.method = "gsph";
+      p.method.gsph.kernel = KernelType::W3;
+      p.method.gsph.laplacian = lap;
+      p.time.output_times = {0.08};
+      p.write_vtk = false;
+      p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("heat_gsph_" + gsph_laplacian_name(lap) + std::to_string(n));
+      fs::remove_all(p.out);
+      const HeatResult r = run_heat(p);
+      REQUIRE(r.errors.back().t == 0.08);
+      (lap == GsphLaplacian::Quartic ? quartic : taylor).push_back(r.errors.back().max_all);
+    }
+    h.push_back(1.0 / (n - 1));
+  }
+  INFO("quartic " << quartic[0] << " " << quartic[1] << " (order " << observed_order(h, quartic) << "); taylor "
+                  << taylor[0] << " " << taylor[1]);
+  CHECK(observed_order(h, quartic) > 2.7);
+  CHECK(quartic[1] < 0.3 * taylor[1]);
+}
+
 namespace {
 
 // heat on the scattered spacing-function layout at the n x n grid's density, to t = 0.08.
