@@ -12,11 +12,13 @@
 #include "core/operators.hpp"
 #include "core/stencils.hpp"
 #include "support/gsph_method.hpp"
+#include "support/symmetric_stencil.hpp"
 
 using namespace meshfree;
 
 namespace {
 
+using test::symmetric_stencil;
 constexpr auto& kKernels = test::kGsphKernels;
 MethodParams gsph(KernelType k, GsphLaplacian lap) { return test::gsph_method(k, lap); }
 
@@ -39,15 +41,6 @@ Eigen::Vector3d position(const NodeSet& n, Index i) {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (int a = 0; a < n.dim(); ++a) p[a] = n.coord(i, a);
   return p;
-}
-
-// Whether node i's stencil is point-symmetric about it.
-bool symmetric_stencil(const NodeSet& nodes, const Stencils& st, Index i) {
-  const auto s = st.of(i);
-  Eigen::MatrixXd off(nodes.dim(), static_cast<Eigen::Index>(s.size()));
-  for (std::size_t k = 0; k < s.size(); ++k)
-    for (int a = 0; a < nodes.dim(); ++a) off(a, static_cast<Eigen::Index>(k)) = (nodes.coord(s[k], a) - nodes.coord(i, a)) / nodes.spacing(i);
-  return point_symmetric(off);
 }
 
 }  // namespace

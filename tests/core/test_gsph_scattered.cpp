@@ -15,11 +15,11 @@
 #include "adapt/spacing_layout.hpp"
 #include "core/boundary_conditions.hpp"
 #include "core/engine_registry.hpp"
-#include "core/fourth_order_laplacian.hpp"
 #include "core/node_generators.hpp"
 #include "core/operators.hpp"
 #include "support/gsph_method.hpp"
 #include "support/laplacian_spectrum.hpp"
+#include "support/symmetric_stencil.hpp"
 
 using namespace meshfree;
 using meshfree::test::max_real_eigenvalue;
@@ -232,11 +232,7 @@ TEST_CASE("GSPH's quartic Laplacian keeps the heat operator stable on adapted no
       for (Index i = 0; i < nodes.size(); ++i) {
         if (nodes.is_boundary(i)) continue;
         ++interior;
-        const auto s = st.of(i);
-        Eigen::MatrixXd off(2, static_cast<Eigen::Index>(s.size()));
-        for (std::size_t c = 0; c < s.size(); ++c)
-          for (int a = 0; a < 2; ++a) off(a, static_cast<Eigen::Index>(c)) = (nodes.coord(s[c], a) - nodes.coord(i, a)) / nodes.spacing(i);
-        symmetric += point_symmetric(off);
+        symmetric += test::symmetric_stencil(nodes, st, i);
       }
       least_share = std::min(least_share, static_cast<double>(symmetric) / static_cast<double>(interior));
     }

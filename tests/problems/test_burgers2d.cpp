@@ -85,36 +85,27 @@ TEST_CASE("adaptive 2D Burgers front with GSPH-W3 on the CGAL-adapted nodes", "[
   CHECK(g.snapshots.back().l1_area_error < 3e-4);
 }
 
-TEST_CASE("GSPH's order-3 gradient brings the adapted 2D front within 3x RBF-FD's error", "[problems][burgers2d][gsph-scattered]") {
+TEST_CASE("GSPH's order-3 gradient and quartic Laplacian bring the adapted 2D front to RBF-FD's error",
+          "[problems][burgers2d][gsph-scattered][gsph-quartic]") {
   // Issue 16. Measured (the setting above): GSPH-W3 --gsph-order 3 1582 nodes, max error 2.33e-3,
   // area-weighted L1 6.1e-5, against RBF-FD's 1559 nodes, 1.38e-3 and 4.2e-5 (1.7x), where the
-  // order-2 gradient gives 1.45e-2 (10.5x): the front's error was the gradient's.
+  // order-2 gradient gives 1.45e-2 (10.5x): the front's error was the gradient's. Adding
+  // --gsph-laplacian quartic: 1578 nodes, 7.5e-4 and 3.3e-5: with the gradient exact on cubics,
+  // the order-2 Laplacian's error was what remained.
   const Burgers2dResult g3 = front(17, true, "gsph", 3);
   const Burgers2dResult g2 = front(17, true, "gsph", 2);
+  const Burgers2dResult q = front(17, true, "gsph", 3, GsphLaplacian::Quartic);
   const Burgers2dResult r = front(17, true, "rbf-fd");
   INFO("gsph-W3 order 3: " << g3.max_nodes << " nodes, max error " << g3.max_error << "; order 2: " << g2.max_nodes
-                           << ", " << g2.max_error << "; rbf-fd: " << r.max_nodes << ", " << r.max_error);
+                           << ", " << g2.max_error << "; order 3 quartic: " << q.max_nodes << ", " << q.max_error
+                           << "; rbf-fd: " << r.max_nodes << ", " << r.max_error);
   CHECK(g3.max_nodes < 1.2 * r.max_nodes);
   CHECK(g3.max_error < 3.0 * r.max_error);
   CHECK(g2.max_error > 3.0 * g3.max_error);
   CHECK(g3.snapshots.back().l1_area_error < 2.0 * r.snapshots.back().l1_area_error);
-}
-
-TEST_CASE("GSPH's adapted 2D front with the quartic Laplacian is more accurate than RBF-FD's",
-          "[problems][burgers2d][gsph-scattered][gsph-quartic]") {
-  // Issue 16. Measured (the setting above): GSPH-W3 --gsph-order 3 --gsph-laplacian quartic 1578
-  // nodes, max error 7.5e-4, area-weighted L1 3.3e-5, against RBF-FD's 1559 nodes, 1.38e-3 and
-  // 4.2e-5, and the positive Laplacian's 2.33e-3 and 6.1e-5: with the gradient exact on cubics,
-  // the order-2 Laplacian's error was what remained.
-  const Burgers2dResult q = front(17, true, "gsph", 3, GsphLaplacian::Quartic);
-  const Burgers2dResult p = front(17, true, "gsph", 3);
-  const Burgers2dResult r = front(17, true, "rbf-fd");
-  INFO("gsph-W3 order 3, quartic: " << q.max_nodes << " nodes, max error " << q.max_error << "; positive: "
-                                   << p.max_nodes << ", " << p.max_error << "; rbf-fd: " << r.max_nodes << ", "
-                                   << r.max_error);
   CHECK(q.max_nodes < 1.1 * r.max_nodes);
   CHECK(q.max_error < 0.7 * r.max_error);
-  CHECK(q.max_error < 0.5 * p.max_error);
+  CHECK(q.max_error < 0.5 * g3.max_error);
   CHECK(q.snapshots.back().l1_area_error < r.snapshots.back().l1_area_error);
 }
 
