@@ -20,8 +20,7 @@ Runner add_cavity(CLI::App& app) {
       "(default) or by marching in time. Writes cavity.pvd (u, v, p, "
       "vorticity), centerline_u.csv, centerline_v.csv and summary.json with the deviation from "
       "Ghia et al. (Re 100, 1000) and Erturk et al. (Re 1000). The lid corners' Stokes singularity "
-      "is subtracted by default; GSPH-W4 takes kappa 1.05 when --kappa is 0 (1.1-1.4 diverge "
-      "here) and the MQ-RBF support defaults to 2 dx. Runs on P processes under mpirun -np P: "
+      "is subtracted by default and the MQ-RBF support defaults to 2 dx. Runs on P processes under mpirun -np P: "
       "Newton as one distributed system, or the march (checkpoints "
       "restart on any process count); the VTK frames are then one piece per process with a "
       ".pvtu each.",

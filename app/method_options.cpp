@@ -28,7 +28,7 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
         ->capture_default_str();
   }
   app.add_option("--kappa", params.gsph.kappa,
-                 "GSPH/SPH smoothing length h = kappa*dx; 0 = stable default (2D: W3 1.1, W4 1.25, W5 1.0; 3D: W3 1.05, W4 1.05, W5 0.95)")
+                 "GSPH/SPH smoothing length h = kappa*dx; 0 = stable default (1D: W3 1.1, W4 1.25, W5 1.0; 2D: W3 1.1, W4 1.16, W5 0.9; 3D: W3 1.05, W4 1.05, W5 0.95)")
       ->capture_default_str();
   app.add_option("--gsph-form", form, "GSPH system: joint (gradient+Hessian) | sequential (paper eqs 2-3)")
       ->capture_default_str();
@@ -43,7 +43,7 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
                  "GSPH kernel shape: axes (stretched to the node's cell along each axis; isotropic on square cells) | isotropic")
       ->capture_default_str();
   app.add_option("--gsph-laplacian", laplacian,
-                 "GSPH Laplacian: auto (taylor on tensor grids and in 1D, positive on scattered and adapted 2D/3D nodes) | "
+                 "GSPH Laplacian: auto (taylor on tensor grids and in 1D, positive on scattered and adapted 2D/3D nodes and for W4 in 2D) | "
                  "taylor (trace of the GSPH Hessian, paper eqs 1-3) | positive (kernel pair sum tilted to be exact on "
                  "quadratics with positive weights: stable on any node set) | quartic (the positive one, made exact on quartics "
                  "at nodes whose stencil is point-symmetric: order 4 there; with --gsph-order 3 on the fronts)")

@@ -18,7 +18,8 @@ enum class GradHMode { Auto, On, Off };  // Auto: on when h varies over the node
 // kernel pair sum tilted to be exact on quadratics with positive weights (core/positive_laplacian);
 // Auto, Taylor on tensor grids and in 1D (stable there at the default kappa, SPEC §5, and the
 // paper's), Positive on scattered and adapted nodes in 2D and 3D, where Taylor's spectrum
-// reaches into the right half plane at every kappa (tests/core/test_stability.cpp).
+// reaches into the right half plane at every kappa (tests/core/test_stability.cpp), and for
+// W4 in 2D on any nodes (its Taylor Laplacian is unstable at W4's default kappa, below).
 // Quartic, the positive one made exact on quartics (order 4) at nodes whose stencil is
 // point-symmetric (core/fourth_order_laplacian.hpp), and positive elsewhere.
 enum class GsphLaplacian { Auto, Taylor, Positive, Quartic };
@@ -61,6 +62,15 @@ struct GsphParams {
 // W5 up to 1.0; in 3D only W3 1.05, W4 1.0-1.05 and W5 0.95, just above the smallest kappa at
 // which corner stencils are solvable. On randomly perturbed nodes no kappa was stable. On the
 // eq-12 graded grid the defaults are stable with KernelShape::Axes and not with Isotropic.
+// The advection operator -(a . grad) with Dirichlet walls must be stable too (its interior block
+// has no eigenvalue with positive real part): in 2D W4 at 1.25 is not (+0.028/dx, a mode along the
+// first row beside a wall; +0.003 at 1.2, rising with kappa), W4 at 1.05 is, but its corner
+// stencils hold 6 nodes. So 2D W4 takes 1.16, inside 1.14-1.165 where the advection spectrum is
+// stable on 9^2..41^2 nodes, with the positive Laplacian (GsphLaplacian::Auto), which is stable at
+// every kappa while the Taylor one is not at 1.16. W5 at 1.0 is slightly unstable too (+1.4e-4,
+// +3.9e-2 at 1.05); 2D W5 takes 0.9, stable for both. 1D keeps W4 1.25 and W5 1.0 (stable there);
+// in 3D W4 1.05 (+9e-4) and W5 0.95 (+2e-2) are not, but are the smallest kappa whose corner
+// systems are solvable.
 double default_kappa(KernelType kernel, int dim);
 
 // h_i (kappa dx_i, per-node where widened) and its gradient computed with the GSPH gradient operator itself (without a

@@ -17,12 +17,6 @@ CavityDomain::CavityDomain(const CavityParams& params, int n, const ProcessGroup
       corners_{CornerStokesFlow({0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, params.lid_velocity),
                CornerStokesFlow({1.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}, -params.lid_velocity)},
       method_(params.method) {
-  // GSPH-W4's default kappa 1.25 keeps the Laplacian stable but not the cavity: measured at
-  // Re 100, 33^2, kappa 1.1, 1.25, 1.3 and 1.4 all diverged within 0.1-2 time units at a node
-  // beside a bottom corner, whatever dt; kappa 1.05 (the other stable window of SPEC §3's
-  // spectrum scan) runs. So the cavity's W4 default is 1.05.
-  if (method_.method == "gsph" && method_.gsph.kernel == KernelType::W4 && method_.gsph.kappa == 0.0)
-    method_.gsph.kappa = 1.05;
   engine_ = make_engine(method_, 2);
   const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
   split(*engine_, nullptr, wanted, [](const BoundaryTag& t) { return t.kind == BoundaryKind::Dirichlet; });

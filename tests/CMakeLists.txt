@@ -84,7 +84,7 @@ meshfree_cli_test(adapt_interval_tiny 2 "--adapt-interval = 1e-300.*at most 1,00
 meshfree_cli_test(heat_dt_tiny 2 "--dt = 0.000000.*more than --max-steps" heat --n 11 --dt 1e-300)
 meshfree_cli_test(max_steps_zero 2 "--max-steps = 0" heat --n 11 --max-steps 0)
 meshfree_cli_test(cavity_max_time_inf 2 "--max-time = inf" cavity --solver march --n 17 --max-time inf)
-meshfree_cli_test(heat_error_beyond_range 3 "max error against the series solution at t = 0.01.* more than half the solution.s range" heat --n 11 --times 0.01 --kappa 5)
+meshfree_cli_test(heat_error_beyond_range 3 "max error against the series solution at t = 0.01.* more than half the solution.s range" heat --n 11 --times 0.01 --kappa 5 --gsph-laplacian taylor)
 meshfree_cli_test(heat_beyond_maximum_principle 3 "T at node.*outside .-1, 1. by more.*maximum principle" heat --n 11 --dt 0.02 --times 0.5)
 meshfree_cli_test(burgers1d_beyond_maximum_principle 3 "field u at node.*outside .-1, 1. by more.*maximum principle" burgers1d-adaptive --n0 33 --max-levels 2 --dt 1 --adapt-interval 0.1 --times 0.1,0.2,0.5)
 meshfree_cli_test(version 0 "meshfree 0.1.0" --version)
@@ -123,8 +123,9 @@ function(meshfree_diverge_test case)
 endfunction()
 meshfree_diverge_test(heat --n 11 --dt 0.05 --times 0.05,0.5,1)
 meshfree_diverge_test(burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10)
-# GSPH-W4 at its default kappa 1.25 is unstable next to the corners (SPEC §5): a real divergence.
-meshfree_diverge_test(natconv --n 17 --kernel W4 --solver march --vtk-interval 0.01)
+# GSPH-W4 at its former default kappa 1.25 is unstable beside the walls (its advection operator,
+# tests/core/test_stability.cpp): a real divergence.
+meshfree_diverge_test(natconv --n 17 --kernel W4 --kappa 1.25 --gsph-laplacian taylor --solver march --vtk-interval 0.01)
 add_test(NAME cli.sigterm_stops_cleanly
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_interrupted.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_sigterm)

@@ -99,11 +99,15 @@ TEST_CASE("GSPH heat operator is stable on a CGAL-adapted 3D node set", "[core][
 TEST_CASE("the paper's Taylor Laplacian is unstable on the same nodes (the check can fail)",
           "[core][stability][gsph-scattered]") {
   // Measured max Re lambda dx^2 over the five seeds, scattered / adapted: W3 +1.2 / +2.1,
-  // W4 +125 / +14.8, W5 +0.13 / +0.26 (all seeds positive for W4 and W5).
+  // W4 +125 / +14.8, W5 +0.13 / +0.26 (all seeds positive for W4 and W5; kappa 1.25 and 1.0,
+  // the 2D defaults then). W5 at its 2D default 0.9 is stable on seed 3 (-0.021 / -0.012), so
+  // the check runs it at 1.0.
   for (KernelType k : {KernelType::W4, KernelType::W5}) {
     INFO(Kernel(k).name());
-    CHECK(max_real_eigenvalue(random_scattered(3, 0.06), gsph(k, GsphLaplacian::Taylor)) > 0.04);
-    CHECK(max_real_eigenvalue(random_adapted(3), gsph(k, GsphLaplacian::Taylor)) > 0.04);
+    MethodParams p = gsph(k, GsphLaplacian::Taylor);
+    p.gsph.kappa = k == KernelType::W5 ? 1.0 : 0.0;
+    CHECK(max_real_eigenvalue(random_scattered(3, 0.06), p) > 0.04);
+    CHECK(max_real_eigenvalue(random_adapted(3), p) > 0.04);
   }
 }
 

@@ -12,6 +12,7 @@
 #include "support/laplacian_spectrum.hpp"
 
 using namespace meshfree;
+using meshfree::test::max_real_advection_eigenvalue;
 using meshfree::test::max_real_eigenvalue;
 
 namespace {
@@ -49,8 +50,11 @@ TEST_CASE("the stability check catches SPEC's unstable setting", "[core][stabili
   MethodParams p;
   p.gsph.kernel = KernelType::W4;
   p.gsph.kappa = 1.2;
+  p.gsph.laplacian = GsphLaplacian::Taylor;  // SPEC's Laplacian: the trace of the GSPH Hessian
   CHECK(max_real_eigenvalue(uniform_grid(2, 17), p) > 0.1);
-  p.gsph.kappa = 0.0;  // the default, 1.25 in 2D
+  p.gsph.kappa = 0.0;  // the default, 1.16 in 2D: Taylor's Laplacian is unstable there (+1.5)...
+  CHECK(max_real_eigenvalue(uniform_grid(2, 17), p) > 0.1);
+  p.gsph.laplacian = GsphLaplacian::Auto;  // ...hence W4's positive Laplacian in 2D
   CHECK(max_real_eigenvalue(uniform_grid(2, 17), p) < 0.0);
   p.gsph.kernel = KernelType::W3;
   p.gsph.kappa = 1.1;  // stable in 2D, but not in 3D: hence the 3D default 1.05
@@ -71,10 +75,34 @@ TEST_CASE("GSPH on the graded grid: the axis-stretched kernel is stable where th
     MethodParams p;
     p.gsph.kernel = kernel;
     p.gsph.kappa = kappa;
+    p.gsph.laplacian = GsphLaplacian::Taylor;  // W4's 2D default is the positive one, stable anyway
     INFO(Kernel(kernel).name() << " kappa " << kappa);
     p.gsph.shape = KernelShape::Isotropic;
     CHECK(max_real_eigenvalue(nodes, p) > 0.05);
     p.gsph.shape = KernelShape::Axes;
     CHECK(max_real_eigenvalue(nodes, p) < 0.0);
   }
+}
+
+TEST_CASE("GSPH's default gradients are stable under advection with Dirichlet walls", "[core][stability]") {
+  // The interior block of -(a . grad), times dx: rounding (below 1e-14 measured) for W3, W4 and W5
+  // at their 2D defaults. The check fails for W4 at its former default kappa 1.25 (+0.028 on 17^2,
+  // a mode along the first row beside a wall), which no Laplacian makes stable: the cavity
+  // diverged there at Re 100, whatever dt.
+  const double dirs[][2] = {{1.0, 0.0}, {0.0, -1.0}, {1.0, 1.0}, {-1.0, 0.5}};
+  for (int n : {12, 17, 25}) {
+    const NodeSet nodes = uniform_grid(2, n);
+    for (KernelType k : {KernelType::W3, KernelType::W4, KernelType::W5}) {
+      MethodParams p;
+      p.gsph.kernel = k;
+      for (const auto& a : dirs) {
+        INFO(Kernel(k).name() << " n " << n << " a (" << a[0] << ", " << a[1] << ")");
+        CHECK(max_real_advection_eigenvalue(nodes, p, a[0], a[1]) < 1e-8);
+      }
+    }
+  }
+  MethodParams w4;
+  w4.gsph.kernel = KernelType::W4;
+  w4.gsph.kappa = 1.25;
+  CHECK(max_real_advection_eigenvalue(uniform_grid(2, 17), w4, 1.0, 0.0) > 0.01);
 }

@@ -84,11 +84,12 @@ TEST_CASE("cavity Re = 100 with GSPH-W3 within 0.01 of Ghia at 33^2", "[problems
   CHECK(r.x_v_min == Approx(0.8047).margin(0.02));
 }
 
-TEST_CASE("cavity Re = 100 with GSPH-W4 at its cavity kappa within 0.01 of Ghia at 33^2", "[problems][cavity]") {
+TEST_CASE("cavity Re = 100 with GSPH-W4 at its default kappa within 0.01 of Ghia at 33^2", "[problems][cavity]") {
+  // The driver overrides no kappa: W4 runs at its 2D default 1.16 (at 1.25 it diverged).
   const CavityResult r = cavity100(33, "gsph", true, KernelType::W4);
   REQUIRE(r.steady);
-  CHECK(r.summary["parameters"]["method"]["kappa"].get<double>() == Approx(1.05));
-  CHECK(r.deviations[0].max_u < 0.01);  // measured 0.0051 / 0.0074
+  CHECK(r.summary["parameters"]["method"]["kappa"].get<double>() == Approx(default_kappa(KernelType::W4, 2)));
+  CHECK(r.deviations[0].max_u < 0.01);  // measured 0.0041 / 0.0074
   CHECK(r.deviations[0].max_v < 0.01);
 }
 
