@@ -31,9 +31,9 @@ double Burgers2dExact::velocity(double x, double y, double t, double nu) {
 
 Burgers2dParams::Burgers2dParams() {
   method.method = "rbf-fd";
-  // GSPH-W3 by default, as for the cavity and natconv: on the adapted 2D front W4 leaves [0, 1]
-  // (t = 0.19 at its kappa 1.25 beside the inflow corner; t = 0.50 at kappa 1.05), while W3 and
-  // W5 run to the end (docs/methods.md).
+  // GSPH-W3 by default, as for the cavity and natconv. W4 and W5 run the default front too at
+  // their 2D defaults (max error 1.60e-2 and 1.73e-2, W3 1.62e-2); W4 at its former kappa 1.25
+  // left [0, 1] at t = 0.19 beside the inflow corner (docs/methods.md).
   method.gsph.kernel = KernelType::W3;
   // Measured at nu = 0.005 (t = 0.5): threshold 20 leaves the front's tails on the h0 lattice
   // (max error 4.8e-3 with 6276 nodes), threshold 5 resolves them (1.4e-3 with 7210 nodes).

@@ -243,8 +243,9 @@ def cavity(r, figdir):
     text = (f"The paper's GSPH (W3, W4, W5) and RBF at Re 1000 on 129^2 compare well with Ghia, Botella & Peyret "
             f"and Erturk. Here Re = {re} on {n}^2 nodes, the steady state by Newton (the march's fixed point), with the lid "
             "corners' Stokes singularity subtracted (Botella & Peyret 1998; without it the velocity jump at the "
-            "corners holds RBF-FD to first order). GSPH-W4 runs at kappa 1.05 and the MQ-RBF with a 2 dx support "
-            "(W4 at 1.1-1.4 and MQ at 3 dx diverge beside a bottom corner under the march). Ghia's v differs from later spectral "
+            "corners holds RBF-FD to first order). Every GSPH kernel runs at its 2D default kappa (W3 1.1, W4 1.16 with the "
+            "positive Laplacian, W5 0.9: stable under advection beside the walls, docs/methods.md) and the MQ-RBF with a "
+            "2 dx support (at 3 dx it diverges beside a bottom corner under the march). Ghia's v differs from later spectral "
             "results by up to about 0.02, so Erturk is the bar at Re 1000.")
     return checks, [path], text
 

@@ -16,10 +16,10 @@ namespace fs = std::filesystem;
 namespace {
 
 Burgers2dResult front(int n0, bool adaptive, const std::string& method = "rbf-fd", int gsph_order = 2,
-                      GsphLaplacian laplacian = GsphLaplacian::Auto) {
+                      GsphLaplacian laplacian = GsphLaplacian::Auto, KernelType kernel = KernelType::W3) {
   Burgers2dParams p;
   p.method.method = method;
-  p.method.gsph.kernel = KernelType::W3;
+  p.method.gsph.kernel = kernel;
   p.method.gsph.order = gsph_order;
   p.method.gsph.laplacian = laplacian;
   p.nu = 0.01;
@@ -28,7 +28,7 @@ Burgers2dResult front(int n0, bool adaptive, const std::string& method = "rbf-fd
   p.time.output_times = {0.25};
   p.write_vtk = false;
   p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("burgers2d_" + method + std::to_string(n0) + (adaptive ? "a" : "u") +
-          "_o" + std::to_string(gsph_order) + "_" + gsph_laplacian_name(laplacian));
+          "_o" + std::to_string(gsph_order) + "_" + gsph_laplacian_name(laplacian) + Kernel(kernel).name());
   fs::remove_all(p.out);
   return run_burgers2d_adaptive(p);
 }
@@ -68,21 +68,25 @@ TEST_CASE("adaptive 2D Burgers front beats a uniform grid with four times the no
   CHECK(a.snapshots.back().l1_area_error <= u.snapshots.back().l1_area_error);
 }
 
-TEST_CASE("adaptive 2D Burgers front with GSPH-W3 on the CGAL-adapted nodes", "[problems][burgers2d][gsph-scattered]") {
-  // Issue 16: GSPH runs where the adaptivity goes. Measured (the setting above, W3 at its
-  // default kappa, the positive Laplacian): 1578 nodes, max error 1.45e-2, area-weighted L1
-  // 2.0e-4, against RBF-FD's 1.38e-3 and 4.2e-5 (GSPH's second-order gradient against the
+TEST_CASE("adaptive 2D Burgers front with GSPH on the CGAL-adapted nodes, every kernel at its default",
+          "[problems][burgers2d][gsph-scattered]") {
+  // Issue 16: GSPH runs where the adaptivity goes. Measured (the setting above, each kernel at
+  // its 2D default kappa, the positive Laplacian): W3 1578 nodes, max error 1.45e-2,
+  // area-weighted L1 1.9e-4; W4 (kappa 1.16) 1588, 1.45e-2, 2.0e-4; W5 (kappa 0.9) 1681, 1.54e-2,
+  // 2.3e-4; against RBF-FD's 1.38e-3 and 4.2e-5 (GSPH's second-order gradient against the
   // cubic RBF-FD across a front about ten spacings wide). With the paper's Taylor Laplacian the
   // run leaves the range [0, 1] within the first steps.
-  const Burgers2dResult g = front(17, true, "gsph");
-  REQUIRE(g.snapshots.size() == 2);
-  INFO("gsph-W3: " << g.max_nodes << " nodes, max error " << g.max_error << ", L1(area) "
-                   << g.snapshots.back().l1_area_error);
-  CHECK(g.inserted > 0);
-  CHECK(g.removed > 0);
-  CHECK(g.max_nodes < 17 * 17 * 8);
-  CHECK(g.max_error < 2e-2);
-  CHECK(g.snapshots.back().l1_area_error < 3e-4);
+  for (KernelType k : {KernelType::W3, KernelType::W4, KernelType::W5}) {
+    const Burgers2dResult g = front(17, true, "gsph", 2, GsphLaplacian::Auto, k);
+    REQUIRE(g.snapshots.size() == 2);
+    INFO("gsph-" << Kernel(k).name() << ": " << g.max_nodes << " nodes, max error " << g.max_error << ", L1(area) "
+                 << g.snapshots.back().l1_area_error);
+    CHECK(g.inserted > 0);
+    CHECK(g.removed > 0);
+    CHECK(g.max_nodes < 17 * 17 * 8);
+    CHECK(g.max_error < 2e-2);
+    CHECK(g.snapshots.back().l1_area_error < 3e-4);
+  }
 }
 
 TEST_CASE("GSPH's order-3 gradient and quartic Laplacian bring the adapted 2D front to RBF-FD's error",
