@@ -362,13 +362,16 @@ def natconv(r, figdir):
         runs_spec = [("1e4", "33", "gsph"), ("1e4", "33", "rbf-fd")]
         bar = 0.02
     else:
+        # GSPH-W4 and W5 at their 2D default kappa (1.16 and 0.9, issue 16), reported.
         runs_spec = [("1e4", "65", "gsph"), ("1e5", "129", "gsph"), ("1e6", "129", "gsph"),
-                     ("1e4", "65", "rbf-fd"), ("1e5", "65", "rbf-fd"), ("1e6", "65", "rbf-fd")]
+                     ("1e4", "65", "rbf-fd"), ("1e5", "65", "rbf-fd"), ("1e6", "65", "rbf-fd"),
+                     ("1e5", "65", "gsph-W4"), ("1e5", "65", "gsph-W5")]
         bar = 0.01
     checks, rows = [], []
     for ra, n, method in runs_spec:
-        d = r.run(f"table1_natconv_ra{ra}_{method}_n{n}", ["natconv", "--ra", ra, "--n", n, "--method", method,
-                                                            "--vtk-interval", "100"],
+        method_args = ["--method", "gsph", "--kernel", method[5:]] if method.startswith("gsph-") else ["--method", method]
+        d = r.run(f"table1_natconv_ra{ra}_{method}_n{n}", ["natconv", "--ra", ra, "--n", n] + method_args +
+                  ["--vtk-interval", "100"],
                   cost=int(n) ** 2 / 2000 * (3 if method == "rbf-fd" else 1) * (1 + math.log10(float(ra)) - 4))
         if d is None:
             checks.append(Check("natconv", f"Ra {ra} {method} run", float("nan"), 0.0))
@@ -399,7 +402,8 @@ def natconv(r, figdir):
     text = ("The paper's Table 1 puts its GSPH and RBF within a few percent of de Vahl Davis and Leal et al. "
             "Here Pr = 0.71 at steady state (Newton), u_max on x = 0.5 and v_max on y = 0.5 interpolated on the lines, "
             "Nu the mean on the hot wall. The 1 % bar is checked for GSPH (the issue asks it of at least one "
-            "method at each Ra); RBF-FD runs on 65^2 and is reported.\n\n" + "\n".join(lines))
+            "method at each Ra); RBF-FD runs on 65^2 and is reported, as are GSPH-W4 and W5 at Ra 1e5 on 65^2, each "
+            "at its default kappa.\n\n" + "\n".join(lines))
     return checks, [], text
 
 
