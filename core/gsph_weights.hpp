@@ -69,8 +69,9 @@ struct GsphParams {
 // stable on 9^2..41^2 nodes, with the positive Laplacian (GsphLaplacian::Auto), which is stable at
 // every kappa while the Taylor one is not at 1.16. W5 at 1.0 is slightly unstable too (+1.4e-4,
 // +3.9e-2 at 1.05); 2D W5 takes 0.9, stable for both. 1D keeps W4 1.25 and W5 1.0 (stable there);
-// in 3D W4 1.05 (+9e-4) and W5 0.95 (+2e-2) are not, but are the smallest kappa whose corner
-// systems are solvable.
+// in 3D W4 1.05 (+9e-4 on 9^3) and W5 0.95 (+2e-2) are not. No 3D W4 kappa is clean on every grid
+// with solvable corners (1.0 fails at the corners of 7^3, 1.025 gives +4e-5 on 11^3), and the 3D
+// adaptive front fails with W4 at every kappa tried (docs/methods.md); W5 0.95 runs it.
 double default_kappa(KernelType kernel, int dim);
 
 // h_i (kappa dx_i, per-node where widened) and its gradient computed with the GSPH gradient operator itself (without a
