@@ -61,13 +61,14 @@ def grad_h_study(r, figdir):
     # gradient's: the row shows what the grad-h term costs then.
     # With --gsph-laplacian quartic as well, the Laplacian is fourth order at the symmetric stencils.
     front = ["--nu", "0.01", "--n0", "17", "--times", "0.25"] if r.quick else []
-    variants = {"2": ("", [], ""), "3": ("_o3", [], ", --gsph-order 3"),
-                "3q": ("_o3q", ["--gsph-laplacian", "quartic"], ", --gsph-order 3 --gsph-laplacian quartic")}
-    for order, (suffix, extra, shown) in variants.items():
+    # (gradient order, run-label suffix, extra options, the row's method text)
+    variants = [("2", "", [], ""), ("3", "_o3", [], ", --gsph-order 3"),
+                ("3", "_o3q", ["--gsph-laplacian", "quartic"], ", --gsph-order 3 --gsph-laplacian quartic")]
+    for order, suffix, extra, shown in variants:
         cells = {}
         for g in ["on", "off"]:
             label = f"gradh_burgers2d_gsph_{g}" + suffix + ("_quick" if r.quick else "")
-            d = r.run(label, ["burgers2d-adaptive", "--method", "gsph", "--kernel", "W3", "--gsph-order", order[0],
+            d = r.run(label, ["burgers2d-adaptive", "--method", "gsph", "--kernel", "W3", "--gsph-order", order,
                               "--grad-h", g, "--no-vtk"] + extra + front, cost=0.5 if r.quick else 3)
             if d is not None:
                 m = read_summary(d)["metrics"]
