@@ -28,7 +28,7 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
         ->capture_default_str();
   }
   app.add_option("--kappa", params.gsph.kappa,
-                 "GSPH/SPH smoothing length h = kappa*dx; 0 = stable default (1D: W3 1.1, W4 1.25, W5 1.0; 2D: W3 1.1, W4 1.16, W5 0.9; 3D: W3 1.05, W4 1.05, W5 0.95)")
+                 "GSPH/SPH smoothing length h = kappa*dx; 0 = stable default (1D: W3 1.1, W4 1.25, W5 1.0; 2D: W3 1.1, W4 1.08, W5 0.9; 3D: W3 1.05, W4 1.05, W5 0.95)")
       ->capture_default_str();
   app.add_option("--gsph-form", form, "GSPH system: joint (gradient+Hessian) | sequential (paper eqs 2-3)")
       ->capture_default_str();

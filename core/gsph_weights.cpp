@@ -24,7 +24,7 @@ double default_kappa(KernelType kernel, int dim) {
   }
   switch (kernel) {
     case KernelType::W3: return 1.1;
-    case KernelType::W4: return dim == 2 ? 1.16 : 1.25;
+    case KernelType::W4: return dim == 2 ? 1.08 : 1.25;
     case KernelType::W5: return dim == 2 ? 0.9 : 1.0;
   }
   return 1.1;
@@ -61,7 +61,7 @@ std::string gsph_laplacian_name(GsphLaplacian laplacian) {
 GsphLaplacian GsphParams::laplacian_on(const NodeSet& nodes) const {
   if (laplacian != GsphLaplacian::Auto) return laplacian;
   if (nodes.dim() >= 2 && !nodes.is_tensor_grid()) return GsphLaplacian::Positive;
-  // W4 in 2D: its Taylor Laplacian is unstable at the default kappa 1.16 (see default_kappa).
+  // W4 in 2D: its Taylor Laplacian is unstable at the default kappa 1.08 (see default_kappa).
   return nodes.dim() == 2 && kernel == KernelType::W4 ? GsphLaplacian::Positive : GsphLaplacian::Taylor;
 }
 

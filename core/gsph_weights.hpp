@@ -64,10 +64,15 @@ struct GsphParams {
 // eq-12 graded grid the defaults are stable with KernelShape::Axes and not with Isotropic.
 // The advection operator -(a . grad) with Dirichlet walls must be stable too (its interior block
 // has no eigenvalue with positive real part): in 2D W4 at 1.25 is not (+0.028/dx, a mode along the
-// first row beside a wall; +0.003 at 1.2, rising with kappa), W4 at 1.05 is, but its corner
-// stencils hold 6 nodes. So 2D W4 takes 1.16, inside 1.14-1.165 where the advection spectrum is
-// stable on 9^2..41^2 nodes, with the positive Laplacian (GsphLaplacian::Auto), which is stable at
-// every kappa while the Taylor one is not at 1.16. W5 at 1.0 is slightly unstable too (+1.4e-4,
+// first row beside a wall; +0.003 at 1.2, rising with kappa). The pressure projection must couple
+// pressure to velocity (tests/core/test_stability.cpp): W4's interior gradient loses the
+// modulated checkerboard at kappa 1.157, and from about 1.095 to 1.2 the pressure matrix of the
+// graded cavity is near-singular on some grids (smallest singular values 1e-3..1e-11 on 33^2 to
+// 129^2 where W3 has 0.7-0.8), so that the march diverges and Newton fails there. 2D W4 takes
+// 1.08: its pressure coupling is 0.10-0.75 on every uniform and graded grid from 17^2 to 129^2,
+// its advection spectrum is at rounding on 9^2, 17^2..33^2 (+2e-4 on 12^2, +1e-5 on 41^2), and
+// it takes the positive Laplacian (GsphLaplacian::Auto), stable at every kappa, while the Taylor
+// one is not at 1.08 (+0.17 on 17^2). W5 at 1.0 is slightly unstable too (+1.4e-4,
 // +3.9e-2 at 1.05); 2D W5 takes 0.9, stable for both. 1D keeps W4 1.25 and W5 1.0 (stable there);
 // in 3D W4 1.05 (+9e-4 on 9^3) and W5 0.95 (+2e-2) are not. No 3D W4 kappa is clean on every grid
 // with solvable corners (1.0 fails at the corners of 7^3, 1.025 gives +4e-5 on 11^3), and the 3D

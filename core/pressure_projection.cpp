@@ -9,6 +9,37 @@
 
 namespace meshfree {
 
+Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
+                                            Index pin) {
+  const SparseMatrix& gx = ops.get(Op::Dx);
+  const SparseMatrix& gy = ops.get(Op::Dy);
+  std::vector<char> wall(nodes.size(), 0);
+  for (Index w : walls) wall[w] = 1;
+  // P G: gradient rows kept at non-wall nodes only.
+  SparseMatrix pgx = gx, pgy = gy;
+  for (Index i = 0; i < nodes.size(); ++i)
+    if (wall[i]) {
+      for (SparseMatrix::InnerIterator it(pgx, i); it; ++it) it.valueRef() = 0.0;
+      for (SparseMatrix::InnerIterator it(pgy, i); it; ++it) it.valueRef() = 0.0;
+    }
+  const SparseMatrix a = SparseMatrix(gx * pgx) + SparseMatrix(gy * pgy);
+  std::vector<Eigen::Triplet<double>> t;
+  for (Index i = 0; i < a.rows(); ++i) {
+    if (i == pin) {
+      t.emplace_back(i, i, 1.0);
+    } else if (wall[i]) {
+      const Eigen::Vector3d& n = nodes.tag(i).normal;
+      for (SparseMatrix::InnerIterator it(gx, i); it; ++it) t.emplace_back(i, it.col(), n[0] * it.value());
+      for (SparseMatrix::InnerIterator it(gy, i); it; ++it) t.emplace_back(i, it.col(), n[1] * it.value());
+    } else {
+      for (SparseMatrix::InnerIterator it(a, i); it; ++it) t.emplace_back(i, it.col(), it.value());
+    }
+  }
+  Eigen::SparseMatrix<double> m(a.rows(), a.cols());
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
 PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& ops,
                                        const std::vector<Index>& walls, Index pin, const FlowPartition& partition)
     : ops_(ops),
@@ -26,28 +57,7 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
   }
   const SparseMatrix& gx = ops.get(Op::Dx);
   const SparseMatrix& gy = ops.get(Op::Dy);
-  // P G: gradient rows kept at non-wall nodes only.
-  SparseMatrix pgx = gx, pgy = gy;
-  for (Index i = 0; i < nodes.size(); ++i)
-    if (wall_[i]) {
-      for (SparseMatrix::InnerIterator it(pgx, i); it; ++it) it.valueRef() = 0.0;
-      for (SparseMatrix::InnerIterator it(pgy, i); it; ++it) it.valueRef() = 0.0;
-    }
-  const SparseMatrix a = SparseMatrix(gx * pgx) + SparseMatrix(gy * pgy);
-  std::vector<Eigen::Triplet<double>> t;
-  for (Index i = 0; i < a.rows(); ++i) {
-    if (i == pin) {
-      t.emplace_back(i, i, 1.0);
-    } else if (wall_[i]) {
-      const Eigen::Vector3d& n = nodes.tag(i).normal;
-      for (SparseMatrix::InnerIterator it(gx, i); it; ++it) t.emplace_back(i, it.col(), n[0] * it.value());
-      for (SparseMatrix::InnerIterator it(gy, i); it; ++it) t.emplace_back(i, it.col(), n[1] * it.value());
-    } else {
-      for (SparseMatrix::InnerIterator it(a, i); it; ++it) t.emplace_back(i, it.col(), it.value());
-    }
-  }
-  Eigen::SparseMatrix<double> m(a.rows(), a.cols());
-  m.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseMatrix<double> m = pressure_matrix(nodes, ops, walls, pin);
   {
     // The wall rows split into the wall-wall block (pin row: identity), factorised for the
     // iteration's exact elimination of the wall values, and the wall-to-interior part.
@@ -72,7 +82,7 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
     mww.makeCompressed();
     wall_lu_.compute(mww);
     if (wall_lu_.info() != Eigen::Success) throw RunError("PressureProjection: the wall rows' block is singular");
-    wall_rows_.resize(Index(walls_.size()), a.cols());
+    wall_rows_.resize(Index(walls_.size()), m.cols());
     wall_rows_.setFromTriplets(wi.begin(), wi.end());
     wall_rhs_.resize(Index(walls_.size()));
   }

@@ -25,6 +25,12 @@
 
 namespace meshfree {
 
+// The serial pressure matrix A (N x N): D.P.G at the non-wall nodes, n.G at the walls (the
+// tag's outward normal), the identity row at pin. Its smallest singular values after the
+// pin's measure how well the operators couple pressure to velocity (tests/core/test_stability).
+Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
+                                            Index pin);
+
 class PressureProjection {
  public:
   // walls: nodes whose velocity is prescribed (their rows become n.grad phi = 0, with the

@@ -64,8 +64,8 @@ struct CavityParams {
   // GSPH-W3 (kappa 1.1) 0.0046/0.0061 from Ghia's u/v, GSPH-W5 (kappa 1.0) 0.025/0.037, RBF-FD
   // 0.041/0.034; GSPH-W4 at kappa 1.25 and the paper's MQ-RBF blew up within a few steps next to
   // a corner, even at Re = 1. With the 2D kappa defaults chosen from the advection spectrum too
-  // (core/gsph_weights.hpp), by Newton: W4 (1.16) 0.0041/0.0074, W5 (0.9) 0.0030/0.0068. No
-  // kappa is overridden here.
+  // and the pressure coupling (core/gsph_weights.hpp), by Newton: W4 (1.08) 0.0049/0.0079, W5 (0.9)
+  // 0.0030/0.0068. No kappa is overridden here.
   // The paper's MQ-RBF runs with a 2 dx support (its other choice): with 3 dx it diverged at a
   // node beside the (0, 0) corner within 0.3 time units (Re 100, 33^2).
   CavityParams() {

@@ -243,8 +243,8 @@ def cavity(r, figdir):
     text = (f"The paper's GSPH (W3, W4, W5) and RBF at Re 1000 on 129^2 compare well with Ghia, Botella & Peyret "
             f"and Erturk. Here Re = {re} on {n}^2 nodes, the steady state by Newton (the march's fixed point), with the lid "
             "corners' Stokes singularity subtracted (Botella & Peyret 1998; without it the velocity jump at the "
-            "corners holds RBF-FD to first order). Every GSPH kernel runs at its 2D default kappa (W3 1.1, W4 1.16 with the "
-            "positive Laplacian, W5 0.9: stable under advection beside the walls, docs/methods.md) and the MQ-RBF with a "
+            "corners holds RBF-FD to first order). Every GSPH kernel runs at its 2D default kappa (W3 1.1, W4 1.08 with the "
+            "positive Laplacian, W5 0.9: stable under advection beside the walls, with the pressure coupled to the velocity, docs/methods.md) and the MQ-RBF with a "
             "2 dx support (at 3 dx it diverges beside a bottom corner under the march). Ghia's v differs from later spectral "
             "results by up to about 0.02, so Erturk is the bar at Re 1000.")
     return checks, [path], text
@@ -362,7 +362,7 @@ def natconv(r, figdir):
         runs_spec = [("1e4", "33", "gsph"), ("1e4", "33", "rbf-fd")]
         bar = 0.02
     else:
-        # GSPH-W4 and W5 at their 2D default kappa (1.16 and 0.9, issue 16), reported.
+        # GSPH-W4 and W5 at their 2D default kappa (1.08 and 0.9, issue 16), reported.
         runs_spec = [("1e4", "65", "gsph"), ("1e5", "129", "gsph"), ("1e6", "129", "gsph"),
                      ("1e4", "65", "rbf-fd"), ("1e5", "65", "rbf-fd"), ("1e6", "65", "rbf-fd"),
                      ("1e5", "65", "gsph-W4"), ("1e5", "65", "gsph-W5")]

@@ -93,15 +93,14 @@ TEST_CASE("mixed Dirichlet-Neumann Poisson problem converges", "[core][boundary]
       err.push_back((sol - exact).cwiseAbs().maxCoeff());
     }
     INFO(method << " errors " << err[0] << " " << err[1] << " " << err[2]);
-    // Measured max errors at n = 11, 21, 41: gsph (W4, kappa 1.16, positive Laplacian) 1.7e-2
-    // 4.8e-3 1.4e-3 (3.7e-4 at 81^2: order 1.90 from 41^2; the fitted order over 11-41 is 1.82,
-    // as the coarse error is small); rbf-fd 6.0e-2 1.2e-2 3.0e-3 (its Laplacian is O(h^2) at
-    // the one-sided boundary rows); MQ-RBF 0.15 0.026 0.040, saturated like its Laplacian (SPEC §4).
+    // Measured max errors at n = 11, 21, 41: gsph (W4, kappa 1.08, positive Laplacian) 8.5e-3
+    // 1.4e-3 2.3e-4 (fitted order 2.6; at kappa 1.16 1.7e-2 4.8e-3 1.4e-3, order 1.82); rbf-fd
+    // 6.0e-2 1.2e-2 3.0e-3 (its Laplacian is O(h^2) at the one-sided boundary rows); MQ-RBF 0.15 0.026 0.040, saturated like its Laplacian (SPEC §4).
     if (std::string(method) == "rbf") {
       CHECK(err.back() < 0.06);
       CHECK(err.back() > 0.5 * err[1]);  // no longer falling
     } else {
-      CHECK(observed_order(h, err) > (std::string(method) == "gsph" ? 1.75 : 1.9));
+      CHECK(observed_order(h, err) > 1.9);
       CHECK(err.back() < (std::string(method) == "gsph" ? 2e-3 : 5e-3));
     }
   }

@@ -72,7 +72,7 @@ TEST_CASE("adaptive 2D Burgers front with GSPH on the CGAL-adapted nodes, every 
           "[problems][burgers2d][gsph-scattered]") {
   // Issue 16: GSPH runs where the adaptivity goes. Measured (the setting above, each kernel at
   // its 2D default kappa, the positive Laplacian): W3 1578 nodes, max error 1.45e-2,
-  // area-weighted L1 1.9e-4; W4 (kappa 1.16) 1588, 1.45e-2, 2.0e-4; W5 (kappa 0.9) 1681, 1.54e-2,
+  // area-weighted L1 1.9e-4; W4 (kappa 1.08) 1671, 1.46e-2, 2.0e-4; W5 (kappa 0.9) 1681, 1.54e-2,
   // 2.3e-4; against RBF-FD's 1.38e-3 and 4.2e-5 (GSPH's second-order gradient against the
   // cubic RBF-FD across a front about ten spacings wide). With the paper's Taylor Laplacian the
   // run leaves the range [0, 1] within the first steps.

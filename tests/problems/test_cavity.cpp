@@ -24,8 +24,9 @@ namespace fs = std::filesystem;
 namespace {
 
 CavityResult cavity100(int n, const std::string& method, bool subtract = true, KernelType kernel = KernelType::W3,
-                       Grading grading = Grading::Uniform) {
+                       Grading grading = Grading::Uniform, SteadySolver solver = SteadySolver::Newton) {
   CavityParams p;
+  p.solver = solver;
   p.subtract_corner_singularity = subtract;
   p.method.gsph.kernel = kernel;
   p.grading = grading;
@@ -35,7 +36,8 @@ CavityResult cavity100(int n, const std::string& method, bool subtract = true, K
   p.write_vtk = false;
   p.reference_dir = MESHFREE_TEST_DATA;
   p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("cavity100_" + method + std::to_string(n) + (subtract ? "" : "_plain") +
-                                             Kernel(kernel).name() + grading_name(grading));
+                                             Kernel(kernel).name() + grading_name(grading) +
+                                             (solver == SteadySolver::March ? "_march" : ""));
   fs::remove_all(p.out);
   return run_cavity(p);
 }
@@ -85,12 +87,26 @@ TEST_CASE("cavity Re = 100 with GSPH-W3 within 0.01 of Ghia at 33^2", "[problems
 }
 
 TEST_CASE("cavity Re = 100 with GSPH-W4 at its default kappa within 0.01 of Ghia at 33^2", "[problems][cavity]") {
-  // The driver overrides no kappa: W4 runs at its 2D default 1.16 (at 1.25 it diverged).
+  // The driver overrides no kappa: W4 runs at its 2D default 1.08 (at 1.25 it diverged).
   const CavityResult r = cavity100(33, "gsph", true, KernelType::W4);
   REQUIRE(r.steady);
   CHECK(r.summary["parameters"]["method"]["kappa"].get<double>() == Approx(default_kappa(KernelType::W4, 2)));
-  CHECK(r.deviations[0].max_u < 0.01);  // measured 0.0041 / 0.0074
+  CHECK(r.deviations[0].max_u < 0.01);  // measured 0.0049 / 0.0079
   CHECK(r.deviations[0].max_v < 0.01);
+}
+
+TEST_CASE("graded cavity: GSPH-W4 and W5 march the Chebyshev grid at their default kappa", "[problems][cavity]") {
+  // W4 at its former 2D default 1.16 diverged here at step 6 beside the (0, 0) corner, at any dt:
+  // its pressure matrix was near-singular (tests/core/test_stability.cpp). Measured at 1.08:
+  // 0.0044 / 0.0080 from Ghia; W5 (0.9) 0.0034 / 0.0073.
+  for (KernelType k : {KernelType::W4, KernelType::W5}) {
+    INFO(Kernel(k).name());
+    const CavityResult r = cavity100(33, "gsph", true, k, Grading::Chebyshev, SteadySolver::March);
+    REQUIRE(r.steady);
+    CHECK(r.summary["parameters"]["method"]["kappa"].get<double>() == Approx(default_kappa(k, 2)));
+    CHECK(r.deviations[0].max_u < 0.01);
+    CHECK(r.deviations[0].max_v < 0.01);
+  }
 }
 
 TEST_CASE("graded cavity: RBF-FD on the Chebyshev grid settles near Ghia's Re = 100 centrelines", "[problems][cavity]") {

@@ -24,7 +24,7 @@ TEST_CASE("derivative study writes the output contract and converges", "[problem
   std::ifstream js(p.out / "summary.json");
   const auto s = nlohmann::json::parse(js);
   CHECK(s["case"] == "derivative-study");
-  CHECK(s["parameters"]["methods"]["gsph-W4"]["kappa"] == 1.16);  // W4's 2D default
+  CHECK(s["parameters"]["methods"]["gsph-W4"]["kappa"] == 1.08);  // W4's 2D default
   CHECK(s["parameters"]["methods"]["rbf-3dx"]["q"] == 1.03);
   for (const char* t : {"setup", "operator_build", "solve", "total"}) CHECK(s["timings"][t] >= 0.0);
 

@@ -133,9 +133,9 @@ TEST_CASE("heat conduction on scattered spacing-function nodes with RBF-FD", "[p
 
 TEST_CASE("heat conduction on scattered nodes with GSPH (issue 16: the positive Laplacian)", "[problems][heat][gsph-scattered]") {
   // Measured at t = 0.08, max error at n = 21 / 31 / 41 density: W3 2.04e-3 / 5.50e-4 / 3.24e-4,
-  // W4 (kappa 1.16) 1.83e-3 / 1.50e-3 / 3.29e-4, W5 (kappa 0.9) 1.39e-3 / 5.99e-4 / 3.38e-4;
-  // RBF-FD 1.54e-3 / - / 5.81e-4. W4's n = 31 error sits at one Neumann node, (0.9, 1), twice
-  // its neighbours' (at kappa 1.25: 7.8e-4 / 4.7e-4 at n = 31 / 41, where the 2D front failed).
+  // W4 (kappa 1.08) 1.78e-3 / 6.64e-4 / 2.97e-4, W5 (kappa 0.9) 1.39e-3 / 5.99e-4 / 3.38e-4;
+  // RBF-FD 1.54e-3 / - / 5.81e-4. (W4 at kappa 1.16 had 1.50e-3 at n = 31, at one Neumann node,
+  // (0.9, 1); at 1.25 7.8e-4 / 4.7e-4 at n = 31 / 41, where the 2D front failed.)
   // With the paper's Taylor Laplacian the operator had eigenvalues in the right half plane and
   // the run stopped; with the kernel-derivative test functions at the boundary nodes W4 stopped
   // at step 1 at n = 31 (a Neumann row with a negative self weight) and had 4.15e-3 / 1.60e-3.
@@ -146,7 +146,7 @@ TEST_CASE("heat conduction on scattered nodes with GSPH (issue 16: the positive 
     for (int n : {21, 31, 41}) err.push_back(scattered_heat(n, m, std::string("gsph-") + kernel).errors.back().max_all);
     INFO(kernel << ": max error " << err[0] << " -> " << err[1] << " -> " << err[2]);
     CHECK(err[2] < 6e-4);
-    CHECK(err[1] < (std::string(kernel) == "W4" ? 2e-3 : 1e-3));
+    CHECK(err[1] < 1e-3);
     CHECK(err[0] / err[2] > 3.0);
   }
 }
