@@ -92,8 +92,9 @@ TEST_CASE("GSPH on the graded grid: the axis-stretched kernel is stable where th
 }
 
 TEST_CASE("GSPH's default gradients are stable under advection with Dirichlet walls", "[core][stability]") {
-  // The interior block of -(a . grad), times dx: rounding (below 1e-14 measured) for W3, W4 and W5
-  // at their 2D defaults. The check fails for W4 at its former default kappa 1.25 (+0.028 on 17^2,
+  // The interior block of -(a . grad), times dx: below 1e-8 for W3, W4 and W5 at their 2D defaults
+  // for these directions (W4 at 1.08 shows +2.1e-4 on 12^2 for a at 150 degrees, +1.3e-5 on 41^2,
+  // and rounding on 9^2 and 17^2..33^2 over twelve directions: docs/methods.md). The check fails for W4 at its former default kappa 1.25 (+0.028 on 17^2,
   // a mode along the first row beside a wall), which no Laplacian makes stable: the cavity
   // diverged there at Re 100, whatever dt.
   const double dirs[][2] = {{1.0, 0.0}, {0.0, -1.0}, {1.0, 1.0}, {-1.0, 0.5}};
