@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
@@ -424,6 +425,26 @@ CavityResult run_cavity(const CavityParams& params) {
     if (group.is_root())
       std::printf("cavity: deviation from %s: max |u| %.4f, max |v| %.4f\n", d.source.c_str(), d.max_u, d.max_v);
   if (!result.steady) record.summary()["status_note"] = "max_time reached before steady state";
+  // A converged solve can still be no cavity flow: where the operators leave a pressure mode
+  // uncontrolled (a near-singular pressure coupling, docs/methods.md) Newton converges to a
+  // field faster than the lid. A cavity flow stays below the lid speed, so 1.5 |U| fails the run.
+  const Fields v = domain->total_velocity(state.w);
+  double local_speed = 0.0;
+  for (Index i = 0; i < domain->rows(); ++i) local_speed = std::max(local_speed, v.row(i).head<2>().norm());
+  const double max_speed = group.max(local_speed);
+  s["metrics"]["max_speed"] = max_speed;
+  const double lid = std::abs(params.lid_velocity);
+  record.run([&] {
+    if (!(max_speed <= kCavitySpeedBound * lid)) {
+      std::ostringstream msg;
+      msg << "cavity: the solution's max |v| is " << max_speed << ", " << max_speed / lid
+          << " times the lid speed (bound " << kCavitySpeedBound
+          << "): no cavity flow is faster than its lid, so the discrete problem is ill-posed with this method on "
+             "these nodes (the output is kept for inspection)";
+      throw RunError(msg.str());
+    }
+    return 0;
+  });
   record.finish();
   result.summary = s;
   return result;

@@ -20,6 +20,10 @@
 
 namespace meshfree {
 
+// A cavity flow is nowhere faster than its lid: a run whose max |v| exceeds this multiple of the
+// lid speed fails (exit 3) however well its solver converged.
+constexpr double kCavitySpeedBound = 1.5;
+
 struct CavityParams {
   double re = 1000.0;
   int n = 129;

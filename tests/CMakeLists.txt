@@ -113,6 +113,10 @@ meshfree_cli_test(natconv_bad_newton_tol 2 "--newton-tol = -1" natconv --newton-
 meshfree_cli_test(cavity_bad_petsc_option 2 "PETSc options.*rejected" cavity --n 17 --re 100 --no-vtk -ksp_type nosuchkrylov)
 meshfree_cli_test(cavity_newton_fails 3 "cavity newton 17\\^2: Newton did not reach the target 1000" cavity --n 17 --re 1000 --newton-coarsest 0 --continuation-start 1000 --newton-max-iterations 1 --max-solves 2 --no-vtk)
 meshfree_cli_test(rbf_fd_bad_max_size 2 "--rbf-fd-max-size = 1" cavity --method rbf-fd --rbf-fd-max-size 1)
+# A converged solve that is no cavity flow fails: the paper's MQ-RBF (2 dx support) on the graded
+# 33^2 couples pressure to velocity too weakly (docs/methods.md) and Newton converges (residual
+# 1e-13) to a field 3.07 times faster than the lid.
+meshfree_cli_test(cavity_faster_than_lid 3 "max \\|v\\| is 3\\.0.*times the lid speed" cavity --n 33 --re 100 --grading chebyshev --method rbf --no-vtk)
 
 # A diverging run (dt far beyond the stability limit) stops with exit code 3 and keeps its output.
 function(meshfree_diverge_test case)
