@@ -32,7 +32,7 @@ inline double pressure_coupling(const NodeSet& nodes, const MethodParams& p) {
   at.makeCompressed();
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(a), lut(at);
   const Index n = a.rows();
-  constexpr int k = 4, sweeps = 40;  // subspace size, iterations (converged to 3 digits at 129^2)
+  constexpr int k = 4, sweeps = 40;  // subspace size, inverse iterations
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, k), y(n, k);
   for (Index i = 0; i < n; ++i) x(i, i % k) = 1.0 + 0.1 * double(i % 7);
   auto apply_inverse = [&]() {  // y = (A^T A)^-1 x
