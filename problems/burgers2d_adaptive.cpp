@@ -32,7 +32,7 @@ double Burgers2dExact::velocity(double x, double y, double t, double nu) {
 Burgers2dParams::Burgers2dParams() {
   method.method = "rbf-fd";
   // GSPH-W3 by default, as for the cavity and natconv. W4 and W5 run the default front too at
-  // their 2D defaults (max error 1.60e-2 and 1.73e-2, W3 1.62e-2); W4 at its former kappa 1.25
+  // their 2D defaults (max error 1.63e-2 at W4's 1.08, 1.73e-2, W3 1.62e-2); W4 at its former kappa 1.25
   // left [0, 1] at t = 0.19 beside the inflow corner (docs/methods.md).
   method.gsph.kernel = KernelType::W3;
   // Measured at nu = 0.005 (t = 0.5): threshold 20 leaves the front's tails on the h0 lattice

@@ -152,7 +152,7 @@ TEST_CASE("GSPH's default gradients couple the pressure checkerboard", "[core][s
 TEST_CASE("GSPH's default operators couple pressure to velocity on the cavity's grids", "[core][stability]") {
   // The second-smallest singular value of the projection's pressure matrix (tests/support/
   // pressure_coupling.hpp). Measured at the defaults: W3 0.73-0.84 and W5 0.69-0.74 on every grid
-  // below; W4 (1.08) 0.60-0.75 uniform, 0.10-0.75 graded (0.10 on the graded 21^2). W4 at 1.16
+  // below; W4 (1.08) 0.61-0.67 uniform, 0.10-0.75 graded (0.10 on the graded 21^2). W4 at 1.16
   // gave 8.5e-3 (graded 17^2; the march diverged at step 6) and 2.9e-4 (graded 33^2); at 1.1,
   // 2.6e-2 on the graded 65^2 (march and Newton failed).
   const std::pair<Grading, int> grids[] = {{Grading::Uniform, 17},   {Grading::Uniform, 65},   {Grading::Chebyshev, 17},

@@ -28,16 +28,19 @@ inline double max_real_projected_viscous_eigenvalue(const NodeSet& nodes, const 
   const SparseMatrix& lap = ops.get(Op::Laplacian);
   Eigen::MatrixXd pl(2 * m, 2 * m);
   Eigen::VectorXd e = Eigen::VectorXd::Zero(nodes.size());
-  for (Index k = 0; k < 2 * m; ++k) {
-    e[inner[k % m]] = 1.0;
+  for (Index c = 0; c < m; ++c) {  // column c: the unit velocity at inner[c], in u (k = c) and in v (k = c + m)
+    e[inner[c]] = 1.0;
     const Eigen::VectorXd le = lap * e;
-    e[inner[k % m]] = 0.0;
-    Fields v = Fields::Zero(nodes.size(), 2);  // zero at the walls
-    for (Index r = 0; r < m; ++r) v(inner[r], k / m) = le[inner[r]];
-    projection.project(v, 1.0);  // P does not depend on dt
-    for (Index r = 0; r < m; ++r) {
-      pl(r, k) = v(inner[r], 0);
-      pl(r + m, k) = v(inner[r], 1);
+    e[inner[c]] = 0.0;
+    for (int component = 0; component < 2; ++component) {
+      const Index k = c + component * m;
+      Fields v = Fields::Zero(nodes.size(), 2);  // zero at the walls
+      for (Index r = 0; r < m; ++r) v(inner[r], component) = le[inner[r]];
+      projection.project(v, 1.0);  // P does not depend on dt
+      for (Index r = 0; r < m; ++r) {
+        pl(r, k) = v(inner[r], 0);
+        pl(r + m, k) = v(inner[r], 1);
+      }
     }
   }
   return max_real_part(pl) * nodes.min_spacing() * nodes.min_spacing();
