@@ -20,7 +20,9 @@ class GsphWeights final : public KernelEngineBase {
   bool provides(Op) const override { return true; }
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
-  // On scattered and adapted nodes: false where no positive Laplacian exists on the stencil.
+  // On scattered and adapted nodes: false where no positive Laplacian exists on the stencil,
+  // or where an interior node's joint system is near-singular: gradient rows with
+  // h_i sum_j |D_ij| above the bound (core/gsph_weights.cpp kGradientWeightSumBound).
   bool stencil_acceptable(const NodeSet& nodes, Index i, std::span<const Index> stencil) const override;
   // A row reads, beyond its stencil's positions and volumes and its own node's data, h_i and
   // grad h_i only (compute below), so a kept stencil with these unchanged is the same row.
@@ -30,6 +32,8 @@ class GsphWeights final : public KernelEngineBase {
 
  private:
   bool uses_positive_laplacian(const NodeSet& nodes, Index i) const;
+  // Interior nodes of scattered and adapted sets, joint form: the rows whose gradient the bound holds.
+  bool bounded_gradient(const NodeSet& nodes, Index i) const;
   // The positive Laplacian's weights on f_j - f_i (stencil order, 0 at the node itself), or
   // nullopt where none exists; quartic: made fourth order where the stencil is point-symmetric
   // (core/fourth_order_laplacian.hpp).

@@ -96,6 +96,16 @@ using Eigen::MatrixXd;
 // condition number; the node then keeps the order-2 gradient.
 constexpr double kCubicRcond = 1e-10;
 
+// The largest h_i sum_j |D_ij| a GSPH first-derivative row may have at an interior node of a
+// scattered or adapted set. The Liu quartic W4 changes the sign of W' at q = 1.8, so its test
+// functions can nearly cancel in the moment matrix: on the 3D front's adapted nodes at t = 0.23
+// (11,945 nodes, W4 at 1.05) 32 rows exceeded 20 (up to 1150), and at one of them the frozen
+// advection operator had an eigenvalue of +3600, where the run left [0, 1]; W3 and W5 stay
+// below 10 there. stencil_acceptable widens a stencil until its joint rows meet the bound (at
+// 30 W4's front still failed, at t = 0.37; at 20 and 12 it runs); order-3 rows above it keep
+// order 2 (at 40 the 3D front with --gsph-order 3 failed at t = 0.32; at 20 and 12 it runs).
+constexpr double kGradientWeightSumBound = 12.0;
+
 // The node's axis scales dx_a,i / dx_i (all 1 for an isotropic kernel or a square cell).
 std::array<double, 3> axis_scales(const NodeSet& nodes, Index i, KernelShape shape) {
   std::array<double, 3> s{1.0, 1.0, 1.0};
@@ -206,6 +216,16 @@ void close_differences(MatrixXd& w, Eigen::Index self) {
   w.col(self) = -w.rowwise().sum();
 }
 
+// max over the axes a of h_i sum_j |D^a_ij|, the node's own weight included, for w's first d
+// rows (g*h on the differences f_j - f_i, in the stretched frame: D^a = w_a / (h sc_a)).
+double closed_gradient_weight_sum(const MatrixXd& w, Eigen::Index self, int d, const std::array<double, 3>& sc) {
+  MatrixXd g = w.topRows(d);
+  close_differences(g, self);
+  double worst = 0.0;
+  for (int a = 0; a < d; ++a) worst = std::max(worst, g.row(a).cwiseAbs().sum() / sc[a]);
+  return worst;
+}
+
 }  // namespace
 
 SmoothingLengthField smoothing_length_field(const NodeSet& nodes, const Stencils& stencils,
@@ -273,15 +293,16 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
     for (int a = 0; a < d; ++a) gh_s[a] = gh[a] * sc[a];
   const bool cubic = params().order == 3 && params().form == GsphForm::Joint && !nodes.is_boundary(i);
   const bool least_squares = nodes.is_boundary(i) && !nodes.is_tensor_grid() && params().form == GsphForm::Joint;
-  const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, gh ? gh_s : nullptr, sc, cubic, least_squares);
+  const bool bounded = bounded_gradient(nodes, i);
+  LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, gh ? gh_s : nullptr, sc, cubic, least_squares);
   const auto pairs = second_derivative_pairs(d);
   const int p = static_cast<int>(pairs.size());
-  const auto psi = lm.psi.topRows(d + p);
-  const auto basis = lm.basis.leftCols(d + p);
   MatrixXd w;  // (d + p) x n: rows of g*h, then H*h^2
   // Paper eq 2: gradient alone; eq 3: Hessian from the residual delta f - r.g (least squares,
   // minimum norm, when least_squares_hessian).
   auto sequential = [&](bool least_squares_hessian) {
+    const auto psi = lm.psi.topRows(d + p);
+    const auto basis = lm.basis.leftCols(d + p);
     const MatrixXd g = solve_moments(psi.topRows(d) * basis.leftCols(d), psi.topRows(d), i, "gradient");
     const MatrixXd psi2 = psi.bottomRows(p);
     const MatrixXd rhs2 = psi2 - (psi2 * basis.leftCols(d)) * g;
@@ -291,9 +312,13 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
     w.bottomRows(p) = least_squares_hessian ? MatrixXd(a2.completeOrthogonalDecomposition().solve(rhs2))
                                             : solve_moments(a2, rhs2, i, "Hessian");
   };
+  auto joint = [&] {
+    const auto psi = lm.psi.topRows(d + p);
+    return solve_moments(psi * lm.basis.leftCols(d + p), psi, i, "joint gradient-Hessian");
+  };
   if (params().form == GsphForm::Joint) {
     try {
-      w = solve_moments(psi * basis, psi, i, "joint gradient-Hessian");
+      w = joint();
     } catch (const StencilError&) {
       // A boundary node of a scattered layout whose support (beside the wall's own nodes, which
       // the decoupled Neumann stencils drop) holds one row of interior nodes: there r_n and r_n^2
@@ -302,18 +327,28 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
       if (!nodes.is_boundary(i) || nodes.is_tensor_grid()) throw;
       sequential(true);
     }
+    // The stencil was accepted with the kernel gradient alone as test functions (grad h is only
+    // known once every stencil is); where the grad-h term makes the gradient rows exceed the
+    // bound, the node keeps the kernel gradient. Its rows stay exact on quadratics: the test
+    // functions only weight the Taylor residuals.
+    if (bounded && gh && closed_gradient_weight_sum(w, lm.self, d, sc) > kGradientWeightSumBound) {
+      lm = local_moments(nodes, i, stencil, kernel(), h, nullptr, sc, cubic, least_squares);
+      w = joint();
+    }
   } else {
     sequential(false);
   }
   if (cubic) {
     // The cubic system's gradient rows replace the joint ones where it is well determined
-    // (interior nodes with at least as many independent neighbours as its d + p + c unknowns).
+    // (interior nodes with at least as many independent neighbours as its d + p + c unknowns)
+    // and, on scattered and adapted nodes, within the gradient bound.
     // Full pivoting: the partial-pivoting estimate passed a 3D system (22 neighbours, 19
     // unknowns) whose solution was NaN.
     const Eigen::FullPivLU<MatrixXd> lu(lm.psi * lm.basis);
     if (lu.isInvertible() && lu.rcond() > kCubicRcond) {
       const MatrixXd g = lu.solve(lm.psi).topRows(d);
-      if (g.allFinite()) w.topRows(d) = g;
+      if (g.allFinite() && (!bounded || closed_gradient_weight_sum(g, lm.self, d, sc) <= kGradientWeightSumBound))
+        w.topRows(d) = g;
     }
   }
   close_differences(w, lm.self);
@@ -352,11 +387,23 @@ bool GsphWeights::uses_positive_laplacian(const NodeSet& nodes, Index i) const {
   return (l == GsphLaplacian::Positive || l == GsphLaplacian::Quartic) && !nodes.is_boundary(i);
 }
 
+bool GsphWeights::bounded_gradient(const NodeSet& nodes, Index i) const {
+  return !nodes.is_tensor_grid() && !nodes.is_boundary(i) && params().form == GsphForm::Joint;
+}
+
 bool GsphWeights::stencil_acceptable(const NodeSet& nodes, Index i, std::span<const Index> stencil) const {
+  const double h = stencil_smoothing_length(nodes, i, stencil);
+  const auto sc = axis_scales(nodes, i, params().shape);
+  if (bounded_gradient(nodes, i)) {
+    const int d = nodes.dim(), m = d + d * (d + 1) / 2;
+    const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, nullptr, sc);
+    const auto psi = lm.psi.topRows(m);
+    const Eigen::PartialPivLU<MatrixXd> lu(psi * lm.basis.leftCols(m));
+    if (!(lu.rcond() > 1e-13)) return false;
+    if (!(closed_gradient_weight_sum(lu.solve(psi), lm.self, d, sc) <= kGradientWeightSumBound)) return false;
+  }
   if (!uses_positive_laplacian(nodes, i)) return true;
-  return positive_weights(nodes, i, stencil, stencil_smoothing_length(nodes, i, stencil),
-                          axis_scales(nodes, i, params().shape))
-      .has_value();
+  return positive_weights(nodes, i, stencil, h, sc).has_value();
 }
 
 std::optional<Eigen::VectorXd> GsphWeights::positive_weights(const NodeSet& nodes, Index i,

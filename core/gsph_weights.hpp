@@ -75,8 +75,10 @@ struct GsphParams {
 // one is not at 1.08 (+0.17 on 17^2). W5 at 1.0 is slightly unstable too (+1.4e-4,
 // +3.9e-2 at 1.05); 2D W5 takes 0.9, stable for both. 1D keeps W4 1.25 and W5 1.0 (stable there);
 // in 3D W4 1.05 (+9e-4 on 9^3) and W5 0.95 (+2e-2) are not. No 3D W4 kappa is clean on every grid
-// with solvable corners (1.0 fails at the corners of 7^3, 1.025 gives +4e-5 on 11^3), and the 3D
-// adaptive front fails with W4 at every kappa tried (docs/methods.md); W5 0.95 runs it.
+// with solvable corners (1.0 fails at the corners of 7^3, 1.025 gives +4e-5 on 11^3). The 3D
+// adaptive front failed with W4 at every kappa tried, from near-singular joint systems at a few
+// adapted nodes; the gradient bound of gsph_weights.cpp widens those stencils, and W4 at 1.05
+// runs it (docs/methods.md).
 double default_kappa(KernelType kernel, int dim);
 
 // h_i (kappa dx_i, per-node where widened) and its gradient computed with the GSPH gradient operator itself (without a

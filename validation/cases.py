@@ -505,8 +505,8 @@ def burgers2d(r, figdir):
 
 
 def burgers3d_adaptive(r, figdir):
-    """The 3D adaptive front (issue 16), RBF-FD and GSPH-W3, against a uniform lattice with four
-    times the adaptive run's largest node count."""
+    """The 3D adaptive front (issue 16), RBF-FD and GSPH (W3, W4 and W5 at their 3D defaults), each
+    against a uniform lattice with four times the RBF-FD run's largest node count."""
     if r.quick:
         base = ["burgers3d-adaptive", "--nu", "0.02", "--max-levels", "1", "--times", "0.1,0.2", "--no-vtk"]
         lattice = ["--n0", "9"]
@@ -514,8 +514,8 @@ def burgers3d_adaptive(r, figdir):
         base, lattice = ["burgers3d-adaptive", "--no-vtk"], []
     checks, lines = [], []
     runs = {}
-    for method in ("rbf-fd", "gsph"):
-        extra = ["--method", method] + (["--kernel", "W3"] if method == "gsph" else [])
+    for method in ("rbf-fd", "gsph-W3", "gsph-W4", "gsph-W5"):
+        extra = ["--method", "rbf-fd"] if method == "rbf-fd" else ["--method", "gsph", "--kernel", method[-2:]]
         a = r.run(f"burgers3d_adaptive_{method}", base + lattice + extra, cost=4)
         if a is None:
             checks.append(Check("burgers3d-adaptive", f"{method} run", float("nan"), 0.0))

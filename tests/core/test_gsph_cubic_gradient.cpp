@@ -1,8 +1,10 @@
 // GSPH's order-3 gradient (GsphParams::order = 3, --gsph-order 3; issue 16): the joint Taylor
 // system with the cubic terms and the third kernel derivatives as test functions. It is exact on
-// cubics at interior nodes (uniform 2D and 3D grids, scattered 2D layouts), where the paper's
-// order-2 gradient is not; it converges at order >= 2.8 on refined scattered nodes; and the
+// cubics at interior nodes (uniform 2D and 3D grids, scattered 2D layouts, there except where its
+// rows exceed the gradient bound and keep order 2), where the paper's order-2 gradient is not; it
+// converges at order >= 2.2 on refined scattered nodes, well below order 2's errors; and the
 // Hessian and Laplacian rows stay those of order 2.
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -40,13 +42,19 @@ double cubic_dy(const NodeSet& n, Index i) {
 }
 
 // Largest |D f - f'| for the cubic above, d/dx and d/dy, over the interior nodes whose stencils
-// hold at least 3 more nodes than the cubic system's unknowns (9 in 2D, 19 in 3D); the others may be
-// singular and keep order 2 (on the scattered layout below: one node of 186, 9 neighbours near a
-// corner, W4). fraction: the share of interior nodes within 1e-8.
+// hold at least 3 more nodes than the cubic system's unknowns (9 in 2D, 19 in 3D) and whose rows
+// are not order 2's: a node keeps order 2 where its cubic system is singular (on the scattered
+// layout below: one node of 186, 9 neighbours near a corner, W4) and, on scattered nodes, where
+// the cubic rows exceed the gradient bound of core/gsph_weights.cpp. fraction: the share of
+// interior nodes within 1e-8; kept: the share whose d/dx and d/dy rows are order 2's (given
+// order2, the order-2 operators on the same nodes).
 struct CubicError {
-  double max = 0.0, max_all = 0.0, fraction = 0.0;
+  double max = 0.0, max_all = 0.0, fraction = 0.0, kept = 0.0;
 };
-CubicError cubic_gradient_error(const NodeSet& nodes, const MethodParams& p) {
+bool same_row(const SparseMatrix& a, const SparseMatrix& b, Index i) {
+  return (a.row(i) - b.row(i)).norm() <= 1e-12 * a.row(i).norm();
+}
+CubicError cubic_gradient_error(const NodeSet& nodes, const MethodParams& p, const Operators* order2 = nullptr) {
   auto engine = make_engine(p, nodes.dim());
   Stencils stencils;
   const Operators D = build_operators(nodes, *engine, {}, nullptr, &stencils);
@@ -55,16 +63,19 @@ CubicError cubic_gradient_error(const NodeSet& nodes, const MethodParams& p) {
   const Eigen::VectorXd fx = D[Op::Dx] * f, fy = D[Op::Dy] * f;
   const std::size_t unknowns = nodes.dim() == 2 ? 9 : 19;
   CubicError e;
-  int interior = 0, exact = 0;
+  int interior = 0, exact = 0, kept = 0;
   for (Index i = 0; i < nodes.size(); ++i) {
     if (nodes.is_boundary(i)) continue;
     const double ei = std::max(std::abs(fx[i] - cubic_dx(nodes, i)), std::abs(fy[i] - cubic_dy(nodes, i)));
     ++interior;
     exact += ei < 1e-8;
     e.max_all = std::max(e.max_all, ei);
-    if (stencils.of(i).size() >= unknowns + 3) e.max = std::max(e.max, ei);
+    const bool order_two = order2 && same_row(D[Op::Dx], (*order2)[Op::Dx], i) && same_row(D[Op::Dy], (*order2)[Op::Dy], i);
+    kept += order_two;
+    if (stencils.of(i).size() >= unknowns + 3 && !order_two) e.max = std::max(e.max, ei);
   }
   e.fraction = static_cast<double>(exact) / interior;
+  e.kept = static_cast<double>(kept) / interior;
   return e;
 }
 
@@ -77,9 +88,13 @@ TEST_CASE("GSPH order-3 gradient is exact on cubics at interior nodes, order 2 i
     INFO(Kernel(k).name());
     for (const NodeSet* nodes : {&grid2, &grid3, &layout}) {
       INFO(nodes->dim() << "D, " << nodes->size() << " nodes" << (nodes->is_tensor_grid() ? "" : ", scattered"));
-      const CubicError e3 = cubic_gradient_error(*nodes, gsph(k, 3)), e2 = cubic_gradient_error(*nodes, gsph(k, 2));
+      auto engine2 = make_engine(gsph(k, 2), nodes->dim());
+      const Operators order2 = build_operators(*nodes, *engine2);
+      const CubicError e3 = cubic_gradient_error(*nodes, gsph(k, 3), &order2), e2 = cubic_gradient_error(*nodes, gsph(k, 2));
+      INFO("order 3: exact at " << e3.fraction << ", order-2 rows at " << e3.kept << " of the interior nodes");
       CHECK(e3.max < 1e-8);
-      CHECK(e3.fraction >= 0.99);
+      CHECK(e3.fraction >= (nodes->is_tensor_grid() ? 0.99 : 0.95));
+      CHECK(e3.fraction + e3.kept >= 0.99);
       CHECK(e2.max_all > 1e-3);
       CHECK(e2.fraction < 0.5);
     }
@@ -97,38 +112,45 @@ TEST_CASE("GSPH order 3 leaves the Hessian and Laplacian rows of order 2", "[cor
   }
 }
 
-TEST_CASE("GSPH order-3 d/dx converges at order >= 2.8 on scattered nodes", "[core][gsph-order]") {
-  // Orders over h0 = 0.1, 0.05, 0.025, interior nodes; measured RMS / max norm: W3 3.11 / 2.10,
-  // W4 2.98 / 1.96 at its 2D default 1.08 (3.90 / 3.69 at 1.16: the smaller support gives fewer
-  // neighbours on the coarsest set, max errors 9.5e-3, 3.3e-3, 6.3e-4), W5 3.78 / 3.21 (order 2,
-  // test_gsph_scattered.cpp: 1.8-2.0 / 1.4-1.7).
+TEST_CASE("GSPH order-3 d/dx converges at order >= 2.2 on scattered nodes, below order 2's errors",
+          "[core][gsph-order]") {
+  // Orders over h0 = 0.1, 0.05, 0.025, interior nodes. Measured RMS / max-norm orders, order 3:
+  // W3 2.63 / 1.65, W4 2.31 / 1.33, W5 3.19 / 1.83; order 2: W3 1.95 / 1.85, W4 1.98 / 1.49,
+  // W5 1.94 / 1.83. The max norm is set by the 1.5-4.5 % of nodes whose cubic rows exceed the
+  // gradient bound and keep order 2 (core/gsph_weights.cpp; before the bound: W3 3.11 / 2.10, W4
+  // 2.98 / 1.96, W5 3.78 / 3.21). Order 3's errors against order 2's, RMS: at most 0.20 (W3),
+  // 0.18 (W4), 0.085 (W5) of them; max: at most 0.49, 0.55 and 0.11.
   const auto f = [](double x, double y) { return std::sin(2.0 * x + 0.5) * std::cos(1.5 * y - 0.3); };
   const auto fx = [](double x, double y) { return 2.0 * std::cos(2.0 * x + 0.5) * std::cos(1.5 * y - 0.3); };
   const double h0[] = {0.1, 0.05, 0.025};
   for (KernelType k : kKernels) {
-    Eigen::Array<double, 3, 2> err;
-    for (int level = 0; level < 3; ++level) {
-      const NodeSet nodes = scattered(h0[level]);
-      auto engine = make_engine(gsph(k, 3), 2);
-      const Operators D = build_operators(nodes, *engine);
-      Eigen::VectorXd u(nodes.size());
-      for (Index i = 0; i < nodes.size(); ++i) u[i] = f(nodes.coord(i, 0), nodes.coord(i, 1));
-      const Eigen::VectorXd ux = D[Op::Dx] * u;
-      double s = 0.0, m = 0.0;
-      int count = 0;
-      for (Index i = 0; i < nodes.size(); ++i) {
-        if (nodes.is_boundary(i)) continue;
-        const double e = std::abs(ux[i] - fx(nodes.coord(i, 0), nodes.coord(i, 1)));
-        s += e * e;
-        m = std::max(m, e);
-        ++count;
+    std::array<Eigen::Array<double, 3, 2>, 2> err;  // order 2, order 3: RMS and max per level
+    for (int order : {2, 3}) {
+      for (int level = 0; level < 3; ++level) {
+        const NodeSet nodes = scattered(h0[level]);
+        auto engine = make_engine(gsph(k, order), 2);
+        const Operators D = build_operators(nodes, *engine);
+        Eigen::VectorXd u(nodes.size());
+        for (Index i = 0; i < nodes.size(); ++i) u[i] = f(nodes.coord(i, 0), nodes.coord(i, 1));
+        const Eigen::VectorXd ux = D[Op::Dx] * u;
+        double s = 0.0, m = 0.0;
+        int count = 0;
+        for (Index i = 0; i < nodes.size(); ++i) {
+          if (nodes.is_boundary(i)) continue;
+          const double e = std::abs(ux[i] - fx(nodes.coord(i, 0), nodes.coord(i, 1)));
+          s += e * e;
+          m = std::max(m, e);
+          ++count;
+        }
+        err[order - 2].row(level) << std::sqrt(s / count), m;
       }
-      err.row(level) << std::sqrt(s / count), m;
     }
-    const Eigen::Array2d order = (err.row(0) / err.row(2)).log() / std::log(h0[0] / h0[2]);
-    INFO(Kernel(k).name() << ": orders RMS " << order[0] << ", max " << order[1] << "; errors " << err.transpose());
-    CHECK(order[0] >= 2.8);
-    CHECK(order[1] >= 1.9);
+    const Eigen::Array2d order = (err[1].row(0) / err[1].row(2)).log() / std::log(h0[0] / h0[2]);
+    INFO(Kernel(k).name() << ": order 3's orders RMS " << order[0] << ", max " << order[1] << "; errors\n"
+                          << err[1].transpose() << "\norder 2's\n" << err[0].transpose());
+    CHECK(order[0] >= 2.2);
+    CHECK((err[1].col(0) <= 0.25 * err[0].col(0)).all());
+    CHECK((err[1].col(1) <= 0.7 * err[0].col(1)).all());
   }
 }
 

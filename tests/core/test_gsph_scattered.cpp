@@ -248,3 +248,48 @@ TEST_CASE("GSPH's quartic Laplacian keeps the heat operator stable on adapted no
     CHECK(grid <= 1e-8);
   }
 }
+
+TEST_CASE("GSPH's gradient rows stay bounded on the 3D front's adapted nodes, W4 included",
+          "[core][stability][gsph-scattered]") {
+  // A 9^3 lattice refined twice by CGAL insertion in the band |x + y + z - 0.5| < 0.15 (the 3D
+  // front's kind of node set: 2565 nodes, 1654 interior). The Liu quartic W4 changes the sign of
+  // W' at q = 1.8, and before the gradient bound (core/gsph_weights.cpp) its joint system was
+  // near-singular at some nodes: dx sum_j |D_ij| up to 55.8, and -(a . grad) with a along the
+  // diagonal had max Re lambda dx_min = +2.7 (W3 0.64, W5 0.78); burgers3d-adaptive with W4 left
+  // [0, 1] at every kappa tried. With the bound: dx sum |D| at most W3 4.1, W4 4.5, W5 5.5, and W4's
+  // advection +0.67. (No GSPH, nor the positive Laplacian, makes pure advection on adapted nodes
+  // exactly stable: viscosity damps these modes on the front.)
+  DelaunayNodes3d mesh(9, 0.0, 1.0, 2);
+  AdaptParams ap;
+  ap.max_levels = 2;
+  for (int pass = 0; pass <= 2; ++pass) {
+    const NodeSet nodes = mesh.node_set();
+    Eigen::VectorXd ind(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i)
+      ind[i] = std::abs(nodes.coord(i, 0) + nodes.coord(i, 1) + nodes.coord(i, 2) - 0.5) < 0.15 ? 100.0 : 0.0;
+    mesh.adapt(ind, ap);
+  }
+  const NodeSet nodes = mesh.node_set();
+  REQUIRE(nodes.size() > 2000);
+  for (KernelType k : kKernels) {
+    const MethodParams p = gsph(k);
+    auto engine = make_engine(p, 3);
+    const Op ops[] = {Op::Dx, Op::Dy, Op::Dz};
+    const Operators D = build_operators(nodes, *engine, ops);
+    double widest = 0.0;  // max over interior rows of dx_i sum_j |D_ij|
+    for (Index i = 0; i < nodes.size(); ++i) {
+      if (nodes.is_boundary(i)) continue;
+      for (Op op : ops) widest = std::max(widest, D[op].row(i).cwiseAbs().sum() * nodes.spacing(i));
+    }
+    INFO(Kernel(k).name() << ": max dx sum |D| " << widest);
+    // h_i sum |D_ij| <= 12 with h_i >= kappa dx_i.
+    CHECK(widest <= 12.0 / default_kappa(k, 3));
+    if (k == KernelType::W4) {
+      const Eigen::MatrixXd adv =
+          -(Eigen::MatrixXd(D[Op::Dx]) + Eigen::MatrixXd(D[Op::Dy]) + Eigen::MatrixXd(D[Op::Dz])) / std::sqrt(3.0);
+      const double growth = test::max_real_part(test::interior_block(nodes, adv)) * nodes.min_spacing();
+      INFO("W4 advection max Re lambda dx_min " << growth);
+      CHECK(growth < 1.0);
+    }
+  }
+}

@@ -33,12 +33,12 @@ Burgers2dResult front(int n0, bool adaptive, const std::string& method = "rbf-fd
   return run_burgers2d_adaptive(p);
 }
 
-// The small 3D front of the tests: 9^3 lattice, nu = 0.02, GSPH with W3.
+// The small 3D front of the tests: 9^3 lattice, nu = 0.02, GSPH with W3 unless told.
 Burgers2dResult front3d(const std::string& method, int levels, std::vector<double> times, bool incremental,
-                        const std::string& name) {
+                        const std::string& name, KernelType kernel = KernelType::W3) {
   Burgers3dAdaptiveParams p;
   p.method.method = method;
-  p.method.gsph.kernel = KernelType::W3;
+  p.method.gsph.kernel = kernel;
   p.nu = 0.02;
   p.n0 = 9;
   p.adapt.max_levels = levels;
@@ -131,6 +131,24 @@ TEST_CASE("adaptive 3D Burgers front (burgers3d-adaptive) on CGAL 3D insertion a
     const bool gsph = method == "gsph";
     CHECK(r.max_error < (gsph ? 0.15 : 0.035));
     CHECK(r.snapshots.back().l1_area_error < (gsph ? 1.5e-3 : 1e-3));
+  }
+}
+
+TEST_CASE("adaptive 3D Burgers front with GSPH's W4 and W5 at their 3D defaults", "[problems][burgers3d-adaptive]") {
+  // Issue 16. Measured (the setting above): W4 (kappa 1.05) 1436 nodes, max error 1.17e-1,
+  // volume-weighted L1 9.6e-4; W5 (0.95) 1238, 1.61e-1 and 1.1e-3 (W3: 1440, 1.26e-1, 1.3e-3). On
+  // the default front (17^3, 2 levels, nu 0.01) W4 left [0, 1] at t = 0.23 before the gradient
+  // bound of core/gsph_weights.cpp (its joint rows near-singular at some adapted nodes; tested in
+  // test_gsph_scattered.cpp); it now runs it, 8.60e-2 (validation runner).
+  for (KernelType k : {KernelType::W4, KernelType::W5}) {
+    const Burgers2dResult r = front3d("gsph", 1, {0.1, 0.2}, true, "burgers3d_adaptive_gsph_" + Kernel(k).name(), k);
+    REQUIRE(r.snapshots.size() == 3);
+    INFO(Kernel(k).name() << ": " << r.max_nodes << " nodes, max error " << r.max_error << ", L1(volume) "
+                          << r.snapshots.back().l1_area_error);
+    CHECK(r.inserted > 0);
+    CHECK(r.max_nodes > 9 * 9 * 9);
+    CHECK(r.max_error < 0.2);
+    CHECK(r.snapshots.back().l1_area_error < 1.5e-3);
   }
 }
 
