@@ -546,6 +546,19 @@ def burgers3d_adaptive(r, figdir):
         lines.append(f"{method}: {m['max_nodes']} nodes at most, max error {m['max_error']:.2e}, L1 "
                      f"{last_a['l1_area_error']:.2e}; uniform {n_uniform}^3 = {n_uniform ** 3} nodes: "
                      f"{mu['max_error']:.2e}, L1 {last_u['l1_area_error']:.2e}.")
+    # GSPH-W3 with the gradient exact on cubics and the fourth-order Laplacian, as on the 2D front
+    # (measured 1.8x RBF-FD's max error at the default setting; the order-2 GSPH is at 12x).
+    gsph = ["--method", "gsph", "--kernel", "W3", "--gsph-order", "3", "--gsph-laplacian", "quartic"]
+    g = r.run("burgers3d_adaptive_gsph-W3_o3_quartic", base + lattice + gsph, cost=4)
+    if g is None:
+        checks.append(Check("burgers3d-adaptive", "gsph-W3 order 3 quartic run", float("nan"), 0.0))
+    else:
+        mg, ma = read_summary(g)["metrics"], runs["rbf-fd"][0]
+        ratio = mg["max_error"] / ma["max_error"]
+        checks.append(Check("burgers3d-adaptive", "gsph-W3 order 3 quartic: max error over RBF-FD's", ratio,
+                            None if r.quick else 3.0, "<=", "exact front"))
+        lines.append(f"gsph-W3 --gsph-order 3 --gsph-laplacian quartic: {mg['max_nodes']} nodes at most, max error "
+                     f"{mg['max_error']:.2e} ({ratio:.2f}x RBF-FD's), L1 {mg['errors'][-1]['l1_area_error']:.2e}.")
     return checks, [], " ".join(lines)
 
 

@@ -82,7 +82,15 @@ class Runner:
             return False
         with open(done) as f:
             record = json.load(f)
-        if record.get("command") != shown or not os.path.exists(os.path.join(self.out, label, "summary.json")):
+        summary = os.path.join(self.out, label, "summary.json")
+        if record.get("command") != shown or not os.path.exists(summary):
+            return False
+        # The record must belong to the run now in the folder: a later run of the same command
+        # that failed leaves its own, newer summary (status "failed"), never a record. (The
+        # derivative study's summary has no status.)
+        with open(summary) as f:
+            status = json.load(f).get("status", "ok")
+        if status != "ok" or os.path.getmtime(summary) > os.path.getmtime(done):
             return False
         self.wall[label] = (shown, record["wall"])
         self.commits[label] = record.get("commit", "unrecorded")
@@ -98,6 +106,9 @@ class Runner:
         if self._reused(label, shown):
             return
         print(f"[validate] running {label}: {shown}", flush=True)
+        done_record = os.path.join(self.out, label + ".done")
+        if os.path.exists(done_record):
+            os.remove(done_record)  # an earlier run's record; this run writes its own if it succeeds
         start = time.monotonic()
         log_path = run_dir + ".log"
         os.makedirs(self.out, exist_ok=True)
