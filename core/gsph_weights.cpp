@@ -398,9 +398,13 @@ bool GsphWeights::stencil_acceptable(const NodeSet& nodes, Index i, std::span<co
     const int d = nodes.dim(), m = d + d * (d + 1) / 2;
     const LocalMoments lm = local_moments(nodes, i, stencil, kernel(), h, nullptr, sc);
     const auto psi = lm.psi.topRows(m);
-    const Eigen::PartialPivLU<MatrixXd> lu(psi * lm.basis.leftCols(m));
-    if (!(lu.rcond() > 1e-13)) return false;
-    if (!(closed_gradient_weight_sum(lu.solve(psi), lm.self, d, sc) <= kGradientWeightSumBound)) return false;
+    MatrixXd w;
+    try {
+      w = solve_moments(psi * lm.basis.leftCols(m), psi, i, "joint gradient-Hessian");
+    } catch (const StencilError&) {
+      return false;  // singular: a wider stencil may not be
+    }
+    if (!(closed_gradient_weight_sum(w, lm.self, d, sc) <= kGradientWeightSumBound)) return false;
   }
   if (!uses_positive_laplacian(nodes, i)) return true;
   return positive_weights(nodes, i, stencil, h, sc).has_value();

@@ -553,7 +553,7 @@ def burgers3d_adaptive(r, figdir):
     if g is None:
         checks.append(Check("burgers3d-adaptive", "gsph-W3 order 3 quartic run", float("nan"), 0.0))
     else:
-        mg, ma = read_summary(g)["metrics"], runs["rbf-fd"][0]
+        mg = read_summary(g)["metrics"]
         ratio = mg["max_error"] / ma["max_error"]
         checks.append(Check("burgers3d-adaptive", "gsph-W3 order 3 quartic: max error over RBF-FD's", ratio,
                             None if r.quick else 3.0, "<=", "exact front"))

@@ -54,10 +54,19 @@ struct CubicError {
 bool same_row(const SparseMatrix& a, const SparseMatrix& b, Index i) {
   return (a.row(i) - b.row(i)).norm() <= 1e-12 * a.row(i).norm();
 }
-CubicError cubic_gradient_error(const NodeSet& nodes, const MethodParams& p, const Operators* order2 = nullptr) {
-  auto engine = make_engine(p, nodes.dim());
+struct Build {
+  Operators ops;
   Stencils stencils;
-  const Operators D = build_operators(nodes, *engine, {}, nullptr, &stencils);
+};
+Build build(const NodeSet& nodes, const MethodParams& p) {
+  auto engine = make_engine(p, nodes.dim());
+  Build b;
+  b.ops = build_operators(nodes, *engine, {}, nullptr, &b.stencils);
+  return b;
+}
+CubicError cubic_gradient_error(const NodeSet& nodes, const Build& b, const Operators* order2 = nullptr) {
+  const Operators& D = b.ops;
+  const Stencils& stencils = b.stencils;
   Eigen::VectorXd f(nodes.size());
   for (Index i = 0; i < nodes.size(); ++i) f[i] = cubic(nodes, i);
   const Eigen::VectorXd fx = D[Op::Dx] * f, fy = D[Op::Dy] * f;
@@ -88,9 +97,9 @@ TEST_CASE("GSPH order-3 gradient is exact on cubics at interior nodes, order 2 i
     INFO(Kernel(k).name());
     for (const NodeSet* nodes : {&grid2, &grid3, &layout}) {
       INFO(nodes->dim() << "D, " << nodes->size() << " nodes" << (nodes->is_tensor_grid() ? "" : ", scattered"));
-      auto engine2 = make_engine(gsph(k, 2), nodes->dim());
-      const Operators order2 = build_operators(*nodes, *engine2);
-      const CubicError e3 = cubic_gradient_error(*nodes, gsph(k, 3), &order2), e2 = cubic_gradient_error(*nodes, gsph(k, 2));
+      const Build b2 = build(*nodes, gsph(k, 2));
+      const CubicError e3 = cubic_gradient_error(*nodes, build(*nodes, gsph(k, 3)), &b2.ops),
+                       e2 = cubic_gradient_error(*nodes, b2);
       INFO("order 3: exact at " << e3.fraction << ", order-2 rows at " << e3.kept << " of the interior nodes");
       CHECK(e3.max < 1e-8);
       CHECK(e3.fraction >= (nodes->is_tensor_grid() ? 0.99 : 0.95));
