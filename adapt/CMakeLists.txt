@@ -12,4 +12,4 @@ add_library(meshfree_adapt
 )
 target_include_directories(meshfree_adapt PUBLIC ${PROJECT_SOURCE_DIR})
 # CGAL stays inside adapt's .cpp files (CONVENTIONS): linked privately.
-target_link_libraries(meshfree_adapt PUBLIC meshfree_core PRIVATE CGAL::CGAL)
+target_link_libraries(meshfree_adapt PUBLIC meshfree_operators PRIVATE CGAL::CGAL)

@@ -4,8 +4,9 @@
 
 namespace meshfree {
 
-NodeSet box_node_set(const Eigen::Ref<const Eigen::MatrixXd>& points, const std::vector<double>& volumes, double lo,
-                     double hi, double side_tolerance) {
+NodeSet box_node_set(const Eigen::Ref<const Eigen::MatrixXd>& points,
+                     const std::vector<double>& volumes, double lo, double hi,
+                     double side_tolerance) {
   const int dim = static_cast<int>(points.rows());
   NodeSet nodes(dim);
   nodes.reserve(static_cast<Index>(points.cols()));

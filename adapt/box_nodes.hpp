@@ -7,13 +7,14 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/node_set.hpp"
+#include "core/nodes/node_set.hpp"
 
 namespace meshfree {
 
 // side_tolerance: distance from a side within which a point counts as on it (0: exact).
 // points: dim x N, one node per column.
-NodeSet box_node_set(const Eigen::Ref<const Eigen::MatrixXd>& points, const std::vector<double>& volumes, double lo,
-                     double hi, double side_tolerance = 0.0);
+NodeSet box_node_set(const Eigen::Ref<const Eigen::MatrixXd>& points,
+                     const std::vector<double>& volumes, double lo, double hi,
+                     double side_tolerance = 0.0);
 
 }  // namespace meshfree

@@ -16,12 +16,12 @@
 #include <span>
 #include <vector>
 
-#include "core/node_set.hpp"
+#include "core/nodes/node_set.hpp"
 
 namespace meshfree {
 
 struct NodeCells {
-  int points_per_cell = 0;          // 2, 3 or 4; 0: no cells (fewer than dim + 1 nodes in general position)
+  int points_per_cell = 0;  // 2, 3 or 4; 0: no cells (fewer than dim + 1 nodes in general position)
   std::vector<Index> connectivity;  // points_per_cell node indices per cell
   Index count() const { return points_per_cell ? Index(connectivity.size()) / points_per_cell : 0; }
 };
@@ -38,7 +38,8 @@ std::optional<std::array<Index, 3>> flat_grid_size(const NodeSet& nodes);
 // The cells of a tensor grid of the given size (dim 2 or 3) whose lowest corners are listed
 // (flat indices; corners on the grid's last plane of an axis have no cell), two triangles or
 // six tetrahedra each, positively oriented; each corner numbered by number(flat index).
-NodeCells tensor_grid_cells(int dim, const std::array<Index, 3>& size, std::span<const Index> lowest,
+NodeCells tensor_grid_cells(int dim, const std::array<Index, 3>& size,
+                            std::span<const Index> lowest,
                             const std::function<Index(Index)>& number);
 
 }  // namespace meshfree

@@ -15,17 +15,17 @@
 #include <string>
 
 #include "adapt/box_nodes.hpp"
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
 
 namespace meshfree {
 
 namespace {
 
 struct VertexInfo {
-  int desired = 0;  // the level the indicator asks for (before grading)
-  int graded = 0;   // after grading
-  int before = -1;  // graded at the previous refinement round (-1: inserted since)
-  Index index = -1; // position in node_set() order
+  int desired = 0;   // the level the indicator asks for (before grading)
+  int graded = 0;    // after grading
+  int before = -1;   // graded at the previous refinement round (-1: inserted since)
+  Index index = -1;  // position in node_set() order
 };
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -38,7 +38,8 @@ struct Cgal;
 template <>
 struct Cgal<2> {
   using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;
-  using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<VertexBase>>;
+  using Triangulation =
+      CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<VertexBase>>;
   using Vertex = Triangulation::Vertex_handle;
   using Point = Kernel::Point_2;
   static Point point(const std::array<double, 3>& k) { return Point(k[0], k[1]); }
@@ -48,7 +49,8 @@ struct Cgal<2> {
   template <class F>
   static void for_each_edge(const Triangulation& t, F&& f) {
     for (auto e = t.finite_edges_begin(); e != t.finite_edges_end(); ++e)
-      f(e->first->vertex(Triangulation::cw(e->second)), e->first->vertex(Triangulation::ccw(e->second)));
+      f(e->first->vertex(Triangulation::cw(e->second)),
+        e->first->vertex(Triangulation::ccw(e->second)));
   }
   template <class F>
   static void for_each_neighbour(const Triangulation& t, Vertex v, F&& f) {
@@ -61,7 +63,8 @@ struct Cgal<2> {
   template <class F>
   static void for_each_simplex(const Triangulation& t, F&& f) {
     for (auto s = t.finite_faces_begin(); s != t.finite_faces_end(); ++s)
-      f(std::abs(t.triangle(s).area()), std::array<Vertex, 3>{s->vertex(0), s->vertex(1), s->vertex(2)});
+      f(std::abs(t.triangle(s).area()),
+        std::array<Vertex, 3>{s->vertex(0), s->vertex(1), s->vertex(2)});
   }
 };
 
@@ -70,7 +73,8 @@ struct Cgal<3> {
   using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<VertexInfo, Kernel>;
   using CellBase = CGAL::Delaunay_triangulation_cell_base_3<Kernel>;
   using Triangulation =
-      CGAL::Delaunay_triangulation_3<Kernel, CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
+      CGAL::Delaunay_triangulation_3<Kernel,
+                                     CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
   using Vertex = Triangulation::Vertex_handle;
   using Point = Kernel::Point_3;
   static Point point(const std::array<double, 3>& k) { return Point(k[0], k[1], k[2]); }
@@ -158,13 +162,15 @@ struct DelaunayNodes<Dim>::Impl {
       return;
     }
     std::vector<std::pair<Point, VertexInfo>> pts;
-    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) pts.emplace_back(v->point(), v->info());
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+      pts.emplace_back(v->point(), v->info());
     rebuild(std::move(pts));
   }
 
   void reorder() {
     order.clear();
-    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) order.push_back(v);
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+      order.push_back(v);
     std::sort(order.begin(), order.end(), [](Vertex a, Vertex b) {
       for (int k = Dim - 1; k >= 0; --k)
         if (a->point()[k] != b->point()[k]) return a->point()[k] < b->point()[k];
@@ -225,7 +231,8 @@ struct DelaunayNodes<Dim>::Impl {
       C::for_each_edge(dt, add);
     } else {
       for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
-        if (v->info().graded != v->info().before) for_each_neighbour(v, [&](Vertex w) { add(v, w); });
+        if (v->info().graded != v->info().before)
+          for_each_neighbour(v, [&](Vertex w) { add(v, w); });
     }
     std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
       for (int k = Dim - 1; k >= 0; --k)
@@ -240,8 +247,10 @@ struct DelaunayNodes<Dim>::Impl {
 template <int Dim>
 DelaunayNodes<Dim>::DelaunayNodes(int n, double lo, double hi, int max_levels)
     : impl_(std::make_unique<Impl>()), lo_(lo), h0_((hi - lo) / (n - 1)), max_levels_(max_levels) {
-  require_param(n >= 3 && n <= (Dim == 2 ? 4097 : 257), "--n0", n, Dim == 2 ? "an integer in [3, 4097]" : "an integer in [3, 257]");
-  require_param(max_levels >= 0 && max_levels <= 20, "--max-levels", max_levels, "an integer in [0, 20]");
+  require_param(n >= 3 && n <= (Dim == 2 ? 4097 : 257), "--n0", n,
+                Dim == 2 ? "an integer in [3, 4097]" : "an integer in [3, 257]");
+  require_param(max_levels >= 0 && max_levels <= 20, "--max-levels", max_levels,
+                "an integer in [0, 20]");
   require_param(hi > lo, "domain upper bound", hi, "> the lower bound");
   impl_->max_levels = max_levels;
   const long long step = 1LL << max_levels;
@@ -251,9 +260,10 @@ DelaunayNodes<Dim>::DelaunayNodes(int n, double lo, double hi, int max_levels)
   for (int l = 0; l < nz; ++l)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
-        pts.emplace_back(Cgal<Dim>::point({static_cast<double>(i * step), static_cast<double>(j * step),
-                                           static_cast<double>(l * step)}),
-                         VertexInfo{});
+        pts.emplace_back(
+            Cgal<Dim>::point({static_cast<double>(i * step), static_cast<double>(j * step),
+                              static_cast<double>(l * step)}),
+            VertexInfo{});
   impl_->rebuild(std::move(pts));
 }
 
@@ -290,7 +300,8 @@ NodeSet DelaunayNodes<Dim>::node_set() const {
   for (std::size_t i = 0; i < volume.size(); ++i) volume[i] = determinants[i] * scale;
   Eigen::MatrixXd points(Dim, static_cast<Eigen::Index>(m.order.size()));
   for (std::size_t i = 0; i < m.order.size(); ++i)
-    for (int a = 0; a < Dim; ++a) points(a, static_cast<Eigen::Index>(i)) = lo_ + m.order[i]->point()[a] * unit;
+    for (int a = 0; a < Dim; ++a)
+      points(a, static_cast<Eigen::Index>(i)) = lo_ + m.order[i]->point()[a] * unit;
   // Lattice coordinates are exact, so the sides are recognised exactly.
   return box_node_set(points, volume, lo_, lo_ + static_cast<double>(m.extent) * unit);
 }
@@ -306,7 +317,8 @@ template <int Dim>
 std::vector<std::vector<Index>> DelaunayNodes<Dim>::neighbours() const {
   std::vector<std::vector<Index>> out(impl_->order.size());
   for (const auto& v : impl_->order)
-    impl_->for_each_neighbour(v, [&](const auto& w) { out[v->info().index].push_back(w->info().index); });
+    impl_->for_each_neighbour(
+        v, [&](const auto& w) { out[v->info().index].push_back(w->info().index); });
   for (auto& row : out) std::sort(row.begin(), row.end());
   return out;
 }
@@ -325,14 +337,14 @@ std::vector<std::vector<Index>> DelaunayNodes<Dim>::simplices() const {
 }
 
 template <int Dim>
-typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(const Eigen::Ref<const Eigen::VectorXd>& indicator,
-                                                              const AdaptParams& params) {
+typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(
+    const Eigen::Ref<const Eigen::VectorXd>& indicator, const AdaptParams& params) {
   using Vertex = typename Impl::Vertex;
   params.validate();
   Impl& m = *impl_;
   if (indicator.size() != size())
-    throw InputError("DelaunayNodes::adapt: indicator has " + std::to_string(indicator.size()) + " values for " +
-                     std::to_string(size()) + " nodes");
+    throw InputError("DelaunayNodes::adapt: indicator has " + std::to_string(indicator.size()) +
+                     " values for " + std::to_string(size()) + " nodes");
   Change change;
   // 1. Desired levels from the indicator, graded.
   for (Vertex v : m.order) {
@@ -343,9 +355,11 @@ typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(const Eigen::Ref<c
     if (params.direct_levels) {
       // log4 clamped to the level range before the conversion to int (an indicator of 0 or 1e300).
       if (ind > params.threshold)
-        want = own + static_cast<int>(std::ceil(std::min(40.0, std::log(ind / params.threshold) / std::log(4.0))));
+        want = own + static_cast<int>(std::ceil(
+                         std::min(40.0, std::log(ind / params.threshold) / std::log(4.0))));
       else if (ind < low)
-        want = ind > 0.0 ? own + static_cast<int>(std::floor(std::max(-40.0, std::log(ind / low) / std::log(4.0))))
+        want = ind > 0.0 ? own + static_cast<int>(std::floor(
+                                     std::max(-40.0, std::log(ind / low) / std::log(4.0))))
                          : 0;
     } else if (ind > params.threshold) {
       want = own + 1;
@@ -366,14 +380,16 @@ typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(const Eigen::Ref<c
   }
   for (Vertex v : doomed) m.dt.remove(v);
   change.removed = static_cast<int>(doomed.size());
-  if (change.removed > 0) m.canonicalise();  // the edges split below must not depend on the removal's history
+  if (change.removed > 0)
+    m.canonicalise();  // the edges split below must not depend on the removal's history
   // 3. Refine: split edges until the graded levels are met (each round inserts lattice points
   //    of bounded level, so this ends).
   for (int round = 0; round < 4 * (max_levels_ + 1); ++round) {
     m.grade();
     const std::vector<typename Impl::Point> pts = m.split_points(round == 0);
     if (pts.empty()) break;
-    for (auto v = m.dt.finite_vertices_begin(); v != m.dt.finite_vertices_end(); ++v) v->info().before = v->info().graded;
+    for (auto v = m.dt.finite_vertices_begin(); v != m.dt.finite_vertices_end(); ++v)
+      v->info().before = v->info().graded;
     for (const auto& p : pts) {
       const std::size_t before = m.dt.number_of_vertices();
       const Vertex v = m.dt.insert(p);
@@ -391,7 +407,8 @@ template <int Dim>
 Eigen::MatrixXd DelaunayNodes<Dim>::lattice_points() const {
   Eigen::MatrixXd out(Dim, static_cast<Eigen::Index>(impl_->order.size()));
   for (std::size_t i = 0; i < impl_->order.size(); ++i)
-    for (int a = 0; a < Dim; ++a) out(a, static_cast<Eigen::Index>(i)) = impl_->order[i]->point()[a];
+    for (int a = 0; a < Dim; ++a)
+      out(a, static_cast<Eigen::Index>(i)) = impl_->order[i]->point()[a];
   return out;
 }
 
@@ -403,13 +420,16 @@ void DelaunayNodes<Dim>::restore(const Eigen::MatrixXd& points) {
     std::array<double, 3> c{0.0, 0.0, 0.0};
     for (int a = 0; a < Dim; ++a) {
       c[a] = points(a, i);
-      ok = ok && c[a] >= 0.0 && c[a] <= static_cast<double>(impl_->extent) && c[a] == std::round(c[a]);
+      ok = ok && c[a] >= 0.0 && c[a] <= static_cast<double>(impl_->extent) &&
+           c[a] == std::round(c[a]);
     }
     pts.emplace_back(Cgal<Dim>::point(c), VertexInfo{});
   }
   if (!ok)
-    throw InputError("invalid parameter --restart: the checkpoint's nodes are not a lattice layout of this domain "
-                     "(--n0, --max-levels)");
+    throw InputError(
+        "invalid parameter --restart: the checkpoint's nodes are not a lattice layout of this "
+        "domain "
+        "(--n0, --max-levels)");
   impl_->rebuild(pts);
 }
 

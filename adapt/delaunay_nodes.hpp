@@ -1,18 +1,18 @@
 // DelaunayNodes<Dim>: an adaptive node set on a square (Dim 2) or cube (Dim 3), kept as a CGAL
 // Delaunay triangulation (SPEC §6.7 beyond 1D; issue: CGAL insertion). Refinement inserts the
 // midpoints of triangulation edges, coarsening removes vertices through the triangulation, and
-// node volumes are the simplices' barycentric dual volumes. Every node lies on the dyadic lattice of the finest level,
-// so a node's level is a property of its position (the coarsest lattice h0 / 2^c holding it).
-// Invariants: the initial lattice and the boundary stay (new side nodes are tagged with their
-// side); no two nodes coincide; neighbouring desired levels differ by at most one; no node is
-// finer than max_levels.
+// node volumes are the simplices' barycentric dual volumes. Every node lies on the dyadic lattice
+// of the finest level, so a node's level is a property of its position (the coarsest lattice h0 /
+// 2^c holding it). Invariants: the initial lattice and the boundary stay (new side nodes are tagged
+// with their side); no two nodes coincide; neighbouring desired levels differ by at most one; no
+// node is finer than max_levels.
 #pragma once
 
 #include <memory>
 #include <vector>
 
 #include "adapt/dyadic_line.hpp"
-#include "core/node_set.hpp"
+#include "core/nodes/node_set.hpp"
 
 namespace meshfree {
 

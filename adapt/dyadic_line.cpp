@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/errors.hpp"
-#include "core/node_generators.hpp"
+#include "core/common/errors.hpp"
+#include "core/nodes/node_generators.hpp"
 
 namespace meshfree {
 
@@ -12,14 +12,16 @@ void AdaptParams::validate() const {
   require_param(threshold > 0.0, "--threshold", threshold, "> 0");
   require_param(coarsen_fraction > 0.0 && coarsen_fraction < 1.0, "--coarsen-fraction",
                 coarsen_fraction, "in (0, 1)");
-  require_param(max_levels >= 0 && max_levels <= 20, "--max-levels", max_levels, "an integer in [0, 20]");
+  require_param(max_levels >= 0 && max_levels <= 20, "--max-levels", max_levels,
+                "an integer in [0, 20]");
 }
 
 DyadicLine::DyadicLine(double a, double b, int initial_nodes, int max_levels)
     : a_(a), max_levels_(max_levels) {
   require_param(initial_nodes >= 3 && initial_nodes <= 100000, "--n0", initial_nodes,
                 "an integer in [3, 100000]");
-  require_param(max_levels >= 0 && max_levels <= 20, "--max-levels", max_levels, "an integer in [0, 20]");
+  require_param(max_levels >= 0 && max_levels <= 20, "--max-levels", max_levels,
+                "an integer in [0, 20]");
   require_param(b > a, "domain upper bound", b, "> lower bound");
   coarse_ = 1LL << max_levels;
   unit_ = (b - a) / (static_cast<double>(initial_nodes - 1) * coarse_);
@@ -43,10 +45,13 @@ void DyadicLine::set_lattice(std::vector<long long> k) {
   const std::vector<long long> before = std::move(k_);
   k_ = std::move(k);
   bool ok = k_.size() >= 2 && k_.front() == before.front() && k_.back() == before.back();
-  for (std::size_t i = 1; ok && i < k_.size(); ++i) ok = k_[i] > k_[i - 1] && k_[i] - k_[i - 1] <= coarse_;
+  for (std::size_t i = 1; ok && i < k_.size(); ++i)
+    ok = k_[i] > k_[i - 1] && k_[i] - k_[i - 1] <= coarse_;
   if (!ok || !graded()) {
     k_ = before;
-    throw InputError("invalid parameter --restart: the checkpoint's nodes are not a layout of this line (--n0, --max-levels)");
+    throw InputError(
+        "invalid parameter --restart: the checkpoint's nodes are not a layout of this line (--n0, "
+        "--max-levels)");
   }
 }
 
@@ -58,7 +63,8 @@ bool DyadicLine::graded() const {
   return true;
 }
 
-DyadicLine::Change DyadicLine::adapt(const Eigen::Ref<const Eigen::VectorXd>& ind, const AdaptParams& p) {
+DyadicLine::Change DyadicLine::adapt(const Eigen::Ref<const Eigen::VectorXd>& ind,
+                                     const AdaptParams& p) {
   p.validate();
   if (ind.size() != size()) throw RunError("DyadicLine::adapt: indicator has the wrong size");
   Change change;
@@ -88,7 +94,8 @@ DyadicLine::Change DyadicLine::adapt(const Eigen::Ref<const Eigen::VectorXd>& in
     next.push_back(k_[i]);
     if (i + 1 == k_.size()) break;
     const long long len = k_[i + 1] - k_[i];
-    if (std::max(ind[i], ind[i + 1]) > p.threshold && level(static_cast<Index>(i)) < max_level && len >= 2) {
+    if (std::max(ind[i], ind[i + 1]) > p.threshold && level(static_cast<Index>(i)) < max_level &&
+        len >= 2) {
       next.push_back(k_[i] + len / 2);
       ++change.inserted;
     }

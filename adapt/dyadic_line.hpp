@@ -7,19 +7,19 @@
 
 #include <vector>
 
-#include "core/node_set.hpp"
+#include "core/nodes/node_set.hpp"
 
 namespace meshfree {
 
 struct AdaptParams {
-  double threshold = 20.0;       // refine where the indicator exceeds this (paper: 20)
+  double threshold = 20.0;         // refine where the indicator exceeds this (paper: 20)
   double coarsen_fraction = 0.25;  // coarsen where it is below threshold * this (hysteresis)
-  int max_levels = 6;            // halvings of the initial spacing at most
+  int max_levels = 6;              // halvings of the initial spacing at most
   // false (the paper's rule): a node's desired level is its own plus or minus one. true (for
   // the scaled indicator, |d2u| (dx/dx0)^2, in 2D/3D): the level the indicator asks for
   // directly, own + ceil(log4(value / threshold)) above the threshold and own +
   // floor(log4(value / (threshold * coarsen_fraction))) below its coarsening bound, since each
-  // halving divides the scaled indicator by four (issue 16: the +-1 rule made it flap).
+  // halving divides the scaled indicator by four (the +-1 rule made it flap).
   bool direct_levels = false;
   void validate() const;
 };
@@ -52,7 +52,7 @@ class DyadicLine {
  private:
   bool graded() const;
   double a_, unit_;
-  long long coarse_;        // initial spacing in finest units
+  long long coarse_;  // initial spacing in finest units
   int max_levels_;
   std::vector<long long> k_;  // node positions in finest units, increasing
 };

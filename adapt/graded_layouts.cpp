@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/errors.hpp"
-#include "core/node_generators.hpp"
+#include "core/common/errors.hpp"
+#include "core/nodes/node_generators.hpp"
 
 namespace meshfree {
 
@@ -23,7 +23,8 @@ std::vector<double> graded_axis(Grading g, int n, double lo, double hi) {
   for (int k = 0; k < n; ++k) {
     // k = i - 1 of eq 12; symmetric evaluation so that x(n-1-k) = 1 - x(k) holds exactly.
     const int j = std::min(k, n - 1 - k);
-    const double unit = 0.5 * (1.0 - std::sqrt(2.0) * std::cos(pi / 4.0 + j * pi / (2.0 * (n - 1))));
+    const double unit =
+        0.5 * (1.0 - std::sqrt(2.0) * std::cos(pi / 4.0 + j * pi / (2.0 * (n - 1))));
     const double s = (j == k) ? unit : 1.0 - unit;
     x[k] = lo + (hi - lo) * s;
   }

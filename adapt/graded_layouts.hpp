@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/node_set.hpp"
+#include "core/nodes/node_set.hpp"
 
 namespace meshfree {
 

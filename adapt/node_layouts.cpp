@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "adapt/spacing_layout.hpp"
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
 
 namespace meshfree {
 
@@ -15,7 +15,9 @@ NodeLayout node_layout_from_name(const std::string& name) {
   throw InputError("invalid parameter --layout = " + name + ": must be grid or scattered");
 }
 
-std::string node_layout_name(NodeLayout layout) { return layout == NodeLayout::Grid ? "grid" : "scattered"; }
+std::string node_layout_name(NodeLayout layout) {
+  return layout == NodeLayout::Grid ? "grid" : "scattered";
+}
 
 double axis_step(Grading g, int n, double x) {
   require_param(n >= 2, "nodes per side", n, ">= 2");
@@ -27,7 +29,8 @@ double axis_step(Grading g, int n, double x) {
 
 NodeSet layout_nodes(NodeLayout layout, Grading g, int n) {
   if (layout == NodeLayout::Grid) return graded_grid(g, 2, n);
-  return spacing_function_layout([g, n](double x, double y) { return std::min(axis_step(g, n, x), axis_step(g, n, y)); });
+  return spacing_function_layout(
+      [g, n](double x, double y) { return std::min(axis_step(g, n, x), axis_step(g, n, y)); });
 }
 
 }  // namespace meshfree

@@ -1,4 +1,4 @@
-// The node layouts a 2D case on the unit square can run on (issue 5): the tensor grid (uniform or
+// The node layouts a 2D case on the unit square can run on: the tensor grid (uniform or
 // the Chebyshev-like grid of paper eq 12, adapt/graded_layouts) or scattered nodes from the
 // spacing-function layout (adapt/spacing_layout) with the same local density: h(x, y) the
 // smaller of the two axis steps the grid would have at (x, y), from the continuous eq-12 map

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "core/operators.hpp"
+#include "core/operators/operators.hpp"
 
 namespace meshfree {
 
@@ -30,6 +30,7 @@ class SecondDerivativeIndicator final : public RefinementIndicator {
 // "second-derivative" (the paper's) | "scaled-second-derivative" (adapt/
 // scaled_second_derivative_indicator.hpp, which needs the initial spacing); InputError naming
 // --indicator otherwise.
-std::unique_ptr<RefinementIndicator> make_refinement_indicator(const std::string& name, double initial_spacing);
+std::unique_ptr<RefinementIndicator> make_refinement_indicator(const std::string& name,
+                                                               double initial_spacing);
 
 }  // namespace meshfree

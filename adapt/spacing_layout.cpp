@@ -10,7 +10,7 @@
 #include <string>
 
 #include "adapt/box_nodes.hpp"
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
 
 namespace meshfree {
 
@@ -18,7 +18,8 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, Kernel>;
-using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<VertexBase>>;
+using Delaunay =
+    CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<VertexBase>>;
 
 double checked_h(const SpacingFunction& h, double x, double y, double floor) {
   const double v = h(x, y);
@@ -29,8 +30,8 @@ double checked_h(const SpacingFunction& h, double x, double y, double floor) {
 }
 
 // Points from a to b (both included) spaced by h: equal steps of the integral of 1/h.
-void side_points(const SpacingFunction& h, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double floor,
-                 std::vector<Eigen::Vector2d>& out) {
+void side_points(const SpacingFunction& h, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                 double floor, std::vector<Eigen::Vector2d>& out) {
   const int fine = 4000;
   std::vector<double> cum(fine + 1, 0.0);
   const double len = (b - a).norm();
@@ -43,7 +44,8 @@ void side_points(const SpacingFunction& h, const Eigen::Vector2d& a, const Eigen
   for (int s = 1; s < steps; ++s) {
     const double target = cum[fine] * s / steps;
     const int k = static_cast<int>(std::lower_bound(cum.begin(), cum.end(), target) - cum.begin());
-    const double frac = (k == 0) ? 0.0 : (k - 1 + (target - cum[k - 1]) / (cum[k] - cum[k - 1])) / fine;
+    const double frac =
+        (k == 0) ? 0.0 : (k - 1 + (target - cum[k - 1]) / (cum[k] - cum[k - 1])) / fine;
     out.push_back(a + (b - a) * frac);
   }
 }
@@ -61,7 +63,8 @@ NodeSet spacing_function_layout(const SpacingFunction& h, double lo, double hi) 
   // 2. The sweep: potential positions start on the bottom side, finer than the smallest h there.
   double h_min = 1e300;
   for (int j = 0; j <= 100; ++j)
-    for (int i = 0; i <= 100; ++i) h_min = std::min(h_min, checked_h(h, lo + width * i / 100, lo + width * j / 100, floor));
+    for (int i = 0; i <= 100; ++i)
+      h_min = std::min(h_min, checked_h(h, lo + width * i / 100, lo + width * j / 100, floor));
   const int n_pdp = static_cast<int>(std::ceil(width / (0.2 * h_min))) + 1;
   std::vector<Eigen::Vector2d> pdp(n_pdp);
   for (int k = 0; k < n_pdp; ++k)  // a tiny deterministic ripple breaks the ties of a flat front
@@ -80,7 +83,8 @@ NodeSet spacing_function_layout(const SpacingFunction& h, double lo, double hi) 
     while (right + 1 < pdp.size() && (pdp[right + 1] - p).norm() < r) ++right;
     double a_left = std::numbers::pi, a_right = 0.0;
     if (left > 0) a_left = std::atan2(pdp[left - 1].y() - p.y(), pdp[left - 1].x() - p.x());
-    if (right + 1 < pdp.size()) a_right = std::atan2(pdp[right + 1].y() - p.y(), pdp[right + 1].x() - p.x());
+    if (right + 1 < pdp.size())
+      a_right = std::atan2(pdp[right + 1].y() - p.y(), pdp[right + 1].x() - p.x());
     if (a_left < 0.0) a_left += 2.0 * std::numbers::pi;  // the left neighbour below p
     if (a_right > a_left) a_right = 0.0, a_left = std::numbers::pi;
     std::vector<Eigen::Vector2d> fresh;
@@ -89,21 +93,24 @@ NodeSet spacing_function_layout(const SpacingFunction& h, double lo, double hi) 
       const Eigen::Vector2d q = p + r * Eigen::Vector2d(std::cos(a), std::sin(a));
       if (q.x() >= lo && q.x() <= hi) fresh.push_back(q);
     }
-    pdp.erase(pdp.begin() + static_cast<std::ptrdiff_t>(left), pdp.begin() + static_cast<std::ptrdiff_t>(right + 1));
+    pdp.erase(pdp.begin() + static_cast<std::ptrdiff_t>(left),
+              pdp.begin() + static_cast<std::ptrdiff_t>(right + 1));
     pdp.insert(pdp.begin() + static_cast<std::ptrdiff_t>(left), fresh.begin(), fresh.end());
   }
   for (const Eigen::Vector2d& p : interior) {
     const double d = std::min({p.x() - lo, hi - p.x(), p.y() - lo, hi - p.y()});
-    if (d > 0.5 * checked_h(h, std::clamp(p.x(), lo, hi), std::clamp(p.y(), lo, hi), floor)) points.push_back(p);
+    if (d > 0.5 * checked_h(h, std::clamp(p.x(), lo, hi), std::clamp(p.y(), lo, hi), floor))
+      points.push_back(p);
   }
 
   // 3. Dual areas from the Delaunay triangulation of all nodes.
   std::vector<std::pair<Kernel::Point_2, std::size_t>> pts;
-  for (std::size_t k = 0; k < points.size(); ++k) pts.push_back({Kernel::Point_2(points[k].x(), points[k].y()), k});
+  for (std::size_t k = 0; k < points.size(); ++k)
+    pts.push_back({Kernel::Point_2(points[k].x(), points[k].y()), k});
   Delaunay dt(pts.begin(), pts.end());
   if (dt.number_of_vertices() != points.size())
-    throw RunError("spacing_function_layout: coincident nodes (" + std::to_string(points.size() - dt.number_of_vertices()) +
-                   ")");
+    throw RunError("spacing_function_layout: coincident nodes (" +
+                   std::to_string(points.size() - dt.number_of_vertices()) + ")");
   std::vector<double> area(points.size(), 0.0);
   for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
     const double a = std::abs(dt.triangle(f).area()) / 3.0;

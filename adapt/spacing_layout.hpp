@@ -1,4 +1,4 @@
-// Scattered nodes on the square [lo, hi]^2 with a prescribed local spacing h(x, y) (issue 5: the
+// Scattered nodes on the square [lo, hi]^2 with a prescribed local spacing h(x, y) (the
 // general graded layout). Interior nodes come from an advancing-front sweep of potential node
 // positions in the manner of Fornberg & Flyer (2015, "Fast generation of 2-D node distributions
 // for mesh-free PDE discretizations"): the lowest potential position becomes a node, the
@@ -10,7 +10,7 @@
 
 #include <functional>
 
-#include "core/node_set.hpp"
+#include "core/nodes/node_set.hpp"
 
 namespace meshfree {
 

@@ -4,7 +4,7 @@
 //   meshfree burgers1d-adaptive --uniform --n0 1025   (the uniform comparison run)
 #include "app/case_command.hpp"
 #include "app/decimal_numbers.hpp"
-#include "problems/burgers1d_adaptive.hpp"
+#include "problems/cases/burgers1d_adaptive.hpp"
 
 namespace meshfree::cli {
 
@@ -20,17 +20,20 @@ Runner add_burgers1d_adaptive(CLI::App& app) {
         sub.add_option("--threshold", p.adapt.threshold, "Refine where the indicator exceeds this")
             ->capture_default_str();
         sub.add_option("--indicator", p.indicator,
-                       "Refinement indicator: second-derivative (the paper's |u_xx|) | scaled-second-derivative "
+                       "Refinement indicator: second-derivative (the paper's |u_xx|) | "
+                       "scaled-second-derivative "
                        "(|u_xx| (dx/dx0)^2: each further halving needs four times the curvature)")
             ->capture_default_str();
         sub.add_option("--coarsen-fraction", p.adapt.coarsen_fraction,
                        "Coarsen where the indicator < threshold * this (hysteresis)")
             ->capture_default_str();
-        sub.add_option("--max-levels", p.adapt.max_levels, "Halvings of the initial spacing at most")
+        sub.add_option("--max-levels", p.adapt.max_levels,
+                       "Halvings of the initial spacing at most")
             ->capture_default_str();
         sub.add_option("--adapt-interval", p.adapt_interval, "Time between adaptation passes")
             ->capture_default_str();
-        sub.add_flag("!--uniform", p.adaptive, "No adaptation: the uniform n0 grid (comparison run)");
+        sub.add_flag("!--uniform", p.adaptive,
+                     "No adaptation: the uniform n0 grid (comparison run)");
         sub.add_flag("!--no-vtk", p.write_vtk, "Do not write the VTK series");
       },
       [](const Burgers1dParams& p) { run_burgers1d_adaptive(p); });

@@ -2,7 +2,7 @@
 //   meshfree burgers3d                               (GSPH-W4, 41^3 nodes, nu = 0.05)
 //   meshfree burgers3d --method rbf --nu 0.25 --n 21 --out runs/b3d-rbf
 #include "app/case_command.hpp"
-#include "problems/burgers3d.hpp"
+#include "problems/cases/burgers3d.hpp"
 
 namespace meshfree::cli {
 

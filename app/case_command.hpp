@@ -28,7 +28,8 @@ Runner add_case(CLI::App& app, const std::string& name, const std::string& descr
   st->method.init_from(st->params.method);
   st->method.add_to(*sub, true);
   if constexpr (Time) st->time.add_to(*sub, st->params.time);
-  if constexpr (requires { st->params.checkpoint; }) add_checkpoint_options(*sub, st->params.checkpoint);
+  if constexpr (requires { st->params.checkpoint; })
+    add_checkpoint_options(*sub, st->params.checkpoint);
   add_common_options(*sub, st->params.out, st->common);
   return [sub, st, run]() {
     if (!sub->parsed()) return;

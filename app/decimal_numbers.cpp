@@ -25,8 +25,9 @@ CLI::Validator decimal_real() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
         // decimal with optional exponent, or inf/nan (which the cases' own ranges refuse by name)
-        static const std::regex pattern("[+-]?(([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][+-]?[0-9]+)?|inf|infinity|nan)",
-                                        std::regex::icase);
+        static const std::regex pattern(
+            "[+-]?(([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][+-]?[0-9]+)?|inf|infinity|nan)",
+            std::regex::icase);
         if (!std::regex_match(s, pattern)) return "'" + s + "' is not a decimal number";
         return {};
       },
@@ -44,10 +45,13 @@ std::string exact_number(double v) {
 void require_decimal_numbers(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {
     const std::string type = opt->get_type_name();
-    if (type == "INT" || type == "UINT") opt->transform(decimal_integer());
-    else if (type == "FLOAT") opt->transform(decimal_real());
+    if (type == "INT" || type == "UINT")
+      opt->transform(decimal_integer());
+    else if (type == "FLOAT")
+      opt->transform(decimal_real());
   }
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_decimal_numbers(*sub);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    require_decimal_numbers(*sub);
 }
 
 }  // namespace meshfree::cli

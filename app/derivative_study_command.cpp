@@ -5,7 +5,7 @@
 
 #include "app/commands.hpp"
 #include "app/method_options.hpp"
-#include "problems/derivative_study.hpp"
+#include "problems/cases/derivative_study.hpp"
 
 namespace meshfree::cli {
 

@@ -11,8 +11,10 @@
 namespace meshfree::cli {
 
 inline void add_grading_option(CLI::App& sub, Grading& grading) {
-  const std::map<std::string, Grading> names{{"uniform", Grading::Uniform}, {"chebyshev", Grading::Chebyshev}};
-  sub.add_option("--grading", grading, "Node layout: uniform | chebyshev (paper eq 12, finer at the walls)")
+  const std::map<std::string, Grading> names{{"uniform", Grading::Uniform},
+                                             {"chebyshev", Grading::Chebyshev}};
+  sub.add_option("--grading", grading,
+                 "Node layout: uniform | chebyshev (paper eq 12, finer at the walls)")
       ->transform(CLI::CheckedTransformer(names))
       ->default_str(grading_name(grading));
 }

@@ -6,7 +6,7 @@
 
 #include "app/case_command.hpp"
 #include "app/grading_option.hpp"
-#include "problems/heat_conduction.hpp"
+#include "problems/cases/heat_conduction.hpp"
 
 namespace meshfree::cli {
 
@@ -18,10 +18,13 @@ Runner add_heat(CLI::App& app) {
       "and summary.json. Runs on P processes under mpirun -np P (every scheme and checkpoints; "
       "the VTK frames are then one piece per process with a heat_NNNN.pvtu each).",
       [](CLI::App& sub, HeatParams& p) {
-        sub.add_option("--n", p.n, "Nodes per side (scattered: as dense as the n x n grid)")->capture_default_str();
-        const std::map<std::string, NodeLayout> layouts{{"grid", NodeLayout::Grid}, {"scattered", NodeLayout::Scattered}};
+        sub.add_option("--n", p.n, "Nodes per side (scattered: as dense as the n x n grid)")
+            ->capture_default_str();
+        const std::map<std::string, NodeLayout> layouts{{"grid", NodeLayout::Grid},
+                                                        {"scattered", NodeLayout::Scattered}};
         sub.add_option("--layout", p.layout,
-                       "Nodes: grid (tensor grid) | scattered (spacing-function layout with the grid's local spacing, "
+                       "Nodes: grid (tensor grid) | scattered (spacing-function layout with the "
+                       "grid's local spacing, "
                        "profiles by RBF interpolation)")
             ->transform(CLI::CheckedTransformer(layouts))
             ->default_str(node_layout_name(p.layout));

@@ -11,9 +11,9 @@
 #include "app/commands.hpp"
 #include "app/decimal_numbers.hpp"
 #include "app/method_options.hpp"
-#include "core/errors.hpp"
-#include "core/interrupt.hpp"
-#include "core/petsc_session.hpp"
+#include "core/common/errors.hpp"
+#include "core/common/interrupt.hpp"
+#include "core/parallel/petsc_session.hpp"
 
 int main(int argc, char** argv) {
   // PETSc options (one dash: -snes_monitor, -ksp_type gmres) go to PETSc, the rest to us.
@@ -27,31 +27,34 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Print the options of every subcommand");
   app.set_version_flag("--version", "meshfree " MESHFREE_VERSION);
   std::vector<meshfree::cli::Runner> runners{meshfree::cli::add_derivative_study(app),
-                                            meshfree::cli::add_heat(app),
-                                            meshfree::cli::add_burgers3d(app),
-                                            meshfree::cli::add_burgers1d_adaptive(app),
-                                            meshfree::cli::add_burgers2d_adaptive(app),
-                                            meshfree::cli::add_burgers3d_adaptive(app),
-                                            meshfree::cli::add_poiseuille(app),
-                                            meshfree::cli::add_cavity(app),
-                                            meshfree::cli::add_natconv(app)};
+                                             meshfree::cli::add_heat(app),
+                                             meshfree::cli::add_burgers3d(app),
+                                             meshfree::cli::add_burgers1d_adaptive(app),
+                                             meshfree::cli::add_burgers2d_adaptive(app),
+                                             meshfree::cli::add_burgers3d_adaptive(app),
+                                             meshfree::cli::add_poiseuille(app),
+                                             meshfree::cli::add_cavity(app),
+                                             meshfree::cli::add_natconv(app)};
   meshfree::cli::require_decimal_numbers(app);
   meshfree::cli::add_config_option(app);
   // A first word that names no case gets its own message (CLI11 would say that a subcommand
   // is required).
-  if (ours.size() > 1 && ours[1][0] != '-' && app.get_subcommands([&](CLI::App* s) { return s->get_name() == ours[1]; }).empty()) {
+  if (ours.size() > 1 && ours[1][0] != '-' &&
+      app.get_subcommands([&](CLI::App* s) { return s->get_name() == ours[1]; }).empty()) {
     std::string names;
     for (const CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
       names += (names.empty() ? "" : ", ") + s->get_name();
-    std::fprintf(stderr, "meshfree: error: unknown subcommand '%s'; the cases are %s (meshfree --help)\n", ours[1],
-                 names.c_str());
+    std::fprintf(stderr,
+                 "meshfree: error: unknown subcommand '%s'; the cases are %s (meshfree --help)\n",
+                 ours[1], names.c_str());
     return 2;
   }
   // Parsing comes before PETSc (an option error costs no MPI start-up); under mpirun every
   // process parses the same line and only the first prints what parsing says (the launcher's
   // rank, from its environment, until MPI is up).
   int rank = meshfree::launcher_rank(), processes = 1;
-  if (rank != 0 && !std::freopen("/dev/null", "w", stdout)) return 3;  // the first process speaks for the run
+  if (rank != 0 && !std::freopen("/dev/null", "w", stdout))
+    return 3;  // the first process speaks for the run
   auto input_error = [&](const char* what) {
     if (rank == 0) std::fprintf(stderr, "meshfree: error: %s\n", what);
     return 2;
@@ -83,19 +86,23 @@ int main(int argc, char** argv) {
     return 3;
   }
   if (processes > 1) {
-    const std::string name = app.get_subcommands().empty() ? "" : app.get_subcommands()[0]->get_name();
-    if (name != "burgers3d" && name != "heat" && name != "cavity" && name != "natconv" && name != "derivative-study" &&
-        name != "poiseuille")
-      return input_error(("meshfree " + name + " on " + std::to_string(processes) +
-                          " processes: this case does not run distributed yet (burgers3d, heat, poiseuille, "
-                          "derivative-study, cavity and natconv do); run it as one process, without mpirun" +
-                          (name.find("adaptive") != std::string::npos
-                               ? " (the adaptive cases change their node sets, which the distributed runs do not "
-                                 "split yet)"
-                               : ""))
-                             .c_str());
+    const std::string name =
+        app.get_subcommands().empty() ? "" : app.get_subcommands()[0]->get_name();
+    if (name != "burgers3d" && name != "heat" && name != "cavity" && name != "natconv" &&
+        name != "derivative-study" && name != "poiseuille")
+      return input_error(
+          ("meshfree " + name + " on " + std::to_string(processes) +
+           " processes: this case does not run distributed yet (burgers3d, heat, poiseuille, "
+           "derivative-study, cavity and natconv do); run it as one process, without mpirun" +
+           (name.find("adaptive") != std::string::npos
+                ? " (the adaptive cases change their node sets, which the distributed runs do not "
+                  "split yet)"
+                : ""))
+              .c_str());
   }
-  const std::string who = processes > 1 ? " (process " + std::to_string(rank) + " of " + std::to_string(processes) + ")" : "";
+  const std::string who =
+      processes > 1 ? " (process " + std::to_string(rank) + " of " + std::to_string(processes) + ")"
+                    : "";
   try {
     meshfree::install_interrupt_handlers();  // after PETSc, whose own handlers are off
     for (auto& run : runners) run();

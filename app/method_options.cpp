@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
 
 namespace meshfree::cli {
 
@@ -13,7 +13,9 @@ void MethodOptions::init_from(const MethodParams& defaults) {
   params = defaults;
   kernel = Kernel(defaults.gsph.kernel).name();
   form = defaults.gsph.form == GsphForm::Joint ? "joint" : "sequential";
-  grad_h = defaults.gsph.grad_h == GradHMode::Auto ? "auto" : defaults.gsph.grad_h == GradHMode::On ? "on" : "off";
+  grad_h = defaults.gsph.grad_h == GradHMode::Auto ? "auto"
+           : defaults.gsph.grad_h == GradHMode::On ? "on"
+                                                   : "off";
   shape = kernel_shape_name(defaults.gsph.shape);
   laplacian = gsph_laplacian_name(defaults.gsph.laplacian);
 }
@@ -28,25 +30,35 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
         ->capture_default_str();
   }
   app.add_option("--kappa", params.gsph.kappa,
-                 "GSPH/SPH smoothing length h = kappa*dx; 0 = stable default (1D: W3 1.1, W4 1.25, W5 1.0; 2D: W3 1.1, W4 1.08, W5 0.9; 3D: W3 1.05, W4 1.05, W5 0.95)")
+                 "GSPH/SPH smoothing length h = kappa*dx; 0 = stable default (1D: W3 1.1, W4 1.25, "
+                 "W5 1.0; 2D: W3 1.1, W4 1.08, W5 0.9; 3D: W3 1.05, W4 1.05, W5 0.95)")
       ->capture_default_str();
-  app.add_option("--gsph-form", form, "GSPH system: joint (gradient+Hessian) | sequential (paper eqs 2-3)")
+  app.add_option("--gsph-form", form,
+                 "GSPH system: joint (gradient+Hessian) | sequential (paper eqs 2-3)")
       ->capture_default_str();
   app.add_option("--gsph-order", params.gsph.order,
-                 "GSPH gradient's Taylor order at interior nodes: 2 (the paper's, exact on quadratics) | 3 (cubic terms "
-                 "with third kernel derivatives as test functions: exact on cubics; the Hessian and Laplacian stay order 2, see "
+                 "GSPH gradient's Taylor order at interior nodes: 2 (the paper's, exact on "
+                 "quadratics) | 3 (cubic terms "
+                 "with third kernel derivatives as test functions: exact on cubics; the Hessian "
+                 "and Laplacian stay order 2, see "
                  "--gsph-laplacian quartic)")
       ->capture_default_str();
-  app.add_option("--grad-h", grad_h, "GSPH/SPH grad-h term of paper eq 11: auto (on when h varies) | on | off")
+  app.add_option("--grad-h", grad_h,
+                 "GSPH/SPH grad-h term of paper eq 11: auto (on when h varies) | on | off")
       ->capture_default_str();
   app.add_option("--kernel-shape", shape,
-                 "GSPH kernel shape: axes (stretched to the node's cell along each axis; isotropic on square cells) | isotropic")
+                 "GSPH kernel shape: axes (stretched to the node's cell along each axis; isotropic "
+                 "on square cells) | isotropic")
       ->capture_default_str();
   app.add_option("--gsph-laplacian", laplacian,
-                 "GSPH Laplacian: auto (taylor on tensor grids and in 1D, positive on scattered and adapted 2D/3D nodes and for W4 in 2D) | "
-                 "taylor (trace of the GSPH Hessian, paper eqs 1-3) | positive (kernel pair sum tilted to be exact on "
-                 "quadratics with positive weights: stable on any node set) | quartic (the positive one, made exact on quartics "
-                 "at nodes whose stencil is point-symmetric: order 4 there; with --gsph-order 3 on the fronts)")
+                 "GSPH Laplacian: auto (taylor on tensor grids and in 1D, positive on scattered "
+                 "and adapted 2D/3D nodes and for W4 in 2D) | "
+                 "taylor (trace of the GSPH Hessian, paper eqs 1-3) | positive (kernel pair sum "
+                 "tilted to be exact on "
+                 "quadratics with positive weights: stable on any node set) | quartic (the "
+                 "positive one, made exact on quartics "
+                 "at nodes whose stencil is point-symmetric: order 4 there; with --gsph-order 3 on "
+                 "the fronts)")
       ->capture_default_str();
   app.add_option("--rbf-q", params.mq.q, "MQ exponent q in (r^2+c^2)^q")->capture_default_str();
   app.add_option("--rbf-c", params.mq.c_factor, "MQ shape parameter c in units of dx")
@@ -61,21 +73,29 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
   app.add_option("--rbf-fd-min-size", params.rbf_fd.min_size_factor,
                  "RBF-FD minimum stencil size in multiples of the monomial count")
       ->capture_default_str();
-  app.add_option("--rbf-fd-max-size", params.rbf_fd.max_size_factor,
-                 "RBF-FD maximum stencil size in multiples of the monomial count (the nearest are kept)")
+  app.add_option(
+         "--rbf-fd-max-size", params.rbf_fd.max_size_factor,
+         "RBF-FD maximum stencil size in multiples of the monomial count (the nearest are kept)")
       ->capture_default_str();
 }
 
 MethodParams MethodOptions::resolve() const {
   MethodParams p = params;
   p.gsph.kernel = Kernel::from_name(kernel).type();
-  if (form == "joint") p.gsph.form = GsphForm::Joint;
-  else if (form == "sequential") p.gsph.form = GsphForm::Sequential;
-  else throw InputError("invalid parameter --gsph-form = " + form + ": must be joint or sequential");
-  if (grad_h == "auto") p.gsph.grad_h = GradHMode::Auto;
-  else if (grad_h == "on") p.gsph.grad_h = GradHMode::On;
-  else if (grad_h == "off") p.gsph.grad_h = GradHMode::Off;
-  else throw InputError("invalid parameter --grad-h = " + grad_h + ": must be auto, on or off");
+  if (form == "joint")
+    p.gsph.form = GsphForm::Joint;
+  else if (form == "sequential")
+    p.gsph.form = GsphForm::Sequential;
+  else
+    throw InputError("invalid parameter --gsph-form = " + form + ": must be joint or sequential");
+  if (grad_h == "auto")
+    p.gsph.grad_h = GradHMode::Auto;
+  else if (grad_h == "on")
+    p.gsph.grad_h = GradHMode::On;
+  else if (grad_h == "off")
+    p.gsph.grad_h = GradHMode::Off;
+  else
+    throw InputError("invalid parameter --grad-h = " + grad_h + ": must be auto, on or off");
   p.gsph.shape = kernel_shape_from_name(shape);
   p.gsph.laplacian = gsph_laplacian_from_name(laplacian);
   p.validate();
@@ -84,10 +104,12 @@ MethodParams MethodOptions::resolve() const {
 
 void add_common_options(CLI::App& app, std::filesystem::path& out, CommonOptions& common) {
   app.add_option("--out", out, "Output directory (created if needed)")->capture_default_str();
-  app.add_option("--threads", common.threads, "OpenMP threads; 0 = OpenMP default (OMP_NUM_THREADS or all cores)")
+  app.add_option("--threads", common.threads,
+                 "OpenMP threads; 0 = OpenMP default (OMP_NUM_THREADS or all cores)")
       ->capture_default_str();
   app.add_option("--vtk-cells", common.vtk_cells,
-                 "VTK cells: delaunay (the nodes' Delaunay triangulation, for ParaView's filters) | vertex (points only)")
+                 "VTK cells: delaunay (the nodes' Delaunay triangulation, for ParaView's filters) "
+                 "| vertex (points only)")
       ->capture_default_str();
 }
 
@@ -95,13 +117,16 @@ void add_config_option(CLI::App& app) {
   // CLI11 reads config files on the main app only; a [<case>] section sets that case's options.
   // fallthrough lets --config follow the case's name on the command line.
   app.set_config("--config", "",
-                 "Read options from a TOML file: a [<case>] section with key = value per option (e.g. the run.toml a "
+                 "Read options from a TOML file: a [<case>] section with key = value per option "
+                 "(e.g. the run.toml a "
                  "run writes beside summary.json); the command line wins over the file");
   app.allow_config_extras(CLI::config_extras_mode::error);
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
-    sub->footer("Also: --config FILE reads these options from a TOML file (a [" + sub->get_name() +
-                "] section, e.g. the run.toml a run writes); PETSc options follow with one dash (-snes_monitor). "
-                "Exit codes: 0 ok, 2 bad input, 3 the run failed, 130/143 interrupted by SIGINT/SIGTERM.");
+    sub->footer(
+        "Also: --config FILE reads these options from a TOML file (a [" + sub->get_name() +
+        "] section, e.g. the run.toml a run writes); PETSc options follow with one dash "
+        "(-snes_monitor). "
+        "Exit codes: 0 ok, 2 bad input, 3 the run failed, 130/143 interrupted by SIGINT/SIGTERM.");
     sub->fallthrough();
     sub->allow_config_extras(CLI::config_extras_mode::error);
   }
@@ -113,8 +138,9 @@ std::string effective_config(const CLI::App& sub) {
   std::string text, line;
   while (std::getline(options, line))
     if (line.rfind("restart=", 0) != 0) text += line + "\n";
-  return "# meshfree " + sub.get_name() + ": the effective options of this run; repeat it with\n#   meshfree " +
-         sub.get_name() + " --config run.toml\n[" + sub.get_name() + "]\n" + text;
+  return "# meshfree " + sub.get_name() +
+         ": the effective options of this run; repeat it with\n#   meshfree " + sub.get_name() +
+         " --config run.toml\n[" + sub.get_name() + "]\n" + text;
 }
 
 void require_config_sections(const CLI::App& app) {
@@ -129,19 +155,23 @@ void require_config_sections(const CLI::App& app) {
     const std::size_t a = line.find_first_not_of(" \t");
     if (a == std::string::npos || line[a] != '[') continue;
     const std::size_t b = line.find(']', a);
-    const std::string section = line.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
+    const std::string section =
+        line.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
     if (section != run)
       throw InputError("invalid parameter --config = " + file + ": its section [" + section +
-                       "] holds options of another case; this run is " + run + " (use a [" + run + "] section)");
+                       "] holds options of another case; this run is " + run + " (use a [" + run +
+                       "] section)");
   }
 }
 
 void add_checkpoint_options(CLI::App& app, CheckpointParams& p) {
   app.add_option("--checkpoint-interval", p.interval,
-                 "Write <out>/checkpoint.cbor every this much of the case's time (0 = only when interrupted)")
+                 "Write <out>/checkpoint.cbor every this much of the case's time (0 = only when "
+                 "interrupted)")
       ->capture_default_str();
   app.add_option("--restart", p.restart,
-                 "Continue from DIR/checkpoint.cbor (same parameters; frames of DIR's series up to it are kept when "
+                 "Continue from DIR/checkpoint.cbor (same parameters; frames of DIR's series up to "
+                 "it are kept when "
                  "--out is DIR)");
 }
 

@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 
-#include "core/engine_registry.hpp"
+#include "core/weights/engine_registry.hpp"
 #include "output/checkpoint.hpp"
 #include "output/vtk_series_writer.hpp"
 
@@ -40,6 +40,7 @@ void require_config_sections(const CLI::App& app);
 void apply_threads(int threads);
 
 // --checkpoint-interval and --restart (time-dependent cases).
-void add_checkpoint_options(CLI::App& app, CheckpointParams& p);  // InputError unless threads >= 0 (0: OpenMP's default)
+void add_checkpoint_options(
+    CLI::App& app, CheckpointParams& p);  // InputError unless threads >= 0 (0: OpenMP's default)
 
 }  // namespace meshfree::cli

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/time_loop.hpp"
+#include "core/time/time_loop.hpp"
 
 namespace meshfree::cli {
 

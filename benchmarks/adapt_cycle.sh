@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Benchmark of issue 5: time per refinement cycle (marking, CGAL insertion/removal, stencils and
+# Benchmark: time per refinement cycle (marking, CGAL insertion/removal, stencils and
 # operators, solution transfer) against node count, from `meshfree burgers2d-adaptive` to t = 0.25
 # on 9^2, 17^2 and 33^2 lattices (3 levels): the incremental rebuild (rows of unchanged stencils
 # copied, the default) against `--full-rebuild` in the same invocation, per cycle and per node;
-# the same for `meshfree burgers3d-adaptive` (issue 16) on 9^3, 17^3 and 25^3 lattices (2 levels,
+# the same for `meshfree burgers3d-adaptive` on 9^3, 17^3 and 25^3 lattices (2 levels,
 # to t = 0.1), with the cost per changed (inserted or removed) node, split into the phases of
 # summary.json's metrics.adaptation.phase_seconds: the rebuild (marking and CGAL, node set, stencils,
 # weights, transfer), which should follow the changed nodes, and the time-step bounds (power

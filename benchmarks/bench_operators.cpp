@@ -1,13 +1,13 @@
 // Benchmark: operator build time per node (search + stencils, weights + assembly) for one
 // method on an n^dim uniform grid. Sample: bench_operators --dim 3 --n 41 --method gsph
+#include <omp.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
-#include <omp.h>
 
-#include "core/engine_registry.hpp"
-#include "core/node_generators.hpp"
-#include "core/operators.hpp"
+#include "core/nodes/node_generators.hpp"
+#include "core/operators/operators.hpp"
+#include "core/weights/engine_registry.hpp"
 
 int main(int argc, char** argv) {
   using namespace meshfree;
@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--method", method)->capture_default_str();
   app.add_option("--kernel", kernel)->capture_default_str();
   app.add_option("--rbf-support", support)->capture_default_str();
-  app.add_option("--ops", ops_name, "all | burgers (first derivatives and Laplacian)")->capture_default_str();
+  app.add_option("--ops", ops_name, "all | burgers (first derivatives and Laplacian)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   MethodParams p;
   p.method = method;
@@ -38,11 +39,11 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   const Operators D = build_operators(nodes, *engine, ops, &t, &st);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("{\"method\": \"%s\", \"dim\": %d, \"n\": %d, \"nodes\": %d, \"threads\": %d, "
-              "\"mean_stencil\": %.1f, \"search_s\": %.3f, \"weights_s\": %.3f, \"total_s\": %.3f, "
-              "\"us_per_node\": %.2f, \"nnz_per_operator\": %ld}\n",
-              engine->name().c_str(), dim, n, nodes.size(), omp_get_max_threads(), st.mean_size(),
-              t.search, t.weights, total, 1e6 * total / nodes.size(),
-              static_cast<long>(D[Op::Dx].nonZeros()));
+  std::printf(
+      "{\"method\": \"%s\", \"dim\": %d, \"n\": %d, \"nodes\": %d, \"threads\": %d, "
+      "\"mean_stencil\": %.1f, \"search_s\": %.3f, \"weights_s\": %.3f, \"total_s\": %.3f, "
+      "\"us_per_node\": %.2f, \"nnz_per_operator\": %ld}\n",
+      engine->name().c_str(), dim, n, nodes.size(), omp_get_max_threads(), st.mean_size(), t.search,
+      t.weights, total, 1e6 * total / nodes.size(), static_cast<long>(D[Op::Dx].nonZeros()));
   return 0;
 }

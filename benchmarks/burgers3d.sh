@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 3: `meshfree burgers3d --n 41 --nu 0.05` to t = 1.5 for GSPH (the
+# Benchmark: `meshfree burgers3d --n 41 --nu 0.05` to t = 1.5 for GSPH (the
 # baseline of this invocation) and MQ-RBF, split into operator build and time stepping, with
 # node-steps per second and the wall-time ratio RBF / GSPH. Target: each run under 60 s.
 # Usage: benchmarks/burgers3d.sh [build-dir] [n]

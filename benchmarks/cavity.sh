@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 4: `meshfree cavity --re 1000 --n 129 --solver march` to steady state with the direct
+# Benchmark: `meshfree cavity --re 1000 --n 129 --solver march` to steady state with the direct
 # pressure solve, for the given runs (default: GSPH-W4 and RBF-FD, the issue's pair), with the
 # wall time of each command, its split (operator build / Runge-Kutta predictor / pressure
 # projection), steps, and the deviation from Erturk et al. The ratio column is each run's wall

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 14: the steady Re 1000 cavity by Newton (`meshfree cavity --re 1000 --n 129`,
+# Benchmark: the steady Re 1000 cavity by Newton (`meshfree cavity --re 1000 --n 129`,
 # GSPH-W3 and RBF-FD) beside OpenFOAM's simpleFoam on 128^2 cells (../shared/anchors, what a user
 # would run instead), in one invocation: simpleFoam runs before and after ours and each of our
 # runs is reported as a ratio to the mean of the two. Then the issue's other targets: natconv

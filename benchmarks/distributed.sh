@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Benchmark of issue 15: burgers3d RBF-FD on 1 and 2 processes (mpirun, one thread each), in one
+# Benchmark: burgers3d RBF-FD on 1 and 2 processes (mpirun, one thread each), in one
 # invocation, the 2-process run with its default split (each process generates its box of the
-# grid, core/grid_block), then with the stencil graph's splits of the whole grid, PT-Scotch's and
+# grid, core/parallel/grid_block), then with the stencil graph's splits of the whole grid, PT-Scotch's and
 # the Morton curve's (their halos and set-up times): wall time, speed-up, the share of the time loop (or solve) PETSc spends in
 # scatters (VecScatterBegin/End from -log_view: the ghost updates, and the solvers' own), and
 # the peak memory of each process; then the largest size, serially with two threads against 2 processes, for the
 # memory a process needs (operators, fields and coordinates are per process);
-# then the IMEX run of issue 14 (41^3, nu 0.25, ARS(3,4,3) to t = 1.5) on 1 and 2 processes,
+# then the IMEX run (41^3, nu 0.25, ARS(3,4,3) to t = 1.5) on 1 and 2 processes,
 # whose stage systems are one distributed GMRES solve; then the cavity at Re 1000 by Newton
 # (GSPH-W3, grid-sequenced from 33^2) on 1 and 2 processes, one MPIAIJ Jacobian factorised by
 # MUMPS. The accuracy column is burgers3d's worst L1 error, or the cavity's largest deviation

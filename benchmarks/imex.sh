@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 14, part 3: IMEX time stepping (--scheme imex-ars343 and imex-ars443,
+# Benchmark: IMEX time stepping (--scheme imex-ars343 and imex-ars443,
 # diffusion implicit) against the explicit SSP-RK3 baseline, run in the same invocation, for
 #   burgers3d --n N --nu 0.25 --method rbf-fd        (to t = 1.5; N = 41 by default; the explicit
 #                                                     run alone takes about 13 minutes at 41)

@@ -8,5 +8,5 @@ add_library(meshfree_output
   node_array_file.cpp
 )
 target_include_directories(meshfree_output PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(meshfree_output PUBLIC meshfree_core meshfree_adapt nlohmann_json::nlohmann_json
+target_link_libraries(meshfree_output PUBLIC meshfree_parallel meshfree_adapt nlohmann_json::nlohmann_json
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML VTK::IOParallelXML VTK::ParallelMPI)

@@ -1,11 +1,11 @@
 #include "output/atomic_file.hpp"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <unistd.h>
 
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
 
 namespace meshfree {
 
@@ -37,8 +37,8 @@ void write_text_atomically(const fs::path& target, const std::string& text) {
     out << text;
     out.close();
     if (!out)
-      throw RunError("cannot write " + target.string() + " (" + (errno != 0 ? std::strerror(errno) : "write failed") +
-                     ")");
+      throw RunError("cannot write " + target.string() + " (" +
+                     (errno != 0 ? std::strerror(errno) : "write failed") + ")");
   });
 }
 
@@ -47,7 +47,8 @@ void ensure_output_directory(const fs::path& dir) {
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
     throw InputError("invalid parameter --out = " + dir.string() +
-                     ": must be a directory that can be created and written (" + ec.message() + ")");
+                     ": must be a directory that can be created and written (" + ec.message() +
+                     ")");
   // A directory that exists may still refuse files (/proc/self, read-only mounts): probe it.
   const fs::path probe = temporary_sibling(dir / "write-probe");
   {
@@ -57,8 +58,9 @@ void ensure_output_directory(const fs::path& dir) {
     const bool ok = static_cast<bool>(out);
     fs::remove(probe, ec);
     if (!ok)
-      throw InputError("invalid parameter --out = " + dir.string() +
-                       ": must be a directory that can be created and written (a file cannot be written there)");
+      throw InputError(
+          "invalid parameter --out = " + dir.string() +
+          ": must be a directory that can be created and written (a file cannot be written there)");
   }
 }
 

@@ -7,8 +7,8 @@
 #include <iterator>
 #include <set>
 
-#include "core/distributed_block.hpp"
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
+#include "core/parallel/distributed_block.hpp"
 #include "output/atomic_file.hpp"
 
 namespace meshfree {
@@ -22,9 +22,11 @@ Json matrix_to_json(const Eigen::MatrixXd& m) {
 }
 
 Eigen::MatrixXd matrix_from_json(const Json& j) {
-  const Eigen::Index rows = j.at("rows").get<Eigen::Index>(), cols = j.at("cols").get<Eigen::Index>();
+  const Eigen::Index rows = j.at("rows").get<Eigen::Index>(),
+                     cols = j.at("cols").get<Eigen::Index>();
   const auto& bytes = j.at("data").get_binary();
-  if (rows < 0 || cols < 0 || bytes.size() != sizeof(double) * static_cast<std::size_t>(rows * cols))
+  if (rows < 0 || cols < 0 ||
+      bytes.size() != sizeof(double) * static_cast<std::size_t>(rows * cols))
     throw InputError("invalid parameter --restart: an array of the checkpoint has the wrong size");
   Eigen::MatrixXd m(rows, cols);
   if (!bytes.empty()) std::memcpy(m.data(), bytes.data(), bytes.size());
@@ -33,13 +35,14 @@ Eigen::MatrixXd matrix_from_json(const Json& j) {
 
 // Keys that say where the run writes or how long it runs, not what it computes.
 const std::set<std::string>& ignored_keys() {
-  static const std::set<std::string> keys{"out",          "output_times",        "largest_step",  "threads",
-                                          "vtk_interval", "checkpoint_interval", "max_time",      "times",
-                                          "vtk",          "write_vtk"};
+  static const std::set<std::string> keys{
+      "out",      "output_times", "largest_step", "threads",  "vtk_interval", "checkpoint_interval",
+      "max_time", "times",        "vtk",          "write_vtk"};
   return keys;
 }
 
-void collect_differences(const Json& a, const Json& b, const std::string& prefix, std::vector<std::string>& out) {
+void collect_differences(const Json& a, const Json& b, const std::string& prefix,
+                         std::vector<std::string>& out) {
   if (a.is_object() && b.is_object()) {
     std::set<std::string> keys;
     for (auto it = a.begin(); it != a.end(); ++it) keys.insert(it.key());
@@ -47,8 +50,10 @@ void collect_differences(const Json& a, const Json& b, const std::string& prefix
     for (const std::string& k : keys) {
       if (ignored_keys().count(k)) continue;
       const std::string path = prefix.empty() ? k : prefix + "." + k;
-      if (!a.contains(k) || !b.contains(k)) out.push_back(path);
-      else collect_differences(a[k], b[k], path, out);
+      if (!a.contains(k) || !b.contains(k))
+        out.push_back(path);
+      else
+        collect_differences(a[k], b[k], path, out);
     }
   } else if (a.is_number() && b.is_number() && (a.is_number_float() || b.is_number_float())) {
     // Floating values to 12 digits: a step chosen from a power iteration (stable_time_step)
@@ -65,7 +70,8 @@ const Json* find_path(const Json& j, const std::string& path) {
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = path.find('.', start);
-    const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string key =
+        path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (!cur->is_object() || !cur->contains(key)) return nullptr;
     cur = &(*cur)[key];
     if (dot == std::string::npos) return cur;
@@ -75,7 +81,9 @@ const Json* find_path(const Json& j, const std::string& path) {
 
 }  // namespace
 
-std::filesystem::path checkpoint_path(const std::filesystem::path& dir) { return dir / "checkpoint.cbor"; }
+std::filesystem::path checkpoint_path(const std::filesystem::path& dir) {
+  return dir / "checkpoint.cbor";
+}
 
 namespace {
 
@@ -98,7 +106,8 @@ void write_cbor(const std::filesystem::path& dir, const Json& j) {
   write_atomically(checkpoint_path(dir), [&](const std::filesystem::path& tmp) {
     errno = 0;
     std::ofstream out(tmp, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out)
       throw RunError("cannot write the checkpoint " + checkpoint_path(dir).string() + " (" +
@@ -110,18 +119,22 @@ void write_cbor(const std::filesystem::path& dir, const Json& j) {
 std::string named_node_file(const std::filesystem::path& dir) {
   std::ifstream in(checkpoint_path(dir), std::ios::binary);
   if (!in) return {};
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
   const Json j = Json::from_cbor(bytes, true, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("node_file") || !j["node_file"].is_string()) return {};
+  if (j.is_discarded() || !j.is_object() || !j.contains("node_file") || !j["node_file"].is_string())
+    return {};
   return j["node_file"].get<std::string>();
 }
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& cp) { write_cbor(dir, checkpoint_json(cp)); }
+void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& cp) {
+  write_cbor(dir, checkpoint_json(cp));
+}
 
-void write_checkpoint(const ProcessGroup& group, const DistributedBlock& block, const std::filesystem::path& dir,
-                      const Checkpoint& cp) {
+void write_checkpoint(const ProcessGroup& group, const DistributedBlock& block,
+                      const std::filesystem::path& dir, const Checkpoint& cp) {
   // The node file the present checkpoint does not name.
   int which = 0;
   group.on_root([&] { which = named_node_file(dir) == "checkpoint.nodes.0" ? 1 : 0; });
@@ -137,7 +150,8 @@ void write_checkpoint(const ProcessGroup& group, const DistributedBlock& block, 
     j["node_file"] = name;
     j["node_rows"] = block.global_count;
     Json fields = Json::object();
-    for (const NodeArrayEntry& e : entries) fields[e.name] = {{"columns", e.columns}, {"offset", e.offset}};
+    for (const NodeArrayEntry& e : entries)
+      fields[e.name] = {{"columns", e.columns}, {"offset", e.offset}};
     j["node_arrays"] = std::move(fields);
     write_cbor(dir, j);
     std::error_code ignored;  // the previous checkpoint's node file, now named by no checkpoint
@@ -145,15 +159,16 @@ void write_checkpoint(const ProcessGroup& group, const DistributedBlock& block, 
   });
 }
 
-Fields read_node_field(const ProcessGroup& group, const DistributedBlock& block, const Checkpoint& cp,
-                       const std::string& name) {
+Fields read_node_field(const ProcessGroup& group, const DistributedBlock& block,
+                       const Checkpoint& cp, const std::string& name) {
   const auto it = cp.node_entries.find(name);
   if (it == cp.node_entries.end())
     throw InputError("invalid parameter --restart: the checkpoint holds no field " + name +
                      " (it was written by another version of meshfree)");
   if (cp.node_rows != block.global_count)
-    throw InputError("invalid parameter --restart: the checkpoint is of " + std::to_string(cp.node_rows) +
-                     " nodes, this run has " + std::to_string(block.global_count));
+    throw InputError("invalid parameter --restart: the checkpoint is of " +
+                     std::to_string(cp.node_rows) + " nodes, this run has " +
+                     std::to_string(block.global_count));
   return read_node_array(group.comm, cp.node_file, it->second, block.owned, block.global_count);
 }
 
@@ -161,9 +176,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& dir, const std::string& 
   const std::filesystem::path path = checkpoint_path(dir);
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw InputError("invalid parameter --restart = " + dir.string() + ": no checkpoint " + path.string() +
+    throw InputError("invalid parameter --restart = " + dir.string() + ": no checkpoint " +
+                     path.string() +
                      " (a run writes one with --checkpoint-interval, or when it is interrupted)");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
   Json j = Json::from_cbor(bytes, true, false);
   if (j.is_discarded() || !j.is_object() || j.value("format", "") != "meshfree checkpoint 1")
     throw InputError("invalid parameter --restart = " + dir.string() + ": " + path.string() +
@@ -171,13 +188,14 @@ Checkpoint read_checkpoint(const std::filesystem::path& dir, const std::string& 
   Checkpoint cp;
   cp.case_name = j.at("case").get<std::string>();
   if (cp.case_name != case_name)
-    throw InputError("invalid parameter --restart = " + dir.string() + ": the checkpoint is of " + cp.case_name +
-                     ", not " + case_name);
+    throw InputError("invalid parameter --restart = " + dir.string() + ": the checkpoint is of " +
+                     cp.case_name + ", not " + case_name);
   cp.time = j.at("time").get<double>();
   cp.step = j.at("step").get<long>();
   cp.parameters = j.at("parameters");
   cp.history = j.at("history");
-  for (auto it = j.at("arrays").begin(); it != j.at("arrays").end(); ++it) cp.arrays[it.key()] = matrix_from_json(*it);
+  for (auto it = j.at("arrays").begin(); it != j.at("arrays").end(); ++it)
+    cp.arrays[it.key()] = matrix_from_json(*it);
   if (j.contains("node_file")) {
     const std::string file = j.at("node_file").get<std::string>();
     if (file != "checkpoint.nodes.0" && file != "checkpoint.nodes.1")
@@ -186,7 +204,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& dir, const std::string& 
     cp.node_file = dir / file;
     cp.node_rows = j.at("node_rows").get<Index>();
     for (auto it = j.at("node_arrays").begin(); it != j.at("node_arrays").end(); ++it)
-      cp.node_entries[it.key()] = {it.key(), it->at("columns").get<int>(), it->at("offset").get<std::int64_t>()};
+      cp.node_entries[it.key()] = {it.key(), it->at("columns").get<int>(),
+                                   it->at("offset").get<std::int64_t>()};
   }
   return cp;
 }
@@ -214,11 +233,12 @@ void require_same_parameters(const Checkpoint& cp, const Json& now) {
   for (const std::string& k : diff) {
     const Json* was = find_path(cp.parameters, k);
     const Json* is = find_path(now, k);
-    text += (text.empty() ? "" : "; ") + k + " = " + (is ? is->dump() : "(absent)") + " (checkpoint: " +
-            (was ? was->dump() : "absent") + ")";
+    text += (text.empty() ? "" : "; ") + k + " = " + (is ? is->dump() : "(absent)") +
+            " (checkpoint: " + (was ? was->dump() : "absent") + ")";
   }
-  throw InputError("invalid parameter --restart: the run's parameters differ from the checkpoint's: " + text +
-                   "; restart with the checkpoint's parameters (its run.toml)");
+  throw InputError(
+      "invalid parameter --restart: the run's parameters differ from the checkpoint's: " + text +
+      "; restart with the checkpoint's parameters (its run.toml)");
 }
 
 std::vector<double> checkpoint_times(double interval, double start, double end) {
@@ -231,7 +251,8 @@ std::vector<double> checkpoint_times(double interval, double start, double end) 
   for (long k = static_cast<long>(std::floor(start / interval)) + 1;; ++k) {
     const double t = k * interval;
     if (t >= end - 1e-12 * std::max(1.0, end)) break;
-    if (t > start + 1e-12 * std::max(1.0, std::abs(start))) times.push_back(t);  // not the restart's own time
+    if (t > start + 1e-12 * std::max(1.0, std::abs(start)))
+      times.push_back(t);  // not the restart's own time
   }
   return times;
 }

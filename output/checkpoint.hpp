@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/fields.hpp"
+#include "core/operators/fields.hpp"
 #include "output/json_summary.hpp"
 #include "output/node_array_file.hpp"
 
@@ -33,7 +33,10 @@ struct CheckpointParams {
 struct Checkpoint {
   Checkpoint() = default;
   Checkpoint(std::string case_name_, double time_, long step_, Json parameters_)
-      : case_name(std::move(case_name_)), time(time_), step(step_), parameters(std::move(parameters_)) {}
+      : case_name(std::move(case_name_)),
+        time(time_),
+        step(step_),
+        parameters(std::move(parameters_)) {}
   std::string case_name;
   double time = 0.0;
   long step = 0;
@@ -58,13 +61,13 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& dir);  // dir
 void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& cp);
 // With every process of the group: cp.node_fields (the block's owned rows) into the node file,
 // then the CBOR on the first process. Collective; a failure anywhere is a RunError everywhere.
-void write_checkpoint(const ProcessGroup& group, const DistributedBlock& block, const std::filesystem::path& dir,
-                      const Checkpoint& cp);
+void write_checkpoint(const ProcessGroup& group, const DistributedBlock& block,
+                      const std::filesystem::path& dir, const Checkpoint& cp);
 // This process's rows (the block's owned nodes) of a field the checkpoint's node file holds.
 // Collective; InputError naming --restart when the checkpoint has no such field or the file is
 // missing or short, or when the checkpoint's node set is not the block's.
-Fields read_node_field(const ProcessGroup& group, const DistributedBlock& block, const Checkpoint& cp,
-                       const std::string& name);
+Fields read_node_field(const ProcessGroup& group, const DistributedBlock& block,
+                       const Checkpoint& cp, const std::string& name);
 // InputError naming --restart when dir has no readable checkpoint, or one of another case.
 Checkpoint read_checkpoint(const std::filesystem::path& dir, const std::string& case_name);
 
@@ -88,7 +91,8 @@ std::vector<double> checkpoint_times(double interval, double start, double end);
 // own times checkpoint at the first stop on or after each).
 class CheckpointSchedule {
  public:
-  CheckpointSchedule(double interval, double start, double end) : times_(checkpoint_times(interval, start, end)) {}
+  CheckpointSchedule(double interval, double start, double end)
+      : times_(checkpoint_times(interval, start, end)) {}
   // True once when t has reached the next checkpoint time (several passed at once count once).
   bool due(double t) {
     if (next_ >= times_.size() || t < times_[next_] - 1e-12) return false;

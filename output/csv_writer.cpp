@@ -4,7 +4,7 @@
 #include <sstream>
 #include <variant>
 
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
 #include "output/atomic_file.hpp"
 
 namespace meshfree {
@@ -32,9 +32,12 @@ void CsvTable::set_rows_json(const nlohmann::ordered_json& rows) {
   for (const auto& r : rows) {
     std::vector<Cell> row;
     for (const auto& c : r) {
-      if (c.is_string()) row.emplace_back(c.get<std::string>());
-      else if (c.is_number_integer()) row.emplace_back(c.get<long long>());
-      else row.emplace_back(c.get<double>());
+      if (c.is_string())
+        row.emplace_back(c.get<std::string>());
+      else if (c.is_number_integer())
+        row.emplace_back(c.get<long long>());
+      else
+        row.emplace_back(c.get<double>());
     }
     add_row(std::move(row));
   }
@@ -63,6 +66,8 @@ std::string CsvTable::str() const {
   return out.str();
 }
 
-void CsvTable::write(const std::filesystem::path& path) const { write_text_atomically(path, str()); }
+void CsvTable::write(const std::filesystem::path& path) const {
+  write_text_atomically(path, str());
+}
 
 }  // namespace meshfree

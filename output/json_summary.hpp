@@ -1,4 +1,4 @@
-// The per-run summary.json of the output contract (issue 2): the case, every effective
+// The per-run summary.json of the output contract: the case, every effective
 // parameter, the metrics and the timings, written atomically with nlohmann-json.
 #pragma once
 

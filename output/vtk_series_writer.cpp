@@ -28,8 +28,8 @@
 #include <sstream>
 
 #include "adapt/delaunay_cells.hpp"
-#include "core/errors.hpp"
-#include "core/node_values.hpp"
+#include "core/common/errors.hpp"
+#include "core/parallel/node_values.hpp"
 #include "output/atomic_file.hpp"
 
 namespace meshfree {
@@ -69,7 +69,9 @@ VtkCells vtk_cells_from_name(const std::string& name) {
 
 VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells,
                                  std::optional<double> resume_time, const ProcessGroup* pieces)
-    : dir_(std::move(dir)), pieces_(pieces && pieces->size > 1 ? pieces : nullptr), case_(std::move(case_name)),
+    : dir_(std::move(dir)),
+      pieces_(pieces && pieces->size > 1 ? pieces : nullptr),
+      case_(std::move(case_name)),
       cell_mode_(cells) {
   // A restart keeps the frames of the run it continues up to its checkpoint's time (every
   // process reads the same .pvd, so all number the next frame alike); a kept .pvtu keeps the
@@ -79,7 +81,8 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
     std::ifstream in(pvd_path());
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), entry);
+         it != std::sregex_iterator(); ++it) {
       const double t = std::strtod((*it)[1].str().c_str(), nullptr);
       const std::string file = (*it)[2].str();
       if (t > *resume_time + 1e-12 * std::max(1.0, std::abs(*resume_time)) ||
@@ -89,9 +92,11 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
       keep.insert(file);
       if (file.size() > 5 && file.compare(file.size() - 5, 5, ".pvtu") == 0) {
         std::ifstream pin(dir_ / file);
-        const std::string ptext((std::istreambuf_iterator<char>(pin)), std::istreambuf_iterator<char>());
+        const std::string ptext((std::istreambuf_iterator<char>(pin)),
+                                std::istreambuf_iterator<char>());
         const std::regex source("<Piece Source=\"([^\"/]+)\"");
-        for (auto p = std::sregex_iterator(ptext.begin(), ptext.end(), source); p != std::sregex_iterator(); ++p)
+        for (auto p = std::sregex_iterator(ptext.begin(), ptext.end(), source);
+             p != std::sregex_iterator(); ++p)
           keep.insert((*p)[1].str());
       }
     }
@@ -114,17 +119,21 @@ VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path dir, std::string case_nam
   // Frames of a distributed run are <case>_NNNN.pvtu and <case>_NNNN_<p>.vtu.
   std::error_code ec;
   auto clean = [&] {
-    const std::regex frame_name(std::regex_replace(case_, std::regex(R"([.^$|()\[\]{}*+?\\-])"), R"(\$&)") +
-                                R"(_[0-9]{4}(_[0-9]+)?\.p?vtu)");
+    const std::regex frame_name(
+        std::regex_replace(case_, std::regex(R"([.^$|()\[\]{}*+?\\-])"), R"(\$&)") +
+        R"(_[0-9]{4}(_[0-9]+)?\.p?vtu)");
     for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
       const std::string name = entry.path().filename().string();
-      if (std::regex_match(name, frame_name) && !keep.count(name)) std::filesystem::remove(entry.path(), ec);
+      if (std::regex_match(name, frame_name) && !keep.count(name))
+        std::filesystem::remove(entry.path(), ec);
     }
     std::filesystem::remove(pvd_path(), ec);
     if (!frames_.empty()) write_pvd();
   };
-  if (pieces_) pieces_->on_root(clean);  // a failure there stops every process
-  else clean();
+  if (pieces_)
+    pieces_->on_root(clean);  // a failure there stops every process
+  else
+    clean();
 }
 
 void VtkSeriesWriter::piece_cells(const DistributedBlock& block, const NodeCells& cells) {
@@ -150,11 +159,14 @@ void VtkSeriesWriter::piece_cells(const DistributedBlock& block, const NodeCells
   seam_cells_ = cells;
   for (Index& f : seam_cells_.connectivity) {
     const Index r = owned_row(f);
-    f = r >= 0 ? r : m + static_cast<Index>(std::lower_bound(seam_.begin(), seam_.end(), f) - seam_.begin());
+    f = r >= 0 ? r
+               : m + static_cast<Index>(std::lower_bound(seam_.begin(), seam_.end(), f) -
+                                        seam_.begin());
   }
 }
 
-void VtkSeriesWriter::close_seams(const DistributedBlock& block, const std::array<Index, 3>& grid_size) {
+void VtkSeriesWriter::close_seams(const DistributedBlock& block,
+                                  const std::array<Index, 3>& grid_size) {
   if (!pieces_ || pieces_->size == 1 || !block.split) return;
   const int dim = grid_size[2] > 1 ? 3 : 2;
   piece_cells(block, tensor_grid_cells(dim, grid_size, block.owned, [](Index f) { return f; }));
@@ -162,7 +174,8 @@ void VtkSeriesWriter::close_seams(const DistributedBlock& block, const std::arra
 
 void VtkSeriesWriter::close_seams(const DistributedBlock& block, const NodeSet& whole) {
   if (!pieces_ || pieces_->size == 1 || !block.split || whole.dim() < 2) return;
-  if (const std::optional<std::array<Index, 3>> size = flat_grid_size(whole)) return close_seams(block, *size);
+  if (const std::optional<std::array<Index, 3>> size = flat_grid_size(whole))
+    return close_seams(block, *size);
   // Any other layout: the whole set's Delaunay cells (every process triangulates the same
   // points in the same order, so they agree), each to the piece that owns its lowest node.
   std::vector<char> mine(static_cast<std::size_t>(whole.size()), 0);
@@ -173,27 +186,34 @@ void VtkSeriesWriter::close_seams(const DistributedBlock& block, const NodeSet& 
   const std::size_t per = static_cast<std::size_t>(all.points_per_cell);
   for (std::size_t c = 0; c < static_cast<std::size_t>(all.count()); ++c) {
     const auto first = all.connectivity.begin() + static_cast<std::ptrdiff_t>(c * per);
-    if (mine[static_cast<std::size_t>(*std::min_element(first, first + static_cast<std::ptrdiff_t>(per)))])
-      kept.connectivity.insert(kept.connectivity.end(), first, first + static_cast<std::ptrdiff_t>(per));
+    if (mine[static_cast<std::size_t>(
+            *std::min_element(first, first + static_cast<std::ptrdiff_t>(per)))])
+      kept.connectivity.insert(kept.connectivity.end(), first,
+                               first + static_cast<std::ptrdiff_t>(per));
   }
   piece_cells(block, kept);
 }
 
-std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes, const PointFields& fields) {
-  if (!seam_block_ || cell_mode_ == VtkCells::Vertex) return write_frame(time, nodes, fields, nodes.size());
+std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes,
+                                             const PointFields& fields) {
+  if (!seam_block_ || cell_mode_ == VtkCells::Vertex)
+    return write_frame(time, nodes, fields, nodes.size());
   const DistributedBlock& block = *seam_block_;
   const Index m = block.owned_count(), dim = nodes.dim();
-  if (nodes.size() != m) throw RunError("VtkSeriesWriter: the piece is not the block's owned nodes");
+  if (nodes.size() != m)
+    throw RunError("VtkSeriesWriter: the piece is not the block's owned nodes");
   for (const auto& [name, v] : fields.scalars)
     if (v.size() != m) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
   for (const auto& [name, v] : fields.vectors)
-    if (v.cols() != m || v.rows() > 3) throw RunError("VtkSeriesWriter: vector field " + name + " has the wrong shape");
+    if (v.cols() != m || v.rows() > 3)
+      throw RunError("VtkSeriesWriter: vector field " + name + " has the wrong shape");
   for (const auto& [name, v] : fields.integers)
     if (v.size() != m) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
   // Every value a point carries, packed a row a node: coordinates, spacing, boundary kind, the
   // scalars, the vectors (3 each), the integers; the other pieces' nodes' rows come from them.
-  const Index columns =
-      dim + 2 + static_cast<Index>(fields.scalars.size() + 3 * fields.vectors.size() + fields.integers.size());
+  const Index columns = dim + 2 +
+                        static_cast<Index>(fields.scalars.size() + 3 * fields.vectors.size() +
+                                           fields.integers.size());
   Fields packed(m, columns);
   for (Index r = 0; r < m; ++r) {
     Index c = 0;
@@ -239,7 +259,8 @@ std::filesystem::path VtkSeriesWriter::write(double time, const NodeSet& nodes, 
   return write_frame(time, piece, all, m);
 }
 
-std::filesystem::path VtkSeriesWriter::write_frame(double time, const NodeSet& nodes, const PointFields& fields,
+std::filesystem::path VtkSeriesWriter::write_frame(double time, const NodeSet& nodes,
+                                                   const PointFields& fields,
                                                    Index duplicates_from) {
   const Index n = nodes.size();
   vtkNew<vtkPoints> points;
@@ -312,7 +333,8 @@ std::filesystem::path VtkSeriesWriter::write_frame(double time, const NodeSet& n
     vtkNew<vtkUnsignedCharArray> ghost;
     ghost->SetName(vtkDataSetAttributes::GhostArrayName());
     ghost->SetNumberOfTuples(n);
-    for (Index i = 0; i < n; ++i) ghost->SetValue(i, i < duplicates_from ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+    for (Index i = 0; i < n; ++i)
+      ghost->SetValue(i, i < duplicates_from ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
     pd->AddArray(ghost);
   }
   for (const auto& [name, v] : fields.integers) {
@@ -386,7 +408,8 @@ std::string VtkSeriesWriter::write_pieces(const std::string& frame, vtkUnstructu
   writer->SetNumberOfPieces(pieces_->size);
   writer->SetStartPiece(pieces_->rank);
   writer->SetEndPiece(pieces_->rank);
-  writer->SetWriteSummaryFile(1);  // on every process: the controller's process 0 writes it, the rest take part in the gather
+  writer->SetWriteSummaryFile(1);  // on every process: the controller's process 0 writes it, the
+                                   // rest take part in the gather
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
@@ -397,7 +420,9 @@ std::string VtkSeriesWriter::write_pieces(const std::string& frame, vtkUnstructu
               vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")";
   if (failure.empty()) {
     std::filesystem::rename(staging / piece, dir_ / piece, ec);
-    if (ec) failure = "could not move " + (staging / piece).string() + " into " + dir_.string() + ": " + ec.message();
+    if (ec)
+      failure = "could not move " + (staging / piece).string() + " into " + dir_.string() + ": " +
+                ec.message();
   }
   // Every piece in place (or the frame failed on every process), then the .pvtu.
   const int failed = pieces_->max(failure.empty() ? 0 : 1);
@@ -405,7 +430,9 @@ std::string VtkSeriesWriter::write_pieces(const std::string& frame, vtkUnstructu
   if (!failure.empty()) throw RunError(failure);
   pieces_->on_root([&] {
     std::filesystem::rename(summary, dir_ / (frame + ".pvtu"), ec);
-    if (ec) throw RunError("could not move " + summary.string() + " into " + dir_.string() + ": " + ec.message());
+    if (ec)
+      throw RunError("could not move " + summary.string() + " into " + dir_.string() + ": " +
+                     ec.message());
     std::filesystem::remove(staging, ec);
   });
   return frame + ".pvtu";

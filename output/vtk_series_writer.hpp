@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "adapt/delaunay_cells.hpp"
-#include "core/distributed_block.hpp"
-#include "core/node_set.hpp"
+#include "core/nodes/node_set.hpp"
+#include "core/parallel/distributed_block.hpp"
 
 class vtkUnstructuredGrid;
 
@@ -31,7 +31,7 @@ namespace meshfree {
 
 struct PointFields {
   std::vector<std::pair<std::string, Eigen::VectorXd>> scalars;
-  std::vector<std::pair<std::string, Eigen::MatrixXd>> vectors;  // dim x N, padded to 3 components
+  std::vector<std::pair<std::string, Eigen::MatrixXd>> vectors;   // dim x N, padded to 3 components
   std::vector<std::pair<std::string, Eigen::VectorXi>> integers;  // written as Int32 (e.g. level)
 };
 
@@ -47,8 +47,10 @@ class VtkSeriesWriter {
   // at times up to it: the series goes on from them.
   // pieces: the processes of a distributed run (every one constructs the writer; the first
   // clears the folder's old frames).
-  VtkSeriesWriter(std::filesystem::path dir, std::string case_name, VtkCells cells = VtkCells::Delaunay,
-                  std::optional<double> resume_time = std::nullopt, const ProcessGroup* pieces = nullptr);
+  VtkSeriesWriter(std::filesystem::path dir, std::string case_name,
+                  VtkCells cells = VtkCells::Delaunay,
+                  std::optional<double> resume_time = std::nullopt,
+                  const ProcessGroup* pieces = nullptr);
 
   // Writes <case>_<k>.vtu with the node points and their cells, the fields, the node tags
   // (boundary_kind with its codes named in the field data, dx) and the time as TimeValue field
@@ -60,7 +62,7 @@ class VtkSeriesWriter {
   // The pieces are parts of a tensor grid of grid_size nodes whose node-set index is the flat
   // index i + n0 (j + n1 k) (adapt/delaunay_cells' flat_grid_size): write() is then given the
   // block's owned nodes in its owned order, and each frame's piece adds the corners of its cells
-  // that other processes own, with their values fetched from them (core/node_values).
+  // that other processes own, with their values fetched from them (core/parallel/node_values).
   // Collective at each write; nothing on one process.
   void close_seams(const DistributedBlock& block, const std::array<Index, 3>& grid_size);
   // The same for `whole`, the node set the block splits: as above when it is a tensor grid in
@@ -76,7 +78,8 @@ class VtkSeriesWriter {
   void write_pvd() const;
   // The frame of these nodes and fields; nodes from `duplicates_from` on are other pieces'
   // corners (cells: seam_cells_).
-  std::filesystem::path write_frame(double time, const NodeSet& nodes, const PointFields& fields, Index duplicates_from);
+  std::filesystem::path write_frame(double time, const NodeSet& nodes, const PointFields& fields,
+                                    Index duplicates_from);
   // The piece's cells from cells in node-set numbering: seam_ and seam_cells_.
   void piece_cells(const DistributedBlock& block, const NodeCells& cells);
   std::string write_pieces(const std::string& frame, vtkUnstructuredGrid* grid);
@@ -88,8 +91,9 @@ class VtkSeriesWriter {
   std::uint64_t cells_key_ = 0;  // fingerprint of the node set cells_ belong to
   NodeCells cells_;
   std::optional<DistributedBlock> seam_block_;  // close_seams' block's owned nodes
-  std::vector<Index> seam_;  // node-set indices of the other pieces' corners this piece's cells need
-  NodeCells seam_cells_;     // the piece's cells, owned rows then seam_ numbered
+  std::vector<Index>
+      seam_;              // node-set indices of the other pieces' corners this piece's cells need
+  NodeCells seam_cells_;  // the piece's cells, owned rows then seam_ numbered
 };
 
 }  // namespace meshfree

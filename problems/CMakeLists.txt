@@ -1,25 +1,30 @@
+# problems/common: what several case drivers share (the run record, error norms, profiles,
+# reference tables, the steady solver's options, the split of a box among processes).
+# problems/cases: one driver per case of SPEC §6, with its exact solution and domain.
+add_library(meshfree_problem_common
+  common/error_norms.cpp
+  common/distributed_profile.cpp
+  common/method_label.cpp
+  common/run_record.cpp
+  common/line_profile.cpp
+  common/reference_table.cpp
+  common/steady_solver.cpp
+  common/split_domain.cpp
+  common/march_agreement.cpp
+  common/adaptive_march.cpp)
+target_link_libraries(meshfree_problem_common PUBLIC meshfree_core meshfree_adapt meshfree_output)
+target_compile_definitions(meshfree_problem_common PRIVATE MESHFREE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+
 add_library(meshfree_problems
-  derivative_study.cpp
-  error_norms.cpp
-  distributed_profile.cpp
-  method_label.cpp
-  run_record.cpp
-  line_profile.cpp
-  heat_conduction.cpp
-  burgers3d.cpp
-  burgers1d_adaptive.cpp
-  burgers2d_adaptive.cpp
-  poiseuille.cpp
-  reference_table.cpp
-  corner_stokes_flow.cpp
-  steady_solver.cpp
-  cavity_domain.cpp
-  cavity.cpp
-  natconv_domain.cpp
-  split_domain.cpp
-  march_agreement.cpp
-  natural_convection.cpp
-)
-target_include_directories(meshfree_problems PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(meshfree_problems PUBLIC meshfree_core meshfree_adapt meshfree_output)
-target_compile_definitions(meshfree_problems PRIVATE MESHFREE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+  cases/derivative_study.cpp
+  cases/heat_conduction.cpp
+  cases/burgers3d.cpp
+  cases/burgers1d_adaptive.cpp
+  cases/burgers2d_adaptive.cpp
+  cases/poiseuille.cpp
+  cases/corner_stokes_flow.cpp
+  cases/cavity_domain.cpp
+  cases/cavity.cpp
+  cases/natconv_domain.cpp
+  cases/natural_convection.cpp)
+target_link_libraries(meshfree_problems PUBLIC meshfree_problem_common)

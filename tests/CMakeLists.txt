@@ -1,27 +1,29 @@
 add_executable(meshfree_tests
   test_main.cpp
-  core/test_kernels.cpp
-  core/test_node_set.cpp
-  core/test_node_partition.cpp
-  core/test_grid_block.cpp
-  core/test_neighbour_search.cpp
-  core/test_gsph_exactness.cpp
-  core/test_rbf.cpp
-  core/test_stability.cpp
-  core/test_gsph_scattered.cpp
-  core/test_gsph_cubic_gradient.cpp
-  core/test_fourth_order_laplacian.cpp
-  core/test_variable_h.cpp
-  core/test_kernel_shape.cpp
-  core/test_boundary_conditions.cpp
-  core/test_time_integrator.cpp
-  core/test_imex_integrator.cpp
-  core/test_linear_solver.cpp
-  core/test_steady_state_extrapolation.cpp
-  core/test_progress_display.cpp
-  core/test_pressure_projection.cpp
-  core/test_incompressible_flow.cpp
-  core/test_steady_flow_system.cpp
+  core/weights/test_kernels.cpp
+  core/nodes/test_node_set.cpp
+  core/parallel/test_node_partition.cpp
+  core/parallel/test_grid_block.cpp
+  core/nodes/test_neighbour_search.cpp
+  core/weights/test_gsph_exactness.cpp
+  core/weights/test_rbf.cpp
+  core/operators/test_stability.cpp
+  core/weights/test_gsph_scattered.cpp
+  core/weights/test_gsph_cubic_gradient.cpp
+  core/weights/test_fourth_order_laplacian.cpp
+  core/weights/test_variable_h.cpp
+  core/weights/test_kernel_shape.cpp
+  core/boundary/test_boundary_conditions.cpp
+  core/time/test_time_integrator.cpp
+  core/time/test_imex_integrator.cpp
+  core/solvers/test_linear_solver.cpp
+  core/solvers/test_newton_solver.cpp
+  core/solvers/test_petsc_matrix.cpp
+  core/time/test_steady_state_extrapolation.cpp
+  core/common/test_progress_display.cpp
+  core/flow/test_pressure_projection.cpp
+  core/flow/test_incompressible_flow.cpp
+  core/flow/test_steady_flow_system.cpp
   output/test_vtk_writer.cpp
   output/test_output_lock.cpp
   output/test_node_array_file.cpp
@@ -51,7 +53,10 @@ target_compile_definitions(meshfree_tests PRIVATE
   MESHFREE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHFREE_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 include(Catch)
-catch_discover_tests(meshfree_tests)
+# Labels: `ctest -L quick` is the developer's loop (the Catch2 cases tagged [quick] and the
+# single-invocation command-line checks, about a minute on 2 cores); the full suite is the rest.
+catch_discover_tests(meshfree_tests TEST_SPEC "[quick]" PROPERTIES LABELS "unit;quick")
+catch_discover_tests(meshfree_tests TEST_SPEC "~[quick]" PROPERTIES LABELS "unit")
 
 # Command-line contract: bad input exits with code 2 and a message naming the parameter.
 function(meshfree_cli_test name code regex)
@@ -59,6 +64,7 @@ function(meshfree_cli_test name code regex)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:meshfree> -DCODE=${code} "-DREGEX=${regex}"
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_${name} "-DARGS=${ARGN}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli;quick")
 endfunction()
 meshfree_cli_test(zero_n 2 "--n = 0" derivative-study --n 0)
 meshfree_cli_test(negative_n 2 "--n = -5" derivative-study --n -5)
@@ -124,11 +130,12 @@ function(meshfree_diverge_test case)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:meshfree> -DCASE=${case}
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scratch/diverge_${case} "-DARGS=${case};${ARGN}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_diverged.cmake)
+  set_tests_properties(cli.${case}_diverges PROPERTIES LABELS "cli;quick")
 endfunction()
 meshfree_diverge_test(heat --n 11 --dt 0.05 --times 0.05,0.5,1)
 meshfree_diverge_test(burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10)
 # GSPH-W4 at its former default kappa 1.25 is unstable beside the walls (its advection operator,
-# tests/core/test_stability.cpp): a real divergence.
+# tests/core/operators/test_stability.cpp): a real divergence.
 meshfree_diverge_test(natconv --n 17 --kernel W4 --kappa 1.25 --gsph-laplacian taylor --solver march --vtk-interval 0.01)
 add_test(NAME cli.sigterm_stops_cleanly
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_interrupted.sh $<TARGET_FILE:meshfree>
@@ -139,7 +146,7 @@ add_test(NAME cli.write_failure_is_a_failure
 add_test(NAME cli.config_file_repeats_a_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_config_rerun.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_config)
-# Issue 17 item 6 and 3: numbers are decimal, the periodic channel takes its smallest sizes, a
+# numbers are decimal, the periodic channel takes its smallest sizes, a
 # broken reference table and a size beyond the machine's memory are bad input.
 meshfree_cli_test(hex_integer 2 "--n: '0x10' is not a decimal integer" heat --n 0x10)
 meshfree_cli_test(hex_real 2 "--dt: '0x1p-3' is not a decimal number" heat --n 11 --dt 0x1p-3)
@@ -152,7 +159,7 @@ meshfree_cli_test(dt_never_taken 0 "--dt = 1 was never taken.*longest step was 0
 add_test(NAME cli.garbage_reference_table
   COMMAND bash -c "rm -rf $0 && mkdir -p $0 && cp ${PROJECT_SOURCE_DIR}/problems/reference/*.csv $0/ && sed -i '5s/.*/0.5,abc,0.5,0.1/' $0/ghia1982_re100.csv && $1 cavity --re 100 --n 17 --reference-dir $0 --out $0/run 2>&1 | grep -q \"ghia1982_re100.csv line 5: 'abc' is not a finite decimal number\"; r=(\${PIPESTATUS[@]}); test \${r[0]} -eq 2 -a \${r[1]} -eq 0"
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_badref $<TARGET_FILE:meshfree>)
-# Checkpoint/restart (issue 17): kill -9 at a random moment and restart gives the uninterrupted
+# Checkpoint/restart: kill -9 at a random moment and restart gives the uninterrupted
 # run's files byte for byte; SIGTERM stops with a checkpoint; a changed parameter is refused.
 function(meshfree_restart_test case changed)
   add_test(NAME cli.restart_${case}
@@ -186,11 +193,26 @@ add_test(NAME cli.restart_heat_two_threads
   COMMAND ${CMAKE_COMMAND} -E env THREADS=2 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_restart.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart_heat_two_threads "--scheme rk4" heat --n 101 --method rbf-fd --times 0.02,0.04
     --checkpoint-interval 0.01)
-# Issue 15: the Newton solves of the cavity and natconv on 2 and 3 processes equal the 1-process ones.
+# the Newton solves of the cavity and natconv on 2 and 3 processes equal the 1-process ones.
 add_test(NAME cli.distributed_steady
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_distributed_steady.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/distributed_steady)
-# Issue 15: burgers3d on 2 processes (mpirun) equals the 1-process run; bad input exits 2 on both.
+# burgers3d on 2 processes (mpirun) equals the 1-process run; bad input exits 2 on both.
 add_test(NAME cli.distributed_burgers3d
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_distributed.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/distributed)
+# The source layers: no include goes upward, the layers below parallel/ use no PETSc or MPI.
+add_test(NAME layers.no_upward_include COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.no_upward_include cli.sigterm_stops_cleanly cli.write_failure_is_a_failure
+  cli.garbage_reference_table PROPERTIES LABELS "cli;quick")
+# The code style (.clang-format): every source formatted, lines within 100 characters.
+add_test(NAME format.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format.clang_format PROPERTIES LABELS "quick" SKIP_RETURN_CODE 77)
+# The parallel layer's own tests, started directly (one process) and by mpirun on 3 processes.
+add_executable(meshfree_mpi_tests test_main.cpp core/parallel/test_ghosted_fields.cpp)
+target_link_libraries(meshfree_mpi_tests PRIVATE meshfree_core Catch2::Catch2)
+add_test(NAME mpi.ghosted_fields_1 COMMAND meshfree_mpi_tests)
+add_test(NAME mpi.ghosted_fields_3
+  COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    OMP_NUM_THREADS=1 mpirun --oversubscribe -np 3 $<TARGET_FILE:meshfree_mpi_tests>)
+set_tests_properties(mpi.ghosted_fields_1 mpi.ghosted_fields_3 PROPERTIES LABELS "unit;quick" TIMEOUT 120)

@@ -2,7 +2,7 @@
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
-#include "core/petsc_session.hpp"
+#include "core/parallel/petsc_session.hpp"
 
 int main(int argc, char** argv) {
   const meshfree::PetscSession petsc({});

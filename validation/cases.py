@@ -362,7 +362,7 @@ def natconv(r, figdir):
         runs_spec = [("1e4", "33", "gsph"), ("1e4", "33", "rbf-fd")]
         bar = 0.02
     else:
-        # GSPH-W4 and W5 at their 2D default kappa (1.08 and 0.9, issue 16), reported.
+        # GSPH-W4 and W5 at their 2D default kappa (1.08 and 0.9), reported.
         runs_spec = [("1e4", "65", "gsph"), ("1e5", "129", "gsph"), ("1e6", "129", "gsph"),
                      ("1e4", "65", "rbf-fd"), ("1e5", "65", "rbf-fd"), ("1e6", "65", "rbf-fd"),
                      ("1e5", "65", "gsph-W4"), ("1e5", "65", "gsph-W5")]
@@ -488,7 +488,7 @@ def burgers2d(r, figdir):
     text = (f"Adaptive front: {ma['max_nodes']} nodes at most, max error {ma['max_error']:.2e}; uniform "
             f"{n_uniform}^2 = {n_uniform ** 2} nodes: {mu['max_error']:.2e}." +
             ("" if r.quick else " Both step with IMEX (--scheme imex-ars343)."))
-    # GSPH on the same front (issue 16: within 3x RBF-FD's max error at the same node counts):
+    # GSPH on the same front (within 3x RBF-FD's max error at the same node counts):
     # W3 with the gradient exact on cubics and the fourth-order Laplacian at symmetric stencils.
     gsph = ["--method", "gsph", "--kernel", "W3", "--gsph-order", "3", "--gsph-laplacian", "quartic"]
     g = r.run("burgers2d_adaptive_gsph_o3_quartic", base + (["--n0", "17"] if r.quick else []) + gsph, cost=3)
@@ -505,7 +505,7 @@ def burgers2d(r, figdir):
 
 
 def burgers3d_adaptive(r, figdir):
-    """The 3D adaptive front (issue 16), RBF-FD and GSPH (W3, W4 and W5 at their 3D defaults), each
+    """The 3D adaptive front, RBF-FD and GSPH (W3, W4 and W5 at their 3D defaults), each
     against a uniform lattice with four times the RBF-FD run's largest node count."""
     if r.quick:
         base = ["burgers3d-adaptive", "--nu", "0.02", "--max-levels", "1", "--times", "0.1,0.2", "--no-vtk"]

@@ -1,6 +1,6 @@
 """The grad-h study (paper eq 11, SPEC 3): the effect of dropping the dW/dh grad h term of a variable
 smoothing length, for GSPH and for standard SPH, on the graded cavity and the adaptive 1D Burgers
-run, and (issue 16) GSPH on the 2D adaptive front's CGAL-adapted nodes, as a table. The paper says
+run, and GSPH on the 2D adaptive front's CGAL-adapted nodes, as a table. The paper says
 it is "not in general known how much error is involved"; here each configuration runs with
 --grad-h on and off and the table gives both results side by side (a run that diverges is listed
 as such, with its step). Standard SPH provides no second derivatives d2u/dx2 for the 2D front's
@@ -56,7 +56,7 @@ def grad_h_study(r, figdir):
                       cost=0.5 if method == "gsph" else 1.5)
             cells[g] = _burgers_cell(d) if d is not None else (None, _diverged_step(r, label))
         rows.append(("adaptive 1D Burgers (max error over max abs u)", f"{method}-W4", cells))
-    # The 2D adaptive front with GSPH-W3 (its positive Laplacian on the adapted nodes, issue 16).
+    # The 2D adaptive front with GSPH-W3 (its positive Laplacian on the adapted nodes).
     # With --gsph-order 3 the gradient is exact on cubics, and the front's error is no longer the
     # gradient's: the row shows what the grad-h term costs then.
     # With --gsph-laplacian quartic as well, the Laplacian is fourth order at the symmetric stencils.
@@ -96,8 +96,8 @@ def grad_h_study(r, figdir):
             "the default where h varies) and without it. On the eq-12 graded grid h = kappa dx_i varies by sqrt(2); "
             "GSPH uses its axis-stretched kernel there. In the 1D run h follows the adapted spacing, which changes "
             "by factors of 2 between levels. GSPH's default kappa 1.1 is near the edge of its stable range on the graded "
-            "grid (1.05-1.15 with the axis-stretched kernel, tests/core/test_stability.cpp), so it is also run at 1.05. "
-            "On the 2D adaptive front GSPH runs on the CGAL-adapted nodes with its positive Laplacian (issue 16); "
+            "grid (1.05-1.15 with the axis-stretched kernel, tests/core/operators/test_stability.cpp), so it is also run at 1.05. "
+            "On the 2D adaptive front GSPH runs on the CGAL-adapted nodes with its positive Laplacian; "
             "standard SPH gives no d2u/dx2 for that refinement indicator, so it has no 2D row.\n\n"
             + "\n".join(lines))
     return checks, [], text

@@ -9,8 +9,8 @@
 
 #include "adapt/delaunay_nodes.hpp"
 #include "adapt/solution_transfer.hpp"
-#include "core/engine_registry.hpp"
-#include "core/operators.hpp"
+#include "core/operators/operators.hpp"
+#include "core/weights/engine_registry.hpp"
 
 using namespace meshfree;
 
@@ -27,7 +27,8 @@ Eigen::VectorXd disc_indicator(const NodeSet& nodes, double r) {
 double min_distance(const NodeSet& nodes) {
   double d = 1e300;
   for (Index i = 0; i < nodes.size(); ++i)
-    for (Index j = i + 1; j < nodes.size(); ++j) d = std::min(d, (nodes.point(i) - nodes.point(j)).norm());
+    for (Index j = i + 1; j < nodes.size(); ++j)
+      d = std::min(d, (nodes.point(i) - nodes.point(j)).norm());
   return d;
 }
 
@@ -41,7 +42,8 @@ double largest_difference(const SparseMatrix& a, const SparseMatrix& b) {
 
 }  // namespace
 
-TEST_CASE("Delaunay node set refines inside the marked disc and coarsens back", "[adapt][delaunay]") {
+TEST_CASE("Delaunay node set refines inside the marked disc and coarsens back",
+          "[adapt][delaunay][quick]") {
   AdaptParams p;
   p.max_levels = 3;
   DelaunayNodes2d mesh(9, 0.0, 1.0, 3);
@@ -90,11 +92,13 @@ TEST_CASE("Delaunay node set refines inside the marked disc and coarsens back", 
   // Transfer to the refined nodes is exact on a linear field.
   const NodeSet coarse = DelaunayNodes2d(9, 0.0, 1.0, 3).node_set();
   Eigen::VectorXd lin(coarse.size());
-  for (Index i = 0; i < coarse.size(); ++i) lin[i] = 1.0 + 2.0 * coarse.coord(i, 0) - 3.0 * coarse.coord(i, 1);
+  for (Index i = 0; i < coarse.size(); ++i)
+    lin[i] = 1.0 + 2.0 * coarse.coord(i, 0) - 3.0 * coarse.coord(i, 1);
   const Eigen::VectorXd moved = transfer_field(coarse, lin, nodes);
   double err = 0.0;
   for (Index i = 0; i < nodes.size(); ++i)
-    err = std::max(err, std::abs(moved[i] - (1.0 + 2.0 * nodes.coord(i, 0) - 3.0 * nodes.coord(i, 1))));
+    err = std::max(err,
+                   std::abs(moved[i] - (1.0 + 2.0 * nodes.coord(i, 0) - 3.0 * nodes.coord(i, 1))));
   CHECK(err < 1e-10);
 
   // The indicator falls everywhere: one level per pass comes back, ending at the lattice.
@@ -105,7 +109,7 @@ TEST_CASE("Delaunay node set refines inside the marked disc and coarsens back", 
   CHECK(mesh.size() == 81);
 }
 
-TEST_CASE("Delaunay node set respects the level bound of the pass", "[adapt][delaunay]") {
+TEST_CASE("Delaunay node set respects the level bound of the pass", "[adapt][delaunay][quick]") {
   AdaptParams p;
   p.max_levels = 1;
   DelaunayNodes2d mesh(5, 0.0, 1.0, 4);
@@ -118,10 +122,11 @@ TEST_CASE("Delaunay node set respects the level bound of the pass", "[adapt][del
   CHECK(nodes.volumes().sum() == Approx(1.0).epsilon(1e-12));
 }
 
-TEST_CASE("incremental operator rebuild after a refinement pass equals a full rebuild bit for bit", "[adapt][delaunay]") {
+TEST_CASE("incremental operator rebuild after a refinement pass equals a full rebuild bit for bit",
+          "[adapt][delaunay]") {
   // Bit for bit, so that a restart (which builds every row afresh) continues the run exactly:
   // copied rows need the exact position and spacing, and local weights are computed on the
-  // stencil in offset order (core/operator_assembly.cpp).
+  // stencil in offset order (core/operators/operator_assembly.cpp).
   const Op want[] = {Op::Dx, Op::Dy, Op::Dxx, Op::Dyy, Op::Dxy, Op::Laplacian};
   for (const std::string method : {"rbf-fd", "rbf", "gsph"}) {
     MethodParams mp;
@@ -139,12 +144,14 @@ TEST_CASE("incremental operator rebuild after a refinement pass equals a full re
     const Operators full = build_operators(after, *engine, want, nullptr, &full_stencils);
     const PreviousBuild prev{&before, &old_stencils, &old_ops, {}, old_engine.get(), {}};
     ReuseStats reuse;
-    const Operators incremental = build_operators(after, *engine, want, nullptr, &kept_stencils, &prev, &reuse);
+    const Operators incremental =
+        build_operators(after, *engine, want, nullptr, &kept_stencils, &prev, &reuse);
     INFO(method << ": " << reuse.copied << " rows copied, " << reuse.computed << " computed, "
                 << reuse.stencils_kept << " stencils kept of " << after.size());
     CHECK(reuse.copied + reuse.computed == after.size());
-    // The stencils kept from the previous set (core/stencils.hpp rebuild_stencils) are the ones
-    // a search gives, for every engine; a third of the set or more is far from the refined disc.
+    // The stencils kept from the previous set (core/weights/stencils.hpp rebuild_stencils) are the
+    // ones a search gives, for every engine; a third of the set or more is far from the refined
+    // disc.
     CHECK(kept_stencils.offsets == full_stencils.offsets);
     CHECK(kept_stencils.indices == full_stencils.indices);
     CHECK(reuse.stencils_kept > after.size() / 4);
@@ -160,7 +167,9 @@ TEST_CASE("incremental operator rebuild after a refinement pass equals a full re
   }
 }
 
-TEST_CASE("incremental operator rebuild on a 3D Delaunay node set equals a full rebuild bit for bit", "[adapt][delaunay]") {
+TEST_CASE(
+    "incremental operator rebuild on a 3D Delaunay node set equals a full rebuild bit for bit",
+    "[adapt][delaunay]") {
   // Before the exact criterion, rows were copied where the spacing (from summed dual volumes)
   // had moved in its last bits, and these runs differed by 1e-15 from a full rebuild's. Bit for
   // bit needs exact offsets between stencil members: a dyadic lattice (n0 = 2^k + 1 on [0, 1],
@@ -187,7 +196,8 @@ TEST_CASE("incremental operator rebuild on a 3D Delaunay node set equals a full 
   const Operators full = build_operators(after, *engine, want, nullptr, &full_stencils);
   const PreviousBuild prev{&before, &old_stencils, &old_ops, {}, nullptr, {}};
   ReuseStats reuse;
-  const Operators incremental = build_operators(after, *engine, want, nullptr, &kept_stencils, &prev, &reuse);
+  const Operators incremental =
+      build_operators(after, *engine, want, nullptr, &kept_stencils, &prev, &reuse);
   INFO(reuse.copied << " rows copied, " << reuse.computed << " computed, " << reuse.stencils_kept
                     << " stencils kept of " << after.size());
   CHECK(reuse.copied > after.size() / 5);
@@ -201,7 +211,8 @@ TEST_CASE("incremental operator rebuild on a 3D Delaunay node set equals a full 
   }
 }
 
-TEST_CASE("3D Delaunay node set refines inside a marked ball and coarsens back", "[adapt][delaunay]") {
+TEST_CASE("3D Delaunay node set refines inside a marked ball and coarsens back",
+          "[adapt][delaunay]") {
   AdaptParams p;
   p.max_levels = 2;
   DelaunayNodes3d mesh(5, 0.0, 1.0, 2);
@@ -242,21 +253,25 @@ TEST_CASE("3D Delaunay node set refines inside a marked ball and coarsens back",
   // Transfer to the refined nodes is exact on a linear field.
   const NodeSet coarse = DelaunayNodes3d(5, 0.0, 1.0, 2).node_set();
   Eigen::VectorXd lin(coarse.size());
-  for (Index i = 0; i < coarse.size(); ++i) lin[i] = 1.0 + coarse.coord(i, 0) - 2.0 * coarse.coord(i, 2);
+  for (Index i = 0; i < coarse.size(); ++i)
+    lin[i] = 1.0 + coarse.coord(i, 0) - 2.0 * coarse.coord(i, 2);
   const Eigen::VectorXd moved = transfer_field(coarse, lin, nodes);
   double err = 0.0;
   for (Index i = 0; i < nodes.size(); ++i)
     err = std::max(err, std::abs(moved[i] - (1.0 + nodes.coord(i, 0) - 2.0 * nodes.coord(i, 2))));
   CHECK(err < 1e-10);
-  for (int pass = 0; pass < 3; ++pass) CHECK(mesh.adapt(Eigen::VectorXd::Zero(mesh.size()), p).inserted == 0);
+  for (int pass = 0; pass < 3; ++pass)
+    CHECK(mesh.adapt(Eigen::VectorXd::Zero(mesh.size()), p).inserted == 0);
   CHECK(mesh.size() == 125);
   // Node conservation: refine-then-coarsen returns the original set, point for point.
   CHECK(mesh.lattice_points() == original);
 }
 
-TEST_CASE("direct levels (the scaled indicator's rule): one pass reaches the level the indicator asks for",
-          "[adapt][delaunay]") {
-  // Issue 16: with the +-1 rule a node climbs one level per pass; with direct levels the desired
+TEST_CASE(
+    "direct levels (the scaled indicator's rule): one pass reaches the level the indicator asks "
+    "for",
+    "[adapt][delaunay][quick]") {
+  // with the +-1 rule a node climbs one level per pass; with direct levels the desired
   // level is own + ceil(log4(value / threshold)), so 100 x the threshold asks for 4 levels
   // (clamped to 3) at once, and a zero indicator sends every node back to level 0 in one pass.
   AdaptParams p;
@@ -282,8 +297,10 @@ TEST_CASE("direct levels (the scaled indicator's rule): one pass reaches the lev
   }
 }
 
-TEST_CASE("3D Delaunay node set: the triangulation kept through insertions and removals is the one built afresh",
-          "[adapt][delaunay]") {
+TEST_CASE(
+    "3D Delaunay node set: the triangulation kept through insertions and removals is the one built "
+    "afresh",
+    "[adapt][delaunay][quick]") {
   // CGAL's 3D insertion and removal break the lattice's co-spherical ties by a symbolic
   // perturbation, so the triangulation is a function of the points alone; DelaunayNodes3d keeps
   // it between passes (no rebuild), and its volumes and simplices must equal a fresh build's.
@@ -296,8 +313,8 @@ TEST_CASE("3D Delaunay node set: the triangulation kept through insertions and r
     return ind;
   };
   // Refine about one centre, then move it: the second centre's passes insert and remove.
-  const std::vector<Eigen::Vector3d> centres = {{0.3, 0.4, 0.5}, {0.3, 0.4, 0.5}, {0.6, 0.5, 0.4},
-                                                {0.7, 0.6, 0.4}, {0.7, 0.6, 0.4}};
+  const std::vector<Eigen::Vector3d> centres = {
+      {0.3, 0.4, 0.5}, {0.3, 0.4, 0.5}, {0.6, 0.5, 0.4}, {0.7, 0.6, 0.4}, {0.7, 0.6, 0.4}};
   int inserted = 0, removed = 0;
   for (const Eigen::Vector3d& c : centres) {
     const auto change = mesh.adapt(ball(mesh.node_set(), c, 0.3), p);

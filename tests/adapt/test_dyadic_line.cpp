@@ -8,9 +8,9 @@
 #include "adapt/dyadic_line.hpp"
 #include "adapt/refinement_indicator.hpp"
 #include "adapt/solution_transfer.hpp"
-#include "core/engine_registry.hpp"
-#include "core/errors.hpp"
-#include "core/node_generators.hpp"
+#include "core/common/errors.hpp"
+#include "core/nodes/node_generators.hpp"
+#include "core/weights/engine_registry.hpp"
 
 using namespace meshfree;
 
@@ -20,7 +20,8 @@ namespace {
 Eigen::VectorXd bump(const DyadicLine& line, double x0) {
   const auto x = line.positions();
   Eigen::VectorXd ind(static_cast<Eigen::Index>(x.size()));
-  for (std::size_t i = 0; i < x.size(); ++i) ind[static_cast<Eigen::Index>(i)] = std::abs(x[i] - x0) < 0.05 ? 100.0 : 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    ind[static_cast<Eigen::Index>(i)] = std::abs(x[i] - x0) < 0.05 ? 100.0 : 0.0;
   return ind;
 }
 
@@ -43,7 +44,7 @@ void check_invariants(const DyadicLine& line, int max_levels) {
 
 }  // namespace
 
-TEST_CASE("refinement follows the indicator and coarsening undoes it", "[adapt]") {
+TEST_CASE("refinement follows the indicator and coarsening undoes it", "[adapt][quick]") {
   AdaptParams p;
   p.max_levels = 4;
   DyadicLine line(-1.0, 1.0, 21, 4);
@@ -70,7 +71,8 @@ TEST_CASE("refinement follows the indicator and coarsening undoes it", "[adapt]"
   }
   const auto y = line.positions();
   for (std::size_t i = 1; i < y.size(); ++i)
-    if (std::abs(0.5 * (y[i] + y[i - 1]) - 0.3) < 0.1) CHECK(y[i] - y[i - 1] == Approx(line.initial_spacing()));
+    if (std::abs(0.5 * (y[i] + y[i - 1]) - 0.3) < 0.1)
+      CHECK(y[i] - y[i - 1] == Approx(line.initial_spacing()));
   // Smooth everywhere: back to the initial nodes exactly.
   for (int pass = 0; pass < 8; ++pass) line.adapt(Eigen::VectorXd::Zero(line.size()), p);
   CHECK(line.size() == initial);
@@ -81,7 +83,7 @@ TEST_CASE("refinement follows the indicator and coarsening undoes it", "[adapt]"
   CHECK(line.size() == refined);
 }
 
-TEST_CASE("adapted node sets keep their boundary tags and match a fresh build", "[adapt]") {
+TEST_CASE("adapted node sets keep their boundary tags and match a fresh build", "[adapt][quick]") {
   AdaptParams p;
   DyadicLine line(-1.0, 1.0, 17, 3);
   line.adapt(bump(line, -0.95), p);
@@ -105,7 +107,7 @@ TEST_CASE("adapted node sets keep their boundary tags and match a fresh build", 
   CHECK((ind.evaluate(nodes, a, u).array() - 6.0).abs().maxCoeff() < 1e-8);
 }
 
-TEST_CASE("solution transfer keeps old values and is exact for polynomials", "[adapt]") {
+TEST_CASE("solution transfer keeps old values and is exact for polynomials", "[adapt][quick]") {
   DyadicLine line(-1.0, 1.0, 11, 3);
   const NodeSet before = line_node_set(line);
   AdaptParams p;
@@ -113,11 +115,14 @@ TEST_CASE("solution transfer keeps old values and is exact for polynomials", "[a
   const NodeSet after = line_node_set(line);
   REQUIRE(after.size() > before.size());
   for (int degree : {0, 1, 3}) {
-    auto poly = [&](double x) { return degree == 0 ? 2.5 : degree == 1 ? 1.0 - 2.0 * x : x * x * x - x + 0.5; };
+    auto poly = [&](double x) {
+      return degree == 0 ? 2.5 : degree == 1 ? 1.0 - 2.0 * x : x * x * x - x + 0.5;
+    };
     Eigen::VectorXd u(before.size());
     for (Index i = 0; i < before.size(); ++i) u[i] = poly(before.coord(i, 0));
     const Eigen::VectorXd v = transfer_field(before, u, after);
-    for (Index i = 0; i < after.size(); ++i) CHECK(v[i] == Approx(poly(after.coord(i, 0))).margin(1e-10));
+    for (Index i = 0; i < after.size(); ++i)
+      CHECK(v[i] == Approx(poly(after.coord(i, 0))).margin(1e-10));
   }
   // A non-polynomial field: nodes kept from the old set carry their values over untouched.
   Eigen::VectorXd u(before.size());
@@ -128,7 +133,7 @@ TEST_CASE("solution transfer keeps old values and is exact for polynomials", "[a
       if (after.coord(i, 0) == before.coord(j, 0)) CHECK(v[i] == u[j]);
 }
 
-TEST_CASE("scaled second-derivative indicator is |u_xx| (dx/dx0)^2", "[adapt]") {
+TEST_CASE("scaled second-derivative indicator is |u_xx| (dx/dx0)^2", "[adapt][quick]") {
   // On a refined dyadic line the RBF-FD u_xx of a quadratic is exact, so the indicator is
   // 2 (dx_i / dx0)^2 for u = x^2 and the paper's indicator is 2 everywhere.
   DyadicLine line(-1.0, 1.0, 9, 3);

@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "adapt/graded_layouts.hpp"
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
 
 using namespace meshfree;
 
-TEST_CASE("eq-12 graded axis", "[adapt][graded]") {
+TEST_CASE("eq-12 graded axis", "[adapt][graded][quick]") {
   const int n = 41;
   const std::vector<double> x = graded_axis(Grading::Chebyshev, n);
   REQUIRE(x.size() == static_cast<std::size_t>(n));
@@ -16,7 +16,8 @@ TEST_CASE("eq-12 graded axis", "[adapt][graded]") {
   CHECK(x.back() == 1.0);
   CHECK(x[n / 2] == 0.5);
   for (int k = 0; k < n; ++k) {
-    const double formula = 0.5 * (1.0 - std::sqrt(2.0) * std::cos(M_PI / 4 + k * M_PI / (2.0 * (n - 1))));
+    const double formula =
+        0.5 * (1.0 - std::sqrt(2.0) * std::cos(M_PI / 4 + k * M_PI / (2.0 * (n - 1))));
     CHECK(x[k] == Approx(formula).margin(1e-14));
     CHECK(x[k] + x[n - 1 - k] == Approx(1.0).margin(1e-15));
     if (k > 0) CHECK(x[k] > x[k - 1]);

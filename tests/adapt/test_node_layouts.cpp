@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "adapt/node_layouts.hpp"
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
 
 using namespace meshfree;
 
-TEST_CASE("node layouts: the axis step matches the eq-12 grid", "[adapt][layout]") {
+TEST_CASE("node layouts: the axis step matches the eq-12 grid", "[adapt][layout][quick]") {
   for (Grading g : {Grading::Uniform, Grading::Chebyshev}) {
     const int n = 33;
     // Midpoint rule for the integral of 1 / step over [0, 1]: the number of intervals.
@@ -21,14 +21,17 @@ TEST_CASE("node layouts: the axis step matches the eq-12 grid", "[adapt][layout]
     const std::vector<double> x = graded_axis(g, n);
     CHECK(axis_step(g, n, 0.5) == Approx(x[n / 2 + 1] - x[n / 2]).epsilon(1e-2));
   }
-  CHECK(axis_step(Grading::Chebyshev, 33, 0.0) / axis_step(Grading::Chebyshev, 33, 0.5) == Approx(std::sqrt(0.5)));
+  CHECK(axis_step(Grading::Chebyshev, 33, 0.0) / axis_step(Grading::Chebyshev, 33, 0.5) ==
+        Approx(std::sqrt(0.5)));
 }
 
-TEST_CASE("node layouts: scattered nodes are about as many as the grid's", "[adapt][layout]") {
+TEST_CASE("node layouts: scattered nodes are about as many as the grid's",
+          "[adapt][layout][quick]") {
   for (Grading g : {Grading::Uniform, Grading::Chebyshev}) {
     const NodeSet grid = layout_nodes(NodeLayout::Grid, g, 21);
     const NodeSet scattered = layout_nodes(NodeLayout::Scattered, g, 21);
-    INFO(grading_name(g) << ": " << scattered.size() << " scattered nodes, " << grid.size() << " grid nodes");
+    INFO(grading_name(g) << ": " << scattered.size() << " scattered nodes, " << grid.size()
+                         << " grid nodes");
     CHECK(grid.size() == 441);
     CHECK(std::abs(scattered.size() - grid.size()) < 0.15 * grid.size());
   }

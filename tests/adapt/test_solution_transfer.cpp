@@ -1,5 +1,5 @@
 // The transfer's matrix (adapt/solution_transfer): each row depends on its own target node only,
-// so a process's rows of a distributed grid sequence (problems/steady_solver) are the serial
+// so a process's rows of a distributed grid sequence (problems/common/steady_solver) are the serial
 // rows bit for bit; the nodes both sets share keep their values; cubics move exactly.
 #include <catch2/catch.hpp>
 
@@ -8,12 +8,13 @@
 #include <random>
 
 #include "adapt/solution_transfer.hpp"
-#include "core/distributed_block.hpp"
-#include "core/node_generators.hpp"
+#include "core/nodes/node_generators.hpp"
+#include "core/parallel/distributed_block.hpp"
 
 using namespace meshfree;
 
-TEST_CASE("the transfer's rows of any subset of the targets are the whole transfer's", "[adapt][transfer]") {
+TEST_CASE("the transfer's rows of any subset of the targets are the whole transfer's",
+          "[adapt][transfer][quick]") {
   const NodeSet coarse = uniform_grid(2, 9), fine = uniform_grid(2, 17);
   const SparseMatrix whole = transfer_matrix(coarse, fine);
   REQUIRE(whole.rows() == fine.size());
@@ -44,7 +45,8 @@ TEST_CASE("the transfer's rows of any subset of the targets are the whole transf
   for (Index i = 0; i < fine.size(); ++i) {
     const double x = fine.point(i)[0], y = fine.point(i)[1];
     error = std::max(error, std::abs(moved[i] - (x * x * x - 2 * x * y * y + y - 0.5)));
-    if (whole.row(i).nonZeros() == 1 && SparseMatrix::InnerIterator(whole, i).value() == 1.0) ++shared;
+    if (whole.row(i).nonZeros() == 1 && SparseMatrix::InnerIterator(whole, i).value() == 1.0)
+      ++shared;
   }
   CHECK(error < 1e-11);
   CHECK(shared == 81);

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Distributed runs (issue 15): burgers3d, heat, poiseuille and derivative-study on 2 processes (mpirun -np 2, one thread
+# Distributed runs: burgers3d, heat, poiseuille and derivative-study on 2 processes (mpirun -np 2, one thread
 # each) give the 1-process run's numbers to 1e-10 (relative), for RBF-FD and GSPH, explicit and
 # IMEX (at a stage tolerance of 1e-13), and heat on 3 processes too: burgers3d
 # every L1 error sample, every velocity on the diagonal and u at every node of the last VTK frame;
 # heat (grid and scattered layouts, whose Neumann side is split between the processes) every
 # error norm, every profile value and T at every node of the last frame; summary.json records
 # 2 processes whose owned nodes add up to the node count; burgers3d's processes generate their
-# boxes of the grid (core/grid_block), and the stencil graph's splits (-mat_partitioning_type
+# boxes of the grid (core/parallel/grid_block), and the stencil graph's splits (-mat_partitioning_type
 # ptscotch, or current: the Morton curve's) give the same numbers, PT-Scotch with a smaller halo
 # than Morton's, the boxes with no larger one. A bad option under mpirun exits 2 on both processes within seconds,
 # reported once; a case that does not run distributed yet says so and exits 2; the VTK series
@@ -33,12 +33,12 @@ p = s["processes"]
 assert s["status"] == "ok" and p["count"] == 2 and len(p["owned_nodes"]) == 2, p
 assert sum(p["owned_nodes"]) == s["parameters"]["nodes"] == 13 ** 3, p
 assert all(h > 0 for h in p["halo_nodes"]), p
-assert p["partitioner"] == "grid", p  # each process generated its box (core/grid_block)
+assert p["partitioner"] == "grid", p  # each process generated its box (core/parallel/grid_block)
 print("processes", p)
 P
   [ "$(grep -c 'L1 error' "$out/log")" -eq 3 ] || fail "$method: the log is not printed once (by the first process)"
 done
-# The stencil graph's splits of the whole grid (core/graph_partition): PT-Scotch's and the
+# The stencil graph's splits of the whole grid (core/parallel/graph_partition): PT-Scotch's and the
 # unrefined Morton split (PETSc's -mat_partitioning_type current) give the same numbers; on the
 # 13^3 graph PT-Scotch's halo is smaller than Morton's, and the generated boxes' no larger.
 for split in ptscotch current; do

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The steady cases solved by Newton on 2 and 3 processes (issue 15): one distributed system
+# The steady cases solved by Newton on 2 and 3 processes: one distributed system
 # whose Jacobian is an MPIAIJ matrix factorised by MUMPS. The lid-driven cavity at Re 1000 on
 # 33^2 with GSPH-W3 (its default) and RBF-FD, and natural convection at Ra 1e5 on 33^2 with
 # RBF-FD and GSPH-W3: every field at every node, the centreline (and Nusselt) profiles and the

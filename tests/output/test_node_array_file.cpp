@@ -1,4 +1,4 @@
-// Checkpoint node files (output/node_array_file, issue 15): rows written in one order come back
+// Checkpoint node files (output/node_array_file): rows written in one order come back
 // exactly in another (a restart on another process count owns other rows in another order),
 // at the node-set positions the file layout promises; a rewrite cuts the file to its new size;
 // a short file or a wrong row count is refused; and a checkpoint alternates its two node files,
@@ -12,8 +12,8 @@
 #include <numeric>
 #include <random>
 
-#include "core/distributed_block.hpp"
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
+#include "core/parallel/distributed_block.hpp"
 #include "output/checkpoint.hpp"
 #include "output/node_array_file.hpp"
 
@@ -39,15 +39,15 @@ std::vector<Index> shuffled(Index n, unsigned seed) {
 
 }  // namespace
 
-TEST_CASE("node arrays come back exactly in any row order", "[output][checkpoint]") {
+TEST_CASE("node arrays come back exactly in any row order", "[output][checkpoint][quick]") {
   const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / "node_arrays";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const Index n = 1237;
   const std::vector<Index> written = shuffled(n, 1), read = shuffled(n, 2);
   const Fields a = field_of(written, 3), b = field_of(written, 1), none(n, 0);
-  const std::vector<NodeArrayEntry> entries =
-      write_node_arrays(MPI_COMM_SELF, dir / "f", written, n, {{"a", &a}, {"none", &none}, {"b", &b}});
+  const std::vector<NodeArrayEntry> entries = write_node_arrays(
+      MPI_COMM_SELF, dir / "f", written, n, {{"a", &a}, {"none", &none}, {"b", &b}});
   REQUIRE(entries.size() == 3);
   CHECK(entries[1].offset == 3 * n * 8);
   CHECK(entries[2].offset == 3 * n * 8);
@@ -56,7 +56,8 @@ TEST_CASE("node arrays come back exactly in any row order", "[output][checkpoint
   // The file is in node-set order: node i's values at row i.
   std::ifstream in(dir / "f", std::ios::binary);
   std::vector<double> raw(static_cast<std::size_t>(4 * n));
-  in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size() * sizeof(double)));
+  in.read(reinterpret_cast<char*>(raw.data()),
+          static_cast<std::streamsize>(raw.size() * sizeof(double)));
   bool in_order = true;
   for (Index i = 0; i < n; ++i) {
     for (int c = 0; c < 3; ++c) in_order = in_order && raw[3 * i + c] == 1000.0 * i + c + 0.25;
@@ -71,7 +72,8 @@ TEST_CASE("node arrays come back exactly in any row order", "[output][checkpoint
   CHECK(read_node_array(MPI_COMM_SELF, dir / "f", entries[1], part, n).cols() == 0);
 
   // A rewrite with less data cuts the file; an array past its end is refused.
-  const std::vector<NodeArrayEntry> one = write_node_arrays(MPI_COMM_SELF, dir / "f", written, n, {{"b", &b}});
+  const std::vector<NodeArrayEntry> one =
+      write_node_arrays(MPI_COMM_SELF, dir / "f", written, n, {{"b", &b}});
   CHECK(fs::file_size(dir / "f") == static_cast<std::uintmax_t>(n * 8));
   CHECK_THROWS_AS(read_node_array(MPI_COMM_SELF, dir / "f", entries[0], part, n), InputError);
   CHECK_THROWS_WITH(read_node_array(MPI_COMM_SELF, dir / "f", entries[0], part, n),
@@ -80,14 +82,19 @@ TEST_CASE("node arrays come back exactly in any row order", "[output][checkpoint
 
   // Wrong shapes and missing files.
   const Fields short_rows = a.topRows(10);
-  CHECK_THROWS_AS(write_node_arrays(MPI_COMM_SELF, dir / "g", written, n, {{"a", &short_rows}}), RunError);
+  CHECK_THROWS_AS(write_node_arrays(MPI_COMM_SELF, dir / "g", written, n, {{"a", &short_rows}}),
+                  RunError);
   const std::vector<Index> outside{0, n};
-  CHECK_THROWS_WITH(read_node_array(MPI_COMM_SELF, dir / "f", one[0], outside, n), Catch::Contains("outside"));
+  CHECK_THROWS_WITH(read_node_array(MPI_COMM_SELF, dir / "f", one[0], outside, n),
+                    Catch::Contains("outside"));
   CHECK_THROWS_AS(read_node_array(MPI_COMM_SELF, dir / "missing", one[0], part, n), InputError);
-  CHECK_THROWS_AS(write_node_arrays(MPI_COMM_SELF, dir / "no" / "such" / "dir", written, n, {{"b", &b}}), RunError);
+  CHECK_THROWS_AS(
+      write_node_arrays(MPI_COMM_SELF, dir / "no" / "such" / "dir", written, n, {{"b", &b}}),
+      RunError);
 }
 
-TEST_CASE("a checkpoint's fields go to the node file its predecessor does not name", "[output][checkpoint]") {
+TEST_CASE("a checkpoint's fields go to the node file its predecessor does not name",
+          "[output][checkpoint][quick]") {
   const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / "node_checkpoint";
   fs::remove_all(dir);
   fs::create_directories(dir);

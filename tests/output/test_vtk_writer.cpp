@@ -14,15 +14,15 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <array>
 #include <random>
 #include <regex>
 #include <sstream>
 
-#include "core/node_generators.hpp"
+#include "core/nodes/node_generators.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 
@@ -45,7 +45,8 @@ double cell_measure(vtkUnstructuredGrid* grid, int type) {
     double m = 0.0;
     if (type == VTK_LINE) m = (b - a).norm();
     if (type == VTK_TRIANGLE) m = 0.5 * (b - a).cross(Eigen::Vector3d(p[2]) - a).norm();
-    if (type == VTK_TETRA) m = std::abs((b - a).dot((Eigen::Vector3d(p[2]) - a).cross(Eigen::Vector3d(p[3]) - a))) / 6.0;
+    if (type == VTK_TETRA)
+      m = std::abs((b - a).dot((Eigen::Vector3d(p[2]) - a).cross(Eigen::Vector3d(p[3]) - a))) / 6.0;
     CHECK(m > 1e-12);
     total += m;
   }
@@ -69,16 +70,19 @@ double written_measure(const NodeSet& nodes, const std::string& name, int type, 
 
 }  // namespace
 
-TEST_CASE("VTK frames carry cells that tile the domain", "[output][vtk]") {
+TEST_CASE("VTK frames carry cells that tile the domain", "[output][vtk][quick]") {
   Index cells = 0;
-  CHECK(written_measure(uniform_grid(1, 11), "line", VTK_LINE, &cells) == Approx(1.0).epsilon(1e-12));
+  CHECK(written_measure(uniform_grid(1, 11), "line", VTK_LINE, &cells) ==
+        Approx(1.0).epsilon(1e-12));
   CHECK(cells == 10);
-  CHECK(written_measure(uniform_grid(2, 9), "square", VTK_TRIANGLE, &cells) == Approx(1.0).epsilon(1e-12));
+  CHECK(written_measure(uniform_grid(2, 9), "square", VTK_TRIANGLE, &cells) ==
+        Approx(1.0).epsilon(1e-12));
   CHECK(cells == 2 * 8 * 8);
-  CHECK(written_measure(uniform_grid(3, 5), "cube", VTK_TETRA, &cells) == Approx(1.0).epsilon(1e-12));
+  CHECK(written_measure(uniform_grid(3, 5), "cube", VTK_TETRA, &cells) ==
+        Approx(1.0).epsilon(1e-12));
 }
 
-TEST_CASE("VTK series round-trips through VTK's reader", "[output][vtk]") {
+TEST_CASE("VTK series round-trips through VTK's reader", "[output][vtk][quick]") {
   const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / "vtk_roundtrip";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -129,7 +133,8 @@ TEST_CASE("VTK series round-trips through VTK's reader", "[output][vtk]") {
   const std::string s = text.str();
   const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
   std::vector<std::pair<double, std::string>> found;
-  for (auto it = std::sregex_iterator(s.begin(), s.end(), entry); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), entry); it != std::sregex_iterator();
+       ++it)
     found.emplace_back(std::stod((*it)[1]), (*it)[2]);
   REQUIRE(found.size() == 3);
   for (std::size_t k = 0; k < 3; ++k) {
@@ -167,7 +172,9 @@ double probe_linear_field(int dim, unsigned seed) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const NodeSet nodes = random_box_nodes(dim, dim == 2 ? 300 : 400, seed);
-  auto linear = [dim](const double* p) { return 1.0 + 2.0 * p[0] - 3.0 * p[1] + (dim == 3 ? 0.5 * p[2] : 0.0); };
+  auto linear = [dim](const double* p) {
+    return 1.0 + 2.0 * p[0] - 3.0 * p[1] + (dim == 3 ? 0.5 * p[2] : 0.0);
+  };
   Eigen::VectorXd f(nodes.size());
   for (Index i = 0; i < nodes.size(); ++i) f[i] = linear(nodes.point_data(i));
   VtkSeriesWriter writer(dir, "probe");
@@ -194,27 +201,32 @@ double probe_linear_field(int dim, unsigned seed) {
   probe->SetSourceConnection(reader->GetOutputPort());
   probe->Update();
   vtkDataSet* out = probe->GetOutput();
-  auto* valid = vtkArrayDownCast<vtkCharArray>(out->GetPointData()->GetArray(probe->GetValidPointMaskArrayName()));
+  auto* valid = vtkArrayDownCast<vtkCharArray>(
+      out->GetPointData()->GetArray(probe->GetValidPointMaskArrayName()));
   vtkDataArray* probed = out->GetPointData()->GetArray("f");
   REQUIRE(probed != nullptr);
   double worst = 0.0;
   for (std::size_t k = 0; k < at.size(); ++k) {
-    if (valid) REQUIRE(valid->GetValue(static_cast<vtkIdType>(k)) == 1);  // every point inside a cell
-    worst = std::max(worst, std::abs(probed->GetTuple1(static_cast<vtkIdType>(k)) - linear(at[k].data())));
+    if (valid)
+      REQUIRE(valid->GetValue(static_cast<vtkIdType>(k)) == 1);  // every point inside a cell
+    worst = std::max(worst,
+                     std::abs(probed->GetTuple1(static_cast<vtkIdType>(k)) - linear(at[k].data())));
   }
   return worst;
 }
 
 }  // namespace
 
-TEST_CASE("VTK's probe filter interpolates a linear field exactly on the written cells", "[output][vtk]") {
+TEST_CASE("VTK's probe filter interpolates a linear field exactly on the written cells",
+          "[output][vtk][quick]") {
   for (unsigned seed : {1u, 2u}) {
     CHECK(probe_linear_field(2, seed) < 1e-12);
     CHECK(probe_linear_field(3, seed) < 1e-12);
   }
 }
 
-TEST_CASE("VTK frames carry their time, integer fields and the boundary codes", "[output][vtk]") {
+TEST_CASE("VTK frames carry their time, integer fields and the boundary codes",
+          "[output][vtk][quick]") {
   const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / "vtk_field_data";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -233,7 +245,8 @@ TEST_CASE("VTK frames carry their time, integer fields and the boundary codes", 
     vtkDataArray* time = grid->GetFieldData()->GetArray("TimeValue");
     REQUIRE(time != nullptr);
     CHECK(time->GetTuple1(0) == 0.75);
-    auto* codes = vtkStringArray::SafeDownCast(grid->GetFieldData()->GetAbstractArray("boundary_kind_codes"));
+    auto* codes =
+        vtkStringArray::SafeDownCast(grid->GetFieldData()->GetAbstractArray("boundary_kind_codes"));
     REQUIRE(codes != nullptr);
     REQUIRE(codes->GetNumberOfValues() == 3);
     CHECK(codes->GetValue(1) == "1 Dirichlet");
@@ -249,7 +262,7 @@ TEST_CASE("VTK frames carry their time, integer fields and the boundary codes", 
   }
 }
 
-TEST_CASE("CSV tables have a header and refuse ragged rows", "[output][csv]") {
+TEST_CASE("CSV tables have a header and refuse ragged rows", "[output][csv][quick]") {
   CsvTable t({"a", "b"}, {"source: test"});
   t.add_row({1.5, std::string("x")});
   t.add_row({static_cast<long long>(3), 1e-20});

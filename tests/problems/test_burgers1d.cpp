@@ -7,17 +7,20 @@
 #include <filesystem>
 #include <numbers>
 
-#include "problems/burgers1d_adaptive.hpp"
+#include "problems/cases/burgers1d_adaptive.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
 
-TEST_CASE("Hopf-Cole solution reproduces the published slope and the PDE", "[problems][burgers1d]") {
+TEST_CASE("Hopf-Cole solution reproduces the published slope and the PDE",
+          "[problems][burgers1d][quick]") {
   const double pi = std::numbers::pi, nu = 0.01 / pi, t = 1.6037 / pi, e = 1e-6;
-  const double slope = (Burgers1dExact::velocity(e, t, nu) - Burgers1dExact::velocity(-e, t, nu)) / (2 * e);
+  const double slope =
+      (Burgers1dExact::velocity(e, t, nu) - Burgers1dExact::velocity(-e, t, nu)) / (2 * e);
   CHECK(slope == Approx(-152.00516).margin(2e-3));
   CHECK(Burgers1dExact::velocity(0.3, 1e-9, nu) == Approx(-std::sin(0.3 * pi)).margin(1e-6));
-  CHECK(Burgers1dExact::velocity(-0.4, 0.5, nu) == Approx(-Burgers1dExact::velocity(0.4, 0.5, nu)).margin(1e-13));
+  CHECK(Burgers1dExact::velocity(-0.4, 0.5, nu) ==
+        Approx(-Burgers1dExact::velocity(0.4, 0.5, nu)).margin(1e-13));
   const double x = 0.5, s = 0.2, h = 1e-4;
   auto u = [&](double a, double b) { return Burgers1dExact::velocity(a, b, nu); };
   const double ut = (u(x, s + h) - u(x, s - h)) / (2 * h);
@@ -43,8 +46,10 @@ TEST_CASE("adaptive Burgers demo stays within 1% of max|u|", "[problems][burgers
     CHECK(fs::exists(p.out / f));
 }
 
-TEST_CASE("scaled second-derivative indicator: under 1% with less than a quarter of a uniform grid's nodes",
-          "[problems][burgers1d]") {
+TEST_CASE(
+    "scaled second-derivative indicator: under 1% with less than a quarter of a uniform grid's "
+    "nodes",
+    "[problems][burgers1d]") {
   // The paper's rule (|u_xx| > 20) refines to the finest level wherever the curvature exceeds 20,
   // far out on the shock's flanks: 889 nodes for 0.084 %, while a uniform grid needs about 3000
   // for that error (3073 nodes: 0.065 %, 2817: 0.21 %). With |u_xx| (dx/dx0)^2 > 5: measured
@@ -56,20 +61,25 @@ TEST_CASE("scaled second-derivative indicator: under 1% with less than a quarter
   p.out = fs::path(MESHFREE_TEST_SCRATCH) / "burgers1d_scaled";
   fs::remove_all(p.out);
   const Burgers1dResult adaptive = run_burgers1d_adaptive(p);
-  CHECK(adaptive.summary["parameters"]["indicator"].get<std::string>() == "scaled-second-derivative");
+  CHECK(adaptive.summary["parameters"]["indicator"].get<std::string>() ==
+        "scaled-second-derivative");
   double worst = 0.0;
-  for (const auto& s : adaptive.snapshots) worst = std::max(worst, s.max_error / std::max(s.max_abs_u, 1e-300));
+  for (const auto& s : adaptive.snapshots)
+    worst = std::max(worst, s.max_error / std::max(s.max_abs_u, 1e-300));
   CHECK(worst < 0.01);
   CHECK(adaptive.max_nodes < 300);
   Burgers1dParams u;
   u.adaptive = false;
-  u.n0 = 4 * static_cast<int>(adaptive.max_nodes) + 1;  // odd: a node at x = 0, where the shock sits
+  u.n0 =
+      4 * static_cast<int>(adaptive.max_nodes) + 1;  // odd: a node at x = 0, where the shock sits
   u.write_vtk = false;
   u.out = fs::path(MESHFREE_TEST_SCRATCH) / "burgers1d_uniform4x";
   fs::remove_all(u.out);
   const Burgers1dResult uniform = run_burgers1d_adaptive(u);
   double worst_uniform = 0.0;
-  for (const auto& s : uniform.snapshots) worst_uniform = std::max(worst_uniform, s.max_error / std::max(s.max_abs_u, 1e-300));
-  INFO("adaptive " << worst << " with " << adaptive.max_nodes << " nodes, uniform " << worst_uniform << " with " << u.n0);
+  for (const auto& s : uniform.snapshots)
+    worst_uniform = std::max(worst_uniform, s.max_error / std::max(s.max_abs_u, 1e-300));
+  INFO("adaptive " << worst << " with " << adaptive.max_nodes << " nodes, uniform " << worst_uniform
+                   << " with " << u.n0);
   CHECK(worst_uniform > worst);
 }

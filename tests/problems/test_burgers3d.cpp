@@ -5,8 +5,8 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "problems/burgers3d.hpp"
-#include "problems/error_norms.hpp"
+#include "problems/cases/burgers3d.hpp"
+#include "problems/common/error_norms.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
@@ -35,9 +35,11 @@ double l1_at_end(const std::string& method, int n, double nu, double t_end) {
 
 }  // namespace
 
-TEST_CASE("exact Burgers front solves the equation", "[problems][burgers3d]") {
+TEST_CASE("exact Burgers front solves the equation", "[problems][burgers3d][quick]") {
   const double nu = 0.05, e = 1e-4, x = 0.3, y = 0.4, z = 0.5, t = 0.6;
-  auto u = [&](double a, double b, double c, double s) { return Burgers3dExact::velocity(a, b, c, s, nu); };
+  auto u = [&](double a, double b, double c, double s) {
+    return Burgers3dExact::velocity(a, b, c, s, nu);
+  };
   const double U = u(x, y, z, t);
   const double ut = (u(x, y, z, t + e) - u(x, y, z, t - e)) / (2 * e);
   const double ux = (u(x + e, y, z, t) - u(x - e, y, z, t)) / (2 * e);
@@ -52,7 +54,8 @@ TEST_CASE("Burgers 3D: GSPH and RBF-FD converge, MQ-RBF stays bounded", "[proble
   const double f9 = l1_at_end("rbf-fd", 9, nu, t), f13 = l1_at_end("rbf-fd", 13, nu, t);
   const double m9 = l1_at_end("rbf", 9, nu, t), m13 = l1_at_end("rbf", 13, nu, t);
   const std::vector<double> h = {1.0 / 8, 1.0 / 12};
-  INFO("gsph " << g9 << " " << g13 << "; rbf-fd " << f9 << " " << f13 << "; rbf " << m9 << " " << m13);
+  INFO("gsph " << g9 << " " << g13 << "; rbf-fd " << f9 << " " << f13 << "; rbf " << m9 << " "
+               << m13);
   // Measured: gsph 2.9e-4 -> 1.5e-4, rbf-fd 2.3e-5 -> 4.7e-6, rbf 4.4e-4 -> 5.5e-4.
   CHECK(g13 < 2e-4);
   CHECK(observed_order(h, {g9, g13}) > 1.4);

@@ -15,16 +15,17 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "problems/cavity.hpp"
+#include "core/common/errors.hpp"
+#include "problems/cases/cavity.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
 
 namespace {
 
-CavityResult cavity100(int n, const std::string& method, bool subtract = true, KernelType kernel = KernelType::W3,
-                       Grading grading = Grading::Uniform, SteadySolver solver = SteadySolver::Newton) {
+CavityResult cavity100(int n, const std::string& method, bool subtract = true,
+                       KernelType kernel = KernelType::W3, Grading grading = Grading::Uniform,
+                       SteadySolver solver = SteadySolver::Newton) {
   CavityParams p;
   p.solver = solver;
   p.subtract_corner_singularity = subtract;
@@ -35,16 +36,17 @@ CavityResult cavity100(int n, const std::string& method, bool subtract = true, K
   p.n = n;
   p.write_vtk = false;
   p.reference_dir = MESHFREE_TEST_DATA;
-  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("cavity100_" + method + std::to_string(n) + (subtract ? "" : "_plain") +
-                                             Kernel(kernel).name() + grading_name(grading) +
-                                             (solver == SteadySolver::March ? "_march" : ""));
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) /
+          ("cavity100_" + method + std::to_string(n) + (subtract ? "" : "_plain") +
+           Kernel(kernel).name() + grading_name(grading) +
+           (solver == SteadySolver::March ? "_march" : ""));
   fs::remove_all(p.out);
   return run_cavity(p);
 }
 
 }  // namespace
 
-TEST_CASE("cavity Re = 100 approaches Ghia's centrelines", "[problems][cavity]") {
+TEST_CASE("cavity Re = 100 approaches Ghia's centrelines", "[problems][cavity][quick]") {
   const CavityResult coarse = cavity100(17, "rbf-fd"), fine = cavity100(33, "rbf-fd");
   REQUIRE(coarse.steady);
   REQUIRE(fine.steady);
@@ -61,8 +63,10 @@ TEST_CASE("cavity Re = 100 approaches Ghia's centrelines", "[problems][cavity]")
   CHECK(fine.y_u_min == Approx(0.4531).margin(0.02));
 }
 
-TEST_CASE("cavity: subtracting the corner singularity removes the first-order corner error", "[problems][cavity]") {
-  const CavityResult plain = cavity100(17, "rbf-fd", false), subtracted = cavity100(17, "rbf-fd", true);
+TEST_CASE("cavity: subtracting the corner singularity removes the first-order corner error",
+          "[problems][cavity][quick]") {
+  const CavityResult plain = cavity100(17, "rbf-fd", false),
+                     subtracted = cavity100(17, "rbf-fd", true);
   REQUIRE(plain.steady);
   REQUIRE(subtracted.steady);
   INFO("plain " << plain.deviations[0].max_u << "/" << plain.deviations[0].max_v << ", subtracted "
@@ -74,7 +78,7 @@ TEST_CASE("cavity: subtracting the corner singularity removes the first-order co
   CHECK(subtracted.summary["metrics"]["max_divergence"].get<double>() < 1e-8);
 }
 
-TEST_CASE("cavity Re = 100 with GSPH-W3 within 0.01 of Ghia at 33^2", "[problems][cavity]") {
+TEST_CASE("cavity Re = 100 with GSPH-W3 within 0.01 of Ghia at 33^2", "[problems][cavity][quick]") {
   const CavityResult r = cavity100(33, "gsph");
   REQUIRE(r.steady);
   CHECK(r.deviations[0].max_u < 0.01);
@@ -86,19 +90,22 @@ TEST_CASE("cavity Re = 100 with GSPH-W3 within 0.01 of Ghia at 33^2", "[problems
   CHECK(r.x_v_min == Approx(0.8047).margin(0.02));
 }
 
-TEST_CASE("cavity Re = 100 with GSPH-W4 at its default kappa within 0.01 of Ghia at 33^2", "[problems][cavity]") {
+TEST_CASE("cavity Re = 100 with GSPH-W4 at its default kappa within 0.01 of Ghia at 33^2",
+          "[problems][cavity][quick]") {
   // The driver overrides no kappa: W4 runs at its 2D default 1.08 (at 1.25 it diverged).
   const CavityResult r = cavity100(33, "gsph", true, KernelType::W4);
   REQUIRE(r.steady);
-  CHECK(r.summary["parameters"]["method"]["kappa"].get<double>() == Approx(default_kappa(KernelType::W4, 2)));
+  CHECK(r.summary["parameters"]["method"]["kappa"].get<double>() ==
+        Approx(default_kappa(KernelType::W4, 2)));
   CHECK(r.deviations[0].max_u < 0.01);  // measured 0.0049 / 0.0079
   CHECK(r.deviations[0].max_v < 0.01);
 }
 
-TEST_CASE("graded cavity: GSPH-W4 and W5 march the Chebyshev grid at their default kappa", "[problems][cavity]") {
+TEST_CASE("graded cavity: GSPH-W4 and W5 march the Chebyshev grid at their default kappa",
+          "[problems][cavity]") {
   // W4 at its former 2D default 1.16 diverged here at step 6 beside the (0, 0) corner, at any dt:
-  // its pressure matrix was near-singular (tests/core/test_stability.cpp). Measured at 1.08:
-  // 0.0044 / 0.0080 from Ghia; W5 (0.9) 0.0034 / 0.0073.
+  // its pressure matrix was near-singular (tests/core/operators/test_stability.cpp). Measured
+  // at 1.08: 0.0044 / 0.0080 from Ghia; W5 (0.9) 0.0034 / 0.0073.
   for (KernelType k : {KernelType::W4, KernelType::W5}) {
     INFO(Kernel(k).name());
     const CavityResult r = cavity100(33, "gsph", true, k, Grading::Chebyshev, SteadySolver::March);
@@ -109,7 +116,8 @@ TEST_CASE("graded cavity: GSPH-W4 and W5 march the Chebyshev grid at their defau
   }
 }
 
-TEST_CASE("graded cavity: RBF-FD on the Chebyshev grid settles near Ghia's Re = 100 centrelines", "[problems][cavity]") {
+TEST_CASE("graded cavity: RBF-FD on the Chebyshev grid settles near Ghia's Re = 100 centrelines",
+          "[problems][cavity]") {
   // Measured 0.0053 / 0.0125 at 33^2 (uniform 33^2: 0.0039 / 0.0082).
   const CavityResult r = cavity100(33, "rbf-fd", true, KernelType::W3, Grading::Chebyshev);
   REQUIRE(r.steady);
@@ -118,10 +126,12 @@ TEST_CASE("graded cavity: RBF-FD on the Chebyshev grid settles near Ghia's Re = 
   CHECK(r.u_min == Approx(-0.2109).margin(0.01));
 }
 
-TEST_CASE("graded cavity: GSPH-W3 runs on the Chebyshev grid with the axis-stretched kernel", "[problems][cavity]") {
+TEST_CASE("graded cavity: GSPH-W3 runs on the Chebyshev grid with the axis-stretched kernel",
+          "[problems][cavity]") {
   // Measured at 33^2, Re 100: 0.0038 / 0.0073 from Ghia (uniform 33^2: 0.0028 / 0.0067). With the
   // isotropic kernel the same run diverges beside the (0, 0) corner in under 100 steps (its
-  // Laplacian has eigenvalues with positive real part there, tests/core/test_stability.cpp).
+  // Laplacian has eigenvalues with positive real part there,
+  // tests/core/operators/test_stability.cpp).
   const CavityResult r = cavity100(33, "gsph", true, KernelType::W3, Grading::Chebyshev);
   REQUIRE(r.steady);
   CHECK(r.summary["parameters"]["method"]["kernel_shape"].get<std::string>() == "axes");
@@ -136,7 +146,8 @@ TEST_CASE("graded cavity: GSPH-W3 runs on the Chebyshev grid with the axis-stret
   p.method.method = "gsph";
   p.method.gsph.kernel = KernelType::W3;
   p.method.gsph.shape = KernelShape::Isotropic;
-  p.solver = SteadySolver::March;  // the explicit march's instability (Newton finds the steady state)
+  p.solver =
+      SteadySolver::March;  // the explicit march's instability (Newton finds the steady state)
   p.write_vtk = false;
   p.out = fs::path(MESHFREE_TEST_SCRATCH) / "cavity100_gsph_isotropic_graded";
   fs::remove_all(p.out);
@@ -156,7 +167,8 @@ std::vector<double> profile_column(const fs::path& csv) {
   return out;
 }
 
-// A steady RBF-FD cavity marched into the scratch folder `name`, with `tweak` applied to the parameters.
+// A steady RBF-FD cavity marched into the scratch folder `name`, with `tweak` applied to the
+// parameters.
 CavityResult steady_rbf_fd_cavity(double re, int n, const std::string& name,
                                   const std::function<void(CavityParams&)>& tweak) {
   CavityParams p;
@@ -175,20 +187,25 @@ CavityResult steady_rbf_fd_cavity(double re, int n, const std::string& name,
 
 }  // namespace
 
-TEST_CASE("cavity: the paper's iteration and the direct solve reach the same steady state", "[problems][cavity]") {
+TEST_CASE("cavity: the paper's iteration and the direct solve reach the same steady state",
+          "[problems][cavity]") {
   // RBF-FD on 11^2 at Re = 100 (measured: both steady after 579 steps, centrelines 4e-8 apart;
-  // 17^2: 3e-7). GSPH's iteration stalls instead (max|div v| ~4e-5 beside the pinned corner at 17^2).
+  // 17^2: 3e-7). GSPH's iteration stalls instead (max|div v| ~4e-5 beside the pinned corner at
+  // 17^2).
   CavityResult r[2];
   for (int k = 0; k < 2; ++k)
-    r[k] = steady_rbf_fd_cavity(100.0, 11, k == 0 ? "cavity_direct" : "cavity_iterate", [k](CavityParams& p) {
-      p.flow.pressure = k == 0 ? PressureMode::Direct : PressureMode::Iterate;
-      p.reference_dir = MESHFREE_TEST_DATA;
-    });
+    r[k] = steady_rbf_fd_cavity(
+        100.0, 11, k == 0 ? "cavity_direct" : "cavity_iterate", [k](CavityParams& p) {
+          p.flow.pressure = k == 0 ? PressureMode::Direct : PressureMode::Iterate;
+          p.reference_dir = MESHFREE_TEST_DATA;
+        });
   CHECK(r[1].summary["metrics"]["pressure_iterations"].get<long>() > 1000);
   CHECK(r[1].summary["metrics"]["max_divergence"].get<double>() < 1e-8);
   for (const char* f : {"centerline_u.csv", "centerline_v.csv"}) {
-    const std::vector<double> a = profile_column(fs::path(MESHFREE_TEST_SCRATCH) / "cavity_direct" / f),
-                              b = profile_column(fs::path(MESHFREE_TEST_SCRATCH) / "cavity_iterate" / f);
+    const std::vector<double> a = profile_column(fs::path(MESHFREE_TEST_SCRATCH) / "cavity_direct" /
+                                                 f),
+                              b = profile_column(fs::path(MESHFREE_TEST_SCRATCH) /
+                                                 "cavity_iterate" / f);
     REQUIRE(a.size() == 11);
     REQUIRE(b.size() == a.size());
     double diff = 0.0, scale = 0.0;
@@ -202,14 +219,16 @@ TEST_CASE("cavity: the paper's iteration and the direct solve reach the same ste
   }
 }
 
-TEST_CASE("cavity: steady-state extrapolation reaches the same steady state in fewer steps", "[problems][cavity]") {
+TEST_CASE("cavity: steady-state extrapolation reaches the same steady state in fewer steps",
+          "[problems][cavity]") {
   // RBF-FD at Re = 400 on 17^2 (measured: 2255 steps plain, 1341 with one RRE jump at t = 24;
   // centreline extrema 2e-5 apart, within what the steady tolerance 1e-5 leaves undecided).
   // (Re = 1000 diverges on 17^2.)
   CavityResult r[2];
   for (int k = 0; k < 2; ++k)
-    r[k] = steady_rbf_fd_cavity(400.0, 17, k == 0 ? "cavity400_plain" : "cavity400_extrapolated",
-                                [k](CavityParams& p) { p.extrapolation.interval = k == 0 ? 0.0 : 3.0; });
+    r[k] = steady_rbf_fd_cavity(
+        400.0, 17, k == 0 ? "cavity400_plain" : "cavity400_extrapolated",
+        [k](CavityParams& p) { p.extrapolation.interval = k == 0 ? 0.0 : 3.0; });
   CHECK(r[0].summary["metrics"]["extrapolations"].get<int>() == 0);
   CHECK(r[1].summary["metrics"]["extrapolations"].get<int>() >= 1);
   CHECK(r[1].steps < 0.7 * r[0].steps);
@@ -218,15 +237,17 @@ TEST_CASE("cavity: steady-state extrapolation reaches the same steady state in f
   CHECK(std::abs(r[1].v_min - r[0].v_min) < 2e-4);
 }
 
-TEST_CASE("cavity: the local step limit reaches the lid-speed limit's steady state in fewer steps", "[problems][cavity]") {
+TEST_CASE("cavity: the local step limit reaches the lid-speed limit's steady state in fewer steps",
+          "[problems][cavity]") {
   // RBF-FD at Re = 400 on 17^2 without extrapolation (measured: 2255 steps with one dt from the
   // lid speed, 994 with dt re-chosen each step, 0.0201 -> 0.025-0.047; extrema 1e-7 apart).
   CavityResult r[2];
   for (int k = 0; k < 2; ++k)
-    r[k] = steady_rbf_fd_cavity(400.0, 17, k == 0 ? "cavity400_lid_dt" : "cavity400_local_dt", [k](CavityParams& p) {
-      p.extrapolation.interval = 0.0;
-      p.step_limit = k == 1 ? StepLimit::Local : StepLimit::Bound;
-    });
+    r[k] = steady_rbf_fd_cavity(400.0, 17, k == 0 ? "cavity400_lid_dt" : "cavity400_local_dt",
+                                [k](CavityParams& p) {
+                                  p.extrapolation.interval = 0.0;
+                                  p.step_limit = k == 1 ? StepLimit::Local : StepLimit::Bound;
+                                });
   const auto& par = r[1].summary["parameters"];
   CHECK(par["dt_min"].get<double>() >= r[0].summary["parameters"]["dt"].get<double>());
   CHECK(par["dt_max"].get<double>() > 1.3 * par["dt_min"].get<double>());
@@ -236,7 +257,7 @@ TEST_CASE("cavity: the local step limit reaches the lid-speed limit's steady sta
   CHECK(std::abs(r[1].v_min - r[0].v_min) < 2e-4);
 }
 
-TEST_CASE("the cavity march writes each frame once", "[problems][cavity]") {
+TEST_CASE("the cavity march writes each frame once", "[problems][cavity][quick]") {
   CavityParams p;
   p.re = 100;
   p.n = 17;
@@ -251,9 +272,11 @@ TEST_CASE("the cavity march writes each frame once", "[problems][cavity]") {
   text << pvd.rdbuf();
   const std::string s = text.str();
   std::vector<std::string> times;
-  for (std::size_t at = s.find("timestep=\""); at != std::string::npos; at = s.find("timestep=\"", at + 1))
+  for (std::size_t at = s.find("timestep=\""); at != std::string::npos;
+       at = s.find("timestep=\"", at + 1))
     times.push_back(s.substr(at + 10, s.find('"', at + 10) - at - 10));
   INFO(s);
   REQUIRE(times.size() >= 3);  // t = 0, the frame after t = 1, the end
-  for (std::size_t k = 1; k < times.size(); ++k) CHECK(std::stod(times[k]) > std::stod(times[k - 1]));
+  for (std::size_t k = 1; k < times.size(); ++k)
+    CHECK(std::stod(times[k]) > std::stod(times[k - 1]));
 }

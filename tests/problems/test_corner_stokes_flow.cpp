@@ -1,10 +1,11 @@
-// Taylor's corner Stokes flow (problems/corner_stokes_flow.hpp), checked by finite differences:
-// divergence-free, nu lap u = grad p, the analytic gradient, and the wall values (the sliding
-// wall moves with the given speed, the fixed wall is at rest) for right-angled and other wedges.
+// Taylor's corner Stokes flow (problems/cases/corner_stokes_flow.hpp), checked by finite
+// differences: divergence-free, nu lap u = grad p, the analytic gradient, and the wall values (the
+// sliding wall moves with the given speed, the fixed wall is at rest) for right-angled and other
+// wedges.
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "problems/corner_stokes_flow.hpp"
+#include "problems/cases/corner_stokes_flow.hpp"
 
 using namespace meshfree;
 
@@ -22,14 +23,15 @@ Eigen::Matrix2d fd_gradient(const CornerStokesFlow& f, const Eigen::Vector2d& x,
 
 }  // namespace
 
-TEST_CASE("corner Stokes flow solves the Stokes equations with the wall data", "[problems][cavity]") {
+TEST_CASE("corner Stokes flow solves the Stokes equations with the wall data",
+          "[problems][cavity][quick]") {
   const double nu = 0.01, speed = 1.5;
   struct Wedge {
     Eigen::Vector2d apex, sliding, fixed;
   };
-  const Wedge wedges[] = {{{0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}},    // the cavity's left lid corner
-                          {{1.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}},   // its right lid corner
-                          {{0.2, -0.3}, {0.6, 0.8}, {-0.8, 0.6}},   // rotated, right-handed
+  const Wedge wedges[] = {{{0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}},   // the cavity's left lid corner
+                          {{1.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}},  // its right lid corner
+                          {{0.2, -0.3}, {0.6, 0.8}, {-0.8, 0.6}},  // rotated, right-handed
                           {{0.0, 0.0}, {1.0, 0.0}, {std::cos(2.0), std::sin(2.0)}}};  // 2 rad wedge
   for (const Wedge& w : wedges) {
     const CornerStokesFlow f(w.apex, w.sliding, w.fixed, speed);
@@ -40,7 +42,8 @@ TEST_CASE("corner Stokes flow solves the Stokes equations with the wall data", "
     }
     // Interior points of the wedge: bisector and off-bisector directions.
     const Eigen::Vector2d b = (s + fx).normalized(), q = (3.0 * s + fx).normalized();
-    for (const Eigen::Vector2d& x : {Eigen::Vector2d(w.apex + 0.2 * b), Eigen::Vector2d(w.apex + 0.7 * q)}) {
+    for (const Eigen::Vector2d& x :
+         {Eigen::Vector2d(w.apex + 0.2 * b), Eigen::Vector2d(w.apex + 0.7 * q)}) {
       const double h = 1e-4;
       const Eigen::Matrix2d g = f.gradient(x), gfd = fd_gradient(f, x, h);
       CHECK((g - gfd).norm() < 1e-6 * std::max(1.0, g.norm()));
@@ -62,7 +65,7 @@ TEST_CASE("corner Stokes flow solves the Stokes equations with the wall data", "
   }
 }
 
-TEST_CASE("corner Stokes flow rejects a degenerate wedge", "[problems][cavity]") {
+TEST_CASE("corner Stokes flow rejects a degenerate wedge", "[problems][cavity][quick]") {
   CHECK_THROWS(CornerStokesFlow({0.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}, 1.0));
   CHECK_THROWS(CornerStokesFlow({0.0, 0.0}, {1.0, 0.0}, {-1.0, 0.0}, 1.0));
 }

@@ -5,20 +5,22 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "problems/derivative_study.hpp"
-#include "problems/error_norms.hpp"
+#include "problems/cases/derivative_study.hpp"
+#include "problems/common/error_norms.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
 
-TEST_CASE("derivative study writes the output contract and converges", "[problems][derivative-study]") {
+TEST_CASE("derivative study writes the output contract and converges",
+          "[problems][derivative-study][quick]") {
   DerivativeStudyParams p;
   p.n = {11, 21, 41};
   p.out = fs::path(MESHFREE_TEST_SCRATCH) / "derivative_study";
   fs::remove_all(p.out);
   const DerivativeStudyResult r = run_derivative_study(p);
   REQUIRE(r.rows.size() == 6 * 3 * 2);
-  for (const char* f : {"errors.csv", "summary.json", "derivative-study.pvd", "derivative-study_0002.vtu"})
+  for (const char* f :
+       {"errors.csv", "summary.json", "derivative-study.pvd", "derivative-study_0002.vtu"})
     CHECK(fs::exists(p.out / f));
 
   std::ifstream js(p.out / "summary.json");

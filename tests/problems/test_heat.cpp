@@ -5,28 +5,32 @@
 #include <cmath>
 #include <filesystem>
 
-#include "problems/error_norms.hpp"
-#include "problems/heat_conduction.hpp"
+#include "problems/cases/heat_conduction.hpp"
+#include "problems/common/error_norms.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
 
-TEST_CASE("heat series solution satisfies the PDE and the boundary conditions", "[problems][heat]") {
+TEST_CASE("heat series solution satisfies the PDE and the boundary conditions",
+          "[problems][heat][quick]") {
   const double t = 0.03, e = 1e-4;
   for (double x : {0.13, 0.5, 0.77})
     for (double y : {0.21, 0.5, 0.9}) {
       const double T = HeatExact::temperature(x, y, t);
-      const double Tt = (HeatExact::temperature(x, y, t + e) - HeatExact::temperature(x, y, t - e)) / (2 * e);
-      const double lap = (HeatExact::temperature(x + e, y, t) + HeatExact::temperature(x - e, y, t) +
-                          HeatExact::temperature(x, y + e, t) + HeatExact::temperature(x, y - e, t) - 4 * T) /
-                         (e * e);
+      const double Tt =
+          (HeatExact::temperature(x, y, t + e) - HeatExact::temperature(x, y, t - e)) / (2 * e);
+      const double lap =
+          (HeatExact::temperature(x + e, y, t) + HeatExact::temperature(x - e, y, t) +
+           HeatExact::temperature(x, y + e, t) + HeatExact::temperature(x, y - e, t) - 4 * T) /
+          (e * e);
       CHECK(Tt == Approx(lap).epsilon(1e-4));
     }
   for (double s : {0.1, 0.4, 0.8}) {
     CHECK(HeatExact::temperature(0.0, s, t) == Approx(1.0).margin(1e-14));
     CHECK(HeatExact::temperature(1.0, s, t) == Approx(1.0).margin(1e-12));
     CHECK(HeatExact::temperature(s, 0.0, t) == Approx(1.0).margin(1e-14));
-    const double dTdy = (HeatExact::temperature(s, 1.0 + e, t) - HeatExact::temperature(s, 1.0 - e, t)) / (2 * e);
+    const double dTdy =
+        (HeatExact::temperature(s, 1.0 + e, t) - HeatExact::temperature(s, 1.0 - e, t)) / (2 * e);
     CHECK(std::abs(dTdy) < 1e-8);
   }
   // The series at t -> 0+ reproduces the initial state (-1) inside.
@@ -50,7 +54,8 @@ TEST_CASE("heat conduction errors at t = 0.08 fall with n", "[problems][heat]") 
       p.method.method = c.method;
       p.time.output_times = {0.08};
       p.write_vtk = n == 21;
-      p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("heat_" + std::string(c.method) + std::to_string(n));
+      p.out =
+          fs::path(MESHFREE_TEST_SCRATCH) / ("heat_" + std::string(c.method) + std::to_string(n));
       fs::remove_all(p.out);
       const HeatResult r = run_heat(p);
       REQUIRE(r.errors.size() == 2);  // t = 0 and t = 0.08
@@ -66,8 +71,9 @@ TEST_CASE("heat conduction errors at t = 0.08 fall with n", "[problems][heat]") 
   }
 }
 
-TEST_CASE("heat conduction with GSPH's quartic Laplacian converges at order 3", "[problems][heat][gsph-quartic]") {
-  // Issue 16 (--gsph-laplacian quartic): fourth order at the interior's symmetric stencils, the
+TEST_CASE("heat conduction with GSPH's quartic Laplacian converges at order 3",
+          "[problems][heat][gsph-quartic][quick]") {
+  // (--gsph-laplacian quartic): fourth order at the interior's symmetric stencils, the
   // positive row beside the walls. Measured, W3, max error at t = 0.08 for n = 21, 41, 81:
   // quartic 8.5e-4, 1.08e-4, 1.35e-5 (order 3.0); the default (Taylor) 1.96e-3, 4.9e-4, 1.24e-4
   // (order 2.0); RBF-FD 3.9e-3, 9.7e-4, 2.4e-4.
@@ -81,7 +87,8 @@ TEST_CASE("heat conduction with GSPH's quartic Laplacian converges at order 3", 
       p.method.gsph.laplacian = lap;
       p.time.output_times = {0.08};
       p.write_vtk = false;
-      p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("heat_gsph_" + gsph_laplacian_name(lap) + std::to_string(n));
+      p.out = fs::path(MESHFREE_TEST_SCRATCH) /
+              ("heat_gsph_" + gsph_laplacian_name(lap) + std::to_string(n));
       fs::remove_all(p.out);
       const HeatResult r = run_heat(p);
       REQUIRE(r.errors.back().t == 0.08);
@@ -89,8 +96,8 @@ TEST_CASE("heat conduction with GSPH's quartic Laplacian converges at order 3", 
     }
     h.push_back(1.0 / (n - 1));
   }
-  INFO("quartic " << quartic[0] << " " << quartic[1] << " (order " << observed_order(h, quartic) << "); taylor "
-                  << taylor[0] << " " << taylor[1]);
+  INFO("quartic " << quartic[0] << " " << quartic[1] << " (order " << observed_order(h, quartic)
+                  << "); taylor " << taylor[0] << " " << taylor[1]);
   CHECK(observed_order(h, quartic) > 2.7);
   CHECK(quartic[1] < 0.3 * taylor[1]);
 }
@@ -115,7 +122,8 @@ HeatResult scattered_heat(int n, const MethodParams& method, const std::string& 
 
 }  // namespace
 
-TEST_CASE("heat conduction on scattered spacing-function nodes with RBF-FD", "[problems][heat]") {
+TEST_CASE("heat conduction on scattered spacing-function nodes with RBF-FD",
+          "[problems][heat][quick]") {
   // Measured at n = 41 density, t = 0.08: scattered 1524 nodes 5.8e-4 (the 41^2 grid: 9.7e-4);
   // with the eq-12 density 1709 nodes 3.8e-4. At n = 21 density: asserted below.
   MethodParams m;
@@ -131,7 +139,8 @@ TEST_CASE("heat conduction on scattered spacing-function nodes with RBF-FD", "[p
   CHECK(err[0] / err[1] > 2.0);  // measured 2.65 (the corners' initial jump holds it below 4)
 }
 
-TEST_CASE("heat conduction on scattered nodes with GSPH (issue 16: the positive Laplacian)", "[problems][heat][gsph-scattered]") {
+TEST_CASE("heat conduction on scattered nodes with GSPH (the positive Laplacian)",
+          "[problems][heat][gsph-scattered]") {
   // Measured at t = 0.08, max error at n = 21 / 31 / 41 density: W3 2.04e-3 / 5.50e-4 / 3.24e-4,
   // W4 (kappa 1.08) 1.78e-3 / 6.64e-4 / 2.97e-4, W5 (kappa 0.9) 1.39e-3 / 5.99e-4 / 3.38e-4;
   // RBF-FD 1.54e-3 / - / 5.81e-4. (W4 at kappa 1.16 had 1.50e-3 at n = 31, at one Neumann node,
@@ -143,7 +152,8 @@ TEST_CASE("heat conduction on scattered nodes with GSPH (issue 16: the positive 
     MethodParams m;
     m.gsph.kernel = Kernel::from_name(kernel).type();
     std::vector<double> err;
-    for (int n : {21, 31, 41}) err.push_back(scattered_heat(n, m, std::string("gsph-") + kernel).errors.back().max_all);
+    for (int n : {21, 31, 41})
+      err.push_back(scattered_heat(n, m, std::string("gsph-") + kernel).errors.back().max_all);
     INFO(kernel << ": max error " << err[0] << " -> " << err[1] << " -> " << err[2]);
     CHECK(err[2] < 6e-4);
     CHECK(err[1] < 1e-3);

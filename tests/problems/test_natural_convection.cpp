@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "problems/natural_convection.hpp"
-#include "problems/reference_table.hpp"
+#include "problems/cases/natural_convection.hpp"
+#include "problems/common/reference_table.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
@@ -23,7 +23,8 @@ NatconvResult natconv(int n, Grading grading, const std::string& method = "gsph"
   p.grading = grading;
   p.write_vtk = false;
   p.reference_dir = MESHFREE_TEST_DATA;
-  p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("natconv_" + method + grading_name(grading) + std::to_string(n));
+  p.out = fs::path(MESHFREE_TEST_SCRATCH) /
+          ("natconv_" + method + grading_name(grading) + std::to_string(n));
   fs::remove_all(p.out);
   return run_natconv(p);
 }
@@ -31,17 +32,20 @@ NatconvResult natconv(int n, Grading grading, const std::string& method = "gsph"
 }  // namespace
 
 TEST_CASE("natural convection Ra = 1e4 within 2 percent of de Vahl Davis", "[problems][natconv]") {
-  const ReferenceRows dvd = read_reference_rows(fs::path(MESHFREE_TEST_DATA) / "devahldavis1983.csv");
+  const ReferenceRows dvd =
+      read_reference_rows(fs::path(MESHFREE_TEST_DATA) / "devahldavis1983.csv");
   std::size_t row = dvd.rows.size();
   for (std::size_t r = 0; r < dvd.rows.size(); ++r)
     if (std::stod(dvd.rows[r][dvd.column("Ra")]) == 1e4) row = r;
   REQUIRE(row < dvd.rows.size());
-  const double u_ref = dvd.number(row, "u_max"), v_ref = dvd.number(row, "v_max"), nu_ref = dvd.number(row, "Nu_avg");
+  const double u_ref = dvd.number(row, "u_max"), v_ref = dvd.number(row, "v_max"),
+               nu_ref = dvd.number(row, "Nu_avg");
 
   const NatconvResult coarse = natconv(17, Grading::Uniform), r = natconv(33, Grading::Uniform);
   REQUIRE(r.steady);
-  INFO("33^2: u_max " << r.u_max << " at " << r.y_umax << ", v_max " << r.v_max << " at " << r.x_vmax << ", Nu "
-                      << r.nu_hot << " / " << r.nu_cold << "; 17^2: " << coarse.u_max << ", " << coarse.v_max);
+  INFO("33^2: u_max " << r.u_max << " at " << r.y_umax << ", v_max " << r.v_max << " at "
+                      << r.x_vmax << ", Nu " << r.nu_hot << " / " << r.nu_cold
+                      << "; 17^2: " << coarse.u_max << ", " << coarse.v_max);
   CHECK(r.u_max == Approx(u_ref).epsilon(0.02));
   CHECK(r.v_max == Approx(v_ref).epsilon(0.02));
   CHECK(r.nu_hot == Approx(nu_ref).epsilon(0.02));

@@ -6,10 +6,10 @@
 #include <csignal>
 #include <filesystem>
 
-#include "core/interrupt.hpp"
+#include "core/common/interrupt.hpp"
 #include "output/checkpoint.hpp"
-#include "problems/burgers1d_adaptive.hpp"
-#include "problems/burgers2d_adaptive.hpp"
+#include "problems/cases/burgers1d_adaptive.hpp"
+#include "problems/cases/burgers2d_adaptive.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
@@ -42,7 +42,8 @@ void check_pending_stop_restart(Params p, const std::string& name, Run run) {
 
 }  // namespace
 
-TEST_CASE("a run stopped on the step that reaches an adaptation stop restarts exactly", "[problems][restart]") {
+TEST_CASE("a run stopped on the step that reaches an adaptation stop restarts exactly",
+          "[problems][restart]") {
   SECTION("burgers1d-adaptive") {
     Burgers1dParams p;
     p.n0 = 17;
@@ -52,7 +53,8 @@ TEST_CASE("a run stopped on the step that reaches an adaptation stop restarts ex
     p.adapt_interval = 0.002;  // one step per segment
     p.time.output_times = {0.05, 0.1};
     p.time.progress = false;
-    check_pending_stop_restart(p, "burgers1d-adaptive", [](const Burgers1dParams& q) { return run_burgers1d_adaptive(q); });
+    check_pending_stop_restart(p, "burgers1d-adaptive",
+                               [](const Burgers1dParams& q) { return run_burgers1d_adaptive(q); });
   }
   SECTION("burgers2d-adaptive") {
     Burgers2dParams p;
@@ -62,6 +64,7 @@ TEST_CASE("a run stopped on the step that reaches an adaptation stop restarts ex
     p.adapt_interval = 0.005;
     p.time.output_times = {0.05};
     p.time.progress = false;
-    check_pending_stop_restart(p, "burgers2d-adaptive", [](const Burgers2dParams& q) { return run_burgers2d_adaptive(q); });
+    check_pending_stop_restart(p, "burgers2d-adaptive",
+                               [](const Burgers2dParams& q) { return run_burgers2d_adaptive(q); });
   }
 }

@@ -1,4 +1,4 @@
-// Newton on the steady equations (--solver newton, core/steady_flow_system + PETSc SNES) finds
+// Newton on the steady equations (--solver newton, core/flow/steady_flow_system + PETSc SNES) finds
 // the steady state the explicit march converges to: the cavity at Re 100 on 33^2 (GSPH-W3,
 // RBF-FD) and natural convection at Ra 1e4 on 17^2, centrelines within 1e-7 of a march to
 // max|dv/dt| < 1e-11; in a bounded number of Newton steps, the last ones quadratic. A solve
@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/errors.hpp"
+#include "core/common/errors.hpp"
 #include "output/json_summary.hpp"
-#include "problems/cavity.hpp"
-#include "problems/natural_convection.hpp"
+#include "problems/cases/cavity.hpp"
+#include "problems/cases/natural_convection.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
@@ -42,7 +42,8 @@ void check_quadratic_tail(const Json& summary, double tol, std::size_t max_steps
 
 }  // namespace
 
-TEST_CASE("steady Newton: the cavity's Newton solution is the marched steady state", "[problems][newton]") {
+TEST_CASE("steady Newton: the cavity's Newton solution is the marched steady state",
+          "[problems][newton]") {
   for (const std::string method : {"gsph", "rbf-fd"}) {
     CavityResult r[2];
     for (int k = 0; k < 2; ++k) {
@@ -54,7 +55,8 @@ TEST_CASE("steady Newton: the cavity's Newton solution is the marched steady sta
       p.steady_tol = 1e-11;
       p.write_vtk = false;
       p.reference_dir = MESHFREE_TEST_DATA;
-      p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("steady_newton_cavity_" + method + (k == 0 ? "_newton" : "_march"));
+      p.out = fs::path(MESHFREE_TEST_SCRATCH) /
+              ("steady_newton_cavity_" + method + (k == 0 ? "_newton" : "_march"));
       fs::remove_all(p.out);
       r[k] = run_cavity(p);
       REQUIRE(r[k].steady);
@@ -62,13 +64,15 @@ TEST_CASE("steady Newton: the cavity's Newton solution is the marched steady sta
     INFO(method);
     CHECK(max_difference(r[0].u_centerline, r[1].u_centerline) < 1e-7);
     CHECK(max_difference(r[0].v_centerline, r[1].v_centerline) < 1e-7);
-    CHECK(r[0].deviations[0].max_u < 0.005);  // Ghia, as the march: 0.0028 (GSPH-W3), 0.0039 (RBF-FD)
+    CHECK(r[0].deviations[0].max_u <
+          0.005);  // Ghia, as the march: 0.0028 (GSPH-W3), 0.0039 (RBF-FD)
     CHECK(r[0].steps <= 12);
     check_quadratic_tail(r[0].summary, 1e-9, 12);
   }
 }
 
-TEST_CASE("steady Newton: natural convection's Newton solution is the marched steady state", "[problems][newton]") {
+TEST_CASE("steady Newton: natural convection's Newton solution is the marched steady state",
+          "[problems][newton]") {
   for (const std::string method : {"gsph", "rbf-fd"}) {
     NatconvResult r[2];
     for (int k = 0; k < 2; ++k) {
@@ -81,7 +85,8 @@ TEST_CASE("steady Newton: natural convection's Newton solution is the marched st
       p.max_time = 50.0;
       p.write_vtk = false;
       p.reference_dir = MESHFREE_TEST_DATA;
-      p.out = fs::path(MESHFREE_TEST_SCRATCH) / ("steady_newton_natconv_" + method + (k == 0 ? "_newton" : "_march"));
+      p.out = fs::path(MESHFREE_TEST_SCRATCH) /
+              ("steady_newton_natconv_" + method + (k == 0 ? "_newton" : "_march"));
       fs::remove_all(p.out);
       r[k] = run_natconv(p);
       REQUIRE(r[k].steady);
@@ -97,7 +102,8 @@ TEST_CASE("steady Newton: natural convection's Newton solution is the marched st
   }
 }
 
-TEST_CASE("steady Newton: a solve that cannot converge fails naming its stage", "[problems][newton]") {
+TEST_CASE("steady Newton: a solve that cannot converge fails naming its stage",
+          "[problems][newton][quick]") {
   CavityParams p;
   p.re = 1000.0;
   p.n = 17;
@@ -107,7 +113,8 @@ TEST_CASE("steady Newton: a solve that cannot converge fails naming its stage", 
   p.newton.max_solves = 3;
   p.out = fs::path(MESHFREE_TEST_SCRATCH) / "steady_newton_fails";
   fs::remove_all(p.out);
-  REQUIRE_THROWS_WITH(run_cavity(p), Catch::Contains("cavity newton 17^2: Newton did not reach the target 1000"));
+  REQUIRE_THROWS_WITH(run_cavity(p),
+                      Catch::Contains("cavity newton 17^2: Newton did not reach the target 1000"));
   std::ifstream in(p.out / "summary.json");
   REQUIRE(in.good());
   const Json s = Json::parse(in);

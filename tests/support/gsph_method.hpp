@@ -2,11 +2,12 @@
 // three kernels the GSPH tests run over.
 #pragma once
 
-#include "core/engine_registry.hpp"
+#include "core/weights/engine_registry.hpp"
 
 namespace meshfree::test {
 
-inline MethodParams gsph_method(KernelType k, GsphLaplacian laplacian = GsphLaplacian::Auto, int order = 2) {
+inline MethodParams gsph_method(KernelType k, GsphLaplacian laplacian = GsphLaplacian::Auto,
+                                int order = 2) {
   MethodParams p;
   p.gsph.kernel = k;
   p.gsph.laplacian = laplacian;

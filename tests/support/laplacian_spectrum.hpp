@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "core/engine_registry.hpp"
-#include "core/operators.hpp"
+#include "core/operators/operators.hpp"
+#include "core/weights/engine_registry.hpp"
 
 namespace meshfree::test {
 
@@ -32,11 +32,13 @@ inline double max_real_eigenvalue(const NodeSet& nodes, const MethodParams& p) {
   auto engine = make_engine(p, nodes.dim());
   const Op ops[] = {Op::Laplacian};
   const Operators D = build_operators(nodes, *engine, ops);
-  return max_real_part(interior_block(nodes, Eigen::MatrixXd(D[Op::Laplacian]))) * std::pow(nodes.min_spacing(), 2);
+  return max_real_part(interior_block(nodes, Eigen::MatrixXd(D[Op::Laplacian]))) *
+         std::pow(nodes.min_spacing(), 2);
 }
 
 // 2D: the advection operator -(a_x d/dx + a_y d/dy).
-inline double max_real_advection_eigenvalue(const NodeSet& nodes, const MethodParams& p, double ax, double ay) {
+inline double max_real_advection_eigenvalue(const NodeSet& nodes, const MethodParams& p, double ax,
+                                            double ay) {
   auto engine = make_engine(p, nodes.dim());
   const Op ops[] = {Op::Dx, Op::Dy};
   const Operators D = build_operators(nodes, *engine, ops);

@@ -7,9 +7,9 @@
 #include <random>
 #include <vector>
 
-#include "core/derivative_ops.hpp"
-#include "core/node_set.hpp"
-#include "core/rbf_fd_weights.hpp"
+#include "core/nodes/node_set.hpp"
+#include "core/weights/derivative_ops.hpp"
+#include "core/weights/rbf_fd_weights.hpp"
 
 namespace meshfree::test {
 

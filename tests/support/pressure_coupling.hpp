@@ -1,9 +1,9 @@
 // Test support: how well a method's operators couple pressure to velocity on a 2D node set with
 // no-slip walls (its boundary nodes): the second-smallest singular value of the projection's
-// pressure matrix (core/pressure_projection's pressure_matrix; the smallest belongs to the pinned
-// constant). Near zero, a pressure mode has almost no divergence of its gradient: the projection
-// then amplifies it (the march diverges) and the steady system is near-singular (Newton fails).
-// Found by subspace inverse iteration on A^T A with A's sparse LU.
+// pressure matrix (core/flow/pressure_projection's pressure_matrix; the smallest belongs to the
+// pinned constant). Near zero, a pressure mode has almost no divergence of its gradient: the
+// projection then amplifies it (the march diverges) and the steady system is near-singular (Newton
+// fails). Found by subspace inverse iteration on A^T A with A's sparse LU.
 #pragma once
 
 #include <Eigen/Dense>
@@ -12,10 +12,10 @@
 #include <cmath>
 #include <vector>
 
-#include "core/distributed_block.hpp"
-#include "core/engine_registry.hpp"
-#include "core/operators.hpp"
-#include "core/pressure_projection.hpp"
+#include "core/flow/pressure_projection.hpp"
+#include "core/operators/operators.hpp"
+#include "core/parallel/distributed_block.hpp"
+#include "core/weights/engine_registry.hpp"
 
 namespace meshfree::test {
 
@@ -26,7 +26,8 @@ inline double pressure_coupling(const NodeSet& nodes, const MethodParams& p) {
   std::vector<Index> walls;
   for (Index i = 0; i < nodes.size(); ++i)
     if (nodes.is_boundary(i)) walls.push_back(i);
-  Eigen::SparseMatrix<double> a = pressure_matrix(nodes, ops, walls, pinned_wall(FlowPartition{}, walls));
+  Eigen::SparseMatrix<double> a =
+      pressure_matrix(nodes, ops, walls, pinned_wall(FlowPartition{}, walls));
   a.makeCompressed();
   Eigen::SparseMatrix<double> at = a.transpose();
   at.makeCompressed();
@@ -36,7 +37,8 @@ inline double pressure_coupling(const NodeSet& nodes, const MethodParams& p) {
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, k), y(n, k);
   for (Index i = 0; i < n; ++i) x(i, i % k) = 1.0 + 0.1 * double(i % 7);
   auto apply_inverse = [&]() {  // y = (A^T A)^-1 x
-    for (int c = 0; c < k; ++c) y.col(c) = lu.solve(Eigen::VectorXd(lut.solve(Eigen::VectorXd(x.col(c)))));
+    for (int c = 0; c < k; ++c)
+      y.col(c) = lu.solve(Eigen::VectorXd(lut.solve(Eigen::VectorXd(x.col(c)))));
   };
   for (int s = 0; s < sweeps; ++s) {
     apply_inverse();

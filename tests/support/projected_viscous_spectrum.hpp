@@ -1,7 +1,7 @@
 // Test support: the largest real part of the projected viscous operator P L, times dx_min^2,
-// that the incompressible march integrates (core/incompressible_flow, SPEC §5): the velocity at
-// the non-wall nodes of a 2D node set with no-slip walls (its boundary nodes), L its Laplacian
-// and P the pressure projection of core/pressure_projection (D.P.G with n.grad phi = 0 at the
+// that the incompressible march integrates (core/flow/incompressible_flow, SPEC §5): the velocity
+// at the non-wall nodes of a 2D node set with no-slip walls (its boundary nodes), L its Laplacian
+// and P the pressure projection of core/flow/pressure_projection (D.P.G with n.grad phi = 0 at the
 // walls). The DAE u' = nu L u - G p, D.u = 0 is u' = nu P L u, so a positive eigenvalue here
 // grows under the march at any dt, while the Laplacian alone may be stable.
 #pragma once
@@ -9,10 +9,10 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/distributed_block.hpp"
-#include "core/engine_registry.hpp"
-#include "core/operators.hpp"
-#include "core/pressure_projection.hpp"
+#include "core/flow/pressure_projection.hpp"
+#include "core/operators/operators.hpp"
+#include "core/parallel/distributed_block.hpp"
+#include "core/weights/engine_registry.hpp"
 #include "support/laplacian_spectrum.hpp"
 
 namespace meshfree::test {
@@ -23,12 +23,14 @@ inline double max_real_projected_viscous_eigenvalue(const NodeSet& nodes, const 
   const Operators ops = build_operators(nodes, *engine, wanted);
   std::vector<Index> walls, inner;
   for (Index i = 0; i < nodes.size(); ++i) (nodes.is_boundary(i) ? walls : inner).push_back(i);
-  PressureProjection projection(nodes, ops, walls, pinned_wall(FlowPartition{}, walls), FlowPartition{});
+  PressureProjection projection(nodes, ops, walls, pinned_wall(FlowPartition{}, walls),
+                                FlowPartition{});
   const Index m = Index(inner.size());
   const SparseMatrix& lap = ops.get(Op::Laplacian);
   Eigen::MatrixXd pl(2 * m, 2 * m);
   Eigen::VectorXd e = Eigen::VectorXd::Zero(nodes.size());
-  for (Index c = 0; c < m; ++c) {  // column c: the unit velocity at inner[c], in u (k = c) and in v (k = c + m)
+  for (Index c = 0; c < m;
+       ++c) {  // column c: the unit velocity at inner[c], in u (k = c) and in v (k = c + m)
     e[inner[c]] = 1.0;
     const Eigen::VectorXd le = lap * e;
     e[inner[c]] = 0.0;

@@ -1,0 +1,31 @@
+// SIGINT and SIGTERM end a run cleanly instead of killing it mid-write: the handler only sets a
+// flag, and the loops (time steps, steady marches, Newton's residual evaluations) check it after
+// each step and throw Interrupted naming the signal, the step and the time, so the run stops
+// with summary.json "interrupted" and exit code 128 + signal (130, 143), its frames so far
+// complete and its temporary files removed.
+#pragma once
+
+#include "core/common/errors.hpp"
+
+namespace meshfree {
+
+class Interrupted : public RunError {
+ public:
+  Interrupted(const std::string& what, int signal) : RunError(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
+// Installs the handlers (once, from main).
+void install_interrupt_handlers();
+// The signal received (SIGINT or SIGTERM), or 0.
+int interrupt_signal();
+// Forgets the signal received (a test that raised one; a caller that has handled it).
+void clear_interrupt();
+// Throws Interrupted("interrupted by SIG... in <where> at step, t") when a signal has been
+// received (step < 0: no step and time in the message).
+void throw_if_interrupted(const char* where, long step, double t);
+
+}  // namespace meshfree

@@ -1,0 +1,116 @@
+// The discrete steady incompressible flow (SPEC §5, paper eqs 8-10) as one nonlinear system
+// F(u, v, p[, T]) = 0: exactly the fixed point that the explicit march of IncompressibleFlow
+// converges to, on the same operators and rows —
+//   interior nodes:  nu L w - (w + V).(grad w + grad V) + f - G p (+ b (T - T_ref)) = 0, D.w = 0,
+//                    kappa L T - (w + V).grad T = 0;
+//   wall nodes:      w = the wall velocity; n.G p = 0 (--wall-pressure zero, and at corners) or
+//                    n.G p = n.(nu rot-lap w - (w + V).grad(w + V) + f + b (T - T_ref)) (momentum,
+//                    the march's wall rows at p_old = p); the pinned node: p = 0;
+//   scalar boundary: T = value (Dirichlet), n.G_T T = value (Neumann), as BoundaryInsertion.
+// (V: an optional background Stokes flow, the subtracted corner singularity.) The unknowns are
+// stacked by field, [u; v; p; T], N each. The Jacobian is exact, assembled from the operators'
+// rows (products of diagonal matrices with Dx, Dy, L), into a pattern fixed at construction.
+// Distributed (a FlowPartition given): the rows are a process's owned nodes (the
+// first rows of the block's local set), the operators its owned rows
+// (core/parallel/distributed_block), the unknowns its owned nodes' [u; v; p(; T)], and the residual
+// fetches the halo's values through PETSc ghosted vectors. The wall rows' rotational term is Dx or
+// Dy of the vorticity: its residual takes the owned rows' vorticity and one more halo exchange; its
+// Jacobian rows (products of two operators) come from PETSc's MatMatMult of the distributed
+// operators, so they reach the halo's own stencil members, which the Jacobian's columns then
+// include. The scalar's conditions then come from the owned rows' tags, its Neumann rows from the
+// ActiveScalar's neumann_gradient.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/flow/incompressible_flow.hpp"
+#include "core/parallel/distributed_block.hpp"
+#include "core/parallel/ghosted_fields.hpp"
+#include "core/solvers/newton_solver.hpp"
+
+namespace meshfree {
+
+class SteadyFlowSystem : public NonlinearSystem {
+ public:
+  // The same arguments as IncompressibleFlow (params.nu, body_force and wall_pressure are used).
+  // With a partition that splits the nodes: nodes is the block's local set, ops its owned rows,
+  // walls the owned wall nodes (local indices), the background its owned rows; the pressure is
+  // pinned at the wall node of smallest node-set index (the serial walls.front() of a wall list
+  // in node-set order). The scalar's conditions are the owned rows' tags there.
+  SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
+                   std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
+                   const ActiveScalar* scalar = nullptr, const BackgroundFlow* background = nullptr,
+                   const FlowPartition& partition = {});
+
+  Index size() const override { return fields_ * n_; }
+  PetscInt first_row() const override { return first_row_; }
+  const std::vector<PetscInt>& global_columns() const override { return global_columns_; }
+  Index nodes() const { return n_; }
+  int fields() const { return fields_; }
+  void residual(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> f) override;
+  void jacobian(const Eigen::Ref<const Eigen::VectorXd>& x, SparseMatrix& j) override;
+  // max over rows of |F_r| / scale: momentum rows (and the wall pressure rows) by
+  // momentum_scale, velocity and continuity rows by velocity_scale (per unit length), scalar
+  // rows by scalar_scale.
+  double residual_measure(const Eigen::Ref<const Eigen::VectorXd>& f) const override;
+  void set_residual_scales(double velocity, double momentum, double scalar);
+
+  // Continuation parameters.
+  void set_viscosity(double nu) { nu_ = nu; }
+  void set_buoyancy(const Eigen::Vector2d& b) { buoyancy_ = b; }
+  double viscosity() const { return nu_; }
+
+  // The state as the march holds it (N x 2 or N x 3 fields, and p / rho; the owned rows when
+  // distributed) and back.
+  Eigen::VectorXd pack(const Fields& v, const Eigen::VectorXd& p) const;
+  void unpack(const Eigen::VectorXd& x, Fields& v, Eigen::VectorXd& p) const;
+
+ private:
+  enum class Row : char { Interior, Wall, WallMomentum, Pin };
+  enum class ScalarRow : char { Interior, Dirichlet, Neumann };
+  void gradients(const Eigen::Ref<const Eigen::VectorXd>& x);  // fills the work fields below
+  template <class Sink>
+  void jacobian_row(Index r, Sink& sink) const;
+  void build_pattern();
+  void distributed_wall_products(const std::vector<Index>& momentum_rows);
+  const NodeSet& nodes_;
+  const Operators& ops_;
+  const SparseMatrix *dx_ = nullptr, *dy_ = nullptr, *lap_ = nullptr;
+  Index n_ = 0;
+  // Columns: ncol_ of the operators (owned, then the halo; n_ on one process); jcol_ of the
+  // Jacobian's node columns (ncol_, then the halo's stencil members the wall products reach).
+  Index ncol_ = 0, jcol_ = 0;
+  FlowPartition partition_;
+  bool split_ = false;
+  PetscInt first_row_ = 0;  // this process's first row of the global system
+  std::vector<PetscInt>
+      global_columns_;  // Jacobian column (field * jcol_ + c) -> global; empty serially
+  std::unique_ptr<GhostedFields> ghosted_state_, ghosted_vorticity_;
+  SparseMatrix wdx_, wdy_;                    // the wall rows of Dx and Dy (distributed residual)
+  Eigen::VectorXd uc_, vc_, pc_, tc_, vort_;  // distributed: owned + halo values
+  int fields_ = 3;
+  bool has_scalar_ = false, has_background_ = false, momentum_walls_ = false;
+  double nu_ = 1.0, kappa_ = 0.0, t_ref_ = 0.0;
+  Eigen::Vector2d force_ = Eigen::Vector2d::Zero(), buoyancy_ = Eigen::Vector2d::Zero();
+  Index pin_ = -1;
+  std::vector<Row> kind_;  // per node: the velocity/pressure row kind
+  std::vector<ScalarRow> scalar_kind_;
+  std::vector<Index> wall_slot_;     // node -> row of the wall-row products, or -1
+  std::vector<Index> neumann_slot_;  // node -> row of the scalar's Neumann rows, or -1
+  Eigen::VectorXd wall_u_, wall_v_, scalar_value_;
+  Eigen::Matrix<double, Eigen::Dynamic, 2> normal_;
+  BackgroundFlow background_;
+  // The wall rows of Dx and Dy times Dx and Dy (the rotational viscous term at wall nodes), in
+  // the Jacobian's node columns.
+  SparseMatrix wxx_, wxy_, wyx_, wyy_;
+  SparseMatrix neumann_rows_;
+  double velocity_scale_ = 1.0, momentum_scale_ = 1.0, scalar_scale_ = 1.0;
+  // Work: total velocity, gradients of the state (columns u, v, T), Laplacians, grad p.
+  Eigen::VectorXd ut_, vt_, gux_, guy_, gvx_, gvy_, gtx_, gty_, lu_, lv_, lt_, px_, py_, wl_u_,
+      wl_v_, wn_t_;
+  SparseMatrix pattern_;
+};
+
+}  // namespace meshfree

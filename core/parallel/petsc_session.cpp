@@ -1,0 +1,74 @@
+#include "core/parallel/petsc_session.hpp"
+
+#include <cctype>
+#include <cstdlib>
+
+#include "core/common/errors.hpp"
+
+namespace meshfree {
+
+namespace {
+
+bool is_petsc_option(const std::string& s) {
+  return s.size() > 2 && s[0] == '-' && std::isalpha(static_cast<unsigned char>(s[1]));
+}
+
+}  // namespace
+
+SplitArguments split_petsc_arguments(int argc, const char* const* argv) {
+  SplitArguments out;
+  if (argc > 0) out.ours.emplace_back(argv[0]);
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (!is_petsc_option(a)) {
+      out.ours.push_back(a);
+      continue;
+    }
+    out.petsc.push_back(a);
+    if (k + 1 < argc) {
+      const std::string next = argv[k + 1];
+      const bool option_next = next.size() > 1 && next[0] == '-' &&
+                               !std::isdigit(static_cast<unsigned char>(next[1])) && next[1] != '.';
+      if (!option_next) {
+        out.petsc.push_back(next);
+        ++k;
+      }
+    }
+  }
+  return out;
+}
+
+void petsc_check(PetscErrorCode code, const std::string& stage) {
+  if (code == 0) return;
+  const char* text = nullptr;
+  PetscErrorMessage(code, &text, nullptr);
+  throw RunError("PETSc failed in " + stage + ": " +
+                 (text ? text : "error code " + std::to_string(int(code))));
+}
+
+PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
+  // PETSc keeps pointers into argv for the whole session: hold the strings here.
+  std::vector<std::string> args{"meshfree", "-no_signal_handler"};
+  args.insert(args.end(), petsc_args.begin(), petsc_args.end());
+  argv_storage_ = args;
+  argv_.clear();
+  for (std::string& s : argv_storage_) argv_.push_back(s.data());
+  argv_.push_back(nullptr);
+  argc_ = static_cast<int>(argv_storage_.size());
+  char** argv = argv_.data();
+  const PetscErrorCode code = PetscInitialize(&argc_, &argv, nullptr, nullptr);
+  if (code != 0)
+    throw RunError("PETSc failed to initialise (error code " + std::to_string(int(code)) + ")");
+  // Errors return their code to us (petsc_check) instead of printing a traceback.
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+}
+
+PetscSession::~PetscSession() { PetscFinalize(); }
+
+int launcher_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (const char* v = std::getenv(name)) return std::atoi(v);
+  return 0;
+}
+
+}  // namespace meshfree

@@ -1,0 +1,67 @@
+// The march of the adaptive front cases (SPEC §6.7; burgers1d-adaptive, burgers2d-adaptive,
+// burgers3d-adaptive): segment by segment from one stop to the next (adaptive_stops: the output
+// times and every adaptation interval), the time loop inside a segment, then at its stop an
+// adaptation pass when one is due, the output when it is an output time, and a checkpoint when
+// one is due. A case gives what differs as a FrontSteps; the clock and counters are an
+// AdaptiveClock that its checkpoints carry. Invariant: a run interrupted and restarted from its
+// checkpoint takes the steps the uninterrupted run takes (a segment cut by a signal resumes with
+// its own step; a stop whose work the signal pre-empted does that work first).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/time/time_loop.hpp"
+#include "output/checkpoint.hpp"
+#include "output/json_summary.hpp"
+
+namespace meshfree {
+
+// The march's state: its time, its adaptation clock and the counts summary.json reports.
+struct AdaptiveClock {
+  double t = 0.0;
+  double t_adapt = 0.0;  // the time of the last adaptation pass
+  long steps = 0;
+  double largest_step = 0.0;
+  int passes = 0;               // adaptation passes (the case may count its set-up passes too)
+  double resume_dt = 0.0;       // the step of a segment a signal cut (0: choose it afresh)
+  bool resume_pending = false;  // a signal came on the step that reached a stop
+
+  // The clock's entries of a checkpoint's history: interrupted inside a segment, with that
+  // segment's step; on the step that reached a stop, with the stop's work still to do.
+  void save(Json& history, double segment_dt, bool stop_pending) const;
+  // The clock of a restart: the history's entries and the checkpoint's time and step.
+  void restore(const Checkpoint& checkpoint);
+};
+
+// What a front case does at each point of the march, on its current nodes and fields.
+struct FrontSteps {
+  // The explicit step limit (the safety factor applied) of the current operators and fields.
+  std::function<double()> stable_step;
+  // Marches one segment with run_time_loop from the current fields (making the current nodes'
+  // integrator first if an adaptation replaced it) and returns its statistics.
+  std::function<TimeLoopStats(const TimeLoopParams& segment, double dt)> march_segment;
+  // The final frame of a run a signal stopped at time t.
+  std::function<void(double t)> write_frame;
+  // One adaptation pass at the stop (indicator, marking, new nodes, operators, transfer).
+  std::function<void(double stop)> adapt;
+  std::function<void(double stop)> write_output;
+  // A checkpoint at time t after `steps` steps (segment_dt, stop_pending: AdaptiveClock::save).
+  std::function<void(double t, long steps, double segment_dt, bool stop_pending)> save_checkpoint;
+};
+
+struct FrontMarch {
+  std::string case_name;           // for the progress line
+  TimeLoopParams time;             // the run's: scheme, dt (0: stable_step), output times, bounds
+  TimeLoopParams::Range physical;  // the maximum principle the fields obey
+  bool adaptive = true;
+  double adapt_interval = 0.0;
+  bool write_vtk = true;
+};
+
+// Marches from clock.t to the last output time. saves: the run's checkpoint times.
+void march_front(const FrontMarch& march, const FrontSteps& steps, AdaptiveClock& clock,
+                 CheckpointSchedule& saves);
+
+}  // namespace meshfree
