@@ -1,6 +1,6 @@
 // add_case: registers one subcommand of a case with the options every case shares (the method
 // and its parameters, the time loop for time-dependent cases, --threads, --out) plus its own,
-// and returns the runner that resolves them and calls the case's run function.
+// and returns the runner that resolves and validates them, then calls the case's run function.
 #pragma once
 
 #include <memory>
@@ -31,15 +31,18 @@ Runner add_case(CLI::App& app, const std::string& name, const std::string& descr
   if constexpr (requires { st->params.checkpoint; })
     add_checkpoint_options(*sub, st->params.checkpoint);
   add_common_options(*sub, st->params.out, st->common);
-  return [sub, st, run]() {
+  Runner runner;
+  runner.prepare = [sub, st]() {
     if (!sub->parsed()) return;
-    apply_threads(st->common.threads);
-    st->params.vtk_cells = vtk_cells_from_name(st->common.vtk_cells);
-    st->params.run_config = effective_config(*sub);
+    resolve_common_options(*sub, st->common, st->params);
     st->params.method = st->method.resolve();
     if constexpr (Time) st->time.resolve(st->params.time);
-    run(st->params);
+    st->params.validate();
   };
+  runner.run = [sub, st, run]() {
+    if (sub->parsed()) run(st->params);
+  };
+  return runner;
 }
 
 }  // namespace meshfree::cli

@@ -1,5 +1,5 @@
 // The subcommands of the meshfree executable, one per case of SPEC §6. Each registers its
-// options on the app and returns the function that runs it once the command line is parsed.
+// options on the app and returns the Runner that checks and runs it once the line is parsed.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -7,7 +7,13 @@
 
 namespace meshfree::cli {
 
-using Runner = std::function<void()>;
+// A parsed subcommand in two steps: prepare resolves and validates its options (before PETSc
+// and MPI start, so that a bad input costs no MPI start-up), run runs the case. Both do
+// nothing when the subcommand was not the one on the command line.
+struct Runner {
+  std::function<void()> prepare;
+  std::function<void()> run;
+};
 
 Runner add_derivative_study(CLI::App& app);
 Runner add_heat(CLI::App& app);

@@ -32,14 +32,17 @@ Runner add_derivative_study(CLI::App& app) {
   sub->add_flag("!--no-vtk", st->params.write_vtk, "Do not write the VTK series");
   st->method.add_to(*sub, false);
   add_common_options(*sub, st->params.out, st->common);
-  return [sub, st]() {
+  Runner runner;
+  runner.prepare = [sub, st]() {
     if (!sub->parsed()) return;
-    apply_threads(st->common.threads);
-    st->params.vtk_cells = vtk_cells_from_name(st->common.vtk_cells);
-    st->params.run_config = effective_config(*sub);
+    resolve_common_options(*sub, st->common, st->params);
     st->params.base = st->method.resolve();
-    run_derivative_study(st->params);
+    st->params.validate();
   };
+  runner.run = [sub, st]() {
+    if (sub->parsed()) run_derivative_study(st->params);
+  };
+  return runner;
 }
 
 }  // namespace meshfree::cli

@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(int(ours.size()), ours.data());
     meshfree::cli::require_config_sections(app);
+    for (auto& runner : runners) runner.prepare();
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -74,6 +75,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const meshfree::InputError& e) {
     return input_error(e.what());
+  } catch (const std::exception& e) {
+    if (rank == 0) std::fprintf(stderr, "meshfree: run failed: %s\n", e.what());
+    return 3;
   }
   try {
     petsc = std::make_unique<meshfree::PetscSession>(args.petsc);
@@ -105,7 +109,7 @@ int main(int argc, char** argv) {
                     : "";
   try {
     meshfree::install_interrupt_handlers();  // after PETSc, whose own handlers are off
-    for (auto& run : runners) run();
+    for (auto& runner : runners) runner.run();
   } catch (const meshfree::InputError& e) {
     return input_error(e.what());
   } catch (const meshfree::Interrupted& e) {

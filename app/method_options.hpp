@@ -28,6 +28,10 @@ struct CommonOptions {
   std::string vtk_cells = "delaunay";
 };
 void add_common_options(CLI::App& app, std::filesystem::path& out, CommonOptions& common);
+// Applies --threads and sets the parameters' VTK cells and effective options (run.toml) from a
+// parsed subcommand: the part of resolving every case shares.
+template <class Params>
+void resolve_common_options(const CLI::App& sub, const CommonOptions& common, Params& params);
 
 // --config FILE on the main app (CLI11's TOML reader: a [heat] section with `n = 33`,
 // `method = "rbf-fd"`), and the effective options of a parsed subcommand in that form, headed by
@@ -38,6 +42,13 @@ std::string effective_config(const CLI::App& sub);
 // file of another case would otherwise set that case's options, unused, and run with defaults).
 void require_config_sections(const CLI::App& app);
 void apply_threads(int threads);
+
+template <class Params>
+void resolve_common_options(const CLI::App& sub, const CommonOptions& common, Params& params) {
+  apply_threads(common.threads);
+  params.vtk_cells = vtk_cells_from_name(common.vtk_cells);
+  params.run_config = effective_config(sub);
+}
 
 // --checkpoint-interval and --restart (time-dependent cases).
 void add_checkpoint_options(

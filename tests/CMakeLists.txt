@@ -55,8 +55,8 @@ target_compile_definitions(meshfree_tests PRIVATE
 include(Catch)
 # Labels: `ctest -L quick` is the developer's loop (the Catch2 cases tagged [quick] and the
 # single-invocation command-line checks, about a minute on 2 cores); the full suite is the rest.
-catch_discover_tests(meshfree_tests TEST_SPEC "[quick]" PROPERTIES LABELS "unit;quick")
-catch_discover_tests(meshfree_tests TEST_SPEC "~[quick]" PROPERTIES LABELS "unit")
+catch_discover_tests(meshfree_tests TEST_SPEC "[quick]" PROPERTIES LABELS quick)
+catch_discover_tests(meshfree_tests TEST_SPEC "~[quick]")
 
 # Command-line contract: bad input exits with code 2 and a message naming the parameter.
 function(meshfree_cli_test name code regex)

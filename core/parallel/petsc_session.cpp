@@ -47,6 +47,10 @@ void petsc_check(PetscErrorCode code, const std::string& stage) {
 }
 
 PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
+  // Started without mpirun, Open MPI's singleton start-up would spawn a daemon and keep a
+  // shared-memory store in files (which a file-size limit breaks, and which costs 0.15 s): a
+  // process on its own needs neither. An explicit setting in the environment wins.
+  if (!launched_by_mpirun()) setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
   // PETSc keeps pointers into argv for the whole session: hold the strings here.
   std::vector<std::string> args{"meshfree", "-no_signal_handler"};
   args.insert(args.end(), petsc_args.begin(), petsc_args.end());
@@ -64,6 +68,12 @@ PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
 }
 
 PetscSession::~PetscSession() { PetscFinalize(); }
+
+bool launched_by_mpirun() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(name)) return true;
+  return false;
+}
 
 int launcher_rank() {
   for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})

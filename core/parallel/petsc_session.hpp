@@ -39,6 +39,8 @@ SplitArguments split_petsc_arguments(int argc, const char* const* argv);
 // This process's rank as the MPI launcher's environment gives it (Open MPI, PMIx, MPICH), 0
 // without one: known before MPI starts, so that only the first process reports parse errors.
 int launcher_rank();
+// True when an MPI launcher (mpirun, mpiexec) started this process.
+bool launched_by_mpirun();
 
 // Throws RunError("PETSc failed in <stage>: <PETSc's message>") unless code is 0.
 void petsc_check(PetscErrorCode code, const std::string& stage);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/common/errors.hpp"
+#include "core/weights/scaled_rbf_rows.hpp"
 
 namespace meshfree {
 
@@ -82,13 +83,7 @@ void MultiquadricRbf::compute(const NodeSet& nodes, Index i, std::span<const Ind
   }
   Eigen::Block<Eigen::MatrixXd> w = LocalWorkspace::block(ws.solution, n + 1, kOpCount);
   w = lu.solve(rhs);
-  for (Op op : ops_for_dim(d)) {
-    const int order = op_index(op) <= op_index(Op::Dz) ? 1 : 2;
-    out.row(op_index(op)) = w.col(op_index(op)).head(n).transpose() / std::pow(s, order);
-  }
-  // Interpolating: the value estimate is the node's own value.
-  for (Eigen::Index j = 0; j < n; ++j)
-    if (stencil[j] == i) out(op_index(Op::Value), j) = 1.0;
+  store_scaled_rbf_rows(w, n, d, s, i, stencil, out);
 }
 
 }  // namespace meshfree

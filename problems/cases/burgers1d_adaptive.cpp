@@ -296,17 +296,12 @@ static Burgers1dResult run_burgers1d_adaptive_steps(CaseRun& run, const Burgers1
   };
   front.write_output = write_output;
   front.save_checkpoint = save_checkpoint;
-  FrontMarch march{
-      "burgers1d-adaptive",
-      params.time,
-      {-1.0, 1.0, "maximum principle: |u| stays below max |u(x, 0)| = 1, the ends being 0"},
-      params.adaptive,
-      params.adapt_interval,
-      params.write_vtk};
-  record.run([&] {
-    march_front(march, front, clock, saves);
-    return 0;
-  });
+  march_front(
+      record,
+      front_march(
+          "burgers1d-adaptive", params,
+          {-1.0, 1.0, "maximum principle: |u| stays below max |u(x, 0)| = 1, the ends being 0"}),
+      front, clock, saves);
   s["metrics"]["errors"] = error_json;
   s["metrics"]["node_count"] = count_json;
   s["metrics"]["ux_at_origin"] = slope_json;

@@ -427,18 +427,13 @@ Burgers2dResult run_front_steps(CaseRun& run, const Burgers2dParams& params) {
   };
   front.write_output = write_output;
   front.save_checkpoint = save_checkpoint;
-  FrontMarch march{name,
-                   params.time,
-                   {0.0, 1.0,
-                    "maximum principle: the velocity components stay between the extremes 0 and "
-                    "1 of the front"},
-                   params.adaptive,
-                   params.adapt_interval,
-                   params.write_vtk};
-  record.run([&] {
-    march_front(march, front, clock, saves);
-    return 0;
-  });
+  march_front(
+      record,
+      front_march(name, params,
+                  {0.0, 1.0,
+                   "maximum principle: the velocity components stay between the extremes 0 and "
+                   "1 of the front"}),
+      front, clock, saves);
   s["metrics"]["errors"] = error_json;
   s["metrics"]["max_error"] = result.max_error;
   result.rows_copied = rows.copied;

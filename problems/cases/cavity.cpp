@@ -21,6 +21,7 @@
 #include "problems/common/march_agreement.hpp"
 #include "problems/common/reference_table.hpp"
 #include "problems/common/run_record.hpp"
+#include "problems/common/steady_march.hpp"
 #include "problems/common/steady_solver.hpp"
 
 namespace meshfree {
@@ -131,8 +132,11 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
   const std::function<int(int)> agree = step_agreement(group);
   const double lid_dt = flow.stable_dt(params.safety, speed);
   const bool local_dt = is_local_step_limit(params.step_limit, params.grading == Grading::Uniform);
-  double dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
-  double dt_min = dt, dt_max = dt;
+  SteadyMarchClock clock;
+  clock.dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
+  clock.dt_min = clock.dt_max = clock.dt;
+  clock.next_vtk = params.vtk_interval;
+  clock.next_save = params.checkpoint.interval;
   record.lap("operator_build");
   const double time_unit = 1.0 / speed;  // L / U: the series' times are in it
   double last_vtk =
@@ -142,9 +146,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
     vtk.write(t / time_unit, piece, cavity_frame(domain, flow.velocity(), flow.pressure(), nu));
     last_vtk = t;
   };
-  double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
   Fields previous = flow.velocity();
-  int pressure_iterations = 0;
   // Steady-state extrapolation works on the state, velocity (w) and pressure: this process's rows.
   const Index nv = flow.velocity().size(), np = flow.pressure().size();
   SteadyStateExtrapolation extrapolation(params.extrapolation, group.comm);
@@ -195,25 +197,13 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
       }
     return states;
   };
-  double next_save = params.checkpoint.interval;  // in L/U
   auto save_checkpoint = [&] {
-    Checkpoint cp("cavity", t / time_unit, out.steps, physical);
+    Checkpoint cp("cavity", clock.t / time_unit, clock.steps, physical);
     const SteadyStateExtrapolation::State ex = extrapolation.state();
-    cp.history = {{"t", t},
-                  {"rate", rate},
-                  {"next_vtk", next_vtk},
-                  {"next_report", next_report},
-                  {"next_save", next_save},
-                  {"dt_min", dt_min},
-                  {"dt_max", dt_max},
-                  {"pressure_iterations", pressure_iterations},
-                  {"extrapolation",
-                   {{"next", ex.next},
-                    {"residual", ex.residual},
-                    {"rate_at_jump", ex.rate_at_jump},
-                    {"jumps", ex.jumps},
-                    {"checking", ex.checking},
-                    {"off", ex.off}}}};
+    clock.save(cp.history);
+    cp.history["extrapolation"] = {
+        {"next", ex.next},   {"residual", ex.residual}, {"rate_at_jump", ex.rate_at_jump},
+        {"jumps", ex.jumps}, {"checking", ex.checking}, {"off", ex.off}};
     // Each process writes its own rows, in node-set order: any process count restarts it.
     cp.node_fields["w"] = flow.velocity();
     cp.node_fields["p"] = Fields(flow.pressure());
@@ -226,14 +216,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
     const Json& h = restart->history;
     flow.velocity() = read_node_field(group, block, *restart, "w");
     flow.pressure() = read_node_field(group, block, *restart, "p").col(0);
-    t = h.at("t").get<double>();
-    rate = h.at("rate").get<double>();
-    next_vtk = h.at("next_vtk").get<double>();
-    next_report = h.at("next_report").get<double>();
-    next_save = h.at("next_save").get<double>();
-    dt_min = h.at("dt_min").get<double>();
-    dt_max = h.at("dt_max").get<double>();
-    pressure_iterations = h.at("pressure_iterations").get<int>();
+    clock.restore(*restart);
     const Json& e = h.at("extrapolation");
     SteadyStateExtrapolation::State ex;
     ex.next = e.at("next").get<double>();
@@ -247,93 +230,79 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
         field_states(read_node_field(group, block, *restart, "before_jump"));
     if (before_jump.cols() > 0) ex.before_jump = before_jump.col(0);
     extrapolation.set_state(ex);
-    out.steps = restart->step;
-    dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
-    last_vtk = t;  // the frame at the checkpoint's time is in the series
+    clock.dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
+    last_vtk = clock.t;  // the frame at the checkpoint's time is in the series
     print_restart("cavity", params.checkpoint, *restart, block.global_count);
   } else {
     write_vtk(0.0);
   }
-  record.run([&] {
-    ProgressDisplay progress("cavity", 0.0, params.max_time, params.steady_tol);
-    while (t < params.max_time * time_unit) {
-      previous = flow.velocity();
-      pressure_iterations += flow.step(t, dt);
-      t += dt;
-      ++out.steps;
-      const bool interrupted = checked_step(
-          [&] {
-            check_fields(flow.velocity(), nodes, {"u", "v"}, out.steps, t, 1e3 * speed,
-                         "reduce --safety");
-          },
-          agree, out.steps, t);
-      rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / (dt * speed * speed);
-      if (group.size > 1) rate = group.max(rate);
-      if (local_dt) {
-        dt = flow.local_stable_dt(params.safety);
-        dt_min = std::min(dt_min, dt);
-        dt_max = std::max(dt_max, dt);
-      }
-      progress.update(t / time_unit, out.steps, rate);
-      if (t >= next_report) {
-        progress.clear();
-        std::printf("cavity: t = %7.2f  step %7ld  max|dv/dt| %.3e  max|div v| %.2e\n",
-                    t / time_unit, out.steps, rate, flow.max_divergence());
-        std::fflush(stdout);
-        next_report += 5.0 * time_unit;
-      }
-      if (t >= next_vtk * time_unit) {
-        write_vtk(t);
-        next_vtk += params.vtk_interval;
-      }
-      if (rate < params.steady_tol) {
-        out.steady = true;
-        break;
-      }
-      if (extrapolation.due(t / time_unit)) {
-        packed.head(nv) = Eigen::Map<const Eigen::VectorXd>(flow.velocity().data(), nv);
-        packed.tail(np) = flow.pressure();
-        const auto action = extrapolation.offer(t / time_unit, packed, rate);
-        if (action != SteadyStateExtrapolation::Action::None) {
-          Eigen::Map<Eigen::VectorXd>(flow.velocity().data(), nv) = packed.head(nv);
-          flow.pressure() = packed.tail(np);
-          if (local_dt) dt = flow.local_stable_dt(params.safety);  // the step for the new state
-          progress.clear();
-          if (action == SteadyStateExtrapolation::Action::Jumped)
-            std::printf(
-                "cavity: t = %7.2f  extrapolated towards the steady state (RRE over %d snapshots, "
-                "residual %.3f)\n",
-                t / time_unit, params.extrapolation.window + 1, extrapolation.last_residual());
-          else
-            std::printf(
-                "cavity: t = %7.2f  the last extrapolation raised max|dv/dt|: undone, "
-                "extrapolation off\n",
-                t / time_unit);
-          std::fflush(stdout);
-        }
-      }
-      if (params.checkpoint.interval > 0.0 && t >= next_save * time_unit) {
-        save_checkpoint();
-        while (next_save * time_unit <= t) next_save += params.checkpoint.interval;
-      }
-      if (interrupted) {
-        write_vtk(t);
-        save_checkpoint();
-        throw_interrupted("the cavity march", out.steps, t / time_unit);
-      }
+  SteadyMarchSteps steps;
+  steps.step = [&](SteadyMarchClock& c) {
+    previous = flow.velocity();
+    c.pressure_iterations += flow.step(c.t, c.dt);
+  };
+  steps.check = [&](const SteadyMarchClock& c) {
+    check_fields(flow.velocity(), nodes, {"u", "v"}, c.steps, c.t, 1e3 * speed, "reduce --safety");
+  };
+  steps.measure = [&](SteadyMarchClock& c) {
+    c.rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / (c.dt * speed * speed);
+    if (group.size > 1) c.rate = group.max(c.rate);
+    if (local_dt) {
+      c.dt = flow.local_stable_dt(params.safety);
+      c.dt_min = std::min(c.dt_min, c.dt);
+      c.dt_max = std::max(c.dt_max, c.dt);
     }
-    return 0;
-  });
-  out.time = t / time_unit;
-  out.final_rate = rate;
-  write_vtk(t);
+  };
+  steps.report = [&](const SteadyMarchClock& c) {
+    std::printf("cavity: t = %7.2f  step %7ld  max|dv/dt| %.3e  max|div v| %.2e\n", c.t / time_unit,
+                c.steps, c.rate, flow.max_divergence());
+    std::fflush(stdout);
+  };
+  steps.write_vtk = write_vtk;
+  // Steady-state extrapolation (RRE) towards the limit of the march, undone if it made it worse.
+  steps.after_step = [&](SteadyMarchClock& c, ProgressDisplay& progress) {
+    if (!extrapolation.due(c.t / time_unit)) return;
+    packed.head(nv) = Eigen::Map<const Eigen::VectorXd>(flow.velocity().data(), nv);
+    packed.tail(np) = flow.pressure();
+    const auto action = extrapolation.offer(c.t / time_unit, packed, c.rate);
+    if (action == SteadyStateExtrapolation::Action::None) return;
+    Eigen::Map<Eigen::VectorXd>(flow.velocity().data(), nv) = packed.head(nv);
+    flow.pressure() = packed.tail(np);
+    if (local_dt) c.dt = flow.local_stable_dt(params.safety);  // the step for the new state
+    progress.clear();
+    if (action == SteadyStateExtrapolation::Action::Jumped)
+      std::printf(
+          "cavity: t = %7.2f  extrapolated towards the steady state (RRE over %d snapshots, "
+          "residual %.3f)\n",
+          c.t / time_unit, params.extrapolation.window + 1, extrapolation.last_residual());
+    else
+      std::printf(
+          "cavity: t = %7.2f  the last extrapolation raised max|dv/dt|: undone, extrapolation "
+          "off\n",
+          c.t / time_unit);
+    std::fflush(stdout);
+  };
+  steps.save_checkpoint = save_checkpoint;
+  const SteadyMarch march{"cavity",
+                          time_unit,
+                          params.max_time,
+                          params.steady_tol,
+                          params.vtk_interval,
+                          5.0,
+                          params.checkpoint.interval,
+                          agree};
+  out.steady = march_to_steady_state(record, march, steps, clock);
+  out.steps = clock.steps;
+  out.time = clock.t / time_unit;
+  out.final_rate = clock.rate;
+  write_vtk(clock.t);
   state.w = flow.velocity();
   state.p = flow.pressure();
   out.parameters = {{"solver", "march"},
                     {"step_limit", local_dt ? "local" : "lid"},
-                    {"dt", dt},
-                    {"dt_min", dt_min},
-                    {"dt_max", dt_max},
+                    {"dt", clock.dt},
+                    {"dt_min", clock.dt_min},
+                    {"dt_max", clock.dt_max},
                     {"dt_lid", lid_dt},
                     {"steady_tol", params.steady_tol},
                     {"max_time", params.max_time},
@@ -345,7 +314,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
                       {"advection_lid", flow.step_radii(speed).advection}}},
                     {"scheme", time_scheme_name(fp.scheme)},
                     {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"}};
-  out.metrics = {{"pressure_iterations", pressure_iterations},
+  out.metrics = {{"pressure_iterations", clock.pressure_iterations},
                  {"extrapolations", extrapolation.jumps()},
                  {"predictor_seconds", flow.timings().predictor},
                  {"projection_seconds", flow.timings().projection}};

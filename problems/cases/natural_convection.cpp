@@ -20,6 +20,7 @@
 #include "problems/common/march_agreement.hpp"
 #include "problems/common/reference_table.hpp"
 #include "problems/common/run_record.hpp"
+#include "problems/common/steady_march.hpp"
 
 namespace meshfree {
 
@@ -172,9 +173,12 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   double v_scale = 0.3 * std::sqrt(params.ra);
   const double bound = 100.0 * v_scale;  // |u|, |v| or |T| beyond this: diverged
   const bool local_dt = is_local_step_limit(params.step_limit, params.grading == Grading::Uniform);
-  double dt =
+  SteadyMarchClock clock;
+  clock.dt =
       local_dt ? flow.local_stable_dt(params.safety) : flow.stable_dt(params.safety, v_scale);
-  double dt_min = dt, dt_max = dt;
+  clock.dt_min = clock.dt_max = clock.dt;
+  clock.next_vtk = params.vtk_interval;
+  clock.next_save = params.checkpoint.interval;
   record.lap("operator_build");
   double last_vtk =
       -1.0;  // the closing frame is not written again when the loop's last one was at t
@@ -183,9 +187,7 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
     vtk.write(t, piece, natconv_frame(state, flow.pressure()));
     last_vtk = t;
   };
-  double t = 0.0, rate = 0.0, next_vtk = params.vtk_interval, next_report = 0.0;
   Fields previous = state;
-  int pressure_iterations = 0;
 
   // Checkpoints at the end of a step: u, v, T, p and the clocks (the step follows from them).
   const Json physical = {{"ra", params.ra},
@@ -197,18 +199,10 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
                          {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
                          {"safety", params.safety},
                          {"step_limit", local_dt ? "local" : "speed-bound"}};
-  double next_save = params.checkpoint.interval;
   auto save_checkpoint = [&] {
-    Checkpoint cp("natconv", t, out.steps, physical);
-    cp.history = {{"rate", rate},
-                  {"next_vtk", next_vtk},
-                  {"next_report", next_report},
-                  {"next_save", next_save},
-                  {"dt", dt},
-                  {"dt_min", dt_min},
-                  {"dt_max", dt_max},
-                  {"v_scale", v_scale},
-                  {"pressure_iterations", pressure_iterations}};
+    Checkpoint cp("natconv", clock.t, clock.steps, physical);
+    clock.save(cp.history);
+    cp.history["v_scale"] = v_scale;
     cp.node_fields["state"] = state;  // the owned rows: every process writes its own
     cp.node_fields["p"] = Fields(flow.pressure());
     write_checkpoint(group, block, params.out, cp);
@@ -218,98 +212,79 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
     const Json& h = restart->history;
     state = read_node_field(group, block, *restart, "state");
     flow.pressure() = read_node_field(group, block, *restart, "p").col(0);
-    t = restart->time;
-    rate = h.at("rate").get<double>();
-    next_vtk = h.at("next_vtk").get<double>();
-    next_report = h.at("next_report").get<double>();
-    next_save = h.at("next_save").get<double>();
-    dt = h.at("dt").get<double>();
-    dt_min = h.at("dt_min").get<double>();
-    dt_max = h.at("dt_max").get<double>();
+    clock.restore(*restart);
     v_scale = h.at("v_scale").get<double>();
-    pressure_iterations = h.at("pressure_iterations").get<int>();
-    out.steps = restart->step;
-    last_vtk = t;
+    last_vtk = clock.t;
     print_restart("natconv", params.checkpoint, *restart, block.global_count);
   } else {
     write_vtk(0.0);
   }
-  record.run([&] {
-    ProgressDisplay progress("natconv", 0.0, params.max_time, params.steady_tol);
-    while (t < params.max_time) {
-      previous = state;
-      pressure_iterations += flow.step(t, dt);
-      t += dt;
-      ++out.steps;
-      const bool interrupted = checked_step(
-          [&] {
-            check_fields(state, nodes, {"u", "v", "T"}, out.steps, t, bound, "reduce --safety");
-          },
-          agree, out.steps, t);
-      double dv = 0.0, dT = 0.0, vmax = 0.0;
-      for (Index i = 0; i < state.rows(); ++i) {
-        dv = std::max(
-            {dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});
-        dT = std::max(dT, std::abs(state(i, 2) - previous(i, 2)));
-        vmax = std::max({vmax, std::abs(state(i, 0)), std::abs(state(i, 1))});
-      }
-      if (group.size > 1) {
-        dv = group.max(dv);
-        dT = group.max(dT);
-        vmax = group.max(vmax);
-      }
-      rate = std::max(dv / std::max(vmax, 1.0), dT) / dt;
-      progress.update(t, out.steps, rate);
-      if (local_dt) {
-        dt = flow.local_stable_dt(params.safety);
-      } else if (vmax > v_scale) {
-        v_scale = 1.25 * vmax;
-        dt = flow.stable_dt(params.safety, v_scale);
-      }
-      dt_min = std::min(dt_min, dt);
-      dt_max = std::max(dt_max, dt);
-      if (t >= next_report) {
-        progress.clear();
-        std::printf("natconv: t = %8.4f  step %7ld  max|v| %8.3f  rate %.3e  max|div v| %.2e\n", t,
-                    out.steps, vmax, rate, flow.max_divergence());
-        std::fflush(stdout);
-        next_report += 0.05;
-      }
-      if (t >= next_vtk) {
-        write_vtk(t);
-        next_vtk += params.vtk_interval;
-      }
-      if (rate < params.steady_tol) {
-        out.steady = true;
-        break;
-      }
-      if (params.checkpoint.interval > 0.0 && t >= next_save) {
-        save_checkpoint();
-        while (next_save <= t) next_save += params.checkpoint.interval;
-      }
-      if (interrupted) {
-        write_vtk(t);
-        save_checkpoint();
-        throw_interrupted("the natconv march", out.steps, t);
-      }
+  SteadyMarchSteps steps;
+  steps.step = [&](SteadyMarchClock& c) {
+    previous = state;
+    c.pressure_iterations += flow.step(c.t, c.dt);
+  };
+  steps.check = [&](const SteadyMarchClock& c) {
+    check_fields(state, nodes, {"u", "v", "T"}, c.steps, c.t, bound, "reduce --safety");
+  };
+  double vmax = 0.0;  // the last step's max |v|, for its report
+  // The residual: the larger relative change of the velocity and of T per unit time.
+  steps.measure = [&](SteadyMarchClock& c) {
+    double dv = 0.0, dT = 0.0;
+    vmax = 0.0;
+    for (Index i = 0; i < state.rows(); ++i) {
+      dv = std::max(
+          {dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});
+      dT = std::max(dT, std::abs(state(i, 2) - previous(i, 2)));
+      vmax = std::max({vmax, std::abs(state(i, 0)), std::abs(state(i, 1))});
     }
-    return 0;
-  });
-  out.time = t;
-  out.final_rate = rate;
-  write_vtk(t);
+    if (group.size > 1) {
+      dv = group.max(dv);
+      dT = group.max(dT);
+      vmax = group.max(vmax);
+    }
+    c.rate = std::max(dv / std::max(vmax, 1.0), dT) / c.dt;
+    if (local_dt) {
+      c.dt = flow.local_stable_dt(params.safety);
+    } else if (vmax > v_scale) {
+      v_scale = 1.25 * vmax;
+      c.dt = flow.stable_dt(params.safety, v_scale);
+    }
+    c.dt_min = std::min(c.dt_min, c.dt);
+    c.dt_max = std::max(c.dt_max, c.dt);
+  };
+  steps.report = [&](const SteadyMarchClock& c) {
+    std::printf("natconv: t = %8.4f  step %7ld  max|v| %8.3f  rate %.3e  max|div v| %.2e\n", c.t,
+                c.steps, vmax, c.rate, flow.max_divergence());
+    std::fflush(stdout);
+  };
+  steps.write_vtk = write_vtk;
+  steps.save_checkpoint = save_checkpoint;
+  const SteadyMarch march{"natconv",
+                          1.0,
+                          params.max_time,
+                          params.steady_tol,
+                          params.vtk_interval,
+                          0.05,
+                          params.checkpoint.interval,
+                          agree};
+  out.steady = march_to_steady_state(record, march, steps, clock);
+  out.steps = clock.steps;
+  out.time = clock.t;
+  out.final_rate = clock.rate;
+  write_vtk(clock.t);
   out_state.v = state;
   out_state.p = flow.pressure();
   out.parameters = {{"solver", "march"},
                     {"step_limit", local_dt ? "local" : "speed-bound"},
-                    {"dt_final", dt},
-                    {"dt_min", dt_min},
-                    {"dt_max", dt_max},
+                    {"dt_final", clock.dt},
+                    {"dt_min", clock.dt_min},
+                    {"dt_max", clock.dt_max},
                     {"steady_tol", params.steady_tol},
                     {"max_time", params.max_time},
                     {"scheme", time_scheme_name(fp.scheme)},
                     {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"}};
-  out.metrics = {{"pressure_iterations", pressure_iterations},
+  out.metrics = {{"pressure_iterations", clock.pressure_iterations},
                  {"predictor_seconds", flow.timings().predictor},
                  {"projection_seconds", flow.timings().projection}};
   return out;

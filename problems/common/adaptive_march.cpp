@@ -27,8 +27,10 @@ void AdaptiveClock::restore(const Checkpoint& checkpoint) {
   t = checkpoint.time;
 }
 
-void march_front(const FrontMarch& march, const FrontSteps& steps, AdaptiveClock& clock,
-                 CheckpointSchedule& saves) {
+namespace {
+
+void march_segments(const FrontMarch& march, const FrontSteps& steps, AdaptiveClock& clock,
+                    CheckpointSchedule& saves) {
   const std::vector<double>& outputs = march.time.output_times;
   const std::vector<double> stops = adaptive_stops(outputs, march.adapt_interval, march.adaptive);
   ProgressDisplay progress(march.case_name, 0.0, outputs.back());
@@ -75,6 +77,16 @@ void march_front(const FrontMarch& march, const FrontSteps& steps, AdaptiveClock
     }
     if (saves.due(stop)) steps.save_checkpoint(stop, clock.steps, 0.0, false);
   }
+}
+
+}  // namespace
+
+void march_front(RunRecord& record, const FrontMarch& march, const FrontSteps& steps,
+                 AdaptiveClock& clock, CheckpointSchedule& saves) {
+  record.run([&] {
+    march_segments(march, steps, clock, saves);
+    return 0;
+  });
 }
 
 }  // namespace meshfree

@@ -15,6 +15,7 @@
 #include "core/time/time_loop.hpp"
 #include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
+#include "problems/common/run_record.hpp"
 
 namespace meshfree {
 
@@ -60,8 +61,17 @@ struct FrontMarch {
   bool write_vtk = true;
 };
 
-// Marches from clock.t to the last output time. saves: the run's checkpoint times.
-void march_front(const FrontMarch& march, const FrontSteps& steps, AdaptiveClock& clock,
-                 CheckpointSchedule& saves);
+// A case's march from its parameters (time, adaptive, adapt_interval, write_vtk).
+template <class Params>
+FrontMarch front_march(std::string case_name, const Params& params,
+                       TimeLoopParams::Range physical) {
+  return {std::move(case_name), params.time,           std::move(physical),
+          params.adaptive,      params.adapt_interval, params.write_vtk};
+}
+
+// Marches from clock.t to the last output time, as the record's solve phase (timed, a failure
+// recorded). saves: the run's checkpoint times.
+void march_front(RunRecord& record, const FrontMarch& march, const FrontSteps& steps,
+                 AdaptiveClock& clock, CheckpointSchedule& saves);
 
 }  // namespace meshfree

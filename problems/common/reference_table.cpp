@@ -29,44 +29,19 @@ double table_number(const std::string& cell, const std::filesystem::path& path, 
 }  // namespace
 
 CenterlineTable read_centerline_table(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw InputError("cannot read reference table " + path.string() + " (see --reference-dir)");
+  const ReferenceRows table = read_reference_rows(path);
+  if (table.header.size() < 4)
+    throw InputError("reference table " + path.string() +
+                     ": fewer than 4 columns (y,u,x,v) (see --reference-dir)");
   CenterlineTable t;
-  std::string line;
-  bool header = false;
-  long line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.size() > 100000 || line_no > 10'000'000)
-      throw InputError(
-          "reference table " + path.string() + " line " + std::to_string(line_no) +
-          ": not a reference table (line too long or too many lines; see --reference-dir)");
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      if (t.source.empty()) t.source = line.substr(line.find_first_not_of("# "));
-      continue;
-    }
-    if (!header) {
-      header = true;  // y,u,x,v
-      continue;
-    }
-    std::stringstream ss(line);
-    std::string cell;
-    double vals[4];
-    for (double& val : vals) {
-      if (!std::getline(ss, cell, ','))
-        throw InputError("reference table " + path.string() + " line " + std::to_string(line_no) +
-                         ": fewer than 4 columns (y,u,x,v) (see --reference-dir)");
-      val = table_number(cell, path, line_no);
-    }
-    t.y.push_back(vals[0]);
-    t.u.push_back(vals[1]);
-    t.x.push_back(vals[2]);
-    t.v.push_back(vals[3]);
+  t.source = table.source;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::vector<std::string>& cells = table.rows[r];
+    t.y.push_back(table_number(cells[0], path, table.lines[r]));
+    t.u.push_back(table_number(cells[1], path, table.lines[r]));
+    t.x.push_back(table_number(cells[2], path, table.lines[r]));
+    t.v.push_back(table_number(cells[3], path, table.lines[r]));
   }
-  if (t.y.empty())
-    throw InputError("reference table " + path.string() + " has no rows (see --reference-dir)");
   return t;
 }
 
