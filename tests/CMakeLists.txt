@@ -124,6 +124,14 @@ meshfree_cli_test(rbf_fd_bad_max_size 2 "--rbf-fd-max-size = 1" cavity --method 
 # 1e-13) to a field 3.07 times faster than the lid.
 meshfree_cli_test(cavity_faster_than_lid 3 "max \\|v\\| is 3\\.0.*times the lid speed" cavity --n 33 --re 100 --grading chebyshev --method rbf --no-vtk)
 
+# A command-line check made by a script of cli/ on the meshfree executable, in its own scratch
+# folder (its arguments: the executable, the folder, then ARGN).
+function(meshfree_script_test name script)
+  add_test(NAME cli.${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} $<TARGET_FILE:meshfree>
+      ${CMAKE_CURRENT_BINARY_DIR}/scratch/${name} ${ARGN})
+endfunction()
+
 # A diverging run (dt far beyond the stability limit) stops with exit code 3 and keeps its output.
 function(meshfree_diverge_test case)
   add_test(NAME cli.${case}_diverges
@@ -137,16 +145,10 @@ meshfree_diverge_test(burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10)
 # GSPH-W4 at its former default kappa 1.25 is unstable beside the walls (its advection operator,
 # tests/core/operators/test_stability.cpp): a real divergence.
 meshfree_diverge_test(natconv --n 17 --kernel W4 --kappa 1.25 --gsph-laplacian taylor --solver march --vtk-interval 0.01)
-add_test(NAME cli.sigterm_stops_cleanly
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_interrupted.sh $<TARGET_FILE:meshfree>
-    ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_sigterm)
-add_test(NAME cli.write_failure_is_a_failure
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_write_failure.sh $<TARGET_FILE:meshfree>
-    ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_write_failure)
-add_test(NAME cli.config_file_repeats_a_run
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_config_rerun.sh $<TARGET_FILE:meshfree>
-    ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_config)
-# numbers are decimal, the periodic channel takes its smallest sizes, a
+meshfree_script_test(sigterm_stops_cleanly expect_interrupted.sh)
+meshfree_script_test(write_failure_is_a_failure expect_write_failure.sh)
+meshfree_script_test(config_file_repeats_a_run expect_config_rerun.sh)
+# Numbers are decimal, the periodic channel takes its smallest sizes, a
 # broken reference table and a size beyond the machine's memory are bad input.
 meshfree_cli_test(hex_integer 2 "--n: '0x10' is not a decimal integer" heat --n 0x10)
 meshfree_cli_test(hex_real 2 "--dt: '0x1p-3' is not a decimal number" heat --n 11 --dt 0x1p-3)
@@ -193,14 +195,10 @@ add_test(NAME cli.restart_heat_two_threads
   COMMAND ${CMAKE_COMMAND} -E env THREADS=2 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_restart.sh $<TARGET_FILE:meshfree>
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart_heat_two_threads "--scheme rk4" heat --n 101 --method rbf-fd --times 0.02,0.04
     --checkpoint-interval 0.01)
-# the Newton solves of the cavity and natconv on 2 and 3 processes equal the 1-process ones.
-add_test(NAME cli.distributed_steady
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_distributed_steady.sh $<TARGET_FILE:meshfree>
-    ${CMAKE_CURRENT_BINARY_DIR}/scratch/distributed_steady)
-# burgers3d on 2 processes (mpirun) equals the 1-process run; bad input exits 2 on both.
-add_test(NAME cli.distributed_burgers3d
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_distributed.sh $<TARGET_FILE:meshfree>
-    ${CMAKE_CURRENT_BINARY_DIR}/scratch/distributed)
+# The Newton solves of the cavity and natconv on 2 and 3 processes equal the 1-process ones.
+meshfree_script_test(distributed_steady expect_distributed_steady.sh)
+# Burgers3d on 2 processes (mpirun) equals the 1-process run; bad input exits 2 on both.
+meshfree_script_test(distributed_burgers3d expect_distributed.sh)
 # The source layers: no include goes upward, the layers below parallel/ use no PETSc or MPI.
 add_test(NAME layers.no_upward_include COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers.no_upward_include cli.sigterm_stops_cleanly cli.write_failure_is_a_failure

@@ -15,7 +15,7 @@ struct MultiquadricParams {
   void validate() const;
 };
 
-class MultiquadricRbf final : public WeightEngine {
+class MultiquadricRbf final : public LocalWeightEngine {
  public:
   explicit MultiquadricRbf(const MultiquadricParams& params);
 
@@ -23,8 +23,6 @@ class MultiquadricRbf final : public WeightEngine {
   std::string radius_parameter() const override { return "--rbf-support"; }
   double radius_parameter_value() const override { return params_.support_factor; }
   StencilRule stencil_rule(const NodeSet& nodes, Index i) const override;
-  bool provides(Op) const override { return true; }
-  bool weights_are_local() const override { return true; }
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
 

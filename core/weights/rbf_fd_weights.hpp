@@ -26,7 +26,7 @@ struct RbfFdParams {
 // Exponents of all monomials of total degree <= degree in dim variables, by increasing degree.
 std::vector<std::array<int, 3>> monomial_exponents(int dim, int degree);
 
-class RbfFdWeights final : public WeightEngine {
+class RbfFdWeights final : public LocalWeightEngine {
  public:
   explicit RbfFdWeights(const RbfFdParams& params);
 
@@ -34,8 +34,6 @@ class RbfFdWeights final : public WeightEngine {
   std::string radius_parameter() const override { return "--rbf-fd-support"; }
   double radius_parameter_value() const override { return params_.support_factor; }
   StencilRule stencil_rule(const NodeSet& nodes, Index i) const override;
-  bool provides(Op) const override { return true; }
-  bool weights_are_local() const override { return true; }
   void compute(const NodeSet& nodes, Index i, std::span<const Index> stencil,
                Eigen::Ref<Eigen::MatrixXd> out, LocalWorkspace& ws) const override;
   // False unless the monomials are independent on the stencil (unisolvent): on adapted 3D

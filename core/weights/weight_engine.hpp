@@ -110,4 +110,13 @@ struct StencilError {
   std::string what;
 };
 
+// An engine whose weights at a node depend only on that node's stencil, and which provides
+// every operator (the RBF engines): the rows of unchanged stencils can be copied after an
+// adaptation.
+class LocalWeightEngine : public WeightEngine {
+ public:
+  bool provides(Op) const override { return true; }
+  bool weights_are_local() const override { return true; }
+};
+
 }  // namespace meshfree

@@ -47,7 +47,7 @@ double Burgers1dExact::velocity(double x, double t, double nu) {
   return -num / den;
 }
 
-Burgers1dParams::Burgers1dParams() {
+Burgers1dParams::Burgers1dParams() : RunOutput("runs/burgers1d-adaptive") {
   method.method = "rbf-fd";
   for (int k = 1; k <= 6; ++k) time.output_times.push_back(0.5 * k / pi);
 }
@@ -154,18 +154,8 @@ static Burgers1dResult run_burgers1d_adaptive_steps(CaseRun& run, const Burgers1
   };
 
   Json& s = record.summary();
-  s["parameters"] = {{"nu", nu},
-                     {"n0", params.n0},
-                     {"adaptive", params.adaptive},
-                     {"threshold", params.adapt.threshold},
-                     {"coarsen_fraction", params.adapt.coarsen_fraction},
-                     {"max_levels", params.adapt.max_levels},
-                     {"finest_spacing", line.finest_spacing()},
-                     {"adapt_interval", params.adapt_interval},
-                     {"indicator", indicator.name()},
-                     {"method", method_json(params.method, *make_engine(params.method, 1))},
-                     {"time", time_json(params.time, params.time.dt)},
-                     {"out", params.out.string()}};
+  s["parameters"] = front_parameters_json(params, 1, params.adapt.max_levels, line.finest_spacing(),
+                                          indicator.name());
 
   // 2. Checkpoints: the node lattice and u, the time, the adaptation clock and the records; when
   // interrupted inside a segment, that segment's step too (the restart finishes it with it).

@@ -16,10 +16,11 @@
 #include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/common/run_output.hpp"
 
 namespace meshfree {
 
-struct Burgers1dParams {
+struct Burgers1dParams : RunOutput {
   double nu = 0.01 / std::numbers::pi;
   int n0 = 65;                                  // initial (uniform) nodes
   AdaptParams adapt;                            // threshold 20, max 6 levels
@@ -27,12 +28,8 @@ struct Burgers1dParams {
   std::string indicator = "second-derivative";  // the paper's |u_xx|; or scaled-second-derivative
   bool adaptive = true;  // false: the uniform n0 grid throughout (the comparison run)
   MethodParams method;
-  TimeLoopParams time;  // output times default to 0.5/pi, 1/pi, ..., 3/pi
-  std::filesystem::path out = "runs/burgers1d-adaptive";
-  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
-  std::string run_config;       // the effective options as TOML, written to <out>/run.toml
+  TimeLoopParams time;          // output times default to 0.5/pi, 1/pi, ..., 3/pi
   CheckpointParams checkpoint;  // --checkpoint-interval, --restart
-  bool write_vtk = true;
   Burgers1dParams();
   void validate() const;
 };

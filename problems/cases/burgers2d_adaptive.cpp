@@ -30,7 +30,7 @@ double Burgers2dExact::velocity(double x, double y, double t, double nu) {
   return z > 0.0 ? std::exp(-z) / (1.0 + std::exp(-z)) : 1.0 / (1.0 + std::exp(z));
 }
 
-Burgers2dParams::Burgers2dParams() {
+Burgers2dParams::Burgers2dParams() : RunOutput("runs/burgers2d-adaptive") {
   method.method = "rbf-fd";
   // GSPH-W3 by default, as for the cavity and natconv. W4 and W5 run the default front too at
   // their 2D defaults (max error 1.63e-2 at W4's 1.08, 1.73e-2, W3 1.62e-2); W4 at its former
@@ -291,20 +291,10 @@ Burgers2dResult run_front_steps(CaseRun& run, const Burgers2dParams& params) {
   };
 
   Json& s = record.summary();
-  s["parameters"] = {{"nu", nu},
-                     {"n0", params.n0},
-                     {"adaptive", params.adaptive},
-                     {"threshold", params.adapt.threshold},
-                     {"coarsen_fraction", params.adapt.coarsen_fraction},
-                     {"max_levels", levels},
-                     {"finest_spacing", mesh.finest_spacing()},
-                     {"adapt_interval", params.adapt_interval},
-                     {"indicator", indicator.name()},
-                     {"insertion", std::string("CGAL Delaunay_triangulation_") +
-                                       (Dim == 2 ? "2" : "3") + ", midpoints of edges, graded 2:1"},
-                     {"method", method_json(params.method, *make_engine(params.method, Dim))},
-                     {"time", time_json(params.time, params.time.dt)},
-                     {"out", params.out.string()}};
+  s["parameters"] =
+      front_parameters_json(params, Dim, levels, mesh.finest_spacing(), indicator.name());
+  s["parameters"]["insertion"] = std::string("CGAL Delaunay_triangulation_") +
+                                 (Dim == 2 ? "2" : "3") + ", midpoints of edges, graded 2:1";
 
   AdaptiveClock clock;
   clock.passes = passes;  // the set-up's passes count too

@@ -16,10 +16,11 @@
 #include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/common/run_output.hpp"
 
 namespace meshfree {
 
-struct Burgers2dParams {
+struct Burgers2dParams : RunOutput {
   int dim = 2;  // 3: burgers3d-adaptive (Burgers3dAdaptiveParams)
   double nu = 0.005;
   int n0 = 33;        // initial lattice n0 x n0
@@ -33,11 +34,7 @@ struct Burgers2dParams {
   MethodParams method;              // RBF-FD, >= 25 nodes (GSPH: its positive Laplacian; 10-14x the
                                     // error, 1.7-3.1x with --gsph-order 3)
   TimeLoopParams time;              // output times default to 0.25, 0.5, ..., 1.5
-  std::filesystem::path out = "runs/burgers2d-adaptive";
-  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
-  std::string run_config;       // the effective options as TOML, written to <out>/run.toml
-  CheckpointParams checkpoint;  // --checkpoint-interval, --restart
-  bool write_vtk = true;
+  CheckpointParams checkpoint;      // --checkpoint-interval, --restart
   Burgers2dParams();
   void validate() const;
 };

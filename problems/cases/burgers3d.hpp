@@ -12,21 +12,18 @@
 #include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/common/run_output.hpp"
 
 namespace meshfree {
 
-struct Burgers3dParams {
+struct Burgers3dParams : RunOutput {
   int n = 41;
   double nu = 0.05;
   double sample_interval = 0.01;  // time between rows of l1_error.csv (at least one step)
   MethodParams method;
-  TimeLoopParams time;  // output times default to 0.5, 1.0, 1.5
-  std::filesystem::path out = "runs/burgers3d";
-  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
-  std::string run_config;       // the effective options as TOML, written to <out>/run.toml
+  TimeLoopParams time;          // output times default to 0.5, 1.0, 1.5
   CheckpointParams checkpoint;  // --checkpoint-interval, --restart
-  bool write_vtk = true;
-  Burgers3dParams() { time.output_times = {0.5, 1.0, 1.5}; }
+  Burgers3dParams() : RunOutput("runs/burgers3d") { time.output_times = {0.5, 1.0, 1.5}; }
   void validate() const;
 };
 

@@ -33,16 +33,8 @@ void CavityParams::validate() const {
                 "odd with --grading chebyshev (x = 0.5 must be a node line)");
   require_param(std::abs(lid_velocity) >= 1e-6 && std::abs(lid_velocity) <= 1e6, "--lid-velocity",
                 lid_velocity, "a magnitude in [1e-6, 1e6] (either sign)");
-  require_param(steady_tol > 0.0, "--steady-tol", steady_tol, "> 0");
-  require_param(max_time > 0.0 && std::isfinite(max_time), "--max-time", max_time,
-                "> 0 and finite");
-  require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
-  require_param(vtk_interval > 0.0, "--vtk-interval", vtk_interval, "> 0");
-  require_param(newton_coarsest == 0 || (newton_coarsest >= 9 && newton_coarsest <= 1025),
-                "--newton-coarsest", newton_coarsest,
-                "0 (no grid sequencing) or an integer in [9, 1025]");
-  require_param(continuation_start > 0.0 && std::isfinite(continuation_start),
-                "--continuation-start", continuation_start, "> 0");
+  validate_steady_options(steady_tol, max_time, safety, vtk_interval, newton_coarsest,
+                          continuation_start);
   method.validate();
   flow.validate();
   newton.validate();

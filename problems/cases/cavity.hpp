@@ -16,6 +16,7 @@
 #include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/common/run_output.hpp"
 #include "problems/common/steady_solver.hpp"
 
 namespace meshfree {
@@ -24,7 +25,7 @@ namespace meshfree {
 // lid speed fails (exit 3) however well its solver converged.
 constexpr double kCavitySpeedBound = 1.5;
 
-struct CavityParams {
+struct CavityParams : RunOutput {
   double re = 1000.0;
   int n = 129;
   Grading grading = Grading::Uniform;  // chebyshev: paper eq 12 (Figure 9)
@@ -59,11 +60,7 @@ struct CavityParams {
   MethodParams method;
   FlowParams flow;
   std::filesystem::path reference_dir;  // empty: the project's problems/reference
-  std::filesystem::path out = "runs/cavity";
-  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
-  std::string run_config;       // the effective options as TOML, written to <out>/run.toml
-  CheckpointParams checkpoint;  // --checkpoint-interval, --restart
-  bool write_vtk = true;
+  CheckpointParams checkpoint;          // --checkpoint-interval, --restart
   // GSPH-W3 by default. Measured at Re = 100 on 33^2 with the direct D.P.G projection, first:
   // GSPH-W3 (kappa 1.1) 0.0046/0.0061 from Ghia's u/v, GSPH-W5 (kappa 1.0) 0.025/0.037, RBF-FD
   // 0.041/0.034; GSPH-W4 at kappa 1.25 and the paper's MQ-RBF blew up within a few steps next to
@@ -72,7 +69,7 @@ struct CavityParams {
   // W5 (0.9) 0.0030/0.0068. No kappa is overridden here. The paper's MQ-RBF runs with a 2 dx
   // support (its other choice): with 3 dx it diverged at a node beside the (0, 0) corner within 0.3
   // time units (Re 100, 33^2).
-  CavityParams() {
+  CavityParams() : RunOutput("runs/cavity") {
     method.gsph.kernel = KernelType::W3;
     method.mq.support_factor = 2.0;
   }

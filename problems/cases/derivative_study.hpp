@@ -12,18 +12,16 @@
 #include "core/weights/engine_registry.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/common/run_output.hpp"
 
 namespace meshfree {
 
-struct DerivativeStudyParams {
+struct DerivativeStudyParams : RunOutput {
   std::vector<int> n = {11, 21, 41, 81};
   std::vector<std::string> methods = {"gsph-W3", "gsph-W4", "gsph-W5",
                                       "rbf-2dx", "rbf-3dx", "rbf-fd"};
   MethodParams base;  // parameters not fixed by a method label
-  std::filesystem::path out = "runs/derivative-study";
-  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
-  std::string run_config;  // the effective options as TOML, written to <out>/run.toml
-  bool write_vtk = true;
+  DerivativeStudyParams() : RunOutput("runs/derivative-study") {}
   void validate() const;
 };
 

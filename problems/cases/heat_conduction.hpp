@@ -13,22 +13,19 @@
 #include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/common/run_output.hpp"
 
 namespace meshfree {
 
-struct HeatParams {
+struct HeatParams : RunOutput {
   int n = 41;
   NodeLayout layout =
       NodeLayout::Grid;  // scattered: the spacing-function layout as dense as the grid
   Grading grading = Grading::Uniform;
   MethodParams method;
-  TimeLoopParams time;  // output times default to 0.01, 0.05, 0.08
-  std::filesystem::path out = "runs/heat";
-  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
-  std::string run_config;       // the effective options as TOML, written to <out>/run.toml
+  TimeLoopParams time;          // output times default to 0.01, 0.05, 0.08
   CheckpointParams checkpoint;  // --checkpoint-interval, --restart
-  bool write_vtk = true;
-  HeatParams() { time.output_times = {0.01, 0.05, 0.08}; }
+  HeatParams() : RunOutput("runs/heat") { time.output_times = {0.01, 0.05, 0.08}; }
   void validate() const;
 };
 

@@ -16,11 +16,12 @@
 #include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/common/run_output.hpp"
 #include "problems/common/steady_solver.hpp"
 
 namespace meshfree {
 
-struct NatconvParams {
+struct NatconvParams : RunOutput {
   double ra = 1e4;
   double pr = 0.71;
   int n = 65;
@@ -44,13 +45,9 @@ struct NatconvParams {
   MethodParams method;
   FlowParams flow;                      // nu is set to Pr
   std::filesystem::path reference_dir;  // empty: the project's problems/reference
-  std::filesystem::path out = "runs/natconv";
-  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
-  std::string run_config;       // the effective options as TOML, written to <out>/run.toml
-  CheckpointParams checkpoint;  // --checkpoint-interval, --restart (--solver march)
-  bool write_vtk = true;
+  CheckpointParams checkpoint;          // --checkpoint-interval, --restart (--solver march)
   // GSPH-W3 by default, as for the lid-driven cavity (stable next to the corners).
-  NatconvParams() { method.gsph.kernel = KernelType::W3; }
+  NatconvParams() : RunOutput("runs/natconv") { method.gsph.kernel = KernelType::W3; }
   void validate() const;
 };
 

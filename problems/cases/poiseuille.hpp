@@ -14,10 +14,11 @@
 #include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/common/run_output.hpp"
 
 namespace meshfree {
 
-struct PoiseuilleParams {
+struct PoiseuilleParams : RunOutput {
   double re = 0.0125;
   int n = 51;  // nodes across the channel (walls included); max(n, 12) periodic columns
   double length = 1e-3, force = 1e-4, rho = 1e3;
@@ -26,15 +27,11 @@ struct PoiseuilleParams {
   double dt = 0.0;  // 0: from the stability limit (IMEX: the advective one) and safety
   int outputs = 8;  // profile/VTK outputs, spread over the run
   MethodParams method;
-  FlowParams flow;  // nu and F are set from re, length, force
-  std::filesystem::path out = "runs/poiseuille";
-  VtkCells vtk_cells = VtkCells::Delaunay;  // --vtk-cells
-  std::string run_config;       // the effective options as TOML, written to <out>/run.toml
+  FlowParams flow;              // nu and F are set from re, length, force
   CheckpointParams checkpoint;  // --checkpoint-interval, --restart
-  bool write_vtk = true;
   // The paper's iteration by default: the direct D.P.G solve is near-singular on the periodic
   // channel (tests/core/flow/test_pressure_projection.cpp).
-  PoiseuilleParams() { flow.pressure = PressureMode::Iterate; }
+  PoiseuilleParams() : RunOutput("runs/poiseuille") { flow.pressure = PressureMode::Iterate; }
   void validate() const;
   double nu() const;
   double u_max() const;

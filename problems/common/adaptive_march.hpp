@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/time/time_loop.hpp"
+#include "core/weights/engine_registry.hpp"
 #include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 #include "problems/common/run_record.hpp"
@@ -67,6 +68,25 @@ FrontMarch front_march(std::string case_name, const Params& params,
                        TimeLoopParams::Range physical) {
   return {std::move(case_name), params.time,           std::move(physical),
           params.adaptive,      params.adapt_interval, params.write_vtk};
+}
+
+// summary.json's parameters of a front case (nu, n0, adaptivity, method, time, out); the case
+// adds its own entries.
+template <class Params>
+Json front_parameters_json(const Params& params, int dim, int max_levels, double finest_spacing,
+                           const std::string& indicator) {
+  return {{"nu", params.nu},
+          {"n0", params.n0},
+          {"adaptive", params.adaptive},
+          {"threshold", params.adapt.threshold},
+          {"coarsen_fraction", params.adapt.coarsen_fraction},
+          {"max_levels", max_levels},
+          {"finest_spacing", finest_spacing},
+          {"adapt_interval", params.adapt_interval},
+          {"indicator", indicator},
+          {"method", method_json(params.method, *make_engine(params.method, dim))},
+          {"time", time_json(params.time, params.time.dt)},
+          {"out", params.out.string()}};
 }
 
 // Marches from clock.t to the last output time, as the record's solve phase (timed, a failure

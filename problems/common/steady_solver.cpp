@@ -11,6 +11,20 @@
 
 namespace meshfree {
 
+void validate_steady_options(double steady_tol, double max_time, double safety, double vtk_interval,
+                             int newton_coarsest, double continuation_start) {
+  require_param(steady_tol > 0.0, "--steady-tol", steady_tol, "> 0");
+  require_param(max_time > 0.0 && std::isfinite(max_time), "--max-time", max_time,
+                "> 0 and finite");
+  require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
+  require_param(vtk_interval > 0.0, "--vtk-interval", vtk_interval, "> 0");
+  require_param(newton_coarsest == 0 || (newton_coarsest >= 9 && newton_coarsest <= 1025),
+                "--newton-coarsest", newton_coarsest,
+                "0 (no grid sequencing) or an integer in [9, 1025]");
+  require_param(continuation_start > 0.0 && std::isfinite(continuation_start),
+                "--continuation-start", continuation_start, "> 0");
+}
+
 void validate_steady_run(SteadySolver solver, const CheckpointParams& checkpoint,
                          const MethodParams& method, int n) {
   checkpoint.validate();

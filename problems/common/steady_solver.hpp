@@ -27,6 +27,9 @@ std::string steady_solver_name(SteadySolver s);
 // n x n run with that solver. InputError naming the option otherwise.
 void validate_steady_run(SteadySolver solver, const CheckpointParams& checkpoint,
                          const MethodParams& method, int n);
+// The ranges of the options both steady cases take (the march's and the Newton solve's).
+void validate_steady_options(double steady_tol, double max_time, double safety, double vtk_interval,
+                             int newton_coarsest, double continuation_start);
 
 struct SteadyNewtonTotals {
   long newton_iterations = 0, linear_iterations = 0, factorizations = 0, solves = 0;

@@ -34,14 +34,18 @@ NodeSet shuffled(const NodeSet& grid, unsigned seed) {
   return out;
 }
 
+std::unique_ptr<WeightEngine> rbf_fd_engine(int dim) {
+  MethodParams method;
+  method.method = "rbf-fd";
+  return make_engine(method, dim);
+}
+
 }  // namespace
 
 TEST_CASE("a partition covers every node once and its halos hold every stencil member",
           "[core][partition][quick]") {
   const NodeSet nodes = shuffled(uniform_grid(3, 13), 7);
-  MethodParams method;
-  method.method = "rbf-fd";
-  const auto engine = make_engine(method, 3);
+  const auto engine = rbf_fd_engine(3);
   const NeighbourSearch search(nodes);
   const Stencils stencils = build_stencils(nodes, search, *engine);
   for (int parts : {1, 2, 3, 8}) {
@@ -92,9 +96,7 @@ TEST_CASE(
   // parts) is smaller than the Morton split's at every part count, though the split is made on
   // the stencils' nearest members (core/parallel/graph_partition's nearest_members, as runs do).
   const NodeSet nodes = shuffled(uniform_grid(3, 17), 11);
-  MethodParams method;
-  method.method = "rbf-fd";
-  const auto engine = make_engine(method, 3);
+  const auto engine = rbf_fd_engine(3);
   const NeighbourSearch search(nodes);
   const Stencils stencils = build_stencils(nodes, search, *engine);
   const NodePartition initial = partition_nodes(nodes, 1);

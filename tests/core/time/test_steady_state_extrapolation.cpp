@@ -30,16 +30,21 @@ struct LinearMarch {
   void advance(Eigen::VectorXd& x) const { x = fixed + a * (x - fixed); }
 };
 
+// Extrapolation offered at every unit of time over the given window.
+ExtrapolationParams every_unit_time(int window) {
+  ExtrapolationParams p;
+  p.interval = 1.0;
+  p.window = window;
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("RRE extrapolation with the window matching the slow modes lands on the fixed point",
           "[core][extrapolation][quick]") {
   const int n = 40;
   const LinearMarch march(n);
-  ExtrapolationParams p;
-  p.interval = 1.0;
-  p.window = 4;  // three modes need four differences
-  SteadyStateExtrapolation ex(p);
+  SteadyStateExtrapolation ex(every_unit_time(4));  // three modes need four differences
   Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
   double t = 0.0;
   int offered = 0;
@@ -61,10 +66,8 @@ TEST_CASE("RRE extrapolation with too small a window waits for the slowest mode 
           "[core][extrapolation][quick]") {
   const int n = 40;
   const LinearMarch march(n);
-  ExtrapolationParams p;
-  p.interval = 1.0;
-  p.window = 2;  // two differences cancel one mode: held back until the slowest dominates
-  SteadyStateExtrapolation ex(p);
+  SteadyStateExtrapolation ex(every_unit_time(
+      2));  // two differences cancel one mode: held back until the slowest dominates
   Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
   int k = 0;
   bool jumped = false;
@@ -105,10 +108,7 @@ TEST_CASE("A jump after which the rate of change grows is undone and extrapolati
           "[core][extrapolation][quick]") {
   const int n = 40;
   const LinearMarch march(n);
-  ExtrapolationParams p;
-  p.interval = 1.0;
-  p.window = 4;
-  SteadyStateExtrapolation ex(p);
+  SteadyStateExtrapolation ex(every_unit_time(4));
   Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
   int k = 0;
   for (; k < 20; ++k) {

@@ -13,6 +13,7 @@
 #include "core/operators/operators.hpp"
 #include "core/weights/engine_registry.hpp"
 #include "support/gsph_method.hpp"
+#include "support/smooth_field.hpp"
 
 using namespace meshfree;
 
@@ -139,12 +140,8 @@ TEST_CASE("GSPH order-3 d/dx converges at order >= 2.2 on scattered nodes, below
   // gradient bound and keep order 2 (core/weights/gsph_weights.cpp; before the bound: W3 3.11
   // / 2.10, W4 2.98 / 1.96, W5 3.78 / 3.21). Order 3's errors against order 2's, RMS: at most 0.20
   // (W3), 0.18 (W4), 0.085 (W5) of them; max: at most 0.49, 0.55 and 0.11.
-  const auto f = [](double x, double y) {
-    return std::sin(2.0 * x + 0.5) * std::cos(1.5 * y - 0.3);
-  };
-  const auto fx = [](double x, double y) {
-    return 2.0 * std::cos(2.0 * x + 0.5) * std::cos(1.5 * y - 0.3);
-  };
+  const auto f = test::smooth_field;
+  const auto fx = test::smooth_field_dx;
   const double h0[] = {0.1, 0.05, 0.025};
   for (KernelType k : kKernels) {
     std::array<Eigen::Array<double, 3, 2>, 2> err;  // order 2, order 3: RMS and max per level

@@ -20,6 +20,7 @@
 #include "core/weights/engine_registry.hpp"
 #include "support/gsph_method.hpp"
 #include "support/laplacian_spectrum.hpp"
+#include "support/smooth_field.hpp"
 #include "support/symmetric_stencil.hpp"
 
 using namespace meshfree;
@@ -147,13 +148,9 @@ TEST_CASE("GSPH on scattered nodes: d/dx converges at order >= 1.8, the Laplacia
   // d/dx / max d/dx / RMS Laplacian / max Laplacian: W3 1.91 / 1.70 / 1.61 / 0.89, W4 2.01 /
   // 1.41 / 1.62 / 0.95, W5 1.84 / 1.65 / 1.60 / 0.83. The max norm of d/dx follows the worst of
   // the scattered stencils, so the issue's order 1.8 is asserted in the RMS norm.
-  const auto f = [](double x, double y) {
-    return std::sin(2.0 * x + 0.5) * std::cos(1.5 * y - 0.3);
-  };
-  const auto fx = [](double x, double y) {
-    return 2.0 * std::cos(2.0 * x + 0.5) * std::cos(1.5 * y - 0.3);
-  };
-  const auto lap = [&](double x, double y) { return -(4.0 + 2.25) * f(x, y); };
+  const auto f = test::smooth_field;
+  const auto fx = test::smooth_field_dx;
+  const auto lap = test::smooth_field_laplacian;
   const double h0[] = {0.1, 0.05, 0.025};
   for (KernelType k : kKernels) {
     Eigen::Array<double, 3, 4> err;  // per h0: RMS and max of d/dx, RMS and max of the Laplacian
