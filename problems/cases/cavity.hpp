@@ -32,8 +32,8 @@ struct CavityParams : RunOutput {
   double lid_velocity = 1.0;
   double steady_tol = 1e-5;  // steady when max|dv/dt| L / U^2 falls below
   double max_time = 300.0;   // in units of L / U
-  // Steady-state extrapolation (RRE) from snapshots 3 L / U apart (0: off): measured at Re 1000,
-  // 33^2 and 65^2 RBF-FD, it halves the steps to max|dv/dt| < 1e-5 (10154 -> 5310, 21458 -> 11069).
+  // Steady-state extrapolation (RRE) from snapshots 3 L / U apart (0: off): it removes the slow
+  // modes of the approach and about halves the steps to the steady state (docs/solvers.md).
   ExtrapolationParams extrapolation = [] {
     ExtrapolationParams e;
     e.interval = 3.0;
@@ -42,8 +42,8 @@ struct CavityParams : RunOutput {
   double safety = 0.8;
   // The step limit (core/flow/incompressible_flow.hpp): Local re-chooses dt every step from the
   // current velocity; Bound ("lid") keeps one dt with the lid speed in both directions at every
-  // node; Auto, the default, is Local on uniform nodes and Bound on graded ones. Measured at
-  // Re 1000, RBF-FD, to steady state: 65^2 11069 -> 6056 steps, 129^2 (RK4) 17032 -> 12740.
+  // node; Auto, the default, is Local on uniform nodes and Bound on graded ones (where the local
+  // step oscillates at the stability edge; docs/solvers.md has the step counts).
   StepLimit step_limit = StepLimit::Auto;
   double vtk_interval = 25.0;  // time between VTK frames (L / U units)
   // Subtract the Stokes corner solution at both lid corners (Botella & Peyret 1998) and solve
