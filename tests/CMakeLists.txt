@@ -148,6 +148,10 @@ meshfree_diverge_test(natconv --n 17 --kernel W4 --kappa 1.25 --gsph-laplacian t
 meshfree_script_test(sigterm_stops_cleanly expect_interrupted.sh)
 meshfree_script_test(write_failure_is_a_failure expect_write_failure.sh)
 meshfree_script_test(config_file_repeats_a_run expect_config_rerun.sh)
+# Under a file-size limit a serial run starts (no MPI store in files) and a write beyond it fails.
+meshfree_script_test(file_size_limit expect_file_size_limit.sh)
+# A failure outside the solve phase (the first frame) still records "failed" in summary.json.
+meshfree_script_test(failed_summary expect_failed_summary.sh)
 # Numbers are decimal, the periodic channel takes its smallest sizes, a
 # broken reference table and a size beyond the machine's memory are bad input.
 meshfree_cli_test(hex_integer 2 "--n: '0x10' is not a decimal integer" heat --n 0x10)
@@ -200,11 +204,14 @@ meshfree_script_test(distributed_steady expect_distributed_steady.sh)
 # Burgers3d on 2 processes (mpirun) equals the 1-process run; bad input exits 2 on both.
 meshfree_script_test(distributed_burgers3d expect_distributed.sh)
 # The source layers: no include goes upward, the layers below parallel/ use no PETSc or MPI.
-add_test(NAME layers.no_upward_include COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(layers.no_upward_include cli.sigterm_stops_cleanly cli.write_failure_is_a_failure
-  cli.garbage_reference_table PROPERTIES LABELS "cli;quick")
+add_test(NAME layers.no_upward_include
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.no_upward_include cli.sigterm_stops_cleanly
+  cli.write_failure_is_a_failure cli.file_size_limit cli.failed_summary cli.garbage_reference_table
+  PROPERTIES LABELS "cli;quick")
 # The code style (.clang-format): every source formatted, lines within 100 characters.
-add_test(NAME format.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME format.clang_format
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format.clang_format PROPERTIES LABELS "quick" SKIP_RETURN_CODE 77)
 # The parallel layer's own tests, started directly (one process) and by mpirun on 3 processes.
 add_executable(meshfree_mpi_tests test_main.cpp core/parallel/test_ghosted_fields.cpp)

@@ -20,6 +20,9 @@ void install_interrupt_handlers() {
   action.sa_flags = 0;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  // A write beyond the file-size limit (ulimit -f) then fails with EFBIG, which the writers
+  // report as a failed run, instead of killing the process with a half-written file.
+  signal(SIGXFSZ, SIG_IGN);
 }
 
 int interrupt_signal() { return static_cast<int>(received); }
