@@ -85,115 +85,137 @@ void HeatParams::validate() const {
                       std::to_string(n));
 }
 
-static HeatResult run_heat_steps(CaseRun& run, const HeatParams& params) {
-  const ProcessGroup& group = run.group();
-  RunRecord& record = run.record();
-  HeatResult result;
+namespace {
 
-  // 1. Nodes and boundary conditions; this process's rows (core/parallel/distributed_block): the
-  // owned block of the split, the first rows of `row_nodes` (all nodes on one process). The halo
-  // covers the Laplacian's stencils and the Neumann rows' gradient stencils.
-  NodeSet nodes = layout_nodes(params.layout, params.grading, params.n);
-  tag_heat_boundaries(nodes);
-  auto engine = make_engine(params.method, 2);
-  const MethodParams neumann_method = neumann_row_method(params.method);
-  auto neumann_engine = make_engine(neumann_method, 2);
-  const WeightEngine* engines[] = {engine.get(), neumann_engine.get()};
-  const DistributedBlock block = make_distributed_block(group, nodes, engines);
-  const NodeSet& row_nodes = block.split ? block.local : nodes;
-  const Index n = block.owned_count();
-  record.lap("setup");
+// Step 1: the nodes with the boundary tags of SPEC §6.2, the engines of the Laplacian and of the
+// Neumann rows, and this process's block of them (the halo covers both engines' stencils).
+struct HeatNodes {
+  HeatNodes(const ProcessGroup& group, const HeatParams& params)
+      : nodes(tagged_nodes(params)),
+        neumann_method(neumann_row_method(params.method)),
+        engine(make_engine(params.method, 2)),
+        neumann_engine(make_engine(neumann_method, 2)),
+        block(make_block(group)) {}
+  NodeSet nodes;
+  MethodParams neumann_method;
+  std::unique_ptr<WeightEngine> engine, neumann_engine;
+  DistributedBlock block;
+  // This process's rows: the owned block of the split, the first rows of the local set (all
+  // nodes on one process).
+  const NodeSet& rows() const { return block.split ? block.local : nodes; }
+  Index owned() const { return block.owned_count(); }
 
-  // 2. Operators: the Laplacian for the interior, the gradient for the Neumann rows (on
-  // scattered nodes decoupled from each other, core/boundary/boundary_conditions).
+ private:
+  static NodeSet tagged_nodes(const HeatParams& params) {
+    NodeSet n = layout_nodes(params.layout, params.grading, params.n);
+    tag_heat_boundaries(n);
+    return n;
+  }
+  DistributedBlock make_block(const ProcessGroup& group) const {
+    const WeightEngine* engines[] = {engine.get(), neumann_engine.get()};
+    return make_distributed_block(group, nodes, engines);
+  }
+};
+
+// Step 2: the operators the march applies: the Laplacian without the boundary rows, the
+// gradient of the Neumann rows (on scattered nodes decoupled from each other,
+// core/boundary/boundary_conditions) with the insertion they define, and the spectral radius
+// of the Laplacian with the boundary values eliminated (homogeneous data) that sets the step.
+struct HeatOperators {
+  std::vector<SparseMatrix> grad;
+  std::unique_ptr<DistributedBoundaryInsertion> bc;
+  std::vector<Index> boundary;  // the Dirichlet rows, then the Neumann rows
+  SparseMatrix lap;
+  std::unique_ptr<GhostedFields> ghosted;  // the halo the products read
+  double radius = 0.0;
+};
+
+HeatOperators build_heat_operators(const ProcessGroup& group, const HeatNodes& mesh,
+                                   const HeatParams& params) {
+  HeatOperators ops;
   const Op lap_op[] = {Op::Laplacian};
   const Op grad_ops[] = {Op::Dx, Op::Dy};
-  const std::vector<SparseMatrix> D = owned_row_operators(block, nodes, *engine, lap_op);
-  const std::vector<SparseMatrix> G = owned_row_operators(
-      block, nodes, *neumann_engine, grad_ops, 1,
-      params.layout == NodeLayout::Scattered ? StencilFilter(decouple_neumann_members)
-                                             : StencilFilter());
-  DistributedBoundaryInsertion bc(group, block, row_nodes, G);
-  std::vector<Index> boundary = bc.dirichlet();
-  boundary.insert(boundary.end(), bc.neumann().begin(), bc.neumann().end());
-  const SparseMatrix lap = without_rows(D[0], boundary);
-  // The step limit of the operator the loop really applies: the Laplacian after the boundary
-  // values are eliminated (homogeneous data), whose spectrum the Neumann rows change.
-  GhostedFields ghosted(group, block, 1);
-  Fields work(n, 1);
-  const StabilityRadii radii{distributed_spectral_radius(group, block,
-                                                         [&](const Fields& x, Fields& y) {
-                                                           work = x;
-                                                           bc.apply(work, true);
-                                                           ghosted.assign(work);
-                                                           apply_interleaved(lap, ghosted.data(),
-                                                                             y.data(), 1);
-                                                         }),
-                             0.0};
-  const double dt = params.time.dt > 0.0
-                        ? params.time.dt
-                        : stable_time_step(params.time.scheme, radii, params.time.safety);
-  record.lap("operator_build");
+  const std::vector<SparseMatrix> d =
+      owned_row_operators(mesh.block, mesh.nodes, *mesh.engine, lap_op);
+  ops.grad = owned_row_operators(mesh.block, mesh.nodes, *mesh.neumann_engine, grad_ops, 1,
+                                 params.layout == NodeLayout::Scattered
+                                     ? StencilFilter(decouple_neumann_members)
+                                     : StencilFilter());
+  ops.bc = std::make_unique<DistributedBoundaryInsertion>(group, mesh.block, mesh.rows(), ops.grad);
+  ops.boundary = ops.bc->dirichlet();
+  ops.boundary.insert(ops.boundary.end(), ops.bc->neumann().begin(), ops.bc->neumann().end());
+  ops.lap = without_rows(d[0], ops.boundary);
+  ops.ghosted = std::make_unique<GhostedFields>(group, mesh.block, 1);
+  Fields work(mesh.owned(), 1);
+  ops.radius = distributed_spectral_radius(group, mesh.block, [&](const Fields& x, Fields& y) {
+    work = x;
+    ops.bc->apply(work, true);
+    ops.ghosted->assign(work);
+    apply_interleaved(ops.lap, ops.ghosted->data(), y.data(), 1);
+  });
+  return ops;
+}
 
-  // 3. Initial state with the boundary values inserted, and the integrator: explicit (the
-  // Laplacian on the right-hand side; its product reads the halo, which `ghosted` fetches) or
-  // IMEX (the Laplacian implicit, the Dirichlet and Neumann rows part of each stage's system,
-  // their data the tag values; on several processes one distributed system).
-  Fields T = Fields::Constant(n, 1, -1.0);
-  bc.apply(T);
-  auto constrain = [&](double, Fields& u) { bc.apply(u); };
-  std::unique_ptr<TimeStepper> integrator;
+// Step 3: the integrator: explicit (the Laplacian on the right-hand side, its product reading
+// the halo) or IMEX (the Laplacian implicit, the Dirichlet and Neumann rows part of each stage's
+// system with the tag values as their data; on several processes one distributed system).
+std::unique_ptr<TimeStepper> make_heat_integrator(const ProcessGroup& group, const HeatNodes& mesh,
+                                                  HeatOperators& ops, const HeatParams& params) {
+  const Index n = mesh.owned();
+  auto constrain = [&ops](double, Fields& u) { ops.bc->apply(u); };
   if (is_imex(params.time.scheme)) {
     ImplicitPart part;
-    part.linear = lap;
-    part.constraint = with_boundary_rows(identity_matrix(n, block.column_count()), row_nodes, G);
-    part.boundary_data = [&row_nodes, &boundary](double, Fields& b) {
-      for (Index i : boundary) b(i, 0) = row_nodes.tag(i).value;
+    part.linear = ops.lap;
+    part.constraint =
+        with_boundary_rows(identity_matrix(n, mesh.block.column_count()), mesh.rows(), ops.grad);
+    part.boundary_data = [&mesh, &ops](double, Fields& b) {
+      for (Index i : ops.boundary) b(i, 0) = mesh.rows().tag(i).value;
     };
     part.group = &group;
-    part.block = &block;
-    integrator = std::make_unique<ImexIntegrator>(params.time.scheme, n, 1, nullptr,
-                                                  std::move(part), constrain, imex_solver_params());
-  } else {
-    integrator = std::make_unique<ExplicitIntegrator>(
-        params.time.scheme, n, 1,
-        [&](double, const Fields& u, Fields& dudt) {
-          ghosted.assign(u);
-          apply_interleaved(lap, ghosted.data(), dudt.data(), 1);
-        },
-        constrain);
+    part.block = &mesh.block;
+    return std::make_unique<ImexIntegrator>(params.time.scheme, n, 1, nullptr, std::move(part),
+                                            constrain, imex_solver_params());
+  }
+  return std::make_unique<ExplicitIntegrator>(
+      params.time.scheme, n, 1,
+      [&ops](double, const Fields& u, Fields& dudt) {
+        ops.ghosted->assign(u);
+        apply_interleaved(ops.lap, ops.ghosted->data(), dudt.data(), 1);
+      },
+      constrain);
+}
+
+// Step 4: the outputs at each output time: the error against the series solution (reduced
+// over the processes), the profiles along x = 0.5 and y = 0.5, the CSVs (the first process
+// writes them) and the VTK frame (every process its piece when the run is split). A restart
+// goes on with the series and the records it continues.
+class HeatOutput {
+ public:
+  HeatOutput(const ProcessGroup& group, const HeatNodes& mesh, const HeatParams& params,
+             const std::optional<Checkpoint>& restart)
+      : group_(group),
+        mesh_(mesh),
+        params_(params),
+        along_y_(line(0)),  // x = 0.5
+        along_x_(line(1)),  // y = 0.5
+        profiles_({"t", "line", "s", "T", "T_exact"},
+                  {"meshfree heat: temperature profiles along x = 0.5 (s = y) and y = 0.5 (s = "
+                   "x)"}),
+        errors_csv_({"t", "max_all", "rms_all", "max_interior", "rms_interior"},
+                    {"meshfree heat: error against the series solution (SPEC 6.2)"}),
+        exact_(mesh.owned()) {
+    if (mesh.block.split) piece_.emplace(owned_node_set(mesh.block, mesh.nodes));
+    if (group.is_root() || mesh.block.split)
+      vtk_.emplace(params.out, "heat", params.vtk_cells,
+                   restart ? std::optional<double>(restart->time) : std::nullopt, &group);
+    if (vtk_) vtk_->close_seams(mesh.block, mesh.nodes);
   }
 
-  // 4. Outputs at each output time; a restart goes on with the series it continues. Norms and
-  // profiles are reduced over the processes; the first one writes the CSVs, and every one its
-  // VTK piece (its owned nodes) when the run is split.
-  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "heat");
-  std::optional<VtkSeriesWriter> vtk;
-  std::optional<NodeSet> piece;
-  if (block.split) piece.emplace(owned_node_set(block, nodes));
-  if (group.is_root() || block.split)
-    vtk.emplace(params.out, "heat", params.vtk_cells,
-                restart ? std::optional<double>(restart->time) : std::nullopt, &group);
-  if (vtk) vtk->close_seams(block, nodes);
-  auto line = [&](int axis) {
-    return DistributedProfile(params.layout == NodeLayout::Grid
-                                  ? grid_line_profile(nodes, axis, 0.5)
-                                  : scattered_line_profile(nodes, axis, 0.5, params.n),
-                              group, block);
-  };
-  const DistributedProfile along_y = line(0);  // x = 0.5
-  const DistributedProfile along_x = line(1);  // y = 0.5
-  CsvTable profiles(
-      {"t", "line", "s", "T", "T_exact"},
-      {"meshfree heat: temperature profiles along x = 0.5 (s = y) and y = 0.5 (s = x)"});
-  CsvTable errors_csv({"t", "max_all", "rms_all", "max_interior", "rms_interior"},
-                      {"meshfree heat: error against the series solution (SPEC 6.2)"});
-  Eigen::VectorXd exact(n);
-  Json errors_json = Json::array();
-  auto write_frame = [&](double t) {
-    for (Index i = 0; i < n; ++i)
-      exact[i] = HeatExact::temperature(row_nodes.coord(i, 0), row_nodes.coord(i, 1), t);
-    const ErrorNorms e = error_norms(group, row_nodes, T.col(0), exact);
+  void write_frame(double t, const Fields& T, HeatResult& result) {
+    const NodeSet& rows = mesh_.rows();
+    for (Index i = 0; i < mesh_.owned(); ++i)
+      exact_[i] = HeatExact::temperature(rows.coord(i, 0), rows.coord(i, 1), t);
+    const ErrorNorms e = error_norms(group_, rows, T.col(0), exact_);
     // The solution spans [-1, 1]: an error above half of that is no result, even when every
     // value stays inside the range (e.g. a support radius as wide as the square).
     if (t > 0.0 && e.max_all > 1.0)
@@ -203,58 +225,118 @@ static HeatResult run_heat_steps(CaseRun& run, const HeatParams& params) {
           ", more than half the solution's range [-1, 1]: the operators do not resolve this case "
           "(check --kappa, --n, --dt)");
     result.errors.push_back({t, e.max_all, e.rms_all, e.max_interior, e.rms_interior});
-    errors_csv.add_row({t, e.max_all, e.rms_all, e.max_interior, e.rms_interior});
-    errors_json.push_back({{"t", t},
-                           {"max_all", e.max_all},
-                           {"rms_all", e.rms_all},
-                           {"max_interior", e.max_interior},
-                           {"rms_interior", e.rms_interior}});
-    for (const auto* line : {&along_y, &along_x}) {
-      const std::vector<double> num = line->sample(T.col(0)), ex = line->sample(exact);
+    errors_csv_.add_row({t, e.max_all, e.rms_all, e.max_interior, e.rms_interior});
+    errors_json_.push_back({{"t", t},
+                            {"max_all", e.max_all},
+                            {"rms_all", e.rms_all},
+                            {"max_interior", e.max_interior},
+                            {"rms_interior", e.rms_interior}});
+    for (const auto* line : {&along_y_, &along_x_}) {
+      const std::vector<double> num = line->sample(T.col(0)), ex = line->sample(exact_);
       const std::string name = line->line().axis == 0 ? "x=0.5" : "y=0.5";
       for (std::size_t k = 0; k < num.size(); ++k)
-        profiles.add_row({t, name, line->line().s[k], num[k], ex[k]});
+        profiles_.add_row({t, name, line->line().s[k], num[k], ex[k]});
     }
-    if (params.write_vtk) {
+    if (params_.write_vtk) {
       PointFields f;
-      f.scalars = {{"T", T.col(0)}, {"T_exact", exact}, {"T_error", T.col(0) - exact}};
-      vtk->write(t, piece ? *piece : nodes, f);
+      f.scalars = {{"T", T.col(0)}, {"T_exact", exact_}, {"T_error", T.col(0) - exact_}};
+      vtk_->write(t, piece_ ? *piece_ : mesh_.nodes, f);
     }
-    group.on_root([&] {  // a failed write stops every process
-      profiles.write(params.out / "profiles.csv");
-      errors_csv.write(params.out / "errors.csv");
+    group_.on_root([&] {  // a failed write stops every process
+      profiles_.write(params_.out / "profiles.csv");
+      errors_csv_.write(params_.out / "errors.csv");
       std::printf("heat: t = %-8.4g max error %.3e  rms %.3e\n", t, e.max_all, e.rms_all);
       std::fflush(stdout);
     });
-  };
+  }
+
+  // The records a checkpoint carries, and those of a restart (with the result's errors).
+  Json history() const {
+    return {{"errors_csv", errors_csv_.rows_json()},
+            {"profiles", profiles_.rows_json()},
+            {"errors", errors_json_}};
+  }
+  void restore(const Json& history, HeatResult& result) {
+    errors_csv_.set_rows_json(history.at("errors_csv"));
+    profiles_.set_rows_json(history.at("profiles"));
+    errors_json_ = history.at("errors");
+    for (const auto& e : errors_json_)
+      result.errors.push_back({e["t"].get<double>(), e["max_all"].get<double>(),
+                               e["rms_all"].get<double>(), e["max_interior"].get<double>(),
+                               e["rms_interior"].get<double>()});
+  }
+  const Json& errors_json() const { return errors_json_; }
+
+ private:
+  DistributedProfile line(int axis) const {
+    return DistributedProfile(params_.layout == NodeLayout::Grid
+                                  ? grid_line_profile(mesh_.nodes, axis, 0.5)
+                                  : scattered_line_profile(mesh_.nodes, axis, 0.5, params_.n),
+                              group_, mesh_.block);
+  }
+  const ProcessGroup& group_;
+  const HeatNodes& mesh_;
+  const HeatParams& params_;
+  const DistributedProfile along_y_, along_x_;
+  CsvTable profiles_, errors_csv_;
+  Json errors_json_ = Json::array();
+  Eigen::VectorXd exact_;
+  std::optional<VtkSeriesWriter> vtk_;
+  std::optional<NodeSet> piece_;
+};
+
+Json heat_parameters_json(const HeatParams& params, const HeatNodes& mesh, double dt) {
+  return {{"n", params.n},
+          {"layout", node_layout_name(params.layout)},
+          {"grading", grading_name(params.grading)},
+          {"nodes", mesh.block.global_count},
+          {"method", method_json(params.method, *mesh.engine)},
+          {"neumann_rows", method_json(mesh.neumann_method, *mesh.neumann_engine)},
+          {"time", time_json(params.time, dt)},
+          {"diffusivity", 1.0},
+          {"initial_T", -1.0},
+          {"boundary", "T = 1 on x = 0, x = 1, y = 0; dT/dy = 0 on y = 1"},
+          {"out", params.out.string()}};
+}
+
+}  // namespace
+
+// The run: nodes, operators, initial state and integrator, outputs, then the march with its
+// checkpoints (the temperature, the time and step, the records so far) and restart.
+static HeatResult run_heat_steps(CaseRun& run, const HeatParams& params) {
+  const ProcessGroup& group = run.group();
+  RunRecord& record = run.record();
+  HeatResult result;
+
+  const HeatNodes mesh(group, params);
+  record.lap("setup");
+  HeatOperators ops = build_heat_operators(group, mesh, params);
+  const StabilityRadii radii{ops.radius, 0.0};
+  const double dt = params.time.dt > 0.0
+                        ? params.time.dt
+                        : stable_time_step(params.time.scheme, radii, params.time.safety);
+  record.lap("operator_build");
+
+  Fields T = Fields::Constant(mesh.owned(), 1, -1.0);
+  ops.bc->apply(T);
+  const std::unique_ptr<TimeStepper> integrator = make_heat_integrator(group, mesh, ops, params);
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "heat");
+  HeatOutput output(group, mesh, params, restart);
 
   Json& s = record.summary();
-  s["parameters"] = {{"n", params.n},
-                     {"layout", node_layout_name(params.layout)},
-                     {"grading", grading_name(params.grading)},
-                     {"nodes", block.global_count},
-                     {"method", method_json(params.method, *engine)},
-                     {"neumann_rows", method_json(neumann_method, *neumann_engine)},
-                     {"time", time_json(params.time, dt)},
-                     {"diffusivity", 1.0},
-                     {"initial_T", -1.0},
-                     {"boundary", "T = 1 on x = 0, x = 1, y = 0; dT/dy = 0 on y = 1"},
-                     {"out", params.out.string()}};
+  s["parameters"] = heat_parameters_json(params, mesh, dt);
   s["metrics"]["laplacian_spectral_radius"] = radii.diffusion;
   s["processes"] = {{"count", group.size},
-                    {"owned_nodes", block.owned_counts},
-                    {"halo_nodes", block.ghost_counts},
-                    {"partitioner", block.partitioner}};
+                    {"owned_nodes", mesh.block.owned_counts},
+                    {"halo_nodes", mesh.block.ghost_counts},
+                    {"partitioner", mesh.block.partitioner}};
 
-  // 5. Checkpoints: the temperature, the time and step, and the records so far.
   long steps_before = 0;  // steps of the run a restart continues
   auto save_checkpoint = [&](double t, long steps) {
     Checkpoint cp("heat", t, steps_before + steps, s["parameters"]);
-    cp.history = {{"errors_csv", errors_csv.rows_json()},
-                  {"profiles", profiles.rows_json()},
-                  {"errors", errors_json}};
+    cp.history = output.history();
     cp.node_fields["T"] = T;  // the owned rows: every process writes its own
-    write_checkpoint(group, block, params.out, cp);
+    write_checkpoint(group, mesh.block, params.out, cp);
   };
   TimeLoopParams time = params.time;
   time.physical = {
@@ -262,38 +344,32 @@ static HeatResult run_heat_steps(CaseRun& run, const HeatParams& params) {
       "maximum principle: T stays between its initial value -1 and its boundary value 1"};
   if (restart) {
     require_same_parameters(*restart, s["parameters"]);
-    T = read_node_field(group, block, *restart, "T");
-    errors_csv.set_rows_json(restart->history.at("errors_csv"));
-    profiles.set_rows_json(restart->history.at("profiles"));
-    errors_json = restart->history.at("errors");
-    for (const auto& e : errors_json)
-      result.errors.push_back({e["t"].get<double>(), e["max_all"].get<double>(),
-                               e["rms_all"].get<double>(), e["max_interior"].get<double>(),
-                               e["rms_interior"].get<double>()});
+    T = read_node_field(group, mesh.block, *restart, "T");
+    output.restore(restart->history, result);
     steps_before = restart->step;
     resume_time_loop(time, restart->time);
-    print_restart("heat", params.checkpoint, *restart, nodes.size());
+    print_restart("heat", params.checkpoint, *restart, mesh.nodes.size());
   } else {
-    write_frame(0.0);
+    output.write_frame(0.0, T, result);
   }
   const std::vector<double> saves =
       checkpoint_times(params.checkpoint.interval, time.start_time, time.output_times.back());
   time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
   time.on_interrupt = [&](double t, long steps) {
-    write_frame(t);
+    output.write_frame(t, T, result);
     save_checkpoint(t, steps);
   };
   time.agree = step_agreement(group);
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   const TimeLoopStats stats = record.run([&] {
     if (time.output_times.empty()) return TimeLoopStats{};  // the checkpoint was the run's end
-    return run_time_loop(time, dt, *integrator, T, row_nodes, {"T"},
-                         [&](double t, bool output, long steps) {
-                           if (output) write_frame(t);
+    return run_time_loop(time, dt, *integrator, T, mesh.rows(), {"T"},
+                         [&](double t, bool is_output, long steps) {
+                           if (is_output) output.write_frame(t, T, result);
                            if (holds_time(saves, t)) save_checkpoint(t, steps);
                          });
   });
-  s["metrics"]["errors"] = errors_json;
+  s["metrics"]["errors"] = output.errors_json();
   s["metrics"]["steps"] = steps_before + stats.steps;
   record_largest_step(s["parameters"]["time"], params.time, stats.largest_step);
   s["metrics"]["rhs_evaluations"] = integrator->evaluations();
