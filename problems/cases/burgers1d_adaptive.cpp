@@ -90,219 +90,271 @@ struct Discretisation {
 
 }  // namespace
 
-static Burgers1dResult run_burgers1d_adaptive_steps(CaseRun& run, const Burgers1dParams& params) {
-  RunRecord& record = run.record();
-  Burgers1dResult result;
-  const double nu = params.nu;
+namespace {
 
-  // 1. Initial uniform nodes on the dyadic line, u = -sin(pi x).
-  DyadicLine line(-1.0, 1.0, params.n0, params.adaptive ? params.adapt.max_levels : 0);
-  auto disc = std::make_unique<Discretisation>(line, params.method);
-  Fields u(disc->nodes->size(), 1);
-  for (Index i = 0; i < disc->nodes->size(); ++i)
-    u(i, 0) = -std::sin(pi * disc->nodes->coord(i, 0));
-  const auto indicator_ptr = make_refinement_indicator(params.indicator, line.initial_spacing());
-  const RefinementIndicator& indicator = *indicator_ptr;
-  record.lap("setup");
+// The adaptive 1D run as a problem class: its state (the dyadic line, the discretisation of its
+// current nodes, u, the records) and the steps of the march (problems/common/adaptive_march)
+// as member functions.
+class Burgers1dRun {
+ public:
+  Burgers1dRun(RunRecord& record, const Burgers1dParams& params)
+      : record_(record),
+        params_(params),
+        nu_(params.nu),
+        line_(-1.0, 1.0, params.n0, params.adaptive ? params.adapt.max_levels : 0),
+        disc_(std::make_unique<Discretisation>(line_, params.method)),
+        u_(disc_->nodes->size(), 1),
+        indicator_(make_refinement_indicator(params.indicator, line_.initial_spacing())) {
+    // The initial uniform nodes on the dyadic line, u = -sin(pi x).
+    for (Index i = 0; i < disc_->nodes->size(); ++i)
+      u_(i, 0) = -std::sin(pi * disc_->nodes->coord(i, 0));
+  }
 
-  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "burgers1d-adaptive");
-  VtkSeriesWriter vtk(params.out, "burgers1d-adaptive", params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt);
-  CsvTable nodes_csv({"t", "x"},
-                     {"meshfree burgers1d-adaptive: node positions at every adaptation pass"});
-  CsvTable snap_csv({"t", "x", "u", "u_exact"},
-                    {"meshfree burgers1d-adaptive: solution at the output times"});
-  Json error_json = Json::array(), count_json = Json::array(), slope_json = Json::array();
-  AdaptiveClock clock;
-  int inserted = 0, removed = 0;
+  // The output series and tables, and summary.json's parameters; a restart continues them.
+  void setup_output() {
+    restart_ = read_restart(params_.checkpoint, "burgers1d-adaptive");
+    vtk_.emplace(params_.out, "burgers1d-adaptive", params_.vtk_cells,
+                 restart_ ? std::optional<double>(restart_->time) : std::nullopt);
+    record_.summary()["parameters"] = front_parameters_json(
+        params_, 1, params_.adapt.max_levels, line_.finest_spacing(), indicator_->name());
+  }
 
-  auto record_nodes = [&](double t) {
-    const NodeSet& nodes = *disc->nodes;
-    for (Index i = 0; i < nodes.size(); ++i) nodes_csv.add_row({t, nodes.coord(i, 0)});
-    count_json.push_back({t, nodes.size()});
-    if (disc->origin >= 0) {
-      const Eigen::VectorXd ux = disc->ops[Op::Dx] * u.col(0);
-      slope_json.push_back({t, ux[disc->origin]});
+  // The state at the start: the checkpoint's, or the initial nodes recorded and written.
+  void start_or_restart() {
+    if (!restart_) {
+      record_nodes(0.0);
+      write_output(0.0);
+      return;
     }
-    result.max_nodes = std::max(result.max_nodes, nodes.size());
-  };
-  auto write_output = [&](double t) {
-    const NodeSet& nodes = *disc->nodes;
-    Eigen::VectorXd exact(nodes.size());
-    for (Index i = 0; i < nodes.size(); ++i)
-      exact[i] = Burgers1dExact::velocity(nodes.coord(i, 0), t, nu);
-    const double err = (u.col(0) - exact).cwiseAbs().maxCoeff();
-    const double umax = exact.cwiseAbs().maxCoeff();
-    result.snapshots.push_back({t, err, umax, nodes.size()});
-    error_json.push_back({{"t", t},
-                          {"max_error", err},
-                          {"max_abs_u", umax},
-                          {"relative", err / umax},
-                          {"nodes", nodes.size()}});
-    for (Index i = 0; i < nodes.size(); ++i)
-      snap_csv.add_row({t, nodes.coord(i, 0), u(i, 0), exact[i]});
-    if (params.write_vtk) {
-      PointFields f;
-      f.scalars = {{"u", u.col(0)}, {"u_exact", exact}};  // dx is written for every frame
-      vtk.write(t, nodes, f);
-    }
-    nodes_csv.write(params.out / "nodes.csv");
-    snap_csv.write(params.out / "snapshots.csv");
-    std::printf("burgers1d-adaptive: t = %.4f  nodes %4d  max error %.3e (%.2f%% of max|u|)\n", t,
-                nodes.size(), err, 100.0 * err / umax);
-    std::fflush(stdout);
-  };
-
-  Json& s = record.summary();
-  s["parameters"] = front_parameters_json(params, 1, params.adapt.max_levels, line.finest_spacing(),
-                                          indicator.name());
-
-  // 2. Checkpoints: the node lattice and u, the time, the adaptation clock and the records; when
-  // interrupted inside a segment, that segment's step too (the restart finishes it with it).
-  auto save_checkpoint = [&](double at, long step_count, double segment_dt, bool stop_pending) {
-    Checkpoint cp("burgers1d-adaptive", at, step_count, s["parameters"]);
-    cp.history = {{"nodes_csv", nodes_csv.rows_json()},
-                  {"snapshots_csv", snap_csv.rows_json()},
-                  {"errors", error_json},
-                  {"node_count", count_json},
-                  {"ux_at_origin", slope_json},
-                  {"inserted", inserted},
-                  {"removed", removed},
-                  {"max_nodes", result.max_nodes}};
-    clock.save(cp.history, segment_dt, stop_pending);
-    const std::vector<long long>& k = line.lattice();
-    Eigen::MatrixXd lattice(static_cast<Eigen::Index>(k.size()), 1);
-    for (std::size_t i = 0; i < k.size(); ++i)
-      lattice(static_cast<Eigen::Index>(i), 0) = static_cast<double>(k[i]);
-    cp.arrays["lattice"] = lattice;
-    cp.arrays["u"] = u;
-    write_checkpoint(params.out, cp);
-  };
-  if (restart) {
-    require_same_parameters(*restart, s["parameters"]);
-    const Eigen::MatrixXd& lattice = restart->arrays.at("lattice");
+    const Checkpoint& cp = *restart_;
+    require_same_parameters(cp, record_.summary()["parameters"]);
+    const Eigen::MatrixXd& lattice = cp.arrays.at("lattice");
     std::vector<long long> k(static_cast<std::size_t>(lattice.rows()));
     for (std::size_t i = 0; i < k.size(); ++i)
       k[i] = std::llround(lattice(static_cast<Eigen::Index>(i), 0));
-    line.set_lattice(std::move(k));
-    disc = std::make_unique<Discretisation>(line, params.method);
-    u = restart->arrays.at("u");
-    if (u.rows() != disc->nodes->size())
+    line_.set_lattice(std::move(k));
+    disc_ = std::make_unique<Discretisation>(line_, params_.method);
+    u_ = cp.arrays.at("u");
+    if (u_.rows() != disc_->nodes->size())
       throw InputError("invalid parameter --restart: u and the nodes differ in size");
-    const Json& h = restart->history;
-    nodes_csv.set_rows_json(h.at("nodes_csv"));
-    snap_csv.set_rows_json(h.at("snapshots_csv"));
-    error_json = h.at("errors");
-    count_json = h.at("node_count");
-    slope_json = h.at("ux_at_origin");
-    inserted = h.at("inserted").get<int>();
-    removed = h.at("removed").get<int>();
-    result.max_nodes = h.at("max_nodes").get<Index>();
-    clock.restore(*restart);
-    print_restart("burgers1d-adaptive", params.checkpoint, *restart, disc->nodes->size());
-  } else {
-    record_nodes(0.0);
-    write_output(0.0);
+    const Json& h = cp.history;
+    nodes_csv_.set_rows_json(h.at("nodes_csv"));
+    snap_csv_.set_rows_json(h.at("snapshots_csv"));
+    error_json_ = h.at("errors");
+    count_json_ = h.at("node_count");
+    slope_json_ = h.at("ux_at_origin");
+    inserted_ = h.at("inserted").get<int>();
+    removed_ = h.at("removed").get<int>();
+    result_.max_nodes = h.at("max_nodes").get<Index>();
+    clock_.restore(cp);
+    print_restart("burgers1d-adaptive", params_.checkpoint, cp, disc_->nodes->size());
   }
-  CheckpointSchedule saves(params.checkpoint.interval, clock.t, params.time.output_times.back());
-  s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
+
+  // Segment by segment to the output and adaptation times.
+  void march() {
+    record_.summary()["checkpoint"] = checkpoint_json(params_.checkpoint, restart_);
+    CheckpointSchedule saves(params_.checkpoint.interval, clock_.t,
+                             params_.time.output_times.back());
+    FrontSteps front;
+    front.stable_step = [this] { return stable_step(); };
+    front.march_segment = [this](const TimeLoopParams& segment, double dt) {
+      if (!stepper_) make_stepper();
+      return run_time_loop(segment, dt, *stepper_, u_, *disc_->nodes, {"u"},
+                           [](double, bool, long) {});
+    };
+    front.write_frame = [this](double t) { write_frame(t, exact_at(t)); };
+    front.adapt = [this](double stop) { adapt(stop); };
+    front.write_output = [this](double t) { write_output(t); };
+    front.save_checkpoint = [this](double t, long steps, double segment_dt, bool pending) {
+      save_checkpoint(t, steps, segment_dt, pending);
+    };
+    march_front(
+        record_,
+        front_march(
+            "burgers1d-adaptive", params_,
+            {-1.0, 1.0, "maximum principle: |u| stays below max |u(x, 0)| = 1, the ends being 0"}),
+        front, clock_, saves);
+  }
+
+  Burgers1dResult finish() {
+    Json& s = record_.summary();
+    s["metrics"]["errors"] = error_json_;
+    s["metrics"]["node_count"] = count_json_;
+    s["metrics"]["ux_at_origin"] = slope_json_;
+    s["metrics"]["max_nodes"] = result_.max_nodes;
+    s["metrics"]["steps"] = clock_.steps;
+    record_largest_step(s["parameters"]["time"], params_.time, clock_.largest_step);
+    tally_.retire(stepper_);
+    s["metrics"]["stepper"] = tally_.json();
+    s["metrics"]["adaptation"] = {
+        {"passes", clock_.passes}, {"inserted", inserted_}, {"removed", removed_}};
+    return result_;
+  }
+
+ private:
+  Eigen::VectorXd exact_at(double t) const {
+    const NodeSet& nodes = *disc_->nodes;
+    Eigen::VectorXd exact(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i)
+      exact[i] = Burgers1dExact::velocity(nodes.coord(i, 0), t, nu_);
+    return exact;
+  }
+
+  double stable_step() const {
+    const double umax = std::max(1e-12, u_.cwiseAbs().maxCoeff());
+    return stable_time_step(params_.time.scheme, {nu_ * disc_->rho_dxx, umax * disc_->rho_dx},
+                            params_.time.safety);
+  }
+
   // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
   // nu u_xx implicit and the two Dirichlet ends in its system.
-  Fields ux, uxx;
-  std::unique_ptr<TimeStepper> stepper;
-  StepperTally tally;
-  auto make_stepper = [&] {
-    const Index n = disc->nodes->size();
-    ux.resize(n, 1);
-    uxx.resize(n, 1);
+  void make_stepper() {
+    const Index n = disc_->nodes->size();
+    ux_.resize(n, 1);
+    uxx_.resize(n, 1);
     auto ends = [n](double, Fields& v) {
       v(0, 0) = 0.0;
       v(n - 1, 0) = 0.0;
     };
-    if (is_imex(params.time.scheme)) {
+    if (is_imex(params_.time.scheme)) {
       ImplicitPart part;
-      part.linear = nu * disc->dxx;
+      part.linear = nu_ * disc_->dxx;
       part.constraint = identity_matrix(n);
       part.boundary_data = ends;
-      stepper = std::make_unique<ImexIntegrator>(
-          params.time.scheme, n, 1,
-          [&](double, const Fields& v, Fields& dvdt) {
-            apply(disc->dx, v, ux);
-            dvdt = -v.cwiseProduct(ux);
+      stepper_ = std::make_unique<ImexIntegrator>(
+          params_.time.scheme, n, 1,
+          [this](double, const Fields& v, Fields& dvdt) {
+            apply(disc_->dx, v, ux_);
+            dvdt = -v.cwiseProduct(ux_);
           },
           std::move(part), ends, imex_solver_params());
     } else {
-      stepper = std::make_unique<ExplicitIntegrator>(
-          params.time.scheme, n, 1,
-          [&](double, const Fields& v, Fields& dvdt) {
-            apply(disc->dx, v, ux);
-            apply(disc->dxx, v, uxx);
-            dvdt = nu * uxx - v.cwiseProduct(ux);
+      stepper_ = std::make_unique<ExplicitIntegrator>(
+          params_.time.scheme, n, 1,
+          [this](double, const Fields& v, Fields& dvdt) {
+            apply(disc_->dx, v, ux_);
+            apply(disc_->dxx, v, uxx_);
+            dvdt = nu_ * uxx_ - v.cwiseProduct(ux_);
           },
           ends);
     }
-  };
-  // 3. March segment by segment to the output and adaptation times
-  // (problems/common/adaptive_march).
-  FrontSteps front;
-  front.stable_step = [&] {
-    const double umax = std::max(1e-12, u.cwiseAbs().maxCoeff());
-    return stable_time_step(params.time.scheme, {nu * disc->rho_dxx, umax * disc->rho_dx},
-                            params.time.safety);
-  };
-  front.march_segment = [&](const TimeLoopParams& segment, double dt) {
-    if (!stepper) make_stepper();
-    return run_time_loop(segment, dt, *stepper, u, *disc->nodes, {"u"}, [](double, bool, long) {});
-  };
-  front.write_frame = [&](double at) {
-    const NodeSet& here = *disc->nodes;
-    Eigen::VectorXd exact(here.size());
-    for (Index i = 0; i < here.size(); ++i)
-      exact[i] = Burgers1dExact::velocity(here.coord(i, 0), at, nu);
-    PointFields f;
-    f.scalars = {{"u", u.col(0)}, {"u_exact", exact}};
-    vtk.write(at, here, f);
-  };
-  front.adapt = [&](double stop) {
-    const NodeSet& nodes = *disc->nodes;
-    const Eigen::VectorXd ind = indicator.evaluate(nodes, disc->ops, u.col(0));
-    const DyadicLine::Change c = line.adapt(ind, params.adapt);
+  }
+
+  // One adaptation pass: the indicator marks, the line inserts and removes, the operators of
+  // the new nodes are built and u is interpolated onto them.
+  void adapt(double stop) {
+    const NodeSet& nodes = *disc_->nodes;
+    const Eigen::VectorXd ind = indicator_->evaluate(nodes, disc_->ops, u_.col(0));
+    const DyadicLine::Change c = line_.adapt(ind, params_.adapt);
     if (c.inserted + c.removed > 0) {
-      inserted += c.inserted;
-      removed += c.removed;
+      inserted_ += c.inserted;
+      removed_ += c.removed;
       std::unique_ptr<Discretisation> next;
       try {
-        next = std::make_unique<Discretisation>(line, params.method);
+        next = std::make_unique<Discretisation>(line_, params_.method);
       } catch (const InputError& e) {
         throw RunError("rebuilding the operators after adaptation at t = " + std::to_string(stop) +
-                       " (" + std::to_string(line.size()) + " nodes) failed: " + e.what());
+                       " (" + std::to_string(line_.size()) + " nodes) failed: " + e.what());
       }
-      const Eigen::VectorXd moved = transfer_field(nodes, u.col(0), *next->nodes);
-      disc = std::move(next);
-      tally.retire(stepper);  // its operators were those of the old nodes
-      u = moved;
+      const Eigen::VectorXd moved = transfer_field(nodes, u_.col(0), *next->nodes);
+      disc_ = std::move(next);
+      tally_.retire(stepper_);  // its operators were those of the old nodes
+      u_ = moved;
     }
     record_nodes(stop);
-  };
-  front.write_output = write_output;
-  front.save_checkpoint = save_checkpoint;
-  march_front(
-      record,
-      front_march(
-          "burgers1d-adaptive", params,
-          {-1.0, 1.0, "maximum principle: |u| stays below max |u(x, 0)| = 1, the ends being 0"}),
-      front, clock, saves);
-  s["metrics"]["errors"] = error_json;
-  s["metrics"]["node_count"] = count_json;
-  s["metrics"]["ux_at_origin"] = slope_json;
-  s["metrics"]["max_nodes"] = result.max_nodes;
-  s["metrics"]["steps"] = clock.steps;
-  record_largest_step(s["parameters"]["time"], params.time, clock.largest_step);
-  tally.retire(stepper);
-  s["metrics"]["stepper"] = tally.json();
-  s["metrics"]["adaptation"] = {
-      {"passes", clock.passes}, {"inserted", inserted}, {"removed", removed}};
-  return result;
+  }
+
+  void record_nodes(double t) {
+    const NodeSet& nodes = *disc_->nodes;
+    for (Index i = 0; i < nodes.size(); ++i) nodes_csv_.add_row({t, nodes.coord(i, 0)});
+    count_json_.push_back({t, nodes.size()});
+    if (disc_->origin >= 0) {
+      const Eigen::VectorXd ux = disc_->ops[Op::Dx] * u_.col(0);
+      slope_json_.push_back({t, ux[disc_->origin]});
+    }
+    result_.max_nodes = std::max(result_.max_nodes, nodes.size());
+  }
+
+  void write_frame(double t, const Eigen::VectorXd& exact) {
+    PointFields f;
+    f.scalars = {{"u", u_.col(0)}, {"u_exact", exact}};  // dx is written for every frame
+    vtk_->write(t, *disc_->nodes, f);
+  }
+
+  void write_output(double t) {
+    const NodeSet& nodes = *disc_->nodes;
+    const Eigen::VectorXd exact = exact_at(t);
+    const double err = (u_.col(0) - exact).cwiseAbs().maxCoeff();
+    const double umax = exact.cwiseAbs().maxCoeff();
+    result_.snapshots.push_back({t, err, umax, nodes.size()});
+    error_json_.push_back({{"t", t},
+                           {"max_error", err},
+                           {"max_abs_u", umax},
+                           {"relative", err / umax},
+                           {"nodes", nodes.size()}});
+    for (Index i = 0; i < nodes.size(); ++i)
+      snap_csv_.add_row({t, nodes.coord(i, 0), u_(i, 0), exact[i]});
+    if (params_.write_vtk) write_frame(t, exact);
+    nodes_csv_.write(params_.out / "nodes.csv");
+    snap_csv_.write(params_.out / "snapshots.csv");
+    std::printf("burgers1d-adaptive: t = %.4f  nodes %4d  max error %.3e (%.2f%% of max|u|)\n", t,
+                nodes.size(), err, 100.0 * err / umax);
+    std::fflush(stdout);
+  }
+
+  // A checkpoint: the node lattice and u, the adaptation clock and the records; when
+  // interrupted inside a segment, that segment's step too (the restart finishes it with it).
+  void save_checkpoint(double t, long steps, double segment_dt, bool stop_pending) {
+    Checkpoint cp("burgers1d-adaptive", t, steps, record_.summary()["parameters"]);
+    cp.history = {{"nodes_csv", nodes_csv_.rows_json()},
+                  {"snapshots_csv", snap_csv_.rows_json()},
+                  {"errors", error_json_},
+                  {"node_count", count_json_},
+                  {"ux_at_origin", slope_json_},
+                  {"inserted", inserted_},
+                  {"removed", removed_},
+                  {"max_nodes", result_.max_nodes}};
+    clock_.save(cp.history, segment_dt, stop_pending);
+    const std::vector<long long>& k = line_.lattice();
+    Eigen::MatrixXd lattice(static_cast<Eigen::Index>(k.size()), 1);
+    for (std::size_t i = 0; i < k.size(); ++i)
+      lattice(static_cast<Eigen::Index>(i), 0) = static_cast<double>(k[i]);
+    cp.arrays["lattice"] = lattice;
+    cp.arrays["u"] = u_;
+    write_checkpoint(params_.out, cp);
+  }
+
+  RunRecord& record_;
+  const Burgers1dParams& params_;
+  const double nu_;
+  DyadicLine line_;
+  std::unique_ptr<Discretisation> disc_;
+  Fields u_;
+  std::unique_ptr<RefinementIndicator> indicator_;
+  std::optional<Checkpoint> restart_;
+  std::optional<VtkSeriesWriter> vtk_;
+  CsvTable nodes_csv_{{"t", "x"},
+                      {"meshfree burgers1d-adaptive: node positions at every adaptation pass"}};
+  CsvTable snap_csv_{{"t", "x", "u", "u_exact"},
+                     {"meshfree burgers1d-adaptive: solution at the output times"}};
+  Json error_json_ = Json::array(), count_json_ = Json::array(), slope_json_ = Json::array();
+  AdaptiveClock clock_;
+  int inserted_ = 0, removed_ = 0;
+  Fields ux_, uxx_;
+  std::unique_ptr<TimeStepper> stepper_;
+  StepperTally tally_;
+  Burgers1dResult result_;
+};
+
+}  // namespace
+
+static Burgers1dResult run_burgers1d_adaptive_steps(CaseRun& run, const Burgers1dParams& params) {
+  Burgers1dRun front(run.record(), params);
+  run.record().lap("setup");
+  front.setup_output();
+  front.start_or_restart();
+  front.march();
+  return front.finish();
 }
 
 Burgers1dResult run_burgers1d_adaptive(const Burgers1dParams& params) {
