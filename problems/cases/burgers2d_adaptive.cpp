@@ -194,257 +194,314 @@ std::string front_case_name() {
   return Dim == 2 ? "burgers2d-adaptive" : "burgers3d-adaptive";
 }
 
+// The adaptive 2D/3D front as a problem class: its state (the CGAL node set, the
+// discretisation of its current nodes, V, the records and timings) and the steps of the march
+// (problems/common/adaptive_march) as member functions.
 template <int Dim>
-Burgers2dResult run_front_steps(CaseRun& run, const Burgers2dParams& params) {
-  const std::string name = front_case_name<Dim>();
-  RunRecord& record = run.record();
-  Burgers2dResult result;
-  const double nu = params.nu;
-  const int levels = params.adaptive ? params.adapt.max_levels : 0;
-  const auto indicator_ptr =
-      make_refinement_indicator(params.indicator, 1.0 / (params.n0 - 1));  // the lattice step
-  const RefinementIndicator& indicator = *indicator_ptr;
-  AdaptParams adapt = params.adapt;
-  adapt.direct_levels = params.indicator == "scaled-second-derivative";
-  auto exact_fields = [&](const NodeSet& nodes, double t) {
+class FrontRun {
+ public:
+  FrontRun(RunRecord& record, const Burgers2dParams& params)
+      : record_(record),
+        params_(params),
+        name_(front_case_name<Dim>()),
+        nu_(params.nu),
+        levels_(params.adaptive ? params.adapt.max_levels : 0),
+        indicator_(make_refinement_indicator(params.indicator, 1.0 / (params.n0 - 1))),
+        adapt_(params.adapt),
+        mesh_(params.n0, 0.0, 1.0, levels_),
+        err_csv_({"t", "nodes", "max_error", "l1_error", "l1_area_error"},
+                 {"meshfree " + name_ +
+                  ": error over every component and all nodes at the output times"}),
+        count_csv_({"t", "nodes", "min_dx"},
+                   {"meshfree " + name_ + ": node count at every adaptation pass"}) {
+    adapt_.direct_levels = params.indicator == "scaled-second-derivative";
+  }
+
+  // The lattice refined to the initial front: adaptation passes on the exact initial data until
+  // the node set stops changing (at most one level per pass).
+  void refine_initial_nodes() {
+    disc_ = rebuild<Dim>(mesh_, params_.method, 0.0, nullptr, rows_, setup_phases_);
+    for (int pass = 0; params_.adaptive && pass <= levels_; ++pass) {
+      const Fields v0 = exact_fields(disc_->nodes, 0.0);
+      const typename DelaunayNodes<Dim>::Change c =
+          mesh_.adapt(indicator_->evaluate(disc_->nodes, disc_->ops, v0.col(0)), adapt_);
+      if (c.inserted + c.removed == 0) break;
+      result_.inserted += c.inserted;
+      result_.removed += c.removed;
+      setup_phases_.changed_nodes += c.inserted + c.removed;
+      ++setup_phases_.passes;
+      ++clock_.passes;  // the set-up's passes count too
+      disc_ =
+          rebuild<Dim>(mesh_, params_.method, 0.0,
+                       params_.incremental_rebuild ? disc_.get() : nullptr, rows_, setup_phases_);
+    }
+    V_ = exact_fields(disc_->nodes, 0.0);
+  }
+
+  // The output series and tables, and summary.json's parameters; a restart continues them.
+  void setup_output() {
+    restart_ = read_restart(params_.checkpoint, name_);
+    vtk_.emplace(params_.out, name_, params_.vtk_cells,
+                 restart_ ? std::optional<double>(restart_->time) : std::nullopt);
+    Json& parameters = record_.summary()["parameters"];
+    parameters =
+        front_parameters_json(params_, Dim, levels_, mesh_.finest_spacing(), indicator_->name());
+    parameters["insertion"] = std::string("CGAL Delaunay_triangulation_") + (Dim == 2 ? "2" : "3") +
+                              ", midpoints of edges, graded 2:1";
+  }
+
+  // The state at the start: the checkpoint's, or the refined initial nodes recorded and written.
+  void start_or_restart() {
+    if (!restart_) {
+      record_nodes(0.0);
+      write_output(0.0);
+      return;
+    }
+    const Checkpoint& cp = *restart_;
+    require_same_parameters(cp, record_.summary()["parameters"]);
+    const Json& h = cp.history;
+    mesh_.restore(cp.arrays.at("lattice"));
+    disc_ = rebuild<Dim>(mesh_, params_.method, cp.time, nullptr, rows_, setup_phases_);
+    V_ = cp.arrays.at("V");
+    if (V_.rows() != disc_->nodes.size())
+      throw InputError("invalid parameter --restart: V and the nodes differ in size");
+    err_csv_.set_rows_json(h.at("errors_csv"));
+    count_csv_.set_rows_json(h.at("node_count_csv"));
+    error_json_ = h.at("errors");
+    result_.inserted = h.at("inserted").get<int>();
+    result_.removed = h.at("removed").get<int>();
+    result_.max_nodes = h.at("max_nodes").get<Index>();
+    result_.max_error = h.at("max_error").get<double>();
+    clock_.restore(cp);
+    print_restart(name_, params_.checkpoint, cp, disc_->nodes.size());
+  }
+
+  // Segment by segment to the output and adaptation times.
+  void march() {
+    record_.summary()["checkpoint"] = checkpoint_json(params_.checkpoint, restart_);
+    CheckpointSchedule saves(params_.checkpoint.interval, clock_.t,
+                             params_.time.output_times.back());
+    const std::vector<std::string> names =
+        Dim == 2 ? std::vector<std::string>{"u", "v"} : std::vector<std::string>{"u", "v", "w"};
+    FrontSteps front;
+    front.stable_step = [this] {
+      const double vmax = std::max(1e-12, V_.cwiseAbs().maxCoeff());
+      return stable_time_step(params_.time.scheme, {nu_ * disc_->rho_lap, vmax * disc_->rho_grad},
+                              params_.time.safety);
+    };
+    front.march_segment = [this, &names](const TimeLoopParams& segment, double dt) {
+      if (!stepper_) make_stepper();
+      return run_time_loop(segment, dt, *stepper_, V_, disc_->nodes, names,
+                           [](double, bool, long) {});
+    };
+    front.write_frame = [this](double t) { write_frame(t); };
+    front.adapt = [this](double stop) { adapt(stop); };
+    front.write_output = [this](double t) { write_output(t); };
+    front.save_checkpoint = [this](double t, long steps, double segment_dt, bool pending) {
+      save_checkpoint(t, steps, segment_dt, pending);
+    };
+    march_front(record_,
+                front_march(name_, params_,
+                            {0.0, 1.0,
+                             "maximum principle: the velocity components stay between the "
+                             "extremes 0 and 1 of the front"}),
+                front, clock_, saves);
+  }
+
+  Burgers2dResult finish() {
+    Json& s = record_.summary();
+    s["metrics"]["errors"] = error_json_;
+    s["metrics"]["max_error"] = result_.max_error;
+    result_.rows_copied = rows_.copied;
+    result_.rows_computed = rows_.computed;
+    s["metrics"]["max_nodes"] = result_.max_nodes;
+    s["metrics"]["steps"] = clock_.steps;
+    record_largest_step(s["parameters"]["time"], params_.time, clock_.largest_step);
+    tally_.retire(stepper_);
+    s["metrics"]["stepper"] = tally_.json();
+    // seconds: marking, CGAL insertion/removal, operators and transfer, inside the solve time.
+    s["metrics"]["adaptation"] = {{"passes", clock_.passes},
+                                  {"inserted", result_.inserted},
+                                  {"removed", result_.removed},
+                                  {"seconds", adapt_seconds_},
+                                  {"incremental_rebuild", params_.incremental_rebuild},
+                                  {"rows_copied", rows_.copied},
+                                  {"rows_computed", rows_.computed},
+                                  {"stencil_rows_kept", rows_.stencils_kept},
+                                  {"phase_seconds", phases_.json()},
+                                  {"setup_phase_seconds", setup_phases_.json()}};
+    return result_;
+  }
+
+ private:
+  Fields exact_fields(const NodeSet& nodes, double t) const {
     Fields v(nodes.size(), Dim);
     for (Index i = 0; i < nodes.size(); ++i)
-      v.row(i).setConstant(front_velocity<Dim>(nodes, i, t, nu));
+      v.row(i).setConstant(front_velocity<Dim>(nodes, i, t, nu_));
     return v;
-  };
-
-  // 1. The lattice, refined to the initial front: adaptation passes on the exact initial data
-  //    until the node set stops changing (at most one level per pass).
-  DelaunayNodes<Dim> mesh(params.n0, 0.0, 1.0, levels);
-  ReuseStats rows;
-  PhaseSeconds setup_phases, phases;  // the setup's, and the march's adaptation passes'
-  auto disc = rebuild<Dim>(mesh, params.method, 0.0, nullptr, rows, setup_phases);
-  int passes = 0;
-  for (int pass = 0; params.adaptive && pass <= levels; ++pass) {
-    const Fields v0 = exact_fields(disc->nodes, 0.0);
-    const typename DelaunayNodes<Dim>::Change c =
-        mesh.adapt(indicator.evaluate(disc->nodes, disc->ops, v0.col(0)), adapt);
-    if (c.inserted + c.removed == 0) break;
-    result.inserted += c.inserted;
-    result.removed += c.removed;
-    setup_phases.changed_nodes += c.inserted + c.removed;
-    ++setup_phases.passes;
-    ++passes;
-    disc = rebuild<Dim>(mesh, params.method, 0.0, params.incremental_rebuild ? disc.get() : nullptr,
-                        rows, setup_phases);
   }
-  Fields V = exact_fields(disc->nodes, 0.0);
-  record.lap("setup");
 
-  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, name);
-  VtkSeriesWriter vtk(params.out, name, params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt);
-  CsvTable err_csv(
-      {"t", "nodes", "max_error", "l1_error", "l1_area_error"},
-      {"meshfree " + name + ": error over every component and all nodes at the output times"});
-  CsvTable count_csv({"t", "nodes", "min_dx"},
-                     {"meshfree " + name + ": node count at every adaptation pass"});
-  Json error_json = Json::array();
-  auto write_frame = [&](double t) {
-    const NodeSet& nodes = disc->nodes;
+  // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
+  // nu lap implicit and the Dirichlet boundary (exact values) in its system.
+  void make_stepper() {
+    const NodeSet& nodes = disc_->nodes;
+    const Index n = nodes.size();
+    for (Fields& g : vg_) g.resize(n, Dim);
+    lv_.resize(n, Dim);
+    const double nu = nu_;
+    auto exact_boundary = [&nodes, this, nu](double ts, Fields& w) {
+      for (Index i : disc_->boundary) w.row(i).setConstant(front_velocity<Dim>(nodes, i, ts, nu));
+    };
+    const bool imex = is_imex(params_.time.scheme);
+    const double nu_explicit = imex ? 0.0 : nu;
+    auto rhs = [this, nu_explicit](double, const Fields& w, Fields& dwdt) {
+      for (int a = 0; a < Dim; ++a) apply(disc_->grad[a], w, vg_[a]);
+      if (nu_explicit != 0.0) apply(disc_->lap, w, lv_);
+      for (int c = 0; c < Dim; ++c) {
+        dwdt.col(c) = -w.col(0).cwiseProduct(vg_[0].col(c));
+        for (int a = 1; a < Dim; ++a) dwdt.col(c) -= w.col(a).cwiseProduct(vg_[a].col(c));
+        if (nu_explicit != 0.0) dwdt.col(c) += nu_explicit * lv_.col(c);
+      }
+    };
+    if (imex) {
+      ImplicitPart part;
+      part.linear = nu * disc_->lap;
+      part.constraint = identity_matrix(n);
+      part.boundary_data = exact_boundary;
+      stepper_ = std::make_unique<ImexIntegrator>(params_.time.scheme, n, Dim, rhs, std::move(part),
+                                                  exact_boundary, imex_solver_params());
+    } else {
+      stepper_ =
+          std::make_unique<ExplicitIntegrator>(params_.time.scheme, n, Dim, rhs, exact_boundary);
+    }
+  }
+
+  // One adaptation pass: marking, CGAL insertion and removal, the operators of the new nodes
+  // (rows kept where nothing changed) and V interpolated onto them, each phase timed.
+  void adapt(double stop) {
+    const NodeSet& nodes = disc_->nodes;
+    ++phases_.passes;
+    const auto start = std::chrono::steady_clock::now();
+    const typename DelaunayNodes<Dim>::Change c =
+        mesh_.adapt(indicator_->evaluate(nodes, disc_->ops, V_.col(0)), adapt_);
+    phases_.marking += seconds_since(start);
+    if (c.inserted + c.removed > 0) {
+      result_.inserted += c.inserted;
+      result_.removed += c.removed;
+      phases_.changed_nodes += c.inserted + c.removed;
+      std::unique_ptr<Discretisation<Dim>> next =
+          rebuild<Dim>(mesh_, params_.method, stop,
+                       params_.incremental_rebuild ? disc_.get() : nullptr, rows_, phases_);
+      const auto moving = std::chrono::steady_clock::now();
+      const Fields moved =
+          transfer_matrix(nodes, next->nodes) * V_;  // one interpolation for every component
+      phases_.transfer += seconds_since(moving);
+      disc_ = std::move(next);
+      tally_.retire(stepper_);  // its operators were those of the old nodes
+      V_ = moved;
+    }
+    adapt_seconds_ += seconds_since(start);
+    record_nodes(stop);
+  }
+
+  void write_frame(double t) {
+    const NodeSet& nodes = disc_->nodes;
     const Fields exact = exact_fields(nodes, t);
     PointFields f;
-    const std::vector<int> lv = mesh.levels();
+    const std::vector<int> lv = mesh_.levels();
     Eigen::VectorXi level(nodes.size());
     for (Index i = 0; i < nodes.size(); ++i) level[i] = lv[static_cast<std::size_t>(i)];
     Eigen::MatrixXd vel(3, nodes.size()), vel_exact(3, nodes.size());
     vel.setZero();
     vel_exact.setZero();
-    vel.topRows(Dim) = V.transpose();
+    vel.topRows(Dim) = V_.transpose();
     vel_exact.topRows(Dim) = exact.transpose();
-    f.scalars = {{"u", V.col(0)}, {"v", V.col(1)}, {"u_exact", exact.col(0)}};
-    if constexpr (Dim == 3) f.scalars.push_back({"w", V.col(2)});
+    f.scalars = {{"u", V_.col(0)}, {"v", V_.col(1)}, {"u_exact", exact.col(0)}};
+    if constexpr (Dim == 3) f.scalars.push_back({"w", V_.col(2)});
     f.vectors = {{"velocity", vel}, {"velocity_exact", vel_exact}};
     f.integers = {{"level", level}};
-    vtk.write(t, nodes, f);
-  };
-  auto write_output = [&](double t) {
-    const NodeSet& nodes = disc->nodes;
+    vtk_->write(t, nodes, f);
+  }
+
+  void write_output(double t) {
+    const NodeSet& nodes = disc_->nodes;
     const Fields exact = exact_fields(nodes, t);
-    const double err = (V - exact).cwiseAbs().maxCoeff();
-    const double l1 = (V - exact).cwiseAbs().sum() / (double(Dim) * nodes.size());
-    const double l1_area =
-        nodes.volumes().dot((V - exact).cwiseAbs().rowwise().sum()) / (Dim * nodes.volumes().sum());
-    result.snapshots.push_back({t, err, l1, l1_area, nodes.size()});
-    if (t > 0.0) result.max_error = std::max(result.max_error, err);
-    error_json.push_back({{"t", t},
-                          {"max_error", err},
-                          {"l1_error", l1},
-                          {"l1_area_error", l1_area},
-                          {"nodes", nodes.size()}});
-    err_csv.add_row({t, static_cast<double>(nodes.size()), err, l1, l1_area});
-    err_csv.write(params.out / "errors.csv");
-    if (params.write_vtk) write_frame(t);
-    std::printf("%s: t = %.4f  nodes %6d  max error %.3e  L1 %.3e  L1(%s) %.3e\n", name.c_str(), t,
+    const double err = (V_ - exact).cwiseAbs().maxCoeff();
+    const double l1 = (V_ - exact).cwiseAbs().sum() / (double(Dim) * nodes.size());
+    const double l1_area = nodes.volumes().dot((V_ - exact).cwiseAbs().rowwise().sum()) /
+                           (Dim * nodes.volumes().sum());
+    result_.snapshots.push_back({t, err, l1, l1_area, nodes.size()});
+    if (t > 0.0) result_.max_error = std::max(result_.max_error, err);
+    error_json_.push_back({{"t", t},
+                           {"max_error", err},
+                           {"l1_error", l1},
+                           {"l1_area_error", l1_area},
+                           {"nodes", nodes.size()}});
+    err_csv_.add_row({t, static_cast<double>(nodes.size()), err, l1, l1_area});
+    err_csv_.write(params_.out / "errors.csv");
+    if (params_.write_vtk) write_frame(t);
+    std::printf("%s: t = %.4f  nodes %6d  max error %.3e  L1 %.3e  L1(%s) %.3e\n", name_.c_str(), t,
                 nodes.size(), err, l1, Dim == 2 ? "area" : "volume", l1_area);
     std::fflush(stdout);
-  };
-  auto record_nodes = [&](double t) {
-    count_csv.add_row({t, static_cast<double>(disc->nodes.size()), disc->nodes.min_spacing()});
-    count_csv.write(params.out / "node_count.csv");  // kept current, so a failed run still has it
-    result.max_nodes = std::max(result.max_nodes, disc->nodes.size());
-  };
-
-  Json& s = record.summary();
-  s["parameters"] =
-      front_parameters_json(params, Dim, levels, mesh.finest_spacing(), indicator.name());
-  s["parameters"]["insertion"] = std::string("CGAL Delaunay_triangulation_") +
-                                 (Dim == 2 ? "2" : "3") + ", midpoints of edges, graded 2:1";
-
-  AdaptiveClock clock;
-  clock.passes = passes;  // the set-up's passes count too
-  double adapt_seconds = 0.0;
-  // 2. Checkpoints: the lattice points (the triangulation is a function of them), V, the
-  // clocks and the records; when interrupted inside a segment, that segment's step too.
-  auto save_checkpoint = [&](double at, long step_count, double segment_dt, bool stop_pending) {
-    Checkpoint cp(name, at, step_count, s["parameters"]);
-    cp.history = {{"errors_csv", err_csv.rows_json()},
-                  {"node_count_csv", count_csv.rows_json()},
-                  {"errors", error_json},
-                  {"inserted", result.inserted},
-                  {"removed", result.removed},
-                  {"max_nodes", result.max_nodes},
-                  {"max_error", result.max_error}};
-    clock.save(cp.history, segment_dt, stop_pending);
-    cp.arrays["V"] = V;
-    cp.arrays["lattice"] = mesh.lattice_points();
-    write_checkpoint(params.out, cp);
-  };
-  if (restart) {
-    require_same_parameters(*restart, s["parameters"]);
-    const Json& h = restart->history;
-    mesh.restore(restart->arrays.at("lattice"));
-    disc = rebuild<Dim>(mesh, params.method, restart->time, nullptr, rows, setup_phases);
-    V = restart->arrays.at("V");
-    if (V.rows() != disc->nodes.size())
-      throw InputError("invalid parameter --restart: V and the nodes differ in size");
-    err_csv.set_rows_json(h.at("errors_csv"));
-    count_csv.set_rows_json(h.at("node_count_csv"));
-    error_json = h.at("errors");
-    result.inserted = h.at("inserted").get<int>();
-    result.removed = h.at("removed").get<int>();
-    result.max_nodes = h.at("max_nodes").get<Index>();
-    result.max_error = h.at("max_error").get<double>();
-    clock.restore(*restart);
-    print_restart(name, params.checkpoint, *restart, disc->nodes.size());
-  } else {
-    record_nodes(0.0);
-    write_output(0.0);
   }
-  CheckpointSchedule saves(params.checkpoint.interval, clock.t, params.time.output_times.back());
-  s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
-  // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
-  // nu lap implicit and the Dirichlet boundary (exact values) in its system.
-  std::array<Fields, Dim> vg;
-  Fields lv;
-  std::unique_ptr<TimeStepper> stepper;
-  StepperTally tally;
-  auto make_stepper = [&] {
-    const NodeSet& nodes = disc->nodes;
-    const Index n = nodes.size();
-    for (Fields& g : vg) g.resize(n, Dim);
-    lv.resize(n, Dim);
-    auto exact_boundary = [&nodes, &disc, nu](double ts, Fields& w) {
-      for (Index i : disc->boundary) w.row(i).setConstant(front_velocity<Dim>(nodes, i, ts, nu));
-    };
-    const bool imex = is_imex(params.time.scheme);
-    const double nu_explicit = imex ? 0.0 : nu;
-    auto rhs = [&, nu_explicit](double, const Fields& w, Fields& dwdt) {
-      for (int a = 0; a < Dim; ++a) apply(disc->grad[a], w, vg[a]);
-      if (nu_explicit != 0.0) apply(disc->lap, w, lv);
-      for (int c = 0; c < Dim; ++c) {
-        dwdt.col(c) = -w.col(0).cwiseProduct(vg[0].col(c));
-        for (int a = 1; a < Dim; ++a) dwdt.col(c) -= w.col(a).cwiseProduct(vg[a].col(c));
-        if (nu_explicit != 0.0) dwdt.col(c) += nu_explicit * lv.col(c);
-      }
-    };
-    if (imex) {
-      ImplicitPart part;
-      part.linear = nu * disc->lap;
-      part.constraint = identity_matrix(n);
-      part.boundary_data = exact_boundary;
-      stepper = std::make_unique<ImexIntegrator>(params.time.scheme, n, Dim, rhs, std::move(part),
-                                                 exact_boundary, imex_solver_params());
-    } else {
-      stepper =
-          std::make_unique<ExplicitIntegrator>(params.time.scheme, n, Dim, rhs, exact_boundary);
-    }
-  };
-  // 3. March segment by segment to the output and adaptation times
-  // (problems/common/adaptive_march).
-  FrontSteps front;
-  front.stable_step = [&] {
-    const double vmax = std::max(1e-12, V.cwiseAbs().maxCoeff());
-    return stable_time_step(params.time.scheme, {nu * disc->rho_lap, vmax * disc->rho_grad},
-                            params.time.safety);
-  };
-  const std::vector<std::string> names =
-      Dim == 2 ? std::vector<std::string>{"u", "v"} : std::vector<std::string>{"u", "v", "w"};
-  front.march_segment = [&](const TimeLoopParams& segment, double dt) {
-    if (!stepper) make_stepper();
-    return run_time_loop(segment, dt, *stepper, V, disc->nodes, names, [](double, bool, long) {});
-  };
-  front.write_frame = write_frame;
-  front.adapt = [&](double stop) {
-    const NodeSet& nodes = disc->nodes;
-    ++phases.passes;
-    const auto start = std::chrono::steady_clock::now();
-    const typename DelaunayNodes<Dim>::Change c =
-        mesh.adapt(indicator.evaluate(nodes, disc->ops, V.col(0)), adapt);
-    phases.marking += seconds_since(start);
-    if (c.inserted + c.removed > 0) {
-      result.inserted += c.inserted;
-      result.removed += c.removed;
-      phases.changed_nodes += c.inserted + c.removed;
-      std::unique_ptr<Discretisation<Dim>> next =
-          rebuild<Dim>(mesh, params.method, stop, params.incremental_rebuild ? disc.get() : nullptr,
-                       rows, phases);
-      const auto moving = std::chrono::steady_clock::now();
-      const Fields moved =
-          transfer_matrix(nodes, next->nodes) * V;  // one interpolation for every component
-      phases.transfer += seconds_since(moving);
-      disc = std::move(next);
-      tally.retire(stepper);  // its operators were those of the old nodes
-      V = moved;
-    }
-    adapt_seconds += seconds_since(start);
-    record_nodes(stop);
-  };
-  front.write_output = write_output;
-  front.save_checkpoint = save_checkpoint;
-  march_front(
-      record,
-      front_march(name, params,
-                  {0.0, 1.0,
-                   "maximum principle: the velocity components stay between the extremes 0 and "
-                   "1 of the front"}),
-      front, clock, saves);
-  s["metrics"]["errors"] = error_json;
-  s["metrics"]["max_error"] = result.max_error;
-  result.rows_copied = rows.copied;
-  result.rows_computed = rows.computed;
-  s["metrics"]["max_nodes"] = result.max_nodes;
-  s["metrics"]["steps"] = clock.steps;
-  record_largest_step(s["parameters"]["time"], params.time, clock.largest_step);
-  tally.retire(stepper);
-  s["metrics"]["stepper"] = tally.json();
-  // seconds: marking, CGAL insertion/removal, operators and transfer, inside the solve time.
-  s["metrics"]["adaptation"] = {{"passes", clock.passes},
-                                {"inserted", result.inserted},
-                                {"removed", result.removed},
-                                {"seconds", adapt_seconds},
-                                {"incremental_rebuild", params.incremental_rebuild},
-                                {"rows_copied", rows.copied},
-                                {"rows_computed", rows.computed},
-                                {"stencil_rows_kept", rows.stencils_kept},
-                                {"phase_seconds", phases.json()},
-                                {"setup_phase_seconds", setup_phases.json()}};
-  return result;
+
+  void record_nodes(double t) {
+    count_csv_.add_row({t, static_cast<double>(disc_->nodes.size()), disc_->nodes.min_spacing()});
+    count_csv_.write(params_.out / "node_count.csv");  // kept current: a failed run still has it
+    result_.max_nodes = std::max(result_.max_nodes, disc_->nodes.size());
+  }
+
+  // A checkpoint: the lattice points (the triangulation is a function of them), V, the clocks
+  // and the records; when interrupted inside a segment, that segment's step too.
+  void save_checkpoint(double t, long steps, double segment_dt, bool stop_pending) {
+    Checkpoint cp(name_, t, steps, record_.summary()["parameters"]);
+    cp.history = {{"errors_csv", err_csv_.rows_json()},
+                  {"node_count_csv", count_csv_.rows_json()},
+                  {"errors", error_json_},
+                  {"inserted", result_.inserted},
+                  {"removed", result_.removed},
+                  {"max_nodes", result_.max_nodes},
+                  {"max_error", result_.max_error}};
+    clock_.save(cp.history, segment_dt, stop_pending);
+    cp.arrays["V"] = V_;
+    cp.arrays["lattice"] = mesh_.lattice_points();
+    write_checkpoint(params_.out, cp);
+  }
+
+  RunRecord& record_;
+  const Burgers2dParams& params_;
+  const std::string name_;
+  const double nu_;
+  const int levels_;
+  std::unique_ptr<RefinementIndicator> indicator_;
+  AdaptParams adapt_;
+  DelaunayNodes<Dim> mesh_;
+  ReuseStats rows_;
+  PhaseSeconds setup_phases_, phases_;  // the setup's, and the march's adaptation passes'
+  std::unique_ptr<Discretisation<Dim>> disc_;
+  Fields V_;
+  std::optional<Checkpoint> restart_;
+  std::optional<VtkSeriesWriter> vtk_;
+  CsvTable err_csv_, count_csv_;
+  Json error_json_ = Json::array();
+  AdaptiveClock clock_;
+  double adapt_seconds_ = 0.0;
+  std::array<Fields, Dim> vg_;
+  Fields lv_;
+  std::unique_ptr<TimeStepper> stepper_;
+  StepperTally tally_;
+  Burgers2dResult result_;
+};
+
+template <int Dim>
+Burgers2dResult run_front_steps(CaseRun& run, const Burgers2dParams& params) {
+  FrontRun<Dim> front(run.record(), params);
+  front.refine_initial_nodes();
+  run.record().lap("setup");
+  front.setup_output();
+  front.start_or_restart();
+  front.march();
+  return front.finish();
 }
 
 template <int Dim>
