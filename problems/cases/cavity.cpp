@@ -103,6 +103,83 @@ SolveOutcome solve_newton(const CavityParams& params, const ProcessGroup& group,
   return out;
 }
 
+// The march's physical parameters: a restart must match them.
+Json cavity_march_physical(const CavityParams& params, const CavityDomain& domain,
+                           const FlowParams& fp, bool local_dt) {
+  return {
+      {"re", params.re},
+      {"n", params.n},
+      {"grading", grading_name(params.grading)},
+      {"lid_velocity", params.lid_velocity},
+      {"wall_pressure", params.flow.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
+      {"corner_singularity", params.subtract_corner_singularity ? "subtract" : "none"},
+      {"method", method_json(domain.method(), domain.engine())},
+      {"scheme", time_scheme_name(fp.scheme)},
+      {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
+      {"safety", params.safety},
+      {"step_limit", local_dt ? "local" : "lid"},
+      {"extrapolation",
+       {{"interval", params.extrapolation.interval}, {"window", params.extrapolation.window}}}};
+}
+
+// The extrapolation's states (one a column, packed as the march packs them: the velocity rows,
+// then the pressure, this process's rows) as a field of the owned nodes, a row (u, v, p) per
+// state (none: no columns), and back; the node file then holds them in node-set order, so any
+// process count restarts them.
+Fields states_field(const Eigen::MatrixXd& states, Index m) {
+  Fields f(m, states.rows() == 0 ? 0 : 3 * states.cols());
+  for (Eigen::Index j = 0; j < f.cols() / 3; ++j)
+    for (Index r = 0; r < m; ++r) {
+      f(r, 3 * j) = states(2 * r, j);
+      f(r, 3 * j + 1) = states(2 * r + 1, j);
+      f(r, 3 * j + 2) = states(2 * m + r, j);
+    }
+  return f;
+}
+
+Eigen::MatrixXd field_states(const Fields& f, Index m) {
+  if (f.cols() % 3 != 0)
+    throw InputError("invalid parameter --restart: the extrapolation's snapshots have " +
+                     std::to_string(f.cols()) + " values a node, not 3 a snapshot");
+  Eigen::MatrixXd states(f.cols() == 0 ? 0 : 3 * m, f.cols() / 3);
+  for (Eigen::Index j = 0; j < states.cols(); ++j)
+    for (Index r = 0; r < m; ++r) {
+      states(2 * r, j) = f(r, 3 * j);
+      states(2 * r + 1, j) = f(r, 3 * j + 1);
+      states(2 * m + r, j) = f(r, 3 * j + 2);
+    }
+  return states;
+}
+
+// The extrapolation in a checkpoint: its clock in the history, its snapshots as node fields.
+void save_extrapolation(const SteadyStateExtrapolation& extrapolation, Index owned,
+                        Checkpoint& cp) {
+  const SteadyStateExtrapolation::State ex = extrapolation.state();
+  cp.history["extrapolation"] = {
+      {"next", ex.next},   {"residual", ex.residual}, {"rate_at_jump", ex.rate_at_jump},
+      {"jumps", ex.jumps}, {"checking", ex.checking}, {"off", ex.off}};
+  cp.node_fields["snapshots"] = states_field(ex.snapshots, owned);
+  cp.node_fields["before_jump"] = states_field(ex.before_jump, owned);
+}
+
+void restore_extrapolation(const ProcessGroup& group, const DistributedBlock& block,
+                           const Checkpoint& cp, SteadyStateExtrapolation& extrapolation) {
+  const Json& e = cp.history.at("extrapolation");
+  SteadyStateExtrapolation::State ex;
+  ex.next = e.at("next").get<double>();
+  ex.residual = e.at("residual").get<double>();
+  ex.rate_at_jump = e.at("rate_at_jump").get<double>();
+  ex.jumps = e.at("jumps").get<int>();
+  ex.checking = e.at("checking").get<bool>();
+  ex.off = e.at("off").get<bool>();
+  const Index m = block.owned_count();
+  ex.snapshots = field_states(read_node_field(group, block, cp, "snapshots"), m);
+  const Eigen::MatrixXd before_jump =
+      field_states(read_node_field(group, block, cp, "before_jump"), m);
+  if (before_jump.cols() > 0) ex.before_jump = before_jump.col(0);
+  extrapolation.set_state(ex);
+}
+
 // The explicit march of IncompressibleFlow to max|dv/dt| L/U^2 < steady_tol. On several
 // processes every step's rate, checks and signals are agreed over them, so all stop together.
 SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& domain,
@@ -146,82 +223,22 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
 
   // Checkpoints at the end of a step: the state, the clocks and the extrapolation's snapshots;
   // the step size follows from the state (or is the lid's), so a restart continues exactly.
-  const Json physical = {
-      {"re", params.re},
-      {"n", params.n},
-      {"grading", grading_name(params.grading)},
-      {"lid_velocity", params.lid_velocity},
-      {"wall_pressure", params.flow.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
-      {"corner_singularity", params.subtract_corner_singularity ? "subtract" : "none"},
-      {"method", method_json(domain.method(), domain.engine())},
-      {"scheme", time_scheme_name(fp.scheme)},
-      {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
-      {"safety", params.safety},
-      {"step_limit", local_dt ? "local" : "lid"},
-      {"extrapolation",
-       {{"interval", params.extrapolation.interval}, {"window", params.extrapolation.window}}}};
-  // The extrapolation's states (one a column, packed as `packed`: the velocity rows, then the
-  // pressure, this process's rows) as a field of the owned nodes, a row (u, v, p) per state
-  // (none: no columns), and back; the node file then holds them in node-set order, so any
-  // process count restarts them.
-  auto states_field = [&](const Eigen::MatrixXd& states) {
-    const Index m = block.owned_count();
-    Fields f(m, states.rows() == 0 ? 0 : 3 * states.cols());
-    for (Eigen::Index j = 0; j < f.cols() / 3; ++j)
-      for (Index r = 0; r < m; ++r) {
-        f(r, 3 * j) = states(2 * r, j);
-        f(r, 3 * j + 1) = states(2 * r + 1, j);
-        f(r, 3 * j + 2) = states(2 * m + r, j);
-      }
-    return f;
-  };
-  auto field_states = [&](const Fields& f) {
-    const Index m = block.owned_count();
-    if (f.cols() % 3 != 0)
-      throw InputError("invalid parameter --restart: the extrapolation's snapshots have " +
-                       std::to_string(f.cols()) + " values a node, not 3 a snapshot");
-    Eigen::MatrixXd states(f.cols() == 0 ? 0 : 3 * m, f.cols() / 3);
-    for (Eigen::Index j = 0; j < states.cols(); ++j)
-      for (Index r = 0; r < m; ++r) {
-        states(2 * r, j) = f(r, 3 * j);
-        states(2 * r + 1, j) = f(r, 3 * j + 1);
-        states(2 * m + r, j) = f(r, 3 * j + 2);
-      }
-    return states;
-  };
+  const Json physical = cavity_march_physical(params, domain, fp, local_dt);
   auto save_checkpoint = [&] {
     Checkpoint cp("cavity", clock.t / time_unit, clock.steps, physical);
-    const SteadyStateExtrapolation::State ex = extrapolation.state();
     clock.save(cp.history);
-    cp.history["extrapolation"] = {
-        {"next", ex.next},   {"residual", ex.residual}, {"rate_at_jump", ex.rate_at_jump},
-        {"jumps", ex.jumps}, {"checking", ex.checking}, {"off", ex.off}};
     // Each process writes its own rows, in node-set order: any process count restarts it.
     cp.node_fields["w"] = flow.velocity();
     cp.node_fields["p"] = Fields(flow.pressure());
-    cp.node_fields["snapshots"] = states_field(ex.snapshots);
-    cp.node_fields["before_jump"] = states_field(ex.before_jump);
+    save_extrapolation(extrapolation, block.owned_count(), cp);
     write_checkpoint(group, block, params.out, cp);
   };
   if (restart) {
     require_same_parameters(*restart, physical);
-    const Json& h = restart->history;
     flow.velocity() = read_node_field(group, block, *restart, "w");
     flow.pressure() = read_node_field(group, block, *restart, "p").col(0);
     clock.restore(*restart);
-    const Json& e = h.at("extrapolation");
-    SteadyStateExtrapolation::State ex;
-    ex.next = e.at("next").get<double>();
-    ex.residual = e.at("residual").get<double>();
-    ex.rate_at_jump = e.at("rate_at_jump").get<double>();
-    ex.jumps = e.at("jumps").get<int>();
-    ex.checking = e.at("checking").get<bool>();
-    ex.off = e.at("off").get<bool>();
-    ex.snapshots = field_states(read_node_field(group, block, *restart, "snapshots"));
-    const Eigen::MatrixXd before_jump =
-        field_states(read_node_field(group, block, *restart, "before_jump"));
-    if (before_jump.cols() > 0) ex.before_jump = before_jump.col(0);
-    extrapolation.set_state(ex);
+    restore_extrapolation(group, block, *restart, extrapolation);
     clock.dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
     last_vtk = clock.t;  // the frame at the checkpoint's time is in the series
     print_restart("cavity", params.checkpoint, *restart, block.global_count);

@@ -136,6 +136,20 @@ SolveOutcome solve_newton(const NatconvParams& params, const ProcessGroup& group
   return out;
 }
 
+// The march's physical parameters: a restart must match them.
+Json natconv_march_physical(const NatconvParams& params, const NatconvDomain& domain,
+                            const FlowParams& fp, bool local_dt) {
+  return {{"ra", params.ra},
+          {"pr", params.pr},
+          {"n", params.n},
+          {"grading", grading_name(params.grading)},
+          {"method", method_json(params.method, domain.engine())},
+          {"scheme", time_scheme_name(fp.scheme)},
+          {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
+          {"safety", params.safety},
+          {"step_limit", local_dt ? "local" : "speed-bound"}};
+}
+
 // The explicit march of IncompressibleFlow with the temperature, to steady state. On several
 // processes every step's rate, checks and signals are agreed over them, so all stop together.
 SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
@@ -182,15 +196,7 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   Fields previous = state;
 
   // Checkpoints at the end of a step: u, v, T, p and the clocks (the step follows from them).
-  const Json physical = {{"ra", params.ra},
-                         {"pr", params.pr},
-                         {"n", params.n},
-                         {"grading", grading_name(params.grading)},
-                         {"method", method_json(params.method, domain.engine())},
-                         {"scheme", time_scheme_name(fp.scheme)},
-                         {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"},
-                         {"safety", params.safety},
-                         {"step_limit", local_dt ? "local" : "speed-bound"}};
+  const Json physical = natconv_march_physical(params, domain, fp, local_dt);
   auto save_checkpoint = [&] {
     Checkpoint cp("natconv", clock.t, clock.steps, physical);
     clock.save(cp.history);
