@@ -290,78 +290,82 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
 
 }  // namespace
 
-static NatconvResult run_natconv_steps(CaseRun& run, const NatconvParams& params) {
-  const ProcessGroup& group = run.group();
-  RunRecord& record = run.record();
-  NatconvResult result;
-  const std::filesystem::path ref_dir =
-      params.reference_dir.empty() ? reference_directory() : params.reference_dir;
-  const std::vector<PublishedRow> published = published_rows(ref_dir, params.ra);
-  record.lap("setup");
+namespace {
 
-  // 1-3. Nodes, operators and the solve: Newton (grid-sequenced: the domain ends as the
-  // finest level's) or the march to steady state.
-  std::unique_ptr<NatconvDomain> domain;
-  NatconvState solved;
-  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "natconv");
-  VtkSeriesWriter vtk(params.out, "natconv", params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt, &group);
-  SolveOutcome outcome;
-  if (params.solver == SteadySolver::Newton) {
-    outcome = record.run([&] { return solve_newton(params, group, domain, solved, record); });
-    if (params.write_vtk) {
-      vtk.close_seams(domain->block(), domain->nodes());
-      vtk.write(0.0, domain->piece(), natconv_frame(solved.v, solved.p));
-    }
-  } else {
+// Steps 1-3: nodes, operators and the solve: Newton (grid-sequenced: the domain ends as the
+// finest level's, its solution the first frame) or the march to the steady state.
+SolveOutcome solve_natconv(const NatconvParams& params, const ProcessGroup& group,
+                           RunRecord& record, const std::optional<Checkpoint>& restart,
+                           VtkSeriesWriter& vtk, std::unique_ptr<NatconvDomain>& domain,
+                           NatconvState& solved) {
+  if (params.solver != SteadySolver::Newton) {
     domain = std::make_unique<NatconvDomain>(params, params.n, group);
-    outcome = march_to_steady(params, *domain, solved, record, vtk, restart);
+    return march_to_steady(params, *domain, solved, record, vtk, restart);
   }
-  record.summary()["checkpoint"] = checkpoint_json(params.checkpoint, restart);
-  result.steady = outcome.steady;
-  result.time = outcome.time;
-  result.steps = outcome.steps;
-  const NodeSet& nodes = domain->nodes();
-  const Fields& state = solved.v;
+  const SolveOutcome outcome =
+      record.run([&] { return solve_newton(params, group, domain, solved, record); });
+  if (params.write_vtk) {
+    vtk.close_seams(domain->block(), domain->nodes());
+    vtk.write(0.0, domain->piece(), natconv_frame(solved.v, solved.p));
+  }
+  return outcome;
+}
+
+// The profiles step 4 reads: u on x = 0.5, v on y = 0.5, the local Nusselt numbers -dT/dx on
+// the hot and cold walls (each with its line's positions s), and the flux u T - dT/dx on
+// x = 0.5.
+struct NatconvProfiles {
+  std::vector<double> ys, uy, xs, vx, hs, nu_hot, cs, nu_cold, nu_mid;
+};
+
+// Step 4: the centreline extrema (interpolated on the lines) and the Nusselt numbers.
+NatconvProfiles measure_natconv(const ProcessGroup& group, const NatconvDomain& domain,
+                                const Fields& state, NatconvResult& result) {
   auto line = [&](int axis, double at) {
-    return DistributedProfile(grid_line_profile(nodes, axis, at), group, domain->block());
+    return DistributedProfile(grid_line_profile(domain.nodes(), axis, at), group, domain.block());
   };
   const DistributedProfile vertical = line(0, 0.5);    // x = 0.5: u(y)
   const DistributedProfile horizontal = line(1, 0.5);  // y = 0.5: v(x)
   const DistributedProfile hot = line(0, 0.0), cold = line(0, 1.0);
-  const std::vector<double>&ys = vertical.line().s, &xs = horizontal.line().s, &hs = hot.line().s;
-
-  // 4. Centreline extrema (interpolated on the lines) and Nusselt numbers.
-  const std::vector<double> uy = vertical.sample(state.col(0)),
-                            vx = horizontal.sample(state.col(1));
-  const ProfileExtremum umax = profile_extremum(ys, uy, true),
-                        vmax = profile_extremum(xs, vx, true);
-  result.u_centerline = uy;
-  result.v_centerline = vx;
+  NatconvProfiles p;
+  p.ys = vertical.line().s;
+  p.xs = horizontal.line().s;
+  p.hs = hot.line().s;
+  p.cs = cold.line().s;
+  p.uy = vertical.sample(state.col(0));
+  p.vx = horizontal.sample(state.col(1));
+  const ProfileExtremum umax = profile_extremum(p.ys, p.uy, true),
+                        vmax = profile_extremum(p.xs, p.vx, true);
+  result.u_centerline = p.uy;
+  result.v_centerline = p.vx;
   result.u_max = umax.value;
   result.y_umax = umax.s;
   result.v_max = vmax.value;
   result.x_vmax = vmax.s;
-  const Eigen::VectorXd dTdx = domain->apply(Op::Dx, state.col(2));
+  const Eigen::VectorXd dTdx = domain.apply(Op::Dx, state.col(2));
   const Eigen::VectorXd flux =
       (state.col(0).array() * state.col(2).array()).matrix() - dTdx;  // u T - dT/dx
-  std::vector<double> nu_hot = hot.sample(-dTdx), nu_cold = cold.sample(-dTdx),
-                      nu_mid = vertical.sample(flux);
-  result.nu_hot = line_mean(hs, nu_hot);
-  result.nu_cold = line_mean(cold.line().s, nu_cold);
-  result.nu_mid = line_mean(ys, nu_mid);
+  p.nu_hot = hot.sample(-dTdx);
+  p.nu_cold = cold.sample(-dTdx);
+  p.nu_mid = vertical.sample(flux);
+  result.nu_hot = line_mean(p.hs, p.nu_hot);
+  result.nu_cold = line_mean(p.cs, p.nu_cold);
+  result.nu_mid = line_mean(p.ys, p.nu_mid);
+  return p;
+}
 
+// Step 5: the centrelines, the Nusselt numbers and Table 1 beside the published rows as CSV
+// (the first process writes them), and the deviations from the published rows.
+Json write_natconv_tables(const NatconvParams& params, const ProcessGroup& group,
+                          const NatconvProfiles& p, const NatconvResult& result,
+                          const std::vector<PublishedRow>& published, const std::string& label) {
   CsvTable cu({"y", "u"}, {"meshfree natconv: u on x = 0.5 (velocity unit alpha/L)"});
-  for (std::size_t k = 0; k < uy.size(); ++k) cu.add_row({ys[k], uy[k]});
+  for (std::size_t k = 0; k < p.uy.size(); ++k) cu.add_row({p.ys[k], p.uy[k]});
   CsvTable cv({"x", "v"}, {"meshfree natconv: v on y = 0.5 (velocity unit alpha/L)"});
-  for (std::size_t k = 0; k < vx.size(); ++k) cv.add_row({xs[k], vx[k]});
+  for (std::size_t k = 0; k < p.vx.size(); ++k) cv.add_row({p.xs[k], p.vx[k]});
   CsvTable cn({"y", "Nu_hot", "Nu_cold"},
               {"meshfree natconv: local Nusselt number -dT/dx on x = 0 and x = 1"});
-  for (std::size_t k = 0; k < hs.size(); ++k) cn.add_row({hs[k], nu_hot[k], nu_cold[k]});
-  const Json method = method_json(params.method, domain->engine());
-  const std::string label = method.contains("kernel")
-                                ? params.method.method + "-" + method["kernel"].get<std::string>()
-                                : params.method.method;
+  for (std::size_t k = 0; k < p.hs.size(); ++k) cn.add_row({p.hs[k], p.nu_hot[k], p.nu_cold[k]});
   CsvTable table({"Ra", "source", "u_max", "y_umax", "v_max", "x_vmax", "Nu_avg"},
                  {"meshfree natconv: our result beside de Vahl Davis (1983) and the paper's Table "
                   "1 (NaN: not published)"});
@@ -387,12 +391,57 @@ static NatconvResult run_natconv_steps(CaseRun& run, const NatconvParams& params
     cn.write(params.out / "nusselt.csv");
     table.write(params.out / "table1.csv");
   });
+  return pub;
+}
+
+void print_natconv_result(const NatconvParams& params, const NatconvResult& result,
+                          const std::vector<PublishedRow>& published) {
+  std::printf(
+      "natconv: Ra %.0e  u_max %.3f at y %.4f  v_max %.3f at x %.4f  Nu hot %.3f cold %.3f mid "
+      "%.3f\n",
+      params.ra, result.u_max, result.y_umax, result.v_max, result.x_vmax, result.nu_hot,
+      result.nu_cold, result.nu_mid);
+  for (const auto& row : published)
+    std::printf("natconv:   %-16s u_max %.3f (%+.2f%%)  v_max %.3f (%+.2f%%)\n", row.source.c_str(),
+                row.u_max, 100.0 * (result.u_max - row.u_max) / row.u_max, row.v_max,
+                100.0 * (result.v_max - row.v_max) / row.v_max);
+}
+
+}  // namespace
+
+// The run: the published rows, the solve, the measurements, the tables, the summary.
+static NatconvResult run_natconv_steps(CaseRun& run, const NatconvParams& params) {
+  const ProcessGroup& group = run.group();
+  RunRecord& record = run.record();
+  NatconvResult result;
+  const std::filesystem::path ref_dir =
+      params.reference_dir.empty() ? reference_directory() : params.reference_dir;
+  const std::vector<PublishedRow> published = published_rows(ref_dir, params.ra);
+  record.lap("setup");
+
+  std::unique_ptr<NatconvDomain> domain;
+  NatconvState solved;
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "natconv");
+  VtkSeriesWriter vtk(params.out, "natconv", params.vtk_cells,
+                      restart ? std::optional<double>(restart->time) : std::nullopt, &group);
+  const SolveOutcome outcome = solve_natconv(params, group, record, restart, vtk, domain, solved);
+  record.summary()["checkpoint"] = checkpoint_json(params.checkpoint, restart);
+  result.steady = outcome.steady;
+  result.time = outcome.time;
+  result.steps = outcome.steps;
+
+  const NatconvProfiles profiles = measure_natconv(group, *domain, solved.v, result);
+  const Json method = method_json(params.method, domain->engine());
+  const std::string label = method.contains("kernel")
+                                ? params.method.method + "-" + method["kernel"].get<std::string>()
+                                : params.method.method;
+  const Json pub = write_natconv_tables(params, group, profiles, result, published, label);
 
   Json& s = record.summary();
   s["parameters"] = {{"ra", params.ra},
                      {"pr", params.pr},
                      {"n", params.n},
-                     {"nodes", nodes.size()},
+                     {"nodes", domain->nodes().size()},
                      {"grading", grading_name(params.grading)},
                      {"method", method},
                      {"out", params.out.string()}};
@@ -401,7 +450,7 @@ static NatconvResult run_natconv_steps(CaseRun& run, const NatconvParams& params
                   {"time", result.time},
                   {"steps", result.steps},
                   {"final_rate", outcome.final_rate},
-                  {"max_divergence", domain->max_divergence(state)},
+                  {"max_divergence", domain->max_divergence(solved.v)},
                   {"u_max", result.u_max},
                   {"y_umax", result.y_umax},
                   {"v_max", result.v_max},
@@ -412,17 +461,7 @@ static NatconvResult run_natconv_steps(CaseRun& run, const NatconvParams& params
                   {"published", pub}};
   s["metrics"].update(outcome.metrics);
   s["processes"] = processes_json(group, domain->block());
-  if (group.is_root()) {
-    std::printf(
-        "natconv: Ra %.0e  u_max %.3f at y %.4f  v_max %.3f at x %.4f  Nu hot %.3f cold %.3f mid "
-        "%.3f\n",
-        params.ra, result.u_max, result.y_umax, result.v_max, result.x_vmax, result.nu_hot,
-        result.nu_cold, result.nu_mid);
-    for (const auto& row : published)
-      std::printf("natconv:   %-16s u_max %.3f (%+.2f%%)  v_max %.3f (%+.2f%%)\n",
-                  row.source.c_str(), row.u_max, 100.0 * (result.u_max - row.u_max) / row.u_max,
-                  row.v_max, 100.0 * (result.v_max - row.v_max) / row.v_max);
-  }
+  if (group.is_root()) print_natconv_result(params, result, published);
   if (!result.steady) s["status_note"] = "max_time reached before steady state";
   return result;
 }
