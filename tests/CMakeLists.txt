@@ -176,7 +176,7 @@ meshfree_restart_test(heat "--scheme rk4" --n 81 --method rbf-fd --times 0.02,0.
 meshfree_restart_test(cavity "--safety 0.5" --re 400 --n 57 --solver march --vtk-interval 5 --checkpoint-interval 3)
 meshfree_restart_test(burgers1d-adaptive "--threshold 10" --times 0.2,0.5 --checkpoint-interval 0.1)
 meshfree_restart_test(burgers2d-adaptive "--threshold 10" --n0 17 --max-levels 3 --times 0.2,0.4 --checkpoint-interval 0.1)
-meshfree_restart_test(burgers3d-adaptive "--threshold 10" --n0 9 --max-levels 2 --times 0.1,0.2 --checkpoint-interval 0.05)
+meshfree_restart_test(burgers3d-adaptive "--threshold 10" --n0 9 --max-levels 2 --times 0.05,0.1 --checkpoint-interval 0.025)
 meshfree_restart_test(burgers3d "--nu 0.1" --n 21 --method rbf-fd --times 0.1,0.2 --checkpoint-interval 0.05)
 meshfree_cli_test(restart_missing 2 "--restart = .*no checkpoint" heat --n 11 --times 0.01 --restart /nonexistent)
 meshfree_cli_test(restart_newton 2 "--checkpoint-interval = 1: must be 0 with --solver newton" cavity --n 17 --checkpoint-interval 1)
