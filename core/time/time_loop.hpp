@@ -64,6 +64,10 @@ struct StabilityRadii {
 // shrunk to fit inside the stability region (SSP-RK3's ellipse does; RK4's pokes out between the
 // axes and is shrunk by 0.9289: measured on |R(z)| <= 1 along it).
 double stable_time_step(TimeScheme scheme, const StabilityRadii& radii, double safety);
+// The step of a run: params.dt when given, else stable_time_step with params.safety.
+inline double chosen_time_step(const TimeLoopParams& params, const StabilityRadii& radii) {
+  return params.dt > 0.0 ? params.dt : stable_time_step(params.scheme, radii, params.safety);
+}
 
 struct TimeLoopStats {
   long steps = 0;

@@ -119,15 +119,11 @@ class Burgers1dRun {
         params_, 1, params_.adapt.max_levels, line_.finest_spacing(), indicator_->name());
   }
 
-  // The state at the start: the checkpoint's, or the initial nodes recorded and written.
+  // The state at the start: the checkpoint's, or a fresh start.
   void start_or_restart() {
-    if (!restart_) {
-      record_nodes(0.0);
-      write_output(0.0);
-      return;
-    }
-    const Checkpoint& cp = *restart_;
-    require_same_parameters(cp, record_.summary()["parameters"]);
+    const Checkpoint* restart = front_restart(restart_, record_.summary()["parameters"]);
+    if (!restart) return start_fresh();
+    const Checkpoint& cp = *restart;
     const Eigen::MatrixXd& lattice = cp.arrays.at("lattice");
     std::vector<long long> k(static_cast<std::size_t>(lattice.rows()));
     for (std::size_t i = 0; i < k.size(); ++i)
@@ -155,25 +151,19 @@ class Burgers1dRun {
     record_.summary()["checkpoint"] = checkpoint_json(params_.checkpoint, restart_);
     CheckpointSchedule saves(params_.checkpoint.interval, clock_.t,
                              params_.time.output_times.back());
-    FrontSteps front;
-    front.stable_step = [this] { return stable_step(); };
-    front.march_segment = [this](const TimeLoopParams& segment, double dt) {
-      if (!stepper_) make_stepper();
-      return run_time_loop(segment, dt, *stepper_, u_, *disc_->nodes, {"u"},
-                           [](double, bool, long) {});
-    };
-    front.write_frame = [this](double t) { write_frame(t, exact_at(t)); };
-    front.adapt = [this](double stop) { adapt(stop); };
-    front.write_output = [this](double t) { write_output(t); };
-    front.save_checkpoint = [this](double t, long steps, double segment_dt, bool pending) {
-      save_checkpoint(t, steps, segment_dt, pending);
-    };
+    const FrontSteps front = front_steps_of(*this);
     march_front(
         record_,
         front_march(
             "burgers1d-adaptive", params_,
             {-1.0, 1.0, "maximum principle: |u| stays below max |u(x, 0)| = 1, the ends being 0"}),
         front, clock_, saves);
+  }
+
+  // A fresh start: the initial nodes recorded and written.
+  void start_fresh() {
+    record_nodes(0.0);
+    write_output(0.0);
   }
 
   Burgers1dResult finish() {
@@ -191,7 +181,7 @@ class Burgers1dRun {
     return result_;
   }
 
- private:
+  // The march's steps (front_steps_of).
   Eigen::VectorXd exact_at(double t) const {
     const NodeSet& nodes = *disc_->nodes;
     Eigen::VectorXd exact(nodes.size());
@@ -205,6 +195,8 @@ class Burgers1dRun {
     return stable_time_step(params_.time.scheme, {nu_ * disc_->rho_dxx, umax * disc_->rho_dx},
                             params_.time.safety);
   }
+
+  void write_frame(double t) { write_frame(t, exact_at(t)); }
 
   // The integrator of the current nodes (rebuilt after each change): explicit, or IMEX with
   // nu u_xx implicit and the two Dirichlet ends in its system.
@@ -238,6 +230,12 @@ class Burgers1dRun {
           },
           ends);
     }
+  }
+
+  TimeLoopStats march_segment(const TimeLoopParams& segment, double dt) {
+    if (!stepper_) make_stepper();
+    return run_time_loop(segment, dt, *stepper_, u_, *disc_->nodes, {"u"},
+                         [](double, bool, long) {});
   }
 
   // One adaptation pass: the indicator marks, the line inserts and removes, the operators of
@@ -324,6 +322,7 @@ class Burgers1dRun {
     write_checkpoint(params_.out, cp);
   }
 
+ private:
   RunRecord& record_;
   const Burgers1dParams& params_;
   const double nu_;

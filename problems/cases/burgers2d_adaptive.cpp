@@ -250,15 +250,11 @@ class FrontRun {
                               ", midpoints of edges, graded 2:1";
   }
 
-  // The state at the start: the checkpoint's, or the refined initial nodes recorded and written.
+  // The state at the start: the checkpoint's, or a fresh start.
   void start_or_restart() {
-    if (!restart_) {
-      record_nodes(0.0);
-      write_output(0.0);
-      return;
-    }
-    const Checkpoint& cp = *restart_;
-    require_same_parameters(cp, record_.summary()["parameters"]);
+    const Checkpoint* restart = front_restart(restart_, record_.summary()["parameters"]);
+    if (!restart) return start_fresh();
+    const Checkpoint& cp = *restart;
     const Json& h = cp.history;
     mesh_.restore(cp.arrays.at("lattice"));
     disc_ = rebuild<Dim>(mesh_, params_.method, cp.time, nullptr, rows_, setup_phases_);
@@ -281,31 +277,19 @@ class FrontRun {
     record_.summary()["checkpoint"] = checkpoint_json(params_.checkpoint, restart_);
     CheckpointSchedule saves(params_.checkpoint.interval, clock_.t,
                              params_.time.output_times.back());
-    const std::vector<std::string> names =
-        Dim == 2 ? std::vector<std::string>{"u", "v"} : std::vector<std::string>{"u", "v", "w"};
-    FrontSteps front;
-    front.stable_step = [this] {
-      const double vmax = std::max(1e-12, V_.cwiseAbs().maxCoeff());
-      return stable_time_step(params_.time.scheme, {nu_ * disc_->rho_lap, vmax * disc_->rho_grad},
-                              params_.time.safety);
-    };
-    front.march_segment = [this, &names](const TimeLoopParams& segment, double dt) {
-      if (!stepper_) make_stepper();
-      return run_time_loop(segment, dt, *stepper_, V_, disc_->nodes, names,
-                           [](double, bool, long) {});
-    };
-    front.write_frame = [this](double t) { write_frame(t); };
-    front.adapt = [this](double stop) { adapt(stop); };
-    front.write_output = [this](double t) { write_output(t); };
-    front.save_checkpoint = [this](double t, long steps, double segment_dt, bool pending) {
-      save_checkpoint(t, steps, segment_dt, pending);
-    };
+    const FrontSteps front = front_steps_of(*this);
     march_front(record_,
                 front_march(name_, params_,
                             {0.0, 1.0,
                              "maximum principle: the velocity components stay between the "
                              "extremes 0 and 1 of the front"}),
                 front, clock_, saves);
+  }
+
+  // A fresh start: the refined initial nodes recorded and written.
+  void start_fresh() {
+    record_nodes(0.0);
+    write_output(0.0);
   }
 
   Burgers2dResult finish() {
@@ -333,7 +317,13 @@ class FrontRun {
     return result_;
   }
 
- private:
+  // The march's steps (front_steps_of).
+  double stable_step() const {
+    const double vmax = std::max(1e-12, V_.cwiseAbs().maxCoeff());
+    return stable_time_step(params_.time.scheme, {nu_ * disc_->rho_lap, vmax * disc_->rho_grad},
+                            params_.time.safety);
+  }
+
   Fields exact_fields(const NodeSet& nodes, double t) const {
     Fields v(nodes.size(), Dim);
     for (Index i = 0; i < nodes.size(); ++i)
@@ -374,6 +364,12 @@ class FrontRun {
       stepper_ =
           std::make_unique<ExplicitIntegrator>(params_.time.scheme, n, Dim, rhs, exact_boundary);
     }
+  }
+
+  TimeLoopStats march_segment(const TimeLoopParams& segment, double dt) {
+    if (!stepper_) make_stepper();
+    return run_time_loop(segment, dt, *stepper_, V_, disc_->nodes, names_,
+                         [](double, bool, long) {});
   }
 
   // One adaptation pass: marking, CGAL insertion and removal, the operators of the new nodes
@@ -468,9 +464,12 @@ class FrontRun {
     write_checkpoint(params_.out, cp);
   }
 
+ private:
   RunRecord& record_;
   const Burgers2dParams& params_;
   const std::string name_;
+  const std::vector<std::string> names_ =
+      Dim == 2 ? std::vector<std::string>{"u", "v"} : std::vector<std::string>{"u", "v", "w"};
   const double nu_;
   const int levels_;
   std::unique_ptr<RefinementIndicator> indicator_;

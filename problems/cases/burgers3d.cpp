@@ -272,15 +272,12 @@ class Burgers3dOutput {
 static Burgers3dResult run_burgers3d_steps(CaseRun& run, const Burgers3dParams& params) {
   const ProcessGroup& group = run.group();
   RunRecord& record = run.record();
-  Burgers3dResult result;
 
   const Burgers3dNodes mesh(group, params);
   record.lap("setup");
   Burgers3dOperators ops = build_burgers3d_operators(group, mesh, params);
   const StabilityRadii radii{params.nu * ops.rho_lap, 1.0 * ops.rho_grad};  // |v| <= 1 here
-  const double dt = params.time.dt > 0.0
-                        ? params.time.dt
-                        : stable_time_step(params.time.scheme, radii, params.time.safety);
+  const double dt = chosen_time_step(params.time, radii);
   record.lap("operator_build");
 
   Fields V(mesh.owned(), 3);  // owned rows x (u, v, w)
@@ -289,6 +286,7 @@ static Burgers3dResult run_burgers3d_steps(CaseRun& run, const Burgers3dParams& 
       make_burgers3d_integrator(group, mesh, ops, params);
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "burgers3d");
   Burgers3dOutput output(group, mesh, params, restart);
+  Burgers3dResult result;
 
   // Sampling stops must not shorten the step: sample no more often than once per step.
   TimeLoopParams time = params.time;

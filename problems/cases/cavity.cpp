@@ -70,13 +70,7 @@ SolveOutcome solve_newton(const CavityParams& params, const ProcessGroup& group,
                           std::unique_ptr<CavityDomain>& domain, CavityState& state,
                           RunRecord& record) {
   const double speed = std::abs(params.lid_velocity);
-  const GridSequenceParams seq{"cavity",
-                               sequencing_levels(params.n, params.newton_coarsest),
-                               params.continuation_start,
-                               params.re,
-                               2.0,
-                               params.newton,
-                               group.comm};
+  const GridSequenceParams seq = grid_sequence("cavity", params, params.re, 2.0, group);
   SteadyLevel<CavityDomain> level;
   const SolveOutcome out = solve_grid_sequence<CavityDomain>(
       seq, level, record, [&](int n) { return std::make_unique<CavityDomain>(params, n, group); },
@@ -93,13 +87,8 @@ SolveOutcome solve_newton(const CavityParams& params, const ProcessGroup& group,
         return Eigen::VectorXd(Eigen::VectorXd::Zero(system.size()));
       },
       [&](SteadyFlowSystem& system, double re) { system.set_viscosity(speed / re); },
-      [&](const CavityDomain& from, const Eigen::VectorXd& x, const CavityDomain& to) {
-        return transfer_stacked_fields(group, from.block(), from.nodes(), x, to.block(),
-                                       to.nodes());
-      });
-  level.system->unpack(level.x, state.w, state.p);
-  level.system.reset();
-  domain = std::move(level.domain);
+      stacked_field_transfer<CavityDomain>(group));
+  take_finest_level(level, domain, state.w, state.p);
   return out;
 }
 

@@ -306,15 +306,12 @@ Json heat_parameters_json(const HeatParams& params, const HeatNodes& mesh, doubl
 static HeatResult run_heat_steps(CaseRun& run, const HeatParams& params) {
   const ProcessGroup& group = run.group();
   RunRecord& record = run.record();
-  HeatResult result;
 
   const HeatNodes mesh(group, params);
   record.lap("setup");
   HeatOperators ops = build_heat_operators(group, mesh, params);
   const StabilityRadii radii{ops.radius, 0.0};
-  const double dt = params.time.dt > 0.0
-                        ? params.time.dt
-                        : stable_time_step(params.time.scheme, radii, params.time.safety);
+  const double dt = chosen_time_step(params.time, radii);
   record.lap("operator_build");
 
   Fields T = Fields::Constant(mesh.owned(), 1, -1.0);
@@ -322,6 +319,7 @@ static HeatResult run_heat_steps(CaseRun& run, const HeatParams& params) {
   const std::unique_ptr<TimeStepper> integrator = make_heat_integrator(group, mesh, ops, params);
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "heat");
   HeatOutput output(group, mesh, params, restart);
+  HeatResult result;
 
   Json& s = record.summary();
   s["parameters"] = heat_parameters_json(params, mesh, dt);

@@ -96,13 +96,7 @@ SolveOutcome solve_newton(const NatconvParams& params, const ProcessGroup& group
                           RunRecord& record) {
   // Residual scales: the buoyant velocity V = 0.2 sqrt(Ra) (de Vahl Davis's v_max) in alpha/L.
   const double v_scale = std::max(1.0, 0.2 * std::sqrt(params.ra));
-  const GridSequenceParams seq{"natconv",
-                               sequencing_levels(params.n, params.newton_coarsest),
-                               params.continuation_start,
-                               params.ra,
-                               4.0,
-                               params.newton,
-                               group.comm};
+  const GridSequenceParams seq = grid_sequence("natconv", params, params.ra, 4.0, group);
   SteadyLevel<NatconvDomain> level;
   const SolveOutcome out = solve_grid_sequence<NatconvDomain>(
       seq, level, record, [&](int n) { return std::make_unique<NatconvDomain>(params, n, group); },
@@ -126,17 +120,12 @@ SolveOutcome solve_newton(const NatconvParams& params, const ProcessGroup& group
       [&](SteadyFlowSystem& system, double ra) {
         system.set_buoyancy(Eigen::Vector2d(0.0, ra * params.pr));
       },
-      [&](const NatconvDomain& from, const Eigen::VectorXd& x, const NatconvDomain& to) {
-        return transfer_stacked_fields(group, from.block(), from.nodes(), x, to.block(),
-                                       to.nodes());
-      });
-  level.system->unpack(level.x, state.v, state.p);
-  level.system.reset();
-  domain = std::move(level.domain);
+      stacked_field_transfer<NatconvDomain>(group));
+  take_finest_level(level, domain, state.v, state.p);
   return out;
 }
 
-// The march's physical parameters: a restart must match them.
+// The parameters a restart of the march must keep (it is refused when one changed).
 Json natconv_march_physical(const NatconvParams& params, const NatconvDomain& domain,
                             const FlowParams& fp, bool local_dt) {
   return {{"ra", params.ra},

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,34 @@ struct FrontSteps {
   // A checkpoint at time t after `steps` steps (segment_dt, stop_pending: AdaptiveClock::save).
   std::function<void(double t, long steps, double segment_dt, bool stop_pending)> save_checkpoint;
 };
+
+// The checkpoint a front case continues from, its parameters checked against the run's
+// (InputError naming a changed one); null for a fresh start.
+inline const Checkpoint* front_restart(const std::optional<Checkpoint>& restart,
+                                       const Json& parameters) {
+  if (!restart) return nullptr;
+  require_same_parameters(*restart, parameters);
+  return &*restart;
+}
+
+// The FrontSteps of a case object whose member functions are the steps: stable_step(),
+// march_segment(segment, dt), write_frame(t), adapt(stop), write_output(t) and
+// save_checkpoint(t, steps, segment_dt, stop_pending).
+template <class Case>
+FrontSteps front_steps_of(Case& c) {
+  FrontSteps steps;
+  steps.stable_step = [&c] { return c.stable_step(); };
+  steps.march_segment = [&c](const TimeLoopParams& segment, double dt) {
+    return c.march_segment(segment, dt);
+  };
+  steps.write_frame = [&c](double t) { c.write_frame(t); };
+  steps.adapt = [&c](double stop) { c.adapt(stop); };
+  steps.write_output = [&c](double t) { c.write_output(t); };
+  steps.save_checkpoint = [&c](double t, long n, double segment_dt, bool stop_pending) {
+    c.save_checkpoint(t, n, segment_dt, stop_pending);
+  };
+  return steps;
+}
 
 struct FrontMarch {
   std::string case_name;           // for the progress line

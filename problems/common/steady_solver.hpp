@@ -84,6 +84,30 @@ struct GridSequenceParams {
   MPI_Comm comm = PETSC_COMM_SELF;  // the processes the Newton solves run on
 };
 
+// The grid sequence of a steady case's parameters (n, newton_coarsest, continuation_start,
+// newton): its levels, the continuation from continuation_start to target growing by growth
+// a solve, on the group's processes.
+template <class Params>
+GridSequenceParams grid_sequence(std::string name, const Params& params, double target,
+                                 double growth, const ProcessGroup& group) {
+  return {std::move(name),
+          sequencing_levels(params.n, params.newton_coarsest),
+          params.continuation_start,
+          target,
+          growth,
+          params.newton,
+          group.comm};
+}
+
+// The grid sequence's transfer of a stacked state from one level's domain to the next
+// (transfer_stacked_fields on the domains' blocks and node sets).
+template <class Domain>
+auto stacked_field_transfer(const ProcessGroup& group) {
+  return [&group](const Domain& from, const Eigen::VectorXd& x, const Domain& to) {
+    return transfer_stacked_fields(group, from.block(), from.nodes(), x, to.block(), to.nodes());
+  };
+}
+
 // The finest level solved so far: its domain, its system (which refers to the domain) and the
 // state.
 template <class Domain>
@@ -92,6 +116,16 @@ struct SteadyLevel {
   std::unique_ptr<SteadyFlowSystem> system;
   Eigen::VectorXd x;
 };
+
+// After the sequence: the finest level's state unpacked into the case's fields, and its
+// domain the case's (the system, which refers to the domain, released first).
+template <class Domain, class VelocityFields>
+void take_finest_level(SteadyLevel<Domain>& level, std::unique_ptr<Domain>& domain,
+                       VelocityFields& v, Eigen::VectorXd& p) {
+  level.system->unpack(level.x, v, p);
+  level.system.reset();
+  domain = std::move(level.domain);
+}
 
 // Newton grid sequencing: the coarsest level from rest_state with continuation from start to
 // target, each finer level from the coarser solution interpolated (adapt/solution_transfer) and
