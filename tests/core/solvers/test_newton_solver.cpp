@@ -87,7 +87,7 @@ TEST_CASE("Newton solves the Bratu problem to the scheme's second order, quadrat
     for (std::size_t k = 1; k + 1 < r.size(); ++k)
       if (r[k] < 1e-2 && r[k + 1] > 1e-13) CHECK(r[k + 1] < 10.0 * r[k] * r[k]);
     const double error = max_error(system, u, 1.0);
-    CHECK(error < 2e-4);
+    CHECK(error < 1e-5);  // measured 5.7e-6 at h = 1/50, 1.4e-6 at 1/100
     if (previous > 0.0) CHECK(std::log2(previous / error) == Approx(2.0).margin(0.1));
     previous = error;
   }
@@ -106,7 +106,7 @@ TEST_CASE("Newton keeps its factorisation across a continuation and fails beyond
     const NewtonReport report = newton.solve(u);
     REQUIRE(report.converged);
     steps += report.iterations;
-    CHECK(max_error(system, u, lambda) < 2e-4);
+    CHECK(max_error(system, u, lambda) < 2e-5);  // measured 4.7e-6 (lambda 1) to 8.9e-6 (2)
   }
   // The lagged LU preconditions the later Jacobians: fewer factorisations than Newton steps.
   CHECK(newton.total_factorizations() < steps);
