@@ -221,3 +221,8 @@ add_test(NAME mpi.ghosted_fields_3
   COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
     OMP_NUM_THREADS=1 mpirun --oversubscribe -np 3 $<TARGET_FILE:meshfree_mpi_tests>)
 set_tests_properties(mpi.ghosted_fields_1 mpi.ghosted_fields_3 PROPERTIES LABELS "unit;quick" TIMEOUT 120)
+# The longest tests first (ctest's order on a fresh build, before it has timings of its own), so
+# that the two cores finish together.
+set_tests_properties(cli.distributed_burgers3d cli.distributed_steady PROPERTIES COST 100)
+set_tests_properties(cli.restart_burgers3d-adaptive cli.restart_heat_two_threads cli.restart_heat
+  cli.restart_poiseuille cli.restart_burgers3d cli.restart_cavity PROPERTIES COST 20)
