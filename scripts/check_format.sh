@@ -6,12 +6,12 @@ cd "${1:-$(dirname "$0")/..}"
 command -v clang-format >/dev/null || { echo "check_format: clang-format not installed"; exit 77; }
 mapfile -t files < <(find core adapt output problems app tests benchmarks examples python \
   -name '*.cpp' -o -name '*.hpp' 2>/dev/null | sort)
-if clang-format --dry-run --Werror "${files[@]}" 2>/tmp/check_format.$$; then
+report=$(mktemp)
+trap 'rm -f "$report"' EXIT
+if clang-format --dry-run --Werror "${files[@]}" 2>"$report"; then
   echo "check_format: ${#files[@]} files formatted"
-  rm -f /tmp/check_format.$$
 else
-  grep -o '^[^:]*\.[ch]pp' /tmp/check_format.$$ | sort -u | sed 's/^/not formatted: /'
-  rm -f /tmp/check_format.$$
+  grep -o '^[^:]*\.[ch]pp' "$report" | sort -u | sed 's/^/not formatted: /'
   echo "apply: clang-format -i <file>"
   exit 1
 fi

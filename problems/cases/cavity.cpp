@@ -86,8 +86,7 @@ SolveOutcome solve_newton(const CavityParams& params, const ProcessGroup& group,
       [](CavityDomain&, const SteadyFlowSystem& system) {
         return Eigen::VectorXd(Eigen::VectorXd::Zero(system.size()));
       },
-      [&](SteadyFlowSystem& system, double re) { system.set_viscosity(speed / re); },
-      stacked_field_transfer<CavityDomain>(group));
+      [&](SteadyFlowSystem& system, double re) { system.set_viscosity(speed / re); });
   take_finest_level(level, domain, state.w, state.p);
   return out;
 }

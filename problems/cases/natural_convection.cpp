@@ -119,8 +119,7 @@ SolveOutcome solve_newton(const NatconvParams& params, const ProcessGroup& group
       },
       [&](SteadyFlowSystem& system, double ra) {
         system.set_buoyancy(Eigen::Vector2d(0.0, ra * params.pr));
-      },
-      stacked_field_transfer<NatconvDomain>(group));
+      });
   take_finest_level(level, domain, state.v, state.p);
   return out;
 }

@@ -99,15 +99,6 @@ GridSequenceParams grid_sequence(std::string name, const Params& params, double 
           group.comm};
 }
 
-// The grid sequence's transfer of a stacked state from one level's domain to the next
-// (transfer_stacked_fields on the domains' blocks and node sets).
-template <class Domain>
-auto stacked_field_transfer(const ProcessGroup& group) {
-  return [&group](const Domain& from, const Eigen::VectorXd& x, const Domain& to) {
-    return transfer_stacked_fields(group, from.block(), from.nodes(), x, to.block(), to.nodes());
-  };
-}
-
 // The finest level solved so far: its domain, its system (which refers to the domain) and the
 // state.
 template <class Domain>
@@ -131,17 +122,16 @@ void take_finest_level(SteadyLevel<Domain>& level, std::unique_ptr<Domain>& doma
 // target, each finer level from the coarser solution interpolated (adapt/solution_transfer) and
 // continued from the parameter the coarser level reached. Domain has nodes(). The record gets an
 // operator_build lap per domain and a solve lap per level; level holds the finest at the end.
-// transfer moves a coarser level's state to the next (empty: transfer_stacked_fields of the
-// domains' node sets).
+// A coarser level's state moves to the next by transfer_stacked_fields of the domains' blocks
+// and node sets (on one process, of the node sets).
 template <class Domain>
 SolveOutcome solve_grid_sequence(
     const GridSequenceParams& p, SteadyLevel<Domain>& level, RunRecord& record,
     const std::function<std::unique_ptr<Domain>(int n)>& make_domain,
     const std::function<std::unique_ptr<SteadyFlowSystem>(Domain&)>& make_system,
     const std::function<Eigen::VectorXd(Domain&, const SteadyFlowSystem&)>& rest_state,
-    const std::function<void(SteadyFlowSystem&, double)>& set_parameter,
-    const std::function<Eigen::VectorXd(const Domain& from, const Eigen::VectorXd& x,
-                                        const Domain& to)>& transfer = {}) {
+    const std::function<void(SteadyFlowSystem&, double)>& set_parameter) {
+  const ProcessGroup group(p.comm);
   SolveOutcome out;
   Json log = Json::array();
   SteadyNewtonTotals totals;
@@ -152,8 +142,8 @@ SolveOutcome solve_grid_sequence(
     std::unique_ptr<SteadyFlowSystem> system = make_system(*domain);
     Eigen::VectorXd x =
         !level.domain ? rest_state(*domain, *system)
-        : transfer    ? transfer(*level.domain, level.x, *domain)
-                      : transfer_stacked_fields(level.domain->nodes(), level.x, domain->nodes());
+                      : transfer_stacked_fields(group, level.domain->block(), level.domain->nodes(),
+                                                level.x, domain->block(), domain->nodes());
     level.system.reset();  // before the domain it refers to
     level.domain = std::move(domain);
     level.system = std::move(system);

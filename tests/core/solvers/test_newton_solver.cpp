@@ -84,8 +84,13 @@ TEST_CASE("Newton solves the Bratu problem to the scheme's second order, quadrat
     // Quadratic convergence: once the residual is small, each step squares it (up to a constant).
     const auto& r = report.residuals;
     REQUIRE(r.size() >= 3);
+    int quadratic_steps = 0;
     for (std::size_t k = 1; k + 1 < r.size(); ++k)
-      if (r[k] < 1e-2 && r[k + 1] > 1e-13) CHECK(r[k + 1] < 10.0 * r[k] * r[k]);
+      if (r[k] < 1e-2 && r[k + 1] > 1e-13) {
+        CHECK(r[k + 1] < 10.0 * r[k] * r[k]);
+        ++quadratic_steps;
+      }
+    CHECK(quadratic_steps >= 1);  // the check above ran
     const double error = max_error(system, u, 1.0);
     CHECK(error < 1e-5);  // measured 5.7e-6 at h = 1/50, 1.4e-6 at 1/100
     if (previous > 0.0) CHECK(std::log2(previous / error) == Approx(2.0).margin(0.1));
