@@ -16,6 +16,7 @@
 
 #include "adapt/box_nodes.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/interrupt.hpp"
 
 namespace meshfree {
 
@@ -390,7 +391,16 @@ typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(
     if (pts.empty()) break;
     for (auto v = m.dt.finite_vertices_begin(); v != m.dt.finite_vertices_end(); ++v)
       v->info().before = v->info().graded;
-    for (const auto& p : pts) {
+    const double after = double(m.dt.number_of_vertices()) + double(pts.size());
+    if (params.max_nodes > 0 && after > double(params.max_nodes))
+      throw RunError("adaptation stopped: refining would take the node set from " +
+                     std::to_string(m.dt.number_of_vertices()) + " to " +
+                     std::to_string(static_cast<long long>(after)) +
+                     " nodes, beyond its bound of " + std::to_string(params.max_nodes) + " (" +
+                     params.max_nodes_reason + "); raise --threshold or lower --max-levels");
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      if (k % 4096 == 0) throw_if_interrupted("the adaptation", -1, 0.0);
+      const auto& p = pts[k];
       const std::size_t before = m.dt.number_of_vertices();
       const Vertex v = m.dt.insert(p);
       if (m.dt.number_of_vertices() == before)

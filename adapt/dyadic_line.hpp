@@ -5,6 +5,7 @@
 // 2; no interval is finer than level max_levels or coarser than the initial spacing.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/nodes/node_set.hpp"
@@ -21,6 +22,10 @@ struct AdaptParams {
   // floor(log4(value / (threshold * coarsen_fraction))) below its coarsening bound, since each
   // halving divides the scaled indicator by four (the +-1 rule made it flap).
   bool direct_levels = false;
+  // 0, or the most nodes a pass may leave (the memory bound of the run): a pass that would
+  // refine beyond it stops with a RunError before it inserts.
+  long max_nodes = 0;
+  std::string max_nodes_reason;  // what the bound is, for the message
   void validate() const;
 };
 

@@ -1,4 +1,4 @@
-add_executable(meshfree main.cpp method_options.cpp time_options.cpp decimal_numbers.cpp
+add_executable(meshfree main.cpp method_options.cpp parse_errors.cpp time_options.cpp decimal_numbers.cpp
   derivative_study_command.cpp heat_command.cpp burgers3d_command.cpp burgers1d_command.cpp burgers2d_command.cpp
   poiseuille_command.cpp cavity_command.cpp natconv_command.cpp)
 target_link_libraries(meshfree PRIVATE meshfree_problems CLI11::CLI11)

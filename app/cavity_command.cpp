@@ -6,6 +6,7 @@
 //   GSPH-W3) meshfree cavity --re 100 --n 33 --method rbf-fd --out runs/cavity100 mpirun -np 2
 //   meshfree cavity --re 1000 --n 129 --threads 1   (Newton on 2 processes)
 #include "app/case_command.hpp"
+#include "app/choice_option.hpp"
 #include "app/flow_options.hpp"
 #include "app/grading_option.hpp"
 #include "app/newton_options.hpp"
@@ -35,14 +36,10 @@ Runner add_cavity(CLI::App& app) {
         add_flow_options(sub, p.flow, p.safety, p.steady_tol,
                          "Steady when max|dv/dt| L/U^2 is below this", "direct",
                          "direct (sparse LU of D.P.G) | iterate (the paper's)");
-        auto corner = std::make_shared<std::string>("subtract");
-        sub.add_option("--corner-singularity", *corner,
-                       "subtract (the lid corners' Stokes solution, Botella & Peyret 1998) | none")
-            ->capture_default_str()
-            ->check(CLI::IsMember({"subtract", "none"}))
-            ->each([&p, corner](const std::string& v) {
-              p.subtract_corner_singularity = v == "subtract";
-            });
+        add_choice_option(
+            sub, "--corner-singularity", p.subtract_corner_singularity,
+            std::map<std::string, bool>{{"subtract", true}, {"none", false}},
+            "subtract (the lid corners' Stokes solution, Botella & Peyret 1998) | none");
         add_newton_options(sub, p.solver, p.newton, p.newton_coarsest, p.continuation_start, "Re");
         add_step_limit_option(sub, p.step_limit, "lid",
                               "one dt, the lid speed in both directions at every node");

@@ -7,16 +7,15 @@
 #include <string>
 
 #include "adapt/graded_layouts.hpp"
+#include "app/choice_option.hpp"
 
 namespace meshfree::cli {
 
 inline void add_grading_option(CLI::App& sub, Grading& grading) {
   const std::map<std::string, Grading> names{{"uniform", Grading::Uniform},
                                              {"chebyshev", Grading::Chebyshev}};
-  sub.add_option("--grading", grading,
-                 "Node layout: uniform | chebyshev (paper eq 12, finer at the walls)")
-      ->transform(CLI::CheckedTransformer(names))
-      ->default_str(grading_name(grading));
+  add_choice_option(sub, "--grading", grading, names,
+                    "Node layout: uniform | chebyshev (paper eq 12, finer at the walls)");
 }
 
 }  // namespace meshfree::cli

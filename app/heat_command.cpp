@@ -5,6 +5,7 @@
 #include <map>
 
 #include "app/case_command.hpp"
+#include "app/choice_option.hpp"
 #include "app/grading_option.hpp"
 #include "problems/cases/heat_conduction.hpp"
 
@@ -22,12 +23,9 @@ Runner add_heat(CLI::App& app) {
             ->capture_default_str();
         const std::map<std::string, NodeLayout> layouts{{"grid", NodeLayout::Grid},
                                                         {"scattered", NodeLayout::Scattered}};
-        sub.add_option("--layout", p.layout,
-                       "Nodes: grid (tensor grid) | scattered (spacing-function layout with the "
-                       "grid's local spacing, "
-                       "profiles by RBF interpolation)")
-            ->transform(CLI::CheckedTransformer(layouts))
-            ->default_str(node_layout_name(p.layout));
+        add_choice_option(sub, "--layout", p.layout, layouts,
+                          "Nodes: grid (tensor grid) | scattered (spacing-function layout with "
+                          "the grid's local spacing, profiles by RBF interpolation)");
         add_grading_option(sub, p.grading);
         sub.add_flag("!--no-vtk", p.write_vtk, "Do not write the VTK series");
       },

@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "app/decimal_numbers.hpp"
 #include "app/method_options.hpp"
+#include "app/parse_errors.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/interrupt.hpp"
 #include "core/parallel/petsc_session.hpp"
@@ -71,8 +72,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    if (rank == 0) app.exit(e);
-    return 2;
+    return input_error(meshfree::cli::parse_error_message(e, app).c_str());
   } catch (const meshfree::InputError& e) {
     return input_error(e.what());
   } catch (const std::exception& e) {

@@ -11,6 +11,7 @@ namespace meshfree::cli {
 
 void MethodOptions::init_from(const MethodParams& defaults) {
   params = defaults;
+  defaults_ = defaults;
   kernel = Kernel(defaults.gsph.kernel).name();
   form = defaults.gsph.form == GsphForm::Joint ? "joint" : "sequential";
   grad_h = defaults.gsph.grad_h == GradHMode::Auto ? "auto"
@@ -21,6 +22,7 @@ void MethodOptions::init_from(const MethodParams& defaults) {
 }
 
 void MethodOptions::add_to(CLI::App& app, bool with_method) {
+  with_method_ = with_method;
   if (with_method) {
     app.add_option("--method", params.method, "Derivative estimator: gsph | sph | rbf | rbf-fd")
         ->capture_default_str();
@@ -79,6 +81,48 @@ void MethodOptions::add_to(CLI::App& app, bool with_method) {
       ->capture_default_str();
 }
 
+namespace {
+
+// The options of the methods other than p.method, refused when set away from their defaults d.
+void refuse_other_methods_options(const MethodParams& p, const MethodParams& d) {
+  const std::string& m = p.method;
+  const std::string a = " (this run: --method " + m + ")";
+  const bool kernel = m == "gsph" || m == "sph", gsph = m == "gsph";
+  const std::string k = "applies only with --method gsph or sph" + a;
+  refuse_unused(!kernel && p.gsph.kernel != d.gsph.kernel, "--kernel", Kernel(p.gsph.kernel).name(),
+                k);
+  refuse_unused(!kernel && p.gsph.kappa != d.gsph.kappa, "--kappa", p.gsph.kappa, k);
+  refuse_unused(!kernel && p.gsph.grad_h != d.gsph.grad_h, "--grad-h",
+                p.gsph.grad_h == GradHMode::On ? "on" : "off", k);
+  const std::string g = "applies only with --method gsph" + a;
+  refuse_unused(!gsph && p.gsph.form != d.gsph.form, "--gsph-form",
+                p.gsph.form == GsphForm::Joint ? "joint" : "sequential", g);
+  refuse_unused(!gsph && p.gsph.order != d.gsph.order, "--gsph-order", p.gsph.order, g);
+  refuse_unused(!gsph && p.gsph.shape != d.gsph.shape, "--kernel-shape",
+                kernel_shape_name(p.gsph.shape), g);
+  refuse_unused(!gsph && p.gsph.laplacian != d.gsph.laplacian, "--gsph-laplacian",
+                gsph_laplacian_name(p.gsph.laplacian), g);
+  const std::string r = "applies only with --method rbf" + a;
+  refuse_unused(m != "rbf" && p.mq.q != d.mq.q, "--rbf-q", p.mq.q, r);
+  refuse_unused(m != "rbf" && p.mq.c_factor != d.mq.c_factor, "--rbf-c", p.mq.c_factor, r);
+  refuse_unused(m != "rbf" && p.mq.support_factor != d.mq.support_factor, "--rbf-support",
+                p.mq.support_factor, r);
+  const std::string f = "applies only with --method rbf-fd" + a;
+  const bool fd = m == "rbf-fd";
+  refuse_unused(!fd && p.rbf_fd.phs_power != d.rbf_fd.phs_power, "--rbf-fd-power",
+                p.rbf_fd.phs_power, f);
+  refuse_unused(!fd && p.rbf_fd.poly_degree != d.rbf_fd.poly_degree, "--rbf-fd-degree",
+                p.rbf_fd.poly_degree, f);
+  refuse_unused(!fd && p.rbf_fd.support_factor != d.rbf_fd.support_factor, "--rbf-fd-support",
+                p.rbf_fd.support_factor, f);
+  refuse_unused(!fd && p.rbf_fd.min_size_factor != d.rbf_fd.min_size_factor, "--rbf-fd-min-size",
+                p.rbf_fd.min_size_factor, f);
+  refuse_unused(!fd && p.rbf_fd.max_size_factor != d.rbf_fd.max_size_factor, "--rbf-fd-max-size",
+                p.rbf_fd.max_size_factor, f);
+}
+
+}  // namespace
+
 MethodParams MethodOptions::resolve() const {
   MethodParams p = params;
   p.gsph.kernel = Kernel::from_name(kernel).type();
@@ -99,6 +143,7 @@ MethodParams MethodOptions::resolve() const {
   p.gsph.shape = kernel_shape_from_name(shape);
   p.gsph.laplacian = gsph_laplacian_from_name(laplacian);
   p.validate();
+  if (with_method_) refuse_other_methods_options(p, defaults_);
   return p;
 }
 

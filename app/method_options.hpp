@@ -19,7 +19,13 @@ struct MethodOptions {
   // Starts from a case's own defaults (e.g. rbf-fd for the cavity).
   void init_from(const MethodParams& defaults);
   void add_to(CLI::App& app, bool with_method);
-  MethodParams resolve() const;  // InputError on bad names or ranges
+  // InputError on bad names or ranges, and (with --method) on an option of another method set
+  // away from its default: --kernel under --method rbf-fd is refused, not dropped.
+  MethodParams resolve() const;
+
+ private:
+  MethodParams defaults_;
+  bool with_method_ = false;
 };
 
 // --out, --threads and --vtk-cells (vtk_cells_from_name turns the name into VtkCells).

@@ -329,7 +329,10 @@ std::filesystem::path VtkSeriesWriter::write_frame(double time, const NodeSet& n
   }
   pd->AddArray(kind);
   pd->AddArray(dx);
-  if (duplicates_from < n) {  // other pieces' points: ParaView counts them once
+  // Other pieces' points, which ParaView counts once. Every piece carries the flags, all zero
+  // when it holds none: the .pvtu declares the arrays of the first piece, and VTK's parallel
+  // reader fills a piece's missing array with whatever memory held.
+  if (duplicates_from < n || pieces_) {
     vtkNew<vtkUnsignedCharArray> ghost;
     ghost->SetName(vtkDataSetAttributes::GhostArrayName());
     ghost->SetNumberOfTuples(n);

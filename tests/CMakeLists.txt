@@ -102,10 +102,10 @@ meshfree_cli_test(cavity_tiny_lid 2 "--lid-velocity = .*magnitude in" cavity --l
 meshfree_cli_test(out_not_writable 2 "--out = /proc/self.*cannot be written" heat --n 11 --out /proc/self)
 meshfree_cli_test(poiseuille_bad_pressure 2 "--pressure = bogus" poiseuille --n 11 --pressure bogus)
 meshfree_cli_test(cavity_bad_re 2 "--re = -5" cavity --re -5)
-meshfree_cli_test(cavity_bad_corner 2 "--corner-singularity: maybe not in" cavity --corner-singularity maybe)
+meshfree_cli_test(cavity_bad_corner 2 "--corner-singularity = maybe: must be none or subtract" cavity --corner-singularity maybe)
 meshfree_cli_test(cavity_bad_wall_pressure 2 "--wall-pressure = maybe" cavity --wall-pressure maybe)
 meshfree_cli_test(cavity_bad_step_limit 2 "--step-limit = fast: must be auto, local or lid" cavity --step-limit fast)
-meshfree_cli_test(cavity_bad_max_iterations 2 "--max-iterations = 0" cavity --pressure iterate --max-iterations 0)
+meshfree_cli_test(cavity_bad_max_iterations 2 "--max-iterations = 0" cavity --solver march --pressure iterate --max-iterations 0)
 meshfree_cli_test(natconv_bad_ra 2 "--ra = 0" natconv --ra 0)
 meshfree_cli_test(natconv_even_n 2 "--n = 32.*odd" natconv --n 32)
 meshfree_cli_test(natconv_bad_grading 2 "--grading" natconv --grading tanh)
@@ -147,6 +147,9 @@ meshfree_diverge_test(burgers3d --n 11 --nu 0.25 --dt 1 --times 0.05,5,10)
 meshfree_diverge_test(natconv --n 17 --kernel W4 --kappa 1.25 --gsph-laplacian taylor --solver march --vtk-interval 0.01)
 meshfree_script_test(sigterm_stops_cleanly expect_interrupted.sh)
 meshfree_script_test(write_failure_is_a_failure expect_write_failure.sh)
+# Adaptive growth bounded by the machine's memory; SIGTERM honoured inside adaptation passes,
+# whose checkpoint restarts to the uninterrupted run's numbers.
+meshfree_script_test(adaptive_bounds expect_adaptive_bounds.sh)
 meshfree_script_test(config_file_repeats_a_run expect_config_rerun.sh)
 # Under a file-size limit a serial run starts (no MPI store in files) and a write beyond it fails.
 meshfree_script_test(file_size_limit expect_file_size_limit.sh)
@@ -157,6 +160,14 @@ meshfree_script_test(failed_summary expect_failed_summary.sh)
 meshfree_cli_test(hex_integer 2 "--n: '0x10' is not a decimal integer" heat --n 0x10)
 meshfree_cli_test(hex_real 2 "--dt: '0x1p-3' is not a decimal number" heat --n 11 --dt 0x1p-3)
 meshfree_cli_test(bad_vtk_cells 2 "--vtk-cells = mesh: must be delaunay or vertex" heat --n 11 --times 0.01 --vtk-cells mesh)
+# An option the chosen solver or method does not use is refused, not dropped; so is a
+# parser error, in the same form as every bad input.
+meshfree_cli_test(newton_option_with_march 2 "--newton-tol = 0.5: applies only with --solver newton" cavity --n 13 --re 100 --solver march --newton-tol 0.5)
+meshfree_cli_test(iterate_option_with_direct 2 "--gamma = 0.5: applies only with --pressure iterate" poiseuille --n 9 --re 100 --pressure direct --gamma 0.5)
+meshfree_cli_test(kernel_with_rbf_fd 2 "--kernel = W5: applies only with --method gsph or sph" cavity --n 13 --re 100 --method rbf-fd --kernel W5)
+meshfree_cli_test(option_given_twice 2 "--n = 11, 13: given 2 times" heat --n 11 --n 13)
+meshfree_cli_test(unknown_argument 2 "invalid arguments .*--bogus.*: not options of meshfree heat" heat --n 11 --bogus 3)
+meshfree_cli_test(no_case 2 "no case given: run meshfree <case> .options., the cases are derivative-study, heat")
 meshfree_cli_test(poiseuille_smallest 0 "max .u - u_exact. / u_max = [0-9.]+e-1[0-9]" poiseuille --n 7 --re 100)
 meshfree_cli_test(poiseuille_n8 0 "max .u - u_exact. / u_max" poiseuille --n 8 --re 100 --method rbf-fd)
 meshfree_cli_test(cavity_memory_estimate 2 "--n = 1025: the run needs an estimated [0-9.]+ GB" cavity --n 1025)
@@ -183,7 +194,7 @@ meshfree_cli_test(restart_newton 2 "--checkpoint-interval = 1: must be 0 with --
 meshfree_cli_test(checkpoint_interval_negative 2 "--checkpoint-interval = -1" heat --n 11 --times 0.01 --checkpoint-interval -1)
 meshfree_restart_test(poiseuille "--outputs 5" --re 100 --n 31 --checkpoint-interval 0.5)
 meshfree_restart_test(natconv "--safety 0.5" --ra 1e4 --n 41 --kernel W3 --solver march --vtk-interval 0.05 --checkpoint-interval 0.05)
-# 457 bad inputs over every case and option (tests/cli/bad_inputs.txt), one ctest per case.
+# 481 bad inputs over every case and option (tests/cli/bad_inputs.txt), one ctest per case.
 foreach(case derivative-study heat burgers3d burgers1d-adaptive burgers2d-adaptive burgers3d-adaptive poiseuille cavity natconv)
   add_test(NAME cli.bad_inputs_${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_bad_inputs.sh $<TARGET_FILE:meshfree>
@@ -200,6 +211,8 @@ add_test(NAME cli.restart_heat_two_threads
     ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart_heat_two_threads "--scheme rk4" heat --n 101 --method rbf-fd --times 0.02,0.04
     --checkpoint-interval 0.01)
 # The Newton solves of the cavity and natconv on 2 and 3 processes equal the 1-process ones.
+# Every piece of every parallel VTK frame carries the arrays its .pvtu declares (VTK's reader).
+meshfree_script_test(pvtu_pieces expect_pvtu_pieces.sh)
 meshfree_script_test(distributed_steady expect_distributed_steady.sh)
 # Burgers3d on 2 processes (mpirun) equals the 1-process run; bad input exits 2 on both.
 meshfree_script_test(distributed_burgers3d expect_distributed.sh)
@@ -224,5 +237,6 @@ set_tests_properties(mpi.ghosted_fields_1 mpi.ghosted_fields_3 PROPERTIES LABELS
 # The longest tests first (ctest's order on a fresh build, before it has timings of its own), so
 # that the two cores finish together.
 set_tests_properties(cli.distributed_burgers3d cli.distributed_steady PROPERTIES COST 100)
+set_tests_properties(cli.pvtu_pieces cli.adaptive_bounds PROPERTIES COST 30)
 set_tests_properties(cli.restart_burgers3d-adaptive cli.restart_heat_two_threads cli.restart_heat
   cli.restart_poiseuille cli.restart_burgers3d cli.restart_cavity PROPERTIES COST 20)

@@ -280,7 +280,7 @@ def graded_cavity(r, figdir):
                         f"fig9_cavity_re{re}_{grading}_n{n}_s4" + ("" if method == "rbf-fd" else f"_{method}"))
                 # max-time: a graded run that does not settle stops (reported unsteady) instead of marching 300 L/U
                 d = r.run(name, ["cavity", "--re", re, "--n", n, "--grading", grading] + method_args + graded_args
-                          + ["--no-vtk", "--max-time", "150"], cost=0.5 if r.quick else graded_cost)
+                          + ["--no-vtk"], cost=0.5 if r.quick else graded_cost)
             if d is None:
                 checks.append(Check("graded cavity", f"{label} run", float("nan"), 0.0))
                 continue
@@ -298,7 +298,7 @@ def graded_cavity(r, figdir):
             # The control: the uniform grid with the graded run's 4 dx support, so that grading and
             # support are not confounded (at 65^2 the uniform 4 dx run was the closer one).
             d = r.run(f"fig9_cavity_re{re}_uniform_n{n}_s4_rbf", ["cavity", "--re", re, "--n", n, "--method", method,
-                                                                 support_option, "4", "--no-vtk", "--max-time", "150"],
+                                                                 support_option, "4", "--no-vtk"],
                       cost=35)
             if d is None:
                 checks.append(Check("graded cavity", "rbf uniform 4 dx run", float("nan"), 0.0))
@@ -370,8 +370,7 @@ def natconv(r, figdir):
     checks, rows = [], []
     for ra, n, method in runs_spec:
         method_args = ["--method", "gsph", "--kernel", method[5:]] if method.startswith("gsph-") else ["--method", method]
-        d = r.run(f"table1_natconv_ra{ra}_{method}_n{n}", ["natconv", "--ra", ra, "--n", n] + method_args +
-                  ["--vtk-interval", "100"],
+        d = r.run(f"table1_natconv_ra{ra}_{method}_n{n}", ["natconv", "--ra", ra, "--n", n] + method_args,
                   cost=int(n) ** 2 / 2000 * (3 if method == "rbf-fd" else 1) * (1 + math.log10(float(ra)) - 4))
         if d is None:
             checks.append(Check("natconv", f"Ra {ra} {method} run", float("nan"), 0.0))

@@ -43,7 +43,7 @@ def grad_h_study(r, figdir):
                 label = f"gradh_cavity_re{re}_n{n}_{method}_{g}" + (f"_k{kappa}" if kappa else "")
                 d = r.run(label, ["cavity", "--re", re, "--n", n, "--grading", "chebyshev", "--method", method,
                                   "--kernel", "W3"] + (["--kappa", kappa] if kappa else []) +
-                          ["--grad-h", g, "--no-vtk", "--max-time", "150"], cost=0.5 if n == "33" else 2)
+                          ["--grad-h", g, "--no-vtk"], cost=0.5 if n == "33" else 2)
                 cells[g] = _cavity_cell(d) if d is not None else (None, _diverged_step(r, label))
             rows.append((f"graded cavity Re {re}, {n}^2 (max dev. from Ghia u / v)",
                          f"{method}-W3" + (f" kappa {kappa}" if kappa else ""), cells))

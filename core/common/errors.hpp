@@ -28,4 +28,14 @@ void require_param(bool ok, const std::string& name, const T& value, const std::
   throw InputError(msg.str());
 }
 
+// Throws InputError "parameter = value: <where it applies>" when an option the run does not use
+// was set (away from its default): an option is refused rather than silently dropped.
+template <class T>
+void refuse_unused(bool set, const std::string& name, const T& value, const std::string& applies) {
+  if (!set) return;
+  std::ostringstream msg;
+  msg << "invalid parameter " << name << " = " << value << ": " << applies;
+  throw InputError(msg.str());
+}
+
 }  // namespace meshfree

@@ -27,6 +27,12 @@ void FlowParams::validate() const {
   require_param(gamma >= 0.0, "--gamma", gamma, ">= 0 (0: dx^2/(4 dt))");
   require_param(div_tol > 0.0, "--div-tol", div_tol, "> 0");
   require_param(max_iterations >= 1, "--max-iterations", max_iterations, ">= 1");
+  if (pressure == PressureMode::Iterate) return;
+  const FlowParams d;
+  const std::string applies = "applies only with --pressure iterate (this run: --pressure direct)";
+  refuse_unused(gamma != d.gamma, "--gamma", gamma, applies);
+  refuse_unused(div_tol != d.div_tol, "--div-tol", div_tol, applies);
+  refuse_unused(max_iterations != d.max_iterations, "--max-iterations", max_iterations, applies);
 }
 
 IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& ops,

@@ -52,6 +52,7 @@ struct FlowParams {
   double gamma = 0.0;     // iterate: 0 selects dx^2 / (4 dt) (the paper's bound)
   double div_tol = 1e-8;  // iterate: stop when max |div v| falls below
   int max_iterations = 100000;
+  // InputError on a value out of range, or on an iteration option set with --pressure direct.
   void validate() const;
 };
 

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/common/errors.hpp"
+#include "core/common/interrupt.hpp"
 #include "core/nodes/neighbour_search.hpp"
 #include "core/operators/operators.hpp"
 
@@ -250,6 +251,7 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
     std::vector<Index> canonical;  // the stencil in offset order (local weights)
 #pragma omp for schedule(dynamic, 64) reduction(+ : copied)
     for (Index i = 0; i < stencils.active_rows(); ++i) {
+      if (interrupt_signal() != 0) continue;  // a signal: the rows left are skipped, then it throws
       const auto st = stencils.of(i);
       const std::size_t start = static_cast<std::size_t>(stencils.offsets[i]);
       if (!translate.empty() && translate[i] >= 0) continue;  // copied below
@@ -292,6 +294,7 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
               w(op_index(ops[o]), static_cast<Eigen::Index>(k));
     }
   }
+  throw_if_interrupted("the weights' assembly", -1, 0.0);
   if (!translate.empty() && bad_node < 0) {
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < stencils.active_rows(); ++i) {

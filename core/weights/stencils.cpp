@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/common/errors.hpp"
+#include "core/common/interrupt.hpp"
 
 namespace meshfree {
 
@@ -207,6 +208,7 @@ Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
   Index bad_count = 0, bad_required = 0;
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index r = 0; r < n; ++r) {
+    if (interrupt_signal() != 0) continue;  // a signal: the rows left are skipped, then it throws
     const Index i = which[r];
     RowSearch row_search;
     std::vector<Index> row = stencil_of(nodes, search, engine, i, row_search);
@@ -222,6 +224,7 @@ Stencils build_stencils(const NodeSet& nodes, const NeighbourSearch& search,
     }
     rows[r] = std::move(row);
   }
+  throw_if_interrupted("the stencil search", -1, 0.0);
   if (bad_node >= 0) {
     std::ostringstream msg;
     msg << "invalid parameter " << engine.radius_parameter() << " = "

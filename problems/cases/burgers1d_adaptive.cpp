@@ -8,6 +8,7 @@
 #include "adapt/refinement_indicator.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/interrupt.hpp"
 #include "core/common/progress_display.hpp"
 #include "core/nodes/node_generators.hpp"
 #include "core/time/imex_integrator.hpp"
@@ -240,13 +241,23 @@ class Burgers1dRun {
 
   // One adaptation pass: the indicator marks, the line inserts and removes, the operators of
   // the new nodes are built and u is interpolated onto them.
+  // A signal during the pass undoes it (the line restored, nothing else changed yet), so that
+  // the checkpoint the march then writes holds the state before it.
   void adapt(double stop) {
+    const DyadicLine before = line_;
+    try {
+      adapt_pass(stop);
+    } catch (const Interrupted&) {
+      line_ = before;
+      throw;
+    }
+  }
+
+  void adapt_pass(double stop) {
     const NodeSet& nodes = *disc_->nodes;
     const Eigen::VectorXd ind = indicator_->evaluate(nodes, disc_->ops, u_.col(0));
     const DyadicLine::Change c = line_.adapt(ind, params_.adapt);
     if (c.inserted + c.removed > 0) {
-      inserted_ += c.inserted;
-      removed_ += c.removed;
       std::unique_ptr<Discretisation> next;
       try {
         next = std::make_unique<Discretisation>(line_, params_.method);
@@ -255,6 +266,8 @@ class Burgers1dRun {
                        " (" + std::to_string(line_.size()) + " nodes) failed: " + e.what());
       }
       const Eigen::VectorXd moved = transfer_field(nodes, u_.col(0), *next->nodes);
+      inserted_ += c.inserted;
+      removed_ += c.removed;
       disc_ = std::move(next);
       tally_.retire(stepper_);  // its operators were those of the old nodes
       u_ = moved;

@@ -11,6 +11,7 @@
 #include "adapt/refinement_indicator.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/interrupt.hpp"
 #include "core/common/memory_estimate.hpp"
 #include "core/common/progress_display.hpp"
 #include "core/time/imex_integrator.hpp"
@@ -77,7 +78,7 @@ void Burgers2dParams::validate() const {
   adapt.validate();
   method.validate();
   make_refinement_indicator(indicator, 1.0);  // throws InputError naming --indicator
-  require_memory_fits(std::pow(double(n0), dim), dim, MemoryModel::Explicit,
+  require_memory_fits(std::pow(double(n0), dim), dim, MemoryModel::Adaptive,
                       method.method == "rbf-fd", "--n0", std::to_string(n0));
   if (method.method == "sph")
     throw InputError(
@@ -215,11 +216,30 @@ class FrontRun {
         count_csv_({"t", "nodes", "min_dx"},
                    {"meshfree " + name_ + ": node count at every adaptation pass"}) {
     adapt_.direct_levels = params.indicator == "scaled-second-derivative";
+    // Refinement stops (exit 3) before the node set outgrows the machine's memory.
+    adapt_.max_nodes = static_cast<long>(
+        max_nodes_fitting(Dim, MemoryModel::Adaptive, params.method.method == "rbf-fd"));
+    char reason[160];
+    std::snprintf(reason, sizeof reason,
+                  "the nodes whose estimated memory fits in %.0f%% of the %.1f GB this run may use",
+                  100.0 * memory_share, machine_memory_bytes() / 1e9);
+    adapt_.max_nodes_reason = reason;
   }
 
   // The lattice refined to the initial front: adaptation passes on the exact initial data until
   // the node set stops changing (at most one level per pass).
   void refine_initial_nodes() {
+    try {
+      refine_initial_lattice();
+    } catch (const Interrupted& e) {
+      throw Interrupted(std::string(e.what()) +
+                            " (in the initial refinement, before the first step: no checkpoint, "
+                            "a restart is a new run)",
+                        e.signal());
+    }
+  }
+
+  void refine_initial_lattice() {
     disc_ = rebuild<Dim>(mesh_, params_.method, 0.0, nullptr, rows_, setup_phases_);
     for (int pass = 0; params_.adaptive && pass <= levels_; ++pass) {
       const Fields v0 = exact_fields(disc_->nodes, 0.0);
@@ -373,18 +393,26 @@ class FrontRun {
   }
 
   // One adaptation pass: marking, CGAL insertion and removal, the operators of the new nodes
-  // (rows kept where nothing changed) and V interpolated onto them, each phase timed.
+  // (rows kept where nothing changed) and V interpolated onto them, each phase timed. A signal
+  // during the pass undoes it (the node set's points restored, nothing else changed yet), so
+  // that the checkpoint the march then writes holds the state before it.
   void adapt(double stop) {
+    const Eigen::MatrixXd before = mesh_.lattice_points();
+    try {
+      adapt_pass(stop);
+    } catch (const Interrupted&) {
+      mesh_.restore(before);
+      throw;
+    }
+  }
+
+  void adapt_pass(double stop) {
     const NodeSet& nodes = disc_->nodes;
-    ++phases_.passes;
     const auto start = std::chrono::steady_clock::now();
     const typename DelaunayNodes<Dim>::Change c =
         mesh_.adapt(indicator_->evaluate(nodes, disc_->ops, V_.col(0)), adapt_);
-    phases_.marking += seconds_since(start);
+    const double marking = seconds_since(start);
     if (c.inserted + c.removed > 0) {
-      result_.inserted += c.inserted;
-      result_.removed += c.removed;
-      phases_.changed_nodes += c.inserted + c.removed;
       std::unique_ptr<Discretisation<Dim>> next =
           rebuild<Dim>(mesh_, params_.method, stop,
                        params_.incremental_rebuild ? disc_.get() : nullptr, rows_, phases_);
@@ -392,10 +420,15 @@ class FrontRun {
       const Fields moved =
           transfer_matrix(nodes, next->nodes) * V_;  // one interpolation for every component
       phases_.transfer += seconds_since(moving);
+      result_.inserted += c.inserted;
+      result_.removed += c.removed;
+      phases_.changed_nodes += c.inserted + c.removed;
       disc_ = std::move(next);
       tally_.retire(stepper_);  // its operators were those of the old nodes
       V_ = moved;
     }
+    ++phases_.passes;
+    phases_.marking += marking;
     adapt_seconds_ += seconds_since(start);
     record_nodes(stop);
   }

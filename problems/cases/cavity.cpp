@@ -35,6 +35,7 @@ void CavityParams::validate() const {
                 lid_velocity, "a magnitude in [1e-6, 1e6] (either sign)");
   validate_steady_options(steady_tol, max_time, safety, vtk_interval, newton_coarsest,
                           continuation_start);
+  refuse_unused_solver_options(*this, "lid");
   method.validate();
   flow.validate();
   newton.validate();

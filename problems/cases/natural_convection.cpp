@@ -31,6 +31,7 @@ void NatconvParams::validate() const {
                 "an odd integer in [9, 1025] (x = 0.5 must be a node line)");
   validate_steady_options(steady_tol, max_time, safety, vtk_interval, newton_coarsest,
                           continuation_start);
+  refuse_unused_solver_options(*this, "speed-bound");
   method.validate();
   flow.validate();
   newton.validate();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/interrupt.hpp"
 #include "core/common/progress_display.hpp"
 #include "problems/common/adaptive_schedule.hpp"
 
@@ -67,9 +68,20 @@ void march_segments(const FrontMarch& march, const FrontSteps& steps, AdaptiveCl
     }
     clock.t = stop;
     if (march.adaptive && stop >= clock.t_adapt + march.adapt_interval - 1e-12) {
+      const AdaptiveClock before = clock;
       clock.t_adapt = stop;
       ++clock.passes;
-      steps.adapt(stop);
+      try {
+        steps.adapt(stop);
+      } catch (const Interrupted&) {
+        // The pass left the nodes and the state as they were: the checkpoint holds them at
+        // the stop, and the restart makes the stop's pass and output before stepping on.
+        clock.t_adapt = before.t_adapt;
+        clock.passes = before.passes;
+        if (march.write_vtk && !is_output_time(outputs, stop)) steps.write_frame(stop);
+        steps.save_checkpoint(stop, clock.steps, 0.0, true);
+        throw;
+      }
     }
     if (is_output_time(outputs, stop)) {
       progress.clear();

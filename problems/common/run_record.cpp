@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <sstream>
 
 #include "core/common/interrupt.hpp"
 #include "core/time/imex_integrator.hpp"
@@ -78,7 +79,30 @@ void RunRecord::end_with(const std::exception& error) {
     fail(RunError(error.what()));
 }
 
+namespace {
+
+// The key = value lines of run.toml's section as strings (quotes dropped).
+Json options_json(const std::string& run_config) {
+  Json options = Json::object();
+  std::istringstream lines(run_config);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const std::size_t eq = line.find('=');
+    if (line.empty() || line[0] == '#' || line[0] == '[' || eq == std::string::npos) continue;
+    std::string value = line.substr(eq + 1);
+    if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+      value = value.substr(1, value.size() - 2);
+    options[line.substr(0, eq)] = value;
+  }
+  return options;
+}
+
+}  // namespace
+
 void RunRecord::begin(const std::string& run_config) {
+  // The options as given, from the start: a run that fails before it records its parameters
+  // still says what it was asked to do.
+  summary_["options"] = options_json(run_config);
   write();
   if (writes_ && !run_config.empty()) write_text_atomically(out_ / "run.toml", run_config);
 }

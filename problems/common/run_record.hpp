@@ -49,7 +49,8 @@ class RunRecord {
     }
   }
   // Writes summary.json with status "running" (once the folder exists) and, when given, the
-  // effective options as run.toml (meshfree <case> --config <out>/run.toml repeats the run).
+  // effective options as run.toml (meshfree <case> --config <out>/run.toml repeats the run) and
+  // as the summary's "options" (every option's value as a string).
   void begin(const std::string& run_config = {});
   void finish();  // status "ok", total time, writes summary.json
   // The run ended with this error: status "failed" ("interrupted" for a signal) and the message,

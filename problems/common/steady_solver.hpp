@@ -27,6 +27,47 @@ std::string steady_solver_name(SteadySolver s);
 // n x n run with that solver. InputError naming the option otherwise.
 void validate_steady_run(SteadySolver solver, const CheckpointParams& checkpoint,
                          const MethodParams& method, int n);
+// InputError for an option set (away from the case's default) that the chosen solver does not
+// use: the march's (pressure coupling, integrator, step limit, steady tolerance, frames,
+// extrapolation) under --solver newton, Newton's (tolerances, grid sequencing, continuation)
+// under --solver march. P: CavityParams or NatconvParams; bound_name: its --step-limit bound.
+template <class P>
+void refuse_unused_solver_options(const P& p, const std::string& bound_name) {
+  const P d;
+  if (p.solver == SteadySolver::Newton) {
+    const std::string a = "applies only with --solver march (this run: --solver newton)";
+    refuse_unused(p.flow.pressure != d.flow.pressure, "--pressure",
+                  p.flow.pressure == PressureMode::Iterate ? "iterate" : "direct", a);
+    refuse_unused(p.flow.gamma != d.flow.gamma, "--gamma", p.flow.gamma, a);
+    refuse_unused(p.flow.div_tol != d.flow.div_tol, "--div-tol", p.flow.div_tol, a);
+    refuse_unused(p.flow.max_iterations != d.flow.max_iterations, "--max-iterations",
+                  p.flow.max_iterations, a);
+    refuse_unused(p.flow.scheme != d.flow.scheme, "--scheme", time_scheme_name(p.flow.scheme), a);
+    refuse_unused(p.safety != d.safety, "--safety", p.safety, a);
+    refuse_unused(p.steady_tol != d.steady_tol, "--steady-tol", p.steady_tol, a);
+    refuse_unused(p.max_time != d.max_time, "--max-time", p.max_time, a);
+    refuse_unused(p.vtk_interval != d.vtk_interval, "--vtk-interval", p.vtk_interval, a);
+    refuse_unused(p.step_limit != d.step_limit, "--step-limit",
+                  step_limit_name(p.step_limit, bound_name), a);
+    if constexpr (requires { p.extrapolation; }) {
+      refuse_unused(p.extrapolation.interval != d.extrapolation.interval,
+                    "--extrapolation-interval", p.extrapolation.interval, a);
+      refuse_unused(p.extrapolation.window != d.extrapolation.window, "--extrapolation-window",
+                    p.extrapolation.window, a);
+    }
+    return;
+  }
+  const std::string a = "applies only with --solver newton (this run: --solver march)";
+  refuse_unused(p.newton.tol != d.newton.tol, "--newton-tol", p.newton.tol, a);
+  refuse_unused(p.newton.max_iterations != d.newton.max_iterations, "--newton-max-iterations",
+                p.newton.max_iterations, a);
+  refuse_unused(p.newton.refactor_after != d.newton.refactor_after, "--refactor-after",
+                p.newton.refactor_after, a);
+  refuse_unused(p.newton.max_solves != d.newton.max_solves, "--max-solves", p.newton.max_solves, a);
+  refuse_unused(p.newton_coarsest != d.newton_coarsest, "--newton-coarsest", p.newton_coarsest, a);
+  refuse_unused(p.continuation_start != d.continuation_start, "--continuation-start",
+                p.continuation_start, a);
+}
 // The ranges of the options both steady cases take (the march's and the Newton solve's).
 void validate_steady_options(double steady_tol, double max_time, double safety, double vtk_interval,
                              int newton_coarsest, double continuation_start);

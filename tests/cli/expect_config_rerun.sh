@@ -24,7 +24,7 @@ check_case() {
   echo "expect_config_rerun: $case repeated ($frames frames identical)"
 }
 check_case heat --n 17 --method rbf-fd --scheme rk4 --times 0.01,0.03
-check_case burgers1d-adaptive --n0 17 --max-levels 3 --kernel W3 --times 0.1,0.3
+check_case burgers1d-adaptive --n0 17 --max-levels 3 --method gsph --kernel W3 --times 0.1,0.3
 expect_exit2() {
   "$exe" heat --config "$1" --out "$out/bad" >/dev/null 2>"$out/err"
   local rc=$?

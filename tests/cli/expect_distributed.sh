@@ -19,6 +19,7 @@ set -u
 exe=$1 out=$2
 fail() { echo "expect_distributed: $*"; exit 1; }
 . "$(dirname "$0")/distributed_helpers.sh"
+kernel() { [ "$1" = gsph ] && echo "--kernel W3"; }  # GSPH's kernel (other methods refuse it)
 for method in rbf-fd gsph; do
   args=(burgers3d --n 13 --nu 0.1 --method "$method" --times 0.05,0.1 --no-vtk)
   "$exe" "${args[@]}" --threads 1 --out "$out/$method.1" >/dev/null 2>"$out/err" || fail "$method on 1 process: $(cat "$out/err")"
@@ -77,7 +78,7 @@ rc=$?
 # processes (at t = 2 L^2/nu) finishes on 1 with the uninterrupted run's last frame.
 for case in "gsph 2" "rbf-fd 3"; do
   read -r method p <<<"$case"
-  args=(poiseuille --n 21 --method "$method" --kernel W3 --threads 1)
+  args=(poiseuille --n 21 --method "$method" $(kernel "$method") --threads 1)
   "$exe" "${args[@]}" --out "$out/pois.$method.1" >/dev/null 2>"$out/err" || fail "poiseuille $method on 1 process: $(cat "$out/err")"
   mpi "$p" "$exe" "${args[@]}" --out "$out/pois.$method.$p" >/dev/null 2>"$out/err" ||
     fail "poiseuille $method on $p processes: $(cat "$out/err")"
@@ -136,7 +137,7 @@ done
 # solve along y = 1 couples nodes of both processes.
 for layout in grid scattered; do
   for method in rbf-fd gsph; do
-    args=(heat --n 21 --layout "$layout" --method "$method" --kernel W3)
+    args=(heat --n 21 --layout "$layout" --method "$method" $(kernel "$method"))
     "$exe" "${args[@]}" --threads 1 --out "$out/heat.$layout.$method.1" >/dev/null 2>"$out/err" ||
       fail "heat $layout $method on 1 process: $(cat "$out/err")"
     mpi 2 "$exe" "${args[@]}" --threads 1 --out "$out/heat.$layout.$method.2" >"$out/log" 2>"$out/err" ||
@@ -178,7 +179,7 @@ compare "$out/b3.imex.1" "$out/b3.imex.2" diagonal_profiles.csv
 # the Morton split (-mat_partitioning_type current; PT-Scotch may leave the side to one) cuts the
 # side between two of them (checked), and the joint solve spans processes.
 for method in rbf-fd gsph; do
-  mpi 3 "$exe" heat --n 21 --method "$method" --kernel W3 --threads 1 --out "$out/heat.3.$method" \
+  mpi 3 "$exe" heat --n 21 --method "$method" $(kernel "$method") --threads 1 --out "$out/heat.3.$method" \
     -mat_partitioning_type current >/dev/null 2>"$out/err" ||
     fail "heat $method on 3 processes: $(cat "$out/err")"
   compare "$out/heat.grid.$method.1" "$out/heat.3.$method" errors.csv

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A run that fails outside its solve phase still ends its summary.json with the true status: a
 # Newton cavity whose first frame cannot be written (a folder stands at its name) exits 3, and
-# summary.json says "failed" with the error naming that file (it was left at "running").
+# summary.json says "failed" with the error naming that file (it was left at "running"), and it
+# records the options the run was given (they were empty).
 # Usage: expect_failed_summary.sh EXE OUT
 set -u
 exe=$1 out=$2
@@ -17,5 +18,7 @@ import json, sys
 s = json.load(open(sys.argv[1]))
 assert s["status"] == "failed", s["status"]
 assert "cavity_0000.vtu" in s["error"], s["error"]
+o = s["options"]
+assert o["re"] == "100" and o["n"] == "17" and o["solver"] == "newton", o
 P
 echo "expect_failed_summary: ok"

@@ -2,6 +2,7 @@
 // an adaptation stop: the stop's adaptation and output were not done yet, so the restart does them
 // before stepping on and ends exactly where the uninterrupted run ends (the timing-based kill -9 /
 // SIGTERM tests in tests/cli rarely hit this step; here every segment is one step long).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <filesystem>
@@ -24,9 +25,15 @@ void check_pending_stop_restart(Params p, const std::string& name, Run run) {
   const auto full = run(p);
 
   install_interrupt_handlers();
-  std::raise(SIGTERM);  // the flag is set: the first step stops the run
-  p.out = dir / "stopped";
-  REQUIRE_THROWS_AS(run(p), Interrupted);
+  // The signal arrives in the first step (the loop's per-step hook raises it): the set-up, which
+  // a pending signal stops too, is over by then.
+  Params stopped = p;
+  stopped.time.agree = [](int status) {
+    std::raise(SIGTERM);
+    return std::max(status, 2);
+  };
+  stopped.out = p.out = dir / "stopped";
+  REQUIRE_THROWS_AS(run(stopped), Interrupted);
   clear_interrupt();
   const Checkpoint cp = read_checkpoint(p.out, name);
   CHECK(cp.step == 1);

@@ -52,7 +52,7 @@ TEST_CASE("steady Newton: the cavity's Newton solution is the marched steady sta
       p.n = 33;
       p.method.method = method;
       p.solver = k == 0 ? SteadySolver::Newton : SteadySolver::March;
-      p.steady_tol = 1e-11;
+      if (k == 1) p.steady_tol = 1e-11;  // the march's (Newton refuses it)
       p.write_vtk = false;
       p.reference_dir = MESHFREE_TEST_DATA;
       p.out = fs::path(MESHFREE_TEST_SCRATCH) /
@@ -81,8 +81,10 @@ TEST_CASE("steady Newton: natural convection's Newton solution is the marched st
       p.n = 17;
       p.method.method = method;
       p.solver = k == 0 ? SteadySolver::Newton : SteadySolver::March;
-      p.steady_tol = 1e-10;
-      p.max_time = 50.0;
+      if (k == 1) {  // the march's (Newton refuses them)
+        p.steady_tol = 1e-10;
+        p.max_time = 50.0;
+      }
       p.write_vtk = false;
       p.reference_dir = MESHFREE_TEST_DATA;
       p.out = fs::path(MESHFREE_TEST_SCRATCH) /
