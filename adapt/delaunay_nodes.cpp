@@ -136,7 +136,9 @@ struct DelaunayNodes<Dim>::Impl {
   // depends on the history and, through CGAL's address-ordered handle sets, on where the
   // allocator put the faces: lattice points are co-circular, so which Delaunay triangulation
   // results, and the volumes summed over it, changed from run to run.)
-  void rebuild(std::vector<std::pair<Point, VertexInfo>> pts) {
+  // interruptible: a signal stops it (the triangulation then stays as it was); a restore, which
+  // undoes an interrupted pass, is not.
+  void rebuild(std::vector<std::pair<Point, VertexInfo>> pts, bool interruptible = false) {
     std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
       for (int k = Dim - 1; k >= 0; --k)
         if (a.first[k] != b.first[k]) return a.first[k] < b.first[k];
@@ -144,9 +146,10 @@ struct DelaunayNodes<Dim>::Impl {
     });
     typename C::Triangulation fresh;
     Vertex hint;
-    for (const auto& [p, info] : pts) {
-      hint = C::insert_near(fresh, p, hint);
-      hint->info() = info;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      if (interruptible && k % 256 == 0) throw_if_interrupted("the adaptation", -1, 0.0);
+      hint = C::insert_near(fresh, pts[k].first, hint);
+      hint->info() = pts[k].second;
     }
     dt.swap(fresh);
     reorder();
@@ -165,7 +168,7 @@ struct DelaunayNodes<Dim>::Impl {
     std::vector<std::pair<Point, VertexInfo>> pts;
     for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
       pts.emplace_back(v->point(), v->info());
-    rebuild(std::move(pts));
+    rebuild(std::move(pts), true);
   }
 
   void reorder() {
@@ -399,7 +402,7 @@ typename DelaunayNodes<Dim>::Change DelaunayNodes<Dim>::adapt(
                      " nodes, beyond its bound of " + std::to_string(params.max_nodes) + " (" +
                      params.max_nodes_reason + "); raise --threshold or lower --max-levels");
     for (std::size_t k = 0; k < pts.size(); ++k) {
-      if (k % 4096 == 0) throw_if_interrupted("the adaptation", -1, 0.0);
+      if (k % 64 == 0) throw_if_interrupted("the adaptation", -1, 0.0);  // flips can be slow
       const auto& p = pts[k];
       const std::size_t before = m.dt.number_of_vertices();
       const Vertex v = m.dt.insert(p);

@@ -1,10 +1,12 @@
 // meshfree: GSPH and RBF meshfree solvers, one subcommand per case of SPEC §6.
 // Exit codes: 0 success, 2 bad input (the message names the parameter), 3 the run failed,
-// 130 / 143 stopped by SIGINT / SIGTERM. Under mpirun every process exits with the same code;
+// 130 / 143 stopped by SIGINT / SIGTERM, 1 MPI could not start (Open MPI aborts the process
+// with its own message before PETSc returns). Under mpirun every process exits with the same code;
 // a bad input is reported by the first process only, a failure by each process that saw it.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -62,7 +64,16 @@ int main(int argc, char** argv) {
   };
   std::unique_ptr<meshfree::PetscSession> petsc;
   try {
-    app.parse(int(ours.size()), ours.data());
+    try {
+      app.parse(int(ours.size()), ours.data());
+    } catch (const meshfree::InputError&) {
+      throw;
+    } catch (const std::logic_error& e) {  // a conversion inside CLI11 (std::stoll of a flag)
+      throw meshfree::InputError(
+          std::string("invalid value in the options: the parser's conversion (") + e.what() +
+          ") failed; a flag takes true, false, on, off, yes, no, 1 or 0, a number must fit its "
+          "option");
+    }
     meshfree::cli::require_config_sections(app);
     for (auto& runner : runners) runner.prepare();
   } catch (const CLI::CallForHelp& e) {

@@ -171,7 +171,8 @@ void add_config_option(CLI::App& app) {
         "Also: --config FILE reads these options from a TOML file (a [" + sub->get_name() +
         "] section, e.g. the run.toml a run writes); PETSc options follow with one dash "
         "(-snes_monitor). "
-        "Exit codes: 0 ok, 2 bad input, 3 the run failed, 130/143 interrupted by SIGINT/SIGTERM.");
+        "Exit codes: 0 ok, 2 bad input, 3 the run failed, 130/143 interrupted by SIGINT/SIGTERM, "
+        "1 MPI could not start (Open MPI's message says why).");
     sub->fallthrough();
     sub->allow_config_extras(CLI::config_extras_mode::error);
   }

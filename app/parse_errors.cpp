@@ -28,8 +28,8 @@ std::string parse_error_message(const CLI::ParseError& e, const CLI::App& app) {
     static const std::regex form("Could not convert: (\\S+) = (.*)");
     if (std::regex_match(what, m, form))
       return "invalid parameter " + m[1].str() + " = " + m[2].str() +
-             ": out of range for the option's number type (see meshfree " + parsed_case(app) +
-             " --help for its range)";
+             ": not a value of this option's type, or beyond its range (meshfree " +
+             parsed_case(app) + " --help gives its type and default)";
   }
   if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
     static const std::regex form("(\\S+): At Most 1 required but received (\\d+)");

@@ -35,6 +35,7 @@ add_executable(meshfree_tests
   problems/test_cavity.cpp
   problems/test_corner_stokes_flow.cpp
   problems/test_natural_convection.cpp
+  problems/test_reference_table.cpp
   problems/test_steady_newton.cpp
   problems/test_imex_cases.cpp
   problems/test_burgers2d.cpp
@@ -153,6 +154,8 @@ meshfree_script_test(adaptive_bounds expect_adaptive_bounds.sh)
 meshfree_script_test(config_file_repeats_a_run expect_config_rerun.sh)
 # Under a file-size limit a serial run starts (no MPI store in files) and a write beyond it fails.
 meshfree_script_test(file_size_limit expect_file_size_limit.sh)
+# Serial runs side by side start MPI and write checkpoints without stepping on each other.
+meshfree_script_test(concurrent_runs expect_concurrent_runs.sh)
 # A failure outside the solve phase (the first frame) still records "failed" in summary.json.
 meshfree_script_test(failed_summary expect_failed_summary.sh)
 # Numbers are decimal, the periodic channel takes its smallest sizes, a
@@ -167,6 +170,9 @@ meshfree_cli_test(iterate_option_with_direct 2 "--gamma = 0.5: applies only with
 meshfree_cli_test(kernel_with_rbf_fd 2 "--kernel = W5: applies only with --method gsph or sph" cavity --n 13 --re 100 --method rbf-fd --kernel W5)
 meshfree_cli_test(option_given_twice 2 "--n = 11, 13: given 2 times" heat --n 11 --n 13)
 meshfree_cli_test(unknown_argument 2 "invalid arguments .*--bogus.*: not options of meshfree heat" heat --n 11 --bogus 3)
+# Found by validation/fuzz_inputs.py: a flag given a number beyond 64 bits (CLI11's std::stoll)
+# was a failed run (exit 3); it is bad input.
+meshfree_cli_test(flag_huge_value 2 "invalid value in the options: the parser's conversion" heat --n 11 --times 0.001 --no-vtk=99999999999999999999)
 meshfree_cli_test(no_case 2 "no case given: run meshfree <case> .options., the cases are derivative-study, heat")
 meshfree_cli_test(poiseuille_smallest 0 "max .u - u_exact. / u_max = [0-9.]+e-1[0-9]" poiseuille --n 7 --re 100)
 meshfree_cli_test(poiseuille_n8 0 "max .u - u_exact. / u_max" poiseuille --n 8 --re 100 --method rbf-fd)

@@ -85,53 +85,155 @@ SparseMatrix normal_derivative_rows(const NodeSet& nodes, std::span<const Sparse
   return normal_rows(nodes, gradient_of(nodes, grad), rows);
 }
 
-BoundaryInsertion::BoundaryInsertion(const NodeSet& nodes, const Operators& ops)
-    : nodes_(nodes),
-      version_(nodes.version()),
-      dirichlet_(nodes.nodes_of_kind(BoundaryKind::Dirichlet)),
-      neumann_(nodes.nodes_of_kind(BoundaryKind::Neumann)),
-      tag_values_(Eigen::VectorXd::Zero(nodes.size())) {
-  for (Index i = 0; i < nodes.size(); ++i) tag_values_[i] = nodes.tag(i).value;
-  if (neumann_.empty()) return;
-  for (Index i : neumann_)
-    if (nodes.tag(i).normal.squaredNorm() < 0.5)
-      throw InputError("Neumann node " + std::to_string(i) + " has no outward normal");
-  neumann_rows_ = normal_derivative_rows(nodes, ops, neumann_);
-  const SparseMatrix& rows = neumann_rows_;
-  std::vector<Index> col_of(nodes.size(), -1);
-  for (std::size_t k = 0; k < neumann_.size(); ++k) col_of[neumann_[k]] = static_cast<Index>(k);
-  std::vector<Eigen::Triplet<double>> nn, rest;
-  for (Index r = 0; r < rows.rows(); ++r)
-    for (SparseMatrix::InnerIterator it(rows, r); it; ++it) {
-      if (col_of[it.col()] >= 0)
-        nn.emplace_back(r, col_of[it.col()], it.value());
-      else
-        rest.emplace_back(r, it.col(), it.value());
-    }
-  Eigen::SparseMatrix<double> b(rows.rows(), rows.rows());
-  b.setFromTriplets(nn.begin(), nn.end());
-  coupling_.resize(rows.rows(), nodes.size());
-  coupling_.setFromTriplets(rest.begin(), rest.end());
-  neumann_lu_.compute(b);
-  if (neumann_lu_.info() != Eigen::Success)
-    throw RunError(
-        "BoundaryInsertion: the Neumann rows are singular (no node value reproduces "
-        "the prescribed normal derivative)");
-  rhs_.resize(rows.rows());
-  fn_.resize(rows.rows());
+namespace {
+
+std::vector<SparseMatrix> gradient_copy(const NodeSet& nodes, const Operators& ops) {
+  std::vector<SparseMatrix> g;
+  for (int a = 0; a < nodes.dim(); ++a) g.push_back(ops.get(first_derivative(a)));
+  return g;
 }
 
-void BoundaryInsertion::apply(StridedVector f) { apply(f, tag_values_); }
+}  // namespace
+
+BoundaryInsertion::BoundaryInsertion(const NodeSet& nodes, const Operators& ops)
+    : BoundaryInsertion(nodes, gradient_copy(nodes, ops)) {}
+
+BoundaryInsertion::BoundaryInsertion(const NodeSet& row_nodes, std::span<const SparseMatrix> grad,
+                                     RowExchange exchange)
+    : nodes_(row_nodes), version_(row_nodes.version()), exchange_(std::move(exchange)) {
+  const int dim = row_nodes.dim();
+  if (static_cast<int>(grad.size()) < dim)
+    throw RunError("BoundaryInsertion: " + std::to_string(grad.size()) +
+                   " gradient operators for " + std::to_string(dim) + " dimensions");
+  const Index n = grad[0].rows(), columns = grad[0].cols();
+  for (int a = 0; a < dim; ++a)
+    if (grad[a].rows() != n || grad[a].cols() != columns || n > row_nodes.size())
+      throw RunError("BoundaryInsertion: the gradient operators are not the rows x columns");
+  const std::vector<Index>& col_node = exchange_.column_node;
+  if (!col_node.empty() && static_cast<Index>(col_node.size()) != columns)
+    throw RunError("BoundaryInsertion: the exchange numbers another column count");
+  auto node_of = [&](Index c) { return col_node.empty() ? c : col_node[c]; };
+  // The joint system's numbering: every process's Neumann nodes in node-set order.
+  std::vector<int> mine;
+  for (Index r = 0; r < n; ++r)
+    if (row_nodes.tag(r).kind == BoundaryKind::Neumann) mine.push_back(int(node_of(r)));
+  std::vector<int> all = exchange_.gather_ints ? exchange_.gather_ints(mine) : mine;
+  std::sort(all.begin(), all.end());
+  const Index total = static_cast<Index>(all.size());
+  auto number = [&](Index node) -> Index {
+    const auto it = std::lower_bound(all.begin(), all.end(), static_cast<int>(node));
+    return it != all.end() && *it == node ? static_cast<Index>(it - all.begin()) : -1;
+  };
+  tag_values_ = Eigen::VectorXd::Zero(n);
+  std::vector<int> entry_index;  // (row, column) pairs of the joint system, this process's rows
+  std::vector<double> entry_value;
+  std::vector<Eigen::Triplet<double>> coupling, rows;
+  std::vector<double> row(static_cast<std::size_t>(columns), 0.0);
+  std::vector<char> marked(row.size(), 0);
+  std::vector<int> touched;
+  for (Index r = 0; r < n; ++r) {
+    const BoundaryTag& tag = row_nodes.tag(r);
+    tag_values_[r] = tag.value;
+    if (tag.kind == BoundaryKind::Dirichlet) dirichlet_.push_back(r);
+    if (tag.kind != BoundaryKind::Neumann) continue;
+    if (tag.normal.squaredNorm() < 0.5)
+      throw InputError("Neumann node " + std::to_string(node_of(r)) + " has no outward normal");
+    const Index q = static_cast<Index>(neumann_.size());
+    neumann_.push_back(r);
+    neumann_number_.push_back(number(node_of(r)));
+    // n . grad of this row, summed over the axes in axis order.
+    for (int a = 0; a < dim; ++a) {
+      if (tag.normal[a] == 0.0) continue;
+      for (SparseMatrix::InnerIterator it(grad[a], r); it; ++it) {
+        if (!marked[it.col()]) {
+          marked[it.col()] = 1;
+          touched.push_back(static_cast<int>(it.col()));
+        }
+        row[it.col()] += tag.normal[a] * it.value();
+      }
+    }
+    std::sort(touched.begin(), touched.end());
+    for (int c : touched) {
+      rows.emplace_back(q, c, row[c]);
+      const Index k = number(node_of(c));
+      if (k >= 0) {
+        entry_index.push_back(static_cast<int>(neumann_number_.back()));
+        entry_index.push_back(static_cast<int>(k));
+        entry_value.push_back(row[c]);
+      } else {
+        coupling.emplace_back(q, c, row[c]);
+      }
+      row[c] = 0.0;
+      marked[c] = 0;
+    }
+    touched.clear();
+  }
+  const Index m = static_cast<Index>(neumann_.size());
+  coupling_.resize(m, columns);
+  coupling_.setFromTriplets(coupling.begin(), coupling.end());
+  neumann_rows_.resize(m, columns);
+  neumann_rows_.setFromTriplets(rows.begin(), rows.end());
+  rhs_ = Eigen::VectorXd::Zero(total);
+  solved_ = Eigen::VectorXd::Zero(total);
+  if (total == 0) return;
+  const std::vector<int> all_index =
+      exchange_.gather_ints ? exchange_.gather_ints(entry_index) : entry_index;
+  const std::vector<double> all_value =
+      exchange_.gather_doubles ? exchange_.gather_doubles(entry_value) : entry_value;
+  std::vector<Eigen::Triplet<double>> joint;
+  joint.reserve(all_value.size());
+  for (std::size_t e = 0; e < all_value.size(); ++e)
+    joint.emplace_back(all_index[2 * e], all_index[2 * e + 1], all_value[e]);
+  Eigen::SparseMatrix<double> b(total, total);
+  b.setFromTriplets(joint.begin(), joint.end());
+  lu_.compute(b);
+  if (lu_.info() != Eigen::Success)
+    throw RunError(
+        "BoundaryInsertion: the Neumann rows are singular (no node value reproduces the "
+        "prescribed normal derivative)");
+}
+
+void BoundaryInsertion::apply(StridedVector f) { insert(f, nullptr, Data::Tags); }
 
 void BoundaryInsertion::apply(StridedVector f, const Eigen::Ref<const Eigen::VectorXd>& values) {
+  if (values.size() != f.size()) throw RunError("BoundaryInsertion::apply: one value per row");
+  insert(f, values.data(), Data::Given);
+}
+
+void BoundaryInsertion::apply_homogeneous(StridedVector f) { insert(f, nullptr, Data::Zero); }
+
+void BoundaryInsertion::insert(StridedVector f, const double* values, Data data) {
   if (nodes_.version() != version_)
     throw RunError("BoundaryInsertion: the node set changed; rebuild the boundary insertion");
-  for (Index i : dirichlet_) f[i] = values[i];
-  if (neumann_.empty()) return;
-  for (std::size_t k = 0; k < neumann_.size(); ++k) rhs_[k] = values[neumann_[k]];
-  rhs_.noalias() -= coupling_ * f;
-  fn_ = neumann_lu_.solve(rhs_);
-  for (std::size_t k = 0; k < neumann_.size(); ++k) f[neumann_[k]] = fn_[k];
+  if (f.size() != tag_values_.size())
+    throw RunError("BoundaryInsertion::apply: " + std::to_string(f.size()) + " values for " +
+                   std::to_string(tag_values_.size()) + " rows");
+  auto value = [&](Index r) {
+    return data == Data::Zero ? 0.0 : data == Data::Given ? values[r] : tag_values_[r];
+  };
+  for (Index r : dirichlet_) f[r] = value(r);
+  if (rhs_.size() == 0) return;
+  // The values the rows read, the Dirichlet values above included.
+  const double* x = f.data();
+  Index stride = f.innerStride();
+  if (exchange_.with_halo) {
+    if (stride != 1) {
+      rows_copy_ = f;
+      x = rows_copy_.data();
+    }
+    x = exchange_.with_halo(x);
+    stride = 1;
+  }
+  rhs_.setZero();
+  for (Index q = 0; q < coupling_.rows(); ++q) {
+    double s = value(neumann_[q]);
+    for (SparseMatrix::InnerIterator it(coupling_, q); it; ++it)
+      s -= it.value() * x[it.col() * stride];
+    rhs_[neumann_number_[q]] = s;
+  }
+  if (exchange_.sum) exchange_.sum(rhs_);
+  solved_ = lu_.solve(rhs_);
+  for (std::size_t q = 0; q < neumann_.size(); ++q) f[neumann_[q]] = solved_[neumann_number_[q]];
 }
 
 namespace {

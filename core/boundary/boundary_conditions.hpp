@@ -6,6 +6,8 @@
 #pragma once
 
 #include <Eigen/SparseLU>
+#include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -23,34 +25,68 @@ SparseMatrix normal_derivative_rows(const NodeSet& nodes, const Operators& ops,
 SparseMatrix normal_derivative_rows(const NodeSet& nodes, std::span<const SparseMatrix> grad,
                                     const std::vector<Index>& rows);
 
+// How the rows of a boundary insertion are spread over processes. The default is one process:
+// every node a row, no halo, nothing to gather or sum. A distributed run's
+// (core/parallel/distributed_boundary) numbers the columns by node, gathers the joint system over
+// the processes, fetches the halo's values and sums the right-hand sides.
+struct RowExchange {
+  std::vector<Index> column_node;  // node-set index of each column; empty: column c is node c
+  // Every process's entries, in process order, on every process.
+  std::function<std::vector<int>(const std::vector<int>&)> gather_ints;
+  std::function<std::vector<double>(const std::vector<double>&)> gather_doubles;
+  std::function<void(Eigen::VectorXd&)> sum;  // element-wise over the processes, in place
+  // The values the rows read (the rows', then the halo's) of a field given on the rows.
+  std::function<const double*(const double* rows)> with_halo;
+};
+
+// Dirichlet rows take their value; the Neumann rows' values make n.grad meet the prescribed
+// derivative, solved jointly over every Neumann node of the node set (K of them, a side: ~sqrt(N)
+// in 2D): the K x K system is gathered and factorised once on every process, and each insertion
+// forms its rows' right-hand sides from the rows' and the halo's values, sums them over the
+// processes (K numbers) and solves.
 class BoundaryInsertion {
  public:
   // One field, possibly a column of a multi-field state (strided).
   using StridedVector = Eigen::Ref<Eigen::VectorXd, 0, Eigen::InnerStride<>>;
+  // One process: every node of the set a row, the gradient of ops.
   BoundaryInsertion(const NodeSet& nodes, const Operators& ops);
+  // The rows are the first grad[0].rows() nodes of row_nodes (their tags the conditions), grad
+  // their d/dx_a, a < dim (rows x columns, the columns as the exchange numbers them). The joint
+  // system numbers the Neumann nodes of all processes in node-set order. row_nodes must outlive
+  // the insertion (a change of it is refused at apply). Collective when the exchange is a
+  // distributed run's.
+  BoundaryInsertion(const NodeSet& row_nodes, std::span<const SparseMatrix> grad,
+                    RowExchange exchange = {});
 
-  // Boundary values from the node tags.
+  // Boundary values from the node tags. Collective, as every apply.
   void apply(StridedVector f);
-  // Boundary values per node (entries at interior nodes are ignored): u for Dirichlet nodes,
-  // du/dn for Neumann nodes. For time-dependent boundary data.
+  // Boundary values per row (entries at interior rows are ignored): u for Dirichlet rows,
+  // du/dn for Neumann rows. For time-dependent boundary data.
   void apply(StridedVector f, const Eigen::Ref<const Eigen::VectorXd>& values);
+  // Zero boundary data (the operator with the boundary values eliminated, for a step limit).
+  void apply_homogeneous(StridedVector f);
 
+  // Rows with a condition (Dirichlet, Neumann), in row order.
   const std::vector<Index>& dirichlet() const { return dirichlet_; }
   const std::vector<Index>& neumann() const { return neumann_; }
-  // n.grad at the Neumann nodes (one row per neumann() entry, all columns): the rows a steady
-  // solve imposes, rows * f = du/dn.
+  // n.grad at the Neumann rows (one row per neumann() entry, the columns of grad): the rows a
+  // steady solve imposes, rows * f = du/dn.
   const SparseMatrix& neumann_rows() const { return neumann_rows_; }
-  // The boundary data from the node tags (u at Dirichlet nodes, du/dn at Neumann nodes).
+  // The boundary data from the node tags, per row (u at Dirichlet rows, du/dn at Neumann rows).
   const Eigen::VectorXd& tag_values() const { return tag_values_; }
 
  private:
+  enum class Data { Tags, Given, Zero };
+  void insert(StridedVector f, const double* values, Data data);
   const NodeSet& nodes_;
   std::uint64_t version_;
+  RowExchange exchange_;
   std::vector<Index> dirichlet_, neumann_;
+  std::vector<Index> neumann_number_;  // each Neumann row's number in the joint system
   SparseMatrix neumann_rows_;
-  SparseMatrix coupling_;  // Neumann rows restricted to the non-Neumann columns
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> neumann_lu_;  // Neumann rows, Neumann columns
-  Eigen::VectorXd tag_values_, rhs_, fn_;
+  SparseMatrix coupling_;  // Neumann rows x columns, without the joint system's columns
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;  // the joint system
+  Eigen::VectorXd tag_values_, rhs_, solved_, rows_copy_;
 };
 
 // The gradient operators (Dx, Dy, Dz) for the Neumann rows. With decoupled, each Neumann node's

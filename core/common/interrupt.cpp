@@ -17,7 +17,9 @@ void install_interrupt_handlers() {
   struct sigaction action {};
   action.sa_handler = on_signal;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = 0;
+  // Restarted, not failed: a system call the signal interrupts (inside MPI-IO, PETSc or VTK) goes
+  // on, and the run stops at its next check of the flag.
+  action.sa_flags = SA_RESTART;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   // A write beyond the file-size limit (ulimit -f) then fails with EFBIG, which the writers

@@ -43,7 +43,9 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
                                        const FlowPartition& partition)
     : nodes_(nodes),
       ops_(ops),
-      partition_(partition),
+      own_group_(MPI_COMM_SELF),
+      own_block_(one_process_block(ops.get(Op::Dx).rows())),
+      partition_(partition.block ? partition : FlowPartition{&own_group_, &own_block_}),
       walls_(walls),
       wall_velocity_(std::move(wall_velocity)),
       params_(params),
@@ -52,8 +54,8 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       has_background_(background != nullptr),
       background_(background ? *background : BackgroundFlow{}),
       projection_(nodes, ops, walls,
-                  partition.split() || !walls.empty() ? pinned_wall(partition, walls) : 0,
-                  partition),
+                  partition_.split() || !walls.empty() ? pinned_wall(partition_, walls) : 0,
+                  partition_),
       v_(Fields::Zero(ops.get(Op::Dx).rows(), scalar ? 3 : 2)),
       gx_(v_.rows(), v_.cols()),
       gy_(v_.rows(), v_.cols()),
@@ -62,10 +64,11 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       px_(v_.rows()),
       py_(v_.rows()) {
   params_.validate();
-  const bool split = partition_.split();
+  const ProcessGroup& group = *partition_.group;
+  const DistributedBlock& block = *partition_.block;
   const Index n = v_.rows();  // the rows: every node, or the owned ones
   if (has_scalar_) {
-    if (split ? scalar_.distributed_bc == nullptr : scalar_.bc == nullptr)
+    if (scalar_.bc == nullptr)
       throw InputError("IncompressibleFlow: the active scalar needs its boundary insertion");
     require_param(scalar_.diffusivity > 0.0 && std::isfinite(scalar_.diffusivity),
                   "scalar diffusivity", scalar_.diffusivity, "> 0");
@@ -82,10 +85,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
         background_.gradient.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
   }
   const SparseMatrix lap = without_rows(ops.get(Op::Laplacian), walls);
-  auto radius = [&](const SparseMatrix& a) {
-    return split ? distributed_spectral_radius(*partition_.group, *partition_.block, a)
-                 : spectral_radius_estimate(a);
-  };
+  auto radius = [&](const SparseMatrix& a) { return distributed_spectral_radius(group, block, a); };
   rho_lap_ = radius(lap);
   rho_dx_ = radius(without_rows(ops.get(Op::Dx), walls));
   rho_dy_ = radius(without_rows(ops.get(Op::Dy), walls));
@@ -95,8 +95,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
     for (Index i = 0; i < n; ++i)
       if (!wall[i]) interior_.push_back(i);
   }
-  min_dx_ = nodes.min_spacing();
-  if (split) min_dx_ = -partition_.group->max(-min_dx_);  // the whole set's
+  min_dx_ = -partition_.max(-nodes.min_spacing());  // the whole set's
   if (has_background_) {
     // The convection w.grad V acts on w like a local rate |grad V| (large near a singular
     // corner, above all on graded nodes): it joins the advection radius of the step limit.
@@ -105,41 +104,25 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
           &background_.gradient(i, 0));
       background_rate_ = std::max(background_rate_, g.norm());
     }
-    if (split) background_rate_ = partition_.group->max(background_rate_);
+    background_rate_ = partition_.max(background_rate_);
   }
-  if (split) {
-    ghosted_v_ =
-        std::make_unique<GhostedFields>(*partition_.group, *partition_.block, int(v_.cols()));
-    ghosted_f_ = std::make_unique<GhostedFields>(*partition_.group, *partition_.block, 1);
+  if (partition_.has_halo()) {  // products read it
+    ghosted_v_ = std::make_unique<GhostedFields>(group, block, int(v_.cols()));
+    ghosted_f_ = std::make_unique<GhostedFields>(group, block, 1);
   }
   if (has_scalar_) {
     // The scalar's diffusion limit from the Laplacian it really sees: boundary values
     // eliminated (homogeneous data), which the Neumann rows change.
-    std::vector<Index> fixed =
-        split ? scalar_.distributed_bc->dirichlet() : scalar_.bc->dirichlet();
-    const std::vector<Index>& neumann =
-        split ? scalar_.distributed_bc->neumann() : scalar_.bc->neumann();
+    std::vector<Index> fixed = scalar_.bc->dirichlet();
+    const std::vector<Index>& neumann = scalar_.bc->neumann();
     fixed.insert(fixed.end(), neumann.begin(), neumann.end());
     const SparseMatrix lap_t = without_rows(ops.get(Op::Laplacian), fixed);
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
     Fields work(n, 1);
-    if (split) {
-      scalar_column_.resize(n, 1);
-      rho_scalar_ = distributed_spectral_radius(
-          *partition_.group, *partition_.block, [&](const Fields& x, Fields& y) {
-            work = x;
-            scalar_.distributed_bc->apply(work, true);
-            apply_interleaved(lap_t, with_halo(work.data()), y.data(), 1);
-          });
-    } else {
-      rho_scalar_ = spectral_radius_estimate(
-          [&](const Fields& x, Fields& y) {
-            work = x;
-            scalar_.bc->apply(work.col(0), zero);
-            apply(lap_t, work, y);
-          },
-          n);
-    }
+    rho_scalar_ = distributed_spectral_radius(group, block, [&](const Fields& x, Fields& y) {
+      work = x;
+      scalar_.bc->apply_homogeneous(work.col(0));
+      apply_interleaved(lap_t, with_halo(work.data()), y.data(), 1);
+    });
   }
   if (params_.pressure == PressureMode::Iterate) {
     // The iteration multiplies the divergence by (1 + dt gamma D.G): it converges only for
@@ -154,9 +137,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       apply_interleaved(ops.get(Op::Dy), with_halo(ty.data()), sx.data(), 1);
       y += sx;
     };
-    rho_div_grad_ =
-        split ? distributed_spectral_radius(*partition_.group, *partition_.block, div_grad)
-              : spectral_radius_estimate(div_grad, n);
+    rho_div_grad_ = distributed_spectral_radius(group, block, div_grad);
   }
   if (params_.wall_pressure == WallPressure::Momentum) {
     wall_dx_ = select_rows(ops.get(Op::Dx), walls_);
@@ -194,10 +175,8 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   ImplicitPart part;
   part.linear = params_.nu * lap;
   part.constraint = identity_matrix(n, lap.cols());
-  if (split) {
-    part.group = partition_.group;
-    part.block = partition_.block;
-  }
+  part.group = partition_.group;
+  part.block = partition_.block;
   part.boundary_data = [this](double, Fields& b) {
     for (Index i : walls_) {
       const Eigen::Vector2d w = wall_velocity_(i);
@@ -318,13 +297,13 @@ void IncompressibleFlow::rhs(const Fields& v, Fields& dvdt) {
 }
 
 const double* IncompressibleFlow::with_halo(const Fields& v) const {
-  if (!partition_.split()) return v.data();
+  if (!ghosted_v_) return v.data();  // no halo: the rows read their own values only
   ghosted_v_->assign(v);
   return ghosted_v_->data();
 }
 
 const double* IncompressibleFlow::with_halo(const double* owned) const {
-  if (!partition_.split()) return owned;
+  if (!ghosted_f_) return owned;
   ghosted_f_->assign(owned);
   return ghosted_f_->data();
 }
@@ -335,13 +314,7 @@ void IncompressibleFlow::impose_walls(Fields& v) const {
     v(i, 0) = w[0];
     v(i, 1) = w[1];
   }
-  if (has_scalar_ && partition_.split()) {
-    scalar_column_.col(0) = v.col(2);
-    scalar_.distributed_bc->apply(scalar_column_);
-    v.col(2) = scalar_column_.col(0);
-  } else if (has_scalar_) {
-    scalar_.bc->apply(v.col(2));
-  }
+  if (has_scalar_) scalar_.bc->apply(v.col(2));
 }
 
 void IncompressibleFlow::wall_normal_gradient() {
@@ -398,7 +371,7 @@ StabilityRadii IncompressibleFlow::local_radii() const {
     }
     advection = std::max(advection, std::abs(u0) * rho_dx_ + std::abs(u1) * rho_dy_);
   }
-  if (partition_.split()) advection = partition_.group->max(advection);
+  advection = partition_.max(advection);
   return {step_radii(0.0).diffusion, advection + background_rate_};
 }
 

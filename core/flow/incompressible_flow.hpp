@@ -4,12 +4,13 @@
 // pressure correction (incremental projection, direct sparse solve by default, the paper's
 // iteration as the alternative). Pressure is carried as p/rho. Optionally one active scalar
 // (temperature) is advected and diffused in the same Runge-Kutta stages and drives a Boussinesq
-// body force b (T - T_ref) (paper eqs 9-10). Distributed (a partition that splits the nodes): nodes
-// is the block's local set, the operators, walls, background and state are the owned rows, every
-// product reads the halo through ghosted vectors, the step limits are the whole operators' (power
-// iterations over the processes), the projection is the distributed one, and an active scalar's
-// boundary values come from its distributed insertion. Invariant: after step() the velocity is
-// divergence-free at the non-wall nodes (to solver accuracy, or to the iteration's tolerance).
+// body force b (T - T_ref) (paper eqs 9-10). One code path for one and many processes: nodes is
+// the partition's local set (the node set on one process), the operators, walls, background and
+// state are the owned rows, products read the halo through ghosted vectors when there is one, the
+// step limits are the whole operators' (power iterations over the processes) and the scalar's
+// insertion is the rows' (core/boundary with the run's exchange). Without a partition the flow is
+// one process owning every row. Invariant: after step() the velocity is divergence-free at the
+// non-wall nodes (to solver accuracy, or to the iteration's tolerance).
 #pragma once
 
 #include <functional>
@@ -57,18 +58,13 @@ struct FlowParams {
 };
 
 // An active scalar T carried by the flow: dT/dt + v.grad T = diffusivity lap T, boundary values
-// inserted by bc (Dirichlet and Neumann rows from the node tags), and a body force
-// buoyancy (T - reference) on the momentum.
+// inserted by bc (Dirichlet and Neumann rows from the node tags; a distributed run's insertion
+// has the owned rows), and a body force buoyancy (T - reference) on the momentum.
 struct ActiveScalar {
   double diffusivity = 1.0;
   Eigen::Vector2d buoyancy = Eigen::Vector2d::Zero();
   double reference = 0.0;
   BoundaryInsertion* bc = nullptr;  // required; must outlive the flow
-  // A distributed steady solve's instead of bc (core/flow/steady_flow_system): the owned rows of
-  // the Neumann rows' gradient d/dx, d/dy; the conditions are the row nodes' tags.
-  std::span<const SparseMatrix> neumann_gradient;
-  // A distributed march's instead of bc: the owned rows' insertion; must outlive the flow.
-  DistributedBoundaryInsertion* distributed_bc = nullptr;
 };
 
 // A steady, divergence-free field V with nu lap V = grad P exactly (a Stokes solution known in
@@ -128,14 +124,17 @@ class IncompressibleFlow {
   void rhs(const Fields& v, Fields& dvdt);  // the predictor's right-hand side
   void impose_walls(Fields& v) const;
   void wall_normal_gradient();  // wall_gn_ from the momentum rows at the wall nodes
-  // The values products read: v's (or one field's) owned rows and, split, the halo's (fetched).
+  // The values products read: v's (or one field's) owned rows and the halo's (fetched), if any.
   const double* with_halo(const Fields& v) const;
   const double* with_halo(const double* owned) const;
   const NodeSet& nodes_;
   const Operators& ops_;
+  // Without a given partition: one process owning every row, no halo (the trivial case of the
+  // one code path).
+  ProcessGroup own_group_;
+  DistributedBlock own_block_;
   FlowPartition partition_;
-  std::unique_ptr<GhostedFields> ghosted_v_, ghosted_f_;
-  mutable Fields scalar_column_;  // split: T's owned rows for its insertion
+  std::unique_ptr<GhostedFields> ghosted_v_, ghosted_f_;  // when the rows read a halo
   std::vector<Index> walls_;
   std::vector<Index> interior_;  // the non-wall nodes
   std::function<Eigen::Vector2d(Index)> wall_velocity_;

@@ -47,13 +47,21 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
                                        const FlowPartition& partition)
     : ops_(ops),
       partition_(partition),
-      n_(partition.split() ? partition.block->owned_count() : nodes.size()),
+      n_(ops.get(Op::Dx).rows()),  // the rows: every node, or the owned ones
       wall_(n_, 0),
       pin_(pin),
       walls_(walls) {
   if (nodes.dim() != 2) throw InputError("PressureProjection: 2D node sets only");
   for (Index w : walls) wall_[w] = 1;
   nodes_ = &nodes;
+  if (partition_.has_halo()) {  // the divergence and the gradient read it
+    ghosted_v_ = std::make_unique<GhostedFields>(*partition_.group, *partition_.block, 2);
+    ghosted_f_ = std::make_unique<GhostedFields>(*partition_.group, *partition_.block, 1);
+  }
+  work_.resize(n_, 2);
+  velocity_.resize(n_, 2);
+  // The direct solve's factorisation and the iteration's wall rows: Eigen's sparse LU on one
+  // process, PETSc's (MUMPS) and the gathered wall system when the rows are split.
   if (partition_.split()) {
     build_distributed();
     return;
@@ -109,10 +117,6 @@ PressureProjection::~PressureProjection() {
 
 void PressureProjection::build_distributed() {
   const ProcessGroup& group = *partition_.group;
-  ghosted_v_ = std::make_unique<GhostedFields>(group, *partition_.block, 2);
-  ghosted_f_ = std::make_unique<GhostedFields>(group, *partition_.block, 1);
-  work_.resize(n_, 2);
-  velocity_.resize(n_, 2);
   div_.resize(n_);
   gx_.resize(n_);
   gy_.resize(n_);
@@ -169,7 +173,8 @@ void PressureProjection::factorise_distributed() {
 void PressureProjection::distributed_wall_insertion() {
   // The wall rows n.G phi = target as Neumann rows, the pinned node as phi = 0: the owned rows'
   // tags say so in a copy of the rows' node set.
-  NodeSet tagged = *nodes_;
+  wall_nodes_ = std::make_unique<NodeSet>(*nodes_);
+  NodeSet& tagged = *wall_nodes_;
   for (Index i = 0; i < n_; ++i) {
     BoundaryTag t = tagged.tag(i);
     t.kind = !wall_[i]   ? BoundaryKind::Interior
@@ -179,39 +184,36 @@ void PressureProjection::distributed_wall_insertion() {
     tagged.set_tag(i, t);
   }
   const SparseMatrix grad[] = {ops_.get(Op::Dx), ops_.get(Op::Dy)};
-  wall_insertion_ = std::make_unique<DistributedBoundaryInsertion>(*partition_.group,
-                                                                   *partition_.block, tagged, grad);
+  wall_insertion_ = std::make_unique<BoundaryInsertion>(
+      tagged, grad, block_exchange(*partition_.group, *partition_.block));
   phi_column_.resize(n_, 1);
   wall_data_ = Eigen::VectorXd::Zero(n_);
 }
 
 void PressureProjection::divergence_of(const Fields& v, Eigen::VectorXd& div) const {
-  if (!partition_.split()) {
-    div.noalias() = ops_.get(Op::Dx) * v.col(0);
-    div.noalias() += ops_.get(Op::Dy) * v.col(1);
-    return;
-  }
-  if (v.cols() == 2) {
-    ghosted_v_->assign(v);
-  } else {  // u, v of a state with a scalar column
+  const double* vd = v.data();
+  if (v.cols() != 2) {  // u, v of a state with a scalar column
     velocity_ = v.leftCols(2);
-    ghosted_v_->assign(velocity_);
+    vd = velocity_.data();
   }
-  apply_interleaved(ops_.get(Op::Dx), ghosted_v_->data(), work_.data(), 2);
+  if (ghosted_v_) {
+    ghosted_v_->assign(vd);
+    vd = ghosted_v_->data();
+  }
+  apply_interleaved(ops_.get(Op::Dx), vd, work_.data(), 2);
   div = work_.col(0);
-  apply_interleaved(ops_.get(Op::Dy), ghosted_v_->data(), work_.data(), 2);
+  apply_interleaved(ops_.get(Op::Dy), vd, work_.data(), 2);
   div += work_.col(1);
 }
 
 void PressureProjection::gradient(const Eigen::VectorXd& f, Eigen::VectorXd& fx,
                                   Eigen::VectorXd& fy) const {
-  if (!partition_.split()) {
-    fx.noalias() = ops_.get(Op::Dx) * f;
-    fy.noalias() = ops_.get(Op::Dy) * f;
-    return;
+  const double* fd = f.data();
+  if (ghosted_f_) {
+    ghosted_f_->assign(fd);
+    fd = ghosted_f_->data();
   }
-  ghosted_f_->assign(f.data());
-  const Eigen::Map<const Eigen::VectorXd> all(ghosted_f_->data(), partition_.block->column_count());
+  const Eigen::Map<const Eigen::VectorXd> all(fd, ops_.get(Op::Dx).cols());
   fx.noalias() = ops_.get(Op::Dx) * all;
   fy.noalias() = ops_.get(Op::Dy) * all;
 }
@@ -224,7 +226,7 @@ double PressureProjection::max_divergence(const Fields& v) const {
   double m = 0.0;
   for (Index i = 0; i < d.size(); ++i)
     if (!wall_[i]) m = std::max(m, std::abs(d[i]));
-  return partition_.split() ? partition_.group->max(m) : m;
+  return partition_.max(m);
 }
 
 void PressureProjection::correct_velocity(Fields& v, double dt) {
@@ -265,7 +267,7 @@ void PressureProjection::wall_values(const Eigen::VectorXd* target) {
     if (!wall_insertion_) distributed_wall_insertion();
     for (Index i : walls_) wall_data_[i] = target && i != pin_ ? (*target)[i] : 0.0;
     phi_column_.col(0) = phi_;
-    wall_insertion_->apply(phi_column_, wall_data_);
+    wall_insertion_->apply(phi_column_.col(0), wall_data_);
     phi_ = phi_column_.col(0);
     return;
   }
@@ -290,7 +292,7 @@ int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double
       if (wall_[i]) div_[i] = 0.0;
       m = std::max(m, std::abs(div_[i]));
     }
-    if (partition_.split()) m = partition_.group->max(m);
+    m = partition_.max(m);
     if (m < tol) return k;
 
     // dp = -gamma div;  u <- u - dt grad(dp);  p <- p + dp  (SPEC §5: minus sign in step 2)

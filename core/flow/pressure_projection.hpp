@@ -3,13 +3,15 @@
 // wall nodes and one pinned node, factorised once with a sparse LU while the nodes do not
 // change. With phi = A^-1 (D.u*/dt), u = u* - dt P G phi is divergence-free at every non-wall
 // node to solver accuracy; the paper's iteration (Dp = -gamma D.u, u -= dt G Dp) converges to
-// the same phi, and is kept as the selectable alternative. Distributed (a partition
-// that splits the nodes): the rows are the owned nodes, A's interior rows come from PETSc's
-// MatMatMult of the distributed operators, A is factorised once by MUMPS's parallel LU, and
-// the divergence and the correction read the halo through ghosted vectors; the iteration's
-// wall values solve the wall rows jointly over the processes (core/parallel/distributed_boundary,
-// the walls as Neumann rows and the pinned node as a Dirichlet one). Each is set up at its first
-// use.
+// the same phi, and is kept as the selectable alternative. One code path for one and many
+// processes: the rows are a partition's (every node on one process), the divergence and the
+// correction read the halo through ghosted vectors when there is one, maxima are over the
+// processes. What differs is the factorisation: on one process Eigen's sparse LU of A and of the
+// iteration's wall block; split, A's interior rows come from PETSc's MatMatMult of the
+// distributed operators, A is factorised once by MUMPS's parallel LU, and the iteration's wall
+// values solve the wall rows jointly over the processes (core/boundary's insertion with the
+// exchange of core/parallel/distributed_boundary, the walls as Neumann rows and the pinned node
+// as a Dirichlet one), each set up at its first use.
 #pragma once
 
 #include <petscksp.h>
@@ -77,7 +79,8 @@ class PressureProjection {
   std::unique_ptr<PetscMatrix> a_;
   std::unique_ptr<PetscVector> rhs_, sol_;
   KSP ksp_ = nullptr;
-  std::unique_ptr<DistributedBoundaryInsertion> wall_insertion_;
+  std::unique_ptr<NodeSet> wall_nodes_;  // the rows' nodes tagged as the wall rows' conditions
+  std::unique_ptr<BoundaryInsertion> wall_insertion_;
   Fields phi_column_;
   Eigen::VectorXd wall_data_;
   std::vector<char> wall_;

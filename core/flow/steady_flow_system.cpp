@@ -112,32 +112,18 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops,
     background_.gradient = Fields::Zero(n_, 4);
   }
   if (has_scalar_) {
-    if (scalar->bc == nullptr && !split_)
+    if (scalar->bc == nullptr)
       throw InputError("SteadyFlowSystem: the active scalar needs its boundary insertion");
-    if (split_ && scalar->neumann_gradient.size() != 2)
-      throw InputError(
-          "SteadyFlowSystem: a distributed active scalar needs the Neumann rows' gradient");
     kappa_ = scalar->diffusivity;
     buoyancy_ = scalar->buoyancy;
     t_ref_ = scalar->reference;
     scalar_kind_.assign(n_, ScalarRow::Interior);
     neumann_slot_.assign(n_, -1);
-    std::vector<Index> neu;
-    if (split_) {  // the owned rows' conditions, from their tags
-      scalar_value_ = Eigen::VectorXd::Zero(n_);
-      for (Index i = 0; i < n_; ++i) {
-        const BoundaryTag& tag = nodes.tag(i);
-        scalar_value_[i] = tag.value;
-        if (tag.kind == BoundaryKind::Dirichlet) scalar_kind_[i] = ScalarRow::Dirichlet;
-        if (tag.kind == BoundaryKind::Neumann) neu.push_back(i);
-      }
-      neumann_rows_ = normal_derivative_rows(nodes, scalar->neumann_gradient, neu);
-    } else {
-      for (Index i : scalar->bc->dirichlet()) scalar_kind_[i] = ScalarRow::Dirichlet;
-      neu = scalar->bc->neumann();
-      neumann_rows_ = scalar->bc->neumann_rows();
-      scalar_value_ = scalar->bc->tag_values();
-    }
+    // The rows' conditions and the Neumann rows' n.grad (owned rows x columns when split).
+    for (Index i : scalar->bc->dirichlet()) scalar_kind_[i] = ScalarRow::Dirichlet;
+    const std::vector<Index>& neu = scalar->bc->neumann();
+    neumann_rows_ = scalar->bc->neumann_rows();
+    scalar_value_ = scalar->bc->tag_values();
     for (std::size_t k = 0; k < neu.size(); ++k) {
       scalar_kind_[neu[k]] = ScalarRow::Neumann;
       neumann_slot_[neu[k]] = Index(k);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/errors.hpp"
+#include "core/common/interrupt.hpp"
 
 namespace meshfree {
 
@@ -83,6 +84,7 @@ double spectral_radius_estimate(const std::function<void(const Fields&, Fields&)
   x /= x.norm();
   double best = 0.0;
   for (int it = 0; it < iterations; ++it) {
+    throw_if_interrupted("the step limit's power iteration", -1, 0.0);
     a(x, y);
     const double norm = y.norm();
     if (norm == 0.0) return 0.0;

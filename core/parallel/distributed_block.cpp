@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/common/errors.hpp"
+#include "core/common/interrupt.hpp"
 #include "core/nodes/neighbour_search.hpp"
 #include "core/operators/fields.hpp"
 #include "core/parallel/ghosted_fields.hpp"
@@ -139,16 +140,20 @@ Stencils merged_stencils(std::span<const Stencils> each) {
   return out;
 }
 
+DistributedBlock one_process_block(Index n) {
+  DistributedBlock b;
+  b.global_count = n;
+  b.owned.resize(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i) b.owned[i] = i;
+  b.owned_counts = {static_cast<long>(n)};
+  b.ghost_counts = {0};
+  return b;
+}
+
 DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* const> engines,
                             int parts, int part) {
   if (engines.empty()) throw RunError("make_block: no engine");
-  if (parts == 1) {
-    DistributedBlock b;
-    b.global_count = nodes.size();
-    b.owned.resize(static_cast<std::size_t>(nodes.size()));
-    for (Index i = 0; i < nodes.size(); ++i) b.owned[i] = i;
-    return b;
-  }
+  if (parts == 1) return one_process_block(nodes.size());
   if (part < 0 || part >= parts)
     throw RunError("make_block: part " + std::to_string(part) + " of " + std::to_string(parts));
   const NodePartition partition = partition_nodes(nodes, parts);
@@ -395,6 +400,7 @@ double distributed_spectral_radius(const ProcessGroup& group, const DistributedB
   owned /= norm(owned);
   double best = 0.0;
   for (int it = 0; it < iterations; ++it) {
+    throw_if_interrupted("the step limit's power iteration", -1, 0.0);
     a(owned, y);
     const double r = norm(y);
     if (r == 0.0) return 0.0;

@@ -74,6 +74,8 @@ struct DistributedBlock {
   Index column_count() const { return owned_count() + static_cast<Index>(ghosts.size()); }
 };
 
+// The block of one process that owns n rows in their order, without a halo.
+DistributedBlock one_process_block(Index n);
 // Part `part` of the node set's Morton split in `parts` for the engines' stencils (no
 // communication; the per-process counts stay empty).
 DistributedBlock make_block(const NodeSet& nodes, std::span<const WeightEngine* const> engines,
@@ -108,10 +110,14 @@ DistributedBlock make_distributed_block(const ProcessGroup& group, const NodeSet
                                         const GraphPartition* split = nullptr);
 
 // The processes and this process's block of a distributed solver (empty: one process, all rows).
+// An empty one is one process owning every row.
 struct FlowPartition {
   const ProcessGroup* group = nullptr;
   const DistributedBlock* block = nullptr;
   bool split() const { return block != nullptr && block->split; }
+  // The rows' products read values of other processes' rows (fetched through ghosted vectors).
+  bool has_halo() const { return block != nullptr && !block->ghosts.empty(); }
+  double max(double local) const { return group ? group->max(local) : local; }  // collective
 };
 
 // The wall row that pins the pressure: walls.front() on one process (walls: rows); split, the

@@ -47,10 +47,13 @@ void petsc_check(PetscErrorCode code, const std::string& stage) {
 }
 
 PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
-  // Started without mpirun, Open MPI's singleton start-up would spawn a daemon and keep a
-  // shared-memory store in files (which a file-size limit breaks, and which costs 0.15 s): a
-  // process on its own needs neither. An explicit setting in the environment wins.
-  if (!launched_by_mpirun()) setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+  // Started without mpirun, Open MPI's singleton start-up spawns a daemon whose PMIx keeps its
+  // shared store in files by default (gds/ds21), which a file-size limit (ulimit -f) breaks:
+  // the hash store keeps it in memory. (An isolated singleton, without the daemon, shares one
+  // session directory with every other isolated singleton of the user, /tmp/ompi.<host>.<uid>/
+  // jf.0/1, which the first of them to end removes: concurrent runs then failed in MPI_Init or
+  // in MPI-IO.) An explicit setting in the environment wins.
+  if (!launched_by_mpirun()) setenv("PMIX_MCA_gds", "hash", 0);
   // PETSc keeps pointers into argv for the whole session: hold the strings here.
   std::vector<std::string> args{"meshfree", "-no_signal_handler"};
   args.insert(args.end(), petsc_args.begin(), petsc_args.end());

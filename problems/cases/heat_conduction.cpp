@@ -123,7 +123,7 @@ struct HeatNodes {
 // of the Laplacian with the boundary values eliminated (homogeneous data) that sets the step.
 struct HeatOperators {
   std::vector<SparseMatrix> grad;
-  std::unique_ptr<DistributedBoundaryInsertion> bc;
+  std::unique_ptr<BoundaryInsertion> bc;
   std::vector<Index> boundary;  // the Dirichlet rows, then the Neumann rows
   SparseMatrix lap;
   std::unique_ptr<GhostedFields> ghosted;  // the halo the products read
@@ -141,7 +141,8 @@ HeatOperators build_heat_operators(const ProcessGroup& group, const HeatNodes& m
                                  params.layout == NodeLayout::Scattered
                                      ? StencilFilter(decouple_neumann_members)
                                      : StencilFilter());
-  ops.bc = std::make_unique<DistributedBoundaryInsertion>(group, mesh.block, mesh.rows(), ops.grad);
+  ops.bc =
+      std::make_unique<BoundaryInsertion>(mesh.rows(), ops.grad, block_exchange(group, mesh.block));
   ops.boundary = ops.bc->dirichlet();
   ops.boundary.insert(ops.boundary.end(), ops.bc->neumann().begin(), ops.bc->neumann().end());
   ops.lap = without_rows(d[0], ops.boundary);
@@ -149,7 +150,7 @@ HeatOperators build_heat_operators(const ProcessGroup& group, const HeatNodes& m
   Fields work(mesh.owned(), 1);
   ops.radius = distributed_spectral_radius(group, mesh.block, [&](const Fields& x, Fields& y) {
     work = x;
-    ops.bc->apply(work, true);
+    ops.bc->apply_homogeneous(work.col(0));
     ops.ghosted->assign(work);
     apply_interleaved(ops.lap, ops.ghosted->data(), y.data(), 1);
   });
@@ -162,7 +163,7 @@ HeatOperators build_heat_operators(const ProcessGroup& group, const HeatNodes& m
 std::unique_ptr<TimeStepper> make_heat_integrator(const ProcessGroup& group, const HeatNodes& mesh,
                                                   HeatOperators& ops, const HeatParams& params) {
   const Index n = mesh.owned();
-  auto constrain = [&ops](double, Fields& u) { ops.bc->apply(u); };
+  auto constrain = [&ops](double, Fields& u) { ops.bc->apply(u.col(0)); };
   if (is_imex(params.time.scheme)) {
     ImplicitPart part;
     part.linear = ops.lap;
@@ -315,7 +316,7 @@ static HeatResult run_heat_steps(CaseRun& run, const HeatParams& params) {
   record.lap("operator_build");
 
   Fields T = Fields::Constant(mesh.owned(), 1, -1.0);
-  ops.bc->apply(T);
+  ops.bc->apply(T.col(0));
   const std::unique_ptr<TimeStepper> integrator = make_heat_integrator(group, mesh, ops, params);
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "heat");
   HeatOutput output(group, mesh, params, restart);

@@ -34,27 +34,12 @@ NatconvDomain::NatconvDomain(const NatconvParams& params, int n, const ProcessGr
   split(*engine_, neumann_engine_.get(), ops_wanted,
         [](const BoundaryTag& t) { return t.kind != BoundaryKind::Interior; });
   const Op grad_ops[] = {Op::Dx, Op::Dy};
-  if (!block_.split) {
-    neumann_ops_ = build_operators(nodes_, *neumann_engine_, grad_ops);
-    t_bc_ = std::make_unique<BoundaryInsertion>(nodes_, neumann_ops_);
-    return;
-  }
   neumann_gradient_ = owned_row_operators(block_, nodes_, *neumann_engine_, grad_ops, 1);
-  t_bc_split_ = std::make_unique<DistributedBoundaryInsertion>(group, block_, block_.local,
-                                                               neumann_gradient_);
+  t_bc_ = std::make_unique<BoundaryInsertion>(row_nodes(), neumann_gradient_,
+                                              block_exchange(group, block_));
 }
 
-void NatconvDomain::insert_temperature(Fields& t) {
-  if (block_.split)
-    t_bc_split_->apply(t);
-  else
-    t_bc_->apply(t.col(0));
-}
-
-BoundaryInsertion& NatconvDomain::temperature_bc() {
-  if (!t_bc_) throw RunError("NatconvDomain: the serial insertion of a split domain");
-  return *t_bc_;
-}
+void NatconvDomain::insert_temperature(Fields& t) { t_bc_->apply(t.col(0)); }
 
 ActiveScalar NatconvDomain::temperature(double ra, double pr) {
   ActiveScalar t;
@@ -62,8 +47,6 @@ ActiveScalar NatconvDomain::temperature(double ra, double pr) {
   t.buoyancy = Eigen::Vector2d(0.0, ra * pr);
   t.reference = 0.5;
   t.bc = t_bc_.get();
-  t.neumann_gradient = neumann_gradient_;
-  t.distributed_bc = t_bc_split_.get();
   return t;
 }
 

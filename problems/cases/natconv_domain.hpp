@@ -30,18 +30,13 @@ class NatconvDomain : public SplitDomain {
   // T's boundary values inserted into the owned-rows field t (collective when split).
   void insert_temperature(Fields& t);
   const WeightEngine& engine() const { return *engine_; }
-  // The Boussinesq scalar (diffusivity 1, buoyancy Ra Pr (T - 1/2) along y) with the insertion
-  // (with the Neumann rows' gradient instead when split).
+  // The Boussinesq scalar (diffusivity 1, buoyancy Ra Pr (T - 1/2) along y) with its insertion.
   ActiveScalar temperature(double ra, double pr);
-  BoundaryInsertion& temperature_bc();  // one process only
 
  private:
   std::unique_ptr<WeightEngine> engine_, neumann_engine_;
-  Operators neumann_ops_;
-  std::vector<SparseMatrix>
-      neumann_gradient_;  // split: the owned rows of the Neumann rows' d/dx, d/dy
+  std::vector<SparseMatrix> neumann_gradient_;  // the rows' d/dx, d/dy of the Neumann rows
   std::unique_ptr<BoundaryInsertion> t_bc_;
-  std::unique_ptr<DistributedBoundaryInsertion> t_bc_split_;
 };
 
 }  // namespace meshfree

@@ -61,7 +61,8 @@ ReferenceRows read_reference_rows(const std::filesystem::path& path) {
           ": not a reference table (line too long or too many lines; see --reference-dir)");
     if (line.empty()) continue;
     if (line[0] == '#') {
-      if (t.source.empty()) t.source = line.substr(line.find_first_not_of("# "));
+      const std::size_t text = line.find_first_not_of("# ");
+      if (t.source.empty() && text != std::string::npos) t.source = line.substr(text);
       continue;
     }
     std::vector<std::string> cells;

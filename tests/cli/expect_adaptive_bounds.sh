@@ -5,7 +5,7 @@
 #     node counts, summary.json "failed" with that error;
 #  2. the same runaway stopped by SIGTERM ends within 3 s with exit 143 and "interrupted";
 #  3. burgers3d-adaptive with an adaptation pass every few steps (most of its time): SIGTERM at
-#     staggered times until one lands inside an adaptation pass (stencils, weights, CGAL), exit
+#     staggered shares of its uninterrupted run's time until one lands inside an adaptation pass (stencils, weights, CGAL), exit
 #     143 within 3 s, a checkpoint; its restart ends with the uninterrupted run's errors.csv and
 #     node_count.csv byte for byte.
 # Usage: expect_adaptive_bounds.sh EXE OUT
@@ -52,9 +52,12 @@ grep -q '"status": "interrupted"' "$out/term/summary.json" || fail "runaway: sum
 echo "expect_adaptive_bounds: runaway stopped: $(tail -1 "$out/term.err")"
 
 front=(burgers3d-adaptive --n0 17 --max-levels 2 --times 0.01,0.02 --adapt-interval 0.0005 --no-vtk --threads 1)
+start=$(date +%s%N)
 "$exe" "${front[@]}" --out "$out/ref" >/dev/null 2>"$out/ref.err" || fail "reference run: $(cat "$out/ref.err")"
+ref_ms=$((($(date +%s%N) - start) / 1000000))  # the signals at shares of it: as slow as the machine
 hit=""
-for wait_s in 1.5 2.0 2.5 3.0 3.5 1.8 2.3 2.8 3.3 4.0; do
+for share in 40 55 70 85 47 62 77 92 35 50 65 80; do
+  wait_s=$(awk -v ms="$ref_ms" -v p="$share" 'BEGIN { printf "%.2f", ms * p / 100000 }')
   d="$out/cut.$wait_s"
   "$exe" "${front[@]}" --out "$d" >/dev/null 2>"$d.err" &
   pid=$!

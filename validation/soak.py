@@ -1,0 +1,147 @@
+#!/usr/bin/python3
+"""Soak: the time-dependent cases run back to back, each interrupted at random moments by
+SIGTERM or kill -9 and restarted from its checkpoint until it finishes; every finished run's CSV
+tables must equal its uninterrupted twin's byte for byte (one thread; the twin runs with the same
+--checkpoint-interval, since checkpoint times are stops of the time loop). A SIGTERM must end the
+run within 5 s with exit 143; a run must never end with another code than 0, 143 or (kill -9)
+-9; summary.json must end "ok" after the last restart. With --mpi 2 the distributed cases run
+under mpirun on 2 processes (their twin too).
+
+Usage: validation/soak.py EXE [--minutes M] [--seed S] [--mpi P] [--out DIR]
+Prints one line per finished run (case, interruptions, restarts, verdict) and a summary."""
+import argparse
+import glob
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+CASES = {  # name: (arguments, runs distributed)
+    "heat": (["heat", "--n", "41", "--method", "rbf-fd", "--times", "0.01,0.02,0.03", "--checkpoint-interval", "0.004"], True),
+    "burgers3d": (["burgers3d", "--n", "17", "--times", "0.1,0.2", "--checkpoint-interval", "0.03"], True),
+    "poiseuille": (["poiseuille", "--n", "21", "--re", "100", "--checkpoint-interval", "0.5"], True),
+    "cavity-march": (["cavity", "--n", "25", "--re", "100", "--solver", "march", "--max-time", "6",
+                      "--checkpoint-interval", "1"], True),
+    "natconv-march": (["natconv", "--n", "17", "--solver", "march", "--max-time", "0.3",
+                       "--checkpoint-interval", "0.05"], True),
+    "burgers1d-adaptive": (["burgers1d-adaptive", "--times", "0.2,0.4", "--checkpoint-interval", "0.05"], False),
+    "burgers2d-adaptive": (["burgers2d-adaptive", "--times", "0.1,0.2", "--checkpoint-interval", "0.03"], False),
+    "burgers3d-adaptive": (["burgers3d-adaptive", "--n0", "9", "--times", "0.05,0.1", "--checkpoint-interval", "0.02"], False),
+}
+
+
+def launcher(mpi):
+    if mpi <= 1:
+        return []
+    return ["mpirun", "--oversubscribe", "-np", str(mpi)]
+
+
+def env():
+    e = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    return e
+
+
+def tables(d):
+    return {os.path.basename(f): open(f, "rb").read() for f in sorted(glob.glob(os.path.join(d, "*.csv")))}
+
+
+def twin(exe, name, args, mpi, out):
+    d = os.path.join(out, f"twin-{name}-{mpi}")
+    if not os.path.exists(os.path.join(d, "summary.json")):
+        start = time.time()
+        subprocess.run(launcher(mpi) + [exe] + args + ["--threads", "1", "--no-vtk", "--out", d],
+                       env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True, timeout=1800)
+        with open(d + ".seconds", "w") as f:
+            f.write(str(time.time() - start))
+    return d, float(open(d + ".seconds").read())
+
+
+def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
+    d = os.path.join(out, f"run-{name}-{mpi}-{k}")
+    shutil.rmtree(d, ignore_errors=True)
+    cmd = launcher(mpi) + [exe] + args + ["--threads", "1", "--no-vtk", "--out", d]
+    cuts, problems = [], []
+    for attempt in range(12):  # each attempt starts from the last checkpoint, if any
+        restart = ["--restart", d] if os.path.exists(os.path.join(d, "checkpoint.cbor")) else []
+        p = subprocess.Popen(cmd + restart, env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                             start_new_session=True)
+        cut = attempt < 4 and rng.random() < 0.8
+        if cut:
+            try:
+                p.wait(timeout=rng.uniform(0.2, 1.2) * wall)
+            except subprocess.TimeoutExpired:
+                how = rng.choice(["TERM", "KILL"])
+                start = time.time()
+                os.killpg(p.pid, signal.SIGTERM if how == "TERM" else signal.SIGKILL)
+                try:
+                    p.wait(timeout=5)
+                except subprocess.TimeoutExpired:
+                    os.killpg(p.pid, signal.SIGKILL)
+                    p.wait()
+                    problems.append(f"SIGTERM not honoured within 5 s (attempt {attempt})")
+                took = time.time() - start
+                cuts.append(f"{how}@{took:.1f}s")
+                expected = {143} if how == "TERM" else {-9, 137}
+                if how == "TERM" and p.returncode not in expected and p.returncode != 0:
+                    problems.append(f"SIGTERM ended with exit {p.returncode}: {p.stderr.read().decode()[-200:]}")
+                continue
+        else:
+            p.wait(timeout=1800)
+        rc = p.returncode
+        err = p.stderr.read().decode("utf-8", "replace")
+        if rc == 0:
+            break
+        if rc not in (143, -9, 137):
+            problems.append(f"exit {rc}: {err.strip()[-200:]}")
+            break
+    status = json.load(open(os.path.join(d, "summary.json"))).get("status") if os.path.exists(os.path.join(d, "summary.json")) else None
+    if status != "ok":
+        problems.append(f"summary.json status {status}")
+    return d, cuts, problems
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("exe")
+    ap.add_argument("--minutes", type=float, default=60.0)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--mpi", type=int, default=1)
+    ap.add_argument("--out", default="/tmp/meshfree-soak")
+    a = ap.parse_args()
+    exe = os.path.abspath(a.exe)
+    os.makedirs(a.out, exist_ok=True)
+    rng = random.Random(a.seed)
+    names = [n for n, (_, dist) in CASES.items() if a.mpi <= 1 or dist]
+    end = time.time() + 60.0 * a.minutes
+    runs = failures = cuts_total = 0
+    k = 0
+    while time.time() < end:
+        name = names[k % len(names)]
+        args = CASES[name][0]
+        ref, wall = twin(exe, name, args, a.mpi, a.out)
+        d, cuts, problems = interrupted_run(exe, name, args, a.mpi, a.out, k, rng, wall)
+        if not problems:
+            got, want = tables(d), tables(ref)
+            if not want:
+                problems.append("the twin wrote no CSV table")
+            for f in sorted(set(got) | set(want)):
+                if got.get(f) != want.get(f):
+                    problems.append(f"{f} differs from the uninterrupted run's")
+        runs += 1
+        cuts_total += len(cuts)
+        failures += bool(problems)
+        print(f"soak: {name:20s} np {a.mpi}  cuts {' '.join(cuts) or '-':32s} "
+              f"{'ok: tables equal the twin' if not problems else 'FAIL: ' + '; '.join(problems)}", flush=True)
+        if not problems:
+            shutil.rmtree(d, ignore_errors=True)
+        k += 1
+    print(f"soak: {runs} runs, {cuts_total} interruptions, {failures} failures, {a.minutes:g} minutes, np {a.mpi}")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
