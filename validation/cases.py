@@ -22,6 +22,11 @@ def _save(fig, figdir, name):
     return path
 
 
+def _by_run(checks):
+    """The checks' figures for a caption: "<run> <value>, ..." (the run is the check's first word)."""
+    return ", ".join(f"{c.what.split()[0]} {c.value:.2e}" for c in checks)
+
+
 def derivative_study(r, figdir):
     """Figure 1: errors of du/dx of sin(x)cos(y^2) against h; convergence orders."""
     n = "11,21,41" if r.quick else "11,21,41,81"
@@ -92,7 +97,7 @@ def heat(r, figdir):
     ax.legend(fontsize=8)
     text = ("The paper shows GSPH and RBF profiles at t = 0.08 that look identical to Jeong et al.'s SPH. "
             "Here against the double series (Dirichlet on three sides, Neumann on y = 1), max interior error "
-            "at t = 0.08: " + ", ".join(f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + ". The "
+            "at t = 0.08: " + _by_run(checks) + ". The "
             "rbf-fd-scattered run has scattered nodes from the spacing-function layout, as dense as the grid, with "
             "decoupled Neumann rows and profiles by RBF interpolation.")
     return checks, [_save(fig, figdir, "fig2_heat.png")], text
@@ -140,8 +145,7 @@ def burgers3d(r, figdir):
     for a in axes:
         a.legend(fontsize=7)
     text = ("The paper finds GSPH and RBF L1 errors similar at 41^3 for nu = 0.05. Here, against the exact "
-            "travelling front, worst L1 errors over t <= 1.5: ") + ", ".join(
-        f"{c.what.split()[0]} {c.value:.2e}" for c in checks) + (
+            "travelling front, worst L1 errors over t <= 1.5: ") + _by_run(checks) + (
         ". The RBF-FD run at nu = 0.25 steps with IMEX (--scheme imex-ars343: diffusion implicit, at the "
         "advective step), the others with SSP-RK3.")
     return checks, [_save(fig, figdir, "fig3_4_burgers3d.png")], text
