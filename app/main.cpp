@@ -20,6 +20,9 @@
 
 int main(int argc, char** argv) {
   // PETSc options (one dash: -snes_monitor, -ksp_type gmres) go to PETSc, the rest to us.
+  // A signal during the start-up (parsing, MPI) is kept for the run's first check, not fatal;
+  // installed again once PETSc has started, in case MPI's start-up replaced them.
+  meshfree::install_interrupt_handlers();
   const meshfree::SplitArguments args = meshfree::split_petsc_arguments(argc, argv);
   std::vector<const char*> ours;
   for (const std::string& a : args.ours) ours.push_back(a.c_str());

@@ -5,7 +5,8 @@ tables must equal its uninterrupted twin's byte for byte (one thread; the twin r
 --checkpoint-interval, since checkpoint times are stops of the time loop). A SIGTERM must end the
 run within 5 s with exit 143; a run must never end with another code than 0, 143 or (kill -9)
 -9; summary.json must end "ok" after the last restart. With --mpi 2 the distributed cases run
-under mpirun on 2 processes (their twin too).
+under mpirun on 2 processes (their twin too): mpirun answers SIGTERM with exit 1, and a restart
+repartitions, so the tables must agree to 1e-10 (the suite's tolerance for process counts).
 
 Usage: validation/soak.py EXE [--minutes M] [--seed S] [--mpi P] [--out DIR]
 Prints one line per finished run (case, interruptions, restarts, verdict) and a summary."""
@@ -49,6 +50,25 @@ def tables(d):
     return {os.path.basename(f): open(f, "rb").read() for f in sorted(glob.glob(os.path.join(d, "*.csv")))}
 
 
+def same_numbers(a, b, tol=1e-10, floor=1e-4):
+    """Two CSV texts with the same cells, numbers within tol of max(|x|, |y|, floor): a restart
+    on several processes repartitions, so its sums run in another order (the suite's tolerance)."""
+    ra = [r for r in a.decode().splitlines() if r and not r.startswith("#")]
+    rb = [r for r in b.decode().splitlines() if r and not r.startswith("#")]
+    if len(ra) != len(rb):
+        return False
+    for x, y in zip(ra, rb):
+        for p, q in zip(x.split(","), y.split(",")):
+            if p == q:
+                continue
+            try:
+                if abs(float(p) - float(q)) > tol * max(abs(float(p)), abs(float(q)), floor):
+                    return False
+            except ValueError:
+                return False
+    return True
+
+
 def twin(exe, name, args, mpi, out):
     d = os.path.join(out, f"twin-{name}-{mpi}")
     if not os.path.exists(os.path.join(d, "summary.json")):
@@ -85,8 +105,11 @@ def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
                     problems.append(f"SIGTERM not honoured within 5 s (attempt {attempt})")
                 took = time.time() - start
                 cuts.append(f"{how}@{took:.1f}s")
-                expected = {143} if how == "TERM" else {-9, 137}
-                if how == "TERM" and p.returncode not in expected and p.returncode != 0:
+                # mpirun answers a SIGTERM with its own exit code (1), having stopped the ranks
+                expected = ({143} if mpi <= 1 else {143, 1}) if how == "TERM" else {-9, 137}
+                began = os.path.exists(os.path.join(d, "summary.json"))
+                if how == "TERM" and p.returncode not in expected and p.returncode != 0 and not (
+                        p.returncode == -15 and not began):  # before main: the default action
                     problems.append(f"SIGTERM ended with exit {p.returncode}: {p.stderr.read().decode()[-200:]}")
                 continue
         else:
@@ -95,7 +118,7 @@ def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
         err = p.stderr.read().decode("utf-8", "replace")
         if rc == 0:
             break
-        if rc not in (143, -9, 137):
+        if rc not in (143, -9, 137) and not (mpi > 1 and rc == 1 and cuts):
             problems.append(f"exit {rc}: {err.strip()[-200:]}")
             break
     status = json.load(open(os.path.join(d, "summary.json"))).get("status") if os.path.exists(os.path.join(d, "summary.json")) else None
@@ -129,7 +152,9 @@ def main():
             if not want:
                 problems.append("the twin wrote no CSV table")
             for f in sorted(set(got) | set(want)):
-                if got.get(f) != want.get(f):
+                equal = got.get(f) == want.get(f) or (
+                    a.mpi > 1 and f in got and f in want and same_numbers(got[f], want[f]))
+                if not equal:
                     problems.append(f"{f} differs from the uninterrupted run's")
         runs += 1
         cuts_total += len(cuts)

@@ -330,9 +330,10 @@ static Burgers3dResult run_burgers3d_steps(CaseRun& run, const Burgers3dParams& 
   const std::vector<double> saves =
       checkpoint_times(params.checkpoint.interval, time.start_time, time.output_times.back());
   time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
+  // The checkpoint first: the final frame's table rows stay out of it (a restart's tables).
   time.on_interrupt = [&](double t, long steps) {
-    output.sample(t, true, V, result);
     save_checkpoint(t, steps);
+    output.sample(t, true, V, result);
   };
   time.agree = step_agreement(group);
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);

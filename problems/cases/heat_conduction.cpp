@@ -354,9 +354,11 @@ static HeatResult run_heat_steps(CaseRun& run, const HeatParams& params) {
   const std::vector<double> saves =
       checkpoint_times(params.checkpoint.interval, time.start_time, time.output_times.back());
   time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
+  // The checkpoint first: the final frame's table rows stay out of it, so that a restart's
+  // tables are the uninterrupted run's.
   time.on_interrupt = [&](double t, long steps) {
-    output.write_frame(t, T, result);
     save_checkpoint(t, steps);
+    output.write_frame(t, T, result);
   };
   time.agree = step_agreement(group);
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);

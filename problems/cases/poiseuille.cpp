@@ -343,9 +343,9 @@ static PoiseuilleResult run_poiseuille_steps(CaseRun& run, const PoiseuilleParam
         save_checkpoint();
         while (next_save <= t) next_save += params.checkpoint.interval * tau;
       }
-      if (interrupted) {
-        if (t < target - 1e-12 * tau) output.write(t, flow);
+      if (interrupted) {  // the checkpoint before the final frame's rows (a restart's tables)
         save_checkpoint();
+        if (t < target - 1e-12 * tau) output.write(t, flow);
         throw_interrupted("the poiseuille march", result.steps, t);
       }
     }
