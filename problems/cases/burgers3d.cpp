@@ -330,10 +330,13 @@ static Burgers3dResult run_burgers3d_steps(CaseRun& run, const Burgers3dParams& 
   const std::vector<double> saves =
       checkpoint_times(params.checkpoint.interval, time.start_time, time.output_times.back());
   time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
-  // The checkpoint first: the final frame's table rows stay out of it (a restart's tables).
+  // The final sample's rows go into the checkpoint only when t is one of the run's own sample
+  // or output times (the restart goes on after t): a restart's tables are the uninterrupted run's.
   time.on_interrupt = [&](double t, long steps) {
-    save_checkpoint(t, steps);
+    const bool scheduled = holds_time(samples, t) || holds_time(time.output_times, t);
+    if (!scheduled) save_checkpoint(t, steps);
     output.sample(t, true, V, result);
+    if (scheduled) save_checkpoint(t, steps);
   };
   time.agree = step_agreement(group);
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);

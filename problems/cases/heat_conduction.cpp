@@ -354,11 +354,13 @@ static HeatResult run_heat_steps(CaseRun& run, const HeatParams& params) {
   const std::vector<double> saves =
       checkpoint_times(params.checkpoint.interval, time.start_time, time.output_times.back());
   time.sample_times.insert(time.sample_times.end(), saves.begin(), saves.end());
-  // The checkpoint first: the final frame's table rows stay out of it, so that a restart's
-  // tables are the uninterrupted run's.
+  // The final frame's table rows go into the checkpoint only when t is an output time of the run
+  // (the restart goes on after t): a restart's tables are the uninterrupted run's.
   time.on_interrupt = [&](double t, long steps) {
-    save_checkpoint(t, steps);
+    const bool scheduled = holds_time(time.output_times, t);
+    if (!scheduled) save_checkpoint(t, steps);
     output.write_frame(t, T, result);
+    if (scheduled) save_checkpoint(t, steps);
   };
   time.agree = step_agreement(group);
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
