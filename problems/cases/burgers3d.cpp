@@ -333,10 +333,11 @@ static Burgers3dResult run_burgers3d_steps(CaseRun& run, const Burgers3dParams& 
   // The final sample's rows go into the checkpoint only when t is one of the run's own sample
   // or output times (the restart goes on after t): a restart's tables are the uninterrupted run's.
   time.on_interrupt = [&](double t, long steps) {
-    const bool scheduled = holds_time(samples, t) || holds_time(time.output_times, t);
-    if (!scheduled) save_checkpoint(t, steps);
-    output.sample(t, true, V, result);
-    if (scheduled) save_checkpoint(t, steps);
+    const bool is_output = holds_time(time.output_times, t);
+    if (!is_output && holds_time(samples, t)) output.sample(t, false, V, result);  // its L1 row
+    if (is_output) output.sample(t, true, V, result);
+    save_checkpoint(t, steps);
+    if (!is_output) output.sample(t, true, V, result);  // the final frame, not in the checkpoint
   };
   time.agree = step_agreement(group);
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
