@@ -21,6 +21,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(toml11 REQUIRED)
 # PETSc (SNES, KSP, MUMPS) for the steady and implicit solvers; MPI comes with it (VTK's
 # parallel writer for the distributed runs' pieces needs it first).
 find_package(MPI REQUIRED COMPONENTS C CXX)

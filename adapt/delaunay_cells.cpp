@@ -151,4 +151,19 @@ NodeCells delaunay_cells(const NodeSet& nodes) {
   }
 }
 
+NodeCells cells_inside(const NodeCells& cells, const NodeSet& nodes,
+                       const std::function<bool(const Eigen::Vector3d&)>& inside) {
+  NodeCells kept;
+  kept.points_per_cell = cells.points_per_cell;
+  const int per = cells.points_per_cell;
+  for (Index c = 0; c < cells.count(); ++c) {
+    const Index* corner = cells.connectivity.data() + std::size_t(c) * per;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int k = 0; k < per; ++k)
+      for (int a = 0; a < nodes.dim(); ++a) centroid[a] += nodes.coord(corner[k], a) / per;
+    if (inside(centroid)) kept.connectivity.insert(kept.connectivity.end(), corner, corner + per);
+  }
+  return kept;
+}
+
 }  // namespace meshfree

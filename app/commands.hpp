@@ -1,4 +1,5 @@
-// The subcommands of the meshfree executable, one per case of SPEC §6. Each registers its
+// The subcommands of the meshfree executable: one per case of SPEC §6, and nodes (node
+// generation for a user's geometry). Each registers its
 // options on the app and returns the Runner that checks and runs it once the line is parsed.
 #pragma once
 
@@ -24,5 +25,6 @@ Runner add_burgers3d_adaptive(CLI::App& app);
 Runner add_poiseuille(CLI::App& app);
 Runner add_cavity(CLI::App& app);
 Runner add_natconv(CLI::App& app);
+Runner add_nodes(CLI::App& app);
 
 }  // namespace meshfree::cli

@@ -1,7 +1,8 @@
 // meshfree: GSPH and RBF meshfree solvers, one subcommand per case of SPEC §6.
 // Exit codes: 0 success, 2 bad input (the message names the parameter), 3 the run failed,
-// 130 / 143 stopped by SIGINT / SIGTERM, 1 MPI could not start (Open MPI aborts the process
-// with its own message before PETSc returns). Under mpirun every process exits with the same code;
+// 130 / 143 stopped by SIGINT / SIGTERM, 1 MPI could not start (Open MPI ends the process inside
+// its start-up; core/parallel/mpi_start_report says why in one line). Under mpirun every process
+// exits with the same code;
 // a bad input is reported by the first process only, a failure by each process that saw it.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -17,6 +18,54 @@
 #include "core/common/errors.hpp"
 #include "core/common/interrupt.hpp"
 #include "core/parallel/petsc_session.hpp"
+
+namespace {
+
+// The message for a first word that names no case; empty when it names one (or is an option).
+std::string unknown_case(CLI::App& app, const std::vector<const char*>& ours) {
+  if (ours.size() < 2 || ours[1][0] == '-' ||
+      !app.get_subcommands([&](CLI::App* s) { return s->get_name() == ours[1]; }).empty())
+    return "";
+  std::string names;
+  for (const CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
+    names += (names.empty() ? "" : ", ") + s->get_name();
+  return "unknown subcommand '" + std::string(ours[1]) + "'; the cases are " + names +
+         " (meshfree --help)";
+}
+
+// CLI11's parse of our arguments; a conversion that fails inside CLI11 (std::stoll of a flag's
+// value) is bad input like every other.
+void parse_line(CLI::App& app, const std::vector<const char*>& ours) {
+  try {
+    app.parse(int(ours.size()), ours.data());
+  } catch (const meshfree::InputError&) {
+    throw;
+  } catch (const std::logic_error& e) {
+    throw meshfree::InputError(
+        std::string("invalid value in the options: the parser's conversion (") + e.what() +
+        ") failed; a flag takes true, false, on, off, yes, no, 1 or 0, a number must fit its "
+        "option");
+  }
+}
+
+// The refusal of a case that does not run on several processes; empty when it does.
+std::string not_distributed(CLI::App& app, int processes) {
+  if (processes <= 1) return "";
+  const std::string name =
+      app.get_subcommands().empty() ? "" : app.get_subcommands()[0]->get_name();
+  if (name == "burgers3d" || name == "heat" || name == "cavity" || name == "natconv" ||
+      name == "derivative-study" || name == "poiseuille")
+    return "";
+  return "meshfree " + name + " on " + std::to_string(processes) +
+         " processes: this case does not run distributed yet (burgers3d, heat, poiseuille, "
+         "derivative-study, cavity and natconv do); run it as one process, without mpirun" +
+         (name.find("adaptive") != std::string::npos
+              ? " (the adaptive cases change their node sets, which the distributed runs do not "
+                "split yet)"
+              : "");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // PETSc options (one dash: -snes_monitor, -ksp_type gmres) go to PETSc, the rest to us.
@@ -40,19 +89,14 @@ int main(int argc, char** argv) {
                                              meshfree::cli::add_burgers3d_adaptive(app),
                                              meshfree::cli::add_poiseuille(app),
                                              meshfree::cli::add_cavity(app),
-                                             meshfree::cli::add_natconv(app)};
+                                             meshfree::cli::add_natconv(app),
+                                             meshfree::cli::add_nodes(app)};
   meshfree::cli::require_decimal_numbers(app);
   meshfree::cli::add_config_option(app);
   // A first word that names no case gets its own message (CLI11 would say that a subcommand
   // is required).
-  if (ours.size() > 1 && ours[1][0] != '-' &&
-      app.get_subcommands([&](CLI::App* s) { return s->get_name() == ours[1]; }).empty()) {
-    std::string names;
-    for (const CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
-      names += (names.empty() ? "" : ", ") + s->get_name();
-    std::fprintf(stderr,
-                 "meshfree: error: unknown subcommand '%s'; the cases are %s (meshfree --help)\n",
-                 ours[1], names.c_str());
+  if (const std::string unknown = unknown_case(app, ours); !unknown.empty()) {
+    std::fprintf(stderr, "meshfree: error: %s\n", unknown.c_str());
     return 2;
   }
   // Parsing comes before PETSc (an option error costs no MPI start-up); under mpirun every
@@ -67,16 +111,7 @@ int main(int argc, char** argv) {
   };
   std::unique_ptr<meshfree::PetscSession> petsc;
   try {
-    try {
-      app.parse(int(ours.size()), ours.data());
-    } catch (const meshfree::InputError&) {
-      throw;
-    } catch (const std::logic_error& e) {  // a conversion inside CLI11 (std::stoll of a flag)
-      throw meshfree::InputError(
-          std::string("invalid value in the options: the parser's conversion (") + e.what() +
-          ") failed; a flag takes true, false, on, off, yes, no, 1 or 0, a number must fit its "
-          "option");
-    }
+    parse_line(app, ours);
     meshfree::cli::require_config_sections(app);
     for (auto& runner : runners) runner.prepare();
   } catch (const CLI::CallForHelp& e) {
@@ -103,21 +138,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "meshfree: run failed: %s\n", e.what());
     return 3;
   }
-  if (processes > 1) {
-    const std::string name =
-        app.get_subcommands().empty() ? "" : app.get_subcommands()[0]->get_name();
-    if (name != "burgers3d" && name != "heat" && name != "cavity" && name != "natconv" &&
-        name != "derivative-study" && name != "poiseuille")
-      return input_error(
-          ("meshfree " + name + " on " + std::to_string(processes) +
-           " processes: this case does not run distributed yet (burgers3d, heat, poiseuille, "
-           "derivative-study, cavity and natconv do); run it as one process, without mpirun" +
-           (name.find("adaptive") != std::string::npos
-                ? " (the adaptive cases change their node sets, which the distributed runs do not "
-                  "split yet)"
-                : ""))
-              .c_str());
-  }
+  if (const std::string refusal = not_distributed(app, processes); !refusal.empty())
+    return input_error(refusal.c_str());
   const std::string who =
       processes > 1 ? " (process " + std::to_string(rank) + " of " + std::to_string(processes) + ")"
                     : "";

@@ -1,18 +1,30 @@
 # core/ in layers, each a library linking only the layers below it. The layers up to boundary/
 # use neither PETSc nor MPI; parallel/ and above do. A file may include its own layer and the
 # ones listed before it (tests/layers/check_layers.sh checks that no include goes upward).
-#   common → nodes → weights → operators → boundary → parallel → solvers → time → flow
+#   common → geometry → nodes → weights → operators → boundary → parallel → solvers → time → flow
 add_library(meshfree_common
   common/interrupt.cpp
   common/progress_display.cpp
   common/memory_estimate.cpp)
 target_include_directories(meshfree_common PUBLIC ${PROJECT_SOURCE_DIR})
 
+add_library(meshfree_geometry
+  geometry/shapes.cpp
+  geometry/curve_sampling.cpp
+  geometry/domain.cpp
+  geometry/point_index.cpp
+  geometry/geometry_file.cpp)
+target_link_libraries(meshfree_geometry PUBLIC meshfree_common Eigen3::Eigen
+  PRIVATE nanoflann::nanoflann CGAL::CGAL toml11::toml11)
+
 add_library(meshfree_nodes
   nodes/node_set.cpp
   nodes/node_generators.cpp
-  nodes/neighbour_search.cpp)
-target_link_libraries(meshfree_nodes PUBLIC meshfree_common Eigen3::Eigen PRIVATE nanoflann::nanoflann)
+  nodes/neighbour_search.cpp
+  nodes/poisson_fill.cpp
+  nodes/node_quality.cpp)
+target_link_libraries(meshfree_nodes PUBLIC meshfree_common meshfree_geometry Eigen3::Eigen
+  PRIVATE nanoflann::nanoflann CGAL::CGAL OpenMP::OpenMP_CXX)
 
 add_library(meshfree_weights
   weights/derivative_ops.cpp
@@ -39,6 +51,7 @@ target_link_libraries(meshfree_boundary PUBLIC meshfree_operators)
 
 add_library(meshfree_parallel
   parallel/petsc_session.cpp
+  parallel/mpi_start_report.cpp
   parallel/node_partition.cpp
   parallel/graph_partition.cpp
   parallel/distributed_block.cpp

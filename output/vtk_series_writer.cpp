@@ -10,6 +10,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
@@ -57,6 +58,115 @@ vtkNew<vtkDoubleArray> make_array(const std::string& name, int components, Index
   a->SetNumberOfComponents(components);
   a->SetNumberOfTuples(n);
   return a;
+}
+
+// The node positions as VTK points (z = 0 below 3D).
+vtkSmartPointer<vtkPoints> node_points(const NodeSet& nodes) {
+  const Index n = nodes.size();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (Index i = 0; i < n; ++i) {
+    double p[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < nodes.dim(); ++a) p[a] = nodes.coord(i, a);
+    points->SetPoint(i, p);
+  }
+  return points;
+}
+
+// The cells on the grid: the list's, or one vertex per node when it has none.
+void set_cells(vtkUnstructuredGrid* grid, const NodeCells& cell_list, Index n) {
+  vtkNew<vtkCellArray> cells;
+  int type = VTK_VERTEX;
+  if (cell_list.points_per_cell == 0) {
+    for (Index i = 0; i < n; ++i) {
+      const vtkIdType id = i;
+      cells->InsertNextCell(1, &id);
+    }
+  } else {
+    const int per = cell_list.points_per_cell;
+    type = per == 2 ? VTK_LINE : per == 3 ? VTK_TRIANGLE : VTK_TETRA;
+    vtkIdType ids[4];
+    for (Index c = 0; c < cell_list.count(); ++c) {
+      for (int k = 0; k < per; ++k) ids[k] = cell_list.connectivity[std::size_t(c) * per + k];
+      cells->InsertNextCell(per, ids);
+    }
+  }
+  grid->SetCells(type, cells);
+}
+
+// The case's fields: scalars, then vectors (padded to 3 components).
+void add_fields(vtkPointData* pd, const PointFields& fields, Index n) {
+  for (const auto& [name, v] : fields.scalars) {
+    if (v.size() != n) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
+    auto a = make_array(name, 1, n);
+    for (Index i = 0; i < n; ++i) a->SetValue(i, v[i]);
+    pd->AddArray(a);
+  }
+  for (const auto& [name, m] : fields.vectors) {
+    if (m.cols() != n || m.rows() > 3)
+      throw RunError("VtkSeriesWriter: vector field " + name + " has the wrong shape");
+    auto a = make_array(name, 3, n);
+    for (Index i = 0; i < n; ++i) {
+      double t[3] = {0.0, 0.0, 0.0};
+      for (Eigen::Index c = 0; c < m.rows(); ++c) t[c] = m(c, i);
+      a->SetTuple(i, t);
+    }
+    pd->AddArray(a);
+  }
+}
+
+// Every frame's node arrays: boundary_kind, dx, the duplicate flags of other pieces' points
+// (when flags), then the case's integer fields.
+void add_node_arrays(vtkPointData* pd, const NodeSet& nodes, const PointFields& fields,
+                     Index duplicates_from, bool flags) {
+  const Index n = nodes.size();
+  vtkNew<vtkIntArray> kind;
+  kind->SetName("boundary_kind");
+  kind->SetNumberOfTuples(n);
+  auto dx = make_array("dx", 1, n);
+  for (Index i = 0; i < n; ++i) {
+    kind->SetValue(i, static_cast<int>(nodes.tag(i).kind));
+    dx->SetValue(i, nodes.spacing(i));
+  }
+  pd->AddArray(kind);
+  pd->AddArray(dx);
+  // Other pieces' points, which ParaView counts once. Every piece carries the flags, all zero
+  // when it holds none: the .pvtu declares the arrays of the first piece, and VTK's parallel
+  // reader fills a piece's missing array with whatever memory held.
+  if (flags) {
+    vtkNew<vtkUnsignedCharArray> ghost;
+    ghost->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghost->SetNumberOfTuples(n);
+    for (Index i = 0; i < n; ++i)
+      ghost->SetValue(i, i < duplicates_from ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+    pd->AddArray(ghost);
+  }
+  for (const auto& [name, v] : fields.integers) {
+    if (v.size() != n) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
+    vtkNew<vtkIntArray> a;
+    a->SetName(name.c_str());
+    a->SetNumberOfTuples(n);
+    for (Index i = 0; i < n; ++i) a->SetValue(i, v[i]);
+    pd->AddArray(a);
+  }
+}
+
+// The frame's field data: its time and what the boundary_kind codes mean.
+void add_frame_data(vtkUnstructuredGrid* grid, double time) {
+  // ParaView reads TimeValue when a .vtu is opened alone.
+  vtkNew<vtkDoubleArray> time_value;
+  time_value->SetName("TimeValue");
+  time_value->SetNumberOfTuples(1);
+  time_value->SetValue(0, time);
+  grid->GetFieldData()->AddArray(time_value);
+  vtkNew<vtkStringArray> codes;
+  codes->SetName("boundary_kind_codes");
+  codes->SetNumberOfValues(3);
+  codes->SetValue(static_cast<int>(BoundaryKind::Interior), "0 interior");
+  codes->SetValue(static_cast<int>(BoundaryKind::Dirichlet), "1 Dirichlet");
+  codes->SetValue(static_cast<int>(BoundaryKind::Neumann), "2 Neumann");
+  grid->GetFieldData()->AddArray(codes);
 }
 
 }  // namespace
@@ -263,14 +373,6 @@ std::filesystem::path VtkSeriesWriter::write_frame(double time, const NodeSet& n
                                                    const PointFields& fields,
                                                    Index duplicates_from) {
   const Index n = nodes.size();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  for (Index i = 0; i < n; ++i) {
-    double p[3] = {0.0, 0.0, 0.0};
-    for (int a = 0; a < nodes.dim(); ++a) p[a] = nodes.coord(i, a);
-    points->SetPoint(i, p);
-  }
   // Cells of the node set (adapt/delaunay_cells), computed once per node set: frames of the
   // same nodes share them; a distributed piece has the cells close_seams gave it.
   const bool seams = seam_block_ && cell_mode_ != VtkCells::Vertex;
@@ -279,89 +381,17 @@ std::filesystem::path VtkSeriesWriter::write_frame(double time, const NodeSet& n
     cells_ = NodeCells{};
   } else if (!seams && key != cells_key_) {
     cells_ = delaunay_cells(nodes);
+    if (inside_) cells_ = cells_inside(cells_, nodes, inside_);
     cells_key_ = key;
   }
   const NodeCells& cell_list = seams ? seam_cells_ : cells_;
-  vtkNew<vtkCellArray> cells;
-  int type = VTK_VERTEX;
-  if (cell_list.points_per_cell == 0) {
-    for (Index i = 0; i < n; ++i) {
-      const vtkIdType id = i;
-      cells->InsertNextCell(1, &id);
-    }
-  } else {
-    const int per = cell_list.points_per_cell;
-    type = per == 2 ? VTK_LINE : per == 3 ? VTK_TRIANGLE : VTK_TETRA;
-    vtkIdType ids[4];
-    for (Index c = 0; c < cell_list.count(); ++c) {
-      for (int k = 0; k < per; ++k) ids[k] = cell_list.connectivity[std::size_t(c) * per + k];
-      cells->InsertNextCell(per, ids);
-    }
-  }
   vtkNew<vtkUnstructuredGrid> grid;
-  grid->SetPoints(points);
-  grid->SetCells(type, cells);
-  auto* pd = grid->GetPointData();
-  for (const auto& [name, v] : fields.scalars) {
-    if (v.size() != n) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
-    auto a = make_array(name, 1, n);
-    for (Index i = 0; i < n; ++i) a->SetValue(i, v[i]);
-    pd->AddArray(a);
-  }
-  for (const auto& [name, m] : fields.vectors) {
-    if (m.cols() != n || m.rows() > 3)
-      throw RunError("VtkSeriesWriter: vector field " + name + " has the wrong shape");
-    auto a = make_array(name, 3, n);
-    for (Index i = 0; i < n; ++i) {
-      double t[3] = {0.0, 0.0, 0.0};
-      for (Eigen::Index c = 0; c < m.rows(); ++c) t[c] = m(c, i);
-      a->SetTuple(i, t);
-    }
-    pd->AddArray(a);
-  }
-  vtkNew<vtkIntArray> kind;
-  kind->SetName("boundary_kind");
-  kind->SetNumberOfTuples(n);
-  auto dx = make_array("dx", 1, n);
-  for (Index i = 0; i < n; ++i) {
-    kind->SetValue(i, static_cast<int>(nodes.tag(i).kind));
-    dx->SetValue(i, nodes.spacing(i));
-  }
-  pd->AddArray(kind);
-  pd->AddArray(dx);
-  // Other pieces' points, which ParaView counts once. Every piece carries the flags, all zero
-  // when it holds none: the .pvtu declares the arrays of the first piece, and VTK's parallel
-  // reader fills a piece's missing array with whatever memory held.
-  if (duplicates_from < n || pieces_) {
-    vtkNew<vtkUnsignedCharArray> ghost;
-    ghost->SetName(vtkDataSetAttributes::GhostArrayName());
-    ghost->SetNumberOfTuples(n);
-    for (Index i = 0; i < n; ++i)
-      ghost->SetValue(i, i < duplicates_from ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
-    pd->AddArray(ghost);
-  }
-  for (const auto& [name, v] : fields.integers) {
-    if (v.size() != n) throw RunError("VtkSeriesWriter: field " + name + " has the wrong size");
-    vtkNew<vtkIntArray> a;
-    a->SetName(name.c_str());
-    a->SetNumberOfTuples(n);
-    for (Index i = 0; i < n; ++i) a->SetValue(i, v[i]);
-    pd->AddArray(a);
-  }
-  // The frame's own time (ParaView reads TimeValue when a .vtu is opened alone) and what the
-  // boundary_kind codes mean.
-  vtkNew<vtkDoubleArray> time_value;
-  time_value->SetName("TimeValue");
-  time_value->SetNumberOfTuples(1);
-  time_value->SetValue(0, time);
-  grid->GetFieldData()->AddArray(time_value);
-  vtkNew<vtkStringArray> codes;
-  codes->SetName("boundary_kind_codes");
-  codes->SetNumberOfValues(3);
-  codes->SetValue(static_cast<int>(BoundaryKind::Interior), "0 interior");
-  codes->SetValue(static_cast<int>(BoundaryKind::Dirichlet), "1 Dirichlet");
-  codes->SetValue(static_cast<int>(BoundaryKind::Neumann), "2 Neumann");
-  grid->GetFieldData()->AddArray(codes);
+  grid->SetPoints(node_points(nodes));
+  set_cells(grid, cell_list, n);
+  add_fields(grid->GetPointData(), fields, n);
+  add_node_arrays(grid->GetPointData(), nodes, fields, duplicates_from,
+                  duplicates_from < n || pieces_);
+  add_frame_data(grid, time);
 
   char name[64];
   std::snprintf(name, sizeof name, "_%04zu.vtu", frames_.size());

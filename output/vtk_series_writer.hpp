@@ -16,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -71,6 +72,12 @@ class VtkSeriesWriter {
   // whole set is).
   void close_seams(const DistributedBlock& block, const NodeSet& whole);
 
+  // The domain the cells must lie in when it is not the nodes' convex hull: Delaunay cells whose
+  // centroid it does not contain are left out (adapt/delaunay_cells' cells_inside).
+  void set_domain(std::function<bool(const Eigen::Vector3d&)> inside) {
+    inside_ = std::move(inside);
+  }
+
   std::filesystem::path pvd_path() const { return dir_ / (case_ + ".pvd"); }
   std::size_t frames() const { return frames_.size(); }
 
@@ -90,7 +97,8 @@ class VtkSeriesWriter {
   std::vector<std::pair<double, std::string>> frames_;
   std::uint64_t cells_key_ = 0;  // fingerprint of the node set cells_ belong to
   NodeCells cells_;
-  std::optional<DistributedBlock> seam_block_;  // close_seams' block's owned nodes
+  std::function<bool(const Eigen::Vector3d&)> inside_;  // empty: the convex hull
+  std::optional<DistributedBlock> seam_block_;          // close_seams' block's owned nodes
   std::vector<Index>
       seam_;              // node-set indices of the other pieces' corners this piece's cells need
   NodeCells seam_cells_;  // the piece's cells, owned rows then seam_ numbered

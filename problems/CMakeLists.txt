@@ -27,5 +27,6 @@ add_library(meshfree_problems
   cases/cavity_domain.cpp
   cases/cavity.cpp
   cases/natconv_domain.cpp
-  cases/natural_convection.cpp)
+  cases/natural_convection.cpp
+  cases/node_generation.cpp)
 target_link_libraries(meshfree_problems PUBLIC meshfree_problem_common)

@@ -4,14 +4,14 @@
 # goes upward or sideways and exits 1 if there is one.
 set -euo pipefail
 cd "${1:-$(dirname "$0")/..}"
-core="core/common core/nodes core/weights core/operators core/boundary core/parallel core/solvers core/time core/flow"
+core="core/common core/geometry core/nodes core/weights core/operators core/boundary core/parallel core/solvers core/time core/flow"
 declare -A allowed
 below=""
 for layer in $core; do
   below="$below $layer"
   allowed[$layer]="$below"
 done
-allowed[adapt]="core/common core/nodes core/weights core/operators adapt"
+allowed[adapt]="core/common core/geometry core/nodes core/weights core/operators adapt"
 allowed[output]="$core adapt output"
 allowed[problems/common]="$core adapt output problems/common"
 allowed[problems/cases]="$core adapt output problems/common problems/cases"
@@ -30,7 +30,7 @@ for folder in "${!allowed[@]}"; do
   done
 done
 # The layers below parallel/ use neither PETSc nor MPI.
-for layer in core/common core/nodes core/weights core/operators core/boundary adapt; do
+for layer in core/common core/geometry core/nodes core/weights core/operators core/boundary adapt; do
   if grep -lE '#include <(petsc|mpi)' "$layer"/*.?pp 2>/dev/null; then
     echo "^ $layer must not include PETSc or MPI"; bad=1
   fi

@@ -9,7 +9,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake
-  libeigen3-dev libnanoflann-dev libcgal-dev libvtk9-dev
+  libeigen3-dev libnanoflann-dev libcgal-dev libtoml11-dev libvtk9-dev
   catch2 libcli11-dev nlohmann-json3-dev
   petsc-dev libopenmpi-dev openmpi-bin pkg-config libopenblas0-openmp
   python3-numpy python3-matplotlib python3-vtk9

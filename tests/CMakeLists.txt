@@ -2,6 +2,8 @@ add_executable(meshfree_tests
   test_main.cpp
   core/weights/test_kernels.cpp
   core/nodes/test_node_set.cpp
+  core/nodes/test_poisson_fill.cpp
+  core/geometry/test_domain.cpp
   core/parallel/test_node_partition.cpp
   core/parallel/test_grid_block.cpp
   core/nodes/test_neighbour_search.cpp
@@ -154,6 +156,10 @@ meshfree_script_test(adaptive_bounds expect_adaptive_bounds.sh)
 meshfree_script_test(config_file_repeats_a_run expect_config_rerun.sh)
 # Under a file-size limit a serial run starts (no MPI store in files) and a write beyond it fails.
 meshfree_script_test(file_size_limit expect_file_size_limit.sh)
+# MPI that cannot start in a serial run: exit 1 and one line saying why.
+meshfree_script_test(mpi_start_failure expect_mpi_start_failure.sh)
+# Nodes for a user's geometry: quality, parts, cells inside the domain, determinism, bad input.
+meshfree_script_test(nodes expect_nodes.sh)
 # Serial runs side by side start MPI and write checkpoints without stepping on each other.
 meshfree_script_test(concurrent_runs expect_concurrent_runs.sh)
 # A failure outside the solve phase (the first frame) still records "failed" in summary.json.
@@ -226,7 +232,7 @@ meshfree_script_test(distributed_burgers3d expect_distributed.sh)
 add_test(NAME layers.no_upward_include
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers.no_upward_include cli.sigterm_stops_cleanly
-  cli.write_failure_is_a_failure cli.file_size_limit cli.failed_summary cli.garbage_reference_table
+  cli.write_failure_is_a_failure cli.file_size_limit cli.mpi_start_failure cli.nodes cli.failed_summary cli.garbage_reference_table
   PROPERTIES LABELS "cli;quick")
 # The code style (.clang-format): every source formatted, lines within 100 characters.
 add_test(NAME format.clang_format

@@ -116,7 +116,6 @@ PressureProjection::~PressureProjection() {
 }
 
 void PressureProjection::build_distributed() {
-  const ProcessGroup& group = *partition_.group;
   div_.resize(n_);
   gx_.resize(n_);
   gy_.resize(n_);

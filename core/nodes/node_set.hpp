@@ -22,6 +22,8 @@ struct BoundaryTag {
   // Which sides of a box domain the node lies on: bit 2a for the low side of axis a, bit 2a+1
   // for the high side (a corner has several). Zero for nodes of non-box domains.
   std::uint8_t sides = 0;
+  // The named boundary part of a user's domain (core/geometry/domain's part index); -1 on boxes.
+  int part = -1;
   bool on_side(int axis, bool high) const { return (sides >> (2 * axis + (high ? 1 : 0))) & 1u; }
 };
 

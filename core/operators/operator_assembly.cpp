@@ -175,6 +175,68 @@ double old_weight(const SparseMatrix& m, Index j, Index c) {
   return (at != end && *at == c) ? m.valuePtr()[at - m.innerIndexPtr()] : 0.0;
 }
 
+// One matrix per operator on the stencils' pattern, laid out once so that the threads write the
+// weights straight into the value arrays (values[o]); rows past the active ones stay zero.
+std::vector<std::shared_ptr<SparseMatrix>> matrices_on_pattern(const Stencils& stencils,
+                                                               std::size_t count,
+                                                               std::vector<double*>& values) {
+  const Index n = stencils.size();
+  const std::size_t nnz = stencils.indices.size();
+  std::vector<std::shared_ptr<SparseMatrix>> built(count);
+  values.assign(count, nullptr);
+  for (std::size_t o = 0; o < count; ++o) {
+    built[o] = std::make_shared<SparseMatrix>(n, n);
+    SparseMatrix& m = *built[o];
+    m.resizeNonZeros(static_cast<Index>(nnz));
+    std::copy(stencils.offsets.begin(), stencils.offsets.end(), m.outerIndexPtr());
+    std::copy(stencils.indices.begin(), stencils.indices.end(), m.innerIndexPtr());
+    values[o] = m.valuePtr();
+    if (stencils.active_rows() < n)
+      std::fill(values[o] + stencils.offsets[stencils.active_rows()], values[o] + nnz, 0.0);
+  }
+  return built;
+}
+
+// The rows that are translates of another (translate[i] = r >= 0) take its weights: the k-th
+// member in offset order of row i takes the weight of row r's k-th.
+void copy_translated_rows(const Stencils& stencils, const std::vector<Index>& translate,
+                          const std::vector<int>& sorted_position,
+                          const std::vector<double*>& values) {
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < stencils.active_rows(); ++i) {
+    const Index r = translate[i];
+    if (r < 0) continue;
+    const std::size_t to = static_cast<std::size_t>(stencils.offsets[i]);
+    const std::size_t from = static_cast<std::size_t>(stencils.offsets[r]);
+    const std::size_t len = static_cast<std::size_t>(stencils.offsets[i + 1]) - to;
+    const int* oi = sorted_position.data() + to;
+    const int* orr = sorted_position.data() + from;
+    for (double* v : values)
+      for (std::size_t k = 0; k < len; ++k) v[to + oi[k]] = v[from + orr[k]];
+  }
+}
+
+Index count_translated(const std::vector<Index>& translate) {
+  return static_cast<Index>(
+      std::count_if(translate.begin(), translate.end(), [](Index r) { return r >= 0; }));
+}
+
+// The bad input a row the engine cannot build makes: its node, where it is, its stencil's size
+// and which way the radius parameter helps.
+InputError stencil_failure(const NodeSet& nodes, const Stencils& stencils,
+                           const WeightEngine& engine, Index bad_node, const std::string& what) {
+  std::ostringstream msg;
+  msg << "invalid parameter " << engine.radius_parameter() << " = "
+      << engine.radius_parameter_value() << ": " << engine.name() << " cannot build node "
+      << bad_node << " (at";
+  for (int a = 0; a < nodes.dim(); ++a) msg << ' ' << nodes.coord(bad_node, a);
+  msg << ", " << stencils.of(bad_node).size() << " stencil nodes): " << what << "; a larger "
+      << engine.radius_parameter()
+      << " helps when the stencil is too small, a smaller one (or a smaller MQ --rbf-c) when the "
+         "local system is ill-conditioned";
+  return InputError(msg.str());
+}
+
 }  // namespace
 
 std::vector<Index> same_positions(const NodeSet& nodes, const NodeSet& old) {
@@ -209,31 +271,18 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
                                 {previous->engine, previous->old_of_new, previous->stencil_kept});
   else
     engine.prepare(nodes, stencils);
-  const Index n = nodes.size();
-  const std::size_t nnz = stencils.indices.size();
-  // Every operator shares the stencil pattern: lay it out once per matrix and let the threads
-  // write the weights straight into the value arrays.
-  std::vector<std::shared_ptr<SparseMatrix>> built(ops.size());
-  std::vector<double*> values(ops.size());
-  for (std::size_t o = 0; o < ops.size(); ++o) {
-    built[o] = std::make_shared<SparseMatrix>(n, n);
-    SparseMatrix& m = *built[o];
-    m.resizeNonZeros(static_cast<Index>(nnz));
-    std::copy(stencils.offsets.begin(), stencils.offsets.end(), m.outerIndexPtr());
-    std::copy(stencils.indices.begin(), stencils.indices.end(), m.innerIndexPtr());
-    values[o] = m.valuePtr();
-    if (stencils.active_rows() < n)  // rows past the active ones stay zero
-      std::fill(values[o] + stencils.offsets[stencils.active_rows()], values[o] + nnz, 0.0);
-  }
-  std::vector<Index> copy_row, old_of;
-  std::vector<const SparseMatrix*> old_mats;
+  std::vector<double*> values;
+  std::vector<std::shared_ptr<SparseMatrix>> built =
+      matrices_on_pattern(stencils, ops.size(), values);
   if (previous && (!previous->nodes || !previous->stencils || !previous->ops))
     throw RunError(
         "assemble_operators: a previous build needs its node set, stencils and operators");
+  std::vector<Index> copy_row, old_of;
+  std::vector<const SparseMatrix*> old_mats;
   if (previous && engine.weights_are_local()) {
     for (Op op : ops) old_mats.push_back(&previous->ops->get(op));
     copy_row = reusable_rows(nodes, stencils, *previous, old_of);
-  } else if (history && stencils.active_rows() == n) {
+  } else if (history && stencils.active_rows() == nodes.size()) {
     for (Op op : ops) old_mats.push_back(&previous->ops->get(op));
     copy_row = rows_with_same_inputs(stencils, *previous, engine, old_of);
   }
@@ -295,37 +344,10 @@ Operators assemble_operators(const NodeSet& nodes, const Stencils& stencils, Wei
     }
   }
   throw_if_interrupted("the weights' assembly", -1, 0.0);
-  if (!translate.empty() && bad_node < 0) {
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < stencils.active_rows(); ++i) {
-      const Index r = translate[i];
-      if (r < 0) continue;
-      const std::size_t to = static_cast<std::size_t>(stencils.offsets[i]);
-      const std::size_t from = static_cast<std::size_t>(stencils.offsets[r]);
-      const std::size_t len = static_cast<std::size_t>(stencils.offsets[i + 1]) - to;
-      // The k-th member in offset order of row i takes the weight of row r's k-th.
-      const int* oi = sorted_position.data() + to;
-      const int* orr = sorted_position.data() + from;
-      for (std::size_t o = 0; o < ops.size(); ++o)
-        for (std::size_t k = 0; k < len; ++k) values[o][to + oi[k]] = values[o][from + orr[k]];
-    }
-  }
-  if (bad_node >= 0) {
-    std::ostringstream msg;
-    msg << "invalid parameter " << engine.radius_parameter() << " = "
-        << engine.radius_parameter_value() << ": " << engine.name() << " cannot build node "
-        << bad_node << " (at";
-    for (int a = 0; a < nodes.dim(); ++a) msg << ' ' << nodes.coord(bad_node, a);
-    msg << ", " << stencils.of(bad_node).size() << " stencil nodes): " << bad_what << "; a larger "
-        << engine.radius_parameter()
-        << " helps when the stencil is too small, a smaller one (or a smaller MQ --rbf-c) when the "
-           "local system is ill-conditioned";
-    throw InputError(msg.str());
-  }
-  if (reuse) {
-    *reuse = {copied, n - copied, 0};
-    for (Index r : translate) reuse->translated += r >= 0;
-  }
+  if (!translate.empty() && bad_node < 0)
+    copy_translated_rows(stencils, translate, sorted_position, values);
+  if (bad_node >= 0) throw stencil_failure(nodes, stencils, engine, bad_node, bad_what);
+  if (reuse) *reuse = {copied, nodes.size() - copied, count_translated(translate)};
   Operators::Matrices mats;
   for (std::size_t o = 0; o < ops.size(); ++o) mats[op_index(ops[o])] = std::move(built[o]);
   return Operators(nodes, std::move(mats));

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "core/common/errors.hpp"
+#include "core/parallel/mpi_start_report.hpp"
 
 namespace meshfree {
 
@@ -63,7 +64,9 @@ PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
   argv_.push_back(nullptr);
   argc_ = static_cast<int>(argv_storage_.size());
   char** argv = argv_.data();
+  MpiStartReport report;
   const PetscErrorCode code = PetscInitialize(&argc_, &argv, nullptr, nullptr);
+  report.started();
   if (code != 0)
     throw RunError("PETSc failed to initialise (error code " + std::to_string(int(code)) + ")");
   // Errors return their code to us (petsc_check) instead of printing a traceback.

@@ -242,6 +242,40 @@ double closed_gradient_weight_sum(const MatrixXd& w, Eigen::Index self, int d,
   return worst;
 }
 
+// Paper eq 1: f_i = sum_j f_j W_ij V_j / sum_j W_ij V_j (the node itself included), in the
+// stretched frame (axis scales sc).
+template <class Scales>
+void kernel_value_row(const NodeSet& nodes, Index i, std::span<const Index> stencil,
+                      const Kernel& kernel, double h, const Scales& sc,
+                      Eigen::Ref<Eigen::MatrixXd> out) {
+  const int d = nodes.dim();
+  double wsum = 0.0;
+  for (std::size_t k = 0; k < stencil.size(); ++k) {
+    double rho2 = 0.0;
+    for (int a = 0; a < d; ++a)
+      rho2 += std::pow((nodes.coord(stencil[k], a) - nodes.coord(i, a)) / sc[a], 2);
+    out(op_index(Op::Value), static_cast<Eigen::Index>(k)) =
+        kernel.w(std::sqrt(rho2), h, d) * nodes.volume(stencil[k]);
+    wsum += out(op_index(Op::Value), static_cast<Eigen::Index>(k));
+  }
+  out.row(op_index(Op::Value)) /= wsum;
+}
+
+// The derivative rows from the moment solution w (rows of g h, then H h^2), back from the
+// stretched frame: d/dx_a = d/ds_a / scale_a.
+template <class Scales>
+void derivative_rows(const Eigen::MatrixXd& w, double h, const Scales& sc, int d,
+                     Eigen::Ref<Eigen::MatrixXd> out) {
+  const auto pairs = second_derivative_pairs(d);
+  for (int a = 0; a < d; ++a) out.row(op_index(first_derivative(a))) = w.row(a) / (h * sc[a]);
+  for (int l = 0; l < static_cast<int>(pairs.size()); ++l) {
+    const int a = pairs[l][0], b = pairs[l][1];
+    const double f = 1.0 / (h * h * sc[a] * sc[b]);
+    out.row(op_index(second_derivative(a, b))) = w.row(d + l) * f;
+    if (a == b) out.row(op_index(Op::Laplacian)) += w.row(d + l) * f;
+  }
+}
+
 }  // namespace
 
 SmoothingLengthField smoothing_length_field(
@@ -375,25 +409,8 @@ void GsphWeights::compute(const NodeSet& nodes, Index i, std::span<const Index> 
     }
   }
   close_differences(w, lm.self);
-  // Paper eq 1: f_i = sum_j f_j W_ij V_j / sum_j W_ij V_j (the node itself included).
-  double wsum = 0.0;
-  for (std::size_t k = 0; k < stencil.size(); ++k) {
-    double rho2 = 0.0;
-    for (int a = 0; a < d; ++a)
-      rho2 += std::pow((nodes.coord(stencil[k], a) - nodes.coord(i, a)) / sc[a], 2);
-    out(op_index(Op::Value), static_cast<Eigen::Index>(k)) =
-        kernel().w(std::sqrt(rho2), h, d) * nodes.volume(stencil[k]);
-    wsum += out(op_index(Op::Value), static_cast<Eigen::Index>(k));
-  }
-  out.row(op_index(Op::Value)) /= wsum;
-  // Back from the stretched frame: d/dx_a = d/ds_a / scale_a.
-  for (int a = 0; a < d; ++a) out.row(op_index(first_derivative(a))) = w.row(a) / (h * sc[a]);
-  for (int l = 0; l < p; ++l) {
-    const int a = pairs[l][0], b = pairs[l][1];
-    const double f = 1.0 / (h * h * sc[a] * sc[b]);
-    out.row(op_index(second_derivative(a, b))) = w.row(d + l) * f;
-    if (a == b) out.row(op_index(Op::Laplacian)) += w.row(d + l) * f;
-  }
+  kernel_value_row(nodes, i, stencil, kernel(), h, sc, out);
+  derivative_rows(w, h, sc, d, out);
   if (uses_positive_laplacian(nodes, i)) {
     const auto pw = positive_weights(nodes, i, stencil, h, sc,
                                      params().laplacian_on(nodes) == GsphLaplacian::Quartic);

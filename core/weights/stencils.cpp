@@ -59,6 +59,7 @@ std::vector<Index> stencil_of(const NodeSet& nodes, const NeighbourSearch& searc
   std::vector<Index> row = within(radius);
   bool capped = false;
   if (rule.min_nodes > 0 && static_cast<Index>(row.size()) < rule.min_nodes) {
+    searched.widened = true;
     row = nearest(rule.min_nodes);
     if (rule.widen > 0.0 && !row.empty()) {
       radius = rule.widen * farthest(row);
@@ -74,6 +75,7 @@ std::vector<Index> stencil_of(const NodeSet& nodes, const NeighbourSearch& searc
                      static_cast<Index>(row.size()) >= rule.required_nodes &&
                      !engine.stencil_acceptable(nodes, i, row);
        ++grow) {
+    searched.widened = true;
     if (capped) {
       row = nearest(static_cast<Index>(std::ceil(1.25 * row.size())));
     } else {

@@ -14,8 +14,9 @@ namespace meshfree {
 
 // How a stencil row was searched (build_stencils below).
 struct RowSearch {
-  double reach = 0.0;  // the distance within which the row's searches looked
-  bool tied = false;   // a k-nearest search cut through nodes exactly as far as its k-th
+  double reach = 0.0;    // the distance within which the row's searches looked
+  bool tied = false;     // a k-nearest search cut through nodes exactly as far as its k-th
+  bool widened = false;  // the engine's radius was not enough (nearest-node fallback or growth)
 };
 
 struct Stencils {

@@ -185,8 +185,7 @@ class Burgers3dOutput {
     const DistributedBlock& block = mesh.block;
     if (block.split) piece_.emplace(owned_node_set(block, mesh.rows()));
     if (group.is_root() || block.split)
-      vtk_.emplace(params.out, "burgers3d", params.vtk_cells,
-                   restart ? std::optional<double>(restart->time) : std::nullopt, &group);
+      vtk_.emplace(params.out, "burgers3d", params.vtk_cells, restart_time(restart), &group);
     if (vtk_ && block.split)
       vtk_->close_seams(block, {params.n, params.n, params.n});  // block.owned: flat grid indices
     // The diagonal x = y = z is grid node (k, k, k), node-set index k (1 + n + n^2); the ones

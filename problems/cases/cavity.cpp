@@ -169,6 +169,69 @@ void restore_extrapolation(const ProcessGroup& group, const DistributedBlock& bl
   extrapolation.set_state(ex);
 }
 
+// A restart of the march: its parameters checked, the state, the clocks and the
+// extrapolation's snapshots read.
+void restore_march(const Json& physical, const ProcessGroup& group, const DistributedBlock& block,
+                   const Checkpoint& restart, IncompressibleFlow& flow, SteadyMarchClock& clock,
+                   SteadyStateExtrapolation& extrapolation) {
+  require_same_parameters(restart, physical);
+  flow.velocity() = read_node_field(group, block, restart, "w");
+  flow.pressure() = read_node_field(group, block, restart, "p").col(0);
+  clock.restore(restart);
+  restore_extrapolation(group, block, restart, extrapolation);
+}
+
+// Steady-state extrapolation (RRE) of the march towards its limit, undone if it made it worse.
+// It works on the state, velocity (w) and pressure: this process's rows.
+void offer_extrapolation(const CavityParams& params, bool local_dt, double time_unit,
+                         IncompressibleFlow& flow, SteadyStateExtrapolation& extrapolation,
+                         SteadyMarchClock& c, ProgressDisplay& progress) {
+  if (!extrapolation.due(c.t / time_unit)) return;
+  const Index nv = flow.velocity().size(), np = flow.pressure().size();
+  Eigen::VectorXd packed(nv + np);
+  packed.head(nv) = Eigen::Map<const Eigen::VectorXd>(flow.velocity().data(), nv);
+  packed.tail(np) = flow.pressure();
+  const auto action = extrapolation.offer(c.t / time_unit, packed, c.rate);
+  if (action == SteadyStateExtrapolation::Action::None) return;
+  Eigen::Map<Eigen::VectorXd>(flow.velocity().data(), nv) = packed.head(nv);
+  flow.pressure() = packed.tail(np);
+  if (local_dt) c.dt = flow.local_stable_dt(params.safety);  // the step for the new state
+  progress.clear();
+  if (action == SteadyStateExtrapolation::Action::Jumped)
+    std::printf(
+        "cavity: t = %7.2f  extrapolated towards the steady state (RRE over %d snapshots, "
+        "residual %.3f)\n",
+        c.t / time_unit, params.extrapolation.window + 1, extrapolation.last_residual());
+  else
+    std::printf(
+        "cavity: t = %7.2f  the last extrapolation raised max|dv/dt|: undone, extrapolation "
+        "off\n",
+        c.t / time_unit);
+  std::fflush(stdout);
+}
+
+// The march's record in the summary's parameters: its step limits and its settings.
+Json march_parameters(const CavityParams& params, const IncompressibleFlow& flow,
+                      const SteadyMarchClock& clock, double lid_dt, bool local_dt) {
+  const double speed = std::abs(params.lid_velocity);
+  return {{"solver", "march"},
+          {"step_limit", local_dt ? "local" : "lid"},
+          {"dt", clock.dt},
+          {"dt_min", clock.dt_min},
+          {"dt_max", clock.dt_max},
+          {"dt_lid", lid_dt},
+          {"steady_tol", params.steady_tol},
+          {"max_time", params.max_time},
+          {"extrapolation_interval", params.extrapolation.interval},
+          {"extrapolation_window", params.extrapolation.window},
+          {"step_limit_radii",
+           {{"diffusion", flow.step_radii(speed).diffusion},
+            {"advection", flow.local_radii().advection},
+            {"advection_lid", flow.step_radii(speed).advection}}},
+          {"scheme", time_scheme_name(params.flow.scheme)},
+          {"pressure", params.flow.pressure == PressureMode::Direct ? "direct" : "iterate"}};
+}
+
 // The explicit march of IncompressibleFlow to max|dv/dt| L/U^2 < steady_tol. On several
 // processes every step's rate, checks and signals are agreed over them, so all stop together.
 SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& domain,
@@ -187,28 +250,21 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
       nodes, domain.operators(), domain.walls(),
       [&domain](Index i) { return domain.wall_velocity(i); }, fp, nullptr, domain.background(),
       domain.partition());
-  const std::function<int(int)> agree = step_agreement(group);
   const double lid_dt = flow.stable_dt(params.safety, speed);
   const bool local_dt = is_local_step_limit(params.step_limit, params.grading == Grading::Uniform);
-  SteadyMarchClock clock;
-  clock.dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
-  clock.dt_min = clock.dt_max = clock.dt;
-  clock.next_vtk = params.vtk_interval;
-  clock.next_save = params.checkpoint.interval;
+  SteadyMarchClock clock(local_dt ? flow.local_stable_dt(params.safety) : lid_dt,
+                         params.vtk_interval, params.checkpoint.interval);
   record.lap("operator_build");
   const double time_unit = 1.0 / speed;  // L / U: the series' times are in it
-  double last_vtk =
-      -1.0;  // the closing frame is not written again when the loop's last one was at t
+  // The closing frame is not written again when the loop's last one was at t.
+  double last_vtk = -1.0;
   auto write_vtk = [&](double t) {
     if (!params.write_vtk || t == last_vtk) return;
     vtk.write(t / time_unit, piece, cavity_frame(domain, flow.velocity(), flow.pressure(), nu));
     last_vtk = t;
   };
   Fields previous = flow.velocity();
-  // Steady-state extrapolation works on the state, velocity (w) and pressure: this process's rows.
-  const Index nv = flow.velocity().size(), np = flow.pressure().size();
   SteadyStateExtrapolation extrapolation(params.extrapolation, group.comm);
-  Eigen::VectorXd packed(nv + np);
 
   // Checkpoints at the end of a step: the state, the clocks and the extrapolation's snapshots;
   // the step size follows from the state (or is the lid's), so a restart continues exactly.
@@ -223,11 +279,7 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
     write_checkpoint(group, block, params.out, cp);
   };
   if (restart) {
-    require_same_parameters(*restart, physical);
-    flow.velocity() = read_node_field(group, block, *restart, "w");
-    flow.pressure() = read_node_field(group, block, *restart, "p").col(0);
-    clock.restore(*restart);
-    restore_extrapolation(group, block, *restart, extrapolation);
+    restore_march(physical, group, block, *restart, flow, clock, extrapolation);
     clock.dt = local_dt ? flow.local_stable_dt(params.safety) : lid_dt;
     last_vtk = clock.t;  // the frame at the checkpoint's time is in the series
     print_restart("cavity", params.checkpoint, *restart, block.global_count);
@@ -257,28 +309,8 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
     std::fflush(stdout);
   };
   steps.write_vtk = write_vtk;
-  // Steady-state extrapolation (RRE) towards the limit of the march, undone if it made it worse.
   steps.after_step = [&](SteadyMarchClock& c, ProgressDisplay& progress) {
-    if (!extrapolation.due(c.t / time_unit)) return;
-    packed.head(nv) = Eigen::Map<const Eigen::VectorXd>(flow.velocity().data(), nv);
-    packed.tail(np) = flow.pressure();
-    const auto action = extrapolation.offer(c.t / time_unit, packed, c.rate);
-    if (action == SteadyStateExtrapolation::Action::None) return;
-    Eigen::Map<Eigen::VectorXd>(flow.velocity().data(), nv) = packed.head(nv);
-    flow.pressure() = packed.tail(np);
-    if (local_dt) c.dt = flow.local_stable_dt(params.safety);  // the step for the new state
-    progress.clear();
-    if (action == SteadyStateExtrapolation::Action::Jumped)
-      std::printf(
-          "cavity: t = %7.2f  extrapolated towards the steady state (RRE over %d snapshots, "
-          "residual %.3f)\n",
-          c.t / time_unit, params.extrapolation.window + 1, extrapolation.last_residual());
-    else
-      std::printf(
-          "cavity: t = %7.2f  the last extrapolation raised max|dv/dt|: undone, extrapolation "
-          "off\n",
-          c.t / time_unit);
-    std::fflush(stdout);
+    offer_extrapolation(params, local_dt, time_unit, flow, extrapolation, c, progress);
   };
   steps.save_checkpoint = save_checkpoint;
   const SteadyMarch march{"cavity",
@@ -288,30 +320,12 @@ SolveOutcome march_to_steady(const CavityParams& params, const CavityDomain& dom
                           params.vtk_interval,
                           5.0,
                           params.checkpoint.interval,
-                          agree};
-  out.steady = march_to_steady_state(record, march, steps, clock);
-  out.steps = clock.steps;
-  out.time = clock.t / time_unit;
-  out.final_rate = clock.rate;
+                          step_agreement(group)};
+  out = march_outcome(march_to_steady_state(record, march, steps, clock), clock, time_unit);
   write_vtk(clock.t);
   state.w = flow.velocity();
   state.p = flow.pressure();
-  out.parameters = {{"solver", "march"},
-                    {"step_limit", local_dt ? "local" : "lid"},
-                    {"dt", clock.dt},
-                    {"dt_min", clock.dt_min},
-                    {"dt_max", clock.dt_max},
-                    {"dt_lid", lid_dt},
-                    {"steady_tol", params.steady_tol},
-                    {"max_time", params.max_time},
-                    {"extrapolation_interval", params.extrapolation.interval},
-                    {"extrapolation_window", params.extrapolation.window},
-                    {"step_limit_radii",
-                     {{"diffusion", flow.step_radii(speed).diffusion},
-                      {"advection", flow.local_radii().advection},
-                      {"advection_lid", flow.step_radii(speed).advection}}},
-                    {"scheme", time_scheme_name(fp.scheme)},
-                    {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"}};
+  out.parameters = march_parameters(params, flow, clock, lid_dt, local_dt);
   out.metrics = {{"pressure_iterations", clock.pressure_iterations},
                  {"extrapolations", extrapolation.jumps()},
                  {"predictor_seconds", flow.timings().predictor},
@@ -406,8 +420,7 @@ static CavityResult run_cavity_steps(CaseRun& run, const CavityParams& params) {
   std::unique_ptr<CavityDomain> domain;
   CavityState state;
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "cavity");
-  VtkSeriesWriter vtk(params.out, "cavity", params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt, &group);
+  VtkSeriesWriter vtk(params.out, "cavity", params.vtk_cells, restart_time(restart), &group);
   SolveOutcome outcome;
   if (params.solver == SteadySolver::Newton) {
     outcome = record.run([&] { return solve_newton(params, group, domain, state, record); });
@@ -428,37 +441,31 @@ static CavityResult run_cavity_steps(CaseRun& run, const CavityParams& params) {
   Json dev;
   centerline_results(params, *domain, state, refs, result, dev);
   Json& s = record.summary();
-  s["parameters"] = {
-      {"re", params.re},
-      {"n", params.n},
-      {"grading", grading_name(params.grading)},
-      {"nodes", domain->nodes().size()},
-      {"lid_velocity", params.lid_velocity},
-      {"nu", nu},
-      {"wall_pressure", params.flow.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
-      {"corner_singularity", params.subtract_corner_singularity ? "subtract" : "none"},
-      {"method", method_json(domain->method(), domain->engine())},
-      {"out", params.out.string()}};
-  s["parameters"].update(outcome.parameters);
-  s["metrics"] = {{"steady", result.steady},
-                  {"time", result.time},
-                  {"steps", result.steps},
-                  {"final_rate", outcome.final_rate},
-                  {"max_divergence", domain->max_divergence(state.w)},
-                  {"deviation", dev},
-                  {"u_min", result.u_min},
-                  {"y_u_min", result.y_u_min},
-                  {"v_max", result.v_max},
-                  {"x_v_max", result.x_v_max},
-                  {"v_min", result.v_min},
-                  {"x_v_min", result.x_v_min}};
-  s["metrics"].update(outcome.metrics);
+  record_steady_outcome(
+      s, outcome,
+      {{"re", params.re},
+       {"n", params.n},
+       {"grading", grading_name(params.grading)},
+       {"nodes", domain->nodes().size()},
+       {"lid_velocity", params.lid_velocity},
+       {"nu", nu},
+       {"wall_pressure", params.flow.wall_pressure == WallPressure::Momentum ? "momentum" : "zero"},
+       {"corner_singularity", params.subtract_corner_singularity ? "subtract" : "none"},
+       {"method", method_json(domain->method(), domain->engine())},
+       {"out", params.out.string()}},
+      {{"max_divergence", domain->max_divergence(state.w)},
+       {"deviation", dev},
+       {"u_min", result.u_min},
+       {"y_u_min", result.y_u_min},
+       {"v_max", result.v_max},
+       {"x_v_max", result.x_v_max},
+       {"v_min", result.v_min},
+       {"x_v_min", result.x_v_min}});
   s["processes"] = processes_json(group, domain->block());
   for (const auto& d : result.deviations)
     if (group.is_root())
       std::printf("cavity: deviation from %s: max |u| %.4f, max |v| %.4f\n", d.source.c_str(),
                   d.max_u, d.max_v);
-  if (!result.steady) record.summary()["status_note"] = "max_time reached before steady state";
   // A converged solve can still be no cavity flow: where the operators leave a pressure mode
   // uncontrolled (a near-singular pressure coupling, docs/methods.md) Newton converges to a
   // field faster than the lid. A cavity flow stays below the lid speed, so 1.5 |U| fails the run.

@@ -58,6 +58,87 @@ double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
 
+// The operators of one method on this process's rows (each process its owned block's, or all
+// of them on one process) and the mean stencil size over the whole node set.
+std::vector<SparseMatrix> study_operators(const ProcessGroup& group, const DistributedBlock& block,
+                                          const NodeSet& nodes, WeightEngine& engine,
+                                          std::span<const Op> ops, double& mean_stencil) {
+  if (block.split) {
+    std::vector<SparseMatrix> D = owned_row_operators(block, nodes, engine, ops);
+    double members = 0.0;
+    for (Index i = 0; i < block.owned_count(); ++i)
+      members += double(block.local_stencils[0].of(i).size());
+    mean_stencil = group.sum(members) / double(nodes.size());
+    return D;
+  }
+  Stencils stencils;
+  const Operators built = build_operators(nodes, engine, ops, nullptr, &stencils);
+  mean_stencil = stencils.mean_size();
+  return {built[Op::Dx], built[Op::Laplacian]};
+}
+
+// errors.csv: one row per method, size and operator.
+CsvTable errors_csv(const std::vector<DerivativeStudyRow>& rows) {
+  CsvTable csv({"method", "n", "h", "operator", "max_all", "rms_all", "max_interior",
+                "rms_interior", "build_seconds", "mean_stencil_size"},
+               {"meshfree derivative-study: errors of du/dx and of the Laplacian of "
+                "u = sin(x)cos(y^2) on [0,1]^2 (SPEC 6.1); interior = nodes not on the boundary"});
+  for (const auto& r : rows)
+    csv.add_row({r.method, static_cast<long long>(r.n), r.h, r.op, r.max_all, r.rms_all,
+                 r.max_interior, r.rms_interior, r.build_seconds, r.mean_stencil});
+  return csv;
+}
+
+// The same rows in summary.json's metrics.
+Json errors_json(const std::vector<DerivativeStudyRow>& rows) {
+  Json table = Json::array();
+  for (const auto& r : rows)
+    table.push_back({{"method", r.method},
+                     {"n", r.n},
+                     {"h", r.h},
+                     {"operator", r.op},
+                     {"max_all", r.max_all},
+                     {"rms_all", r.rms_all},
+                     {"max_interior", r.max_interior},
+                     {"rms_interior", r.rms_interior},
+                     {"build_seconds", r.build_seconds}});
+  return table;
+}
+
+// The observed orders of each method's max errors over the sizes, interior and all nodes.
+Json observed_orders(const std::vector<std::string>& methods,
+                     const std::vector<DerivativeStudyRow>& rows) {
+  Json orders = Json::object();
+  for (const auto& label : methods) {
+    std::vector<double> h, dx, dx_all, lap, lap_all;
+    for (const auto& r : rows) {
+      if (r.method != label) continue;
+      if (r.op == "dx") {
+        h.push_back(r.h);
+        dx.push_back(r.max_interior);
+        dx_all.push_back(r.max_all);
+      } else {
+        lap.push_back(r.max_interior);
+        lap_all.push_back(r.max_all);
+      }
+    }
+    orders[label] = {{"dx_max_interior", observed_order(h, dx)},
+                     {"dx_max_all", observed_order(h, dx_all)},
+                     {"laplacian_max_interior", observed_order(h, lap)},
+                     {"laplacian_max_all", observed_order(h, lap_all)}};
+  }
+  return orders;
+}
+
+void print_header(const DerivativeStudyParams& params) {
+  std::printf(
+      "derivative-study: u = sin(x) cos(y^2) on [0,1]^2, %zu method(s), %zu size(s), %d "
+      "thread(s)\n",
+      params.methods.size(), params.n.size(), omp_get_max_threads());
+  std::printf("%-12s %5s %10s %11s %11s %11s %11s %9s\n", "method", "n", "h", "dx max int",
+              "dx max all", "lap max int", "lap max all", "build s");
+}
+
 }  // namespace
 
 static DerivativeStudyResult derivative_study_steps(CaseRun& run,
@@ -67,17 +148,11 @@ static DerivativeStudyResult derivative_study_steps(CaseRun& run,
 
   DerivativeStudyResult result;
   Json methods_json = Json::object();
-  std::map<std::string, std::vector<double>> h_of, err_dx, err_lap, err_dx_all, err_lap_all;
   double t_build = 0.0, t_eval = 0.0, t_setup = 0.0;
   VtkSeriesWriter vtk(params.out, "derivative-study", params.vtk_cells, std::nullopt, &group);
   Json processes = Json::array();  // per node count: the owned and halo nodes of every process
 
-  std::printf(
-      "derivative-study: u = sin(x) cos(y^2) on [0,1]^2, %zu method(s), %zu size(s), %d "
-      "thread(s)\n",
-      params.methods.size(), params.n.size(), omp_get_max_threads());
-  std::printf("%-12s %5s %10s %11s %11s %11s %11s %9s\n", "method", "n", "h", "dx max int",
-              "dx max all", "lap max int", "lap max all", "build s");
+  print_header(params);
   // On several processes each owns a block of the rows (core/parallel/distributed_block; one split
   // per n, made on the first method's stencil graph, so that every method's owned rows are the same
   // and fill one VTK piece): it builds their weights and multiplies them with u at its owned
@@ -101,20 +176,9 @@ static DerivativeStudyResult derivative_study_steps(CaseRun& run,
       }
       const DistributedBlock block = make_distributed_block(group, nodes, *engine, &*split);
       const NodeSet& row_nodes = block.split ? block.local : nodes;
-      std::vector<SparseMatrix> D;
       double mean_stencil = 0.0;
-      if (block.split) {
-        D = owned_row_operators(block, nodes, *engine, ops);
-        double members = 0.0;
-        for (Index i = 0; i < block.owned_count(); ++i)
-          members += double(block.local_stencils[0].of(i).size());
-        mean_stencil = group.sum(members) / double(nodes.size());
-      } else {
-        Stencils stencils;
-        const Operators built = build_operators(nodes, *engine, ops, nullptr, &stencils);
-        D = {built[Op::Dx], built[Op::Laplacian]};
-        mean_stencil = stencils.mean_size();
-      }
+      const std::vector<SparseMatrix> D =
+          study_operators(group, block, nodes, *engine, ops, mean_stencil);
       const double build = group.max(seconds_since(t0));  // the slowest process's
       t_build += build;
       t0 = clock_type::now();
@@ -142,11 +206,6 @@ static DerivativeStudyResult derivative_study_steps(CaseRun& run,
       for (const auto& [opname, e] : {std::pair{"dx", e_dx}, std::pair{"laplacian", e_lap}})
         result.rows.push_back({label, opname, n, h, e.max_all, e.rms_all, e.max_interior,
                                e.rms_interior, build, mean_stencil});
-      h_of[label].push_back(h);
-      err_dx[label].push_back(e_dx.max_interior);
-      err_lap[label].push_back(e_lap.max_interior);
-      err_dx_all[label].push_back(e_dx.max_all);
-      err_lap_all[label].push_back(e_lap.max_all);
       fields.scalars.emplace_back("dudx_" + label, dx_num);
       fields.scalars.emplace_back("laplacian_" + label, lap_num);
       std::printf("%-12s %5d %10.4g %11.3e %11.3e %11.3e %11.3e %9.3f\n", label.c_str(), n, h,
@@ -156,31 +215,7 @@ static DerivativeStudyResult derivative_study_steps(CaseRun& run,
     if (params.write_vtk) vtk.write(static_cast<double>(n), piece ? *piece : nodes, fields);
   }
 
-  CsvTable csv({"method", "n", "h", "operator", "max_all", "rms_all", "max_interior",
-                "rms_interior", "build_seconds", "mean_stencil_size"},
-               {"meshfree derivative-study: errors of du/dx and of the Laplacian of "
-                "u = sin(x)cos(y^2) on [0,1]^2 (SPEC 6.1); interior = nodes not on the boundary"});
-  for (const auto& r : result.rows)
-    csv.add_row({r.method, static_cast<long long>(r.n), r.h, r.op, r.max_all, r.rms_all,
-                 r.max_interior, r.rms_interior, r.build_seconds, r.mean_stencil});
-
-  Json orders = Json::object();
-  for (const auto& label : params.methods)
-    orders[label] = {{"dx_max_interior", observed_order(h_of[label], err_dx[label])},
-                     {"dx_max_all", observed_order(h_of[label], err_dx_all[label])},
-                     {"laplacian_max_interior", observed_order(h_of[label], err_lap[label])},
-                     {"laplacian_max_all", observed_order(h_of[label], err_lap_all[label])}};
-  Json table = Json::array();
-  for (const auto& r : result.rows)
-    table.push_back({{"method", r.method},
-                     {"n", r.n},
-                     {"h", r.h},
-                     {"operator", r.op},
-                     {"max_all", r.max_all},
-                     {"rms_all", r.rms_all},
-                     {"max_interior", r.max_interior},
-                     {"rms_interior", r.rms_interior},
-                     {"build_seconds", r.build_seconds}});
+  const CsvTable csv = errors_csv(result.rows);
   Json& s = run.record().summary();
   s["parameters"] = {{"field", "u = sin(x) cos(y^2)"},
                      {"domain", "[0,1]^2"},
@@ -189,7 +224,8 @@ static DerivativeStudyResult derivative_study_steps(CaseRun& run,
                      {"threads", omp_get_max_threads()},
                      {"out", params.out.string()},
                      {"vtk", params.write_vtk}};
-  s["metrics"] = {{"errors", table}, {"observed_order", orders}};
+  s["metrics"] = {{"errors", errors_json(result.rows)},
+                  {"observed_order", observed_orders(params.methods, result.rows)}};
   s["processes"] = {{"count", group.size}, {"per_size", processes}};
   s["timings"] = {{"setup", t_setup},
                   {"operator_build", t_build},

@@ -207,8 +207,7 @@ class HeatOutput {
         exact_(mesh.owned()) {
     if (mesh.block.split) piece_.emplace(owned_node_set(mesh.block, mesh.nodes));
     if (group.is_root() || mesh.block.split)
-      vtk_.emplace(params.out, "heat", params.vtk_cells,
-                   restart ? std::optional<double>(restart->time) : std::nullopt, &group);
+      vtk_.emplace(params.out, "heat", params.vtk_cells, restart_time(restart), &group);
     if (vtk_) vtk_->close_seams(mesh.block, mesh.nodes);
   }
 

@@ -139,12 +139,58 @@ Json natconv_march_physical(const NatconvParams& params, const NatconvDomain& do
           {"step_limit", local_dt ? "local" : "speed-bound"}};
 }
 
+// The march's residual: the larger relative change of the velocity and of T per unit time;
+// vmax is the state's max |u|, |v|, over every process.
+double march_rate(const ProcessGroup& group, const Fields& state, const Fields& previous, double dt,
+                  double& vmax) {
+  double dv = 0.0, dT = 0.0;
+  vmax = 0.0;
+  for (Index i = 0; i < state.rows(); ++i) {
+    dv = std::max(
+        {dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});
+    dT = std::max(dT, std::abs(state(i, 2) - previous(i, 2)));
+    vmax = std::max({vmax, std::abs(state(i, 0)), std::abs(state(i, 1))});
+  }
+  if (group.size > 1) {
+    dv = group.max(dv);
+    dT = group.max(dT);
+    vmax = group.max(vmax);
+  }
+  return std::max(dv / std::max(vmax, 1.0), dT) / dt;
+}
+
+// The march's settings in the summary's parameters.
+Json march_settings_json(const NatconvParams& params) {
+  return {{"steady_tol", params.steady_tol},
+          {"max_time", params.max_time},
+          {"scheme", time_scheme_name(params.flow.scheme)},
+          {"pressure", params.flow.pressure == PressureMode::Direct ? "direct" : "iterate"}};
+}
+
+// The initial temperature: 1/2 inside, the walls' values on them.
+Eigen::VectorXd initial_temperature(NatconvDomain& domain, Index rows) {
+  Fields t = Fields::Constant(rows, 1, 0.5);
+  domain.insert_temperature(t);
+  return t.col(0);
+}
+
+// A restart of the march: its parameters checked, the state, pressure and clocks read.
+void restore_march(const NatconvParams& params, const Json& physical, const ProcessGroup& group,
+                   const DistributedBlock& block, const Checkpoint& restart,
+                   IncompressibleFlow& flow, SteadyMarchClock& clock, double& v_scale) {
+  require_same_parameters(restart, physical);
+  flow.velocity() = read_node_field(group, block, restart, "state");
+  flow.pressure() = read_node_field(group, block, restart, "p").col(0);
+  clock.restore(restart);
+  v_scale = restart.history.at("v_scale").get<double>();
+  print_restart("natconv", params.checkpoint, restart, block.global_count);
+}
+
 // The explicit march of IncompressibleFlow with the temperature, to steady state. On several
 // processes every step's rate, checks and signals are agreed over them, so all stop together.
 SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
                              NatconvState& out_state, RunRecord& record, VtkSeriesWriter& vtk,
                              const std::optional<Checkpoint>& restart) {
-  SolveOutcome out;
   const ProcessGroup& group = domain.group();
   const DistributedBlock& block = domain.block();
   const NodeSet& nodes = domain.row_nodes();
@@ -156,27 +202,19 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
   IncompressibleFlow flow(
       nodes, domain.operators(), domain.walls(), [](Index) { return Eigen::Vector2d::Zero(); }, fp,
       &temperature, nullptr, domain.partition());
-  const std::function<int(int)> agree = step_agreement(group);
   Fields& state = flow.velocity();
-  {
-    Fields t = Fields::Constant(state.rows(), 1, 0.5);
-    domain.insert_temperature(t);
-    state.col(2) = t.col(0);
-  }
+  state.col(2) = initial_temperature(domain, state.rows());
   // The velocity scale for the advective limit: de Vahl Davis's v_max is 0.2-0.22 sqrt(Ra) Pr-free
   // for Ra 1e4-1e6; the step is re-chosen whenever the flow gets faster than assumed.
   double v_scale = 0.3 * std::sqrt(params.ra);
   const double bound = 100.0 * v_scale;  // |u|, |v| or |T| beyond this: diverged
   const bool local_dt = is_local_step_limit(params.step_limit, params.grading == Grading::Uniform);
-  SteadyMarchClock clock;
-  clock.dt =
-      local_dt ? flow.local_stable_dt(params.safety) : flow.stable_dt(params.safety, v_scale);
-  clock.dt_min = clock.dt_max = clock.dt;
-  clock.next_vtk = params.vtk_interval;
-  clock.next_save = params.checkpoint.interval;
+  SteadyMarchClock clock(
+      local_dt ? flow.local_stable_dt(params.safety) : flow.stable_dt(params.safety, v_scale),
+      params.vtk_interval, params.checkpoint.interval);
   record.lap("operator_build");
-  double last_vtk =
-      -1.0;  // the closing frame is not written again when the loop's last one was at t
+  // The closing frame is not written again when the loop's last one was at t.
+  double last_vtk = -1.0;
   auto write_vtk = [&](double t) {
     if (!params.write_vtk || t == last_vtk) return;
     vtk.write(t, piece, natconv_frame(state, flow.pressure()));
@@ -195,14 +233,8 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
     write_checkpoint(group, block, params.out, cp);
   };
   if (restart) {
-    require_same_parameters(*restart, physical);
-    const Json& h = restart->history;
-    state = read_node_field(group, block, *restart, "state");
-    flow.pressure() = read_node_field(group, block, *restart, "p").col(0);
-    clock.restore(*restart);
-    v_scale = h.at("v_scale").get<double>();
+    restore_march(params, physical, group, block, *restart, flow, clock, v_scale);
     last_vtk = clock.t;
-    print_restart("natconv", params.checkpoint, *restart, block.global_count);
   } else {
     write_vtk(0.0);
   }
@@ -215,22 +247,8 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
     check_fields(state, nodes, {"u", "v", "T"}, c.steps, c.t, bound, "reduce --safety");
   };
   double vmax = 0.0;  // the last step's max |v|, for its report
-  // The residual: the larger relative change of the velocity and of T per unit time.
   steps.measure = [&](SteadyMarchClock& c) {
-    double dv = 0.0, dT = 0.0;
-    vmax = 0.0;
-    for (Index i = 0; i < state.rows(); ++i) {
-      dv = std::max(
-          {dv, std::abs(state(i, 0) - previous(i, 0)), std::abs(state(i, 1) - previous(i, 1))});
-      dT = std::max(dT, std::abs(state(i, 2) - previous(i, 2)));
-      vmax = std::max({vmax, std::abs(state(i, 0)), std::abs(state(i, 1))});
-    }
-    if (group.size > 1) {
-      dv = group.max(dv);
-      dT = group.max(dT);
-      vmax = group.max(vmax);
-    }
-    c.rate = std::max(dv / std::max(vmax, 1.0), dT) / c.dt;
+    c.rate = march_rate(group, state, previous, c.dt, vmax);
     if (local_dt) {
       c.dt = flow.local_stable_dt(params.safety);
     } else if (vmax > v_scale) {
@@ -254,11 +272,8 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
                           params.vtk_interval,
                           0.05,
                           params.checkpoint.interval,
-                          agree};
-  out.steady = march_to_steady_state(record, march, steps, clock);
-  out.steps = clock.steps;
-  out.time = clock.t;
-  out.final_rate = clock.rate;
+                          step_agreement(group)};
+  SolveOutcome out = march_outcome(march_to_steady_state(record, march, steps, clock), clock, 1.0);
   write_vtk(clock.t);
   out_state.v = state;
   out_state.p = flow.pressure();
@@ -266,11 +281,8 @@ SolveOutcome march_to_steady(const NatconvParams& params, NatconvDomain& domain,
                     {"step_limit", local_dt ? "local" : "speed-bound"},
                     {"dt_final", clock.dt},
                     {"dt_min", clock.dt_min},
-                    {"dt_max", clock.dt_max},
-                    {"steady_tol", params.steady_tol},
-                    {"max_time", params.max_time},
-                    {"scheme", time_scheme_name(fp.scheme)},
-                    {"pressure", fp.pressure == PressureMode::Direct ? "direct" : "iterate"}};
+                    {"dt_max", clock.dt_max}};
+  out.parameters.update(march_settings_json(params));
   out.metrics = {{"pressure_iterations", clock.pressure_iterations},
                  {"predictor_seconds", flow.timings().predictor},
                  {"projection_seconds", flow.timings().projection}};
@@ -411,8 +423,7 @@ static NatconvResult run_natconv_steps(CaseRun& run, const NatconvParams& params
   std::unique_ptr<NatconvDomain> domain;
   NatconvState solved;
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "natconv");
-  VtkSeriesWriter vtk(params.out, "natconv", params.vtk_cells,
-                      restart ? std::optional<double>(restart->time) : std::nullopt, &group);
+  VtkSeriesWriter vtk(params.out, "natconv", params.vtk_cells, restart_time(restart), &group);
   const SolveOutcome outcome = solve_natconv(params, group, record, restart, vtk, domain, solved);
   record.summary()["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   result.steady = outcome.steady;
@@ -427,31 +438,25 @@ static NatconvResult run_natconv_steps(CaseRun& run, const NatconvParams& params
   const Json pub = write_natconv_tables(params, group, profiles, result, published, label);
 
   Json& s = record.summary();
-  s["parameters"] = {{"ra", params.ra},
-                     {"pr", params.pr},
-                     {"n", params.n},
-                     {"nodes", domain->nodes().size()},
-                     {"grading", grading_name(params.grading)},
-                     {"method", method},
-                     {"out", params.out.string()}};
-  s["parameters"].update(outcome.parameters);
-  s["metrics"] = {{"steady", result.steady},
-                  {"time", result.time},
-                  {"steps", result.steps},
-                  {"final_rate", outcome.final_rate},
-                  {"max_divergence", domain->max_divergence(solved.v)},
-                  {"u_max", result.u_max},
-                  {"y_umax", result.y_umax},
-                  {"v_max", result.v_max},
-                  {"x_vmax", result.x_vmax},
-                  {"nu_avg_hot", result.nu_hot},
-                  {"nu_avg_cold", result.nu_cold},
-                  {"nu_avg_mid", result.nu_mid},
-                  {"published", pub}};
-  s["metrics"].update(outcome.metrics);
+  record_steady_outcome(s, outcome,
+                        {{"ra", params.ra},
+                         {"pr", params.pr},
+                         {"n", params.n},
+                         {"nodes", domain->nodes().size()},
+                         {"grading", grading_name(params.grading)},
+                         {"method", method},
+                         {"out", params.out.string()}},
+                        {{"max_divergence", domain->max_divergence(solved.v)},
+                         {"u_max", result.u_max},
+                         {"y_umax", result.y_umax},
+                         {"v_max", result.v_max},
+                         {"x_vmax", result.x_vmax},
+                         {"nu_avg_hot", result.nu_hot},
+                         {"nu_avg_cold", result.nu_cold},
+                         {"nu_avg_mid", result.nu_mid},
+                         {"published", pub}});
   s["processes"] = processes_json(group, domain->block());
   if (group.is_root()) print_natconv_result(params, result, published);
-  if (!result.steady) s["status_note"] = "max_time reached before steady state";
   return result;
 }
 

@@ -138,8 +138,7 @@ class ChannelOutput {
         channel_(channel),
         rows_(rows),
         params_(params),
-        vtk_(params.out, "poiseuille", params.vtk_cells,
-             restart ? std::optional<double>(restart->time) : std::nullopt, &group),
+        vtk_(params.out, "poiseuille", params.vtk_cells, restart_time(restart), &group),
         piece_(rows.block().split ? owned_node_set(rows.block(), channel.nodes) : NodeSet(1)),
         profiles_(
             {"t", "y", "u", "u_exact"},
@@ -250,6 +249,80 @@ Json poiseuille_parameters_json(const PoiseuilleParams& params, const Channel& c
           {"out", params.out.string()}};
 }
 
+// The march's clocks and records, which a checkpoint keeps (t and steps in its header).
+struct MarchClock {
+  double t = 0.0, next_output = 0.0, end_time = 0.0, next_save = 0.0;
+  double steady_time = 0.0, max_relative_error = 0.0;
+  long steps = 0;
+
+  void save(Json& history) const {
+    history.update({{"next_output", next_output},
+                    {"end_time", end_time},
+                    {"next_save", next_save},
+                    {"steady_time", steady_time},
+                    {"max_relative_error", max_relative_error}});
+  }
+  void restore(const Checkpoint& cp) {
+    const Json& h = cp.history;
+    t = cp.time;
+    steps = cp.step;
+    next_output = h.at("next_output").get<double>();
+    end_time = h.at("end_time").get<double>();
+    next_save = h.at("next_save").get<double>();
+    steady_time = h.at("steady_time").get<double>();
+    max_relative_error = h.at("max_relative_error").get<double>();
+  }
+};
+
+// The march to the steady state and as long again, checked against the series every step,
+// with an output every tau/outputs and a checkpoint every --checkpoint-interval.
+void march_channel(const PoiseuilleParams& params, const ProcessGroup& group,
+                   const ChannelRows& rows, double dt, IncompressibleFlow& flow,
+                   ChannelOutput& output, MarchClock& c,
+                   const std::function<void()>& save_checkpoint) {
+  const double tau = params.length * params.length / params.nu(), umax = params.u_max();
+  const double spacing = tau / params.outputs;
+  const std::function<int(int)> agree = step_agreement(group);
+  Fields previous = flow.velocity();
+  while (c.t < c.end_time - 1e-12 * tau) {
+    const double target = std::min(c.next_output, c.end_time);
+    const double h = std::min(dt, target - c.t);
+    previous = flow.velocity();
+    flow.step(c.t, h);
+    c.t = (h == target - c.t) ? target : c.t + h;
+    ++c.steps;
+    const bool interrupted = checked_step(
+        [&] {
+          check_fields(flow.velocity(), rows.rows(), {"u", "v"}, c.steps, c.t, 1e3 * umax);
+        },
+        agree, c.steps, c.t);
+    c.max_relative_error = std::max(c.max_relative_error, output.relative_error(c.t, flow));
+    double rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / h * tau / umax;
+    if (group.size > 1) rate = group.max(rate);
+    if (c.steady_time == 0.0 && rate < params.steady_tol) {
+      c.steady_time = c.t;
+      c.end_time = 2.0 * c.t;
+    }
+    if (c.t >= target - 1e-12 * tau) {
+      output.write(c.t, flow);
+      c.next_output += spacing;
+    }
+    if (params.checkpoint.interval > 0.0 && c.t >= c.next_save) {
+      save_checkpoint();
+      while (c.next_save <= c.t) c.next_save += params.checkpoint.interval * tau;
+    }
+    if (interrupted) {  // the checkpoint before the final frame's rows (a restart's tables)
+      save_checkpoint();
+      if (c.t < target - 1e-12 * tau) output.write(c.t, flow);
+      throw_interrupted("the poiseuille march", c.steps, c.t);
+    }
+  }
+  if (c.steady_time == 0.0)
+    throw RunError(
+        "poiseuille: no steady state within 20 L^2/nu (max relative change rate still above "
+        "--steady-tol)");
+}
+
 }  // namespace
 
 // The run: the channel's nodes, the periodic operators and the flow solver, the outputs, then
@@ -279,17 +352,13 @@ static PoiseuilleResult run_poiseuille_steps(CaseRun& run, const PoiseuilleParam
   Json& s = record.summary();
   s["parameters"] = poiseuille_parameters_json(params, channel, fp, *engine, dt);
   // Outputs every tau/outputs until the end is known, then at the end.
-  const double spacing = tau / params.outputs;
-  double next_output = spacing, end_time = 20.0 * tau, t = 0.0;
-  Fields previous = flow.velocity();
-  double next_save = params.checkpoint.interval * tau;  // --checkpoint-interval in L^2/nu
+  MarchClock clock;
+  clock.next_output = tau / params.outputs;
+  clock.end_time = 20.0 * tau;
+  clock.next_save = params.checkpoint.interval * tau;  // --checkpoint-interval in L^2/nu
   auto save_checkpoint = [&] {
-    Checkpoint cp("poiseuille", t, result.steps, s["parameters"]);
-    cp.history = {{"next_output", next_output},
-                  {"end_time", end_time},
-                  {"next_save", next_save},
-                  {"steady_time", result.steady_time},
-                  {"max_relative_error", result.max_relative_error}};
+    Checkpoint cp("poiseuille", clock.t, clock.steps, s["parameters"]);
+    clock.save(cp.history);
     output.save(cp.history);
     cp.node_fields["v"] = flow.velocity();  // the owned rows: every process writes its own
     cp.node_fields["p"] = Fields(flow.pressure());
@@ -297,64 +366,23 @@ static PoiseuilleResult run_poiseuille_steps(CaseRun& run, const PoiseuilleParam
   };
   if (restart) {
     require_same_parameters(*restart, s["parameters"]);
-    const Json& h = restart->history;
     flow.velocity() = read_node_field(group, rows.block(), *restart, "v");
     flow.pressure() = read_node_field(group, rows.block(), *restart, "p").col(0);
-    t = restart->time;
-    result.steps = restart->step;
-    next_output = h.at("next_output").get<double>();
-    end_time = h.at("end_time").get<double>();
-    next_save = h.at("next_save").get<double>();
-    result.steady_time = h.at("steady_time").get<double>();
-    result.max_relative_error = h.at("max_relative_error").get<double>();
-    output.restore(h);
+    clock.restore(*restart);
+    output.restore(restart->history);
     print_restart("poiseuille", params.checkpoint, *restart, channel.nodes.size());
   } else {
     output.write(0.0, flow);
   }
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
-  const std::function<int(int)> agree = step_agreement(group);
   record.run([&] {
-    while (t < end_time - 1e-12 * tau) {
-      const double target = std::min(next_output, end_time);
-      const double h = std::min(dt, target - t);
-      previous = flow.velocity();
-      flow.step(t, h);
-      t = (h == target - t) ? target : t + h;
-      ++result.steps;
-      const bool interrupted = checked_step(
-          [&] {
-            check_fields(flow.velocity(), rows.rows(), {"u", "v"}, result.steps, t, 1e3 * umax);
-          },
-          agree, result.steps, t);
-      result.max_relative_error =
-          std::max(result.max_relative_error, output.relative_error(t, flow));
-      double rate = (flow.velocity() - previous).cwiseAbs().maxCoeff() / h * tau / umax;
-      if (group.size > 1) rate = group.max(rate);
-      if (result.steady_time == 0.0 && rate < params.steady_tol) {
-        result.steady_time = t;
-        end_time = 2.0 * t;
-      }
-      if (t >= target - 1e-12 * tau) {
-        output.write(t, flow);
-        next_output += spacing;
-      }
-      if (params.checkpoint.interval > 0.0 && t >= next_save) {
-        save_checkpoint();
-        while (next_save <= t) next_save += params.checkpoint.interval * tau;
-      }
-      if (interrupted) {  // the checkpoint before the final frame's rows (a restart's tables)
-        save_checkpoint();
-        if (t < target - 1e-12 * tau) output.write(t, flow);
-        throw_interrupted("the poiseuille march", result.steps, t);
-      }
-    }
-    if (result.steady_time == 0.0)
-      throw RunError(
-          "poiseuille: no steady state within 20 L^2/nu (max relative change rate still above "
-          "--steady-tol)");
+    march_channel(params, group, rows, dt, flow, output, clock, save_checkpoint);
     return 0;
   });
+  const double t = clock.t;
+  result.steps = clock.steps;
+  result.steady_time = clock.steady_time;
+  result.max_relative_error = clock.max_relative_error;
   result.end_time = t;
   result.final_relative_error = output.relative_error(t, flow);
   s["metrics"] = {{"steady_time", result.steady_time},

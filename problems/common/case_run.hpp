@@ -6,6 +6,8 @@
 // goes on. Invariant: a summary that was begun never stays "running" after the run has ended.
 #pragma once
 
+#include <petscsys.h>
+
 #include <optional>
 #include <string>
 

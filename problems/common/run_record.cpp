@@ -160,6 +160,11 @@ void print_restart(const std::string& case_name, const CheckpointParams& p, cons
   std::fflush(stdout);
 }
 
+std::optional<double> restart_time(const std::optional<Checkpoint>& restart) {
+  if (!restart) return std::nullopt;
+  return restart->time;
+}
+
 Json checkpoint_json(const CheckpointParams& p, const std::optional<Checkpoint>& restart) {
   Json j = {{"interval", p.interval}, {"file", "checkpoint.cbor"}};
   if (restart)

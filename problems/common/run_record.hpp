@@ -83,6 +83,8 @@ void print_restart(const std::string& case_name, const CheckpointParams& p, cons
                    long nodes);
 // summary.json's "checkpoint": the interval, and the checkpoint a restart continued from.
 Json checkpoint_json(const CheckpointParams& p, const std::optional<Checkpoint>& restart);
+// The time a restart continues from (where its frame series resumes); none without a restart.
+std::optional<double> restart_time(const std::optional<Checkpoint>& restart);
 // Records the longest step taken beside the step given (time["largest_step"]) and says on
 // stderr when a given --dt was never taken because the stops came sooner.
 void record_largest_step(Json& time, const TimeLoopParams& p, double largest_step);

@@ -19,6 +19,15 @@
 namespace meshfree {
 
 struct SteadyMarchClock {
+  SteadyMarchClock() = default;
+  // A march's start: its first step dt, its first frame and checkpoint one interval away.
+  SteadyMarchClock(double first_dt, double vtk_interval, double checkpoint_interval)
+      : dt(first_dt),
+        dt_min(first_dt),
+        dt_max(first_dt),
+        next_vtk(vtk_interval),
+        next_save(checkpoint_interval) {}
+
   double t = 0.0;     // the flow's time
   double rate = 0.0;  // the last step's steady-state residual
   double dt = 0.0, dt_min = 0.0, dt_max = 0.0;

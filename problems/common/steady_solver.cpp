@@ -139,4 +139,27 @@ Eigen::VectorXd transfer_stacked_fields(const ProcessGroup& group,
   return out;
 }
 
+SolveOutcome march_outcome(bool steady, const SteadyMarchClock& clock, double time_unit) {
+  SolveOutcome out;
+  out.steady = steady;
+  out.steps = clock.steps;
+  out.time = clock.t / time_unit;
+  out.final_rate = clock.rate;
+  return out;
+}
+
+void record_steady_outcome(Json& summary, const SolveOutcome& outcome, Json parameters,
+                           const Json& metrics) {
+  parameters.update(outcome.parameters);
+  summary["parameters"] = std::move(parameters);
+  Json m = {{"steady", outcome.steady},
+            {"time", outcome.time},
+            {"steps", outcome.steps},
+            {"final_rate", outcome.final_rate}};
+  m.update(metrics);
+  m.update(outcome.metrics);
+  summary["metrics"] = std::move(m);
+  if (!outcome.steady) summary["status_note"] = "max_time reached before steady state";
+}
+
 }  // namespace meshfree

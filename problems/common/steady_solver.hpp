@@ -15,6 +15,7 @@
 #include "core/solvers/newton_continuation.hpp"
 #include "output/json_summary.hpp"
 #include "problems/common/run_record.hpp"
+#include "problems/common/steady_march.hpp"
 
 namespace meshfree {
 
@@ -101,6 +102,16 @@ struct SolveOutcome {
   double final_rate = 0.0;
   Json parameters = Json::object(), metrics = Json::object();
 };
+
+// A march's outcome: whether it reached the steady state, its steps, its time in the case's
+// unit (time_unit of the flow's) and its last residual.
+SolveOutcome march_outcome(bool steady, const SteadyMarchClock& clock, double time_unit);
+
+// A steady case's summary: its own parameters and metrics, the solve's (steady, time, steps,
+// final_rate and the solver's own) merged in, and a note when max_time came before the steady
+// state.
+void record_steady_outcome(Json& summary, const SolveOutcome& outcome, Json parameters,
+                           const Json& metrics);
 
 // A state of stacked fields [f0; f1; ...] (N each) moved to another node set, field by field.
 Eigen::VectorXd transfer_stacked_fields(const NodeSet& from, const Eigen::VectorXd& x,

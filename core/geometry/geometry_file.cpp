@@ -1,0 +1,272 @@
+#include "core/geometry/geometry_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml.hpp>
+
+#include "core/common/errors.hpp"
+
+namespace meshfree {
+
+namespace {
+
+using Table = toml::value;
+
+// Messages: "geometry dfg.toml, shape 2 (disc): radius = -1: must be positive".
+struct Where {
+  std::string prefix;
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(prefix + ": " + what); }
+};
+
+void only_keys(const Table& t, const std::set<std::string>& allowed, const Where& w) {
+  for (const auto& [key, value] : t.as_table())
+    if (!allowed.count(key)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      w.fail("unknown key '" + key + "' (the keys here are " + list + ")");
+    }
+}
+
+double number(const Table& t, const std::string& key, const Where& w) {
+  if (!t.contains(key)) w.fail("'" + key + "' is missing");
+  const Table& v = t.at(key);
+  double x = 0.0;
+  if (v.is_integer())
+    x = static_cast<double>(v.as_integer());
+  else if (v.is_floating())
+    x = v.as_floating();
+  else
+    w.fail("'" + key + "' must be a number");
+  if (!std::isfinite(x)) w.fail(key + " = " + std::to_string(x) + ": must be finite");
+  return x;
+}
+
+double positive(const Table& t, const std::string& key, const Where& w) {
+  const double x = number(t, key, w);
+  if (!(x > 0.0)) {
+    std::ostringstream s;
+    s << key << " = " << x << ": must be positive";
+    w.fail(s.str());
+  }
+  return x;
+}
+
+std::string text(const Table& t, const std::string& key, const Where& w) {
+  if (!t.contains(key)) w.fail("'" + key + "' is missing");
+  if (!t.at(key).is_string()) w.fail("'" + key + "' must be a string");
+  return std::string(t.at(key).as_string());
+}
+
+Eigen::Vector2d point(const Table& v, const std::string& what, const Where& w) {
+  if (!v.is_array() || v.as_array().size() != 2) w.fail(what + " must be [x, y]");
+  Eigen::Vector2d p;
+  for (int a = 0; a < 2; ++a) {
+    const Table& c = v.as_array()[static_cast<std::size_t>(a)];
+    if (c.is_integer())
+      p[a] = static_cast<double>(c.as_integer());
+    else if (c.is_floating())
+      p[a] = c.as_floating();
+    else
+      w.fail(what + " must hold numbers");
+  }
+  if (!p.allFinite()) w.fail(what + " must be finite");
+  return p;
+}
+
+Eigen::Vector2d point_key(const Table& t, const std::string& key, const Where& w) {
+  if (!t.contains(key)) w.fail("'" + key + "' is missing");
+  return point(t.at(key), key, w);
+}
+
+// The names of a shape's pieces: `name` for all, or the table `keyed` per piece (pieces named
+// by `keys`), or the array `names`.
+std::vector<std::string> rectangle_names(const Table& t, const Where& w) {
+  const std::vector<std::string> sides = {"left", "right", "bottom", "top"};
+  std::vector<std::string> names(4, t.contains("name") ? text(t, "name", w) : "");
+  if (t.contains("sides")) {
+    const Table& s = t.at("sides");
+    if (!s.is_table()) w.fail("'sides' must be a table {left = ..., right = ...}");
+    only_keys(s, {sides.begin(), sides.end()}, {w.prefix + ", sides"});
+    for (std::size_t k = 0; k < 4; ++k)
+      if (s.contains(sides[k])) names[k] = text(s, sides[k], {w.prefix + ", sides"});
+  }
+  for (std::size_t k = 0; k < 4; ++k)
+    if (names[k].empty()) w.fail("the " + sides[k] + " side has no name (give name or sides)");
+  return names;
+}
+
+std::vector<Eigen::Vector2d> polygon_vertices(const Table& t, const std::filesystem::path& dir,
+                                              const Where& w) {
+  std::vector<Eigen::Vector2d> v;
+  if (t.contains("vertices") == t.contains("file")) w.fail("give either vertices or file");
+  if (t.contains("vertices")) {
+    if (!t.at("vertices").is_array()) w.fail("'vertices' must be [[x, y], ...]");
+    for (const Table& p : t.at("vertices").as_array()) v.push_back(point(p, "a vertex", w));
+    return v;
+  }
+  const std::filesystem::path path = dir / text(t, "file", w);
+  std::ifstream in(path);
+  if (!in) w.fail("file = " + path.string() + ": cannot be read");
+  std::string line;
+  for (int number_of_line = 1; std::getline(in, line); ++number_of_line) {
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream s(line);
+    double x = 0.0, y = 0.0;
+    std::string rest;
+    if (!(s >> x)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      w.fail(path.string() + " line " + std::to_string(number_of_line) + ": not 'x y'");
+    }
+    if (!(s >> y) || (s >> rest) || !std::isfinite(x) || !std::isfinite(y))
+      w.fail(path.string() + " line " + std::to_string(number_of_line) + ": not 'x y'");
+    v.emplace_back(x, y);
+  }
+  return v;
+}
+
+std::unique_ptr<Shape> read_shape(const Table& t, const std::filesystem::path& dir,
+                                  const Where& w) {
+  const std::string type = text(t, "type", w);
+  const std::set<std::string> common = {"type", "combine", "name"};
+  auto keys = [&](std::set<std::string> more) {
+    more.insert(common.begin(), common.end());
+    return more;
+  };
+  if (type == "rectangle") {
+    only_keys(t, keys({"lo", "hi", "sides"}), w);
+    const Eigen::Vector2d lo = point_key(t, "lo", w), hi = point_key(t, "hi", w);
+    if (!(lo.array() < hi.array()).all()) w.fail("lo must be below hi in x and in y");
+    return make_rectangle(lo, hi, rectangle_names(t, w));
+  }
+  if (type == "disc" || type == "ellipse") {
+    const bool disc = type == "disc";
+    only_keys(t, keys({"center", disc ? "radius" : "radii"}), w);
+    const Eigen::Vector2d c = point_key(t, "center", w);
+    double a = 0.0, b = 0.0;
+    if (disc) {
+      a = b = positive(t, "radius", w);
+    } else {
+      const Eigen::Vector2d r = point_key(t, "radii", w);
+      if (!(r.array() > 0.0).all()) w.fail("radii must be positive");
+      a = r.x();
+      b = r.y();
+    }
+    return make_ellipse(c, a, b, text(t, "name", w));
+  }
+  if (type == "polygon") {
+    only_keys(t, keys({"vertices", "file", "names"}), w);
+    std::vector<std::string> names;
+    if (t.contains("names")) {
+      if (t.contains("name")) w.fail("give name or names, not both");
+      if (!t.at("names").is_array()) w.fail("'names' must be an array of strings");
+      for (const Table& n : t.at("names").as_array()) {
+        if (!n.is_string()) w.fail("'names' must be an array of strings");
+        names.push_back(std::string(n.as_string()));
+      }
+    } else {
+      names = {text(t, "name", w)};
+    }
+    try {
+      return make_polygon(polygon_vertices(t, dir, w), names);
+    } catch (const InputError& e) {
+      w.fail(e.what());
+    }
+  }
+  w.fail("type = " + type + ": must be rectangle, disc, ellipse or polygon");
+}
+
+}  // namespace
+
+SpacingField Geometry::spacing() const {
+  return [h0 = h, refine = refine, domain = domain](const Eigen::Vector3d& x) {
+    double hx = h0;
+    for (const SpacingRefinement& r : refine)
+      hx = std::min(hx, r.h + r.growth * domain->distance_to_part(r.part, x));
+    return hx;
+  };
+}
+
+double Geometry::smallest_spacing() const {
+  double s = h;
+  for (const SpacingRefinement& r : refine) s = std::min(s, r.h);
+  return s;
+}
+
+Geometry read_geometry(const std::filesystem::path& file) {
+  const Where top{"geometry " + file.string()};
+  Table root;
+  try {
+    root = toml::parse(file.string());
+  } catch (const std::exception& e) {
+    top.fail(std::string("not a TOML file: ") + e.what());
+  }
+  only_keys(root, {"dimension", "spacing", "shape"}, top);
+  const double dimension = number(root, "dimension", top);
+  if (dimension != 2) top.fail("dimension = " + std::to_string(dimension) + ": must be 2");
+  auto domain = std::make_shared<Domain>(2);
+  if (!root.contains("shape") || !root.at("shape").is_array() ||
+      root.at("shape").as_array().empty())
+    top.fail("no [[shape]]: a domain needs at least one");
+  int k = 0;
+  for (const Table& t : root.at("shape").as_array()) {
+    ++k;
+    Where w{top.prefix + ", shape " + std::to_string(k)};
+    if (!t.is_table()) w.fail("must be a table");
+    if (t.contains("type") && t.at("type").is_string()) {
+      const std::string type = t.at("type").as_string();
+      const bool named = t.contains("name") && t.at("name").is_string();
+      w.prefix +=
+          " (" + type + (named ? " '" + std::string(t.at("name").as_string()) + "'" : "") + ")";
+    }
+    const std::string how = t.contains("combine") ? text(t, "combine", w) : "union";
+    if (how != "union" && how != "difference")
+      w.fail("combine = " + how + ": must be union or difference");
+    try {
+      domain->add(read_shape(t, file.parent_path(), w),
+                  how == "union" ? Combine::Union : Combine::Difference, w.prefix);
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      if (m.rfind(top.prefix, 0) == 0) throw;
+      w.fail(m);
+    }
+  }
+  Geometry g;
+  g.file = file;
+  g.domain = domain;
+  const Where ws{top.prefix + ", [spacing]"};
+  if (!root.contains("spacing") || !root.at("spacing").is_table()) top.fail("[spacing] is missing");
+  const Table& sp = root.at("spacing");
+  only_keys(sp, {"h", "refine"}, ws);
+  g.h = positive(sp, "h", ws);
+  const Eigen::Vector3d extent = domain->hi() - domain->lo();
+  const double smallest_side = std::min(extent.x(), extent.y());
+  if (g.h > 0.5 * smallest_side) {
+    std::ostringstream s;
+    s << "h = " << g.h << ": larger than the domain (half its bounding box's smaller side is "
+      << 0.5 * smallest_side << ")";
+    ws.fail(s.str());
+  }
+  if (sp.contains("refine")) {
+    if (!sp.at("refine").is_array()) ws.fail("'refine' must be [[spacing.refine]] tables");
+    int r = 0;
+    for (const Table& t : sp.at("refine").as_array()) {
+      const Where wr{ws.prefix + ", refine " + std::to_string(++r)};
+      if (!t.is_table()) wr.fail("must be a table");
+      only_keys(t, {"boundary", "h", "growth"}, wr);
+      SpacingRefinement ref;
+      const std::string name = text(t, "boundary", wr);
+      ref.part = domain->part_index(name);
+      if (ref.part < 0) wr.fail("boundary = " + name + ": no part of the domain has that name");
+      ref.h = positive(t, "h", wr);
+      ref.growth = number(t, "growth", wr);
+      if (ref.growth < 0.0) wr.fail("growth must not be negative");
+      g.refine.push_back(ref);
+    }
+  }
+  return g;
+}
+
+}  // namespace meshfree

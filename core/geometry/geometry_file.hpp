@@ -1,0 +1,52 @@
+// A domain and its spacing from a geometry file (TOML):
+//
+//   dimension = 2
+//   [spacing]
+//   h = 0.02                      # the spacing away from refined parts
+//   [[spacing.refine]]            # optional, any number: h grows from h_near on a part
+//   boundary = "cylinder"
+//   h = 0.004
+//   growth = 0.1                  # per unit distance from the part
+//   [[shape]]                     # in order: each is added to or cut from the ones before
+//   type = "rectangle"            # rectangle | disc | ellipse | polygon
+//   combine = "union"             # union (the default) | difference
+//   lo = [0.0, 0.0]
+//   hi = [2.2, 0.41]
+//   name = "wall"                 # every piece of its boundary, unless named apart:
+//   sides = { left = "inlet", right = "outlet" }
+//
+// A disc takes center and radius; an ellipse center and radii = [a, b]; a polygon vertices =
+// [[x, y], ...] or file = "outline.dat" (x y per line, # comments, relative to the geometry
+// file) and name, or names = [...] one per edge. Every error (a missing or unknown key, a value
+// out of range, a polygon that crosses itself, a shape that adds nothing, a spacing larger than
+// the domain) is an InputError naming the file, the shape and the key.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/geometry/domain.hpp"
+
+namespace meshfree {
+
+struct SpacingRefinement {
+  int part = 0;
+  double h = 0.0, growth = 0.0;
+};
+
+struct Geometry {
+  std::filesystem::path file;
+  std::shared_ptr<const Domain> domain;
+  double h = 0.0;  // the spacing away from the refined parts
+  std::vector<SpacingRefinement> refine;
+  // h(x) = min(h, min over refinements of h_r + growth_r * distance(x, part_r)).
+  SpacingField spacing() const;
+  // The smallest spacing anywhere (h, or the smallest refinement's).
+  double smallest_spacing() const;
+};
+
+Geometry read_geometry(const std::filesystem::path& file);
+
+}  // namespace meshfree

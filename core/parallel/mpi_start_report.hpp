@@ -1,0 +1,33 @@
+// One line instead of Open MPI's report when MPI cannot start in a run without mpirun.
+// Open MPI ends a failed MPI_Init with _exit(1) after some 28 lines on stderr, so nothing of
+// ours runs after it. A watcher process forked before the start-up reads what the start-up
+// writes to stderr. If the run dies inside the start-up having said something, the watcher
+// prints "meshfree: MPI could not start (exit 1): Open MPI says <its first sentence>" (the whole
+// report with MESHFREE_MPI_REPORT=1). Once the start-up has returned, the watcher passes the
+// text on unchanged and goes on relaying what the processes started inside it (Open MPI's
+// singleton daemon, whose stderr is the watcher's pipe) write, until they end.
+#pragma once
+
+#include <sys/types.h>
+
+namespace meshfree {
+
+class MpiStartReport {
+ public:
+  // Starts the watcher and sends stderr to it; does nothing under mpirun or if a pipe or
+  // process cannot be made (the start-up then reports as Open MPI does).
+  MpiStartReport();
+  // Called once the start-up returned: stderr back to where it was, the watcher told.
+  void started();
+  ~MpiStartReport();
+  MpiStartReport(const MpiStartReport&) = delete;
+  MpiStartReport& operator=(const MpiStartReport&) = delete;
+
+ private:
+  int saved_stderr_ = -1;
+  int text_write_ = -1;  // the start-up's stderr
+  int life_write_ = -1;  // held by this process alone: its end tells the watcher it died
+  pid_t watcher_ = -1;
+};
+
+}  // namespace meshfree
