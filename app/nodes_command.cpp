@@ -24,11 +24,13 @@ Runner add_nodes(CLI::App& app) {
   sub->add_option("--geometry", p.geometry, "The geometry file (TOML)")->required();
   sub->add_option("--seed", p.seed, "Seed of the fill's random rotations")->capture_default_str();
   sub->add_option("--candidates", p.candidates,
-                  "Candidates each node offers (0: 15 in 2D, the fill's default)")
+                  "Candidates each node offers (0: the fill's default, 15 in 2D, 40 in 3D)")
       ->capture_default_str();
   sub->add_option("--max-nodes", p.max_nodes, "The most nodes the fill may place")
       ->capture_default_str();
   sub->add_flag("!--no-vtk", p.write_vtk, "Do not write nodes.pvd");
+  sub->add_flag("!--no-stencils", p.stencils,
+                "Do not measure the RBF-FD and GSPH stencils (for the largest node sets)");
   add_common_options(*sub, p.out, st->common);
   Runner runner;
   runner.prepare = [sub, st]() {

@@ -10,6 +10,8 @@ target_include_directories(meshfree_common PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(meshfree_geometry
   geometry/shapes.cpp
+  geometry/shapes_3d.cpp
+  geometry/surface_fill.cpp
   geometry/curve_sampling.cpp
   geometry/domain.cpp
   geometry/point_index.cpp

@@ -59,10 +59,12 @@ std::string text(const Table& t, const std::string& key, const Where& w) {
   return std::string(t.at(key).as_string());
 }
 
-Eigen::Vector2d point(const Table& v, const std::string& what, const Where& w) {
-  if (!v.is_array() || v.as_array().size() != 2) w.fail(what + " must be [x, y]");
-  Eigen::Vector2d p;
-  for (int a = 0; a < 2; ++a) {
+// [x, y] (dim 2) or [x, y, z] (dim 3), z = 0 in 2D.
+Eigen::Vector3d point(const Table& v, int dim, const std::string& what, const Where& w) {
+  if (!v.is_array() || static_cast<int>(v.as_array().size()) != dim)
+    w.fail(what + (dim == 2 ? " must be [x, y]" : " must be [x, y, z]"));
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int a = 0; a < dim; ++a) {
     const Table& c = v.as_array()[static_cast<std::size_t>(a)];
     if (c.is_integer())
       p[a] = static_cast<double>(c.as_integer());
@@ -75,25 +77,33 @@ Eigen::Vector2d point(const Table& v, const std::string& what, const Where& w) {
   return p;
 }
 
-Eigen::Vector2d point_key(const Table& t, const std::string& key, const Where& w) {
-  if (!t.contains(key)) w.fail("'" + key + "' is missing");
-  return point(t.at(key), key, w);
+Eigen::Vector2d point(const Table& v, const std::string& what, const Where& w) {
+  return point(v, 2, what, w).head<2>();
 }
 
-// The names of a shape's pieces: `name` for all, or the table `keyed` per piece (pieces named
-// by `keys`), or the array `names`.
-std::vector<std::string> rectangle_names(const Table& t, const Where& w) {
-  const std::vector<std::string> sides = {"left", "right", "bottom", "top"};
-  std::vector<std::string> names(4, t.contains("name") ? text(t, "name", w) : "");
+Eigen::Vector3d point_key(const Table& t, int dim, const std::string& key, const Where& w) {
+  if (!t.contains(key)) w.fail("'" + key + "' is missing");
+  return point(t.at(key), dim, key, w);
+}
+
+Eigen::Vector2d point_key(const Table& t, const std::string& key, const Where& w) {
+  return point_key(t, 2, key, w).head<2>();
+}
+
+// The names of a shape's pieces: `name` for all, and the table `sides` naming pieces apart
+// (the pieces called by `keys`: left, right, ... for a rectangle).
+std::vector<std::string> piece_names(const Table& t, const std::vector<std::string>& keys,
+                                     const Where& w) {
+  std::vector<std::string> names(keys.size(), t.contains("name") ? text(t, "name", w) : "");
   if (t.contains("sides")) {
     const Table& s = t.at("sides");
-    if (!s.is_table()) w.fail("'sides' must be a table {left = ..., right = ...}");
-    only_keys(s, {sides.begin(), sides.end()}, {w.prefix + ", sides"});
-    for (std::size_t k = 0; k < 4; ++k)
-      if (s.contains(sides[k])) names[k] = text(s, sides[k], {w.prefix + ", sides"});
+    if (!s.is_table()) w.fail("'sides' must be a table {" + keys[0] + " = ..., ...}");
+    only_keys(s, {keys.begin(), keys.end()}, {w.prefix + ", sides"});
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      if (s.contains(keys[k])) names[k] = text(s, keys[k], {w.prefix + ", sides"});
   }
-  for (std::size_t k = 0; k < 4; ++k)
-    if (names[k].empty()) w.fail("the " + sides[k] + " side has no name (give name or sides)");
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    if (names[k].empty()) w.fail("the " + keys[k] + " side has no name (give name or sides)");
   return names;
 }
 
@@ -127,19 +137,42 @@ std::vector<Eigen::Vector2d> polygon_vertices(const Table& t, const std::filesys
   return v;
 }
 
-std::unique_ptr<Shape> read_shape(const Table& t, const std::filesystem::path& dir,
-                                  const Where& w) {
+std::set<std::string> keys(std::set<std::string> more) {
+  more.insert({"type", "combine", "name"});
+  return more;
+}
+
+std::unique_ptr<Shape> read_shape_3d(const Table& t, const Where& w) {
   const std::string type = text(t, "type", w);
-  const std::set<std::string> common = {"type", "combine", "name"};
-  auto keys = [&](std::set<std::string> more) {
-    more.insert(common.begin(), common.end());
-    return more;
-  };
+  if (type == "box") {
+    only_keys(t, keys({"lo", "hi", "sides"}), w);
+    const Eigen::Vector3d lo = point_key(t, 3, "lo", w), hi = point_key(t, 3, "hi", w);
+    if (!(lo.array() < hi.array()).all()) w.fail("lo must be below hi in x, y and z");
+    return make_box(lo, hi, piece_names(t, {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}, w));
+  }
+  if (type == "sphere") {
+    only_keys(t, keys({"center", "radius"}), w);
+    return make_sphere(point_key(t, 3, "center", w), positive(t, "radius", w), text(t, "name", w));
+  }
+  if (type == "cylinder") {
+    only_keys(t, keys({"start", "end", "radius", "sides"}), w);
+    const Eigen::Vector3d a = point_key(t, 3, "start", w), b = point_key(t, 3, "end", w);
+    if (!((b - a).norm() > 0.0)) w.fail("start and end must be distinct points");
+    return make_cylinder(a, b, positive(t, "radius", w),
+                         piece_names(t, {"side", "start", "end"}, w));
+  }
+  w.fail("type = " + type + ": must be box, sphere or cylinder in 3D");
+}
+
+std::unique_ptr<Shape> read_shape(const Table& t, int dim, const std::filesystem::path& dir,
+                                  const Where& w) {
+  if (dim == 3) return read_shape_3d(t, w);
+  const std::string type = text(t, "type", w);
   if (type == "rectangle") {
     only_keys(t, keys({"lo", "hi", "sides"}), w);
     const Eigen::Vector2d lo = point_key(t, "lo", w), hi = point_key(t, "hi", w);
     if (!(lo.array() < hi.array()).all()) w.fail("lo must be below hi in x and in y");
-    return make_rectangle(lo, hi, rectangle_names(t, w));
+    return make_rectangle(lo, hi, piece_names(t, {"left", "right", "bottom", "top"}, w));
   }
   if (type == "disc" || type == "ellipse") {
     const bool disc = type == "disc";
@@ -175,7 +208,7 @@ std::unique_ptr<Shape> read_shape(const Table& t, const std::filesystem::path& d
       w.fail(e.what());
     }
   }
-  w.fail("type = " + type + ": must be rectangle, disc, ellipse or polygon");
+  w.fail("type = " + type + ": must be rectangle, disc, ellipse or polygon in 2D");
 }
 
 }  // namespace
@@ -205,8 +238,10 @@ Geometry read_geometry(const std::filesystem::path& file) {
   }
   only_keys(root, {"dimension", "spacing", "shape"}, top);
   const double dimension = number(root, "dimension", top);
-  if (dimension != 2) top.fail("dimension = " + std::to_string(dimension) + ": must be 2");
-  auto domain = std::make_shared<Domain>(2);
+  if (dimension != 2 && dimension != 3)
+    top.fail("dimension = " + std::to_string(dimension) + ": must be 2 or 3");
+  const int dim = static_cast<int>(dimension);
+  auto domain = std::make_shared<Domain>(dim);
   if (!root.contains("shape") || !root.at("shape").is_array() ||
       root.at("shape").as_array().empty())
     top.fail("no [[shape]]: a domain needs at least one");
@@ -225,7 +260,7 @@ Geometry read_geometry(const std::filesystem::path& file) {
     if (how != "union" && how != "difference")
       w.fail("combine = " + how + ": must be union or difference");
     try {
-      domain->add(read_shape(t, file.parent_path(), w),
+      domain->add(read_shape(t, dim, file.parent_path(), w),
                   how == "union" ? Combine::Union : Combine::Difference, w.prefix);
     } catch (const InputError& e) {
       const std::string m = e.what();
@@ -242,7 +277,7 @@ Geometry read_geometry(const std::filesystem::path& file) {
   only_keys(sp, {"h", "refine"}, ws);
   g.h = positive(sp, "h", ws);
   const Eigen::Vector3d extent = domain->hi() - domain->lo();
-  const double smallest_side = std::min(extent.x(), extent.y());
+  const double smallest_side = extent.head(dim).minCoeff();
   if (g.h > 0.5 * smallest_side) {
     std::ostringstream s;
     s << "h = " << g.h << ": larger than the domain (half its bounding box's smaller side is "

@@ -1,6 +1,6 @@
 // A domain and its spacing from a geometry file (TOML):
 //
-//   dimension = 2
+//   dimension = 2                 # or 3
 //   [spacing]
 //   h = 0.02                      # the spacing away from refined parts
 //   [[spacing.refine]]            # optional, any number: h grows from h_near on a part
@@ -17,9 +17,12 @@
 //
 // A disc takes center and radius; an ellipse center and radii = [a, b]; a polygon vertices =
 // [[x, y], ...] or file = "outline.dat" (x y per line, # comments, relative to the geometry
-// file) and name, or names = [...] one per edge. Every error (a missing or unknown key, a value
-// out of range, a polygon that crosses itself, a shape that adds nothing, a spacing larger than
-// the domain) is an InputError naming the file, the shape and the key.
+// file) and name, or names = [...] one per edge. With dimension = 3: a box takes lo, hi and
+// sides = { xmin, xmax, ymin, ymax, zmin, zmax }; a sphere center and radius; a cylinder
+// start, end (its axis' ends), radius and sides = { side, start, end } (its caps). Every error (a
+// missing or unknown key, a value out of range, a polygon that crosses itself, a shape that adds
+// nothing, a spacing larger than the domain) is an InputError naming the file, the shape and the
+// key.
 #pragma once
 
 #include <filesystem>

@@ -1,8 +1,9 @@
 // The primitives a domain is built from (core/geometry/domain combines them): in 2D rectangles,
-// ellipses (discs) and simple polygons. Each primitive's boundary is a list of pieces (a side, a
-// curve), each with the name of the boundary part it belongs to. A piece is sampled at a spacing
-// h(x) along its arc length with the primitive's exact outward normals; a primitive also answers
-// whether a point is inside it and how far a point is from one of its pieces.
+// ellipses (discs) and simple polygons; in 3D boxes, spheres and cylinders (shapes_3d.cpp).
+// Each primitive's boundary is a list of pieces (a side, a curve, a face), each with the name
+// of the boundary part it belongs to. A piece is sampled at a spacing h(x) (along its arc
+// length in 2D, by a surface fill in 3D) with the primitive's exact outward normals; a
+// primitive also answers whether a point is inside it and how far a point is from a piece.
 #pragma once
 
 #include <Eigen/Dense>
@@ -57,5 +58,15 @@ std::unique_ptr<Shape> make_ellipse(const Eigen::Vector2d& c, double a, double b
 // Throws InputError when it has fewer than 3 vertices or crosses itself.
 std::unique_ptr<Shape> make_polygon(const std::vector<Eigen::Vector2d>& vertices,
                                     const std::vector<std::string>& edge_names);
+
+// [lo, hi] in 3D; its faces are the pieces 2a (x_a = lo_a) and 2a + 1 (x_a = hi_a), named
+// face_names[0..5] (xmin, xmax, ymin, ymax, zmin, zmax).
+std::unique_ptr<Shape> make_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                const std::vector<std::string>& face_names);
+// The ball of centre c and radius r: one piece.
+std::unique_ptr<Shape> make_sphere(const Eigen::Vector3d& c, double r, const std::string& name);
+// The cylinder of radius r around the segment start -> end: pieces side, start cap, end cap.
+std::unique_ptr<Shape> make_cylinder(const Eigen::Vector3d& start, const Eigen::Vector3d& end,
+                                     double r, const std::vector<std::string>& names);
 
 }  // namespace meshfree

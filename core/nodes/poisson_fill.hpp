@@ -1,9 +1,10 @@
 // Nodes for a domain a user describes (core/geometry/domain): its boundary at spacing h(x) with
 // the exact outward normals and part names, then the interior by the advancing-front
 // Poisson-disk fill of Slak & Kosec (SIAM J. Sci. Comput. 2019): each node, in the order they
-// were placed, offers `candidates` points on the circle of radius h around it (rotated by a
-// random angle); a candidate inside the domain and at least zeta h(candidate) from every node
-// placed so far becomes a node and offers its own. Deterministic for a seed.
+// were placed, offers `candidates` points on the circle (sphere) of radius h around it, turned
+// by a random rotation; a candidate inside the domain and at least zeta h(candidate) from every
+// node placed so far becomes a node and offers its own. In 3D the candidates are a spherical
+// Fibonacci set (nearly even directions). Deterministic for a seed.
 #pragma once
 
 #include <cstdint>
@@ -14,11 +15,14 @@
 namespace meshfree {
 
 struct FillParams {
-  int candidates = 0;         // per node; 0: 15 in 2D
+  int candidates = 0;         // per node; 0: default_candidates(dim)
   std::uint64_t seed = 1;     // the random rotations
   double zeta = 1.0 - 1e-10;  // the accepted separation in units of h(candidate)
   Index max_nodes = 0;        // the most nodes the fill may place (> 0)
 };
+
+// The candidates per node unless given: 15 in 2D (Slak & Kosec's choice), 40 in 3D.
+int default_candidates(int dim);
 
 // The node set: the boundary nodes first (kind Dirichlet with value 0 until a case attaches
 // its conditions, normal and part set), then the interior ones; spacing h(x), volume h^d.

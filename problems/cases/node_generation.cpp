@@ -32,11 +32,21 @@ StencilAcceptance stencil_acceptance(const NodeSet& nodes, const NeighbourSearch
   mp.method = method;
   const std::unique_ptr<WeightEngine> engine = make_engine(mp, nodes.dim());
   const Stencils stencils = build_stencils(nodes, search, *engine);
-  Index accepted = 0;
-  for (const RowSearch& row : stencils.searched)
-    if (!row.widened) ++accepted;
-  return {method, static_cast<double>(accepted) / static_cast<double>(nodes.size()),
-          stencils.mean_size(), stencils.min_size(), stencils.max_size()};
+  Index accepted = 0, interior = 0, interior_accepted = 0;
+  for (Index i = 0; i < nodes.size(); ++i) {
+    const bool ok = !stencils.searched[static_cast<std::size_t>(i)].widened;
+    accepted += ok;
+    if (!nodes.is_boundary(i)) {
+      ++interior;
+      interior_accepted += ok;
+    }
+  }
+  return {method,
+          static_cast<double>(accepted) / static_cast<double>(nodes.size()),
+          interior ? static_cast<double>(interior_accepted) / static_cast<double>(interior) : 1.0,
+          stencils.mean_size(),
+          stencils.min_size(),
+          stencils.max_size()};
 }
 
 // The boundary nodes of each part.
@@ -80,6 +90,7 @@ void record_nodes(RunRecord& record, const NodesParams& params, const Geometry& 
   Json stencils = Json::object();
   for (const StencilAcceptance& s : r.stencils)
     stencils[s.method] = {{"accepted_without_widening", s.accepted_share},
+                          {"interior_accepted_without_widening", s.interior_accepted_share},
                           {"mean_size", s.mean_size},
                           {"min_size", s.min_size},
                           {"max_size", s.max_size}};
@@ -93,10 +104,11 @@ void record_nodes(RunRecord& record, const NodesParams& params, const Geometry& 
                      {"zeta", fill.zeta},
                      {"max_nodes", fill.max_nodes},
                      {"out", params.out.string()},
-                     {"vtk", params.write_vtk}};
+                     {"vtk", params.write_vtk},
+                     {"stencils", params.stencils}};
   s["metrics"] = quality_json(r.quality);
   s["metrics"]["boundary_parts"] = parts;
-  s["metrics"]["stencils"] = stencils;
+  if (params.stencils) s["metrics"]["stencils"] = stencils;
   s["metrics"]["fill_nodes_per_second"] = static_cast<double>(r.quality.nodes) / r.fill_seconds;
   s["files"] = {"summary.json"};
   if (params.write_vtk) s["files"].push_back("nodes.pvd");
@@ -112,9 +124,11 @@ void print_nodes(const NodesResult& r) {
   std::printf("separation / h: min %.4f (interior %.4f), mean %.4f; largest empty ball / h %.4f\n",
               q.min_separation, q.min_interior_separation, q.mean_separation, q.largest_empty_ball);
   for (const StencilAcceptance& s : r.stencils)
-    std::printf("%-7s stencils accepted without widening %.4f, size %ld..%ld (mean %.1f)\n",
-                s.method.c_str(), s.accepted_share, static_cast<long>(s.min_size),
-                static_cast<long>(s.max_size), s.mean_size);
+    std::printf(
+        "%-7s stencils accepted without widening %.4f (interior %.4f), size %ld..%ld "
+        "(mean %.1f)\n",
+        s.method.c_str(), s.accepted_share, s.interior_accepted_share,
+        static_cast<long>(s.min_size), static_cast<long>(s.max_size), s.mean_size);
   std::fflush(stdout);
 }
 
@@ -124,7 +138,8 @@ NodesResult node_generation_steps(CaseRun& run, const NodesParams& params) {
   const SpacingField h = geometry.spacing();
   FillParams fill;
   fill.seed = params.seed;
-  fill.candidates = params.candidates;
+  fill.candidates =
+      params.candidates > 0 ? params.candidates : default_candidates(geometry.domain->dim());
   fill.max_nodes = params.max_nodes;
   record.lap("setup");
   NodesResult r;
@@ -138,10 +153,12 @@ NodesResult node_generation_steps(CaseRun& run, const NodesParams& params) {
   r.parts = geometry.domain->part_names();
   r.part_nodes = nodes_per_part(nodes, r.parts.size());
   record.lap("quality");
-  const NeighbourSearch search(nodes);
-  for (const char* method : {"rbf-fd", "gsph"})
-    r.stencils.push_back(stencil_acceptance(nodes, search, method));
-  record.lap("stencils");
+  if (params.stencils) {
+    const NeighbourSearch search(nodes);
+    for (const char* method : {"rbf-fd", "gsph"})
+      r.stencils.push_back(stencil_acceptance(nodes, search, method));
+    record.lap("stencils");
+  }
   if (params.write_vtk) write_nodes_vtk(params, nodes, *geometry.domain);
   record.lap("vtk");
   record_nodes(record, params, geometry, fill, r);

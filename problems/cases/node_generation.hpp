@@ -22,6 +22,7 @@ struct NodesParams : RunOutput {
   std::uint64_t seed = 1;
   int candidates = 0;         // per node; 0: the fill's default for the dimension
   long max_nodes = 20000000;  // the bound on the nodes the fill may place
+  bool stencils = true;       // false: --no-stencils (the stencil acceptance is not measured)
   NodesParams() : RunOutput("runs/nodes") {}
   void validate() const;
 };
@@ -31,6 +32,7 @@ struct NodesParams : RunOutput {
 struct StencilAcceptance {
   std::string method;
   double accepted_share = 0.0;
+  double interior_accepted_share = 0.0;  // the same over the interior nodes
   double mean_size = 0.0;
   Index min_size = 0, max_size = 0;
 };
