@@ -2,7 +2,8 @@
 fill's invariants and the bounds the node-generation papers report, the boundary parts' node
 counts against the arc-length rule, and the VTK cells against the domain.
 Usage: nodes_check.py OUT dfg2d   (the DFG channel of examples/geometry/dfg2d.toml)
-       nodes_check.py OUT keyhole (examples/geometry/keyhole.toml)"""
+       nodes_check.py OUT keyhole (examples/geometry/keyhole.toml)
+       nodes_check.py OUT sphere_in_box (examples/geometry/sphere_in_box.toml)"""
 import json
 import math
 import os
@@ -74,6 +75,33 @@ def check_dfg(out):
     print(f"nodes_check: dfg2d ok, {m['nodes']} nodes, {len(cells)} cells of area {area:.12f}")
 
 
+def check_sphere_in_box(out):
+    m = check_quality(json.load(open(os.path.join(out, "summary.json"))), ["inlet", "outlet", "wall", "sphere"])
+    vtu = os.path.join(out, "nodes_0000.vtu")
+    f = vtu_fields.fields(vtu)
+    c, r = (0.5, 0.25, 0.25), 0.1
+    sphere = 0
+    for p, part, n in zip(f["Points"], f["part"], f["normal"]):
+        if part != 3:
+            continue
+        sphere += 1
+        radial = [(p[k] - c[k]) / r for k in range(3)]
+        if abs(math.dist(p, c) - r) > 1e-12 or max(abs(n[k] + radial[k]) for k in range(3)) > 1e-12:
+            fail(f"sphere node {p} off the sphere or its normal {n} not into it")
+    if sphere != m["boundary_parts"]["sphere"] or sphere < 200:
+        fail(f"{sphere} sphere nodes")
+    cells = vtu_fields.cells(vtu)
+    volume = sum(abs(vtu_fields.measure(t)) for t in cells)
+    for t in cells:
+        if math.dist([sum(p[k] for p in t) / 4 for k in range(3)], c) < r:
+            fail("a cell inside the sphere")
+    # The box without the sphere, less what the polyhedron of its nodes leaves of it.
+    expected = 2.0 * 0.5 * 0.5 - 4 / 3 * math.pi * r ** 3
+    if abs(volume - expected) > 0.05 * 4 / 3 * math.pi * r ** 3:
+        fail(f"the cells measure {volume}, the domain {expected}")
+    print(f"nodes_check: sphere_in_box ok, {m['nodes']} nodes, {len(cells)} cells of volume {volume:.6f}")
+
+
 def check_keyhole(out):
     check_quality(json.load(open(os.path.join(out, "summary.json"))),
                   ["bottom", "right", "notch", "top", "left", "round", "hole"])
@@ -81,4 +109,4 @@ def check_keyhole(out):
 
 
 if __name__ == "__main__":
-    {"dfg2d": check_dfg, "keyhole": check_keyhole}[sys.argv[2]](sys.argv[1])
+    {"dfg2d": check_dfg, "keyhole": check_keyhole, "sphere_in_box": check_sphere_in_box}[sys.argv[2]](sys.argv[1])
