@@ -11,6 +11,7 @@ target_include_directories(meshfree_common PUBLIC ${PROJECT_SOURCE_DIR})
 add_library(meshfree_geometry
   geometry/shapes.cpp
   geometry/shapes_3d.cpp
+  geometry/triangle_surface.cpp
   geometry/surface_fill.cpp
   geometry/curve_sampling.cpp
   geometry/domain.cpp

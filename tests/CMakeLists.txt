@@ -5,6 +5,7 @@ add_executable(meshfree_tests
   core/nodes/test_poisson_fill.cpp
   core/geometry/test_domain.cpp
   core/geometry/test_shapes_3d.cpp
+  core/geometry/test_triangle_surface.cpp
   core/parallel/test_node_partition.cpp
   core/parallel/test_grid_block.cpp
   core/nodes/test_neighbour_search.cpp

@@ -142,7 +142,8 @@ std::set<std::string> keys(std::set<std::string> more) {
   return more;
 }
 
-std::unique_ptr<Shape> read_shape_3d(const Table& t, const Where& w) {
+std::unique_ptr<Shape> read_shape_3d(const Table& t, const std::filesystem::path& dir,
+                                     const Where& w) {
   const std::string type = text(t, "type", w);
   if (type == "box") {
     only_keys(t, keys({"lo", "hi", "sides"}), w);
@@ -161,12 +162,21 @@ std::unique_ptr<Shape> read_shape_3d(const Table& t, const Where& w) {
     return make_cylinder(a, b, positive(t, "radius", w),
                          piece_names(t, {"side", "start", "end"}, w));
   }
-  w.fail("type = " + type + ": must be box, sphere or cylinder in 3D");
+  if (type == "surface") {
+    only_keys(t, keys({"file"}), w);
+    const std::string name = text(t, "name", w);
+    try {
+      return make_triangle_surface(dir / text(t, "file", w), name);
+    } catch (const InputError& e) {
+      w.fail(e.what());
+    }
+  }
+  w.fail("type = " + type + ": must be box, sphere, cylinder or surface in 3D");
 }
 
 std::unique_ptr<Shape> read_shape(const Table& t, int dim, const std::filesystem::path& dir,
                                   const Where& w) {
-  if (dim == 3) return read_shape_3d(t, w);
+  if (dim == 3) return read_shape_3d(t, dir, w);
   const std::string type = text(t, "type", w);
   if (type == "rectangle") {
     only_keys(t, keys({"lo", "hi", "sides"}), w);

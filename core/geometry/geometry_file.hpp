@@ -19,7 +19,9 @@
 // [[x, y], ...] or file = "outline.dat" (x y per line, # comments, relative to the geometry
 // file) and name, or names = [...] one per edge. With dimension = 3: a box takes lo, hi and
 // sides = { xmin, xmax, ymin, ymax, zmin, zmax }; a sphere center and radius; a cylinder
-// start, end (its axis' ends), radius and sides = { side, start, end } (its caps). Every error (a
+// start, end (its axis' ends), radius and sides = { side, start, end } (its caps); a surface
+// file = "body.stl" (a closed triangle surface: OFF, STL, OBJ or PLY, relative to the geometry
+// file) and name. Every error (a
 // missing or unknown key, a value out of range, a polygon that crosses itself, a shape that adds
 // nothing, a spacing larger than the domain) is an InputError naming the file, the shape and the
 // key.

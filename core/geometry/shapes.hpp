@@ -1,5 +1,6 @@
 // The primitives a domain is built from (core/geometry/domain combines them): in 2D rectangles,
-// ellipses (discs) and simple polygons; in 3D boxes, spheres and cylinders (shapes_3d.cpp).
+// ellipses (discs) and simple polygons; in 3D boxes, spheres and cylinders (shapes_3d.cpp) and
+// closed triangle surfaces from files (triangle_surface.cpp).
 // Each primitive's boundary is a list of pieces (a side, a curve, a face), each with the name
 // of the boundary part it belongs to. A piece is sampled at a spacing h(x) (along its arc
 // length in 2D, by a surface fill in 3D) with the primitive's exact outward normals; a
@@ -7,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -68,5 +70,11 @@ std::unique_ptr<Shape> make_sphere(const Eigen::Vector3d& c, double r, const std
 // The cylinder of radius r around the segment start -> end: pieces side, start cap, end cap.
 std::unique_ptr<Shape> make_cylinder(const Eigen::Vector3d& start, const Eigen::Vector3d& end,
                                      double r, const std::vector<std::string>& names);
+
+// The volume a closed triangle surface bounds, read from an OFF, STL, OBJ or PLY file
+// (core/geometry/triangle_surface.cpp): one piece. Throws InputError naming the file when it
+// cannot be read, is not closed or intersects itself.
+std::unique_ptr<Shape> make_triangle_surface(const std::filesystem::path& file,
+                                             const std::string& name);
 
 }  // namespace meshfree

@@ -21,19 +21,6 @@ Eigen::Vector3d unit(int axis, double sign) {
   return e;
 }
 
-// Appends the points of the segment a -> b strictly between its ends.
-void sample_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& n,
-                    int piece, const SpacingField& h, PointIndex& placed,
-                    std::vector<BoundarySample>& out) {
-  const std::vector<double> t =
-      arc_length_parameters([&](double s) -> Eigen::Vector3d { return a + s * (b - a); }, h, 1);
-  for (std::size_t i = 1; i + 1 < t.size(); ++i) {
-    const Eigen::Vector3d x = a + t[i] * (b - a);
-    placed.add(x);
-    out.push_back({x, n, piece});
-  }
-}
-
 // [lo, hi]; face 2a + s is the side x_a = lo_a (s = 0) or hi_a (s = 1). An edge or corner node
 // belongs to the lowest-numbered face it lies on.
 class Box : public Shape {

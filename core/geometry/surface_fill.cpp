@@ -4,6 +4,7 @@
 #include <deque>
 
 #include "core/common/interrupt.hpp"
+#include "core/geometry/curve_sampling.hpp"
 
 namespace meshfree {
 
@@ -60,6 +61,18 @@ void fill_surface(const SurfacePiece& piece, const SpacingField& h, PointIndex& 
       front.push_back(c);
     }
     if (++offered % 1024 == 0) throw_if_interrupted("the surface fill", -1, 0.0);
+  }
+}
+
+void sample_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& n,
+                    int piece, const SpacingField& h, PointIndex& placed,
+                    std::vector<BoundarySample>& out) {
+  const std::vector<double> t =
+      arc_length_parameters([&](double s) -> Eigen::Vector3d { return a + s * (b - a); }, h, 1);
+  for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+    const Eigen::Vector3d x = a + t[i] * (b - a);
+    placed.add(x);
+    out.push_back({x, n, piece});
   }
 }
 

@@ -30,4 +30,10 @@ struct SurfacePiece {
 void fill_surface(const SurfacePiece& piece, const SpacingField& h, PointIndex& placed,
                   std::vector<BoundarySample>& out, int candidates = 12, double zeta = 1.0 - 1e-10);
 
+// Appends the points of the segment a -> b strictly between its ends at spacing h along it
+// (core/geometry/curve_sampling), with normal n, to `out` and `placed`: a sharp edge's nodes.
+void sample_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& n,
+                    int piece, const SpacingField& h, PointIndex& placed,
+                    std::vector<BoundarySample>& out);
+
 }  // namespace meshfree

@@ -21,6 +21,9 @@ fail() { echo "expect_nodes: $*"; exit 1; }
 "$exe" nodes --geometry "$examples/sphere_in_box.toml" --out "$out/sph" >"$out/sph.log" 2>&1 ||
   fail "sphere_in_box failed: $(cat "$out/sph.log")"
 /usr/bin/python3 "$here/nodes_check.py" "$out/sph" sphere_in_box || exit 1
+"$exe" nodes --geometry "$examples/wedge_in_box.toml" --out "$out/wedge" >"$out/wedge.log" 2>&1 ||
+  fail "wedge_in_box failed: $(cat "$out/wedge.log")"
+/usr/bin/python3 "$here/nodes_check.py" "$out/wedge" wedge_in_box || exit 1
 
 "$exe" nodes --geometry "$examples/dfg2d.toml" --out "$out/dfg_again" >/dev/null 2>&1 ||
   fail "the second dfg2d run failed"

@@ -3,7 +3,8 @@ fill's invariants and the bounds the node-generation papers report, the boundary
 counts against the arc-length rule, and the VTK cells against the domain.
 Usage: nodes_check.py OUT dfg2d   (the DFG channel of examples/geometry/dfg2d.toml)
        nodes_check.py OUT keyhole (examples/geometry/keyhole.toml)
-       nodes_check.py OUT sphere_in_box (examples/geometry/sphere_in_box.toml)"""
+       nodes_check.py OUT sphere_in_box (examples/geometry/sphere_in_box.toml)
+       nodes_check.py OUT wedge_in_box (examples/geometry/wedge_in_box.toml, an STL body)"""
 import json
 import math
 import os
@@ -108,5 +109,11 @@ def check_keyhole(out):
     print("nodes_check: keyhole ok")
 
 
+def check_wedge_in_box(out):
+    check_quality(json.load(open(os.path.join(out, "summary.json"))), ["inlet", "outlet", "wall", "wedge"])
+    print("nodes_check: wedge_in_box ok")
+
+
 if __name__ == "__main__":
-    {"dfg2d": check_dfg, "keyhole": check_keyhole, "sphere_in_box": check_sphere_in_box}[sys.argv[2]](sys.argv[1])
+    {"dfg2d": check_dfg, "keyhole": check_keyhole, "sphere_in_box": check_sphere_in_box,
+     "wedge_in_box": check_wedge_in_box}[sys.argv[2]](sys.argv[1])
