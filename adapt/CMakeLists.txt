@@ -3,6 +3,7 @@ add_library(meshfree_adapt
   scaled_second_derivative_indicator.cpp
   dyadic_line.cpp
   delaunay_nodes.cpp
+  domain_nodes.cpp
   delaunay_cells.cpp
   box_nodes.cpp
   spacing_layout.cpp

@@ -59,6 +59,20 @@ double Domain::distance_to_part(int part, const Eigen::Vector3d& x) const {
   return d;
 }
 
+BoundaryPoint Domain::nearest_on_part(int part, const Eigen::Vector3d& x) const {
+  BoundaryPoint best;
+  double d = INFINITY;
+  for (const Term& t : terms_)
+    for (int k = 0; k < t.shape->piece_count(); ++k) {
+      if (t.part_of_piece[static_cast<std::size_t>(k)] != part) continue;
+      const BoundarySample s = t.shape->nearest(k, x);
+      if ((s.x - x).norm() >= d) continue;
+      d = (s.x - x).norm();
+      best = {s.x, t.how == Combine::Union ? s.normal : Eigen::Vector3d(-s.normal), part};
+    }
+  return best;
+}
+
 std::vector<BoundaryPoint> Domain::boundary_nodes(const SpacingField& h) const {
   const double eps = 1e-9 * (hi_ - lo_).norm();
   std::vector<BoundaryPoint> out;

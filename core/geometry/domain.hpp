@@ -34,6 +34,9 @@ class Domain {
   int part_index(const std::string& name) const;  // -1 when no part has that name
   // The distance from x to a part (the nearest of its pieces).
   double distance_to_part(int part, const Eigen::Vector3d& x) const;
+  // The point of a part nearest x with the domain's outward normal there (the primitive's,
+  // turned round where the primitive is cut out).
+  BoundaryPoint nearest_on_part(int part, const Eigen::Vector3d& x) const;
   // The bounding box of the union of the primitives.
   Eigen::Vector3d lo() const { return lo_; }
   Eigen::Vector3d hi() const { return hi_; }

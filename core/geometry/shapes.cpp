@@ -15,11 +15,12 @@ namespace {
 
 Eigen::Vector3d lift(const Eigen::Vector2d& p) { return {p.x(), p.y(), 0.0}; }
 
-double segment_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                        const Eigen::Vector3d& x) {
+// The point of the segment a -> b nearest x.
+Eigen::Vector2d segment_point(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                              const Eigen::Vector3d& x) {
   const Eigen::Vector2d p = x.head<2>(), d = b - a;
   const double s = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (p - (a + s * d)).norm();
+  return a + s * d;
 }
 
 // A closed loop of straight edges, counter-clockwise, each edge one piece (piece_of[k]).
@@ -60,12 +61,19 @@ class EdgeLoop : public Shape {
     }
     return out;
   }
-  double distance(int piece, const Eigen::Vector3d& x) const override {
+  BoundarySample nearest(int piece, const Eigen::Vector3d& x) const override {
+    BoundarySample best;
     double d = INFINITY;
-    for (std::size_t k = 0; k < v_.size(); ++k)
-      if (piece_of_[k] == piece)
-        d = std::min(d, segment_distance(v_[k], v_[(k + 1) % v_.size()], x));
-    return d;
+    for (std::size_t k = 0; k < v_.size(); ++k) {
+      if (piece_of_[k] != piece) continue;
+      const Eigen::Vector2d a = v_[k], b = v_[(k + 1) % v_.size()];
+      const Eigen::Vector3d p = lift(segment_point(a, b, x));
+      if ((p - x).norm() < d) {
+        d = (p - x).norm();
+        best = {p, edge_normal(a, b), piece};
+      }
+    }
+    return best;
   }
   Eigen::Vector3d lo() const override { return lo_; }
   Eigen::Vector3d hi() const override { return hi_; }
@@ -122,12 +130,12 @@ class Ellipse : public Shape {
     }
     return out;
   }
-  double distance(int, const Eigen::Vector3d& x) const override {
-    if (a_ == b_) return std::abs((x.head<2>() - c_).norm() - a_);
-    // The nearest point of an ellipse: Newton on the angle from the scaled direction.
+  BoundarySample nearest(int, const Eigen::Vector3d& x) const override {
+    // The nearest point of an ellipse: Newton on the angle from the scaled direction (exact on a
+    // disc from the start).
     const Eigen::Vector2d p = x.head<2>() - c_;
     double phi = std::atan2(p.y() * a_, p.x() * b_);
-    for (int it = 0; it < 50; ++it) {
+    for (int it = 0; it < 50 && a_ != b_; ++it) {
       const double c = std::cos(phi), s = std::sin(phi);
       const Eigen::Vector2d q(a_ * c, b_ * s), dq(-a_ * s, b_ * c), ddq(-a_ * c, -b_ * s);
       const double f = (q - p).dot(dq), df = dq.squaredNorm() + (q - p).dot(ddq);
@@ -136,7 +144,8 @@ class Ellipse : public Shape {
       phi -= step;
       if (std::abs(step) < 1e-14) break;
     }
-    return (Eigen::Vector2d(a_ * std::cos(phi), b_ * std::sin(phi)) - p).norm();
+    const Eigen::Vector3d n(b_ * std::cos(phi), a_ * std::sin(phi), 0.0);
+    return {point(phi), n.normalized(), 0};
   }
   Eigen::Vector3d lo() const override { return lift(c_) - Eigen::Vector3d(a_, b_, 0.0); }
   Eigen::Vector3d hi() const override { return lift(c_) + Eigen::Vector3d(a_, b_, 0.0); }

@@ -39,8 +39,13 @@ class Shape {
   // Samples of every piece at spacing about h along the boundary (rounded so that each piece
   // ends on a sample); the corners of a polygonal boundary are samples, each once.
   virtual std::vector<BoundarySample> sample(const SpacingField& h) const = 0;
+  // The point of piece k nearest x, with the primitive's outward normal there (at a corner or
+  // an edge, the normal of the side it is reached from).
+  virtual BoundarySample nearest(int piece, const Eigen::Vector3d& x) const = 0;
   // The distance from x to piece k.
-  virtual double distance(int piece, const Eigen::Vector3d& x) const = 0;
+  double distance(int piece, const Eigen::Vector3d& x) const {
+    return (nearest(piece, x).x - x).norm();
+  }
   // The axis-aligned bounding box.
   virtual Eigen::Vector3d lo() const = 0;
   virtual Eigen::Vector3d hi() const = 0;

@@ -76,11 +76,11 @@ class Box : public Shape {
     }
     return out;
   }
-  double distance(int piece, const Eigen::Vector3d& x) const override {
+  BoundarySample nearest(int piece, const Eigen::Vector3d& x) const override {
     const int a = piece / 2;
     Eigen::Vector3d p = x.cwiseMax(lo_).cwiseMin(hi_);
     p[a] = piece % 2 ? hi_[a] : lo_[a];
-    return (x - p).norm();
+    return {p, unit(a, piece % 2 ? 1.0 : -1.0), piece};
   }
   Eigen::Vector3d lo() const override { return lo_; }
   Eigen::Vector3d hi() const override { return hi_; }
@@ -126,8 +126,9 @@ class Sphere : public Shape {
     fill_surface(surface, h, placed, out);
     return out;
   }
-  double distance(int, const Eigen::Vector3d& x) const override {
-    return std::abs((x - c_).norm() - r_);
+  BoundarySample nearest(int, const Eigen::Vector3d& x) const override {
+    const Eigen::Vector3d n = (x - c_).normalized();
+    return {c_ + r_ * n, n, 0};
   }
   Eigen::Vector3d lo() const override { return c_ - Eigen::Vector3d::Constant(r_); }
   Eigen::Vector3d hi() const override { return c_ + Eigen::Vector3d::Constant(r_); }
@@ -206,10 +207,13 @@ class Cylinder : public Shape {
     }
     return out;
   }
-  double distance(int piece, const Eigen::Vector3d& x) const override {
-    const double t = (x - s_).dot(a_), rho = radial(x).norm();
-    if (piece == 0) return std::hypot(rho - r_, t - std::clamp(t, 0.0, length_));
-    return std::hypot(t - (piece == 1 ? 0.0 : length_), std::max(rho - r_, 0.0));
+  BoundarySample nearest(int piece, const Eigen::Vector3d& x) const override {
+    const double t = (x - s_).dot(a_);
+    const Eigen::Vector3d r = radial(x), along = r.norm() > 0.0 ? r.normalized() : u_;
+    if (piece == 0) return {s_ + std::clamp(t, 0.0, length_) * a_ + r_ * along, along, 0};
+    const double plane = piece == 1 ? 0.0 : length_;
+    return {s_ + plane * a_ + std::min(r.norm(), r_) * along,
+            piece == 1 ? Eigen::Vector3d(-a_) : a_, piece};
   }
   Eigen::Vector3d lo() const override {
     return s_.cwiseMin(s_ + length_ * a_) - Eigen::Vector3d::Constant(r_);

@@ -133,8 +133,9 @@ class TriangleSurface : public Shape {
     }
     return out;
   }
-  double distance(int, const Eigen::Vector3d& x) const override {
-    return std::sqrt(tree_.squared_distance(point_of(x)));
+  BoundarySample nearest(int, const Eigen::Vector3d& x) const override {
+    const auto hit = tree_.closest_point_and_primitive(point_of(x));
+    return {vector_of(hit.first), face_normal(hit.second), 0};
   }
   Eigen::Vector3d lo() const override { return lo_; }
   Eigen::Vector3d hi() const override { return hi_; }
