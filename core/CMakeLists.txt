@@ -25,7 +25,8 @@ add_library(meshfree_nodes
   nodes/node_generators.cpp
   nodes/neighbour_search.cpp
   nodes/poisson_fill.cpp
-  nodes/node_quality.cpp)
+  nodes/node_quality.cpp
+  nodes/part_conditions.cpp)
 target_link_libraries(meshfree_nodes PUBLIC meshfree_common meshfree_geometry Eigen3::Eigen
   PRIVATE nanoflann::nanoflann CGAL::CGAL OpenMP::OpenMP_CXX)
 

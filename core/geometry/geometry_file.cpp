@@ -221,6 +221,34 @@ std::unique_ptr<Shape> read_shape(const Table& t, int dim, const std::filesystem
   w.fail("type = " + type + ": must be rectangle, disc, ellipse or polygon in 2D");
 }
 
+// The [boundary] table: one condition per part, each naming a part.
+std::vector<PartCondition> read_conditions(const Table& b, const Domain& domain, const Where& top) {
+  const Where w{top.prefix + ", [boundary]"};
+  if (!b.is_table()) w.fail("must be a table of parts: inlet = { type = \"dirichlet\", ... }");
+  const std::vector<std::string>& parts = domain.part_names();
+  std::string list;
+  for (const std::string& p : parts) list += (list.empty() ? "" : ", ") + p;
+  std::vector<PartCondition> out(parts.size());
+  std::vector<bool> given(parts.size(), false);
+  for (const auto& [name, t] : b.as_table()) {
+    const Where wc{w.prefix + ", " + name};
+    const int part = domain.part_index(name);
+    if (part < 0) wc.fail("no part of the domain has that name (the parts are " + list + ")");
+    if (!t.is_table()) wc.fail("must be { type = \"dirichlet\" | \"neumann\", value = ... }");
+    only_keys(t, {"type", "value"}, wc);
+    const std::string type = text(t, "type", wc);
+    if (type != "dirichlet" && type != "neumann")
+      wc.fail("type = " + type + ": must be dirichlet or neumann");
+    out[static_cast<std::size_t>(part)] = {
+        type == "dirichlet" ? PartCondition::Type::Dirichlet : PartCondition::Type::Neumann,
+        t.contains("value") ? number(t, "value", wc) : 0.0};
+    given[static_cast<std::size_t>(part)] = true;
+  }
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    if (!given[k]) w.fail("the part '" + parts[k] + "' has no condition (every part needs one)");
+  return out;
+}
+
 }  // namespace
 
 SpacingField Geometry::spacing() const {
@@ -246,7 +274,7 @@ Geometry read_geometry(const std::filesystem::path& file) {
   } catch (const std::exception& e) {
     top.fail(std::string("not a TOML file: ") + e.what());
   }
-  only_keys(root, {"dimension", "spacing", "shape"}, top);
+  only_keys(root, {"dimension", "spacing", "shape", "boundary"}, top);
   const double dimension = number(root, "dimension", top);
   if (dimension != 2 && dimension != 3)
     top.fail("dimension = " + std::to_string(dimension) + ": must be 2 or 3");
@@ -311,6 +339,7 @@ Geometry read_geometry(const std::filesystem::path& file) {
       g.refine.push_back(ref);
     }
   }
+  if (root.contains("boundary")) g.conditions = read_conditions(root.at("boundary"), *domain, top);
   return g;
 }
 

@@ -15,6 +15,12 @@
 //   name = "wall"                 # every piece of its boundary, unless named apart:
 //   sides = { left = "inlet", right = "outlet" }
 //
+// Conditions, optional, one per boundary part by its name (a part without one, or one naming
+// no part, is an error):
+//   [boundary]
+//   inlet = { type = "dirichlet", value = 1.0 }
+//   wall = { type = "neumann", value = 0.0 }
+//
 // A disc takes center and radius; an ellipse center and radii = [a, b]; a polygon vertices =
 // [[x, y], ...] or file = "outline.dat" (x y per line, # comments, relative to the geometry
 // file) and name, or names = [...] one per edge. With dimension = 3: a box takes lo, hi and
@@ -41,11 +47,20 @@ struct SpacingRefinement {
   double h = 0.0, growth = 0.0;
 };
 
+// The condition a [boundary] table attaches to a part by its name.
+struct PartCondition {
+  enum class Type { Dirichlet, Neumann };
+  Type type = Type::Dirichlet;
+  double value = 0.0;  // u, or du/dn along the outward normal
+};
+
 struct Geometry {
   std::filesystem::path file;
   std::shared_ptr<const Domain> domain;
   double h = 0.0;  // the spacing away from the refined parts
   std::vector<SpacingRefinement> refine;
+  // One per part (the domain's part order) when the file has a [boundary] table; empty without.
+  std::vector<PartCondition> conditions;
   // h(x) = min(h, min over refinements of h_r + growth_r * distance(x, part_r)).
   SpacingField spacing() const;
   // The smallest spacing anywhere (h, or the smallest refinement's).

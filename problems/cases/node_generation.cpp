@@ -5,6 +5,7 @@
 #include "core/common/errors.hpp"
 #include "core/geometry/geometry_file.hpp"
 #include "core/nodes/neighbour_search.hpp"
+#include "core/nodes/part_conditions.hpp"
 #include "core/nodes/poisson_fill.hpp"
 #include "core/weights/engine_registry.hpp"
 #include "core/weights/stencils.hpp"
@@ -87,6 +88,13 @@ void record_nodes(RunRecord& record, const NodesParams& params, const Geometry& 
                   const FillParams& fill, const NodesResult& r) {
   Json parts = Json::object();
   for (std::size_t k = 0; k < r.parts.size(); ++k) parts[r.parts[k]] = r.part_nodes[k];
+  Json conditions = Json::object();
+  for (std::size_t k = 0; k < geometry.conditions.size(); ++k) {
+    const PartCondition& c = geometry.conditions[k];
+    conditions[r.parts[k]] = {
+        {"type", c.type == PartCondition::Type::Dirichlet ? "dirichlet" : "neumann"},
+        {"value", c.value}};
+  }
   Json stencils = Json::object();
   for (const StencilAcceptance& s : r.stencils)
     stencils[s.method] = {{"accepted_without_widening", s.accepted_share},
@@ -105,7 +113,8 @@ void record_nodes(RunRecord& record, const NodesParams& params, const Geometry& 
                      {"max_nodes", fill.max_nodes},
                      {"out", params.out.string()},
                      {"vtk", params.write_vtk},
-                     {"stencils", params.stencils}};
+                     {"stencils", params.stencils},
+                     {"conditions", conditions}};
   s["metrics"] = quality_json(r.quality);
   s["metrics"]["boundary_parts"] = parts;
   if (params.stencils) s["metrics"]["stencils"] = stencils;
@@ -143,7 +152,8 @@ NodesResult node_generation_steps(CaseRun& run, const NodesParams& params) {
   fill.max_nodes = params.max_nodes;
   record.lap("setup");
   NodesResult r;
-  const NodeSet nodes = fill_domain(*geometry.domain, h, fill);
+  NodeSet nodes = fill_domain(*geometry.domain, h, fill);
+  apply_part_conditions(nodes, geometry.conditions);
   record.lap("fill");
   r.fill_seconds = record.summary()["timings"]["fill"].get<double>();
   r.quality = measure_quality(nodes, *geometry.domain, h);

@@ -52,6 +52,11 @@ vertices = [[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]
 name = "wall"
 TOML
 expect_refusal "shape 1 (polygon 'wall'): the polygon crosses itself" --geometry "$out/bowtie.toml" --out "$out/r2"
+{ cat "$examples/dfg2d.toml"; printf '[boundary]\ninlet = { type = "dirichlet", value = 1 }\n'
+  printf 'outlet = { type = "neumann" }\nwall = { type = "dirichlet" }\n'; } >"$out/conditions.toml"
+expect_refusal "the part 'cylinder' has no condition" --geometry "$out/conditions.toml" --out "$out/r5"
+printf 'cylinder = { type = "dirichlet" }\nbody = { type = "dirichlet" }\n' >>"$out/conditions.toml"
+expect_refusal "body: no part of the domain has that name" --geometry "$out/conditions.toml" --out "$out/r6"
 expect_refusal "more than 500 nodes" --geometry "$examples/dfg2d.toml" --max-nodes 500 --out "$out/r3"
 grep -q '"status": "ok"' "$out/r3/summary.json" 2>/dev/null && fail "a refused fill recorded ok"
 expect_refusal "--candidates = -3" --geometry "$examples/dfg2d.toml" --candidates -3 --out "$out/r4"

@@ -8,6 +8,8 @@
 #include "core/common/errors.hpp"
 #include "core/geometry/domain.hpp"
 #include "core/geometry/geometry_file.hpp"
+#include "core/nodes/part_conditions.hpp"
+#include "core/nodes/poisson_fill.hpp"
 #include "tests/core/geometry/test_domains.hpp"
 
 using namespace meshfree;
@@ -168,4 +170,52 @@ TEST_CASE("bad geometry files exit as bad input naming the shape and the key",
                    "type = \"polygon\"\ncombine = \"difference\"\nvertices = [[0.1, 0.1], [0.3, "
                    "0.3], [0.3, 0.1], [0.1, 0.3]]")),
       Catch::Contains("shape 2 (polygon 'cylinder'): the polygon crosses itself"));
+  // Conditions by part name: every part needs one, each must name a part.
+  const std::string conditions =
+      "[boundary]\ninlet = { type = \"dirichlet\", value = 1.0 }\n"
+      "outlet = { type = \"neumann\" }\nwall = { type = \"dirichlet\" }\n";
+  CHECK_THAT(error_of("u.toml", base + conditions),
+             Catch::Contains("[boundary]: the part 'cylinder' has no condition"));
+  CHECK_THAT(error_of("v.toml", base + conditions +
+                                    "cylinder = { type = \"dirichlet\" }\n"
+                                    "cilinder = { type = \"dirichlet\" }\n"),
+             Catch::Contains("[boundary], cilinder: no part of the domain has that name (the "
+                             "parts are inlet, outlet, wall, cylinder)"));
+  CHECK_THAT(error_of("w.toml", base + conditions + "cylinder = { type = \"robin\" }\n"),
+             Catch::Contains("[boundary], cylinder: type = robin: must be dirichlet or neumann"));
+}
+
+TEST_CASE("conditions attached by part name tag the generated nodes", "[core][geometry][quick]") {
+  const Geometry g = read_geometry(write_file(
+      "conditions.toml", std::string(kChannel) +
+                             "[boundary]\ninlet = { type = \"dirichlet\", value = 1.5 }\n"
+                             "outlet = { type = \"neumann\", value = -0.5 }\n"
+                             "wall = { type = \"dirichlet\" }\n"
+                             "cylinder = { type = \"neumann\" }\n"));
+  FillParams p;
+  p.max_nodes = 100000;
+  NodeSet nodes = fill_domain(*g.domain, g.spacing(), p);
+  apply_part_conditions(nodes, g.conditions);
+  const int inlet = g.domain->part_index("inlet"), outlet = g.domain->part_index("outlet"),
+            cylinder = g.domain->part_index("cylinder");
+  Index counted[3] = {0, 0, 0};
+  for (Index i = 0; i < nodes.size(); ++i) {
+    const BoundaryTag& t = nodes.tag(i);
+    if (t.part == inlet) {
+      ++counted[0];
+      CHECK((t.kind == BoundaryKind::Dirichlet && t.value == 1.5));
+    } else if (t.part == outlet) {
+      ++counted[1];
+      CHECK((t.kind == BoundaryKind::Neumann && t.value == -0.5));
+      // The side's normal, except at the corner the side starts from (counter-clockwise),
+      // whose node is the side's with the bisector of the two sides' normals.
+      if (t.normal[1] == 0.0) CHECK(t.normal == Eigen::Vector3d(1.0, 0.0, 0.0));
+    } else if (t.part == cylinder) {
+      ++counted[2];
+      CHECK(t.kind == BoundaryKind::Neumann);
+    } else if (t.part < 0) {
+      CHECK(t.kind == BoundaryKind::Interior);
+    }
+  }
+  CHECK((counted[0] > 0 && counted[1] > 0 && counted[2] > 0));
 }
