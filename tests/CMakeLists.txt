@@ -28,6 +28,7 @@ add_executable(meshfree_tests
   core/flow/test_pressure_projection.cpp
   core/flow/test_incompressible_flow.cpp
   core/flow/test_steady_flow_system.cpp
+  core/flow/test_outflow.cpp
   output/test_vtk_writer.cpp
   output/test_output_lock.cpp
   output/test_node_array_file.cpp

@@ -34,7 +34,8 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops,
                                    const std::vector<Index>& walls,
                                    std::function<Eigen::Vector2d(Index)> wall_velocity,
                                    const FlowParams& params, const ActiveScalar* scalar,
-                                   const BackgroundFlow* background, const FlowPartition& partition)
+                                   const BackgroundFlow* background, const FlowPartition& partition,
+                                   const std::vector<Index>& outflow)
     : nodes_(nodes),
       ops_(ops),
       partition_(partition),
@@ -52,7 +53,10 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops,
   n_ = split_ ? partition.block->owned_count() : nodes.size();
   ncol_ = split_ ? partition.block->column_count() : n_;
   jcol_ = ncol_;
-  pin_ = pinned_wall(partition, walls);  // as IncompressibleFlow's projection
+  if (split_ && !outflow.empty())
+    throw InputError("SteadyFlowSystem: outflow nodes run on one process only (yet)");
+  // As IncompressibleFlow's projection; an outflow fixes the pressure's level instead.
+  pin_ = outflow.empty() ? pinned_wall(partition, walls) : -1;
   kind_.assign(n_, Row::Interior);
   wall_slot_.assign(n_, -1);
   wall_u_ = Eigen::VectorXd::Zero(n_);
@@ -77,6 +81,13 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops,
       wall_slot_[i] = Index(momentum_rows.size());
       momentum_rows.push_back(i);
     }
+  }
+  for (Index i : outflow) {
+    if (kind_[i] != Row::Interior)
+      throw InputError("SteadyFlowSystem: node " + std::to_string(i) + " is a wall and an outflow");
+    kind_[i] = Row::Outflow;
+    normal_(i, 0) = nodes.tag(i).normal[0];
+    normal_(i, 1) = nodes.tag(i).normal[1];
   }
   dx_ = &ops.get(Op::Dx);
   dy_ = &ops.get(Op::Dy);
@@ -282,6 +293,13 @@ void SteadyFlowSystem::residual(const Eigen::Ref<const Eigen::VectorXd>& x,
         f[2 * n + i] = kind_[i] == Row::Pin ? x[2 * n + i] : r;
         break;
       }
+      case Row::Outflow: {
+        const double nx = normal_(i, 0), ny = normal_(i, 1), p = x[2 * n + i];
+        f[i] = nu_ * (nx * gux_[i] + ny * guy_[i]) - p * nx;
+        f[n + i] = nu_ * (nx * gvx_[i] + ny * gvy_[i]) - p * ny;
+        f[2 * n + i] = gux_[i] + gvy_[i];
+        break;
+      }
     }
     if (has_scalar_) {
       switch (scalar_kind_[i]) {
@@ -335,6 +353,18 @@ void SteadyFlowSystem::jacobian_row(Index r, Sink& sink) const {
     }
     return;
   }
+  if (kind_[i] == Row::Outflow) {  // nu n.grad w_field - p n_field, and D.w
+    const double nx = normal_(i, 0), ny = normal_(i, 1);
+    if (field < 2) {
+      add_row(sink, dx, i, field * n, nu_ * nx);
+      add_row(sink, dy, i, field * n, nu_ * ny);
+      sink(2 * n + i, -(field == 0 ? nx : ny));
+    } else {
+      add_row(sink, dx, i, 0, 1.0);
+      add_row(sink, dy, i, n, 1.0);
+    }
+    return;
+  }
   if (field < 2) {
     if (kind_[i] != Row::Interior) {
       sink(field * n + i, 1.0);
@@ -357,6 +387,7 @@ void SteadyFlowSystem::jacobian_row(Index r, Sink& sink) const {
       return;
     case Row::Wall:
     case Row::WallMomentum:
+    case Row::Outflow:
       break;
   }
   const double nx = normal_(i, 0), ny = normal_(i, 1);
@@ -419,7 +450,7 @@ double SteadyFlowSystem::residual_measure(const Eigen::Ref<const Eigen::VectorXd
   double worst = 0.0;
   const Index n = n_;
   for (Index i = 0; i < n; ++i) {
-    const bool interior = kind_[i] == Row::Interior;
+    const bool interior = kind_[i] == Row::Interior || kind_[i] == Row::Outflow;
     const double vel = interior ? momentum_scale_ : velocity_scale_;
     worst = std::max({worst, std::abs(f[i]) / vel, std::abs(f[n + i]) / vel,
                       std::abs(f[2 * n + i]) / (interior ? velocity_scale_ : momentum_scale_)});

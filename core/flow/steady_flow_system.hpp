@@ -6,7 +6,9 @@
 //   wall nodes:      w = the wall velocity; n.G p = 0 (--wall-pressure zero, and at corners) or
 //                    n.G p = n.(nu rot-lap w - (w + V).grad(w + V) + f + b (T - T_ref)) (momentum,
 //                    the march's wall rows at p_old = p); the pinned node: p = 0;
-//   scalar boundary: T = value (Dirichlet), n.G_T T = value (Neumann), as BoundaryInsertion.
+//   scalar boundary: T = value (Dirichlet), n.G_T T = value (Neumann), as BoundaryInsertion;
+//   outflow nodes:   the "do-nothing" condition nu n.grad w - p n = 0 and D.w = 0 (Schäfer &
+//                    Turek's outflow), which fixes the pressure's level: no node is pinned.
 // (V: an optional background Stokes flow, the subtracted corner singularity.) The unknowns are
 // stacked by field, [u; v; p; T], N each. The Jacobian is exact, assembled from the operators'
 // rows (products of diagonal matrices with Dx, Dy, L), into a pattern fixed at construction.
@@ -42,7 +44,7 @@ class SteadyFlowSystem : public NonlinearSystem {
   SteadyFlowSystem(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
                    std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
                    const ActiveScalar* scalar = nullptr, const BackgroundFlow* background = nullptr,
-                   const FlowPartition& partition = {});
+                   const FlowPartition& partition = {}, const std::vector<Index>& outflow = {});
 
   Index size() const override { return fields_ * n_; }
   PetscInt first_row() const override { return first_row_; }
@@ -68,7 +70,7 @@ class SteadyFlowSystem : public NonlinearSystem {
   void unpack(const Eigen::VectorXd& x, Fields& v, Eigen::VectorXd& p) const;
 
  private:
-  enum class Row : char { Interior, Wall, WallMomentum, Pin };
+  enum class Row : char { Interior, Wall, WallMomentum, Pin, Outflow };
   enum class ScalarRow : char { Interior, Dirichlet, Neumann };
   void gradients(const Eigen::Ref<const Eigen::VectorXd>& x);  // fills the work fields below
   template <class Sink>
