@@ -26,5 +26,6 @@ Runner add_poiseuille(CLI::App& app);
 Runner add_cavity(CLI::App& app);
 Runner add_natconv(CLI::App& app);
 Runner add_nodes(CLI::App& app);
+Runner add_flow(CLI::App& app);
 
 }  // namespace meshfree::cli

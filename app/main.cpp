@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
                                              meshfree::cli::add_poiseuille(app),
                                              meshfree::cli::add_cavity(app),
                                              meshfree::cli::add_natconv(app),
-                                             meshfree::cli::add_nodes(app)};
+                                             meshfree::cli::add_nodes(app),
+                                             meshfree::cli::add_flow(app)};
   meshfree::cli::require_decimal_numbers(app);
   meshfree::cli::add_config_option(app);
   // A first word that names no case gets its own message (CLI11 would say that a subcommand

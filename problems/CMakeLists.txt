@@ -28,5 +28,6 @@ add_library(meshfree_problems
   cases/cavity.cpp
   cases/natconv_domain.cpp
   cases/natural_convection.cpp
-  cases/node_generation.cpp)
+  cases/node_generation.cpp
+  cases/geometry_flow.cpp)
 target_link_libraries(meshfree_problems PUBLIC meshfree_problem_common)

@@ -164,6 +164,8 @@ meshfree_script_test(file_size_limit expect_file_size_limit.sh)
 meshfree_script_test(mpi_start_failure expect_mpi_start_failure.sh)
 # Nodes for a user's geometry: quality, parts, cells inside the domain, determinism, bad input.
 meshfree_script_test(nodes expect_nodes.sh)
+# Steady flow on a geometry file: plane Poiseuille exact (forces, probes), bad input.
+meshfree_script_test(flow expect_flow.sh)
 # Serial runs side by side start MPI and write checkpoints without stepping on each other.
 meshfree_script_test(concurrent_runs expect_concurrent_runs.sh)
 # A failure outside the solve phase (the first frame) still records "failed" in summary.json.
@@ -236,7 +238,7 @@ meshfree_script_test(distributed_burgers3d expect_distributed.sh)
 add_test(NAME layers.no_upward_include
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers.no_upward_include cli.sigterm_stops_cleanly
-  cli.write_failure_is_a_failure cli.file_size_limit cli.mpi_start_failure cli.nodes cli.failed_summary cli.garbage_reference_table
+  cli.write_failure_is_a_failure cli.file_size_limit cli.mpi_start_failure cli.nodes cli.flow cli.failed_summary cli.garbage_reference_table
   PROPERTIES LABELS "cli;quick")
 # The code style (.clang-format): every source formatted, lines within 100 characters.
 add_test(NAME format.clang_format

@@ -1,5 +1,6 @@
 #include "core/geometry/geometry_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -221,6 +222,43 @@ std::unique_ptr<Shape> read_shape(const Table& t, int dim, const std::filesystem
   w.fail("type = " + type + ": must be rectangle, disc, ellipse or polygon in 2D");
 }
 
+PartCondition read_condition(const Table& t, int dim, const Where& w) {
+  PartCondition c;
+  const std::string type = text(t, "type", w);
+  if (type == "dirichlet" || type == "neumann") {
+    only_keys(t, {"type", "value"}, w);
+    c.type = type == "dirichlet" ? PartCondition::Type::Dirichlet : PartCondition::Type::Neumann;
+    c.value = t.contains("value") ? number(t, "value", w) : 0.0;
+  } else if (type == "wall") {
+    only_keys(t, {"type", "velocity"}, w);
+    c.type = PartCondition::Type::Wall;
+    if (t.contains("velocity")) c.velocity = point_key(t, dim, "velocity", w);
+  } else if (type == "inflow") {
+    c.type = PartCondition::Type::Inflow;
+    if (t.contains("profile")) {
+      only_keys(t, {"type", "profile", "from", "to", "max"}, w);
+      const std::string profile = text(t, "profile", w);
+      if (profile != "parabolic") w.fail("profile = " + profile + ": must be parabolic");
+      c.parabolic = true;
+      c.from = point_key(t, dim, "from", w);
+      c.to = point_key(t, dim, "to", w);
+      if (!((c.to - c.from).norm() > 0.0)) w.fail("from and to must be distinct points");
+      c.max = number(t, "max", w);
+    } else {
+      only_keys(t, {"type", "velocity"}, w);
+      c.velocity = point_key(t, dim, "velocity", w);
+    }
+  } else if (type == "outflow") {
+    only_keys(t, {"type"}, w);
+    c.type = PartCondition::Type::Outflow;
+  } else {
+    w.fail("type = " + type +
+           ": must be dirichlet or neumann (a scalar's), or wall, inflow or "
+           "outflow (a flow's)");
+  }
+  return c;
+}
+
 // The [boundary] table: one condition per part, each naming a part.
 std::vector<PartCondition> read_conditions(const Table& b, const Domain& domain, const Where& top) {
   const Where w{top.prefix + ", [boundary]"};
@@ -234,14 +272,8 @@ std::vector<PartCondition> read_conditions(const Table& b, const Domain& domain,
     const Where wc{w.prefix + ", " + name};
     const int part = domain.part_index(name);
     if (part < 0) wc.fail("no part of the domain has that name (the parts are " + list + ")");
-    if (!t.is_table()) wc.fail("must be { type = \"dirichlet\" | \"neumann\", value = ... }");
-    only_keys(t, {"type", "value"}, wc);
-    const std::string type = text(t, "type", wc);
-    if (type != "dirichlet" && type != "neumann")
-      wc.fail("type = " + type + ": must be dirichlet or neumann");
-    out[static_cast<std::size_t>(part)] = {
-        type == "dirichlet" ? PartCondition::Type::Dirichlet : PartCondition::Type::Neumann,
-        t.contains("value") ? number(t, "value", wc) : 0.0};
+    if (!t.is_table()) wc.fail("must be a table { type = ..., ... }");
+    out[static_cast<std::size_t>(part)] = read_condition(t, domain.dim(), wc);
     given[static_cast<std::size_t>(part)] = true;
   }
   for (std::size_t k = 0; k < parts.size(); ++k)
@@ -250,6 +282,31 @@ std::vector<PartCondition> read_conditions(const Table& b, const Domain& domain,
 }
 
 }  // namespace
+
+Eigen::Vector3d PartCondition::velocity_at(const Eigen::Vector3d& x,
+                                           const Eigen::Vector3d& n) const {
+  if (type == Type::Wall || (type == Type::Inflow && !parabolic)) return velocity;
+  if (type != Type::Inflow) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d d = to - from;
+  const double s = std::clamp((x - from).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return -4.0 * max * s * (1.0 - s) * n;
+}
+
+const char* condition_type_name(PartCondition::Type type) {
+  switch (type) {
+    case PartCondition::Type::Dirichlet:
+      return "dirichlet";
+    case PartCondition::Type::Neumann:
+      return "neumann";
+    case PartCondition::Type::Wall:
+      return "wall";
+    case PartCondition::Type::Inflow:
+      return "inflow";
+    case PartCondition::Type::Outflow:
+      return "outflow";
+  }
+  return "?";
+}
 
 SpacingField Geometry::spacing() const {
   return [h0 = h, refine = refine, domain = domain](const Eigen::Vector3d& x) {

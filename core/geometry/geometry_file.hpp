@@ -18,8 +18,12 @@
 // Conditions, optional, one per boundary part by its name (a part without one, or one naming
 // no part, is an error):
 //   [boundary]
-//   inlet = { type = "dirichlet", value = 1.0 }
+//   inlet = { type = "dirichlet", value = 1.0 }      # a scalar's: dirichlet | neumann
 //   wall = { type = "neumann", value = 0.0 }
+// or a flow's:
+//   inlet = { type = "inflow", profile = "parabolic", from = [0, 0], to = [0, 0.41], max = 0.3 }
+//   wall = { type = "wall" }                          # velocity = [u, v] for a moving wall
+//   outlet = { type = "outflow" }
 //
 // A disc takes center and radius; an ellipse center and radii = [a, b]; a polygon vertices =
 // [[x, y], ...] or file = "outline.dat" (x y per line, # comments, relative to the geometry
@@ -47,12 +51,25 @@ struct SpacingRefinement {
   double h = 0.0, growth = 0.0;
 };
 
-// The condition a [boundary] table attaches to a part by its name.
+// The condition a [boundary] table attaches to a part by its name: for a scalar, Dirichlet or
+// Neumann with a value; for a flow, a wall (no-slip, or moving with `velocity`), an inflow
+// (uniform `velocity`, or a parabolic profile of peak `max` along the inward normal, zero at
+// the points `from` and `to`), or a do-nothing outflow.
 struct PartCondition {
-  enum class Type { Dirichlet, Neumann };
+  enum class Type { Dirichlet, Neumann, Wall, Inflow, Outflow };
   Type type = Type::Dirichlet;
   double value = 0.0;  // u, or du/dn along the outward normal
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  bool parabolic = false;
+  double max = 0.0;
+  Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
+  bool is_flow() const {
+    return type == Type::Wall || type == Type::Inflow || type == Type::Outflow;
+  }
+  // The prescribed velocity at a point x of the part with outward normal n (walls, inflows).
+  Eigen::Vector3d velocity_at(const Eigen::Vector3d& x, const Eigen::Vector3d& n) const;
 };
+const char* condition_type_name(PartCondition::Type type);
 
 struct Geometry {
   std::filesystem::path file;

@@ -15,8 +15,10 @@ void apply_part_conditions(NodeSet& nodes, const std::vector<PartCondition>& con
       throw RunError("node " + std::to_string(i) + " is on part " + std::to_string(tag.part) +
                      ", beyond the " + std::to_string(conditions.size()) + " conditions");
     const PartCondition& c = conditions[static_cast<std::size_t>(tag.part)];
-    tag.kind =
-        c.type == PartCondition::Type::Dirichlet ? BoundaryKind::Dirichlet : BoundaryKind::Neumann;
+    // A flow's walls and inflows fix the velocity (Dirichlet), its outflow a derivative.
+    tag.kind = c.type == PartCondition::Type::Neumann || c.type == PartCondition::Type::Outflow
+                   ? BoundaryKind::Neumann
+                   : BoundaryKind::Dirichlet;
     tag.value = c.value;
     nodes.set_tag(i, tag);
   }

@@ -45,6 +45,11 @@ NewtonSolver::NewtonSolver(MPI_Comm comm, NonlinearSystem& system, const NewtonP
   f_ = std::make_unique<PetscVector>(comm, n);
   petsc_check(SNESCreate(comm, &snes_), "SNESCreate");
   petsc_check(SNESSetType(snes_, SNESNEWTONLS), "SNESSetType");
+  if (params.full_steps) {  // before the options, which may still choose another
+    SNESLineSearch search = nullptr;
+    petsc_check(SNESGetLineSearch(snes_, &search), "SNESGetLineSearch");
+    petsc_check(SNESLineSearchSetType(search, SNESLINESEARCHBASIC), "SNESLineSearchSetType");
+  }
   petsc_check(SNESSetFunction(snes_, f_->vec(), &NewtonSolver::form_function, this),
               "SNESSetFunction");
   petsc_check(SNESSetJacobian(snes_, a_->mat(), p_->mat(), &NewtonSolver::form_jacobian, this),

@@ -53,7 +53,11 @@ struct NewtonParams {
   // line search) and the next Jacobian refactorises.
   int max_linear_iterations = 30;
   bool eisenstat_walker = true;  // adaptive linear tolerances (SNESKSPSetUseEW)
-  int max_solves = 40;           // continuation (core/solvers/newton_continuation): solves allowed
+  // Full Newton steps (PETSc's basic line search) instead of backtracking on the 2-norm of F,
+  // for systems whose rows differ in scale so much that the 2-norm's first full step rises
+  // although Newton converges (the flow on a body's walls).
+  bool full_steps = false;
+  int max_solves = 40;  // continuation (core/solvers/newton_continuation): solves allowed
   void validate() const;
 };
 

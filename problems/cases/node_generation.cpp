@@ -91,9 +91,7 @@ void record_nodes(RunRecord& record, const NodesParams& params, const Geometry& 
   Json conditions = Json::object();
   for (std::size_t k = 0; k < geometry.conditions.size(); ++k) {
     const PartCondition& c = geometry.conditions[k];
-    conditions[r.parts[k]] = {
-        {"type", c.type == PartCondition::Type::Dirichlet ? "dirichlet" : "neumann"},
-        {"value", c.value}};
+    conditions[r.parts[k]] = {{"type", condition_type_name(c.type)}, {"value", c.value}};
   }
   Json stencils = Json::object();
   for (const StencilAcceptance& s : r.stencils)

@@ -182,7 +182,8 @@ TEST_CASE("bad geometry files exit as bad input naming the shape and the key",
              Catch::Contains("[boundary], cilinder: no part of the domain has that name (the "
                              "parts are inlet, outlet, wall, cylinder)"));
   CHECK_THAT(error_of("w.toml", base + conditions + "cylinder = { type = \"robin\" }\n"),
-             Catch::Contains("[boundary], cylinder: type = robin: must be dirichlet or neumann"));
+             Catch::Contains(
+                 "[boundary], cylinder: type = robin: must be dirichlet or neumann (a scalar's)"));
 }
 
 TEST_CASE("conditions attached by part name tag the generated nodes", "[core][geometry][quick]") {

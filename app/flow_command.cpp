@@ -1,0 +1,47 @@
+// meshfree flow: steady Navier–Stokes on a domain described in a geometry file. Samples:
+//   meshfree flow --geometry examples/geometry/channel_flow.toml --nu 0.1 --force-part floor
+//   meshfree flow --geometry examples/geometry/dfg2d_re20.toml --force-part cylinder
+//       --reference-speed 0.2 --reference-length 0.1 --probes 0.15,0.2,0.25,0.2 --rbf-fd-degree 2
+#include "app/case_command.hpp"
+#include "problems/cases/geometry_flow.hpp"
+
+namespace meshfree::cli {
+
+Runner add_flow(CLI::App& app) {
+  return add_case<GeometryFlowParams, false>(
+      app, "flow",
+      "Steady incompressible Navier-Stokes on a domain described in a geometry file whose "
+      "[boundary] table names each part a wall, an inflow or a do-nothing outflow; Newton from "
+      "rest on Poisson-disk nodes. Prints and writes to summary.json the drag and lift on "
+      "--force-part (coefficients with --reference-speed and --reference-length) and the "
+      "pressure at --probes; writes flow.pvd (velocity, p, vorticity, part). Experimental: "
+      "exact on plane Poiseuille flow; around bodies (the DFG cylinder) not yet accurate "
+      "(docs/geometry.md).",
+      [](CLI::App& sub, GeometryFlowParams& p) {
+        sub.add_option("--geometry", p.geometry, "The geometry file (TOML) with [boundary]")
+            ->required();
+        sub.add_option("--nu", p.nu, "Kinematic viscosity (unit density)")->capture_default_str();
+        sub.add_option("--force-part", p.force_part, "The part whose drag and lift are reported");
+        sub.add_option("--reference-speed", p.reference_speed,
+                       "U of the coefficients 2 F / (U^2 L)")
+            ->capture_default_str();
+        sub.add_option("--reference-length", p.reference_length,
+                       "L of the coefficients 2 F / (U^2 L)")
+            ->capture_default_str();
+        sub.add_option("--probes", p.probes,
+                       "x,y pairs: the pressure there (and the first minus the second)")
+            ->delimiter(',');
+        sub.add_option("--seed", p.seed, "Seed of the node fill")->capture_default_str();
+        sub.add_option("--max-nodes", p.max_nodes, "The most nodes the fill may place")
+            ->capture_default_str();
+        sub.add_option("--newton-tol", p.newton.tol,
+                       "Converged when max |residual| / scale is below this")
+            ->capture_default_str();
+        sub.add_option("--newton-max-iterations", p.newton.max_iterations, "Newton steps allowed")
+            ->capture_default_str();
+        sub.add_flag("!--no-vtk", p.write_vtk, "Do not write flow.pvd");
+      },
+      [](const GeometryFlowParams& p) { run_geometry_flow(p); });
+}
+
+}  // namespace meshfree::cli

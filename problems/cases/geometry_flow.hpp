@@ -1,0 +1,54 @@
+// meshfree flow: steady incompressible Navier–Stokes (SPEC §5, the steady system of
+// core/flow/steady_flow_system) on a domain a user describes in a geometry file, with its
+// conditions attached by part name ([boundary]: wall, inflow, outflow), solved by Newton
+// (PETSc SNES) from rest on Poisson-disk nodes (core/nodes/poisson_fill). Reports the force on
+// a named part from the traction — pressure and viscous stress integrated with the exact
+// normals, F = sum_i ds_i sigma_i . n_i (n out of the body, sigma = -p I + nu (grad w +
+// grad w^T), unit density) — as drag and lift (and coefficients 2 F / (U^2 L) when a reference
+// speed and length are given), and the pressure at probe points (RBF interpolation). Writes
+// flow.pvd (u, p, vorticity, part; the cells inside the domain) and summary.json. Newton runs
+// a continuation in nu from U L (Reynolds number one) with full steps. Experimental: exact on
+// plane Poiseuille flow (examples/geometry/channel_flow.toml); the DFG benchmark 2D-1 (Schäfer
+// & Turek 1996, examples/geometry/dfg2d_re20.toml) is not yet accurate (docs/geometry.md).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/solvers/newton_solver.hpp"
+#include "core/weights/engine_registry.hpp"
+#include "output/json_summary.hpp"
+#include "problems/common/run_output.hpp"
+
+namespace meshfree {
+
+struct GeometryFlowParams : RunOutput {
+  std::filesystem::path geometry;  // --geometry, required; every part a wall, inflow or outflow
+  double nu = 1e-3;                // kinematic viscosity (unit density)
+  std::string force_part;          // --force-part: drag and lift on this part ("": none)
+  double reference_speed = 0.0, reference_length = 0.0;  // c_D, c_L = 2 F / (U^2 L) when > 0
+  std::vector<double> probes;  // x0, y0, x1, y1, ...: p there, and p(first) - p(second)
+  std::uint64_t seed = 1;
+  long max_nodes = 2000000;
+  MethodParams method;
+  NewtonParams newton;
+  GeometryFlowParams() : RunOutput("runs/flow") {
+    method.method = "rbf-fd";
+    newton.full_steps = true;  // measured: backtracking stalls at lambda 0.1 on the DFG channel
+  }
+  void validate() const;
+};
+
+struct GeometryFlowResult {
+  Index nodes = 0;
+  bool converged = false;
+  int newton_iterations = 0;
+  double drag = 0.0, lift = 0.0, drag_coefficient = 0.0, lift_coefficient = 0.0;
+  std::vector<double> probe_pressure;
+  Json summary;
+};
+
+GeometryFlowResult run_geometry_flow(const GeometryFlowParams& params);
+
+}  // namespace meshfree
