@@ -26,14 +26,8 @@ print("expect_flow: channel drag", m["drag"], "lift", m["lift"], "dp", m["pressu
 P
 [ -s "$out/channel/flow_0000.vtu" ] || fail "no flow_0000.vtu"
 
-expect_refusal() {  # message, then the options
-  local message=$1
-  shift
-  "$exe" flow "$@" >"$out/refused.log" 2>&1
-  local rc=$?
-  [ $rc -eq 2 ] || fail "exit $rc, not 2, for $*: $(cat "$out/refused.log")"
-  grep -q -- "$message" "$out/refused.log" || fail "no '$message' for $*: $(cat "$out/refused.log")"
-}
+subcommand=flow
+. "$(dirname "$0")/refusal_helpers.sh"
 expect_refusal "the flow needs a \[boundary\] table" --geometry "$examples/dfg2d.toml" --out "$out/r1"
 sed 's/floor = { type = "wall" }/floor = { type = "dirichlet" }/' "$examples/channel_flow.toml" >"$out/scalar.toml"
 expect_refusal "floor: type = dirichlet: the flow takes wall, inflow or outflow" \

@@ -12,35 +12,22 @@ rm -rf "$out"
 mkdir -p "$out"
 fail() { echo "expect_nodes: $*"; exit 1; }
 
-"$exe" nodes --geometry "$examples/dfg2d.toml" --out "$out/dfg" >"$out/dfg.log" 2>&1 ||
-  fail "dfg2d failed: $(cat "$out/dfg.log")"
-/usr/bin/python3 "$here/nodes_check.py" "$out/dfg" dfg2d || exit 1
-"$exe" nodes --geometry "$examples/keyhole.toml" --out "$out/key" >"$out/key.log" 2>&1 ||
-  fail "keyhole failed: $(cat "$out/key.log")"
-/usr/bin/python3 "$here/nodes_check.py" "$out/key" keyhole || exit 1
-"$exe" nodes --geometry "$examples/sphere_in_box.toml" --out "$out/sph" >"$out/sph.log" 2>&1 ||
-  fail "sphere_in_box failed: $(cat "$out/sph.log")"
-/usr/bin/python3 "$here/nodes_check.py" "$out/sph" sphere_in_box || exit 1
-"$exe" nodes --geometry "$examples/wedge_in_box.toml" --out "$out/wedge" >"$out/wedge.log" 2>&1 ||
-  fail "wedge_in_box failed: $(cat "$out/wedge.log")"
-/usr/bin/python3 "$here/nodes_check.py" "$out/wedge" wedge_in_box || exit 1
+for example in dfg2d keyhole sphere_in_box wedge_in_box; do
+  "$exe" nodes --geometry "$examples/$example.toml" --out "$out/$example" >"$out/$example.log" 2>&1 ||
+    fail "$example failed: $(cat "$out/$example.log")"
+  /usr/bin/python3 "$here/nodes_check.py" "$out/$example" "$example" || exit 1
+done
 
 "$exe" nodes --geometry "$examples/dfg2d.toml" --out "$out/dfg_again" >/dev/null 2>&1 ||
   fail "the second dfg2d run failed"
-cmp -s "$out/dfg/nodes_0000.vtu" "$out/dfg_again/nodes_0000.vtu" ||
+cmp -s "$out/dfg2d/nodes_0000.vtu" "$out/dfg_again/nodes_0000.vtu" ||
   fail "the same seed gave other nodes"
 "$exe" nodes --geometry "$examples/dfg2d.toml" --seed 2 --out "$out/dfg_seed2" >/dev/null 2>&1 ||
   fail "the seed-2 run failed"
-cmp -s "$out/dfg/nodes_0000.vtu" "$out/dfg_seed2/nodes_0000.vtu" && fail "seed 2 gave seed 1's nodes"
+cmp -s "$out/dfg2d/nodes_0000.vtu" "$out/dfg_seed2/nodes_0000.vtu" && fail "seed 2 gave seed 1's nodes"
 
-expect_refusal() {  # message, then the options
-  local message=$1
-  shift
-  "$exe" nodes "$@" >"$out/refused.log" 2>&1
-  local rc=$?
-  [ $rc -eq 2 ] || fail "exit $rc, not 2, for $*: $(cat "$out/refused.log")"
-  grep -q -- "$message" "$out/refused.log" || fail "no '$message' for $*: $(cat "$out/refused.log")"
-}
+subcommand=nodes
+. "$(dirname "$0")/refusal_helpers.sh"
 expect_refusal "geometry" --geometry "$out/none.toml" --out "$out/r1"
 cat >"$out/bowtie.toml" <<'TOML'
 dimension = 2

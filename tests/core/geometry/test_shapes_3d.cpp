@@ -12,6 +12,7 @@
 #include "core/nodes/poisson_fill.hpp"
 #include "core/operators/operators.hpp"
 #include "core/weights/engine_registry.hpp"
+#include "tests/core/nodes/poisson_solve.hpp"
 
 using namespace meshfree;
 
@@ -126,39 +127,16 @@ TEST_CASE("RBF-FD Poisson in a ball with a spherical cavity converges on the 3D 
   Domain d(3);
   d.add(make_sphere({0.0, 0.0, 0.0}, 1.0, "outer"), Combine::Union, "ball");
   d.add(make_sphere({0.2, 0.0, 0.0}, 0.3, "cavity"), Combine::Difference, "cavity");
-  auto exact = [](const Eigen::Vector3d& x) {
+  auto exact = [](const Eigen::VectorXd& x) {
     return std::sin(x[0]) * std::cos(x[1]) * std::exp(0.5 * x[2]);
   };
-  auto laplacian = [&](const Eigen::Vector3d& x) { return -1.75 * exact(x); };
-  MethodParams method;
-  method.method = "rbf-fd";
+  auto laplacian = [&](const Eigen::VectorXd& x) { return -1.75 * exact(x); };
   std::vector<double> hs, errors;
   for (double h : {0.2, 0.1}) {
     FillParams p;
     p.max_nodes = 200000;
-    const NodeSet nodes = fill_domain(d, uniform(h), p);
-    auto engine = make_engine(method, 3);
-    const Op ops[] = {Op::Laplacian};
-    SparseMatrix a = build_operators(nodes, *engine, ops)[Op::Laplacian];
-    Eigen::VectorXd f(nodes.size());
-    for (Index i = 0; i < nodes.size(); ++i) {
-      const Eigen::Vector3d x = nodes.point(i);
-      if (nodes.is_boundary(i)) {
-        for (SparseMatrix::InnerIterator it(a, i); it; ++it) it.valueRef() = it.col() == i;
-        f[i] = exact(x);
-      } else {
-        f[i] = laplacian(x);
-      }
-    }
-    Eigen::SparseMatrix<double> ac = a;
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(ac);
-    REQUIRE(lu.info() == Eigen::Success);
-    const Eigen::VectorXd u = lu.solve(f);
-    double err = 0.0;
-    for (Index i = 0; i < nodes.size(); ++i)
-      err = std::max(err, std::abs(u[i] - exact(nodes.point(i))));
     hs.push_back(h);
-    errors.push_back(err);
+    errors.push_back(test::poisson_max_error(fill_domain(d, uniform(h), p), exact, laplacian));
   }
   const double order = std::log(errors[0] / errors[1]) / std::log(hs[0] / hs[1]);
   INFO("max errors " << errors[0] << ", " << errors[1] << ", order " << order);

@@ -11,6 +11,7 @@
 #include "core/operators/operators.hpp"
 #include "core/weights/engine_registry.hpp"
 #include "tests/core/geometry/test_domains.hpp"
+#include "tests/core/nodes/poisson_solve.hpp"
 
 using namespace meshfree;
 using meshfree::test::disc_with_hole;
@@ -87,36 +88,16 @@ TEST_CASE("the fill is deterministic for a seed, another seed gives other nodes"
 TEST_CASE("RBF-FD Poisson on the filled disc with a hole converges at second order",
           "[core][nodes]") {
   const Domain d = disc_with_hole();
-  auto exact = [](double x, double y) { return std::sin(2.0 * x) * std::cos(y) + x * y; };
-  auto laplacian = [](double x, double y) { return -5.0 * std::sin(2.0 * x) * std::cos(y); };
-  MethodParams method;
-  method.method = "rbf-fd";
+  auto exact = [](const Eigen::VectorXd& x) {
+    return std::sin(2.0 * x[0]) * std::cos(x[1]) + x[0] * x[1];
+  };
+  auto laplacian = [](const Eigen::VectorXd& x) {
+    return -5.0 * std::sin(2.0 * x[0]) * std::cos(x[1]);
+  };
   std::vector<double> hs, errors;
   for (double h : {0.08, 0.04, 0.02}) {
-    const NodeSet nodes = fill(d, h);
-    auto engine = make_engine(method, 2);
-    const Op ops[] = {Op::Laplacian};
-    const Operators built = build_operators(nodes, *engine, ops);
-    SparseMatrix a = built[Op::Laplacian];
-    Eigen::VectorXd f(nodes.size());
-    for (Index i = 0; i < nodes.size(); ++i) {
-      const double x = nodes.coord(i, 0), y = nodes.coord(i, 1);
-      if (nodes.is_boundary(i)) {
-        for (SparseMatrix::InnerIterator it(a, i); it; ++it) it.valueRef() = it.col() == i;
-        f[i] = exact(x, y);
-      } else {
-        f[i] = laplacian(x, y);
-      }
-    }
-    Eigen::SparseMatrix<double> ac = a;
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(ac);
-    REQUIRE(lu.info() == Eigen::Success);
-    const Eigen::VectorXd u = lu.solve(f);
-    double err = 0.0;
-    for (Index i = 0; i < nodes.size(); ++i)
-      err = std::max(err, std::abs(u[i] - exact(nodes.coord(i, 0), nodes.coord(i, 1))));
     hs.push_back(h);
-    errors.push_back(err);
+    errors.push_back(test::poisson_max_error(fill(d, h), exact, laplacian));
   }
   const double order = std::log(errors[0] / errors[2]) / std::log(hs[0] / hs[2]);
   INFO("max errors " << errors[0] << ", " << errors[1] << ", " << errors[2] << ", order " << order);
