@@ -1,24 +1,19 @@
 #include "adapt/domain_nodes.hpp"
 
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
 
+#include "adapt/indexed_delaunay_2.hpp"
 #include "core/common/errors.hpp"
 
 namespace meshfree {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, Kernel>;
-using Triangulation =
-    CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<VertexBase>>;
+using Kernel = cgal2::Kernel;
+using Triangulation = cgal2::Delaunay;
 using Vertex = Triangulation::Vertex_handle;
 using Point = Kernel::Point_2;
 

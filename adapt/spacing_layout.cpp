@@ -1,25 +1,20 @@
 #include "adapt/spacing_layout.hpp"
 
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include "adapt/box_nodes.hpp"
+#include "adapt/indexed_delaunay_2.hpp"
 #include "core/common/errors.hpp"
 
 namespace meshfree {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, Kernel>;
-using Delaunay =
-    CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<VertexBase>>;
+using cgal2::Delaunay;
+using cgal2::Kernel;
 
 double checked_h(const SpacingFunction& h, double x, double y, double floor) {
   const double v = h(x, y);

@@ -12,8 +12,8 @@
 
 namespace meshfree::cli {
 
-// Params must have members method (MethodParams), out and, when Time is true, time.
-template <class Params, bool Time, class AddOwn, class Run>
+// Params must have members out, method (MethodParams) when Method is true and time when Time is.
+template <class Params, bool Time, bool Method = true, class AddOwn, class Run>
 Runner add_case(CLI::App& app, const std::string& name, const std::string& description,
                 AddOwn add_own, Run run) {
   auto* sub = app.add_subcommand(name, description);
@@ -25,8 +25,10 @@ Runner add_case(CLI::App& app, const std::string& name, const std::string& descr
   };
   auto st = std::make_shared<State>();
   add_own(*sub, st->params);
-  st->method.init_from(st->params.method);
-  st->method.add_to(*sub, true);
+  if constexpr (Method) {
+    st->method.init_from(st->params.method);
+    st->method.add_to(*sub, true);
+  }
   if constexpr (Time) st->time.add_to(*sub, st->params.time);
   if constexpr (requires { st->params.checkpoint; })
     add_checkpoint_options(*sub, st->params.checkpoint);
@@ -35,7 +37,7 @@ Runner add_case(CLI::App& app, const std::string& name, const std::string& descr
   runner.prepare = [sub, st]() {
     if (!sub->parsed()) return;
     resolve_common_options(*sub, st->common, st->params);
-    st->params.method = st->method.resolve();
+    if constexpr (Method) st->params.method = st->method.resolve();
     if constexpr (Time) st->time.resolve(st->params.time);
     st->params.validate();
   };

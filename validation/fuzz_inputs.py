@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Fuzzes the two readers that take files from users: the TOML options file (--config) and the
-reference CSV tables (--reference-dir). Each input is a valid file with random mutations (bytes
+"""Fuzzes the readers that take files from users: the TOML options file (--config), the
+reference CSV tables (--reference-dir) and the geometry files (meshfree nodes --geometry, from
+examples/geometry, the STL surface beside them). Each input is a valid file with random mutations (bytes
 flipped, inserted or deleted, lines duplicated, dropped, swapped or truncated, keys, values and
 numbers replaced by hostile ones); every run must exit 0 or 2 within the timeout (3 only for a
 run that starts and then fails with a stated reason, which a mutated value can cause: a larger
@@ -109,6 +110,21 @@ def table_case(exe, base_dir, k, rng, reference):
     return "table", path, rc, err, d
 
 
+GEOMETRIES = ["dfg2d.toml", "keyhole.toml", "sphere_in_box.toml", "dfg2d_re20.toml", "wedge_in_box.toml"]
+
+
+def geometry_case(exe, base_dir, k, rng, examples):
+    d = os.path.join(base_dir, f"g{k}")
+    os.makedirs(d)
+    name = rng.choice(GEOMETRIES)
+    shutil.copy(os.path.join(examples, "wedge.stl"), d)
+    path = os.path.join(d, name)
+    open(path, "wb").write(mutate_text(open(os.path.join(examples, name), encoding="utf-8").read(), rng))
+    rc, err = run_one(exe, ["nodes", "--geometry", path, "--no-vtk", "--no-stencils", "--max-nodes", "300000",
+                            "--out", os.path.join(d, "run")], 120)
+    return "geometry", path, rc, err, d
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("exe")
@@ -118,7 +134,9 @@ def main():
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
     exe = os.path.abspath(a.exe)
-    reference = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "problems", "reference")
+    here = os.path.dirname(os.path.abspath(__file__))
+    reference = os.path.join(here, "..", "problems", "reference")
+    examples = os.path.join(here, "..", "examples", "geometry")
     base = a.out or tempfile.mkdtemp(prefix="meshfree-fuzz-")
     shutil.rmtree(base, ignore_errors=True)
     os.makedirs(os.path.join(base, "failures"))
@@ -131,10 +149,12 @@ def main():
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         for k in range(a.count):
             r = random.Random(rng.random())
-            if k % 2 == 0:
+            if k % 3 == 0:
                 jobs.append(pool.submit(config_case, exe, base, k, r))
-            else:
+            elif k % 3 == 1:
                 jobs.append(pool.submit(table_case, exe, base, k, r, reference))
+            else:
+                jobs.append(pool.submit(geometry_case, exe, base, k, r, examples))
         tally, failures, stated = {}, [], {}
         for j in jobs:
             reader, path, rc, err, d = j.result()
@@ -151,7 +171,7 @@ def main():
                 shutil.rmtree(d, ignore_errors=True)
     print(f"fuzz_inputs: {a.count} mutated inputs, seed {a.seed}")
     for (reader, rc), n in sorted(tally.items()):
-        print(f"  {reader:6s} exit {rc:>4s}: {n}")
+        print(f"  {reader:8s} exit {rc:>4s}: {n}")
     for msg, n in sorted(stated.items(), key=lambda x: -x[1])[:8]:
         print(f"  exit 3 ({n}x): {msg}")
     for f in failures:
