@@ -11,6 +11,7 @@ repartitions, so the tables must agree to 1e-10 (the suite's tolerance for proce
 Usage: validation/soak.py EXE [--minutes M] [--seed S] [--mpi P] [--out DIR]
 Prints one line per finished run (case, interruptions, restarts, verdict) and a summary."""
 import argparse
+import atexit
 import glob
 import json
 import os
@@ -69,6 +70,25 @@ def same_numbers(a, b, tol=1e-10, floor=1e-4):
     return True
 
 
+# The process groups of the runs under way (each run is a session of its own, so that a cut
+# reaches mpirun's ranks): killed when the soak ends in any way but kill -9, so that no run
+# outlives it and loads the machine.
+RUNNING = set()
+
+
+def stop_runs():
+    for pid in list(RUNNING):
+        try:
+            os.killpg(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
+atexit.register(stop_runs)
+for _sig in (signal.SIGTERM, signal.SIGHUP):
+    signal.signal(_sig, lambda s, _f: sys.exit(128 + s))
+
+
 def twin(exe, name, args, mpi, out):
     d = os.path.join(out, f"twin-{name}-{mpi}")
     if not os.path.exists(os.path.join(d, "summary.json")):
@@ -89,6 +109,7 @@ def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
         restart = ["--restart", d] if os.path.exists(os.path.join(d, "checkpoint.cbor")) else []
         p = subprocess.Popen(cmd + restart, env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                              start_new_session=True)
+        RUNNING.add(p.pid)
         cut = attempt < 4 and rng.random() < 0.8
         if cut:
             try:
@@ -111,9 +132,11 @@ def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
                 if how == "TERM" and p.returncode not in expected and p.returncode != 0 and not (
                         p.returncode == -15 and not began):  # before main: the default action
                     problems.append(f"SIGTERM ended with exit {p.returncode}: {p.stderr.read().decode()[-200:]}")
+                RUNNING.discard(p.pid)
                 continue
         else:
             p.wait(timeout=1800)
+        RUNNING.discard(p.pid)
         rc = p.returncode
         err = p.stderr.read().decode("utf-8", "replace")
         if rc == 0:
