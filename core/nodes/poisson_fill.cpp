@@ -1,13 +1,16 @@
 #include "core/nodes/poisson_fill.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <random>
 #include <string>
 
 #include "core/common/errors.hpp"
 #include "core/common/interrupt.hpp"
+#include "core/common/memory_estimate.hpp"
 #include "core/geometry/point_index.hpp"
 
 namespace meshfree {
@@ -50,6 +53,21 @@ Eigen::Matrix3d random_rotation(int dim, std::mt19937_64& random) {
 
 }  // namespace
 
+void bound_fill(FillParams& params, long max_nodes, double bytes_per_node) {
+  const double memory = machine_memory_bytes();
+  const double fitting = memory_share * memory / bytes_per_node;
+  params.max_nodes = static_cast<Index>(std::min(double(max_nodes), fitting));
+  if (double(max_nodes) <= fitting) {
+    params.bound = "--max-nodes";
+  } else {
+    char gb[32];
+    std::snprintf(gb, sizeof gb, "%.1f", memory / 1e9);
+    params.bound = "the most whose memory fits in " +
+                   std::to_string(static_cast<int>(memory_share * 100)) + "% of the " + gb +
+                   " GB this run may use";
+  }
+}
+
 int default_candidates(int dim) { return dim == 2 ? 15 : 40; }
 
 NodeSet fill_domain(const Domain& domain, const SpacingField& h, const FillParams& params) {
@@ -64,7 +82,7 @@ NodeSet fill_domain(const Domain& domain, const SpacingField& h, const FillParam
   auto place = [&](const Eigen::Vector3d& x, double hx, const BoundaryTag& tag) {
     if (nodes.size() >= params.max_nodes)
       throw InputError("the node fill would place more than " + std::to_string(params.max_nodes) +
-                       " nodes (--max-nodes): a larger spacing, or a larger bound");
+                       " nodes (" + params.bound + "): a larger spacing helps");
     add_node(nodes, x, hx, tag);
     index.add(x);
     front.push_back(nodes.size() - 1);

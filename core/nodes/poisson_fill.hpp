@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "core/geometry/domain.hpp"
 #include "core/nodes/node_set.hpp"
@@ -15,11 +16,16 @@
 namespace meshfree {
 
 struct FillParams {
-  int candidates = 0;         // per node; 0: default_candidates(dim)
-  std::uint64_t seed = 1;     // the random rotations
-  double zeta = 1.0 - 1e-10;  // the accepted separation in units of h(candidate)
-  Index max_nodes = 0;        // the most nodes the fill may place (> 0)
+  int candidates = 0;                      // per node; 0: default_candidates(dim)
+  std::uint64_t seed = 1;                  // the random rotations
+  double zeta = 1.0 - 1e-10;               // the accepted separation in units of h(candidate)
+  Index max_nodes = 0;                     // the most nodes the fill may place (> 0)
+  std::string bound = "the fill's bound";  // what sets max_nodes, for the message
 };
+
+// The fill's bound: max_nodes, or fewer when the machine's memory (memory_share of
+// machine_memory_bytes, at bytes_per_node) holds fewer; `bound` says which.
+void bound_fill(FillParams& params, long max_nodes, double bytes_per_node);
 
 // The candidates per node unless given: 15 in 2D (Slak & Kosec's choice), 40 in 3D.
 int default_candidates(int dim);

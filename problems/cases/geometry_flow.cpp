@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/common/errors.hpp"
+#include "core/common/memory_estimate.hpp"
 #include "core/flow/steady_flow_system.hpp"
 #include "core/geometry/geometry_file.hpp"
 #include "core/nodes/neighbour_search.hpp"
@@ -65,7 +66,10 @@ FlowDomain flow_domain(const GeometryFlowParams& params) {
                        ": the flow takes wall, inflow or outflow");
   FillParams fill;
   fill.seed = params.seed;
-  fill.max_nodes = params.max_nodes;
+  // The node count whose Newton solve (the sparse LU of the coupled Jacobian) fits in memory.
+  const double fitting = max_nodes_fitting(2, MemoryModel::SteadyNewton, true);
+  bound_fill(fill, params.max_nodes,
+             memory_share * machine_memory_bytes() / std::max(fitting, 1.0));
   d.nodes = fill_domain(*g.domain, g.spacing(), fill);
   apply_part_conditions(d.nodes, g.conditions);
   const double eps = 1e-9 * (g.domain->hi() - g.domain->lo()).norm();

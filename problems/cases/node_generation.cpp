@@ -147,7 +147,9 @@ NodesResult node_generation_steps(CaseRun& run, const NodesParams& params) {
   fill.seed = params.seed;
   fill.candidates =
       params.candidates > 0 ? params.candidates : default_candidates(geometry.domain->dim());
-  fill.max_nodes = params.max_nodes;
+  // Measured peaks: 0.68 KB per node for a 3D fill with its quality (benchmarks/
+  // node_generation.sh), about twice that with the stencils.
+  bound_fill(fill, params.max_nodes, 1500.0);
   record.lap("setup");
   NodesResult r;
   NodeSet nodes = fill_domain(*geometry.domain, h, fill);

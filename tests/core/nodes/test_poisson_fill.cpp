@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/common/errors.hpp"
+#include "core/common/memory_estimate.hpp"
 #include "core/nodes/neighbour_search.hpp"
 #include "core/nodes/poisson_fill.hpp"
 #include "core/operators/operators.hpp"
@@ -103,4 +104,19 @@ TEST_CASE("RBF-FD Poisson on the filled disc with a hole converges at second ord
   INFO("max errors " << errors[0] << ", " << errors[1] << ", " << errors[2] << ", order " << order);
   CHECK(errors[2] < 1e-3);
   CHECK(order > 1.8);
+}
+
+TEST_CASE("the fill's bound is --max-nodes or what the machine's memory holds, whichever is less",
+          "[core][nodes][quick]") {
+  FillParams p;
+  bound_fill(p, 100, 1500.0);
+  CHECK(p.max_nodes == 100);
+  CHECK(p.bound == "--max-nodes");
+  bound_fill(p, 1000000000000L, 1500.0);
+  CHECK(double(p.max_nodes) == Approx(memory_share * machine_memory_bytes() / 1500.0));
+  CHECK_THAT(p.bound, Catch::Contains("% of the ") && Catch::Contains(" GB this run may use"));
+  p.max_nodes = 50;
+  CHECK_THROWS_WITH(fill_domain(
+                        disc_with_hole(), [](const Eigen::Vector3d&) { return 0.05; }, p),
+                    Catch::Contains("more than 50 nodes (the most whose memory fits in 90% of"));
 }
