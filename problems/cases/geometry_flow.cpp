@@ -19,41 +19,11 @@
 
 namespace meshfree {
 
-void GeometryFlowParams::validate() const {
-  if (geometry.empty())
-    throw InputError("--geometry is required: the geometry file (TOML) with a [boundary] table");
-  require_param(nu > 0.0 && std::isfinite(nu), "--nu", nu, "> 0");
-  require_param(reference_speed >= 0.0, "--reference-speed", reference_speed, ">= 0");
-  require_param(reference_length >= 0.0, "--reference-length", reference_length, ">= 0");
-  if ((reference_speed > 0.0) != (reference_length > 0.0))
-    throw InputError(
-        "--reference-speed and --reference-length go together (the coefficients "
-        "2 F / (U^2 L) need both)");
-  if (probes.size() % 2 != 0)
-    throw InputError("--probes takes x, y pairs, not " + std::to_string(probes.size()) +
-                     " numbers");
-  require_param(max_nodes >= 1 && max_nodes <= 20000000, "--max-nodes", double(max_nodes),
-                "in [1, 2e7]");
-  method.validate();
-  newton.validate();
-}
-
 namespace {
 
-// The nodes, their conditions and the rows the flow gives them.
-struct FlowDomain {
-  Geometry geometry;
-  NodeSet nodes{2};
-  std::vector<Index> walls, outflow;
-  std::vector<Eigen::Vector2d> wall_velocity;  // per node (zero off the walls)
-  double speed = 0.0;                          // the largest prescribed speed
-};
-
-// Every part needs a flow condition; an outflow node on a wall or inflow (a corner) is a wall.
-FlowDomain flow_domain(const GeometryFlowParams& params) {
-  FlowDomain d;
-  d.geometry = read_geometry(params.geometry);
-  const Geometry& g = d.geometry;
+// InputError unless the geometry is one the flow takes: 2D, a flow condition on every part, the
+// force part one of its parts.
+void check_flow_geometry(const Geometry& g, const GeometryFlowParams& params) {
   const std::string where = "geometry " + params.geometry.string();
   if (g.domain->dim() != 2) throw InputError(where + ": the flow case takes 2D domains (yet)");
   if (g.conditions.empty())
@@ -64,6 +34,25 @@ FlowDomain flow_domain(const GeometryFlowParams& params) {
       throw InputError(where + ", [boundary], " + g.domain->part_names()[k] +
                        ": type = " + condition_type_name(g.conditions[k].type) +
                        ": the flow takes wall, inflow or outflow");
+  if (!params.force_part.empty() && g.domain->part_index(params.force_part) < 0)
+    throw InputError("--force-part = " + params.force_part +
+                     ": no part of the domain has that name");
+}
+
+// The nodes, their conditions and the rows the flow gives them.
+struct FlowDomain {
+  Geometry geometry;
+  NodeSet nodes{2};
+  std::vector<Index> walls, outflow;
+  std::vector<Eigen::Vector2d> wall_velocity;  // per node (zero off the walls)
+  double speed = 0.0;                          // the largest prescribed speed
+};
+
+// An outflow node on a wall or inflow (a corner) is a wall.
+FlowDomain flow_domain(const GeometryFlowParams& params) {
+  FlowDomain d;
+  d.geometry = read_geometry(params.geometry);
+  const Geometry& g = d.geometry;
   FillParams fill;
   fill.seed = params.seed;
   // The node count whose Newton solve (the sparse LU of the coupled Jacobian) fits in memory.
@@ -178,9 +167,6 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
   const FlowDomain d = flow_domain(params);
   const int force_part =
       params.force_part.empty() ? -1 : d.geometry.domain->part_index(params.force_part);
-  if (!params.force_part.empty() && force_part < 0)
-    throw InputError("--force-part = " + params.force_part +
-                     ": no part of the domain has that name");
   record.lap("setup");
   auto engine = make_engine(params.method, 2);
   const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
@@ -274,6 +260,26 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
 }
 
 }  // namespace
+
+void GeometryFlowParams::validate() const {
+  if (geometry.empty())
+    throw InputError("--geometry is required: the geometry file (TOML) with a [boundary] table");
+  require_param(nu > 0.0 && std::isfinite(nu), "--nu", nu, "> 0");
+  require_param(reference_speed >= 0.0, "--reference-speed", reference_speed, ">= 0");
+  require_param(reference_length >= 0.0, "--reference-length", reference_length, ">= 0");
+  if ((reference_speed > 0.0) != (reference_length > 0.0))
+    throw InputError(
+        "--reference-speed and --reference-length go together (the coefficients "
+        "2 F / (U^2 L) need both)");
+  if (probes.size() % 2 != 0)
+    throw InputError("--probes takes x, y pairs, not " + std::to_string(probes.size()) +
+                     " numbers");
+  require_param(max_nodes >= 1 && max_nodes <= 20000000, "--max-nodes", double(max_nodes),
+                "in [1, 2e7]");
+  method.validate();
+  newton.validate();
+  check_flow_geometry(read_geometry(geometry), *this);  // before MPI starts: bad input costs none
+}
 
 GeometryFlowResult run_geometry_flow(const GeometryFlowParams& params) {
   return run_case("flow", params, [&](CaseRun& run) { return geometry_flow_steps(run, params); });

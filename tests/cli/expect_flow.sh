@@ -34,6 +34,7 @@ expect_refusal "floor: type = dirichlet: the flow takes wall, inflow or outflow"
   --geometry "$out/scalar.toml" --out "$out/r2"
 expect_refusal "--force-part = roof: no part of the domain has that name" \
   --geometry "$examples/channel_flow.toml" --force-part roof --out "$out/r3"
+[ ! -e "$out/r3" ] || fail "a refused geometry or part left output: $(ls "$out/r3")"
 expect_refusal "--reference-speed and --reference-length go together" \
   --geometry "$examples/channel_flow.toml" --reference-speed 1 --out "$out/r4"
 echo "expect_flow: ok"

@@ -42,6 +42,7 @@ expect_refusal "shape 1 (polygon 'wall'): the polygon crosses itself" --geometry
 { cat "$examples/dfg2d.toml"; printf '[boundary]\ninlet = { type = "dirichlet", value = 1 }\n'
   printf 'outlet = { type = "neumann" }\nwall = { type = "dirichlet" }\n'; } >"$out/conditions.toml"
 expect_refusal "the part 'cylinder' has no condition" --geometry "$out/conditions.toml" --out "$out/r5"
+[ ! -e "$out/r5" ] || fail "a refused geometry file left output: $(ls "$out/r5")"
 printf 'cylinder = { type = "dirichlet" }\nbody = { type = "dirichlet" }\n' >>"$out/conditions.toml"
 expect_refusal "body: no part of the domain has that name" --geometry "$out/conditions.toml" --out "$out/r6"
 expect_refusal "more than 500 nodes" --geometry "$examples/dfg2d.toml" --max-nodes 500 --out "$out/r3"
