@@ -86,7 +86,7 @@ std::vector<BoundaryPoint> Domain::boundary_nodes(const SpacingField& h) const {
       const bool in_minus = contains(s.x - eps * s.normal),
                  in_plus = contains(s.x + eps * s.normal);
       if (in_minus == in_plus) continue;
-      if (earlier.nearest_distance(s.x) < 0.5 * h(s.x)) continue;  // where primitives meet
+      if (earlier.any_within(s.x, 0.5 * h(s.x))) continue;  // where primitives meet
       out.push_back({s.x, in_minus ? s.normal : Eigen::Vector3d(-s.normal),
                      t.part_of_piece[static_cast<std::size_t>(s.piece)]});
     }

@@ -23,16 +23,6 @@ void PointIndex::add(const Eigen::Vector3d& x) {
   tree_->index.addPoints(points_.size() - 1, points_.size() - 1);
 }
 
-double PointIndex::nearest_distance(const Eigen::Vector3d& x) const {
-  if (points_.empty()) return INFINITY;
-  std::size_t index = 0;
-  double d2 = 0.0;
-  nanoflann::KNNResultSet<double, std::size_t> result(1);
-  result.init(&index, &d2);
-  tree_->index.findNeighbors(result, x.data(), nanoflann::SearchParams());
-  return std::sqrt(d2);
-}
-
 namespace {
 
 // A nanoflann result set that holds one bit: a point closer than sqrt(r2) was found. Once it

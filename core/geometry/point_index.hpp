@@ -18,8 +18,6 @@ class PointIndex {
 
   void add(const Eigen::Vector3d& x);
   std::size_t size() const { return points_.size(); }
-  // The distance from x to the nearest point (infinity when there is none).
-  double nearest_distance(const Eigen::Vector3d& x) const;
   // Whether some point lies closer than r to x (the search stops at the first it finds).
   bool any_within(const Eigen::Vector3d& x, double r) const;
 

@@ -51,7 +51,7 @@ struct FlowDomain {
 // An outflow node on a wall or inflow (a corner) is a wall.
 FlowDomain flow_domain(const GeometryFlowParams& params) {
   FlowDomain d;
-  d.geometry = read_geometry(params.geometry);
+  d.geometry = params.read();
   const Geometry& g = d.geometry;
   FillParams fill;
   fill.seed = params.seed;
@@ -278,7 +278,7 @@ void GeometryFlowParams::validate() const {
                 "in [1, 2e7]");
   method.validate();
   newton.validate();
-  check_flow_geometry(read_geometry(geometry), *this);  // before MPI starts: bad input costs none
+  check_flow_geometry(read(), *this);  // before MPI starts: bad input costs none
 }
 
 GeometryFlowResult run_geometry_flow(const GeometryFlowParams& params) {

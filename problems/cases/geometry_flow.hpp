@@ -19,14 +19,15 @@
 #include "core/solvers/newton_solver.hpp"
 #include "core/weights/engine_registry.hpp"
 #include "output/json_summary.hpp"
+#include "problems/common/geometry_option.hpp"
 #include "problems/common/run_output.hpp"
 
 namespace meshfree {
 
-struct GeometryFlowParams : RunOutput {
-  std::filesystem::path geometry;  // --geometry, required; every part a wall, inflow or outflow
-  double nu = 1e-3;                // kinematic viscosity (unit density)
-  std::string force_part;          // --force-part: drag and lift on this part ("": none)
+// --geometry required, every part of it a wall, an inflow or an outflow.
+struct GeometryFlowParams : RunOutput, GeometryOption {
+  double nu = 1e-3;        // kinematic viscosity (unit density)
+  std::string force_part;  // --force-part: drag and lift on this part ("": none)
   double reference_speed = 0.0, reference_length = 0.0;  // c_D, c_L = 2 F / (U^2 L) when > 0
   std::vector<double> probes;  // x0, y0, x1, y1, ...: p there, and p(first) - p(second)
   std::uint64_t seed = 1;

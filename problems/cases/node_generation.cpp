@@ -22,7 +22,7 @@ void NodesParams::validate() const {
                      ": must be 0 (the fill's default) or a count in [1, 1000]");
   if (max_nodes < 1 || max_nodes > 200000000)
     throw InputError("--max-nodes = " + std::to_string(max_nodes) + ": must be in [1, 2e8]");
-  read_geometry(geometry);  // before MPI starts: a bad file costs no start-up and no output
+  read();  // before MPI starts: a bad file costs no start-up and no output
 }
 
 namespace {
@@ -142,7 +142,7 @@ void print_nodes(const NodesResult& r) {
 
 NodesResult node_generation_steps(CaseRun& run, const NodesParams& params) {
   RunRecord& record = run.record();
-  const Geometry geometry = read_geometry(params.geometry);
+  const Geometry& geometry = params.read();
   const SpacingField h = geometry.spacing();
   FillParams fill;
   fill.seed = params.seed;

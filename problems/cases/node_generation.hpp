@@ -13,12 +13,12 @@
 
 #include "core/nodes/node_quality.hpp"
 #include "output/json_summary.hpp"
+#include "problems/common/geometry_option.hpp"
 #include "problems/common/run_output.hpp"
 
 namespace meshfree {
 
-struct NodesParams : RunOutput {
-  std::filesystem::path geometry;  // --geometry, required
+struct NodesParams : RunOutput, GeometryOption {  // --geometry required
   std::uint64_t seed = 1;
   int candidates = 0;         // per node; 0: the fill's default for the dimension
   long max_nodes = 20000000;  // the bound on the nodes the fill may place
