@@ -59,19 +59,43 @@ target_include_directories(meshfree_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(meshfree_tests PRIVATE
   MESHFREE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHFREE_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
-include(Catch)
 # Labels: `ctest -L quick` is the developer's loop (the Catch2 cases tagged [quick] and the
 # single-invocation command-line checks, about a minute on 2 cores); the full suite is the rest.
 # Threads and MPI processes wait without spinning in the tests: ctest -j2 runs two tests on two
 # cores, each with two OpenMP threads or two or three MPI processes, where libgomp's spinning at
 # its barriers and Open MPI's busy polling burn the time of the thread or process they wait for.
-# Measured: the Catch2 cases 106.8 s, 92.2 s with OMP_WAIT_POLICY=PASSIVE (96.0 s with one
-# thread); the two distributed scripts side by side 76.1 s, 66.5 s with mpi_yield_when_idle.
+# (docs/testing.md has the measurements behind these settings.)
 set(meshfree_test_environment OMP_WAIT_POLICY=PASSIVE OMPI_MCA_mpi_yield_when_idle=1)
-catch_discover_tests(meshfree_tests TEST_SPEC "[quick]"
-  PROPERTIES LABELS quick ENVIRONMENT "${meshfree_test_environment}")
-catch_discover_tests(meshfree_tests TEST_SPEC "~[quick]"
-  PROPERTIES ENVIRONMENT "${meshfree_test_environment}")
+# The Catch2 cases run in groups, one process per group, since each process starts MPI and
+# PETSc (mostly waiting for the singleton's daemon, which holds a ctest slot). Every case carries its layer's tag ([core],
+# [problems], [adapt], [output]); a layer's [quick] cases are one group (label quick), its other
+# cases one group per named area, slowest first, each excluding the areas before it, and one
+# group for the rest, so that a case runs exactly once and ctest -j2 spreads the slow areas.
+# An empty group fails (-w NoTests), and unit.every_case_has_a_layer fails on an untagged case.
+function(meshfree_unit_groups layer)  # [REST] [AREAS area...]: REST adds the rest group
+  cmake_parse_arguments(PARSE_ARGV 1 group "REST" "" "AREAS")
+  add_test(NAME unit.${layer}.quick COMMAND meshfree_tests -w NoTests "[${layer}][quick]")
+  set_tests_properties(unit.${layer}.quick PROPERTIES LABELS "unit;quick")
+  set(before "")
+  foreach(area ${group_AREAS})
+    add_test(NAME unit.${layer}.${area}
+      COMMAND meshfree_tests -w NoTests "[${layer}]~[quick][${area}]${before}")
+    string(APPEND before "~[${area}]")
+  endforeach()
+  if(group_REST)
+    add_test(NAME unit.${layer}.rest COMMAND meshfree_tests -w NoTests "[${layer}]~[quick]${before}")
+  endif()
+endfunction()
+meshfree_unit_groups(core REST AREAS gsph-scattered stability partition)
+meshfree_unit_groups(problems REST AREAS cavity burgers3d-adaptive burgers2d newton)
+meshfree_unit_groups(adapt REST)
+meshfree_unit_groups(output)
+add_test(NAME unit.every_case_has_a_layer
+  COMMAND bash -c "! $0 '~[core]~[problems]~[adapt]~[output]' --list-test-names-only | grep ."
+    $<TARGET_FILE:meshfree_tests>)
+set_tests_properties(unit.every_case_has_a_layer PROPERTIES LABELS "unit;quick")
+set_tests_properties(unit.problems.cavity unit.problems.burgers3d-adaptive unit.core.stability
+  unit.core.gsph-scattered PROPERTIES COST 40)
 
 # Command-line contract: bad input exits with code 2 and a message naming the parameter.
 function(meshfree_cli_test name code regex)

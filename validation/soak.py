@@ -100,6 +100,14 @@ def twin(exe, name, args, mpi, out):
     return d, float(open(d + ".seconds").read())
 
 
+def keep_stderr(out, name, k, attempt, text):
+    """A failed attempt's whole stderr, kept beside the runs for the report; returns its path."""
+    path = os.path.join(out, f"stderr-{name}-{k}-{attempt}.txt")
+    with open(path, "wb") as f:
+        f.write(text)
+    return path
+
+
 def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
     d = os.path.join(out, f"run-{name}-{mpi}-{k}")
     shutil.rmtree(d, ignore_errors=True)
@@ -134,7 +142,8 @@ def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
                 began = os.path.exists(summary) and os.path.getmtime(summary) >= launched - 0.01
                 if how == "TERM" and p.returncode not in expected and p.returncode != 0 and not (
                         p.returncode == -15 and not began):  # before main: the default action
-                    problems.append(f"SIGTERM ended with exit {p.returncode}: {p.stderr.read().decode()[-200:]}")
+                    kept = keep_stderr(out, name, k, attempt, p.stderr.read())
+                    problems.append(f"SIGTERM ended with exit {p.returncode} (stderr: {kept})")
                 RUNNING.discard(p.pid)
                 continue
         else:
@@ -145,7 +154,8 @@ def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
         if rc == 0:
             break
         if rc not in (143, -9, 137) and not (mpi > 1 and rc == 1 and cuts):
-            problems.append(f"exit {rc}: {err.strip()[-200:]}")
+            kept = keep_stderr(out, name, k, attempt, err.encode())
+            problems.append(f"exit {rc}: {err.strip()[-200:]} (stderr: {kept})")
             break
     status = json.load(open(os.path.join(d, "summary.json"))).get("status") if os.path.exists(os.path.join(d, "summary.json")) else None
     if status != "ok":
