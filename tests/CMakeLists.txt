@@ -234,8 +234,8 @@ function(meshfree_restart_test case changed)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_restart.sh $<TARGET_FILE:meshfree>
       ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart_${case} "${changed}" ${case} ${ARGN})
 endfunction()
-meshfree_restart_test(heat "--scheme rk4" --n 81 --method rbf-fd --times 0.02,0.05,0.1 --checkpoint-interval 0.01)
-meshfree_restart_test(cavity "--safety 0.5" --re 400 --n 57 --solver march --vtk-interval 5 --checkpoint-interval 3)
+meshfree_restart_test(heat "--scheme rk4" --n 61 --method rbf-fd --times 0.02,0.05,0.1 --checkpoint-interval 0.01)
+meshfree_restart_test(cavity "--safety 0.5" --re 400 --n 41 --solver march --vtk-interval 5 --checkpoint-interval 3)
 meshfree_restart_test(burgers1d-adaptive "--threshold 10" --times 0.2,0.5 --checkpoint-interval 0.1)
 meshfree_restart_test(burgers2d-adaptive "--threshold 10" --n0 17 --max-levels 3 --times 0.2,0.4 --checkpoint-interval 0.1)
 meshfree_restart_test(burgers3d-adaptive "--threshold 10" --n0 9 --max-levels 2 --times 0.05,0.1 --checkpoint-interval 0.025)
@@ -243,7 +243,7 @@ meshfree_restart_test(burgers3d "--nu 0.1" --n 21 --method rbf-fd --times 0.1,0.
 meshfree_cli_test(restart_missing 2 "--restart = .*no checkpoint" heat --n 11 --times 0.01 --restart /nonexistent)
 meshfree_cli_test(restart_newton 2 "--checkpoint-interval = 1: must be 0 with --solver newton" cavity --n 17 --checkpoint-interval 1)
 meshfree_cli_test(checkpoint_interval_negative 2 "--checkpoint-interval = -1" heat --n 11 --times 0.01 --checkpoint-interval -1)
-meshfree_restart_test(poiseuille "--outputs 5" --re 100 --n 31 --checkpoint-interval 0.5)
+meshfree_restart_test(poiseuille "--outputs 5" --re 100 --n 21 --checkpoint-interval 0.5)
 meshfree_restart_test(natconv "--safety 0.5" --ra 1e4 --n 41 --kernel W3 --solver march --vtk-interval 0.05 --checkpoint-interval 0.05)
 # 481 bad inputs over every case and option (tests/cli/bad_inputs.txt), one ctest per case.
 foreach(case derivative-study heat burgers3d burgers1d-adaptive burgers2d-adaptive burgers3d-adaptive poiseuille cavity natconv)
@@ -259,8 +259,8 @@ set_tests_properties(cli.full_disk_is_a_failure PROPERTIES SKIP_RETURN_CODE 77)
 # schedules, so the restart is still bit for bit.
 add_test(NAME cli.restart_heat_two_threads
   COMMAND ${CMAKE_COMMAND} -E env THREADS=2 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_restart.sh $<TARGET_FILE:meshfree>
-    ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart_heat_two_threads "--scheme rk4" heat --n 101 --method rbf-fd --times 0.02,0.04
-    --checkpoint-interval 0.01)
+    ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart_heat_two_threads "--scheme rk4" heat --n 81 --method rbf-fd --times 0.02,0.04
+    --checkpoint-interval 0.005)
 # The Newton solves of the cavity and natconv on 2 and 3 processes equal the 1-process ones.
 # Every piece of every parallel VTK frame carries the arrays its .pvtu declares (VTK's reader).
 meshfree_script_test(pvtu_pieces expect_pvtu_pieces.sh)
