@@ -134,17 +134,23 @@ int main(int argc, char** argv) {
   const std::string who =
       processes > 1 ? " (process " + std::to_string(rank) + " of " + std::to_string(processes) + ")"
                     : "";
+  // A run that fails on one process only must not leave the others waiting for it (see
+  // PetscSession::end_failed_run).
+  auto failed = [&](int code, const char* why) {
+    petsc->end_failed_run(code, why);
+    return code;
+  };
   try {
     meshfree::install_interrupt_handlers();  // after PETSc, whose own handlers are off
     for (auto& runner : runners) runner.run();
   } catch (const meshfree::InputError& e) {
-    return input_error(e.what());
+    return failed(input_error(e.what()), e.what());
   } catch (const meshfree::Interrupted& e) {
     if (rank == 0) std::fprintf(stderr, "meshfree: %s\n", e.what());
-    return 128 + e.signal();
+    return failed(128 + e.signal(), e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "meshfree%s: run failed: %s\n", who.c_str(), e.what());
-    return 3;
+    return failed(3, e.what());
   }
   return 0;
 }

@@ -7,6 +7,9 @@ run within 5 s with exit 143; a run must never end with another code than 0, 143
 -9; summary.json must end "ok" after the last restart. With --mpi 2 the distributed cases run
 under mpirun on 2 processes (their twin too): mpirun answers SIGTERM with exit 1, and a restart
 repartitions, so the tables must agree to 1e-10 (the suite's tolerance for process counts).
+A kill -9 reaches the whole job (mpirun and its ranks, which live in process groups of their
+own); no process of an attempt may outlive it by 5 s, and an attempt that does not end is a hang
+(a failure, the job killed). A failed attempt's whole stderr is kept in the output folder.
 
 Usage: validation/soak.py EXE [--minutes M] [--seed S] [--mpi P] [--out DIR]
 Prints one line per finished run (case, interruptions, restarts, verdict) and a summary."""
@@ -70,18 +73,52 @@ def same_numbers(a, b, tol=1e-10, floor=1e-4):
     return True
 
 
-# The process groups of the runs under way (each run is a session of its own, so that a cut
-# reaches mpirun's ranks): killed when the soak ends in any way but kill -9, so that no run
-# outlives it and loads the machine.
+# The runs under way (each a session of its own): killed when the soak ends in any way but
+# kill -9, so that no run outlives it and loads the machine.
 RUNNING = set()
+
+
+def descendants(pid):
+    """pid's children, grandchildren, ...: mpirun puts each rank in a process group of its own,
+    so a signal to mpirun's group does not reach them."""
+    children = {}
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                ppid = int(open(f"/proc/{d}/stat").read().rsplit(")", 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                continue
+            children.setdefault(ppid, []).append(int(d))
+    out, todo = [], [pid]
+    while todo:
+        for c in children.get(todo.pop(), []):
+            out.append(c)
+            todo.append(c)
+    return out
+
+
+def kill_job(pid, sig):
+    """sig to the run's process group and to every process below it (mpirun's ranks)."""
+    for target in [pid] + descendants(pid):
+        try:
+            if target == pid:
+                os.killpg(pid, sig)
+            else:
+                os.kill(target, sig)
+        except ProcessLookupError:
+            pass
+
+
+def alive(pid):
+    try:
+        return open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
 
 
 def stop_runs():
     for pid in list(RUNNING):
-        try:
-            os.killpg(pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
+        kill_job(pid, signal.SIGKILL)
 
 
 atexit.register(stop_runs)
@@ -125,14 +162,32 @@ def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
                 p.wait(timeout=rng.uniform(0.2, 1.2) * wall)
             except subprocess.TimeoutExpired:
                 how = rng.choice(["TERM", "KILL"])
+                ranks = descendants(p.pid)
                 start = time.time()
-                os.killpg(p.pid, signal.SIGTERM if how == "TERM" else signal.SIGKILL)
+                # SIGTERM as a user sends it (to mpirun, which passes it on); kill -9 to the
+                # whole job, ranks included, as a machine's failure would end it.
+                if how == "TERM":
+                    os.killpg(p.pid, signal.SIGTERM)
+                else:
+                    kill_job(p.pid, signal.SIGKILL)
                 try:
                     p.wait(timeout=5)
                 except subprocess.TimeoutExpired:
-                    os.killpg(p.pid, signal.SIGKILL)
+                    kill_job(p.pid, signal.SIGKILL)
                     p.wait()
                     problems.append(f"SIGTERM not honoured within 5 s (attempt {attempt})")
+                # No process of this attempt may outlive it into the next one's folder.
+                for _ in range(100):
+                    if not any(alive(r) for r in ranks):
+                        break
+                    time.sleep(0.05)
+                else:
+                    problems.append(f"a process outlived its mpirun by 5 s after {how} (attempt {attempt})")
+                    for r in ranks:
+                        try:
+                            os.kill(r, signal.SIGKILL)
+                        except ProcessLookupError:
+                            pass
                 took = time.time() - start
                 cuts.append(f"{how}@{took:.1f}s")
                 # mpirun answers a SIGTERM with its own exit code (1), having stopped the ranks
@@ -147,7 +202,15 @@ def interrupted_run(exe, name, args, mpi, out, k, rng, wall):
                 RUNNING.discard(p.pid)
                 continue
         else:
-            p.wait(timeout=1800)
+            try:
+                p.wait(timeout=max(600.0, 20 * wall))
+            except subprocess.TimeoutExpired:  # a hang: recorded, and the job ended
+                kill_job(p.pid, signal.SIGKILL)
+                p.wait()
+                RUNNING.discard(p.pid)
+                problems.append(f"attempt {attempt} did not end within {max(600.0, 20 * wall):.0f} s "
+                                f"(stderr: {keep_stderr(out, name, k, attempt, p.stderr.read())})")
+                break
         RUNNING.discard(p.pid)
         rc = p.returncode
         err = p.stderr.read().decode("utf-8", "replace")

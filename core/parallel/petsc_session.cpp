@@ -3,8 +3,11 @@
 #include "core/common/interrupt.hpp"
 
 #include <cctype>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <thread>
 
 #include "core/common/errors.hpp"
 #include "core/parallel/mpi_start_report.hpp"
@@ -82,9 +85,37 @@ PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
     throw RunError("PETSc failed to initialise (error code " + std::to_string(int(code)) + ")");
   // Errors return their code to us (petsc_check) instead of printing a traceback.
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  MPI_Comm_dup(PETSC_COMM_WORLD, &meeting_);
 }
 
-PetscSession::~PetscSession() { PetscFinalize(); }
+PetscSession::~PetscSession() {
+  if (meeting_ != MPI_COMM_NULL) MPI_Comm_free(&meeting_);
+  PetscFinalize();
+}
+
+void PetscSession::end_failed_run(int code, const std::string& why, double seconds) const {
+  int size = 1, rank = 0;
+  MPI_Comm_size(meeting_, &size);
+  MPI_Comm_rank(meeting_, &rank);
+  if (size == 1) return;
+  MPI_Request meeting;
+  MPI_Ibarrier(meeting_, &meeting);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    int all_here = 0;
+    MPI_Test(&meeting, &all_here, MPI_STATUS_IGNORE);
+    if (all_here) return;
+    if (std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::fflush(stdout);
+  std::fprintf(stderr,
+               "meshfree (process %d of %d): %s; the other processes are still inside the run, "
+               "stopping them (exit %d)\n",
+               rank, size, why.c_str(), code);
+  std::fflush(stderr);
+  MPI_Abort(PETSC_COMM_WORLD, code);
+}
 
 bool launched_by_mpirun() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})

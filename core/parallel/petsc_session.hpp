@@ -6,6 +6,7 @@
 // (PETSC_COMM_SELF today).
 #pragma once
 
+#include <mpi.h>
 #include <petscsys.h>
 
 #include <string>
@@ -21,7 +22,17 @@ class PetscSession {
   PetscSession(const PetscSession&) = delete;
   PetscSession& operator=(const PetscSession&) = delete;
 
+  // Ends a run that failed on this process with exit code `code`, on several processes: when
+  // every process failed (a collective error: bad input, a diverging solve, a signal seen at
+  // the same step) they meet here within `seconds` and the run ends normally with that code;
+  // when another process is still inside the run (it waits in a collective operation for this
+  // one, which alone saw the error or the signal), MPI's finalisation would wait for it for
+  // ever, so the job is aborted with `code` instead (mpirun then stops every process), after
+  // one line on stderr with `why` and the process. Returns at once on one process.
+  void end_failed_run(int code, const std::string& why, double seconds = 3.0) const;
+
  private:
+  MPI_Comm meeting_ = MPI_COMM_NULL;  // end_failed_run's own communicator, no other traffic
   std::vector<std::string> argv_storage_;
   std::vector<char*> argv_;
   int argc_ = 0;

@@ -11,7 +11,8 @@
 # than Morton's, the boxes with no larger one. A bad option under mpirun exits 2 on both processes within seconds,
 # reported once; a case that does not run distributed yet says so and exits 2; the VTK series
 # is one piece per process and frame with a .pvtu each, listed in the .pvd; a diverging run
-# exits 3 on both processes and SIGTERM stops both with the summary "interrupted". Checkpoints
+# exits 3 on both processes, SIGTERM stops both with the summary "interrupted", and a SIGTERM to
+# one process alone ends the job with 143 within seconds. Checkpoints
 # are in node-set order: a 2-process burgers3d checkpoint restarts on 1 and on 3 processes, a
 # 3-process heat checkpoint on 2, and each ends with the uninterrupted 1-process run's numbers.
 # Usage: expect_distributed.sh EXE OUT
@@ -295,4 +296,22 @@ start=$(date +%s)
 wait "$pid"
 [ $(( $(date +%s) - start )) -le 30 ] || fail "SIGTERM took more than 30 s to stop the distributed run"
 grep -q '"status": "interrupted"' "$out/term/summary.json" || fail "after SIGTERM summary.json says $(grep status "$out/term/summary.json")"
+# SIGTERM to one process alone inside the operators' build (a batch system's kill, say): it stops
+# at its own next check while the other waits for it in a collective operation; the stopped one
+# then ends the job (exit 143) within seconds instead of waiting in MPI's finalisation for ever.
+mpirun --oversubscribe -np 2 "$exe" burgers3d --n 25 --method rbf-fd --times 0.05 --threads 1 --no-vtk \
+  --out "$out/term1" >/dev/null 2>"$out/err" &
+pid=$!
+for _ in $(seq 1 200); do [ -s "$out/term1/summary.json" ] && break; sleep 0.05; done
+rank1=$(pgrep -P "$pid" | sort -n | tail -1)
+[ -n "$rank1" ] || fail "no process of the 2-process run to signal"
+kill -TERM "$rank1"
+start=$(date +%s)
+timeout 60 tail --pid="$pid" -f /dev/null
+wait "$pid"
+rc=$?
+[ $(( $(date +%s) - start )) -le 15 ] || fail "a SIGTERM to one process took more than 15 s to end the job"
+[ "$rc" -eq 143 ] || fail "a SIGTERM to one process ended the job with $rc, not 143: $(cat "$out/err")"
+echo "expect_distributed: SIGTERM to one process: exit 143 after $(( $(date +%s) - start )) s," \
+  "$(grep -o 'still inside the run' "$out/err" || grep -o 'interrupted by a signal to another process' "$out/err")"
 echo "expect_distributed: ok"
