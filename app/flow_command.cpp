@@ -31,6 +31,10 @@ Runner add_flow(CLI::App& app) {
         sub.add_option("--probes", p.probes,
                        "x,y pairs: the pressure there (and the first minus the second)")
             ->delimiter(',');
+        sub.add_option("--pressure-stabilisation", p.pressure_stabilisation,
+                       "alpha of the continuity rows' pressure smoothing D.w - tau (L p - D.G p), "
+                       "tau = alpha / (2 U / h + 4 nu / h^2); 0: off")
+            ->capture_default_str();
         sub.add_option("--seed", p.seed, "Seed of the node fill")->capture_default_str();
         sub.add_option("--max-nodes", p.max_nodes, "The most nodes the fill may place")
             ->capture_default_str();

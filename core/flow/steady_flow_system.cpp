@@ -186,6 +186,43 @@ void SteadyFlowSystem::distributed_wall_products(const std::vector<Index>& momen
   }
 }
 
+void SteadyFlowSystem::set_pressure_stabilisation(double alpha, double speed) {
+  require_param(alpha >= 0.0 && std::isfinite(alpha), "--pressure-stabilisation", alpha, ">= 0");
+  require_param(speed > 0.0 && std::isfinite(speed), "the stabilisation's reference speed", speed,
+                "> 0");
+  if (split_ && alpha > 0.0)
+    throw InputError("--pressure-stabilisation runs on one process only (yet)");
+  stab_alpha_ = alpha;
+  stab_speed_ = speed;
+  smoothing_.resize(0, 0);
+  if (alpha > 0.0) {
+    const SparseMatrix& dx = *dx_;
+    const SparseMatrix& dy = *dy_;
+    const SparseMatrix dxx = dx * dx, dyy = dy * dy;
+    smoothing_ = dxx + dyy;
+    smoothing_ -= *lap_;
+    for (Index i = 0; i < n_; ++i)  // interior rows only
+      if (kind_[i] != Row::Interior)
+        for (SparseMatrix::InnerIterator it(smoothing_, i); it; ++it) it.valueRef() = 0.0;
+    smoothing_.prune(0.0);
+    smoothed_p_ = Eigen::VectorXd::Zero(n_);
+  }
+  update_stabilisation();
+  build_pattern();
+}
+
+void SteadyFlowSystem::update_stabilisation() {
+  if (stab_alpha_ <= 0.0) {
+    tau_.resize(0);
+    return;
+  }
+  tau_.resize(n_);
+  for (Index i = 0; i < n_; ++i) {
+    const double h = nodes_.spacing(i);
+    tau_[i] = stab_alpha_ / (2.0 * stab_speed_ / h + 4.0 * nu_ / (h * h));
+  }
+}
+
 void SteadyFlowSystem::set_residual_scales(double velocity, double momentum, double scalar) {
   require_param(velocity > 0.0 && momentum > 0.0 && scalar > 0.0, "residual scale",
                 std::min({velocity, momentum, scalar}), "> 0");
@@ -238,6 +275,7 @@ void SteadyFlowSystem::gradients(const Eigen::Ref<const Eigen::VectorXd>& x) {
   lv_.noalias() = lap * v;
   px_.noalias() = dx * p;
   py_.noalias() = dy * p;
+  if (tau_.size() > 0) smoothed_p_.noalias() = smoothing_ * p;
   ut_ = u.head(n_) + background_.velocity.col(0);
   vt_ = v.head(n_) + background_.velocity.col(1);
   if (momentum_walls_ &&
@@ -277,6 +315,7 @@ void SteadyFlowSystem::residual(const Eigen::Ref<const Eigen::VectorXd>& x,
         f[i] = nu_ * lu_[i] - cu + force_[0] - px_[i] + bx;
         f[n + i] = nu_ * lv_[i] - cv + force_[1] - py_[i] + by;
         f[2 * n + i] = gux_[i] + gvy_[i];
+        if (tau_.size() > 0) f[2 * n + i] += tau_[i] * smoothed_p_[i];
         break;
       case Row::Pin:
       case Row::Wall:
@@ -381,6 +420,7 @@ void SteadyFlowSystem::jacobian_row(Index r, Sink& sink) const {
     case Row::Interior:
       add_row(sink, dx, i, 0, 1.0);
       add_row(sink, dy, i, n, 1.0);
+      if (tau_.size() > 0) add_row(sink, smoothing_, i, 2 * n, tau_[i]);
       return;
     case Row::Pin:
       sink(2 * n + i, 1.0);

@@ -59,8 +59,18 @@ class SteadyFlowSystem : public NonlinearSystem {
   double residual_measure(const Eigen::Ref<const Eigen::VectorXd>& f) const override;
   void set_residual_scales(double velocity, double momentum, double scalar);
 
+  // Pressure stabilisation of the interior continuity rows (off unless set; one process only):
+  //   D.w - tau_i (L p - D.(G p))_i = 0,  tau_i = alpha / (2 U / h_i + 4 nu / h_i^2),
+  // the difference of the compact and the wide Laplacian of p (Rhie & Chow's pressure
+  // smoothing, on the operators' rows): it vanishes at the operators' order for a smooth p
+  // and damps the pressure modes that D.G p does not see. U: the flow's reference speed.
+  void set_pressure_stabilisation(double alpha, double speed);
+
   // Continuation parameters.
-  void set_viscosity(double nu) { nu_ = nu; }
+  void set_viscosity(double nu) {
+    nu_ = nu;
+    update_stabilisation();
+  }
   void set_buoyancy(const Eigen::Vector2d& b) { buoyancy_ = b; }
   double viscosity() const { return nu_; }
 
@@ -76,6 +86,7 @@ class SteadyFlowSystem : public NonlinearSystem {
   template <class Sink>
   void jacobian_row(Index r, Sink& sink) const;
   void build_pattern();
+  void update_stabilisation();  // tau_ for the current viscosity
   void distributed_wall_products(const std::vector<Index>& momentum_rows);
   const NodeSet& nodes_;
   const Operators& ops_;
@@ -108,6 +119,10 @@ class SteadyFlowSystem : public NonlinearSystem {
   // the Jacobian's node columns.
   SparseMatrix wxx_, wxy_, wyx_, wyy_;
   SparseMatrix neumann_rows_;
+  // The stabilisation: D.G - L (interior rows, zero elsewhere), tau per node, (D.G - L) p.
+  double stab_alpha_ = 0.0, stab_speed_ = 0.0;
+  SparseMatrix smoothing_;
+  Eigen::VectorXd tau_, smoothed_p_;
   double velocity_scale_ = 1.0, momentum_scale_ = 1.0, scalar_scale_ = 1.0;
   // Work: total velocity, gradients of the state (columns u, v, T), Laplacians, grad p.
   Eigen::VectorXd ut_, vt_, gux_, guy_, gvx_, gvy_, gtx_, gty_, lu_, lv_, lt_, px_, py_, wl_u_,

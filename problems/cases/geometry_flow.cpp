@@ -180,6 +180,8 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
   const Eigen::Vector3d extent = d.geometry.domain->hi() - d.geometry.domain->lo();
   const double speed = d.speed > 0.0 ? d.speed : 1.0, length = extent.head(2).minCoeff();
   system.set_residual_scales(speed, speed * speed / length, 1.0);
+  if (params.pressure_stabilisation > 0.0)
+    system.set_pressure_stabilisation(params.pressure_stabilisation, speed);
   NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(system.size());
   // Continuation in the viscosity from nu0 = U L (a Reynolds number of one) down to nu, each
@@ -267,6 +269,8 @@ void GeometryFlowParams::validate() const {
   require_param(nu > 0.0 && std::isfinite(nu), "--nu", nu, "> 0");
   require_param(reference_speed >= 0.0, "--reference-speed", reference_speed, ">= 0");
   require_param(reference_length >= 0.0, "--reference-length", reference_length, ">= 0");
+  require_param(pressure_stabilisation >= 0.0 && std::isfinite(pressure_stabilisation),
+                "--pressure-stabilisation", pressure_stabilisation, ">= 0");
   if ((reference_speed > 0.0) != (reference_length > 0.0))
     throw InputError(
         "--reference-speed and --reference-length go together (the coefficients "

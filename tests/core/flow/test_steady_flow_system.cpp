@@ -66,10 +66,17 @@ TEST_CASE("steady flow: the exact Jacobian matches finite differences for every 
       const BackgroundFlow background{Fields::Random(n, 2), Fields::Random(n, 4)};
       SteadyFlowSystem plain(nodes, ops, walls, lid, fp);
       SteadyFlowSystem with_background(nodes, ops, walls, lid, fp, nullptr, &background);
+      SteadyFlowSystem stabilised(nodes, ops, walls, lid, fp);
+      stabilised.set_pressure_stabilisation(1.0, 1.0);
       const Eigen::VectorXd x = Eigen::VectorXd::Random(plain.size());
       INFO(name << (wp == WallPressure::Momentum ? " momentum" : " zero") << " wall pressure");
       CHECK(jacobian_error(plain, x) < 1e-7);
       CHECK(jacobian_error(with_background, x) < 1e-7);
+      CHECK(jacobian_error(stabilised, x) < 1e-7);
+      Eigen::VectorXd f0(plain.size()), f1(plain.size());
+      plain.residual(x, f0);
+      stabilised.residual(x, f1);
+      CHECK((f1 - f0).norm() > 1e-3 * f0.norm());  // the smoothing acts
     }
   }
 }
