@@ -35,6 +35,10 @@ Runner add_flow(CLI::App& app) {
                        "alpha of the continuity rows' pressure smoothing D.w - tau (L p - D.G p), "
                        "tau = alpha / (2 U / h + 4 nu / h^2); 0: off")
             ->capture_default_str();
+        sub.add_option("--wall-pressure-smoothing", p.wall_pressure_smoothing,
+                       "beta of the wall pressure rows' smoothing beta h (D.G p - L p), with "
+                       "--pressure-stabilisation > 0")
+            ->capture_default_str();
         sub.add_option("--seed", p.seed, "Seed of the node fill")->capture_default_str();
         sub.add_option("--max-nodes", p.max_nodes, "The most nodes the fill may place")
             ->capture_default_str();

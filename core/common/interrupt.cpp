@@ -50,9 +50,16 @@ ImmediateInterrupts::ImmediateInterrupts() {
                           " before MPI's start-up; nothing was run",
                       sig);
   immediate = 1;
+  // A SIGTERM to the process group also ends the start-up's daemon, and a write to it then
+  // raises SIGPIPE, which the kernel delivers before the pending SIGTERM (the lower number
+  // first): ignored here, so that the write fails and the SIGTERM ends the run as it should.
+  previous_pipe_ = std::signal(SIGPIPE, SIG_IGN);
 }
 
-ImmediateInterrupts::~ImmediateInterrupts() { immediate = 0; }
+ImmediateInterrupts::~ImmediateInterrupts() {
+  immediate = 0;
+  std::signal(SIGPIPE, previous_pipe_ == SIG_ERR ? SIG_DFL : previous_pipe_);
+}
 
 void throw_if_interrupted(const char* where, long step, double t) {
   const int sig = interrupt_signal();

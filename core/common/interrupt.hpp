@@ -29,13 +29,16 @@ int interrupt_signal();
 void clear_interrupt();
 // While one lives, SIGINT and SIGTERM end the process at once: "meshfree: interrupted by SIGTERM
 // during MPI's start-up" on stderr and _exit(128 + signal). Throws Interrupted at construction if
-// a signal came before it.
+// a signal came before it. SIGPIPE is ignored meanwhile (see the constructor).
 class ImmediateInterrupts {
  public:
   ImmediateInterrupts();
   ~ImmediateInterrupts();
   ImmediateInterrupts(const ImmediateInterrupts&) = delete;
   ImmediateInterrupts& operator=(const ImmediateInterrupts&) = delete;
+
+ private:
+  void (*previous_pipe_)(int) = nullptr;  // SIGPIPE's disposition before, restored after
 };
 // Throws Interrupted("interrupted by SIG... in <where> at step, t") when a signal has been
 // received (step < 0: no step and time in the message).

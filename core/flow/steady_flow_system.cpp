@@ -186,14 +186,16 @@ void SteadyFlowSystem::distributed_wall_products(const std::vector<Index>& momen
   }
 }
 
-void SteadyFlowSystem::set_pressure_stabilisation(double alpha, double speed) {
+void SteadyFlowSystem::set_pressure_stabilisation(double alpha, double speed, double beta) {
   require_param(alpha >= 0.0 && std::isfinite(alpha), "--pressure-stabilisation", alpha, ">= 0");
+  require_param(beta >= 0.0 && std::isfinite(beta), "--wall-pressure-smoothing", beta, ">= 0");
   require_param(speed > 0.0 && std::isfinite(speed), "the stabilisation's reference speed", speed,
                 "> 0");
   if (split_ && alpha > 0.0)
     throw InputError("--pressure-stabilisation runs on one process only (yet)");
   stab_alpha_ = alpha;
   stab_speed_ = speed;
+  wall_smoothing_ = alpha > 0.0 ? beta : 0.0;
   smoothing_.resize(0, 0);
   if (alpha > 0.0) {
     const SparseMatrix& dx = *dx_;
@@ -201,8 +203,8 @@ void SteadyFlowSystem::set_pressure_stabilisation(double alpha, double speed) {
     const SparseMatrix dxx = dx * dx, dyy = dy * dy;
     smoothing_ = dxx + dyy;
     smoothing_ -= *lap_;
-    for (Index i = 0; i < n_; ++i)  // interior rows only
-      if (kind_[i] != Row::Interior)
+    for (Index i = 0; i < n_; ++i)  // the interior and the wall pressure rows
+      if (kind_[i] != Row::Interior && kind_[i] != Row::Wall && kind_[i] != Row::WallMomentum)
         for (SparseMatrix::InnerIterator it(smoothing_, i); it; ++it) it.valueRef() = 0.0;
     smoothing_.prune(0.0);
     smoothed_p_ = Eigen::VectorXd::Zero(n_);
@@ -329,6 +331,8 @@ void SteadyFlowSystem::residual(const Eigen::Ref<const Eigen::VectorXd>& x,
                        ay = nu_ * wl_v_[k] - cv + force_[1] + by;
           r -= normal_(i, 0) * ax + normal_(i, 1) * ay;
         }
+        if (wall_smoothing_ > 0.0 && kind_[i] != Row::Pin)
+          r += wall_smoothing_ * nodes_.spacing(i) * smoothed_p_[i];
         f[2 * n + i] = kind_[i] == Row::Pin ? x[2 * n + i] : r;
         break;
       }
@@ -433,6 +437,8 @@ void SteadyFlowSystem::jacobian_row(Index r, Sink& sink) const {
   const double nx = normal_(i, 0), ny = normal_(i, 1);
   add_row(sink, dx, i, 2 * n, nx);
   add_row(sink, dy, i, 2 * n, ny);
+  if (wall_smoothing_ > 0.0 && kind_[i] != Row::Outflow)
+    add_row(sink, smoothing_, i, 2 * n, wall_smoothing_ * nodes_.spacing(i));
   if (kind_[i] != Row::WallMomentum) return;
   // - n.a with a = (nu (Wyy u - Wyx v) - conv_u, nu (Wxx v - Wxy u) - conv_v) + f + b (T - T_ref).
   const Index k = wall_slot_[i];

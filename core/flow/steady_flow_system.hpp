@@ -59,12 +59,14 @@ class SteadyFlowSystem : public NonlinearSystem {
   double residual_measure(const Eigen::Ref<const Eigen::VectorXd>& f) const override;
   void set_residual_scales(double velocity, double momentum, double scalar);
 
-  // Pressure stabilisation of the interior continuity rows (off unless set; one process only):
+  // Pressure stabilisation (off unless set; one process only). The interior continuity rows
   //   D.w - tau_i (L p - D.(G p))_i = 0,  tau_i = alpha / (2 U / h_i + 4 nu / h_i^2),
-  // the difference of the compact and the wide Laplacian of p (Rhie & Chow's pressure
-  // smoothing, on the operators' rows): it vanishes at the operators' order for a smooth p
-  // and damps the pressure modes that D.G p does not see. U: the flow's reference speed.
-  void set_pressure_stabilisation(double alpha, double speed);
+  // and the wall pressure rows  n.G p - n.a + beta h_i (D.(G p) - L p)_i = 0:  the difference
+  // of the compact and the wide Laplacian of p (Rhie & Chow's pressure smoothing, on the
+  // operators' rows) vanishes at the operators' order for a smooth p and damps the pressure
+  // modes that D.G p does not see, in the interior and (the node-to-node sawtooth that the
+  // one-sided normal derivative leaves free) along the walls. U: the flow's reference speed.
+  void set_pressure_stabilisation(double alpha, double speed, double beta);
 
   // Continuation parameters.
   void set_viscosity(double nu) {
@@ -119,8 +121,8 @@ class SteadyFlowSystem : public NonlinearSystem {
   // the Jacobian's node columns.
   SparseMatrix wxx_, wxy_, wyx_, wyy_;
   SparseMatrix neumann_rows_;
-  // The stabilisation: D.G - L (interior rows, zero elsewhere), tau per node, (D.G - L) p.
-  double stab_alpha_ = 0.0, stab_speed_ = 0.0;
+  // The stabilisation: D.G - L (interior and wall rows, zero elsewhere), tau, (D.G - L) p.
+  double stab_alpha_ = 0.0, stab_speed_ = 0.0, wall_smoothing_ = 0.0;
   SparseMatrix smoothing_;
   Eigen::VectorXd tau_, smoothed_p_;
   double velocity_scale_ = 1.0, momentum_scale_ = 1.0, scalar_scale_ = 1.0;

@@ -181,7 +181,8 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
   const double speed = d.speed > 0.0 ? d.speed : 1.0, length = extent.head(2).minCoeff();
   system.set_residual_scales(speed, speed * speed / length, 1.0);
   if (params.pressure_stabilisation > 0.0)
-    system.set_pressure_stabilisation(params.pressure_stabilisation, speed);
+    system.set_pressure_stabilisation(params.pressure_stabilisation, speed,
+                                      params.wall_pressure_smoothing);
   NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(system.size());
   // Continuation in the viscosity from nu0 = U L (a Reynolds number of one) down to nu, each
@@ -271,6 +272,11 @@ void GeometryFlowParams::validate() const {
   require_param(reference_length >= 0.0, "--reference-length", reference_length, ">= 0");
   require_param(pressure_stabilisation >= 0.0 && std::isfinite(pressure_stabilisation),
                 "--pressure-stabilisation", pressure_stabilisation, ">= 0");
+  require_param(wall_pressure_smoothing >= 0.0 && std::isfinite(wall_pressure_smoothing),
+                "--wall-pressure-smoothing", wall_pressure_smoothing, ">= 0");
+  if (pressure_stabilisation == 0.0 && wall_pressure_smoothing != 1.0)
+    throw InputError("--wall-pressure-smoothing = " + std::to_string(wall_pressure_smoothing) +
+                     ": it applies with --pressure-stabilisation > 0 only");
   if ((reference_speed > 0.0) != (reference_length > 0.0))
     throw InputError(
         "--reference-speed and --reference-length go together (the coefficients "

@@ -30,7 +30,8 @@ struct GeometryFlowParams : RunOutput, GeometryOption {
   std::string force_part;  // --force-part: drag and lift on this part ("": none)
   double reference_speed = 0.0, reference_length = 0.0;  // c_D, c_L = 2 F / (U^2 L) when > 0
   std::vector<double> probes;  // x0, y0, x1, y1, ...: p there, and p(first) - p(second)
-  double pressure_stabilisation = 0.0;  // alpha of SteadyFlowSystem's pressure smoothing
+  // alpha and beta of SteadyFlowSystem's pressure smoothing (interior and wall rows)
+  double pressure_stabilisation = 0.2, wall_pressure_smoothing = 1.0;
   std::uint64_t seed = 1;
   long max_nodes = 2000000;
   MethodParams method;

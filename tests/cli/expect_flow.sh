@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # meshfree flow on plane Poiseuille flow (examples/geometry/channel_flow.toml), which RBF-FD
-# reproduces exactly on any nodes: the floor's drag 1.2 and lift -2.4 from the traction, the
-# probes' pressure difference 1.2, each to 1e-8; bad input (no [boundary], a scalar's condition,
+# reproduces exactly on any nodes (the pressure smoothing vanishes on its linear pressure): the
+# floor's drag 1.2 and lift -2.4 from the traction, the probes' pressure difference 1.2, each to
+# 1e-8; the DFG benchmark 2D-1 on coarse nodes within stated bounds; bad input (no [boundary], a scalar's condition,
 # an unknown force part, a reference speed without a length) refused with exit 2.
 # Usage: expect_flow.sh EXE OUT
 set -u
@@ -26,6 +27,23 @@ print("expect_flow: channel drag", m["drag"], "lift", m["lift"], "dp", m["pressu
 P
 [ -s "$out/channel/flow_0000.vtu" ] || fail "no flow_0000.vtu"
 
+# The DFG benchmark 2D-1 on its coarse nodes (2640, h = 0.02, 0.003 on the cylinder) against the
+# reference values (c_D 5.57953523384, c_L 0.010618937712, dp 0.11752016697): measured c_D 1.9 %
+# high, dp 1.0 % high, c_L 0.015 (seeds 2, 3: c_L 0.063, 0.023). Without the pressure smoothing
+# c_L was -0.186 and dp 3.6 % high.
+"$exe" flow --geometry "$examples/dfg2d_re20.toml" --force-part cylinder --reference-speed 0.2 \
+  --reference-length 0.1 --probes 0.15,0.2,0.25,0.2 --rbf-fd-degree 2 --no-vtk \
+  --out "$out/dfg" >"$out/dfg.log" 2>&1 || fail "DFG 2D-1 failed: $(tail -3 "$out/dfg.log")"
+/usr/bin/python3 - "$out/dfg/summary.json" <<'P' || fail "DFG 2D-1's coefficients are beyond their bounds"
+import json, sys
+m = json.load(open(sys.argv[1]))["metrics"]
+cd, cl, dp = m["drag_coefficient"], m["lift_coefficient"], m["pressure_difference"]
+print(f"expect_flow: DFG 2D-1 on {m['nodes']} nodes: c_D {cd:.4f} c_L {cl:.4f} dp {dp:.5f}")
+assert abs(cd / 5.57953523384 - 1) < 0.025, cd
+assert abs(dp / 0.11752016697 - 1) < 0.025, dp
+assert abs(cl) < 0.08, cl
+P
+
 subcommand=flow
 . "$(dirname "$0")/refusal_helpers.sh"
 expect_refusal "the flow needs a \[boundary\] table" --geometry "$examples/dfg2d.toml" --out "$out/r1"
@@ -37,4 +55,9 @@ expect_refusal "--force-part = roof: no part of the domain has that name" \
 [ ! -e "$out/r3" ] || fail "a refused geometry or part left output: $(ls "$out/r3")"
 expect_refusal "--reference-speed and --reference-length go together" \
   --geometry "$examples/channel_flow.toml" --reference-speed 1 --out "$out/r4"
+expect_refusal "--pressure-stabilisation = -1" --geometry "$examples/channel_flow.toml" \
+  --pressure-stabilisation -1 --out "$out/r5"
+expect_refusal "--wall-pressure-smoothing = 2.*applies with --pressure-stabilisation > 0 only" \
+  --geometry "$examples/channel_flow.toml" --pressure-stabilisation 0 --wall-pressure-smoothing 2 \
+  --out "$out/r6"
 echo "expect_flow: ok"

@@ -67,7 +67,7 @@ TEST_CASE("steady flow: the exact Jacobian matches finite differences for every 
       SteadyFlowSystem plain(nodes, ops, walls, lid, fp);
       SteadyFlowSystem with_background(nodes, ops, walls, lid, fp, nullptr, &background);
       SteadyFlowSystem stabilised(nodes, ops, walls, lid, fp);
-      stabilised.set_pressure_stabilisation(1.0, 1.0);
+      stabilised.set_pressure_stabilisation(1.0, 1.0, 1.0);
       const Eigen::VectorXd x = Eigen::VectorXd::Random(plain.size());
       INFO(name << (wp == WallPressure::Momentum ? " momentum" : " zero") << " wall pressure");
       CHECK(jacobian_error(plain, x) < 1e-7);
