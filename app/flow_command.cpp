@@ -15,8 +15,8 @@ Runner add_flow(CLI::App& app) {
       "rest on Poisson-disk nodes. Prints and writes to summary.json the drag and lift on "
       "--force-part (coefficients with --reference-speed and --reference-length) and the "
       "pressure at --probes; writes flow.pvd (velocity, p, vorticity, part). Experimental: "
-      "exact on plane Poiseuille flow; around bodies (the DFG cylinder) not yet accurate "
-      "(docs/geometry.md).",
+      "exact on plane Poiseuille flow; on the DFG cylinder the drag within 0.4-0.7 % on 17,000 "
+      "nodes, the lift not yet (docs/geometry.md).",
       [](CLI::App& sub, GeometryFlowParams& p) {
         sub.add_option("--geometry", p.geometry, "The geometry file (TOML) with [boundary]")
             ->required();

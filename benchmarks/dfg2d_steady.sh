@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Benchmark: the DFG "flow around a cylinder" 2D-1 (Schäfer & Turek 1996, Re 20) with
-# `meshfree flow` on examples/geometry/dfg2d_re20.toml and on a finer copy of it, against the
+# `meshfree flow` on examples/geometry/dfg2d_re20.toml and on two finer copies of it, against the
 # reference values c_D = 5.57953523384, c_L = 0.010618937712, dp = 0.11752016697: the
 # coefficients, their relative errors, the node counts and the wall times.
 # Usage: benchmarks/dfg2d_steady.sh [build-dir] [extra options for meshfree flow]
@@ -11,10 +11,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 geometry=$here/../examples/geometry/dfg2d_re20.toml
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+sed 's|^h = 0.02|h = 0.01|; s|^h = 0.003|h = 0.002|' "$geometry" >"$out/mid.toml"
 sed 's|^h = 0.02|h = 0.007|; s|^h = 0.003|h = 0.0015|' "$geometry" >"$out/fine.toml"
-for run in coarse fine; do
+for run in coarse mid fine; do
   g=$geometry
-  [ "$run" = fine ] && g=$out/fine.toml
+  [ "$run" != coarse ] && g=$out/$run.toml
   /usr/bin/time -f "%e" -o "$out/$run.time" "$build/meshfree" flow --geometry "$g" \
     --force-part cylinder --reference-speed 0.2 --reference-length 0.1 \
     --probes 0.15,0.2,0.25,0.2 --rbf-fd-degree 2 --no-vtk "$@" --out "$out/$run" \
@@ -25,7 +26,7 @@ import json, os, sys
 out = sys.argv[1]
 ref = {"drag_coefficient": 5.57953523384, "lift_coefficient": 0.010618937712, "pressure_difference": 0.11752016697}
 print(f"{'run':7} {'nodes':>7} {'status':>11} {'c_D':>9} {'c_L':>9} {'dp':>9} {'err c_D':>8} {'err dp':>8} {'wall s':>7}")
-for run in ("coarse", "fine"):
+for run in ("coarse", "mid", "fine"):
     s = json.load(open(os.path.join(out, run, "summary.json")))
     m = s.get("metrics", {})
     wall = open(os.path.join(out, run + ".time")).read().split()[-1]

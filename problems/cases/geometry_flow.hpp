@@ -7,9 +7,11 @@
 // grad w^T), unit density) — as drag and lift (and coefficients 2 F / (U^2 L) when a reference
 // speed and length are given), and the pressure at probe points (RBF interpolation). Writes
 // flow.pvd (u, p, vorticity, part; the cells inside the domain) and summary.json. Newton runs
-// a continuation in nu from U L (Reynolds number one) with full steps. Experimental: exact on
-// plane Poiseuille flow (examples/geometry/channel_flow.toml); the DFG benchmark 2D-1 (Schäfer
-// & Turek 1996, examples/geometry/dfg2d_re20.toml) is not yet accurate (docs/geometry.md).
+// a continuation in nu from U L (Reynolds number one) with full steps; the pressure smoothing
+// of SteadyFlowSystem is on by default. Experimental: exact on plane Poiseuille flow
+// (examples/geometry/channel_flow.toml); on the DFG benchmark 2D-1 (Schäfer & Turek 1996,
+// examples/geometry/dfg2d_re20.toml) the drag converges with the nodes, the lift not yet
+// (docs/geometry.md).
 #pragma once
 
 #include <filesystem>
