@@ -18,7 +18,7 @@ for run in coarse mid fine; do
   [ "$run" != coarse ] && g=$out/$run.toml
   /usr/bin/time -f "%e" -o "$out/$run.time" "$build/meshfree" flow --geometry "$g" \
     --force-part cylinder --reference-speed 0.2 --reference-length 0.1 \
-    --probes 0.15,0.2,0.25,0.2 --rbf-fd-degree 2 --no-vtk "$@" --out "$out/$run" \
+    --probes 0.15,0.2,0.25,0.2 --no-vtk "$@" --out "$out/$run" \
     >"$out/$run.log" 2>&1 || echo "dfg2d_steady: $run failed: $(tail -1 "$out/$run.log")"
 done
 /usr/bin/python3 - "$out" <<'PY'
