@@ -39,6 +39,9 @@ Runner add_flow(CLI::App& app) {
                        "beta of the wall pressure rows' smoothing beta h (D.G p - L p), with "
                        "--pressure-stabilisation > 0")
             ->capture_default_str();
+        sub.add_option("--wake-axis", p.wake_axis,
+                       "x0,y0,x1,y1: the recirculation length from (x0, y0) along the segment")
+            ->delimiter(',');
         sub.add_option("--seed", p.seed, "Seed of the node fill")->capture_default_str();
         sub.add_option("--max-nodes", p.max_nodes, "The most nodes the fill may place")
             ->capture_default_str();

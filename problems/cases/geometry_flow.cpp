@@ -156,6 +156,33 @@ void write_flow_vtk(const GeometryFlowParams& params, const FlowDomain& d, const
   vtk.write(0.0, d.nodes, fields);
 }
 
+// The recirculation length along the segment a -> b: the distance from a to the first point
+// where the velocity along the segment turns from backward (< 0) to forward, linearly
+// interpolated between the samples; 0 when it is never backward. Throws when the backward flow
+// reaches b (the segment is too short).
+double recirculation_length(const NodeSet& nodes, const Eigen::VectorXd& u,
+                            const Eigen::VectorXd& v, const std::vector<double>& axis) {
+  constexpr Index samples = 1000;
+  const Eigen::Vector2d a(axis[0], axis[1]), b(axis[2], axis[3]);
+  const Eigen::Vector2d along = (b - a).normalized();
+  Eigen::MatrixXd points(2, samples);
+  for (Index k = 0; k < samples; ++k)
+    points.col(k) = a + (b - a) * (double(k) / double(samples - 1));
+  const SparseMatrix at = rbf_interpolation_matrix(nodes, points, 3);
+  const Eigen::VectorXd w = along.x() * (at * u) + along.y() * (at * v);
+  bool backward = false;
+  for (Index k = 1; k < samples; ++k) {
+    if (w[k] < 0.0) backward = true;
+    if (backward && w[k] >= 0.0) {
+      const double s = w[k - 1] / (w[k - 1] - w[k]);  // the zero between samples k - 1 and k
+      return (double(k - 1) + s) / double(samples - 1) * (b - a).norm();
+    }
+  }
+  if (backward)
+    throw RunError("--wake-axis: the flow is still backward at its end; give a longer axis");
+  return 0.0;
+}
+
 std::vector<double> viscosities(const ContinuationResult& steps, double nu0) {
   std::vector<double> out;
   for (const ContinuationStep& s : steps.steps) out.push_back(nu0 / s.parameter);
@@ -220,6 +247,8 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
     const Eigen::VectorXd at = rbf_interpolation_matrix(d.nodes, points, 3) * p;
     r.probe_pressure.assign(at.data(), at.data() + at.size());
   }
+  if (!params.wake_axis.empty())
+    r.recirculation_length = recirculation_length(d.nodes, u, v, params.wake_axis);
   if (params.write_vtk) write_flow_vtk(params, d, u, v, p, vx - uy);
   record.lap("output");
   Json& s = record.summary();
@@ -247,6 +276,7 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
                   {"probe_pressure", r.probe_pressure}};
   if (r.probe_pressure.size() >= 2)
     s["metrics"]["pressure_difference"] = r.probe_pressure[0] - r.probe_pressure[1];
+  if (r.recirculation_length >= 0.0) s["metrics"]["recirculation_length"] = r.recirculation_length;
   std::printf("flow: %ld nodes, Newton %s in %d steps\n", static_cast<long>(r.nodes),
               report.converged ? "converged" : "did not converge", report.iterations);
   if (force_part >= 0)
@@ -255,6 +285,8 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
   if (r.probe_pressure.size() >= 2)
     std::printf("pressure difference between the first two probes %.6f\n",
                 r.probe_pressure[0] - r.probe_pressure[1]);
+  if (r.recirculation_length >= 0.0)
+    std::printf("recirculation length %.6f\n", r.recirculation_length);
   std::fflush(stdout);
   if (!report.converged)
     throw RunError("Newton did not converge (" + report.reason + ", " +
@@ -281,6 +313,14 @@ void GeometryFlowParams::validate() const {
     throw InputError(
         "--reference-speed and --reference-length go together (the coefficients "
         "2 F / (U^2 L) need both)");
+  if (!wake_axis.empty()) {
+    if (wake_axis.size() != 4)
+      throw InputError("--wake-axis takes x0,y0,x1,y1 (4 numbers), not " +
+                       std::to_string(wake_axis.size()));
+    for (double c : wake_axis) require_param(std::isfinite(c), "--wake-axis", c, "finite");
+    if (wake_axis[0] == wake_axis[2] && wake_axis[1] == wake_axis[3])
+      throw InputError("--wake-axis: its two ends are the same point");
+  }
   if (probes.size() % 2 != 0)
     throw InputError("--probes takes x, y pairs, not " + std::to_string(probes.size()) +
                      " numbers");

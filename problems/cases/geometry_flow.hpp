@@ -32,6 +32,9 @@ struct GeometryFlowParams : RunOutput, GeometryOption {
   std::string force_part;  // --force-part: drag and lift on this part ("": none)
   double reference_speed = 0.0, reference_length = 0.0;  // c_D, c_L = 2 F / (U^2 L) when > 0
   std::vector<double> probes;  // x0, y0, x1, y1, ...: p there, and p(first) - p(second)
+  // --wake-axis x0, y0, x1, y1: the recirculation length, from (x0, y0) along the segment to
+  // where the velocity along it turns from backward to forward (RBF interpolation at 1,000 points)
+  std::vector<double> wake_axis;
   // alpha and beta of SteadyFlowSystem's pressure smoothing (interior and wall rows)
   double pressure_stabilisation = 0.2, wall_pressure_smoothing = 1.0;
   std::uint64_t seed = 1;
@@ -51,6 +54,7 @@ struct GeometryFlowResult {
   int newton_iterations = 0;
   double drag = 0.0, lift = 0.0, drag_coefficient = 0.0, lift_coefficient = 0.0;
   std::vector<double> probe_pressure;
+  double recirculation_length = -1.0;  // with a wake axis: >= 0 (0: no backward flow)
   Json summary;
 };
 

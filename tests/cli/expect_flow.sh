@@ -2,7 +2,7 @@
 # meshfree flow on plane Poiseuille flow (examples/geometry/channel_flow.toml), which RBF-FD
 # reproduces exactly on any nodes (the pressure smoothing vanishes on its linear pressure): the
 # floor's drag 1.2 and lift -2.4 from the traction, the probes' pressure difference 1.2, each to
-# 1e-8; the DFG benchmark 2D-1 on coarse nodes within stated bounds; bad input (no [boundary], a scalar's condition,
+# 1e-8, no recirculation; the DFG benchmark 2D-1 on coarse nodes within stated bounds; bad input (no [boundary], a scalar's condition,
 # an unknown force part, a reference speed without a length) refused with exit 2.
 # Usage: expect_flow.sh EXE OUT
 set -u
@@ -13,7 +13,7 @@ mkdir -p "$out"
 fail() { echo "expect_flow: $*"; exit 1; }
 
 "$exe" flow --geometry "$examples/channel_flow.toml" --nu 0.1 --force-part floor \
-  --probes 0.5,0.5,1.5,0.5 --out "$out/channel" >"$out/channel.log" 2>&1 ||
+  --probes 0.5,0.5,1.5,0.5 --wake-axis 0.1,0.5,1.9,0.5 --out "$out/channel" >"$out/channel.log" 2>&1 ||
   fail "the channel failed: $(cat "$out/channel.log")"
 /usr/bin/python3 - "$out/channel/summary.json" <<'P' || fail "the channel's figures are off"
 import json, sys
@@ -21,6 +21,7 @@ s = json.load(open(sys.argv[1]))
 m = s["metrics"]
 assert s["status"] == "ok", s["status"]
 assert m["newton"]["converged"], m["newton"]
+assert m["recirculation_length"] == 0.0, m["recirculation_length"]  # no backward flow
 for key, exact in (("drag", 1.2), ("lift", -2.4), ("pressure_difference", 1.2)):
     assert abs(m[key] - exact) < 1e-8, (key, m[key], exact)
 print("expect_flow: channel drag", m["drag"], "lift", m["lift"], "dp", m["pressure_difference"])
@@ -29,16 +30,20 @@ P
 
 # The DFG benchmark 2D-1 on its coarse nodes (2640, h = 0.02, 0.003 on the cylinder) against the
 # reference values (c_D 5.57953523384, c_L 0.010618937712, dp 0.11752016697): measured c_D 1.9 %
-# high, dp 1.0 % high, c_L 0.015 (seeds 2, 3: c_L 0.063, 0.023). Without the pressure smoothing
-# c_L was -0.186 and dp 3.6 % high.
+# high, dp 1.0 % high, c_L 0.015 (seeds 2, 3: c_L 0.063, 0.023), the recirculation length 0.0829
+# (2 % short of the benchmark's 0.0842-0.0852). Without the pressure smoothing c_L was -0.186
+# and dp 3.6 % high.
 "$exe" flow --geometry "$examples/dfg2d_re20.toml" --force-part cylinder --reference-speed 0.2 \
-  --reference-length 0.1 --probes 0.15,0.2,0.25,0.2 --rbf-fd-degree 2 --no-vtk \
+  --reference-length 0.1 --probes 0.15,0.2,0.25,0.2 --wake-axis 0.25,0.2,2.2,0.2 \
+  --rbf-fd-degree 2 --no-vtk \
   --out "$out/dfg" >"$out/dfg.log" 2>&1 || fail "DFG 2D-1 failed: $(tail -3 "$out/dfg.log")"
 /usr/bin/python3 - "$out/dfg/summary.json" <<'P' || fail "DFG 2D-1's coefficients are beyond their bounds"
 import json, sys
 m = json.load(open(sys.argv[1]))["metrics"]
 cd, cl, dp = m["drag_coefficient"], m["lift_coefficient"], m["pressure_difference"]
-print(f"expect_flow: DFG 2D-1 on {m['nodes']} nodes: c_D {cd:.4f} c_L {cl:.4f} dp {dp:.5f}")
+la = m["recirculation_length"]
+print(f"expect_flow: DFG 2D-1 on {m['nodes']} nodes: c_D {cd:.4f} c_L {cl:.4f} dp {dp:.5f} L_a {la:.5f}")
+assert 0.080 < la < 0.088, la
 assert abs(cd / 5.57953523384 - 1) < 0.025, cd
 assert abs(dp / 0.11752016697 - 1) < 0.025, dp
 assert abs(cl) < 0.08, cl
@@ -60,4 +65,6 @@ expect_refusal "--pressure-stabilisation = -1" --geometry "$examples/channel_flo
 expect_refusal "--wall-pressure-smoothing = 2.*applies with --pressure-stabilisation > 0 only" \
   --geometry "$examples/channel_flow.toml" --pressure-stabilisation 0 --wall-pressure-smoothing 2 \
   --out "$out/r6"
+expect_refusal "--wake-axis takes x0,y0,x1,y1 .4 numbers., not 3" \
+  --geometry "$examples/channel_flow.toml" --wake-axis 0.1,0.5,1.9 --out "$out/r7"
 echo "expect_flow: ok"
