@@ -288,11 +288,6 @@ set_tests_properties(mpi.ghosted_fields_1 mpi.ghosted_fields_3 PROPERTIES LABELS
 # The longest tests first (ctest's order on a fresh build, before it has timings of its own), so
 # that the two cores finish together.
 set_tests_properties(cli.distributed_burgers3d cli.distributed_steady PROPERTIES COST 100)
-# The scripts that run 2 and 3 MPI processes at a time take turns, each beside a one-process
-# test: two of them side by side put five processes on two cores, whose waiting ones yield
-# and poll for the time the others need.
-set_tests_properties(cli.distributed_burgers3d cli.distributed_steady cli.pvtu_pieces
-  PROPERTIES RESOURCE_LOCK mpi_processes)
 set_tests_properties(cli.pvtu_pieces cli.adaptive_bounds PROPERTIES COST 30)
 set_tests_properties(cli.restart_burgers3d-adaptive cli.restart_heat_two_threads cli.restart_heat
   cli.restart_poiseuille cli.restart_burgers3d cli.restart_cavity PROPERTIES COST 20)
