@@ -4,7 +4,7 @@
 # petsc-dev brings PETSc 3.18 with MUMPS, SuperLU_dist, hypre and OpenMPI (core/parallel,
 # core/solvers); python3-vtk9 gives the tests VTK's own readers; clang-format checks the code style (scripts/check_format.sh, a test).
 # pybind11-dev and python3-dev build the Python module (python/); python3-scipy and python3-pytest
-# run its tests (tests/python).
+# run its tests (tests/python). procps gives the distributed tests pgrep (a process's children).
 # libopenblas0-openmp replaces the reference BLAS those libraries are linked against (Debian's
 # alternatives pick it up): MUMPS's dense frontal kernels are BLAS, and the cavity's 129^2
 # Newton factorisation took 13.2 s on the reference BLAS, 4.4 s on OpenBLAS (2 threads).
@@ -16,7 +16,7 @@ packages=(
   petsc-dev libopenmpi-dev openmpi-bin pkg-config libopenblas0-openmp
   python3-numpy python3-matplotlib python3-vtk9
   pybind11-dev python3-dev python3-scipy python3-pytest
-  clang-format
+  clang-format procps
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -67,10 +67,11 @@ target_compile_definitions(meshfree_tests PRIVATE
 # (docs/testing.md has the measurements behind these settings.)
 set(meshfree_test_environment OMP_WAIT_POLICY=PASSIVE OMPI_MCA_mpi_yield_when_idle=1)
 # The Catch2 cases run in groups, one process per group, since each process starts MPI and
-# PETSc (mostly waiting for the singleton's daemon, which holds a ctest slot). Every case carries its layer's tag ([core],
-# [problems], [adapt], [output]); a layer's [quick] cases are one group (label quick), its other
-# cases one group per named area, slowest first, each excluding the areas before it, and one
-# group for the rest, so that a case runs exactly once and ctest -j2 spreads the slow areas.
+# PETSc (mostly waiting for the singleton's daemon, which holds a ctest slot). Every case
+# carries its layer's tag ([core], [problems], [adapt], [output]); a layer's [quick] cases are
+# one group (label quick), its other cases one group per named area, slowest first, each
+# excluding the areas before it, and one group for the rest, so that a case runs exactly once
+# and ctest -j2 spreads the slow areas.
 # An empty group fails (-w NoTests), and unit.every_case_has_a_layer fails on an untagged case.
 function(meshfree_unit_groups layer)  # [REST] [AREAS area...]: REST adds the rest group
   cmake_parse_arguments(PARSE_ARGV 1 group "REST" "" "AREAS")
@@ -83,7 +84,8 @@ function(meshfree_unit_groups layer)  # [REST] [AREAS area...]: REST adds the re
     string(APPEND before "~[${area}]")
   endforeach()
   if(group_REST)
-    add_test(NAME unit.${layer}.rest COMMAND meshfree_tests -w NoTests "[${layer}]~[quick]${before}")
+    add_test(NAME unit.${layer}.rest
+      COMMAND meshfree_tests -w NoTests "[${layer}]~[quick]${before}")
   endif()
 endfunction()
 meshfree_unit_groups(core REST AREAS gsph-scattered stability partition)
