@@ -8,6 +8,7 @@ add_executable(meshfree_tests
   core/geometry/test_triangle_surface.cpp
   core/parallel/test_node_partition.cpp
   core/parallel/test_grid_block.cpp
+  core/parallel/test_mpi_start_reason.cpp
   core/nodes/test_neighbour_search.cpp
   core/weights/test_gsph_exactness.cpp
   core/weights/test_rbf.cpp

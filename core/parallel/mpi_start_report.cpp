@@ -71,31 +71,85 @@ std::string untagged(const std::string& line, bool& tagged) {
   return line.substr(at);
 }
 
-// What Open MPI says in one sentence: the first sentence of its help text (untagged lines
-// between rules of dashes, up to the full stop); without help text (the start-up may die
-// before its daemon delivers it), the first of its tagged "***" lines, else its first line.
-std::string first_sentence(const std::string& report) {
-  std::string sentence, marked, first;
+// One block of Open MPI's help text (untagged lines between rules of dashes): its first
+// sentence and its indented detail lines ("  mca_pml_base_open() failed").
+struct HelpBlock {
+  std::string sentence;
+  std::string details;
+};
+
+// Open MPI's generic block ("It looks like MPI_INIT failed for some reason; ..."), whose first
+// sentence says nothing of the cause; its details do.
+bool generic(const HelpBlock& block) {
+  return block.sentence.find("failed for some reason") != std::string::npos;
+}
+
+// The help blocks of a report, in the order they arrived, and the first of its tagged "***"
+// lines and its first line, for a report without help text (the start-up may die before its
+// daemon delivers it).
+struct ParsedReport {
+  std::vector<HelpBlock> blocks;
+  std::string marked, first;
+};
+
+ParsedReport parse(const std::string& report) {
+  ParsedReport parsed;
+  HelpBlock block;
+  bool sentence_done = false;
+  const auto close_block = [&] {
+    if (!block.sentence.empty()) parsed.blocks.push_back(block);
+    block = HelpBlock{};
+    sentence_done = false;
+  };
   for (const std::string& line : lines_of(report)) {
     bool tagged = false;
     const std::string text = untagged(line, tagged);
     if (text.empty() || text.find_first_not_of("- ") == std::string::npos) {
-      if (!sentence.empty()) break;
+      if (text.find("---") != std::string::npos) close_block();
       continue;
     }
-    if (first.empty()) first = text;
+    if (parsed.first.empty()) parsed.first = text;
     if (tagged) {
-      if (marked.empty() && line.find("*** ") != std::string::npos) marked = text;
+      if (parsed.marked.empty() && line.find("*** ") != std::string::npos) parsed.marked = text;
       continue;
     }
-    if (!sentence.empty()) sentence += ' ';
-    sentence += text;
-    const std::size_t stop = sentence.find(". ");
-    if (stop != std::string::npos) return sentence.substr(0, stop + 1);
-    if (sentence.back() == '.') return sentence;
+    if (line.front() == ' ') {
+      block.details += (block.details.empty() ? "" : " ") + text;
+      continue;
+    }
+    if (sentence_done) continue;
+    block.sentence += (block.sentence.empty() ? "" : " ") + text;
+    const std::size_t stop = block.sentence.find(". ");
+    if (stop != std::string::npos) block.sentence.resize(stop + 1);
+    sentence_done = block.sentence.back() == '.';
   }
-  return !sentence.empty() ? sentence : !marked.empty() ? marked : first;
+  close_block();
+  return parsed;
 }
+
+}  // namespace
+
+// Double quotes become single ones: the line quotes the reason.
+
+std::string mpi_start_reason(const std::string& report) {
+  const ParsedReport parsed = parse(report);
+  std::string said;
+  for (const HelpBlock& block : parsed.blocks)
+    if (!generic(block)) {
+      said = block.sentence;
+      break;
+    }
+  if (said.empty() && !parsed.blocks.empty()) {
+    const HelpBlock& block = parsed.blocks.front();
+    said = block.details.empty() ? block.sentence : block.sentence + " " + block.details;
+  }
+  if (said.empty()) said = !parsed.marked.empty() ? parsed.marked : parsed.first;
+  for (char& c : said)
+    if (c == '"') c = '\'';
+  return said;
+}
+
+namespace {
 
 // The watcher: collects the start-up's text until the run says it started (a byte on the life
 // pipe) or dies (its end, with no byte), then passes the text on or sums it up in one line;
@@ -141,7 +195,7 @@ std::string first_sentence(const std::string& report) {
         write_all(out, text);
       else
         write_all(out, "meshfree: MPI could not start (exit 1): Open MPI says \"" +
-                           first_sentence(text) +
+                           mpi_start_reason(text) +
                            "\" (its whole report with MESHFREE_MPI_REPORT=1)\n");
     }
     ::_exit(0);

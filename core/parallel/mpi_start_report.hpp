@@ -2,7 +2,7 @@
 // Open MPI ends a failed MPI_Init with _exit(1) after some 28 lines on stderr, so nothing of
 // ours runs after it. A watcher process forked before the start-up reads what the start-up
 // writes to stderr. If the run dies inside the start-up having said something, the watcher
-// prints "meshfree: MPI could not start (exit 1): Open MPI says <its first sentence>" (the whole
+// prints "meshfree: MPI could not start (exit 1): Open MPI says <why>" (the whole
 // report with MESHFREE_MPI_REPORT=1). Once the start-up has returned, the watcher passes the
 // text on unchanged and goes on relaying what the processes started inside it (Open MPI's
 // singleton daemon, whose stderr is the watcher's pipe) write, until they end.
@@ -10,7 +10,15 @@
 
 #include <sys/types.h>
 
+#include <string>
+
 namespace meshfree {
+
+// What Open MPI's report of a failed start-up says in one sentence: the first sentence of its
+// first help block that names a cause (the blocks arrive in either order), else its generic
+// "MPI_INIT failed" block's sentence with the details it lists, else its first "***" line,
+// else its first line.
+std::string mpi_start_reason(const std::string& report);
 
 class MpiStartReport {
  public:

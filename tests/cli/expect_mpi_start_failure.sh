@@ -18,8 +18,9 @@ sleep 0.2
 lines=$(wc -l <"$out/stderr")
 [ "$lines" -eq 1 ] || fail "$lines lines on stderr, not 1: $(cat "$out/stderr")"
 # Open MPI's help text ("A requested component was not found") when its daemon delivers it
-# before the process dies, else its own "*** An error occurred in MPI_Init" line.
-grep -Eq '^meshfree: MPI could not start \(exit 1\): Open MPI says "(A requested component was not found|An error occurred in MPI_Init|[^"]*ORTE_ERROR_LOG)' \
+# before the process dies, or its generic block with the failed component's details when that
+# one alone arrives, else its own "*** An error occurred in MPI_Init" line.
+grep -Eq '^meshfree: MPI could not start \(exit 1\): Open MPI says "(A requested component was not found|It looks like MPI_INIT failed[^"]*mca_pml_base_open\(\) failed|An error occurred in MPI_Init|[^"]*ORTE_ERROR_LOG)' \
   "$out/stderr" || fail "the line does not say why: $(cat "$out/stderr")"
 [ ! -e "$out/run" ] || fail "the run wrote output: $(ls "$out/run")"
 
