@@ -8,7 +8,9 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "core/parallel/petsc_session.hpp"
@@ -151,10 +153,20 @@ std::string mpi_start_reason(const std::string& report) {
 
 namespace {
 
+// The watcher's end: the run's private MPI session folder removed once the run has ended.
+[[noreturn]] void watcher_exit(const std::string& folder) {
+  if (!folder.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove_all(folder, ignored);
+  }
+  ::_exit(0);
+}
+
 // The watcher: collects the start-up's text until the run says it started (a byte on the life
 // pipe) or dies (its end, with no byte), then passes the text on or sums it up in one line;
-// after a start it relays the text pipe until every writer has closed it.
-[[noreturn]] void watch(int text_read, int life_read, int out) {
+// after a start it relays the text pipe until every writer has closed it and, with a session
+// folder, waits for the run's end (the life pipe's) to remove the folder.
+[[noreturn]] void watch(int text_read, int life_read, int out, const std::string& folder) {
   std::signal(SIGINT, SIG_IGN);  // a Ctrl-C ends the run; the watcher ends with its writers
   std::signal(SIGTERM, SIG_IGN);
   ::close(STDIN_FILENO);
@@ -187,7 +199,7 @@ namespace {
     const std::size_t interrupted = text.find("meshfree: interrupted by SIG");
     if (interrupted != std::string::npos) {
       write_all(out, text.substr(interrupted, text.find('\n', interrupted) + 1 - interrupted));
-      ::_exit(0);
+      watcher_exit(folder);
     }
     if (!text.empty()) {
       const char* full = std::getenv("MESHFREE_MPI_REPORT");
@@ -198,7 +210,7 @@ namespace {
                            mpi_start_reason(text) +
                            "\" (its whole report with MESHFREE_MPI_REPORT=1)\n");
     }
-    ::_exit(0);
+    watcher_exit(folder);
   }
   write_all(out, text);
   ::fcntl(text_read, F_SETFL, ::fcntl(text_read, F_GETFL) & ~O_NONBLOCK);
@@ -207,12 +219,16 @@ namespace {
     text_open = read_some(text_read, text);
     write_all(out, text);
   }
-  ::_exit(0);
+  for (char byte = 0; !folder.empty();) {
+    const ssize_t n = ::read(life_read, &byte, 1);
+    if (n == 0 || (n < 0 && errno != EINTR)) break;
+  }
+  watcher_exit(folder);
 }
 
 }  // namespace
 
-MpiStartReport::MpiStartReport() {
+MpiStartReport::MpiStartReport(const std::string& session_folder) {
   if (launched_by_mpirun()) return;
   int text[2], life[2];
   if (::pipe(text) != 0) return;
@@ -226,7 +242,7 @@ MpiStartReport::MpiStartReport() {
   if (watcher_ == 0) {
     ::close(text[1]);
     ::close(life[1]);
-    watch(text[0], life[0], saved_stderr_);
+    watch(text[0], life[0], saved_stderr_, session_folder);
   }
   ::close(text[0]);
   ::close(life[0]);
@@ -239,6 +255,7 @@ MpiStartReport::MpiStartReport() {
   }
   text_write_ = text[1];
   life_write_ = life[1];
+  keep_life_ = !session_folder.empty();
   ::dup2(text_write_, STDERR_FILENO);
 }
 
@@ -250,9 +267,11 @@ void MpiStartReport::started() {
   const char byte = 1;
   while (::write(life_write_, &byte, 1) < 0 && errno == EINTR) {
   }
-  ::close(life_write_);
+  // With a session folder the life pipe stays open until the process ends, however it ends:
+  // the watcher then removes the folder.
+  if (!keep_life_) ::close(life_write_);
   saved_stderr_ = text_write_ = life_write_ = -1;
-  // The watcher ends when the daemon does (at MPI's end); reaped then by whoever waits.
+  // The watcher ends with the daemon (at MPI's end) or with the run; reaped by whoever waits.
   watcher_ = -1;
 }
 

@@ -23,8 +23,10 @@ std::string mpi_start_reason(const std::string& report);
 class MpiStartReport {
  public:
   // Starts the watcher and sends stderr to it; does nothing under mpirun or if a pipe or
-  // process cannot be made (the start-up then reports as Open MPI does).
-  MpiStartReport();
+  // process cannot be made (the start-up then reports as Open MPI does). A session_folder
+  // (the run's private MPI session directory) is removed by the watcher when the run ends,
+  // however it ends (a kill -9 of the run alone included).
+  explicit MpiStartReport(const std::string& session_folder);
   // Called once the start-up returned: stderr back to where it was, the watcher told.
   void started();
   ~MpiStartReport();
@@ -36,6 +38,7 @@ class MpiStartReport {
   int text_write_ = -1;  // the start-up's stderr
   int life_write_ = -1;  // held by this process alone: its end tells the watcher it died
   pid_t watcher_ = -1;
+  bool keep_life_ = false;  // the life pipe open until the process ends
 };
 
 }  // namespace meshfree

@@ -2,11 +2,15 @@
 
 #include "core/common/interrupt.hpp"
 
+#include <unistd.h>
+
 #include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
+#include <system_error>
 #include <thread>
 
 #include "core/common/errors.hpp"
@@ -54,13 +58,13 @@ void petsc_check(PetscErrorCode code, const std::string& stage) {
 }
 
 PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
-  // Started without mpirun, Open MPI's singleton start-up spawns a daemon whose PMIx keeps its
-  // shared store in files by default (gds/ds21), which a file-size limit (ulimit -f) breaks:
-  // the hash store keeps it in memory. (An isolated singleton, without the daemon, shares one
-  // session directory with every other isolated singleton of the user, /tmp/ompi.<host>.<uid>/
-  // jf.0/1, which the first of them to end removes: concurrent runs then failed in MPI_Init or
-  // in MPI-IO.) An explicit setting in the environment wins.
-  if (!launched_by_mpirun()) setenv("PMIX_MCA_gds", "hash", 0);
+  // Started without mpirun, the run is an isolated singleton: no daemon to spawn (a tenth of a
+  // second of every start) and no PMIx store in files (which a file-size limit, ulimit -f,
+  // breaks). Its session directory goes into a folder of its own: isolated singletons of one
+  // user otherwise share /tmp/ompi.<host>.<uid>/jf.0/1, which the first of them to end removes
+  // while the others use it. An explicit setting in the environment wins; without a folder
+  // (an unwritable TMPDIR) the run starts with the daemon as before.
+  if (!launched_by_mpirun()) private_session_start();
   // PETSc keeps pointers into argv for the whole session: hold the strings here.
   std::vector<std::string> args{"meshfree", "-no_signal_handler"};
   args.insert(args.end(), petsc_args.begin(), petsc_args.end());
@@ -77,7 +81,7 @@ PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
     // processes, they keep the flag and stop at their first check, as before.
     std::optional<ImmediateInterrupts> during_start_up;
     if (!launched_by_mpirun()) during_start_up.emplace();
-    MpiStartReport report;
+    MpiStartReport report(session_folder_);
     code = PetscInitialize(&argc_, &argv, nullptr, nullptr);
     report.started();
   }
@@ -91,6 +95,23 @@ PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
 PetscSession::~PetscSession() {
   if (meeting_ != MPI_COMM_NULL) MPI_Comm_free(&meeting_);
   PetscFinalize();
+  if (!session_folder_.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove_all(session_folder_, ignored);
+  }
+}
+
+void PetscSession::private_session_start() {
+  const char* tmp = std::getenv("TMPDIR");
+  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/meshfree-mpi-XXXXXX";
+  if (!::mkdtemp(pattern.data())) {
+    setenv("PMIX_MCA_gds", "hash", 0);  // the daemon's PMIx store in memory
+    return;
+  }
+  session_folder_ = pattern;
+  setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+  setenv("OMPI_MCA_orte_tmpdir_base", session_folder_.c_str(), 0);
+  setenv("PMIX_MCA_gds", "hash", 0);
 }
 
 void PetscSession::end_failed_run(int code, const std::string& why, double seconds) const {

@@ -32,6 +32,11 @@ class PetscSession {
   void end_failed_run(int code, const std::string& why, double seconds = 3.0) const;
 
  private:
+  // Without mpirun: an isolated singleton whose session directory is a folder of its own
+  // (session_folder_, removed at the end).
+  void private_session_start();
+
+  std::string session_folder_;
   MPI_Comm meeting_ = MPI_COMM_NULL;  // end_failed_run's own communicator, no other traffic
   std::vector<std::string> argv_storage_;
   std::vector<char*> argv_;
