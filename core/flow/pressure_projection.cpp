@@ -58,7 +58,6 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
     ghosted_v_ = std::make_unique<GhostedFields>(*partition_.group, *partition_.block, 2);
     ghosted_f_ = std::make_unique<GhostedFields>(*partition_.group, *partition_.block, 1);
   }
-  work_.resize(n_, 2);
   velocity_.resize(n_, 2);
   // The direct solve's factorisation and the iteration's wall rows: Eigen's sparse LU on one
   // process, PETSc's (MUMPS) and the gathered wall system when the rows are split.
@@ -199,10 +198,9 @@ void PressureProjection::divergence_of(const Fields& v, Eigen::VectorXd& div) co
     ghosted_v_->assign(vd);
     vd = ghosted_v_->data();
   }
-  apply_interleaved(ops_.get(Op::Dx), vd, work_.data(), 2);
-  div = work_.col(0);
-  apply_interleaved(ops_.get(Op::Dy), vd, work_.data(), 2);
-  div += work_.col(1);
+  div.resize(ops_.get(Op::Dx).rows());
+  apply_component(ops_.get(Op::Dx), vd, 2, 0, div.data(), false);
+  apply_component(ops_.get(Op::Dy), vd, 2, 1, div.data(), true);
 }
 
 void PressureProjection::gradient(const Eigen::VectorXd& f, Eigen::VectorXd& fx,

@@ -74,7 +74,7 @@ class PressureProjection {
   FlowPartition partition_;
   Index n_ = 0;
   std::unique_ptr<GhostedFields> ghosted_v_, ghosted_f_;
-  mutable Fields work_, velocity_;  // split: the gradient of the velocity's components; u, v alone
+  mutable Fields velocity_;         // u, v alone of a state with a scalar column
   const NodeSet* nodes_ = nullptr;  // the rows' nodes (their tags' normals)
   std::unique_ptr<PetscMatrix> a_;
   std::unique_ptr<PetscVector> rhs_, sol_;

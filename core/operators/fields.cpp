@@ -51,6 +51,21 @@ void apply_interleaved(const SparseMatrix& a, const double* xd, double* yd, int 
   }
 }
 
+void apply_component(const SparseMatrix& a, const double* xd, int m, int c, double* yd, bool add) {
+  const Index n = static_cast<Index>(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* val = a.valuePtr();
+  const double* x = xd + c;
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+  for (Index i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      s += val[k] * x[m * static_cast<std::size_t>(inner[k])];
+    yd[i] = add ? yd[i] + s : s;
+  }
+}
+
 void apply(const SparseMatrix& a, const Fields& x, Fields& y) {
   apply_interleaved(a, x.data(), y.data(), static_cast<int>(x.cols()));
 }

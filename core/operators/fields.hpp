@@ -20,6 +20,9 @@ constexpr Index kParallelRows = 8192;
 void apply(const SparseMatrix& a, const Fields& x, Fields& y);
 // The same on raw arrays of m interleaved fields (x and y hold a.cols() m and a.rows() m values).
 void apply_interleaved(const SparseMatrix& a, const double* x, double* y, int m);
+// y = A x_c for the one component c of m interleaved fields x (y holds a.rows() values), or
+// y += A x_c with add: a divergence is Dx u then Dy v added, without the products it discards.
+void apply_component(const SparseMatrix& a, const double* x, int m, int c, double* y, bool add);
 
 // Operators that share one sparsity pattern (all operators built from the same stencils do):
 // one index array, one value array per operator, so a single pass over the indices applies all
