@@ -307,7 +307,7 @@ rank1=$(pgrep -P "$pid" | sort -n | tail -1)
 [ -n "$rank1" ] || fail "no process of the 2-process run to signal"
 kill -TERM "$rank1"
 start=$(date +%s)
-timeout 60 tail --pid="$pid" -f /dev/null
+timeout 60 tail -s 0.1 --pid="$pid" -f /dev/null
 wait "$pid"
 rc=$?
 [ $(( $(date +%s) - start )) -le 15 ] || fail "a SIGTERM to one process took more than 15 s to end the job"

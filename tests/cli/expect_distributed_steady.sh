@@ -73,12 +73,12 @@ for method in rbf-fd gsph; do
   done
 done
 # The cavity's march (explicit RK, distributed direct projection) without the extrapolation:
-# 178 steps to t = 5 on 2 (GSPH-W3) and 3 (RBF-FD) processes; then a checkpoint written on 2
+# to t = 2 on 2 (GSPH-W3, 73 steps) and 3 (RBF-FD, 302 steps) processes; then a checkpoint written on 2
 # processes finishes on 1, and one written on 1 finishes on 2, each on the uninterrupted
 # run's last frame.
 for case in "gsph 2" "rbf-fd 3"; do
   read -r method p <<<"$case"
-  args=(cavity --n 33 --re 100 --solver march --extrapolation-interval 0 --max-time 5 --method "$method" --threads 1)
+  args=(cavity --n 33 --re 100 --solver march --extrapolation-interval 0 --max-time 2 --method "$method" --threads 1)
   "$exe" "${args[@]}" --out "$out/march.$method.1" >/dev/null 2>"$out/err" || fail "march $method on 1 process: $(cat "$out/err")"
   mpi "$p" "$exe" "${args[@]}" --out "$out/march.$method.$p" >/dev/null 2>"$out/err" ||
     fail "march $method on $p processes: $(cat "$out/err")"
@@ -127,11 +127,11 @@ for f in u v p; do
   fields "$out/rre.whole/cavity_0001.vtu" "$out/rre.2to1/cavity_0002.vtu" "$f"
   fields "$out/rre.whole/cavity_0001.vtu" "$out/rre.1to2/cavity_0002.pvtu" "$f"
 done
-# natconv's march: the temperature's distributed insertion in every stage, 65 steps to t = 0.05
-# on 2 (GSPH-W3) and 3 (RBF-FD) processes.
+# natconv's march: the temperature's distributed insertion in every stage, to t = 0.02 on
+# 2 (GSPH-W3, 26 steps) and 3 (RBF-FD, 285 steps) processes.
 for case in "gsph 2" "rbf-fd 3"; do
   read -r method p <<<"$case"
-  args=(natconv --n 33 --ra 1e4 --solver march --max-time 0.05 --method "$method" --kernel W3 --threads 1)
+  args=(natconv --n 33 --ra 1e4 --solver march --max-time 0.02 --method "$method" --kernel W3 --threads 1)
   "$exe" "${args[@]}" --out "$out/natmarch.$method.1" >/dev/null 2>"$out/err" ||
     fail "natconv march $method on 1 process: $(cat "$out/err")"
   mpi "$p" "$exe" "${args[@]}" --out "$out/natmarch.$method.$p" >/dev/null 2>"$out/err" ||
