@@ -289,9 +289,12 @@ add_test(NAME mpi.ghosted_fields_3
     OMP_NUM_THREADS=1 mpirun --oversubscribe -np 3 $<TARGET_FILE:meshfree_mpi_tests>)
 set_tests_properties(mpi.ghosted_fields_1 mpi.ghosted_fields_3 PROPERTIES LABELS "unit;quick" TIMEOUT 120)
 # The longest tests first (ctest's order on a fresh build, before it has timings of its own), so
-# that the two cores finish together.
+# that the two cores finish together; the tests that start MPI jobs first of all, beside each
+# other: their waiting processes poll, and beside a test that computes they crawl (37 s alone,
+# 64 s beside another MPI test, 122 s beside the rest; docs/testing.md).
 set_tests_properties(cli.distributed_burgers3d cli.distributed_steady PROPERTIES COST 100)
-set_tests_properties(cli.pvtu_pieces cli.adaptive_bounds PROPERTIES COST 30)
+set_tests_properties(cli.pvtu_pieces PROPERTIES COST 90)
+set_tests_properties(cli.adaptive_bounds PROPERTIES COST 30)
 set_tests_properties(cli.restart_burgers3d-adaptive cli.restart_heat_two_threads cli.restart_heat
   cli.restart_poiseuille cli.restart_burgers3d cli.restart_cavity PROPERTIES COST 20)
 

@@ -51,12 +51,15 @@ stop_within "$pid" 3
 grep -q '"status": "interrupted"' "$out/term/summary.json" || fail "runaway: summary.json not interrupted"
 echo "expect_adaptive_bounds: runaway stopped: $(tail -1 "$out/term.err")"
 
-front=(burgers3d-adaptive --n0 17 --max-levels 2 --times 0.01,0.02 --adapt-interval 0.0005 --no-vtk --threads 1)
+# RBF-FD of degree 4: its stencil search and weights take most of each pass (with degree 3 the
+# step limit's power iteration does, and most signals landed there).
+front=(burgers3d-adaptive --n0 17 --max-levels 2 --times 0.005,0.01 --adapt-interval 0.0005 --no-vtk --threads 1
+  --method rbf-fd --rbf-fd-degree 4)
 start=$(date +%s%N)
 "$exe" "${front[@]}" --out "$out/ref" >/dev/null 2>"$out/ref.err" || fail "reference run: $(cat "$out/ref.err")"
 ref_ms=$((($(date +%s%N) - start) / 1000000))  # the signals at shares of it: as slow as the machine
 hit=""
-for share in 40 55 70 85 47 62 77 92 35 50 65 80; do
+for share in 75 80 70 85 65 90 60 72 78 82 68 88; do  # after the initial refinement (2/3 of it)
   wait_s=$(awk -v ms="$ref_ms" -v p="$share" 'BEGIN { printf "%.2f", ms * p / 100000 }')
   d="$out/cut.$wait_s"
   "$exe" "${front[@]}" --out "$d" >/dev/null 2>"$d.err" &
