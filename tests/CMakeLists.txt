@@ -290,8 +290,8 @@ add_test(NAME mpi.ghosted_fields_3
 set_tests_properties(mpi.ghosted_fields_1 mpi.ghosted_fields_3 PROPERTIES LABELS "unit;quick" TIMEOUT 120)
 # The longest tests first (ctest's order on a fresh build, before it has timings of its own), so
 # that the two cores finish together; the tests that start MPI jobs first of all, beside each
-# other: their waiting processes poll, and beside a test that computes they crawl (37 s alone,
-# 64 s beside another MPI test, 122 s beside the rest; docs/testing.md).
+# other: their waiting processes poll, and beside a test that computes they crawl (docs/testing.md
+# has the measurements).
 set_tests_properties(cli.distributed_burgers3d cli.distributed_steady PROPERTIES COST 100)
 set_tests_properties(cli.pvtu_pieces PROPERTIES COST 90)
 set_tests_properties(cli.adaptive_bounds PROPERTIES COST 30)
