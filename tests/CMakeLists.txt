@@ -204,6 +204,8 @@ meshfree_script_test(nodes expect_nodes.sh)
 meshfree_script_test(flow expect_flow.sh)
 # Serial runs side by side start MPI and write checkpoints without stepping on each other.
 meshfree_script_test(concurrent_runs expect_concurrent_runs.sh)
+# A run's private MPI session folder is gone however the run ends; no TMPDIR: one line, exit 1.
+meshfree_script_test(session_folder expect_session_folder.sh)
 # A failure outside the solve phase (the first frame) still records "failed" in summary.json.
 meshfree_script_test(failed_summary expect_failed_summary.sh)
 # Numbers are decimal, the periodic channel takes its smallest sizes, a

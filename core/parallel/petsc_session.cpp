@@ -62,8 +62,9 @@ PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
   // second of every start) and no PMIx store in files (which a file-size limit, ulimit -f,
   // breaks). Its session directory goes into a folder of its own: isolated singletons of one
   // user otherwise share /tmp/ompi.<host>.<uid>/jf.0/1, which the first of them to end removes
-  // while the others use it. An explicit setting in the environment wins; without a folder
-  // (an unwritable TMPDIR) the run starts with the daemon as before.
+  // while the others use it. An explicit setting in the environment wins. Without a folder (an
+  // unusable TMPDIR) Open MPI, which keeps its session files there too, cannot start either and
+  // says so (the one line of core/parallel/mpi_start_report).
   if (!launched_by_mpirun()) private_session_start();
   // PETSc keeps pointers into argv for the whole session: hold the strings here.
   std::vector<std::string> args{"meshfree", "-no_signal_handler"};
@@ -76,12 +77,13 @@ PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
   char** argv = argv_.data();
   PetscErrorCode code = 0;
   {
+    // The watcher first: from then on it removes the session folder however the run ends.
+    MpiStartReport report(session_folder_);
     // Without mpirun, a signal inside the start-up ends the run at once (the singleton's daemon
     // may die of it, core/common/interrupt.hpp); under mpirun, which forwards signals to its
     // processes, they keep the flag and stop at their first check, as before.
     std::optional<ImmediateInterrupts> during_start_up;
     if (!launched_by_mpirun()) during_start_up.emplace();
-    MpiStartReport report(session_folder_);
     code = PetscInitialize(&argc_, &argv, nullptr, nullptr);
     report.started();
   }
@@ -104,10 +106,7 @@ PetscSession::~PetscSession() {
 void PetscSession::private_session_start() {
   const char* tmp = std::getenv("TMPDIR");
   std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/meshfree-mpi-XXXXXX";
-  if (!::mkdtemp(pattern.data())) {
-    setenv("PMIX_MCA_gds", "hash", 0);  // the daemon's PMIx store in memory
-    return;
-  }
+  if (!::mkdtemp(pattern.data())) return;
   session_folder_ = pattern;
   setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
   setenv("OMPI_MCA_orte_tmpdir_base", session_folder_.c_str(), 0);
