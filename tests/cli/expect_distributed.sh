@@ -284,12 +284,12 @@ rc=$?
 grep -q '"status": "failed"' "$out/diverge/summary.json" || fail "summary.json of the diverging run does not say failed"
 [ $(( $(date +%s) - start )) -le 30 ] || fail "the diverging run took more than 30 s to stop"
 # SIGTERM to mpirun: both processes stop at the same step, the summary says interrupted.
-mpirun --oversubscribe -np 2 "$exe" burgers3d --n 31 --nu 0.05 --method rbf-fd --times 5 --threads 1 --no-vtk \
+mpirun --oversubscribe -np 2 "$exe" burgers3d --n 21 --nu 0.05 --method rbf-fd --times 5 --threads 1 --no-vtk \
   --out "$out/term" >/dev/null 2>"$out/err" &
 pid=$!  # mpirun itself, which forwards the signal to both processes
 # Into the time loop first (the first frame written): Open MPI follows its SIGTERM with a
 # SIGKILL after a short grace, which the operator build would not survive.
-for _ in $(seq 1 120); do [ -s "$out/term/l1_error.csv" ] && break; sleep 0.5; done
+for _ in $(seq 1 600); do [ -s "$out/term/l1_error.csv" ] && break; sleep 0.1; done
 sleep 1
 kill -TERM "$pid"
 start=$(date +%s)
