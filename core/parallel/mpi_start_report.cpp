@@ -132,7 +132,6 @@ ParsedReport parse(const std::string& report) {
 }  // namespace
 
 // Double quotes become single ones: the line quotes the reason.
-
 std::string mpi_start_reason(const std::string& report) {
   const ParsedReport parsed = parse(report);
   std::string said;
