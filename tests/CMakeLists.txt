@@ -68,7 +68,7 @@ target_compile_definitions(meshfree_tests PRIVATE
 # (docs/testing.md has the measurements behind these settings.)
 set(meshfree_test_environment OMP_WAIT_POLICY=PASSIVE OMPI_MCA_mpi_yield_when_idle=1)
 # The Catch2 cases run in groups, one process per group, since each process starts MPI and
-# PETSc (mostly waiting for the singleton's daemon, which holds a ctest slot). Every case
+# PETSc (a third of a second before the first case runs). Every case
 # carries its layer's tag ([core], [problems], [adapt], [output]); a layer's [quick] cases are
 # one group (label quick), its other cases one group per named area, slowest first, each
 # excluding the areas before it, and one group for the rest, so that a case runs exactly once

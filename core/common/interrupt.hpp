@@ -3,9 +3,9 @@
 // each step and throw Interrupted naming the signal, the step and the time, so the run stops
 // with summary.json "interrupted" and exit code 128 + signal (130, 143), its frames so far
 // complete and its temporary files removed. Inside MPI's start-up without mpirun (PetscSession) a
-// signal ends the process at once with that exit code instead: Open MPI's singleton start-up spawns
-// a daemon that the same signal can kill before it leaves the process group, and the start-up would
-// then end the process with its own exit 1; nothing of the run has been written by then.
+// signal ends the process at once with that exit code instead: the start-up has no check of ours,
+// and a singleton start-up that spawns a daemon (when the environment asks for one) loses it to
+// the same signal and ends the process with its own exit 1; nothing of the run is written by then.
 #pragma once
 
 #include "core/common/errors.hpp"

@@ -4,8 +4,9 @@
 // writes to stderr. If the run dies inside the start-up having said something, the watcher
 // prints "meshfree: MPI could not start (exit 1): Open MPI says <why>" (the whole
 // report with MESHFREE_MPI_REPORT=1). Once the start-up has returned, the watcher passes the
-// text on unchanged and goes on relaying what the processes started inside it (Open MPI's
-// singleton daemon, whose stderr is the watcher's pipe) write, until they end.
+// text on unchanged and relays what processes started inside it write (a singleton daemon,
+// when the environment asks for one), until they end; with the run's private session folder it
+// then waits for the run's end and removes the folder.
 #pragma once
 
 #include <sys/types.h>

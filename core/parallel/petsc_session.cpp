@@ -79,9 +79,9 @@ PetscSession::PetscSession(const std::vector<std::string>& petsc_args) {
   {
     // The watcher first: from then on it removes the session folder however the run ends.
     MpiStartReport report(session_folder_);
-    // Without mpirun, a signal inside the start-up ends the run at once (the singleton's daemon
-    // may die of it, core/common/interrupt.hpp); under mpirun, which forwards signals to its
-    // processes, they keep the flag and stop at their first check, as before.
+    // Without mpirun, a signal inside the start-up ends the run at once (MPI's and PETSc's
+    // start-up has no check of ours, core/common/interrupt.hpp); under mpirun, which forwards
+    // signals to its processes, they keep the flag and stop at their first check, as before.
     std::optional<ImmediateInterrupts> during_start_up;
     if (!launched_by_mpirun()) during_start_up.emplace();
     code = PetscInitialize(&argc_, &argv, nullptr, nullptr);
@@ -110,7 +110,6 @@ void PetscSession::private_session_start() {
   session_folder_ = pattern;
   setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
   setenv("OMPI_MCA_orte_tmpdir_base", session_folder_.c_str(), 0);
-  setenv("PMIX_MCA_gds", "hash", 0);
 }
 
 void PetscSession::end_failed_run(int code, const std::string& why, double seconds) const {

@@ -35,7 +35,7 @@ for how in TERM KILL; do
   empty_soon "a run stopped by SIG$how"
 done
 
-# SIGTERM to the group at delays that land in MPI's start-up.
+# SIGTERM to the group at delays around MPI's start-up (before, inside, just after).
 for delay in 0.1 0.15 0.2 0.25 0.3; do
   setsid "$exe" "${run[@]}" --out "$out/start.$delay" >/dev/null 2>&1 &
   pid=$!
