@@ -65,8 +65,11 @@ target_compile_definitions(meshfree_tests PRIVATE
 # Threads and MPI processes wait without spinning in the tests: ctest -j2 runs two tests on two
 # cores, each with two OpenMP threads or two or three MPI processes, where libgomp's spinning at
 # its barriers and Open MPI's busy polling burn the time of the thread or process they wait for.
+# The mpirun jobs name Open MPI's on-node messaging layer (ob1), which it picks on one machine
+# after loading the interconnect layers first (a run without mpirun names it itself).
 # (docs/testing.md has the measurements behind these settings.)
-set(meshfree_test_environment OMP_WAIT_POLICY=PASSIVE OMPI_MCA_mpi_yield_when_idle=1)
+set(meshfree_test_environment OMP_WAIT_POLICY=PASSIVE OMPI_MCA_mpi_yield_when_idle=1
+  OMPI_MCA_pml=ob1)
 # The Catch2 cases run in groups, one process per group, since each process starts MPI and
 # PETSc (a third of a second before the first case runs). Every case
 # carries its layer's tag ([core], [problems], [adapt], [output]); a layer's [quick] cases are
@@ -291,11 +294,11 @@ add_test(NAME mpi.ghosted_fields_3
     OMP_NUM_THREADS=1 mpirun --oversubscribe -np 3 $<TARGET_FILE:meshfree_mpi_tests>)
 set_tests_properties(mpi.ghosted_fields_1 mpi.ghosted_fields_3 PROPERTIES LABELS "unit;quick" TIMEOUT 120)
 # The longest tests first (ctest's order on a fresh build, before it has timings of its own), so
-# that the two cores finish together; the tests that start MPI jobs first of all, beside each
-# other: their waiting processes poll, and beside a test that computes they crawl (docs/testing.md
-# has the measurements).
+# that the two cores finish together. The MPI jobs' waiting processes poll, and beside a test
+# that computes they crawl: the two distributed scripts start first, beside each other, and
+# pvtu_pieces runs alone (docs/testing.md has the measurements).
 set_tests_properties(cli.distributed_burgers3d cli.distributed_steady PROPERTIES COST 100)
-set_tests_properties(cli.pvtu_pieces PROPERTIES COST 90)
+set_tests_properties(cli.pvtu_pieces PROPERTIES COST 110 RUN_SERIAL TRUE)
 set_tests_properties(cli.adaptive_bounds PROPERTIES COST 30)
 set_tests_properties(cli.restart_burgers3d-adaptive cli.restart_heat_two_threads cli.restart_heat
   cli.restart_poiseuille cli.restart_burgers3d cli.restart_cavity PROPERTIES COST 20)

@@ -104,6 +104,11 @@ PetscSession::~PetscSession() {
 }
 
 void PetscSession::private_session_start() {
+  // One process talks only to itself: ob1 over the self transport. Left to choose, Open MPI
+  // first loads the cm layer with its PSM and PSM2 transports (Debian's configuration already
+  // excludes UCX and libfabric) and then picks ob1 all the same; those libraries' loading is
+  // two thirds of a short run's start.
+  setenv("OMPI_MCA_pml", "ob1", 0);
   const char* tmp = std::getenv("TMPDIR");
   std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/meshfree-mpi-XXXXXX";
   if (!::mkdtemp(pattern.data())) return;
