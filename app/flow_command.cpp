@@ -14,9 +14,10 @@ Runner add_flow(CLI::App& app) {
       "[boundary] table names each part a wall, an inflow or a do-nothing outflow; Newton from "
       "rest on Poisson-disk nodes. Prints and writes to summary.json the drag and lift on "
       "--force-part (coefficients with --reference-speed and --reference-length) and the "
-      "pressure at --probes; writes flow.pvd (velocity, p, vorticity, part). Experimental: "
-      "exact on plane Poiseuille flow; on the DFG cylinder the drag within 0.4-0.7 % on 17,000 "
-      "nodes, the lift not yet (docs/geometry.md).",
+      "pressure at --probes; with --adapt-cycles, solve -> estimate -> refine cycles (cycles.csv); "
+      "writes flow.pvd (velocity, p, vorticity, part; a frame per solve). Experimental: exact on "
+      "plane Poiseuille flow; on the DFG cylinder c_D within 0.05-0.3 % on 17,000 nodes, the "
+      "lift not yet (docs/geometry.md).",
       [](CLI::App& sub, GeometryFlowParams& p) {
         sub.add_option("--geometry", p.geometry, "The geometry file (TOML) with [boundary]")
             ->required();
@@ -43,6 +44,14 @@ Runner add_flow(CLI::App& app) {
                        "x0,y0,x1,y1: the recirculation length from (x0, y0) along the segment")
             ->delimiter(',');
         sub.add_option("--seed", p.seed, "Seed of the node fill")->capture_default_str();
+        sub.add_option("--adapt-cycles", p.adapt_cycles,
+                       "Refinement cycles after the first solve: each refines the nodes of the "
+                       "largest vorticity indicator h |grad omega| and solves again from the "
+                       "transferred state")
+            ->capture_default_str();
+        sub.add_option("--refine-fraction", p.refine_fraction,
+                       "The share of nodes refined per cycle, with --adapt-cycles")
+            ->capture_default_str();
         sub.add_option("--max-nodes", p.max_nodes, "The most nodes the fill may place")
             ->capture_default_str();
         sub.add_option("--newton-tol", p.newton.tol,

@@ -24,7 +24,7 @@ done
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
 out = sys.argv[1]
-ref = {"drag_coefficient": 5.57953523384, "lift_coefficient": 0.010618937712, "pressure_difference": 0.11752016697}
+ref = {"c_d": 5.57953523384, "c_l": 0.010618937712, "delta_p": 0.11752016697}
 print(f"{'run':7} {'nodes':>7} {'status':>11} {'c_D':>9} {'c_L':>9} {'dp':>9} {'err c_D':>8} {'err dp':>8} {'wall s':>7}")
 for run in ("coarse", "mid", "fine"):
     s = json.load(open(os.path.join(out, run, "summary.json")))
@@ -34,7 +34,7 @@ for run in ("coarse", "mid", "fine"):
         print(f"{run:7} {'':>7} {s['status']:>11} {s.get('error', '')[:60]}")
         continue
     e = {k: (m[k] - v) / v for k, v in ref.items()}
-    print(f"{run:7} {m['nodes']:7d} {s['status']:>11} {m['drag_coefficient']:9.4f} {m['lift_coefficient']:9.4f} "
-          f"{m['pressure_difference']:9.4f} {e['drag_coefficient']:8.1%} {e['pressure_difference']:8.1%} {float(wall):7.1f}")
-print("reference", f"c_D {ref['drag_coefficient']}, c_L {ref['lift_coefficient']}, dp {ref['pressure_difference']}")
+    print(f"{run:7} {m['nodes']:7d} {s['status']:>11} {m['c_d']:9.4f} {m['c_l']:9.4f} "
+          f"{m['delta_p']:9.4f} {e['c_d']:8.1%} {e['delta_p']:8.1%} {float(wall):7.1f}")
+print("reference", f"c_D {ref['c_d']}, c_L {ref['c_l']}, dp {ref['delta_p']}")
 PY

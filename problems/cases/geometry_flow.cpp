@@ -2,20 +2,22 @@
 
 #include <petscsys.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
+#include "adapt/domain_nodes.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/memory_estimate.hpp"
 #include "core/flow/steady_flow_system.hpp"
-#include "core/geometry/geometry_file.hpp"
-#include "core/nodes/neighbour_search.hpp"
-#include "core/nodes/part_conditions.hpp"
 #include "core/nodes/poisson_fill.hpp"
 #include "core/operators/rbf_interpolation.hpp"
 #include "core/solvers/newton_continuation.hpp"
+#include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/common/case_run.hpp"
+#include "problems/common/flow_domain.hpp"
 
 namespace meshfree {
 
@@ -39,166 +41,44 @@ void check_flow_geometry(const Geometry& g, const GeometryFlowParams& params) {
                      ": no part of the domain has that name");
 }
 
-// The nodes, their conditions and the rows the flow gives them.
-struct FlowDomain {
-  Geometry geometry;
-  NodeSet nodes{2};
-  std::vector<Index> walls, outflow;
-  std::vector<Eigen::Vector2d> wall_velocity;  // per node (zero off the walls)
-  double speed = 0.0;                          // the largest prescribed speed
-};
-
-// An outflow node on a wall or inflow (a corner) is a wall.
-FlowDomain flow_domain(const GeometryFlowParams& params) {
+// The generated nodes with their conditions; their count bounded by --max-nodes and by the
+// nodes whose Newton solve (the sparse LU of the coupled Jacobian) fits in memory (`bound`).
+FlowDomain generated_flow_domain(const GeometryFlowParams& params, FillParams& fill) {
   FlowDomain d;
   d.geometry = params.read();
-  const Geometry& g = d.geometry;
-  FillParams fill;
   fill.seed = params.seed;
-  // The node count whose Newton solve (the sparse LU of the coupled Jacobian) fits in memory.
   const double fitting = max_nodes_fitting(2, MemoryModel::SteadyNewton, true);
   bound_fill(fill, params.max_nodes,
              memory_share * machine_memory_bytes() / std::max(fitting, 1.0));
-  d.nodes = fill_domain(*g.domain, g.spacing(), fill);
-  apply_part_conditions(d.nodes, g.conditions);
-  const double eps = 1e-9 * (g.domain->hi() - g.domain->lo()).norm();
-  d.wall_velocity.assign(static_cast<std::size_t>(d.nodes.size()), Eigen::Vector2d::Zero());
-  for (Index i = 0; i < d.nodes.size(); ++i) {
-    const BoundaryTag& tag = d.nodes.tag(i);
-    if (tag.part < 0) continue;
-    const PartCondition& c = g.conditions[static_cast<std::size_t>(tag.part)];
-    const Eigen::Vector3d x(d.nodes.coord(i, 0), d.nodes.coord(i, 1), 0.0);
-    int fixed_by = tag.part;  // the condition that fixes the velocity here
-    if (c.type == PartCondition::Type::Outflow) {
-      fixed_by = -1;
-      for (std::size_t k = 0; k < g.conditions.size() && fixed_by < 0; ++k)
-        if (g.conditions[k].type != PartCondition::Type::Outflow &&
-            g.domain->distance_to_part(static_cast<int>(k), x) < eps)
-          fixed_by = static_cast<int>(k);
-    }
-    if (fixed_by < 0) {
-      d.outflow.push_back(i);
-      continue;
-    }
-    d.walls.push_back(i);
-    const Eigen::Vector3d w =
-        g.conditions[static_cast<std::size_t>(fixed_by)].velocity_at(x, tag.normal);
-    d.wall_velocity[static_cast<std::size_t>(i)] = w.head<2>();
-    d.speed = std::max(d.speed, w.norm());
-  }
+  d.nodes = fill_domain(*d.geometry.domain, d.geometry.spacing(), fill);
+  apply_flow_conditions(d);
   return d;
 }
 
-// The force on a part: F = sum over the boundary's half-segments on the part of
-// |segment| sigma_i . n, sigma_i the stress at the segment's node, n the part's exact normal at
-// the segment's midpoint turned out of the body. The half-segments run from each boundary node
-// half way to its two neighbours along the boundary (the nearest, and the nearest at more than
-// 60 degrees from it); one belongs to the part nearest its midpoint. Corners are thus split
-// between their sides, and each side integrates with its own normal.
-Eigen::Vector2d part_force(const FlowDomain& d, int part, const Eigen::VectorXd& ux,
-                           const Eigen::VectorXd& uy, const Eigen::VectorXd& vx,
-                           const Eigen::VectorXd& vy, const Eigen::VectorXd& p, double nu) {
-  const Domain& domain = *d.geometry.domain;
-  NodeSet boundary(2);
-  std::vector<Index> index;
-  for (Index i = 0; i < d.nodes.size(); ++i)
-    if (d.nodes.tag(i).part >= 0) {
-      boundary.add(d.nodes.point(i), d.nodes.spacing(i), d.nodes.volume(i));
-      index.push_back(i);
-    }
-  const NeighbourSearch search(boundary);
-  const int parts = static_cast<int>(domain.part_names().size());
-  Eigen::Vector2d f = Eigen::Vector2d::Zero();
-  for (Index k = 0; k < boundary.size(); ++k) {
-    const Eigen::Vector2d x = boundary.point(k);
-    const std::vector<Index> near = search.nearest(boundary.point_data(k), 8);
-    std::vector<Eigen::Vector2d> halves;
-    for (std::size_t c = 1; c < near.size() && halves.size() < 2; ++c) {
-      const Eigen::Vector2d s = 0.5 * (boundary.point(near[c]) - x);
-      if (halves.empty() || s.normalized().dot(halves[0].normalized()) < 0.5) halves.push_back(s);
-    }
-    const Index i = index[static_cast<std::size_t>(k)];
-    const double sxx = -p[i] + 2.0 * nu * ux[i], syy = -p[i] + 2.0 * nu * vy[i],
-                 sxy = nu * (uy[i] + vx[i]);
-    for (const Eigen::Vector2d& s : halves) {
-      const Eigen::Vector3d mid(x.x() + 0.5 * s.x(), x.y() + 0.5 * s.y(), 0.0);
-      int nearest = -1;
-      double best = INFINITY;
-      for (int q = 0; q < parts; ++q)
-        if (const double dist = domain.distance_to_part(q, mid); dist < best) {
-          best = dist;
-          nearest = q;
-        }
-      if (nearest != part) continue;
-      const Eigen::Vector2d n = -domain.nearest_on_part(part, mid).normal.head<2>();
-      f += s.norm() * Eigen::Vector2d(sxx * n.x() + sxy * n.y(), sxy * n.x() + syy * n.y());
-    }
-  }
-  return f;
-}
+// The velocity (u, v) and pressure of a solve, with the velocity's first derivatives.
+struct FlowFields {
+  Eigen::VectorXd u, v, p, ux, uy, vx, vy;
+  Eigen::VectorXd vorticity() const { return vx - uy; }
+};
 
-void write_flow_vtk(const GeometryFlowParams& params, const FlowDomain& d, const Eigen::VectorXd& u,
-                    const Eigen::VectorXd& v, const Eigen::VectorXd& p,
-                    const Eigen::VectorXd& vorticity) {
-  PointFields fields;
-  Eigen::MatrixXd velocity(2, d.nodes.size());
-  velocity.row(0) = u.transpose();
-  velocity.row(1) = v.transpose();
-  Eigen::VectorXi part(d.nodes.size());
-  for (Index i = 0; i < d.nodes.size(); ++i) part[i] = d.nodes.tag(i).part;
-  fields.vectors.emplace_back("velocity", velocity);
-  fields.scalars.emplace_back("p", p);
-  fields.scalars.emplace_back("vorticity", vorticity);
-  fields.integers.emplace_back("part", part);
-  VtkSeriesWriter vtk(params.out, "flow", params.vtk_cells);
-  const std::shared_ptr<const Domain> domain = d.geometry.domain;
-  vtk.set_domain([domain](const Eigen::Vector3d& x) { return domain->contains(x); });
-  vtk.write(0.0, d.nodes, fields);
-}
+// What one solve measured (NaN where not asked for).
+struct FlowMeasures {
+  double drag = NAN, lift = NAN, drag_coefficient = NAN, lift_coefficient = NAN;
+  std::vector<double> probe_pressure;
+  double pressure_difference = NAN, recirculation_length = -1.0;
+};
 
-// The recirculation length along the segment a -> b: the distance from a to the first point
-// where the velocity along the segment turns from backward (< 0) to forward, linearly
-// interpolated between the samples; 0 when it is never backward. Throws when the backward flow
-// reaches b (the segment is too short).
-double recirculation_length(const NodeSet& nodes, const Eigen::VectorXd& u,
-                            const Eigen::VectorXd& v, const std::vector<double>& axis) {
-  constexpr Index samples = 1000;
-  const Eigen::Vector2d a(axis[0], axis[1]), b(axis[2], axis[3]);
-  const Eigen::Vector2d along = (b - a).normalized();
-  Eigen::MatrixXd points(2, samples);
-  for (Index k = 0; k < samples; ++k)
-    points.col(k) = a + (b - a) * (double(k) / double(samples - 1));
-  const SparseMatrix at = rbf_interpolation_matrix(nodes, points, 3);
-  const Eigen::VectorXd w = along.x() * (at * u) + along.y() * (at * v);
-  bool backward = false;
-  for (Index k = 1; k < samples; ++k) {
-    if (w[k] < 0.0) backward = true;
-    if (backward && w[k] >= 0.0) {
-      const double s = w[k - 1] / (w[k - 1] - w[k]);  // the zero between samples k - 1 and k
-      return (double(k - 1) + s) / double(samples - 1) * (b - a).norm();
-    }
-  }
-  if (backward)
-    throw RunError("--wake-axis: the flow is still backward at its end; give a longer axis");
-  return 0.0;
-}
+struct FlowSolve {
+  ContinuationResult steps;
+  double nu0 = 0.0;  // the continuation's first viscosity
+};
 
-std::vector<double> viscosities(const ContinuationResult& steps, double nu0) {
-  std::vector<double> out;
-  for (const ContinuationStep& s : steps.steps) out.push_back(nu0 / s.parameter);
-  return out;
-}
-
-GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& params) {
-  RunRecord& record = run.record();
-  const FlowDomain d = flow_domain(params);
-  const int force_part =
-      params.force_part.empty() ? -1 : d.geometry.domain->part_index(params.force_part);
-  record.lap("setup");
-  auto engine = make_engine(params.method, 2);
-  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  const Operators ops = build_operators(d.nodes, *engine, wanted);
-  record.lap("operator_build");
+// Newton on d's nodes from x (the unknowns u, v, p, node-major per field). From rest (first)
+// a continuation in the viscosity from nu0 = U L (a Reynolds number of one) down to nu, each
+// solve from the last: the parameter is nu0 / nu_current, from 1 to nu0 / nu; from a state
+// transferred onto refined nodes one solve at nu, and from rest again if that one fails.
+FlowSolve solve_flow(RunRecord& record, const GeometryFlowParams& params, const FlowDomain& d,
+                     const Operators& ops, Eigen::VectorXd& x, bool first) {
   FlowParams fp;
   fp.nu = params.nu;
   SteadyFlowSystem system(
@@ -211,46 +91,224 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
     system.set_pressure_stabilisation(params.pressure_stabilisation, speed,
                                       params.wall_pressure_smoothing);
   NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(system.size());
-  // Continuation in the viscosity from nu0 = U L (a Reynolds number of one) down to nu, each
-  // solve from the last: the parameter is nu0 / nu_current, from 1 to nu0 / nu.
-  const double nu0 = std::max(params.nu, speed * length);
-  const ContinuationResult steps = record.run([&] {
+  FlowSolve s;
+  s.nu0 = std::max(params.nu, speed * length);
+  const double target = s.nu0 / params.nu, start = first ? 1.0 : target;
+  s.steps = record.run([&] {
     return solve_with_continuation(
-        newton, x, [&](double q) { system.set_viscosity(nu0 / q); }, 1.0, nu0 / params.nu, 4.0,
+        newton, x, [&](double q) { system.set_viscosity(s.nu0 / q); }, start, target, 4.0,
         params.newton.max_solves, "flow");
   });
-  if (!steps.at_target()) throw RunError(continuation_failure("flow", nu0 / params.nu, steps));
-  const NewtonReport& report = steps.steps.back().report;
-  GeometryFlowResult r;
-  r.nodes = d.nodes.size();
-  r.converged = report.converged;
-  r.newton_iterations = report.iterations;
+  if (!first && !s.steps.at_target()) {
+    std::printf("flow: Newton from the transferred state did not converge (%s); again from rest\n",
+                s.steps.steps.empty() ? "no solve" : s.steps.steps.back().report.reason.c_str());
+    x.setZero();
+    return solve_flow(record, params, d, ops, x, true);
+  }
+  if (!s.steps.at_target()) throw RunError(continuation_failure("flow", target, s.steps));
+  return s;
+}
+
+FlowFields flow_fields(const FlowDomain& d, const Operators& ops, const Eigen::VectorXd& x) {
   const Index n = d.nodes.size();
-  const Eigen::VectorXd u = x.segment(0, n), v = x.segment(n, n), p = x.segment(2 * n, n);
+  FlowFields f;
+  f.u = x.segment(0, n);
+  f.v = x.segment(n, n);
+  f.p = x.segment(2 * n, n);
   const SparseMatrix &dx = ops.get(Op::Dx), &dy = ops.get(Op::Dy);
-  const Eigen::VectorXd ux = dx * u, uy = dy * u, vx = dx * v, vy = dy * v;
-  if (force_part >= 0) {
-    const Eigen::Vector2d f = part_force(d, force_part, ux, uy, vx, vy, p, params.nu);
-    r.drag = f.x();
-    r.lift = f.y();
+  f.ux = dx * f.u;
+  f.uy = dy * f.u;
+  f.vx = dx * f.v;
+  f.vy = dy * f.v;
+  return f;
+}
+
+FlowMeasures measure_flow(const GeometryFlowParams& params, const FlowDomain& d,
+                          const FlowFields& f) {
+  FlowMeasures m;
+  if (!params.force_part.empty()) {
+    const int part = d.geometry.domain->part_index(params.force_part);
+    const Eigen::Vector2d force = part_force(d, part, f.ux, f.uy, f.vx, f.vy, f.p, params.nu);
+    m.drag = force.x();
+    m.lift = force.y();
     if (params.reference_speed > 0.0) {
       const double scale =
           2.0 / (params.reference_speed * params.reference_speed * params.reference_length);
-      r.drag_coefficient = scale * r.drag;
-      r.lift_coefficient = scale * r.lift;
+      m.drag_coefficient = scale * m.drag;
+      m.lift_coefficient = scale * m.lift;
     }
   }
   if (!params.probes.empty()) {
     const Eigen::Map<const Eigen::MatrixXd> points(params.probes.data(), 2,
                                                    Index(params.probes.size() / 2));
-    const Eigen::VectorXd at = rbf_interpolation_matrix(d.nodes, points, 3) * p;
-    r.probe_pressure.assign(at.data(), at.data() + at.size());
+    const Eigen::VectorXd at = rbf_interpolation_matrix(d.nodes, points, 3) * f.p;
+    m.probe_pressure.assign(at.data(), at.data() + at.size());
+    if (m.probe_pressure.size() >= 2)
+      m.pressure_difference = m.probe_pressure[0] - m.probe_pressure[1];
   }
   if (!params.wake_axis.empty())
-    r.recirculation_length = recirculation_length(d.nodes, u, v, params.wake_axis);
-  if (params.write_vtk) write_flow_vtk(params, d, u, v, p, vx - uy);
-  record.lap("output");
+    m.recirculation_length = recirculation_length(d.nodes, f.u, f.v, params.wake_axis);
+  return m;
+}
+
+void write_flow_frame(VtkSeriesWriter& vtk, int cycle, const FlowDomain& d, const FlowFields& f) {
+  PointFields fields;
+  Eigen::MatrixXd velocity(2, d.nodes.size());
+  velocity.row(0) = f.u.transpose();
+  velocity.row(1) = f.v.transpose();
+  Eigen::VectorXi part(d.nodes.size());
+  for (Index i = 0; i < d.nodes.size(); ++i) part[i] = d.nodes.tag(i).part;
+  fields.vectors.emplace_back("velocity", velocity);
+  fields.scalars.emplace_back("p", f.p);
+  fields.scalars.emplace_back("vorticity", f.vorticity());
+  fields.integers.emplace_back("part", part);
+  vtk.write(double(cycle), d.nodes, fields);
+}
+
+// The refinement indicator: eta_i = h_i |grad omega|_i, the change of the vorticity (the
+// velocity's gradient) across a node's spacing, the size of the error of the wall shear that
+// the traction integrates: large in the boundary layers and the wake's shear layers. (Measured
+// on the DFG channel against h^2 |grad omega|, h^3 |grad omega|, h |omega| and h^2 |L w|: the
+// closest c_D and c_L per node; docs/geometry.md.)
+Eigen::VectorXd vorticity_indicator(const FlowDomain& d, const Operators& ops,
+                                    const FlowFields& f) {
+  const Eigen::VectorXd w = f.vorticity();
+  const Eigen::VectorXd wx = ops.get(Op::Dx) * w, wy = ops.get(Op::Dy) * w;
+  Eigen::VectorXd eta(d.nodes.size());
+  for (Index i = 0; i < d.nodes.size(); ++i) eta[i] = d.nodes.spacing(i) * std::hypot(wx[i], wy[i]);
+  return eta;
+}
+
+// The indicator's value above which the refine_fraction of the nodes lies.
+double refine_threshold(const Eigen::VectorXd& eta, double refine_fraction) {
+  std::vector<double> sorted(eta.data(), eta.data() + eta.size());
+  const std::size_t k =
+      static_cast<std::size_t>(std::floor((1.0 - refine_fraction) * double(sorted.size() - 1)));
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());
+  return sorted[k];
+}
+
+// The solve's state moved onto refined nodes: RBF interpolation of u, v and p (exact at the
+// nodes that stay), the walls' velocities as prescribed.
+Eigen::VectorXd transfer_state(const FlowDomain& from, const FlowFields& f, const FlowDomain& to) {
+  const SparseMatrix t = rbf_interpolation_matrix(from.nodes, to.nodes.positions(), 3);
+  const Index n = to.nodes.size();
+  Eigen::VectorXd x(3 * n);
+  x.segment(0, n) = t * f.u;
+  x.segment(n, n) = t * f.v;
+  x.segment(2 * n, n) = t * f.p;
+  for (Index i : to.walls) {
+    x[i] = to.wall_velocity[static_cast<std::size_t>(i)].x();
+    x[n + i] = to.wall_velocity[static_cast<std::size_t>(i)].y();
+  }
+  return x;
+}
+
+std::vector<double> viscosities(const FlowSolve& s) {
+  std::vector<double> out;
+  for (const ContinuationStep& step : s.steps.steps) out.push_back(s.nu0 / step.parameter);
+  return out;
+}
+
+CsvTable cycles_table() {
+  return CsvTable(
+      {"cycle", "nodes", "newton_iterations", "drag", "lift", "c_d", "c_l", "delta_p", "l_a"},
+      {"meshfree flow: one row per solve (cycle 0 on the generated nodes, then one "
+       "per refinement); nan where not measured"});
+}
+
+Json cycle_json(int cycle, Index nodes, const NewtonReport& report, const FlowMeasures& m) {
+  auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+  return {{"cycle", cycle},
+          {"nodes", nodes},
+          {"newton_iterations", report.iterations},
+          {"drag", number(m.drag)},
+          {"lift", number(m.lift)},
+          {"c_d", number(m.drag_coefficient)},
+          {"c_l", number(m.lift_coefficient)},
+          {"delta_p", number(m.pressure_difference)},
+          {"l_a", m.recirculation_length >= 0.0 ? Json(m.recirculation_length) : Json(nullptr)}};
+}
+
+void print_cycle(const GeometryFlowParams& params, int cycle, Index nodes,
+                 const NewtonReport& report, const FlowMeasures& m) {
+  std::printf("flow: cycle %d, %ld nodes, Newton %s in %d steps\n", cycle, static_cast<long>(nodes),
+              report.converged ? "converged" : "did not converge", report.iterations);
+  if (!params.force_part.empty())
+    std::printf("force on %s: drag %.8g lift %.8g; c_D %.6f c_L %.6f\n", params.force_part.c_str(),
+                m.drag, m.lift, m.drag_coefficient, m.lift_coefficient);
+  if (m.probe_pressure.size() >= 2)
+    std::printf("pressure difference between the first two probes %.6f\n", m.pressure_difference);
+  if (m.recirculation_length >= 0.0)
+    std::printf("recirculation length %.6f\n", m.recirculation_length);
+  std::fflush(stdout);
+}
+
+// The solve -> estimate -> refine loop (deal.II's step-6 on the flow): cycle 0 solves on the
+// generated nodes; each further cycle marks the refine_fraction of the nodes with the largest
+// vorticity indicator, refines them (adapt/domain_nodes: edge midpoints, along the boundary on
+// the parts), rebuilds the operators and solves again from the transferred state. Every solve
+// writes a frame (time = its cycle) and a row of cycles.csv.
+GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& params) {
+  RunRecord& record = run.record();
+  FillParams fill;
+  FlowDomain d = generated_flow_domain(params, fill);
+  DomainNodes refinement(d.geometry.domain, d.nodes, params.adapt_cycles);
+  record.lap("setup");
+  auto engine = make_engine(params.method, 2);
+  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  std::optional<VtkSeriesWriter> vtk;
+  if (params.write_vtk) {
+    vtk.emplace(params.out, "flow", params.vtk_cells);
+    const std::shared_ptr<const Domain> domain = d.geometry.domain;
+    vtk->set_domain([domain](const Eigen::Vector3d& x) { return domain->contains(x); });
+  }
+  CsvTable cycles = cycles_table();
+  Json cycle_rows = Json::array();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
+  GeometryFlowResult r;
+  FlowMeasures m;
+  FlowSolve solve;
+  for (int cycle = 0;; ++cycle) {
+    const Operators ops = build_operators(d.nodes, *engine, wanted);
+    record.lap("operator_build");
+    solve = solve_flow(record, params, d, ops, x, cycle == 0);
+    const NewtonReport& report = solve.steps.steps.back().report;
+    const FlowFields f = flow_fields(d, ops, x);
+    m = measure_flow(params, d, f);
+    if (vtk) write_flow_frame(*vtk, cycle, d, f);
+    cycles.add_row({double(cycle), double(d.nodes.size()), double(report.iterations), m.drag,
+                    m.lift, m.drag_coefficient, m.lift_coefficient, m.pressure_difference,
+                    m.recirculation_length >= 0.0 ? m.recirculation_length : NAN});
+    cycles.write(params.out / "cycles.csv");
+    cycle_rows.push_back(cycle_json(cycle, d.nodes.size(), report, m));
+    print_cycle(params, cycle, d.nodes.size(), report, m);
+    record.lap("output");
+    r.newton_iterations += report.iterations;
+    if (cycle == params.adapt_cycles) break;
+    const Eigen::VectorXd eta = vorticity_indicator(d, ops, f);
+    refinement.adapt(eta, refine_threshold(eta, params.refine_fraction), -INFINITY);
+    FlowDomain refined;
+    refined.geometry = d.geometry;
+    refined.nodes = refinement.node_set();
+    if (refined.nodes.size() > fill.max_nodes)
+      throw RunError("refinement cycle " + std::to_string(cycle + 1) + " would have " +
+                     std::to_string(refined.nodes.size()) + " nodes, more than " + fill.bound +
+                     " (" + std::to_string(fill.max_nodes) + ")");
+    apply_flow_conditions(refined);
+    x = transfer_state(d, f, refined);
+    d = std::move(refined);
+    record.lap("refinement");
+  }
+  const NewtonReport& report = solve.steps.steps.back().report;
+  r.nodes = d.nodes.size();
+  r.converged = report.converged;
+  r.drag = m.drag;
+  r.lift = m.lift;
+  r.drag_coefficient = m.drag_coefficient;
+  r.lift_coefficient = m.lift_coefficient;
+  r.probe_pressure = m.probe_pressure;
+  r.recirculation_length = m.recirculation_length;
   Json& s = record.summary();
   s["parameters"] = {{"geometry", params.geometry.string()},
                      {"nu", params.nu},
@@ -259,35 +317,20 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
                      {"reference_speed", params.reference_speed},
                      {"reference_length", params.reference_length},
                      {"seed", params.seed},
+                     {"adapt_cycles", params.adapt_cycles},
+                     {"refine_fraction", params.refine_fraction},
                      {"out", params.out.string()}};
-  s["metrics"] = {{"nodes", r.nodes},
-                  {"walls", d.walls.size()},
-                  {"outflow", d.outflow.size()},
-                  {"newton",
-                   {{"converged", report.converged},
-                    {"reason", report.reason},
-                    {"iterations", report.iterations},
-                    {"residuals", report.residuals},
-                    {"continuation_viscosities", viscosities(steps, nu0)}}},
-                  {"drag", r.drag},
-                  {"lift", r.lift},
-                  {"drag_coefficient", r.drag_coefficient},
-                  {"lift_coefficient", r.lift_coefficient},
-                  {"probe_pressure", r.probe_pressure}};
-  if (r.probe_pressure.size() >= 2)
-    s["metrics"]["pressure_difference"] = r.probe_pressure[0] - r.probe_pressure[1];
-  if (r.recirculation_length >= 0.0) s["metrics"]["recirculation_length"] = r.recirculation_length;
-  std::printf("flow: %ld nodes, Newton %s in %d steps\n", static_cast<long>(r.nodes),
-              report.converged ? "converged" : "did not converge", report.iterations);
-  if (force_part >= 0)
-    std::printf("force on %s: drag %.8g lift %.8g; c_D %.6f c_L %.6f\n", params.force_part.c_str(),
-                r.drag, r.lift, r.drag_coefficient, r.lift_coefficient);
-  if (r.probe_pressure.size() >= 2)
-    std::printf("pressure difference between the first two probes %.6f\n",
-                r.probe_pressure[0] - r.probe_pressure[1]);
-  if (r.recirculation_length >= 0.0)
-    std::printf("recirculation length %.6f\n", r.recirculation_length);
-  std::fflush(stdout);
+  Json& metrics = s["metrics"];
+  metrics = cycle_json(params.adapt_cycles, r.nodes, report, m);
+  metrics["walls"] = d.walls.size();
+  metrics["outflow"] = d.outflow.size();
+  metrics["newton"] = {{"converged", report.converged},
+                       {"reason", report.reason},
+                       {"iterations", report.iterations},
+                       {"residuals", report.residuals},
+                       {"continuation_viscosities", viscosities(solve)}};
+  metrics["probe_pressure"] = m.probe_pressure;
+  metrics["cycles"] = cycle_rows;
   if (!report.converged)
     throw RunError("Newton did not converge (" + report.reason + ", " +
                    std::to_string(report.iterations) + " steps)");
@@ -327,6 +370,12 @@ void GeometryFlowParams::validate() const {
                      " numbers");
   require_param(max_nodes >= 1 && max_nodes <= 20000000, "--max-nodes", double(max_nodes),
                 "in [1, 2e7]");
+  require_param(adapt_cycles >= 0 && adapt_cycles <= 12, "--adapt-cycles", adapt_cycles,
+                "in [0, 12]");
+  require_param(refine_fraction > 0.0 && refine_fraction < 1.0, "--refine-fraction",
+                refine_fraction, "in (0, 1)");
+  refuse_unused(adapt_cycles == 0 && refine_fraction != GeometryFlowParams{}.refine_fraction,
+                "--refine-fraction", refine_fraction, "applies only with --adapt-cycles > 0");
   method.validate();
   newton.validate();
   check_flow_geometry(read(), *this);  // before MPI starts: bad input costs none

@@ -1,17 +1,18 @@
 // meshfree flow: steady incompressible Navier–Stokes (SPEC §5, the steady system of
 // core/flow/steady_flow_system) on a domain a user describes in a geometry file, with its
 // conditions attached by part name ([boundary]: wall, inflow, outflow), solved by Newton
-// (PETSc SNES) from rest on Poisson-disk nodes (core/nodes/poisson_fill). Reports the force on
-// a named part from the traction — pressure and viscous stress integrated with the exact
-// normals, F = sum_i ds_i sigma_i . n_i (n out of the body, sigma = -p I + nu (grad w +
-// grad w^T), unit density) — as drag and lift (and coefficients 2 F / (U^2 L) when a reference
-// speed and length are given), and the pressure at probe points (RBF interpolation). Writes
-// flow.pvd (u, p, vorticity, part; the cells inside the domain) and summary.json. Newton runs
-// a continuation in nu from U L (Reynolds number one) with full steps; the pressure smoothing
-// of SteadyFlowSystem is on by default. Experimental: exact on plane Poiseuille flow
-// (examples/geometry/channel_flow.toml); on the DFG benchmark 2D-1 (Schäfer & Turek 1996,
-// examples/geometry/dfg2d_re20.toml) the drag converges with the nodes, the lift not yet
-// (docs/geometry.md).
+// (PETSc SNES) from rest on Poisson-disk nodes (core/nodes/poisson_fill), with a continuation
+// in nu from U L (Reynolds number one) and full steps; the pressure smoothing of
+// SteadyFlowSystem is on by default. Reports the force on a named part from the traction
+// (problems/common/flow_domain) as drag and lift (and coefficients 2 F / (U^2 L) when a
+// reference speed and length are given), the pressure at probe points (RBF interpolation) and
+// the recirculation length. With --adapt-cycles K it then runs K cycles of solve -> estimate ->
+// refine (a vorticity indicator, adapt/domain_nodes' insertion along the boundary, operators
+// rebuilt, Newton from the transferred state). Writes flow.pvd (a frame per solve: u, p,
+// vorticity, part; the cells inside the domain), cycles.csv and summary.json. Experimental:
+// exact on plane Poiseuille flow (examples/geometry/channel_flow.toml); on the DFG benchmark
+// 2D-1 (Schäfer & Turek 1996, examples/geometry/dfg2d_re20.toml) within 0.05-0.3 % in c_D on
+// 17,000 nodes (docs/geometry.md).
 #pragma once
 
 #include <filesystem>
@@ -38,7 +39,10 @@ struct GeometryFlowParams : RunOutput, GeometryOption {
   // alpha and beta of SteadyFlowSystem's pressure smoothing (interior and wall rows)
   double pressure_stabilisation = 0.2, wall_pressure_smoothing = 1.0;
   std::uint64_t seed = 1;
-  long max_nodes = 2000000;
+  long max_nodes = 2000000;  // the generated nodes and every refinement's
+  // --adapt-cycles: refinements after the first solve, each followed by a solve (0: none)
+  int adapt_cycles = 0;
+  double refine_fraction = 0.2;  // the share of nodes refined per cycle
   MethodParams method;
   NewtonParams newton;
   GeometryFlowParams() : RunOutput("runs/flow") {

@@ -21,10 +21,10 @@ s = json.load(open(sys.argv[1]))
 m = s["metrics"]
 assert s["status"] == "ok", s["status"]
 assert m["newton"]["converged"], m["newton"]
-assert m["recirculation_length"] == 0.0, m["recirculation_length"]  # no backward flow
-for key, exact in (("drag", 1.2), ("lift", -2.4), ("pressure_difference", 1.2)):
+assert m["l_a"] == 0.0, m["l_a"]  # no backward flow
+for key, exact in (("drag", 1.2), ("lift", -2.4), ("delta_p", 1.2)):
     assert abs(m[key] - exact) < 1e-8, (key, m[key], exact)
-print("expect_flow: channel drag", m["drag"], "lift", m["lift"], "dp", m["pressure_difference"])
+print("expect_flow: channel drag", m["drag"], "lift", m["lift"], "dp", m["delta_p"])
 P
 [ -s "$out/channel/flow_0000.vtu" ] || fail "no flow_0000.vtu"
 
@@ -40,8 +40,8 @@ P
 /usr/bin/python3 - "$out/dfg/summary.json" <<'P' || fail "DFG 2D-1's coefficients are beyond their bounds"
 import json, sys
 m = json.load(open(sys.argv[1]))["metrics"]
-cd, cl, dp = m["drag_coefficient"], m["lift_coefficient"], m["pressure_difference"]
-la = m["recirculation_length"]
+cd, cl, dp = m["c_d"], m["c_l"], m["delta_p"]
+la = m["l_a"]
 print(f"expect_flow: DFG 2D-1 on {m['nodes']} nodes: c_D {cd:.4f} c_L {cl:.4f} dp {dp:.5f} L_a {la:.5f}")
 assert 0.080 < la < 0.088, la
 assert abs(cd / 5.57953523384 - 1) < 0.025, cd

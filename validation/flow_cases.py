@@ -1,0 +1,122 @@
+"""The flow cases on a user's geometry: the DFG benchmark 2D-1 (Schäfer & Turek 1996, steady flow
+around a cylinder at Re 20) with `meshfree flow` on examples/geometry/dfg2d_re20.toml, on the
+generated nodes of two spacings and through the solve -> estimate -> refine cycles, against the
+benchmark's converged reference values (John & Matthies 2001; Schäfer & Turek's 1996 interval for
+the recirculation length). Returns (checks, figure files, a paragraph for results.md)."""
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from runner import Check  # noqa: E402
+from tables import ROOT, read_csv, read_summary  # noqa: E402
+
+# The converged values of 2D-1 and the 1996 interval of the recirculation length.
+REFERENCE = {"c_d": 5.57953523384, "c_l": 0.010618937712, "delta_p": 0.11752016697}
+L_A_INTERVAL = (0.0842, 0.0852)
+GEOMETRY = os.path.join(ROOT, "examples", "geometry", "dfg2d_re20.toml")
+MEASURE = ["--force-part", "cylinder", "--reference-speed", "0.2", "--reference-length", "0.1",
+           "--probes", "0.15,0.2,0.25,0.2", "--wake-axis", "0.25,0.2,2.2,0.2"]
+
+
+def _spacing_copy(out, h, h_cylinder):
+    """The geometry file with the spacing h (h_cylinder on the cylinder), written beside the runs."""
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, f"dfg2d_re20_h{h}.toml")
+    text = open(GEOMETRY).read().replace("\nh = 0.02\n", f"\nh = {h}\n").replace("\nh = 0.003\n", f"\nh = {h_cylinder}\n")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def _errors(m):
+    return {k: m[k] / v - 1.0 for k, v in REFERENCE.items()}
+
+
+def _flow_figure(adaptive_dir, last_cycle, uniform, cycles, figdir):
+    """Left: |c_D error| against nodes, generated and refined; right: the refined nodes around
+    the cylinder, coloured by the vorticity."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    ax = axes[0]
+    if uniform:
+        ax.loglog([n for n, _ in uniform], [abs(e) for _, e in uniform], "s-", label="generated nodes (the graded fill)")
+    ax.loglog(cycles["nodes"], [abs(c / REFERENCE["c_d"] - 1) for c in cycles["c_d"]], "o-", label="refinement cycles")
+    ax.axhline(1e-3, color="k", lw=0.8, ls="--", label="0.1 %")
+    ax.set_xlabel("nodes")
+    ax.set_ylabel("|c_D / c_D,ref - 1|")
+    ax.set_title("DFG 2D-1: drag coefficient")
+    ax.legend(fontsize=7)
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(os.path.join(adaptive_dir, f"flow_{last_cycle:04d}.vtu"))
+    r.Update()
+    x = vtk_to_numpy(r.GetOutput().GetPoints().GetData())
+    w = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("vorticity"))
+    near = (x[:, 0] < 0.7)
+    ax = axes[1]
+    sc = ax.scatter(x[near, 0], x[near, 1], c=np.clip(w[near], -30, 30), s=1.5, cmap="RdBu_r")
+    ax.set_aspect("equal")
+    ax.set_xlim(0.0, 0.7)
+    ax.set_ylim(0.0, 0.41)
+    ax.set_title(f"cycle {last_cycle}: {len(x)} nodes (x < 0.7 shown), vorticity")
+    fig.colorbar(sc, ax=ax, shrink=0.7)
+    fig.tight_layout()
+    path = os.path.join(figdir, "dfg2d1.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def dfg2d1(r, figdir):
+    """DFG 2D-1: c_D, c_L, delta p and L_a on generated and adaptively refined nodes."""
+    spacings = [(0.02, 0.003)] if r.quick else [(0.02, 0.003), (0.01, 0.002), (0.007, 0.0015)]
+    cycles_wanted = 2 if r.quick else 4
+    uniform_dirs = []
+    for h, hc in spacings:
+        g = GEOMETRY if h == 0.02 else _spacing_copy(r.out, h, hc)
+        d = r.run(f"dfg2d1_uniform_h{h}", ["flow", "--geometry", g] + MEASURE + ["--no-vtk"], cost=0.5 / h)
+        uniform_dirs.append((h, d))
+    a = r.run(f"dfg2d1_adaptive_{cycles_wanted}cycles",
+              ["flow", "--geometry", GEOMETRY] + MEASURE + ["--adapt-cycles", str(cycles_wanted)], cost=10)
+    checks, uniform, lines = [], [], []
+    for h, d in uniform_dirs:
+        if d is None:
+            checks.append(Check("dfg2d1", f"uniform h {h} run", float("nan"), 0.0))
+            continue
+        m = read_summary(d)["metrics"]
+        e = _errors(m)
+        uniform.append((m["nodes"], e["c_d"]))
+        lines.append(f"generated nodes, h = {h}: {m['nodes']} nodes, c_D {m['c_d']:.5f} ({e['c_d']:+.2%}), "
+                     f"c_L {m['c_l']:.5f}, delta p {m['delta_p']:.5f} ({e['delta_p']:+.2%}), L_a {m['l_a']:.5f}.")
+    if uniform_dirs[-1][1] is not None:
+        m = read_summary(uniform_dirs[-1][1])["metrics"]
+        h = uniform_dirs[-1][0]
+        # The bars hold for the finest spacing of the full run (--quick has only the coarsest).
+        quick = r.quick
+        checks.append(Check("dfg2d1", f"uniform_h{h} |c_D error|", abs(_errors(m)["c_d"]), None if quick else 5e-3,
+                            "<=", "converged reference (John & Matthies 2001)"))
+        checks.append(Check("dfg2d1", f"uniform_h{h} |L_a - 0.0847|", abs(m["l_a"] - 0.0847),
+                            None if quick else 5e-4, "<=", "Schäfer & Turek 1996 interval"))
+    if a is None:
+        checks.append(Check("dfg2d1", "adaptive run", float("nan"), 0.0))
+        return checks, [], " ".join(lines)
+    s = read_summary(a)
+    m = s["metrics"]
+    e = _errors(m)
+    cycles = read_csv(os.path.join(a, "cycles.csv"))
+    checks.append(Check("dfg2d1", f"adaptive ({m['nodes']} nodes) |c_D error|", abs(e["c_d"]), 1e-3, "<=",
+                        "converged reference (John & Matthies 2001)"))
+    checks.append(Check("dfg2d1", f"adaptive ({m['nodes']} nodes) |delta p error| (target 0.1 %)", abs(e["delta_p"]), None))
+    checks.append(Check("dfg2d1", f"adaptive ({m['nodes']} nodes) |c_L error| (target 2 %)", abs(e["c_l"]), None))
+    lines.append(f"refinement cycles: nodes {', '.join(str(int(n)) for n in cycles['nodes'])}; c_D "
+                 f"{', '.join(f'{c:.5f}' for c in cycles['c_d'])}; last c_L {m['c_l']:.5f}, delta p "
+                 f"{m['delta_p']:.5f} ({e['delta_p']:+.2%}), L_a {m['l_a']:.5f}; {s['timings']['total']:.1f} s.")
+    figure = _flow_figure(a, int(cycles["cycle"][-1]), uniform, cycles, figdir)
+    text = ("DFG benchmark 2D-1 (Re 20, RBF-FD degree 3, the pressure smoothing's defaults): " + " ".join(lines) +
+            f" Reference c_D {REFERENCE['c_d']}, c_L {REFERENCE['c_l']}, delta p {REFERENCE['delta_p']}, "
+            f"L_a in [{L_A_INTERVAL[0]}, {L_A_INTERVAL[1]}].")
+    return checks, [figure], text
