@@ -54,8 +54,9 @@ add_executable(meshfree_tests
   adapt/test_spacing_layout.cpp
   adapt/test_solution_transfer.cpp
 )
+find_package(LAPACK REQUIRED)  # the stability tests' eigenvalues (tests/support/laplacian_spectrum)
 target_link_libraries(meshfree_tests PRIVATE meshfree_problems Catch2::Catch2
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOXML)
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOXML LAPACK::LAPACK)
 target_include_directories(meshfree_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(meshfree_tests PRIVATE
   MESHFREE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

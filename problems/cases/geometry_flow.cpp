@@ -234,9 +234,11 @@ void print_cycle(const GeometryFlowParams& params, int cycle, Index nodes,
                  const NewtonReport& report, const FlowMeasures& m) {
   std::printf("flow: cycle %d, %ld nodes, Newton %s in %d steps\n", cycle, static_cast<long>(nodes),
               report.converged ? "converged" : "did not converge", report.iterations);
-  if (!params.force_part.empty())
+  if (!params.force_part.empty() && std::isfinite(m.drag_coefficient))
     std::printf("force on %s: drag %.8g lift %.8g; c_D %.6f c_L %.6f\n", params.force_part.c_str(),
                 m.drag, m.lift, m.drag_coefficient, m.lift_coefficient);
+  else if (!params.force_part.empty())
+    std::printf("force on %s: drag %.8g lift %.8g\n", params.force_part.c_str(), m.drag, m.lift);
   if (m.probe_pressure.size() >= 2)
     std::printf("pressure difference between the first two probes %.6f\n", m.pressure_difference);
   if (m.recirculation_length >= 0.0)

@@ -4,9 +4,9 @@
 # lies in the channel outside the cylinder, the refined nodes on the cylinder lie on it, and the
 # drag coefficient moves towards the reference c_D = 5.57953523384 (measured: +0.61 % on the
 # generated nodes, -0.22 % and -0.005 % after one and two cycles, docs/geometry.md); Newton
-# restarts from the transferred state in fewer steps than the first solve's continuation. A
-# refinement beyond --max-nodes stops with exit 3 and a failed summary; the adaptive options
-# are checked.
+# restarts from the transferred state in fewer steps than the first solve's continuation. Plane
+# Poiseuille flow stays exact through the cycles. A refinement beyond --max-nodes stops with
+# exit 3 and a failed summary; the adaptive options are checked.
 # Usage: expect_flow_adaptive.sh EXE OUT
 set -u
 exe=$1 out=$2
@@ -56,12 +56,29 @@ for k in range(3):
     prev_on = on.sum()
 P
 
+# Plane Poiseuille flow through two cycles: exact on the refined nodes too (the floor's drag 1.2
+# and lift -2.4, the probes' 1.2), and the transferred state already the solution (RBF
+# interpolation of degree 3 is exact on its quadratic velocity): Newton takes no step.
+channel=(flow --geometry "$examples/channel_flow.toml" --nu 0.1 --force-part floor --probes 0.5,0.5,1.5,0.5)
+"$exe" "${channel[@]}" --adapt-cycles 2 --no-vtk --out "$out/channel" >"$out/channel.log" 2>&1 ||
+  fail "the adaptive channel failed: $(tail -3 "$out/channel.log")"
+/usr/bin/python3 - "$out/channel" <<'P' || fail "the adaptive channel is not exact"
+import csv, sys
+rows = [r for r in csv.DictReader(l for l in open(f"{sys.argv[1]}/cycles.csv") if not l.startswith("#"))]
+assert len(rows) == 3 and int(rows[0]["nodes"]) < int(rows[1]["nodes"]) < int(rows[2]["nodes"]), rows
+for r in rows:
+    for key, exact in (("drag", 1.2), ("lift", -2.4), ("delta_p", 1.2)):
+        assert abs(float(r[key]) - exact) < 1e-8, (r["cycle"], key, r[key])
+assert [int(r["newton_iterations"]) for r in rows[1:]] == [0, 0], rows
+print("expect_flow_adaptive: channel exact on", [int(r["nodes"]) for r in rows], "nodes")
+P
+
 subcommand=flow
 . "$(dirname "$0")/refusal_helpers.sh"
-"$exe" "${dfg[@]}" --adapt-cycles 1 --max-nodes 3000 --no-vtk --out "$out/bound" >"$out/bound.log" 2>&1
+"$exe" "${channel[@]}" --adapt-cycles 1 --max-nodes 250 --no-vtk --out "$out/bound" >"$out/bound.log" 2>&1
 rc=$?
 [ $rc -eq 3 ] || fail "a refinement beyond --max-nodes: exit $rc, not 3: $(tail -2 "$out/bound.log")"
-grep -q "refinement cycle 1 would have [0-9]* nodes, more than --max-nodes (3000)" "$out/bound.log" ||
+grep -q "refinement cycle 1 would have [0-9]* nodes, more than --max-nodes (250)" "$out/bound.log" ||
   fail "no message for the refinement beyond --max-nodes: $(tail -2 "$out/bound.log")"
 grep -q '"status": "failed"' "$out/bound/summary.json" || fail "the bounded run's summary is not failed"
 [ "$(grep -vc '^#' "$out/bound/cycles.csv")" -eq 2 ] || fail "the bounded run lost its first cycle's row"

@@ -36,9 +36,9 @@ inline double pressure_coupling(const NodeSet& nodes, const MethodParams& p) {
   constexpr int k = 4, sweeps = 40;  // subspace size, inverse iterations
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, k), y(n, k);
   for (Index i = 0; i < n; ++i) x(i, i % k) = 1.0 + 0.1 * double(i % 7);
-  auto apply_inverse = [&]() {  // y = (A^T A)^-1 x
-    for (int c = 0; c < k; ++c)
-      y.col(c) = lu.solve(Eigen::VectorXd(lut.solve(Eigen::VectorXd(x.col(c)))));
+  auto apply_inverse = [&]() {  // y = (A^T A)^-1 x, the k columns in one pass
+    const Eigen::MatrixXd z = lut.solve(x);
+    y = lu.solve(z);
   };
   for (int s = 0; s < sweeps; ++s) {
     apply_inverse();

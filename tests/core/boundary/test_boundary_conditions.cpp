@@ -5,13 +5,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
-
 #include "adapt/node_layouts.hpp"
 #include "core/boundary/boundary_conditions.hpp"
 #include "core/nodes/node_generators.hpp"
 #include "core/weights/engine_registry.hpp"
 #include "problems/common/error_norms.hpp"
+#include "support/laplacian_spectrum.hpp"
 #include "support/polynomial_fields.hpp"
 
 using namespace meshfree;
@@ -138,7 +137,7 @@ double heat_operator_max_real(NodeSet nodes, double dx, bool decoupled) {
     const Eigen::VectorXd y = L * f;
     for (std::size_t r = 0; r < inner.size(); ++r) a(r, c) = y[inner[r]];
   }
-  return Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().real().maxCoeff() * dx * dx;
+  return test::max_real_part(a) * dx * dx;
 }
 
 }  // namespace
