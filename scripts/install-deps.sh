@@ -13,7 +13,7 @@ packages=(
   build-essential cmake
   libeigen3-dev libnanoflann-dev libcgal-dev libtoml11-dev libvtk9-dev
   catch2 libcli11-dev nlohmann-json3-dev
-  petsc-dev libopenmpi-dev openmpi-bin pkg-config libopenblas0-openmp
+  petsc-dev libopenmpi-dev openmpi-bin pkg-config libopenblas0-openmp liblapack-dev
   python3-numpy python3-matplotlib python3-vtk9
   pybind11-dev python3-dev python3-scipy python3-pytest
   clang-format procps
