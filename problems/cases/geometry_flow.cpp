@@ -246,65 +246,58 @@ void print_cycle(const GeometryFlowParams& params, int cycle, Index nodes,
   std::fflush(stdout);
 }
 
-// The solve -> estimate -> refine loop (deal.II's step-6 on the flow): cycle 0 solves on the
-// generated nodes; each further cycle marks the refine_fraction of the nodes with the largest
-// vorticity indicator, refines them (adapt/domain_nodes: edge midpoints, along the boundary on
-// the parts), rebuilds the operators and solves again from the transferred state. Every solve
-// writes a frame (time = its cycle) and a row of cycles.csv.
-GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& params) {
-  RunRecord& record = run.record();
-  FillParams fill;
-  FlowDomain d = generated_flow_domain(params, fill);
-  DomainNodes refinement(d.geometry.domain, d.nodes, params.adapt_cycles);
-  record.lap("setup");
-  auto engine = make_engine(params.method, 2);
-  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+// The refined nodes of the next cycle, with their conditions: the refine_fraction of the nodes
+// with the largest vorticity indicator ask for a finer level. RunError beyond fill's bound.
+FlowDomain refine_flow_domain(DomainNodes& refinement, const FlowDomain& d, const Operators& ops,
+                              const FlowFields& f, const GeometryFlowParams& params,
+                              const FillParams& fill, int next_cycle) {
+  const Eigen::VectorXd eta = vorticity_indicator(d, ops, f);
+  refinement.adapt(eta, refine_threshold(eta, params.refine_fraction), -INFINITY);
+  FlowDomain refined;
+  refined.geometry = d.geometry;
+  refined.nodes = refinement.node_set();
+  if (refined.nodes.size() > fill.max_nodes)
+    throw RunError("refinement cycle " + std::to_string(next_cycle) + " would have " +
+                   std::to_string(refined.nodes.size()) + " nodes, more than " + fill.bound + " (" +
+                   std::to_string(fill.max_nodes) + ")");
+  apply_flow_conditions(refined);
+  return refined;
+}
+
+// What each solve leaves: a frame of flow.pvd, a row of cycles.csv (rewritten, so that a failed
+// run keeps the cycles before it), an entry of the summary's cycles and the progress lines.
+struct CycleOutput {
   std::optional<VtkSeriesWriter> vtk;
-  if (params.write_vtk) {
+  CsvTable table = cycles_table();
+  Json rows = Json::array();
+
+  CycleOutput(const GeometryFlowParams& params, const FlowDomain& d) {
+    if (!params.write_vtk) return;
     vtk.emplace(params.out, "flow", params.vtk_cells);
     const std::shared_ptr<const Domain> domain = d.geometry.domain;
     vtk->set_domain([domain](const Eigen::Vector3d& x) { return domain->contains(x); });
   }
-  CsvTable cycles = cycles_table();
-  Json cycle_rows = Json::array();
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
-  GeometryFlowResult r;
-  FlowMeasures m;
-  FlowSolve solve;
-  for (int cycle = 0;; ++cycle) {
-    const Operators ops = build_operators(d.nodes, *engine, wanted);
-    record.lap("operator_build");
-    solve = solve_flow(record, params, d, ops, x, cycle == 0);
-    const NewtonReport& report = solve.steps.steps.back().report;
-    const FlowFields f = flow_fields(d, ops, x);
-    m = measure_flow(params, d, f);
+  void write(const GeometryFlowParams& params, int cycle, const FlowDomain& d, const FlowFields& f,
+             const NewtonReport& report, const FlowMeasures& m) {
     if (vtk) write_flow_frame(*vtk, cycle, d, f);
-    cycles.add_row({double(cycle), double(d.nodes.size()), double(report.iterations), m.drag,
-                    m.lift, m.drag_coefficient, m.lift_coefficient, m.pressure_difference,
-                    m.recirculation_length >= 0.0 ? m.recirculation_length : NAN});
-    cycles.write(params.out / "cycles.csv");
-    cycle_rows.push_back(cycle_json(cycle, d.nodes.size(), report, m));
+    table.add_row({double(cycle), double(d.nodes.size()), double(report.iterations), m.drag, m.lift,
+                   m.drag_coefficient, m.lift_coefficient, m.pressure_difference,
+                   m.recirculation_length >= 0.0 ? m.recirculation_length : NAN});
+    table.write(params.out / "cycles.csv");
+    rows.push_back(cycle_json(cycle, d.nodes.size(), report, m));
     print_cycle(params, cycle, d.nodes.size(), report, m);
-    record.lap("output");
-    r.newton_iterations += report.iterations;
-    if (cycle == params.adapt_cycles) break;
-    const Eigen::VectorXd eta = vorticity_indicator(d, ops, f);
-    refinement.adapt(eta, refine_threshold(eta, params.refine_fraction), -INFINITY);
-    FlowDomain refined;
-    refined.geometry = d.geometry;
-    refined.nodes = refinement.node_set();
-    if (refined.nodes.size() > fill.max_nodes)
-      throw RunError("refinement cycle " + std::to_string(cycle + 1) + " would have " +
-                     std::to_string(refined.nodes.size()) + " nodes, more than " + fill.bound +
-                     " (" + std::to_string(fill.max_nodes) + ")");
-    apply_flow_conditions(refined);
-    x = transfer_state(d, f, refined);
-    d = std::move(refined);
-    record.lap("refinement");
   }
+};
+
+// summary.json's parameters and metrics (the last solve's, with every cycle's), and the result.
+GeometryFlowResult flow_summary(RunRecord& record, const GeometryFlowParams& params,
+                                const FlowDomain& d, const FlowSolve& solve, const FlowMeasures& m,
+                                const Json& cycle_rows, int newton_iterations) {
   const NewtonReport& report = solve.steps.steps.back().report;
+  GeometryFlowResult r;
   r.nodes = d.nodes.size();
   r.converged = report.converged;
+  r.newton_iterations = newton_iterations;
   r.drag = m.drag;
   r.lift = m.lift;
   r.drag_coefficient = m.drag_coefficient;
@@ -337,6 +330,41 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
     throw RunError("Newton did not converge (" + report.reason + ", " +
                    std::to_string(report.iterations) + " steps)");
   return r;
+}
+
+// The solve -> estimate -> refine loop (deal.II's step-6 on the flow): cycle 0 solves on the
+// generated nodes; each further cycle refines (refine_flow_domain), rebuilds the operators and
+// solves again from the transferred state.
+GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& params) {
+  RunRecord& record = run.record();
+  FillParams fill;
+  FlowDomain d = generated_flow_domain(params, fill);
+  DomainNodes refinement(d.geometry.domain, d.nodes, params.adapt_cycles);
+  record.lap("setup");
+  auto engine = make_engine(params.method, 2);
+  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  CycleOutput output(params, d);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
+  FlowMeasures m;
+  FlowSolve solve;
+  int newton_iterations = 0;
+  for (int cycle = 0;; ++cycle) {
+    const Operators ops = build_operators(d.nodes, *engine, wanted);
+    record.lap("operator_build");
+    solve = solve_flow(record, params, d, ops, x, cycle == 0);
+    const NewtonReport& report = solve.steps.steps.back().report;
+    newton_iterations += report.iterations;
+    const FlowFields f = flow_fields(d, ops, x);
+    m = measure_flow(params, d, f);
+    output.write(params, cycle, d, f, report, m);
+    record.lap("output");
+    if (cycle == params.adapt_cycles) break;
+    FlowDomain refined = refine_flow_domain(refinement, d, ops, f, params, fill, cycle + 1);
+    x = transfer_state(d, f, refined);
+    d = std::move(refined);
+    record.lap("refinement");
+  }
+  return flow_summary(record, params, d, solve, m, output.rows, newton_iterations);
 }
 
 }  // namespace
