@@ -11,7 +11,5 @@ add_library(meshfree_adapt
   graded_layouts.cpp
   node_layouts.cpp
 )
-target_include_directories(meshfree_adapt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshfree>)
 # CGAL stays inside adapt's .cpp files (CONVENTIONS): linked privately.
 target_link_libraries(meshfree_adapt PUBLIC meshfree_operators PRIVATE CGAL::CGAL)

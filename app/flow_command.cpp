@@ -32,13 +32,13 @@ Runner add_flow(CLI::App& app) {
         sub.add_option("--probes", p.probes,
                        "x,y pairs: the pressure there (and the first minus the second)")
             ->delimiter(',');
+        // The two smoothing terms of SteadyFlowSystem (docs/geometry.md, "Pressure smoothing").
+        const std::string smoothing = " (docs/geometry.md, Pressure smoothing)";
         sub.add_option("--pressure-stabilisation", p.pressure_stabilisation,
-                       "alpha of the continuity rows' pressure smoothing D.w - tau (L p - D.G p), "
-                       "tau = alpha / (2 U / h + 4 nu / h^2); 0: off")
+                       "alpha of the continuity rows' pressure smoothing; 0: off" + smoothing)
             ->capture_default_str();
         sub.add_option("--wall-pressure-smoothing", p.wall_pressure_smoothing,
-                       "beta of the wall pressure rows' smoothing beta h (D.G p - L p), with "
-                       "--pressure-stabilisation > 0")
+                       "beta of the wall pressure rows' smoothing" + smoothing)
             ->capture_default_str();
         sub.add_option("--wake-axis", p.wake_axis,
                        "x0,y0,x1,y1: the recirculation length from (x0, y0) along the segment")

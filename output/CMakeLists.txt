@@ -7,7 +7,5 @@ add_library(meshfree_output
   checkpoint.cpp
   node_array_file.cpp
 )
-target_include_directories(meshfree_output PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshfree>)
 target_link_libraries(meshfree_output PUBLIC meshfree_parallel meshfree_adapt nlohmann_json::nlohmann_json
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML VTK::IOParallelXML VTK::ParallelMPI)

@@ -13,39 +13,17 @@
 #include <string>
 #include <vector>
 
+#include "disc_with_hole.hpp"
+
 using namespace meshfree;
 
 namespace {
 
-double exact(const Eigen::Vector2d& x) { return std::sin(2 * x[0]) * std::cos(3 * x[1]); }
-Eigen::Vector2d exact_gradient(const Eigen::Vector2d& x) {
-  return {2 * std::cos(2 * x[0]) * std::cos(3 * x[1]),
-          -3 * std::sin(2 * x[0]) * std::sin(3 * x[1])};
-}
+using disc_with_hole::exact;
+using disc_with_hole::make_domain;
+using disc_with_hole::make_nodes;  // 1.-2. the domain, its nodes and conditions
 
-// 1. The disc with an elliptic hole, its nodes and conditions (as in poisson_domain.cpp).
-NodeSet make_nodes(double h) {
-  Domain domain(2);
-  domain.add(make_ellipse({0.0, 0.0}, 1.0, 1.0, "outer"), Combine::Union, "disc");
-  domain.add(make_ellipse({0.2, 0.1}, 0.35, 0.2, "hole"), Combine::Difference, "hole");
-  FillParams fill;
-  fill.max_nodes = 2'000'000;
-  NodeSet nodes = fill_domain(
-      domain, [h](const Eigen::Vector3d&) { return h; }, fill);
-  const int hole = domain.part_index("hole");
-  for (Index i = 0; i < nodes.size(); ++i) {
-    if (!nodes.is_boundary(i)) continue;
-    BoundaryTag tag = nodes.tag(i);
-    const Eigen::Vector2d x = nodes.point(i);
-    const bool neumann = tag.part == hole;
-    tag.kind = neumann ? BoundaryKind::Neumann : BoundaryKind::Dirichlet;
-    tag.value = neumann ? exact_gradient(x).dot(tag.normal.head<2>()) : exact(x);
-    nodes.set_tag(i, tag);
-  }
-  return nodes;
-}
-
-// 2.-4. This process's rows of the system, the distributed solve, the error over all processes.
+// 3.-5. This process's rows of the system, the distributed solve, the error over all processes.
 double solve(const ProcessGroup& group, const NodeSet& nodes, const std::string& method) {
   MethodParams params;
   params.method = method;
@@ -78,7 +56,7 @@ int main(int argc, char** argv) try {
   std::vector<double> spacings = {0.05, 0.025};
   if (argc > 2) spacings = {std::stod(argv[2])};
   for (double h : spacings) {
-    const NodeSet nodes = make_nodes(h);
+    const NodeSet nodes = make_nodes(make_domain(), h);
     const double error = solve(group, nodes, method);
     if (group.is_root())
       std::printf("%-8s h = %-8.4g nodes = %-7d processes = %d   max error = %.10e\n",

@@ -16,46 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "disc_with_hole.hpp"
+
 using namespace meshfree;
 
 namespace {
 
-double exact(const Eigen::Vector2d& x) { return std::sin(2 * x[0]) * std::cos(3 * x[1]); }
-Eigen::Vector2d exact_gradient(const Eigen::Vector2d& x) {
-  return {2 * std::cos(2 * x[0]) * std::cos(3 * x[1]),
-          -3 * std::sin(2 * x[0]) * std::sin(3 * x[1])};
-}
-
-// 1. The domain: a disc named "outer" minus an ellipse named "hole".
-Domain make_domain() {
-  Domain domain(2);
-  domain.add(make_ellipse({0.0, 0.0}, 1.0, 1.0, "outer"), Combine::Union, "disc");
-  domain.add(make_ellipse({0.2, 0.1}, 0.35, 0.2, "hole"), Combine::Difference, "hole");
-  return domain;
-}
-
-// 2. Nodes at spacing h, and the boundary conditions by part name.
-NodeSet make_nodes(const Domain& domain, double h) {
-  FillParams fill;
-  fill.max_nodes = 2'000'000;
-  NodeSet nodes = fill_domain(
-      domain, [h](const Eigen::Vector3d&) { return h; }, fill);
-  const int hole = domain.part_index("hole");
-  for (Index i = 0; i < nodes.size(); ++i) {
-    if (!nodes.is_boundary(i)) continue;
-    BoundaryTag tag = nodes.tag(i);
-    const Eigen::Vector2d x = nodes.point(i);
-    if (tag.part == hole) {
-      tag.kind = BoundaryKind::Neumann;
-      tag.value = exact_gradient(x).dot(tag.normal.head<2>());
-    } else {
-      tag.kind = BoundaryKind::Dirichlet;
-      tag.value = exact(x);
-    }
-    nodes.set_tag(i, tag);
-  }
-  return nodes;
-}
+using disc_with_hole::exact;
+using disc_with_hole::make_domain;
+using disc_with_hole::make_nodes;  // 1.-2. the domain, its nodes and conditions
 
 struct Errors {
   double max = 0.0, rms = 0.0;  // relative to max |u|

@@ -10,10 +10,11 @@
 # Usage: expect_flow_adaptive.sh EXE OUT
 set -u
 exe=$1 out=$2
-examples=$(dirname "$0")/../../examples/geometry
-rm -rf "$out"
-mkdir -p "$out"
 fail() { echo "expect_flow_adaptive: $*"; exit 1; }
+subcommand=flow
+. "$(dirname "$0")/refusal_helpers.sh"
+rm -rf "$out" && mkdir -p "$out"
+examples=$(dirname "$0")/../../examples/geometry
 dfg=(flow --geometry "$examples/dfg2d_re20.toml" --force-part cylinder --reference-speed 0.2
   --reference-length 0.1 --probes 0.15,0.2,0.25,0.2)
 
@@ -73,8 +74,6 @@ assert [int(r["newton_iterations"]) for r in rows[1:]] == [0, 0], rows
 print("expect_flow_adaptive: channel exact on", [int(r["nodes"]) for r in rows], "nodes")
 P
 
-subcommand=flow
-. "$(dirname "$0")/refusal_helpers.sh"
 "$exe" "${channel[@]}" --adapt-cycles 1 --max-nodes 250 --no-vtk --out "$out/bound" >"$out/bound.log" 2>&1
 rc=$?
 [ $rc -eq 3 ] || fail "a refinement beyond --max-nodes: exit $rc, not 3: $(tail -2 "$out/bound.log")"
