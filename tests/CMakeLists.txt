@@ -62,7 +62,7 @@ target_compile_definitions(meshfree_tests PRIVATE
   MESHFREE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHFREE_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 # Labels: `ctest -L quick` is the developer's loop (the Catch2 cases tagged [quick] and the
-# single-invocation command-line checks, about a minute on 2 cores); the full suite is the rest.
+# single-invocation command-line checks, 17 s on 2 cores); the full suite is the rest.
 # Threads and MPI processes wait without spinning in the tests: ctest -j2 runs two tests on two
 # cores, each with two OpenMP threads or two or three MPI processes, where libgomp's spinning at
 # its barriers and Open MPI's busy polling burn the time of the thread or process they wait for.
