@@ -164,6 +164,12 @@ DomainNodes::Change DomainNodes::adapt(const Eigen::Ref<const Eigen::VectorXd>& 
     if (std::max(a.level, b.level) + 1 > std::max(a.desired, b.desired)) continue;
     if (std::optional<Node> mid = m.midpoint(a, b)) fresh.push_back(*mid);
   }
+  // In the order of their places, not of the triangulation's edges: CGAL's edge order follows
+  // where its faces happen to lie in memory, which changes from run to run when threads have
+  // allocated before, and the node order (and the operators' rounding) would follow it.
+  std::sort(fresh.begin(), fresh.end(), [](const Node& p, const Node& q) {
+    return p.x.x() < q.x.x() || (p.x.x() == q.x.x() && p.x.y() < q.x.y());
+  });
   for (Node& n : fresh) {
     const Vertex near = m.t.nearest_vertex(Point(n.x.x(), n.x.y()));
     if ((m.nodes[near->info()].x - n.x).norm() < 0.5 * n.h) continue;  // two edges' midpoints
