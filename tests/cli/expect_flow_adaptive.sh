@@ -3,7 +3,7 @@
 # 2640 generated nodes): two solve -> estimate -> refine cycles. Each cycle adds nodes, every node
 # lies in the channel outside the cylinder, the refined nodes on the cylinder lie on it, and the
 # drag coefficient moves towards the reference c_D = 5.57953523384 (measured: +0.61 % on the
-# generated nodes, -0.22 % and -0.005 % after one and two cycles, docs/geometry.md); Newton
+# generated nodes, -0.22 % and -0.08 % after one and two cycles, docs/geometry.md); Newton
 # restarts from the transferred state in fewer steps than the first solve's continuation. Plane
 # Poiseuille flow stays exact through the cycles. A refinement beyond --max-nodes stops with
 # exit 3 and a failed summary; the adaptive options are checked.
