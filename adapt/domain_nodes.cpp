@@ -164,9 +164,9 @@ DomainNodes::Change DomainNodes::adapt(const Eigen::Ref<const Eigen::VectorXd>& 
     if (std::max(a.level, b.level) + 1 > std::max(a.desired, b.desired)) continue;
     if (std::optional<Node> mid = m.midpoint(a, b)) fresh.push_back(*mid);
   }
-  // In the order of their places, not of the triangulation's edges: CGAL's edge order follows
-  // where its faces happen to lie in memory, which changes from run to run when threads have
-  // allocated before, and the node order (and the operators' rounding) would follow it.
+  // In the order of their places, not of the triangulation's edges: the edge iterator's order is
+  // not repeatable between runs (measured on the DFG channel with two threads: the same nodes in
+  // another order from the second refinement on), and the operators' rounding follows the order.
   std::sort(fresh.begin(), fresh.end(), [](const Node& p, const Node& q) {
     return p.x.x() < q.x.x() || (p.x.x() == q.x.x() && p.x.y() < q.x.y());
   });

@@ -14,10 +14,10 @@ Runner add_flow(CLI::App& app) {
       "[boundary] table names each part a wall, an inflow or a do-nothing outflow; Newton from "
       "rest on Poisson-disk nodes. Prints and writes to summary.json the drag and lift on "
       "--force-part (coefficients with --reference-speed and --reference-length) and the "
-      "pressure at --probes; with --adapt-cycles, solve -> estimate -> refine cycles (cycles.csv); "
-      "writes flow.pvd (velocity, p, vorticity, part; a frame per solve). Experimental: exact on "
-      "plane Poiseuille flow; on the DFG cylinder c_D within 0.05-0.3 % on 17,000 nodes, the "
-      "lift not yet (docs/geometry.md).",
+      "pressure at --probes; with --adapt-cycles, solve -> estimate -> refine cycles; writes "
+      "cycles.csv (a row per solve) and flow.pvd (velocity, p, vorticity, part; a frame per "
+      "solve). Experimental: exact on plane Poiseuille flow; on the DFG cylinder c_D +0.04 % and "
+      "+0.26 % on 17,000 nodes (two seeds), the lift not yet (docs/geometry.md).",
       [](CLI::App& sub, GeometryFlowParams& p) {
         sub.add_option("--geometry", p.geometry, "The geometry file (TOML) with [boundary]")
             ->required();

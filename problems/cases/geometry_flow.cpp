@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "adapt/domain_nodes.hpp"
+#include "adapt/solution_transfer.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/memory_estimate.hpp"
 #include "core/flow/steady_flow_system.hpp"
@@ -65,7 +66,7 @@ struct FlowFields {
 struct FlowMeasures {
   double drag = NAN, lift = NAN, drag_coefficient = NAN, lift_coefficient = NAN;
   std::vector<double> probe_pressure;
-  double pressure_difference = NAN, recirculation_length = -1.0;
+  double pressure_difference = NAN, recirculation_length = NAN;
 };
 
 struct FlowSolve {
@@ -188,10 +189,10 @@ double refine_threshold(const Eigen::VectorXd& eta, double refine_fraction) {
   return sorted[k];
 }
 
-// The solve's state moved onto refined nodes: RBF interpolation of u, v and p (exact at the
-// nodes that stay), the walls' velocities as prescribed.
+// The solve's state moved onto refined nodes (adapt/solution_transfer: the nodes that stay keep
+// their values, new ones are interpolated), the walls' velocities as prescribed.
 Eigen::VectorXd transfer_state(const FlowDomain& from, const FlowFields& f, const FlowDomain& to) {
-  const SparseMatrix t = rbf_interpolation_matrix(from.nodes, to.nodes.positions(), 3);
+  const SparseMatrix t = transfer_matrix(from.nodes, to.nodes);
   const Index n = to.nodes.size();
   Eigen::VectorXd x(3 * n);
   x.segment(0, n) = t * f.u;
@@ -227,7 +228,7 @@ Json cycle_json(int cycle, Index nodes, const NewtonReport& report, const FlowMe
           {"c_d", number(m.drag_coefficient)},
           {"c_l", number(m.lift_coefficient)},
           {"delta_p", number(m.pressure_difference)},
-          {"l_a", m.recirculation_length >= 0.0 ? Json(m.recirculation_length) : Json(nullptr)}};
+          {"l_a", number(m.recirculation_length)}};
 }
 
 void print_cycle(const GeometryFlowParams& params, int cycle, Index nodes,
@@ -241,7 +242,7 @@ void print_cycle(const GeometryFlowParams& params, int cycle, Index nodes,
     std::printf("force on %s: drag %.8g lift %.8g\n", params.force_part.c_str(), m.drag, m.lift);
   if (m.probe_pressure.size() >= 2)
     std::printf("pressure difference between the first two probes %.6f\n", m.pressure_difference);
-  if (m.recirculation_length >= 0.0)
+  if (std::isfinite(m.recirculation_length))
     std::printf("recirculation length %.6f\n", m.recirculation_length);
   std::fflush(stdout);
 }
@@ -282,7 +283,7 @@ struct CycleOutput {
     if (vtk) write_flow_frame(*vtk, cycle, d, f);
     table.add_row({double(cycle), double(d.nodes.size()), double(report.iterations), m.drag, m.lift,
                    m.drag_coefficient, m.lift_coefficient, m.pressure_difference,
-                   m.recirculation_length >= 0.0 ? m.recirculation_length : NAN});
+                   m.recirculation_length});
     table.write(params.out / "cycles.csv");
     rows.push_back(cycle_json(cycle, d.nodes.size(), report, m));
     print_cycle(params, cycle, d.nodes.size(), report, m);
@@ -303,7 +304,7 @@ GeometryFlowResult flow_summary(RunRecord& record, const GeometryFlowParams& par
   r.drag_coefficient = m.drag_coefficient;
   r.lift_coefficient = m.lift_coefficient;
   r.probe_pressure = m.probe_pressure;
-  r.recirculation_length = m.recirculation_length;
+  if (std::isfinite(m.recirculation_length)) r.recirculation_length = m.recirculation_length;
   Json& s = record.summary();
   s["parameters"] = {{"geometry", params.geometry.string()},
                      {"nu", params.nu},

@@ -11,8 +11,8 @@
 // rebuilt, Newton from the transferred state). Writes flow.pvd (a frame per solve: u, p,
 // vorticity, part; the cells inside the domain), cycles.csv and summary.json. Experimental:
 // exact on plane Poiseuille flow (examples/geometry/channel_flow.toml); on the DFG benchmark
-// 2D-1 (Schäfer & Turek 1996, examples/geometry/dfg2d_re20.toml) within 0.05-0.3 % in c_D on
-// 17,000 nodes (docs/geometry.md).
+// 2D-1 (Schäfer & Turek 1996, examples/geometry/dfg2d_re20.toml) c_D +0.04 % and +0.26 % on
+// 17,000 generated nodes (two seeds; docs/geometry.md).
 #pragma once
 
 #include <filesystem>
