@@ -40,7 +40,8 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
                                        std::function<Eigen::Vector2d(Index)> wall_velocity,
                                        const FlowParams& params, const ActiveScalar* scalar,
                                        const BackgroundFlow* background,
-                                       const FlowPartition& partition)
+                                       const FlowPartition& partition,
+                                       const std::vector<Index>& outflow)
     : nodes_(nodes),
       ops_(ops),
       own_group_(MPI_COMM_SELF),
@@ -55,7 +56,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       background_(background ? *background : BackgroundFlow{}),
       projection_(nodes, ops, walls,
                   partition_.split() || !walls.empty() ? pinned_wall(partition_, walls) : 0,
-                  partition_),
+                  partition_, outflow),
       v_(Fields::Zero(ops.get(Op::Dx).rows(), scalar ? 3 : 2)),
       gx_(v_.rows(), v_.cols()),
       gy_(v_.rows(), v_.cols()),
@@ -64,6 +65,9 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       px_(v_.rows()),
       py_(v_.rows()) {
   params_.validate();
+  if (!outflow.empty() && params_.pressure == PressureMode::Iterate)
+    throw InputError(
+        "invalid parameter --pressure = iterate: the iteration has no outflow rows; use direct");
   const ProcessGroup& group = *partition_.group;
   const DistributedBlock& block = *partition_.block;
   const Index n = v_.rows();  // the rows: every node, or the owned ones

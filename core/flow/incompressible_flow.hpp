@@ -88,11 +88,14 @@ class IncompressibleFlow {
   // walls: nodes with prescribed velocity (wall_velocity(i) gives it; used for every stage).
   // scalar: optional active scalar; the state then has a third column T.
   // background: optional; wall_velocity then gives the walls' w = v - V.
+  // outflow: nodes of a pressure outflow (p = 0 there, the velocity from the momentum rows with
+  // their one-sided operators, corrected by the projection like the interior); with them no node
+  // is pinned, and --pressure iterate is refused.
   IncompressibleFlow(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
                      std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
                      const ActiveScalar* scalar = nullptr,
                      const BackgroundFlow* background = nullptr,
-                     const FlowPartition& partition = {});
+                     const FlowPartition& partition = {}, const std::vector<Index>& outflow = {});
 
   // One time step; returns the pressure iterations used (0 for the direct solve).
   int step(double t, double dt);

@@ -10,11 +10,13 @@
 namespace meshfree {
 
 Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operators& ops,
-                                            const std::vector<Index>& walls, Index pin) {
+                                            const std::vector<Index>& walls, Index pin,
+                                            const std::vector<Index>& outflow) {
   const SparseMatrix& gx = ops.get(Op::Dx);
   const SparseMatrix& gy = ops.get(Op::Dy);
-  std::vector<char> wall(nodes.size(), 0);
+  std::vector<char> wall(nodes.size(), 0), fixed(nodes.size(), 0);
   for (Index w : walls) wall[w] = 1;
+  for (Index o : outflow) fixed[o] = 1;
   // P G: gradient rows kept at non-wall nodes only.
   SparseMatrix pgx = gx, pgy = gy;
   for (Index i = 0; i < nodes.size(); ++i)
@@ -25,7 +27,7 @@ Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operator
   const SparseMatrix a = SparseMatrix(gx * pgx) + SparseMatrix(gy * pgy);
   std::vector<Eigen::Triplet<double>> t;
   for (Index i = 0; i < a.rows(); ++i) {
-    if (i == pin) {
+    if (i == pin || fixed[i]) {
       t.emplace_back(i, i, 1.0);
     } else if (wall[i]) {
       const Eigen::Vector3d& n = nodes.tag(i).normal;
@@ -44,15 +46,22 @@ Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operator
 
 PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& ops,
                                        const std::vector<Index>& walls, Index pin,
-                                       const FlowPartition& partition)
+                                       const FlowPartition& partition,
+                                       const std::vector<Index>& outflow)
     : ops_(ops),
       partition_(partition),
       n_(ops.get(Op::Dx).rows()),  // the rows: every node, or the owned ones
       wall_(n_, 0),
-      pin_(pin),
-      walls_(walls) {
+      outflow_(n_, 0),
+      pin_(outflow.empty() ? pin : -1),
+      walls_(walls),
+      has_outflow_(!outflow.empty()) {
   if (nodes.dim() != 2) throw InputError("PressureProjection: 2D node sets only");
   for (Index w : walls) wall_[w] = 1;
+  for (Index o : outflow) {
+    if (wall_[o]) throw InputError("PressureProjection: an outflow node is also a wall node");
+    outflow_[o] = 1;
+  }
   nodes_ = &nodes;
   if (partition_.has_halo()) {  // the divergence and the gradient read it
     ghosted_v_ = std::make_unique<GhostedFields>(*partition_.group, *partition_.block, 2);
@@ -67,8 +76,8 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
   }
   const SparseMatrix& gx = ops.get(Op::Dx);
   const SparseMatrix& gy = ops.get(Op::Dy);
-  Eigen::SparseMatrix<double> m = pressure_matrix(nodes, ops, walls, pin);
-  {
+  Eigen::SparseMatrix<double> m = pressure_matrix(nodes, ops, walls, pin_, outflow);
+  if (!has_outflow_) {
     // The wall rows split into the wall-wall block (pin row: identity), factorised for the
     // iteration's exact elimination of the wall values, and the wall-to-interior part.
     std::vector<Index> slot(nodes.size(), -1);
@@ -133,11 +142,13 @@ void PressureProjection::factorise_distributed() {
   GlobalColumns columns(group, *partition_.block);
   std::vector<Index> interior;
   for (Index i = 0; i < n_; ++i)
-    if (!wall_[i] && i != pin_) interior.push_back(i);
+    if (!wall_[i] && !outflow_[i] && i != pin_) interior.push_back(i);
   std::vector<Eigen::Triplet<double, int>> products, t;
   product_rows(columns.distributed(gx), columns.distributed(pgx), 1.0, interior, columns, products);
   product_rows(columns.distributed(gy), columns.distributed(pgy), 1.0, interior, columns, products);
   for (const auto& e : products) t.emplace_back(int(interior[e.row()]), e.col(), e.value());
+  for (Index i = 0; i < n_; ++i)
+    if (outflow_[i]) t.emplace_back(int(i), int(i), 1.0);
   for (Index i : walls_) {
     if (i == pin_) {
       t.emplace_back(int(i), int(i), 1.0);
@@ -239,7 +250,7 @@ const Eigen::VectorXd& PressureProjection::project(Fields& v, double dt,
                                                    const Eigen::VectorXd* wall_normal_gradient) {
   divergence(v);
   for (Index i = 0; i < div_.size(); ++i) {
-    if (i == pin_)
+    if (i == pin_ || outflow_[i])
       div_[i] = 0.0;
     else if (wall_[i])
       div_[i] = wall_normal_gradient ? (*wall_normal_gradient)[i] : 0.0;
@@ -282,6 +293,8 @@ void PressureProjection::wall_values(const Eigen::VectorXd* target) {
 
 int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double gamma, double tol,
                                 int max_iterations, const Eigen::VectorXd* wall_normal_gradient) {
+  if (has_outflow_)
+    throw InputError("the pressure iteration has no outflow rows: use --pressure direct");
   for (int k = 0; k < max_iterations; ++k) {
     divergence(v);
     double m = 0.0;

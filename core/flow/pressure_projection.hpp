@@ -29,19 +29,23 @@
 namespace meshfree {
 
 // The serial pressure matrix A (N x N): D.P.G at the non-wall nodes, n.G at the walls (the
-// tag's outward normal), the identity row at pin. Its smallest singular values after the
-// pin's measure how well the operators couple pressure to velocity
-// (tests/core/operators/test_stability).
+// tag's outward normal), the identity row at pin and at the outflow nodes (phi = 0 there). Its
+// smallest singular values after the pin's measure how well the operators couple pressure to
+// velocity (tests/core/operators/test_stability).
 Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operators& ops,
-                                            const std::vector<Index>& walls, Index pin);
+                                            const std::vector<Index>& walls, Index pin,
+                                            const std::vector<Index>& outflow = {});
 
 class PressureProjection {
  public:
   // walls: nodes whose velocity is prescribed (their rows become n.grad phi = 0, with the
   // tag's outward normal); pin: the node whose phi is fixed at zero. Split: nodes is the block's
   // local set, ops and walls the owned rows', pin an owned row or -1 (pinned elsewhere).
+  // outflow: nodes of a pressure outflow, p = 0 there (phi = 0 rows; their velocity is corrected
+  // like the interior's); with them no node is pinned and the iteration is refused.
   PressureProjection(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
-                     Index pin, const FlowPartition& partition = {});
+                     Index pin, const FlowPartition& partition = {},
+                     const std::vector<Index>& outflow = {});
   ~PressureProjection();
   PressureProjection(const PressureProjection&) = delete;
   PressureProjection& operator=(const PressureProjection&) = delete;
@@ -83,9 +87,10 @@ class PressureProjection {
   std::unique_ptr<BoundaryInsertion> wall_insertion_;
   Fields phi_column_;
   Eigen::VectorXd wall_data_;
-  std::vector<char> wall_;
+  std::vector<char> wall_, outflow_;
   Index pin_;
   std::vector<Index> walls_;
+  bool has_outflow_ = false;
   SparseMatrix wall_rows_;  // n.G at the wall nodes, interior columns (walls_.size() x N)
   Eigen::SparseLU<Eigen::SparseMatrix<double>> wall_lu_;  // their wall-wall block
   Eigen::VectorXd wall_rhs_, wall_phi_;

@@ -125,11 +125,11 @@ FlowFields flow_fields(const FlowDomain& d, const Operators& ops, const Eigen::V
 }
 
 FlowMeasures measure_flow(const GeometryFlowParams& params, const FlowDomain& d,
-                          const FlowFields& f) {
+                          const Operators& ops, const FlowFields& f) {
   FlowMeasures m;
   if (!params.force_part.empty()) {
     const int part = d.geometry.domain->part_index(params.force_part);
-    const Eigen::Vector2d force = part_force(d, part, f.ux, f.uy, f.vx, f.vy, f.p, params.nu);
+    const Eigen::Vector2d force = PartTraction(d, part, ops).force(f.u, f.v, f.p, params.nu);
     m.drag = force.x();
     m.lift = force.y();
     if (params.reference_speed > 0.0) {
@@ -356,7 +356,7 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
     const NewtonReport& report = solve.steps.steps.back().report;
     newton_iterations += report.iterations;
     const FlowFields f = flow_fields(d, ops, x);
-    m = measure_flow(params, d, f);
+    m = measure_flow(params, d, ops, f);
     output.write(params, cycle, d, f, report, m);
     record.lap("output");
     if (cycle == params.adapt_cycles) break;

@@ -5,6 +5,7 @@
 #include "core/common/errors.hpp"
 #include "core/nodes/neighbour_search.hpp"
 #include "core/nodes/part_conditions.hpp"
+#include "core/operators/fields.hpp"
 #include "core/operators/rbf_interpolation.hpp"
 
 namespace meshfree {
@@ -42,9 +43,7 @@ void apply_flow_conditions(FlowDomain& d) {
   }
 }
 
-Eigen::Vector2d part_force(const FlowDomain& d, int part, const Eigen::VectorXd& ux,
-                           const Eigen::VectorXd& uy, const Eigen::VectorXd& vx,
-                           const Eigen::VectorXd& vy, const Eigen::VectorXd& p, double nu) {
+PartTraction::PartTraction(const FlowDomain& d, int part, const Operators& ops) {
   const Domain& domain = *d.geometry.domain;
   NodeSet boundary(2);
   std::vector<Index> index;
@@ -55,7 +54,7 @@ Eigen::Vector2d part_force(const FlowDomain& d, int part, const Eigen::VectorXd&
     }
   const NeighbourSearch search(boundary);
   const int parts = static_cast<int>(domain.part_names().size());
-  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> areas;
   for (Index k = 0; k < boundary.size(); ++k) {
     const Eigen::Vector2d x = boundary.point(k);
     const std::vector<Index> near = search.nearest(boundary.point_data(k), 8);
@@ -64,9 +63,8 @@ Eigen::Vector2d part_force(const FlowDomain& d, int part, const Eigen::VectorXd&
       const Eigen::Vector2d s = 0.5 * (boundary.point(near[c]) - x);
       if (halves.empty() || s.normalized().dot(halves[0].normalized()) < 0.5) halves.push_back(s);
     }
-    const Index i = index[static_cast<std::size_t>(k)];
-    const double sxx = -p[i] + 2.0 * nu * ux[i], syy = -p[i] + 2.0 * nu * vy[i],
-                 sxy = nu * (uy[i] + vx[i]);
+    Eigen::Vector2d a = Eigen::Vector2d::Zero();
+    bool on_part = false;
     for (const Eigen::Vector2d& s : halves) {
       const Eigen::Vector3d mid(x.x() + 0.5 * s.x(), x.y() + 0.5 * s.y(), 0.0);
       int nearest = -1;
@@ -77,9 +75,36 @@ Eigen::Vector2d part_force(const FlowDomain& d, int part, const Eigen::VectorXd&
           nearest = q;
         }
       if (nearest != part) continue;
-      const Eigen::Vector2d n = -domain.nearest_on_part(part, mid).normal.head<2>();
-      f += s.norm() * Eigen::Vector2d(sxx * n.x() + sxy * n.y(), sxy * n.x() + syy * n.y());
+      a -= s.norm() * domain.nearest_on_part(part, mid).normal.head<2>();  // n out of the body
+      on_part = true;
     }
+    if (!on_part) continue;
+    nodes_.push_back(index[static_cast<std::size_t>(k)]);
+    areas.push_back(a);
+  }
+  area_.resize(Index(areas.size()), 2);
+  for (std::size_t k = 0; k < areas.size(); ++k) area_.row(Index(k)) = areas[k].transpose();
+  dx_ = select_rows(ops.get(Op::Dx), nodes_);
+  dy_ = select_rows(ops.get(Op::Dy), nodes_);
+  ux_.resize(Index(nodes_.size()));
+  uy_.resize(ux_.size());
+  vx_.resize(ux_.size());
+  vy_.resize(ux_.size());
+}
+
+Eigen::Vector2d PartTraction::force(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                                    const Eigen::VectorXd& p, double nu) const {
+  ux_.noalias() = dx_ * u;
+  uy_.noalias() = dy_ * u;
+  vx_.noalias() = dx_ * v;
+  vy_.noalias() = dy_ * v;
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    const Index i = nodes_[k], r = Index(k);
+    const double sxx = -p[i] + 2.0 * nu * ux_[r], syy = -p[i] + 2.0 * nu * vy_[r],
+                 sxy = nu * (uy_[r] + vx_[r]);
+    const double ax = area_(r, 0), ay = area_(r, 1);
+    f += Eigen::Vector2d(sxx * ax + sxy * ay, sxy * ax + syy * ay);
   }
   return f;
 }

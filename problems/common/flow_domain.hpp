@@ -10,6 +10,7 @@
 
 #include "core/geometry/geometry_file.hpp"
 #include "core/nodes/node_set.hpp"
+#include "core/operators/operators.hpp"
 
 namespace meshfree {
 
@@ -24,14 +25,26 @@ struct FlowDomain {
 // d.nodes tagged with their parts: sets their conditions, walls, outflow and wall velocities.
 void apply_flow_conditions(FlowDomain& d);
 
-// The force on a part: the traction integrated over the boundary's half-segments on the part.
-// The half-segments run from each boundary node half way to its two neighbours along the
-// boundary (the nearest, and the nearest at more than 60 degrees from it); one belongs to the
-// part nearest its midpoint and integrates with that part's exact normal there, so that corners
-// are split between their sides. ux = du/dx, ... at the nodes.
-Eigen::Vector2d part_force(const FlowDomain& d, int part, const Eigen::VectorXd& ux,
-                           const Eigen::VectorXd& uy, const Eigen::VectorXd& vx,
-                           const Eigen::VectorXd& vy, const Eigen::VectorXd& p, double nu);
+// The force on a part from the traction: F = sum_i sigma_i . a_i over the part's boundary nodes,
+// a_i = the sum of ds n over the node's half-segments on the part. The half-segments run from
+// each boundary node half way to its two neighbours along the boundary (the nearest, and the
+// nearest at more than 60 degrees from it); one belongs to the part nearest its midpoint and
+// integrates with that part's exact normal there, so that corners are split between their sides.
+// Built once per node set (the quadrature and the rows of Dx, Dy at its nodes); force() then
+// costs those rows' products and allocates nothing.
+class PartTraction {
+ public:
+  PartTraction(const FlowDomain& d, int part, const Operators& ops);
+  Eigen::Vector2d force(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                        const Eigen::VectorXd& p, double nu) const;
+  Index nodes() const { return Index(nodes_.size()); }
+
+ private:
+  std::vector<Index> nodes_;
+  Eigen::Matrix<double, Eigen::Dynamic, 2> area_;  // a_i per node of nodes_
+  SparseMatrix dx_, dy_;                           // their rows
+  mutable Eigen::VectorXd ux_, uy_, vx_, vy_;
+};
 
 // The recirculation length along the segment a -> b (axis = a, b): the distance from a to the
 // first point where the velocity along the segment turns from backward (< 0) to forward,
