@@ -52,6 +52,30 @@ Runner add_flow(CLI::App& app) {
         sub.add_option("--refine-fraction", p.refine_fraction,
                        "The share of nodes refined per cycle, with --adapt-cycles")
             ->capture_default_str();
+        sub.add_option("--t-end", p.t_end,
+                       "Unsteady: march from the steady state, disturbed in the wake, to this "
+                       "time (the projection scheme of the cavity; forces.csv); 0: steady")
+            ->capture_default_str();
+        sub.add_option("--dt", p.dt,
+                       "The time step, with --t-end; 0: --safety times the explicit limit")
+            ->capture_default_str();
+        sub.add_option("--safety", p.safety, "The share of the explicit limit, with --t-end")
+            ->capture_default_str();
+        sub.add_option("--scheme", p.scheme,
+                       "The predictor, with --t-end: rk3 | rk4 | euler | imex-ars232 | "
+                       "imex-ars343 | imex-ars443")
+            ->capture_default_str();
+        sub.add_option("--measure-from", p.measure_from,
+                       "The shedding figures (c_d_max, c_l_max, st) over t >= this; 0: --t-end / 2")
+            ->capture_default_str();
+        sub.add_option("--disturbance", p.disturbance,
+                       "The wake's initial disturbance of v, a share of the inflow's peak speed")
+            ->capture_default_str();
+        sub.add_option("--hyperviscosity", p.hyperviscosity,
+                       "c of the march's damping - c U h^3 L L v (Fornberg & Flyer); 0: off")
+            ->capture_default_str();
+        sub.add_option("--frames", p.frames, "VTK frames of the unsteady march")
+            ->capture_default_str();
         sub.add_option("--max-nodes", p.max_nodes, "The most nodes the fill may place")
             ->capture_default_str();
         sub.add_option("--newton-tol", p.newton.tol,

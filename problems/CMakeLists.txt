@@ -13,7 +13,9 @@ add_library(meshfree_problem_common
   common/march_agreement.cpp
   common/adaptive_march.cpp
   common/steady_march.cpp
-  common/flow_domain.cpp)
+  common/flow_domain.cpp
+  common/flow_march.cpp
+  common/shedding.cpp)
 target_link_libraries(meshfree_problem_common PUBLIC meshfree_core meshfree_adapt meshfree_output)
 target_compile_definitions(meshfree_problem_common PRIVATE MESHFREE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 

@@ -46,6 +46,7 @@ add_executable(meshfree_tests
   problems/test_imex_cases.cpp
   problems/test_burgers2d.cpp
   problems/test_restart.cpp
+  problems/test_shedding.cpp
   adapt/test_domain_nodes.cpp
   adapt/test_dyadic_line.cpp
   adapt/test_graded_layouts.cpp

@@ -27,6 +27,8 @@ void FlowParams::validate() const {
   require_param(gamma >= 0.0, "--gamma", gamma, ">= 0 (0: dx^2/(4 dt))");
   require_param(div_tol > 0.0, "--div-tol", div_tol, "> 0");
   require_param(max_iterations >= 1, "--max-iterations", max_iterations, ">= 1");
+  require_param(hyperviscosity >= 0.0 && std::isfinite(hyperviscosity), "--hyperviscosity",
+                hyperviscosity, ">= 0");
   if (pressure == PressureMode::Iterate) return;
   const FlowParams d;
   const std::string applies = "applies only with --pressure iterate (this run: --pressure direct)";
@@ -65,6 +67,8 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       px_(v_.rows()),
       py_(v_.rows()) {
   params_.validate();
+  if (!outflow.empty() && partition_.split())
+    throw InputError("IncompressibleFlow: an outflow on one process only (yet)");
   if (!outflow.empty() && params_.pressure == PressureMode::Iterate)
     throw InputError(
         "invalid parameter --pressure = iterate: the iteration has no outflow rows; use direct");
@@ -154,6 +158,25 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
     vort_.resize(n);
     wall_gn_ = Eigen::VectorXd::Zero(n);
   }
+  if (params_.hyperviscosity > 0.0) {
+    if (partition_.has_halo())
+      throw InputError("--hyperviscosity: on one process only (L L reaches beyond the halo)");
+    const SparseMatrix& l = ops.get(Op::Laplacian);
+    Eigen::VectorXd scale(n);
+    for (Index i = 0; i < n; ++i) {
+      const double h = nodes.spacing(i);
+      scale[i] = params_.hyperviscosity * params_.hyperviscosity_speed * h * h * h;
+    }
+    for (Index i : walls_) scale[i] = 0.0;
+    // H as a matrix for its spectral radius and an IMEX scheme's implicit part; an explicit step
+    // applies it as two products with L (fewer entries than L L's).
+    const SparseMatrix h = SparseMatrix(scale.asDiagonal() * SparseMatrix(l * l));
+    rho_hyper_ = radius(h);
+    if (is_imex(params_.scheme)) hyper_ = h;
+    hyper_scale_ = scale;
+    hyper_work_.resize(n, v_.cols());
+    hyper_lap_.resize(n, v_.cols());
+  }
   impose_walls(v_);
   try {
     // Operators built from one set of stencils share a pattern: one pass over it then gives
@@ -178,6 +201,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
         ": the IMEX predictor does not carry the active scalar (temperature) yet; use rk3 or rk4");
   ImplicitPart part;
   part.linear = params_.nu * lap;
+  if (hyper_.size() > 0) part.linear -= hyper_;  // implicit with the viscous term
   part.constraint = identity_matrix(n, lap.cols());
   part.group = partition_.group;
   part.block = partition_.block;
@@ -220,8 +244,8 @@ inline void node_rhs(const RhsTerms& c, Index i, const double* vi, const double*
     g10 += g[2];
     g11 += g[3];
   }
-  out[0] = c.nu * lap[0] - (u0 * g00 + u1 * g01) + c.fx - c.px[i];
-  out[1] = c.nu * lap[1] - (u0 * g10 + u1 * g11) + c.fy - c.py[i];
+  out[0] += c.nu * lap[0] - (u0 * g00 + u1 * g01) + c.fx - c.px[i];
+  out[1] += c.nu * lap[1] - (u0 * g10 + u1 * g11) + c.fy - c.py[i];
   if constexpr (M == 3) {
     const double dT = vi[2] - c.tref;
     out[0] += c.bx * dT;
@@ -279,6 +303,7 @@ void IncompressibleFlow::rhs(const Fields& v, Fields& dvdt) {
       scalar_.buoyancy[1],
       scalar_.reference};
   const double* vd = with_halo(v);
+  add_hyperviscosity(vd, dvdt);
   if (bundle_) {
     if (has_scalar_)
       has_background_ ? fused_rhs<3, true>(*bundle_, c, vd, dvdt)
@@ -298,6 +323,19 @@ void IncompressibleFlow::rhs(const Fields& v, Fields& dvdt) {
   else
     has_background_ ? separate_rhs<2, true>(c, v, gx_, gy_, lap_, dvdt)
                     : separate_rhs<2, false>(c, v, gx_, gy_, lap_, dvdt);
+}
+
+void IncompressibleFlow::add_hyperviscosity(const double* vd, Fields& dvdt) {
+  // The momentum rows add to dvdt: it starts as - c U h^3 L L v (explicit schemes), or zero.
+  if (hyper_scale_.size() == 0 || is_imex(params_.scheme)) {
+    dvdt.leftCols(2).setZero();
+    return;
+  }
+  const SparseMatrix& l = ops_.get(Op::Laplacian);
+  const int m = int(dvdt.cols());
+  apply_interleaved(l, vd, hyper_lap_.data(), m);
+  apply_interleaved(l, hyper_lap_.data(), hyper_work_.data(), m);
+  dvdt.leftCols(2) = -(hyper_scale_.asDiagonal() * hyper_work_.leftCols(2));
 }
 
 const double* IncompressibleFlow::with_halo(const Fields& v) const {
@@ -360,8 +398,10 @@ void IncompressibleFlow::wall_normal_gradient() {
 }
 
 StabilityRadii IncompressibleFlow::step_radii(double vmax) const {
+  // The hyperviscosity's damping joins the viscous term's (both implicit in an IMEX scheme).
   const double diffusion =
-      std::max(params_.nu * rho_lap_, has_scalar_ ? scalar_.diffusivity * rho_scalar_ : 0.0);
+      std::max(params_.nu * rho_lap_ + (is_imex(params_.scheme) ? 0.0 : rho_hyper_),
+               has_scalar_ ? scalar_.diffusivity * rho_scalar_ : 0.0);
   return {diffusion, vmax * (rho_dx_ + rho_dy_) + background_rate_};
 }
 

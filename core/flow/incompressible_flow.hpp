@@ -53,6 +53,11 @@ struct FlowParams {
   double gamma = 0.0;     // iterate: 0 selects dx^2 / (4 dt) (the paper's bound)
   double div_tol = 1e-8;  // iterate: stop when max |div v| falls below
   int max_iterations = 100000;
+  // Hyperviscosity (off at 0): the momentum gets - c U h_i^3 (L L v)_i at non-wall nodes, a
+  // fourth-order damping of the node-scale modes that RBF-FD advection on scattered nodes lets
+  // grow (Fornberg & Flyer 2015, "Solving PDEs with radial basis functions"); it vanishes as
+  // h^3 for a smooth flow. U: hyperviscosity_speed.
+  double hyperviscosity = 0.0, hyperviscosity_speed = 1.0;
   // InputError on a value out of range, or on an iteration option set with --pressure direct.
   void validate() const;
 };
@@ -88,9 +93,11 @@ class IncompressibleFlow {
   // walls: nodes with prescribed velocity (wall_velocity(i) gives it; used for every stage).
   // scalar: optional active scalar; the state then has a third column T.
   // background: optional; wall_velocity then gives the walls' w = v - V.
-  // outflow: nodes of a pressure outflow (p = 0 there, the velocity from the momentum rows with
-  // their one-sided operators, corrected by the projection like the interior); with them no node
-  // is pinned, and --pressure iterate is refused.
+  // outflow: nodes of a pressure outflow: p = 0 there (phi = 0 rows), the velocity from the
+  // momentum rows on their one-sided stencils and the projection's correction, like the
+  // interior's (measured on the DFG channel: n.grad v = 0 inserted there instead diverged within
+  // ten steps at any dt); with them no node is pinned, --pressure iterate is refused, and the flow
+  // is one process's.
   IncompressibleFlow(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
                      std::function<Eigen::Vector2d(Index)> wall_velocity, const FlowParams& params,
                      const ActiveScalar* scalar = nullptr,
@@ -124,7 +131,8 @@ class IncompressibleFlow {
   bool fused_predictor() const { return bundle_ != nullptr; }
 
  private:
-  void rhs(const Fields& v, Fields& dvdt);  // the predictor's right-hand side
+  void rhs(const Fields& v, Fields& dvdt);                  // the predictor's right-hand side
+  void add_hyperviscosity(const double* vd, Fields& dvdt);  // dvdt's start: - H v, or zero
   void impose_walls(Fields& v) const;
   void wall_normal_gradient();  // wall_gn_ from the momentum rows at the wall nodes
   // The values products read: v's (or one field's) owned rows and the halo's (fetched), if any.
@@ -155,6 +163,12 @@ class IncompressibleFlow {
   Fields wall_gx_, wall_gy_;
   Eigen::VectorXd vort_, wall_vx_, wall_vy_, wall_gn_;
   FlowTimings timings_;
+  // Hyperviscosity: c U h^3 per node (zero at walls; empty: off), the matrix diag(.) L L (IMEX
+  // only), its spectral radius and the explicit products' work.
+  Eigen::VectorXd hyper_scale_;
+  SparseMatrix hyper_;
+  double rho_hyper_ = 0.0;
+  Fields hyper_lap_, hyper_work_;
   double background_rate_ = 0.0;  // max |grad V| (Frobenius) over non-wall nodes
   double rho_lap_ = 0.0, rho_scalar_ = 0.0, rho_dx_ = 0.0, rho_dy_ = 0.0, rho_div_grad_ = 0.0,
          min_dx_ = 0.0;

@@ -19,6 +19,8 @@
 #include "output/vtk_series_writer.hpp"
 #include "problems/common/case_run.hpp"
 #include "problems/common/flow_domain.hpp"
+#include "problems/common/flow_march.hpp"
+#include "problems/common/shedding.hpp"
 
 namespace meshfree {
 
@@ -152,7 +154,8 @@ FlowMeasures measure_flow(const GeometryFlowParams& params, const FlowDomain& d,
   return m;
 }
 
-void write_flow_frame(VtkSeriesWriter& vtk, int cycle, const FlowDomain& d, const FlowFields& f) {
+// A frame of flow.pvd at `time` (the cycle of a steady run, t of an unsteady one).
+void write_flow_frame(VtkSeriesWriter& vtk, double time, const FlowDomain& d, const FlowFields& f) {
   PointFields fields;
   Eigen::MatrixXd velocity(2, d.nodes.size());
   velocity.row(0) = f.u.transpose();
@@ -163,7 +166,7 @@ void write_flow_frame(VtkSeriesWriter& vtk, int cycle, const FlowDomain& d, cons
   fields.scalars.emplace_back("p", f.p);
   fields.scalars.emplace_back("vorticity", f.vorticity());
   fields.integers.emplace_back("part", part);
-  vtk.write(double(cycle), d.nodes, fields);
+  vtk.write(time, d.nodes, fields);
 }
 
 // The refinement indicator: eta_i = h_i |grad omega|_i, the change of the vorticity (the
@@ -280,7 +283,7 @@ struct CycleOutput {
   }
   void write(const GeometryFlowParams& params, int cycle, const FlowDomain& d, const FlowFields& f,
              const NewtonReport& report, const FlowMeasures& m) {
-    if (vtk) write_flow_frame(*vtk, cycle, d, f);
+    if (vtk) write_flow_frame(*vtk, double(cycle), d, f);
     table.add_row({double(cycle), double(d.nodes.size()), double(report.iterations), m.drag, m.lift,
                    m.drag_coefficient, m.lift_coefficient, m.pressure_difference,
                    m.recirculation_length});
@@ -368,6 +371,144 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
   return flow_summary(record, params, d, solve, m, output.rows, newton_iterations);
 }
 
+// forces.csv: the march's record, a row per step.
+void write_forces(const GeometryFlowParams& params, const FlowMarchRecord& r) {
+  CsvTable csv({"t", "drag", "lift", "c_d", "c_l", "delta_p"},
+               {"meshfree flow: the force on --force-part and the probes' pressure difference "
+                "after every step; nan where not measured"});
+  const double scale =
+      params.reference_speed > 0.0
+          ? 2.0 / (params.reference_speed * params.reference_speed * params.reference_length)
+          : NAN;
+  for (std::size_t k = 0; k < r.t.size(); ++k)
+    csv.add_row({r.t[k], r.drag[k], r.lift[k], scale * r.drag[k], scale * r.lift[k], r.delta_p[k]});
+  csv.write(params.out / "forces.csv");
+}
+
+// The unsteady run: the steady state on the generated nodes (Newton, as a steady run's cycle 0),
+// disturbed in the wake, marched to t_end; summary.json's metrics: the shedding figures of the
+// force coefficients over t >= measure_from (c_d_max, c_l_max, st) and the last step's figures.
+GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& params) {
+  RunRecord& record = run.record();
+  FillParams fill;
+  FlowDomain d = generated_flow_domain(params, fill);
+  record.lap("setup");
+  auto engine = make_engine(params.method, 2);
+  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  const Operators ops = build_operators(d.nodes, *engine, wanted);
+  record.lap("operator_build");
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
+  const FlowSolve steady = solve_flow(record, params, d, ops, x, true);
+  const int part =
+      params.force_part.empty() ? -1 : d.geometry.domain->part_index(params.force_part);
+  if (part >= 0 && params.reference_length > 0.0)
+    disturb_wake(d, part, params.reference_length, params.disturbance, x);
+  record.lap("steady_start");
+  FlowMarchParams mp;
+  mp.nu = params.nu;
+  mp.t_end = params.t_end;
+  mp.dt = params.dt;
+  mp.safety = params.safety;
+  mp.scheme = time_scheme_from_name(params.scheme);
+  mp.force_part = part;
+  if (params.probes.size() >= 4)
+    mp.probes = Eigen::Map<const Eigen::Matrix2Xd>(params.probes.data(), 2, 2);
+  mp.hyperviscosity = params.hyperviscosity;
+  mp.speed_bound = 1.5 * d.speed;  // the wake's peak speed stays below (measured on DFG 2D-2)
+  mp.frames = params.write_vtk ? params.frames : 0;
+  std::optional<VtkSeriesWriter> vtk;
+  if (params.write_vtk) {
+    vtk.emplace(params.out, "flow", params.vtk_cells);
+    const std::shared_ptr<const Domain> domain = d.geometry.domain;
+    vtk->set_domain([domain](const Eigen::Vector3d& p) { return domain->contains(p); });
+  }
+  FlowMarchRecord r;
+  record.run([&] {
+    try {
+      march_flow(
+          d, ops, mp, x,
+          [&](double t, const Eigen::VectorXd& state) {
+            if (vtk) write_flow_frame(*vtk, t, d, flow_fields(d, ops, state));
+          },
+          r);
+    } catch (const RunError&) {
+      write_forces(params, r);  // the steps before a divergence or an interruption
+      throw;
+    }
+    return 0;
+  });
+  record.lap("march");
+  write_forces(params, r);
+  const FlowFields f = flow_fields(d, ops, x);
+  const FlowMeasures m = measure_flow(params, d, ops, f);
+  const double scale =
+      params.reference_speed > 0.0
+          ? 2.0 / (params.reference_speed * params.reference_speed * params.reference_length)
+          : 1.0;
+  std::vector<double> cd(r.drag), cl(r.lift);
+  for (double& c : cd) c *= scale;
+  for (double& c : cl) c *= scale;
+  const double from = params.measure_from > 0.0 ? params.measure_from : 0.5 * params.t_end;
+  const SheddingFigures sf =
+      shedding_figures(r.t, cd, cl, from, params.reference_speed, params.reference_length);
+  GeometryFlowResult out;
+  out.nodes = d.nodes.size();
+  out.converged = true;
+  out.drag = m.drag;
+  out.lift = m.lift;
+  out.drag_coefficient = m.drag_coefficient;
+  out.lift_coefficient = m.lift_coefficient;
+  out.probe_pressure = m.probe_pressure;
+  Json& s = record.summary();
+  s["parameters"] = {{"geometry", params.geometry.string()},
+                     {"nu", params.nu},
+                     {"method", params.method.method},
+                     {"force_part", params.force_part},
+                     {"reference_speed", params.reference_speed},
+                     {"reference_length", params.reference_length},
+                     {"seed", params.seed},
+                     {"t_end", params.t_end},
+                     {"dt", r.dt},
+                     {"scheme", params.scheme},
+                     {"disturbance", params.disturbance},
+                     {"hyperviscosity", params.hyperviscosity},
+                     {"measure_from", from},
+                     {"out", params.out.string()}};
+  Json& metrics = s["metrics"];
+  auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  metrics = cycle_json(0, out.nodes, steady.steps.steps.back().report, m);
+  metrics["c_d_max"] = number(sf.drag_max);
+  metrics["c_l_max"] = number(sf.lift_max);
+  metrics["c_l_min"] = number(sf.lift_min);
+  metrics["c_d_mean"] = number(sf.drag_mean);
+  metrics["st"] =
+      sf.periods >= 2 && params.reference_speed > 0.0 ? number(sf.strouhal) : Json(nullptr);
+  metrics["lift_periods"] = sf.periods;
+  metrics["lift_period"] = sf.periods >= 2 ? number(sf.period) : Json(nullptr);
+  metrics["amplitude_drift"] = number(sf.amplitude_drift);
+  metrics["settled"] = sf.settled;
+  metrics["steps"] = r.steps;
+  metrics["dt"] = r.dt;
+  metrics["explicit_limit"] = r.limit;
+  metrics["max_divergence"] = r.max_divergence;
+  metrics["timings"] = {{"predictor", r.timings.predictor}, {"projection", r.timings.projection}};
+  metrics["walls"] = d.walls.size();
+  metrics["outflow"] = d.outflow.size();
+  std::printf("flow: %ld nodes, %ld steps of %.4g to t = %.4g\n", long(out.nodes), r.steps, r.dt,
+              params.t_end);
+  const char* what =
+      params.reference_speed > 0.0 ? "c_D max %.5f c_L max %.5f" : "drag max %.5g lift max %.5g";
+  std::printf("over t >= %.4g: ", from);
+  std::printf(what, sf.drag_max, sf.lift_max);
+  if (sf.periods >= 2)
+    std::printf(" St %.5f (%d lift periods, amplitude drift %.2g: %s)\n", sf.strouhal, sf.periods,
+                sf.amplitude_drift, sf.settled ? "settled" : "not settled");
+  else
+    std::printf(" (the lift has %s)\n", sf.periods == 1 ? "one period" : "no periods");
+  std::fflush(stdout);
+  return out;
+}
+
 }  // namespace
 
 void GeometryFlowParams::validate() const {
@@ -407,13 +548,45 @@ void GeometryFlowParams::validate() const {
                 refine_fraction, "in (0, 1)");
   refuse_unused(adapt_cycles == 0 && refine_fraction != GeometryFlowParams{}.refine_fraction,
                 "--refine-fraction", refine_fraction, "applies only with --adapt-cycles > 0");
+  require_param(t_end >= 0.0 && t_end <= 1e6, "--t-end", t_end, "in [0, 1e6] (0: steady)");
+  const GeometryFlowParams defaults;
+  if (t_end > 0.0) {
+    require_param(dt >= 0.0 && dt <= t_end, "--dt", dt, "in [0, --t-end] (0: from the limit)");
+    require_param(dt == 0.0 || t_end / dt <= 1e7, "--dt", dt,
+                  ">= --t-end / 1e7 (ten million steps)");
+    require_param(safety > 0.0 && safety <= 1.0, "--safety", safety, "in (0, 1]");
+    require_param(measure_from >= 0.0 && measure_from < t_end, "--measure-from", measure_from,
+                  "in [0, --t-end) (0: --t-end / 2)");
+    require_param(std::isfinite(disturbance) && std::abs(disturbance) <= 1.0, "--disturbance",
+                  disturbance, "in [-1, 1]");
+    require_param(frames >= 0 && frames <= 10000, "--frames", frames, "in [0, 10000]");
+    require_param(hyperviscosity >= 0.0 && hyperviscosity <= 1.0, "--hyperviscosity",
+                  hyperviscosity, "in [0, 1]");
+    time_scheme_from_name(scheme);
+    if (adapt_cycles > 0)
+      throw InputError("--adapt-cycles = " + std::to_string(adapt_cycles) +
+                       ": the unsteady run (--t-end > 0) does not refine yet");
+  } else {
+    const std::string applies = "applies only with --t-end > 0";
+    refuse_unused(dt != defaults.dt, "--dt", dt, applies);
+    refuse_unused(safety != defaults.safety, "--safety", safety, applies);
+    refuse_unused(measure_from != defaults.measure_from, "--measure-from", measure_from, applies);
+    refuse_unused(disturbance != defaults.disturbance, "--disturbance", disturbance, applies);
+    refuse_unused(frames != defaults.frames, "--frames", frames, applies);
+    refuse_unused(hyperviscosity != defaults.hyperviscosity, "--hyperviscosity", hyperviscosity,
+                  applies);
+    if (scheme != defaults.scheme)
+      throw InputError("--scheme = " + scheme + ": applies only with --t-end > 0");
+  }
   method.validate();
   newton.validate();
   check_flow_geometry(read(), *this);  // before MPI starts: bad input costs none
 }
 
 GeometryFlowResult run_geometry_flow(const GeometryFlowParams& params) {
-  return run_case("flow", params, [&](CaseRun& run) { return geometry_flow_steps(run, params); });
+  return run_case("flow", params, [&](CaseRun& run) {
+    return params.t_end > 0.0 ? unsteady_flow_steps(run, params) : geometry_flow_steps(run, params);
+  });
 }
 
 }  // namespace meshfree

@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "core/common/errors.hpp"
+#include "core/flow/incompressible_flow.hpp"
 #include "core/flow/steady_flow_system.hpp"
 #include "core/nodes/poisson_fill.hpp"
 #include "core/weights/engine_registry.hpp"
@@ -101,4 +103,53 @@ TEST_CASE("do-nothing outflow: exact Jacobian, and Newton gives Poiseuille flow 
   CHECK(eu < 1e-9 * kU);
   CHECK(ev < 1e-9 * kU);
   CHECK(ep < 1e-8 * 16.0 * kNu * kU);
+}
+
+TEST_CASE("pressure outflow: the projection march keeps Poiseuille flow, hyperviscosity on",
+          "[core][flow][quick]") {
+  // IncompressibleFlow with the outlet as a pressure outflow (p = 0 rows) from the exact flow:
+  // its momentum rows (one-sided at the outlet), the projection and the hyperviscosity
+  // - c U h^3 L L v (L L v = 0 for the quadratic u, which RBF-FD reproduces) leave it unchanged.
+  const Channel c = channel(0.1);
+  MethodParams method;
+  method.method = "rbf-fd";
+  auto engine = make_engine(method, 2);
+  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  const Operators ops = build_operators(c.nodes, *engine, wanted);
+  auto inflow = [&](Index i) {
+    return Eigen::Vector2d(c.nodes.coord(i, 0) < 1e-12 ? exact_u(c.nodes.coord(i, 1)) : 0.0, 0.0);
+  };
+  for (double hyper : {0.0, 1.0 / 16.0}) {
+    FlowParams fp;
+    fp.nu = kNu;
+    fp.hyperviscosity = hyper;
+    fp.hyperviscosity_speed = kU;
+    IncompressibleFlow flow(c.nodes, ops, c.walls, inflow, fp, nullptr, nullptr, {}, c.outflow);
+    const Index n = c.nodes.size();
+    for (Index i = 0; i < n; ++i) {
+      flow.velocity()(i, 0) = exact_u(c.nodes.coord(i, 1));
+      flow.velocity()(i, 1) = 0.0;
+      flow.pressure()[i] = 8.0 * kNu * kU * (2.0 - c.nodes.coord(i, 0));
+    }
+    const double dt = 0.5 * flow.stable_dt(1.0, kU);
+    for (int k = 0; k < 50; ++k) flow.step(k * dt, dt);
+    double eu = 0.0, ev = 0.0, ep = 0.0;
+    for (Index i = 0; i < n; ++i) {
+      eu = std::max(eu, std::abs(flow.velocity()(i, 0) - exact_u(c.nodes.coord(i, 1))));
+      ev = std::max(ev, std::abs(flow.velocity()(i, 1)));
+      ep =
+          std::max(ep, std::abs(flow.pressure()[i] - 8.0 * kNu * kU * (2.0 - c.nodes.coord(i, 0))));
+    }
+    INFO("hyperviscosity " << hyper << ": 50 steps of " << dt << "; max errors u " << eu << ", v "
+                           << ev << ", p " << ep);
+    CHECK(eu < 1e-9 * kU);
+    CHECK(ev < 1e-9 * kU);
+    CHECK(ep < 1e-8 * 16.0 * kNu * kU);
+  }
+  FlowParams iterate;
+  iterate.nu = kNu;
+  iterate.pressure = PressureMode::Iterate;
+  CHECK_THROWS_AS(
+      IncompressibleFlow(c.nodes, ops, c.walls, inflow, iterate, nullptr, nullptr, {}, c.outflow),
+      InputError);
 }
