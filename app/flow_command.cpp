@@ -61,9 +61,7 @@ Runner add_flow(CLI::App& app) {
             ->capture_default_str();
         sub.add_option("--safety", p.safety, "The share of the explicit limit, with --t-end")
             ->capture_default_str();
-        sub.add_option("--scheme", p.scheme,
-                       "The predictor, with --t-end: rk3 | rk4 | euler | imex-ars232 | "
-                       "imex-ars343 | imex-ars443")
+        sub.add_option("--scheme", p.scheme, "The predictor, with --t-end: rk3 | rk4")
             ->capture_default_str();
         sub.add_option("--measure-from", p.measure_from,
                        "The shedding figures (c_d_max, c_l_max, st) over t >= this; 0: --t-end / 2")

@@ -209,6 +209,8 @@ meshfree_script_test(nodes expect_nodes.sh)
 meshfree_script_test(flow expect_flow.sh)
 # The flow's solve -> estimate -> refine cycles on the DFG channel: nodes, drag, the bound.
 meshfree_script_test(flow_adaptive expect_flow_adaptive.sh)
+# The unsteady flow: Poiseuille exact through the march, DFG 2D-2 stable, SIGTERM, bad input.
+meshfree_script_test(flow_unsteady expect_flow_unsteady.sh)
 # Serial runs side by side start MPI and write checkpoints without stepping on each other.
 meshfree_script_test(concurrent_runs expect_concurrent_runs.sh)
 # A run's private MPI session folder is gone however the run ends; no TMPDIR: one line, exit 1.

@@ -168,15 +168,15 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       scale[i] = params_.hyperviscosity * params_.hyperviscosity_speed * h * h * h;
     }
     for (Index i : walls_) scale[i] = 0.0;
-    // H as a matrix for its spectral radius and an IMEX scheme's implicit part; an explicit step
-    // applies it as two products with L (fewer entries than L L's).
-    const SparseMatrix h = SparseMatrix(scale.asDiagonal() * SparseMatrix(l * l));
-    rho_hyper_ = radius(h);
-    if (is_imex(params_.scheme)) hyper_ = h;
+    // H as a matrix for an IMEX scheme's implicit part; an explicit step applies it as two
+    // products with L (fewer entries than L L's).
+    if (is_imex(params_.scheme))
+      hyper_ = without_rows(SparseMatrix(scale.asDiagonal() * SparseMatrix(l * l)), walls_);
     hyper_scale_ = scale;
     hyper_work_.resize(n, v_.cols());
     hyper_lap_.resize(n, v_.cols());
   }
+  if (params_.hyperviscosity > 0.0) projected_radii(lap);
   impose_walls(v_);
   try {
     // Operators built from one set of stencils share a pattern: one pass over it then gives
@@ -397,10 +397,39 @@ void IncompressibleFlow::wall_normal_gradient() {
   }
 }
 
+void IncompressibleFlow::projected_radii(const SparseMatrix& lap) {
+  // The projected operators' radii, y = P (A x) (P: the projection, x a velocity field with zero
+  // wall rows): on scattered nodes P amplifies near walls, and P (nu L - H) reached 2.2 times
+  // nu L - H's radius on the DFG channel (docs/geometry.md, "The unsteady flow").
+  const ProcessGroup& group = *partition_.group;
+  const DistributedBlock& block = *partition_.block;
+  const SparseMatrix hyper =
+      without_rows(SparseMatrix(hyper_scale_.asDiagonal() *
+                                SparseMatrix(ops_.get(Op::Laplacian) * ops_.get(Op::Laplacian))),
+                   walls_);
+  const SparseMatrix diffusion =
+      is_imex(params_.scheme) ? SparseMatrix(0.0 * lap) : SparseMatrix(params_.nu * lap - hyper);
+  const SparseMatrix dx = without_rows(ops_.get(Op::Dx), walls_),
+                     dy = without_rows(ops_.get(Op::Dy), walls_);
+  auto projected = [&](const SparseMatrix& a) {
+    return distributed_spectral_radius(
+        group, block,
+        [&](const Fields& x, Fields& y) {
+          y.noalias() = a * x;
+          projection_.project(y, 1.0);
+        },
+        80, 2);
+  };
+  if (!is_imex(params_.scheme)) rho_projected_diffusion_ = projected(diffusion);
+  rho_dx_ = projected(dx);
+  rho_dy_ = projected(dy);
+}
+
 StabilityRadii IncompressibleFlow::step_radii(double vmax) const {
-  // The hyperviscosity's damping joins the viscous term's (both implicit in an IMEX scheme).
+  // With hyperviscosity, the projected viscous and hyperviscous operator's radius (both
+  // implicit in an IMEX scheme).
   const double diffusion =
-      std::max(params_.nu * rho_lap_ + (is_imex(params_.scheme) ? 0.0 : rho_hyper_),
+      std::max(params_.hyperviscosity > 0.0 ? rho_projected_diffusion_ : params_.nu * rho_lap_,
                has_scalar_ ? scalar_.diffusivity * rho_scalar_ : 0.0);
   return {diffusion, vmax * (rho_dx_ + rho_dy_) + background_rate_};
 }

@@ -133,6 +133,9 @@ class IncompressibleFlow {
  private:
   void rhs(const Fields& v, Fields& dvdt);                  // the predictor's right-hand side
   void add_hyperviscosity(const double* vd, Fields& dvdt);  // dvdt's start: - H v, or zero
+  // With hyperviscosity: the step limit's radii of the projected operators (rho_dx_, rho_dy_ and
+  // rho_projected_diffusion_).
+  void projected_radii(const SparseMatrix& lap);
   void impose_walls(Fields& v) const;
   void wall_normal_gradient();  // wall_gn_ from the momentum rows at the wall nodes
   // The values products read: v's (or one field's) owned rows and the halo's (fetched), if any.
@@ -164,10 +167,10 @@ class IncompressibleFlow {
   Eigen::VectorXd vort_, wall_vx_, wall_vy_, wall_gn_;
   FlowTimings timings_;
   // Hyperviscosity: c U h^3 per node (zero at walls; empty: off), the matrix diag(.) L L (IMEX
-  // only), its spectral radius and the explicit products' work.
+  // only) and the explicit products' work.
   Eigen::VectorXd hyper_scale_;
   SparseMatrix hyper_;
-  double rho_hyper_ = 0.0;
+  double rho_projected_diffusion_ = 0.0;
   Fields hyper_lap_, hyper_work_;
   double background_rate_ = 0.0;  // max |grad V| (Frobenius) over non-wall nodes
   double rho_lap_ = 0.0, rho_scalar_ = 0.0, rho_dx_ = 0.0, rho_dy_ = 0.0, rho_div_grad_ = 0.0,

@@ -233,7 +233,7 @@ double PressureProjection::max_divergence(const Fields& v) const {
   divergence_of(v, d);
   double m = 0.0;
   for (Index i = 0; i < d.size(); ++i)
-    if (!wall_[i]) m = std::max(m, std::abs(d[i]));
+    if (!wall_[i] && !outflow_[i]) m = std::max(m, std::abs(d[i]));
   return partition_.max(m);
 }
 

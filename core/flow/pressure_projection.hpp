@@ -61,7 +61,8 @@ class PressureProjection {
   // solve's. Returns the iterations used; throws RunError if max_iterations is reached.
   int iterate(Fields& velocity, Eigen::VectorXd& p_over_rho, double dt, double gamma, double tol,
               int max_iterations, const Eigen::VectorXd* wall_normal_gradient = nullptr);
-  double max_divergence(const Fields& velocity) const;  // over non-wall nodes (all processes)
+  // Over the non-wall nodes but the outflow's, whose rows fix phi (all processes).
+  double max_divergence(const Fields& velocity) const;
 
  private:
   void divergence(const Fields& velocity);

@@ -391,11 +391,12 @@ double distributed_spectral_radius(const ProcessGroup& group, const DistributedB
 
 double distributed_spectral_radius(const ProcessGroup& group, const DistributedBlock& block,
                                    const std::function<void(const Fields& x, Fields& y)>& a,
-                                   int iterations) {
+                                   int iterations, int columns) {
   const Index n = block.owned_count();
-  Fields y(n, 1), owned(n, 1);
+  Fields y(n, columns), owned(n, columns);
   for (Index i = 0; i < n; ++i)
-    owned(i, 0) = 1.0 + 0.5 * std::sin(1.7 * block.owned[i] + 0.3);  // not an eigenvector
+    for (int c = 0; c < columns; ++c)  // not an eigenvector
+      owned(i, c) = 1.0 + 0.5 * std::sin(1.7 * block.owned[i] + 0.3 + 1.1 * c);
   auto norm = [&](const Fields& f) { return std::sqrt(group.sum(f.squaredNorm())); };
   owned /= norm(owned);
   double best = 0.0;

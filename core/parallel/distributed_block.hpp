@@ -154,9 +154,10 @@ inline Index column_node(const DistributedBlock& block, Index c) {
 // numbering: the same estimate on any number of processes (to rounding).
 double distributed_spectral_radius(const ProcessGroup& group, const DistributedBlock& block,
                                    const SparseMatrix& a, int iterations = 80);
-// The same for an operator given as y = A x on the owned rows (A does its own halo exchange).
+// The same for an operator given as y = A x on the owned rows (A does its own halo exchange),
+// x and y with `columns` columns (an operator on a vector field).
 double distributed_spectral_radius(const ProcessGroup& group, const DistributedBlock& block,
                                    const std::function<void(const Fields& x, Fields& y)>& a,
-                                   int iterations = 80);
+                                   int iterations = 80, int columns = 1);
 
 }  // namespace meshfree

@@ -562,7 +562,12 @@ void GeometryFlowParams::validate() const {
     require_param(frames >= 0 && frames <= 10000, "--frames", frames, "in [0, 10000]");
     require_param(hyperviscosity >= 0.0 && hyperviscosity <= 1.0, "--hyperviscosity",
                   hyperviscosity, "in [0, 1]");
-    time_scheme_from_name(scheme);
+    const TimeScheme ts = time_scheme_from_name(scheme);
+    if (is_imex(ts) || ts == TimeScheme::Euler)
+      throw InputError("invalid parameter --scheme = " + scheme +
+                       ": the flow marches with rk3 or rk4 (measured on the DFG channel: "
+                       "imex-ars232 diverged within 25 steps at the explicit limit, euler's "
+                       "region misses the advection's imaginary axis)");
     if (adapt_cycles > 0)
       throw InputError("--adapt-cycles = " + std::to_string(adapt_cycles) +
                        ": the unsteady run (--t-end > 0) does not refine yet");

@@ -46,7 +46,7 @@ struct GeometryFlowParams : RunOutput, GeometryOption {
   // Unsteady with t_end > 0: from the steady state (disturbed in the wake behind the force part
   // by `disturbance` of the speed) the projection march to t_end (problems/common/flow_march),
   // forces.csv at every step, the shedding figures over t >= measure_from (0: t_end / 2).
-  double t_end = 0.0, dt = 0.0, safety = 0.35, measure_from = 0.0, disturbance = 0.05;
+  double t_end = 0.0, dt = 0.0, safety = 0.8, measure_from = 0.0, disturbance = 0.05;
   std::string scheme = "rk3";
   double hyperviscosity = 1.0 / 16.0;  // IncompressibleFlow's c of - c U h^3 L L v
   int frames = 20;                     // VTK frames of the march
