@@ -1,7 +1,10 @@
-// meshfree flow: steady Navier–Stokes on a domain described in a geometry file. Samples:
+// meshfree flow: steady (or with --t-end unsteady) Navier–Stokes on a domain described in a
+// geometry file. Samples:
 //   meshfree flow --geometry examples/geometry/channel_flow.toml --nu 0.1 --force-part floor
 //   meshfree flow --geometry examples/geometry/dfg2d_re20.toml --force-part cylinder
 //       --reference-speed 0.2 --reference-length 0.1 --probes 0.15,0.2,0.25,0.2 --rbf-fd-degree 2
+//   meshfree flow --geometry examples/geometry/dfg2d_re100.toml --force-part cylinder
+//       --reference-speed 1 --reference-length 0.1 --t-end 8 --measure-from 5
 #include "app/case_command.hpp"
 #include "problems/cases/geometry_flow.hpp"
 
@@ -10,14 +13,16 @@ namespace meshfree::cli {
 Runner add_flow(CLI::App& app) {
   return add_case<GeometryFlowParams, false>(
       app, "flow",
-      "Steady incompressible Navier-Stokes on a domain described in a geometry file whose "
+      "Incompressible Navier-Stokes on a domain described in a geometry file whose "
       "[boundary] table names each part a wall, an inflow or a do-nothing outflow; Newton from "
       "rest on Poisson-disk nodes. Prints and writes to summary.json the drag and lift on "
       "--force-part (coefficients with --reference-speed and --reference-length) and the "
       "pressure at --probes; with --adapt-cycles, solve -> estimate -> refine cycles; writes "
       "cycles.csv (a row per solve) and flow.pvd (velocity, p, vorticity, part; a frame per "
-      "solve). Experimental: exact on plane Poiseuille flow; on the DFG cylinder c_D +0.04 % and "
-      "+0.26 % on 17,000 nodes (two seeds), the lift not yet (docs/geometry.md).",
+      "solve). With --t-end, the unsteady flow from the steady state (the projection march; "
+      "forces.csv, the shedding figures c_d_max, c_l_max, st). Experimental: exact on plane "
+      "Poiseuille flow; on the DFG cylinder c_D +0.04 % and +0.26 % on 17,000 nodes (two seeds), "
+      "the lift not yet; the unsteady march stable on coarse nodes only (docs/geometry.md).",
       [](CLI::App& sub, GeometryFlowParams& p) {
         sub.add_option("--geometry", p.geometry, "The geometry file (TOML) with [boundary]")
             ->required();

@@ -9,7 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from flow_cases import dfg2d1  # noqa: E402
+from flow_cases import dfg2d1, dfg2d2  # noqa: E402
 from grad_h_study import grad_h_study  # noqa: E402
 from runner import Check  # noqa: E402
 from tables import read_csv, read_summary, reference, select  # noqa: E402
@@ -571,4 +571,5 @@ CASES = [("Figure 1: derivative accuracy", derivative_study), ("Figure 2: heat c
          ("Figures 6-7: lid-driven cavity", cavity), ("Table 1: natural convection", natconv),
          ("Figure 8: adaptive 1D Burgers", burgers1d), ("Figure 9: graded cavity", graded_cavity),
          ("Adaptive 2D Burgers front", burgers2d), ("Adaptive 3D Burgers front", burgers3d_adaptive),
-         ("The grad-h study (paper eq 11)", grad_h_study), ("DFG benchmark 2D-1", dfg2d1)]
+         ("The grad-h study (paper eq 11)", grad_h_study), ("DFG benchmark 2D-1", dfg2d1),
+         ("DFG benchmark 2D-2", dfg2d2)]

@@ -120,3 +120,68 @@ def dfg2d1(r, figdir):
             f" Reference c_D {REFERENCE['c_d']}, c_L {REFERENCE['c_l']}, delta p {REFERENCE['delta_p']}, "
             f"L_a in [{L_A_INTERVAL[0]}, {L_A_INTERVAL[1]}].")
     return checks, [figure], text
+
+
+# DFG 2D-2 (Re 100): the 1996 intervals of the largest drag and lift coefficients and of the
+# Strouhal number.
+INTERVALS_2D2 = {"c_d_max": (3.22, 3.24), "c_l_max": (0.99, 1.01), "st": (0.295, 0.305)}
+GEOMETRY_2D2 = os.path.join(ROOT, "examples", "geometry", "dfg2d_re100.toml")
+
+
+def _shedding_figure(run_dir, figdir):
+    """Left: c_D and c_L against time (forces.csv); right: the last frame's vorticity."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    f = read_csv(os.path.join(run_dir, "forces.csv"))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    ax = axes[0]
+    t = np.asarray(f["t"])
+    ax.plot(t[t > 0.05], np.asarray(f["c_d"])[t > 0.05], lw=0.8, label="c_D")
+    ax.plot(t[t > 0.05], np.asarray(f["c_l"])[t > 0.05], lw=0.8, label="c_L")
+    ax.axhspan(*INTERVALS_2D2["c_d_max"], color="C0", alpha=0.3, label="c_D max, 1996 interval")
+    ax.axhspan(*INTERVALS_2D2["c_l_max"], color="C1", alpha=0.3, label="c_L max, 1996 interval")
+    ax.set_xlabel("t")
+    ax.set_title("DFG 2D-2: forces on the cylinder")
+    ax.legend(fontsize=7)
+    frames = sorted(p for p in os.listdir(run_dir) if p.startswith("flow_") and p.endswith(".vtu"))
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(os.path.join(run_dir, frames[-1]))
+    r.Update()
+    x = vtk_to_numpy(r.GetOutput().GetPoints().GetData())
+    w = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("vorticity"))
+    ax = axes[1]
+    sc = ax.scatter(x[:, 0], x[:, 1], c=np.clip(w, -60, 60), s=1.0, cmap="RdBu_r")
+    ax.set_aspect("equal")
+    ax.set_title(f"t = {t[-1]:.2f}: vorticity on the {len(x)} nodes")
+    fig.colorbar(sc, ax=ax, shrink=0.5)
+    fig.tight_layout()
+    path = os.path.join(figdir, "dfg2d2.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def dfg2d2(r, figdir):
+    """DFG 2D-2: the shedding figures of the unsteady march on the generated (coarse) nodes."""
+    t_end = 3 if r.quick else 8
+    d = r.run(f"dfg2d2_coarse_t{t_end}",
+              ["flow", "--geometry", GEOMETRY_2D2, "--force-part", "cylinder", "--reference-speed", "1",
+               "--reference-length", "0.1", "--probes", "0.15,0.2,0.25,0.2", "--t-end", str(t_end),
+               "--measure-from", str(t_end - 3), "--frames", "1"], cost=8 * t_end)
+    if d is None:
+        return [Check("dfg2d2", "coarse run", float("nan"), 0.0)], [], ""
+    s = read_summary(d)
+    m = s["metrics"]
+    checks = [Check("dfg2d2", "the march's last max |D.u| (non-wall, non-outflow nodes)", m["max_divergence"], 1e-8)]
+    for key, (lo, hi) in INTERVALS_2D2.items():
+        v = m[key] if m[key] is not None else float("nan")
+        met = "in it" if lo <= v <= hi else "target, not met"
+        checks.append(Check("dfg2d2", f"{key} on {m['nodes']} nodes (1996 interval {lo}-{hi}: {met})", v, None))
+    text = (f"DFG benchmark 2D-2 (Re 100, the projection march with hyperviscosity 1/16, RBF-FD degree 3) on the "
+            f"generated {m['nodes']} nodes, {m['steps']} steps of {m['dt']:.3g} to t = {t_end}, figures over "
+            f"t >= {t_end - 3}: c_D max {m['c_d_max']:.4f}, c_L max {m['c_l_max']:.4f}, St "
+            f"{m['st'] if m['st'] is None else round(m['st'], 4)} ({m['lift_periods']} lift periods, amplitude "
+            f"drift {m['amplitude_drift']:.2g}, {'settled' if m['settled'] else 'not settled'}); "
+            f"{s['timings']['total']:.0f} s. The 1996 intervals: c_D max 3.22-3.24, c_L max 0.99-1.01, "
+            f"St 0.295-0.305 (docs/geometry.md, The unsteady flow).")
+    return checks, [_shedding_figure(d, figdir)], text

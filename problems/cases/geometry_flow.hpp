@@ -9,10 +9,14 @@
 // the recirculation length. With --adapt-cycles K it then runs K cycles of solve -> estimate ->
 // refine (a vorticity indicator, adapt/domain_nodes' insertion along the boundary, operators
 // rebuilt, Newton from the transferred state). Writes flow.pvd (a frame per solve: u, p,
-// vorticity, part; the cells inside the domain), cycles.csv and summary.json. Experimental:
+// vorticity, part; the cells inside the domain), cycles.csv and summary.json. With --t-end T
+// the steady state, disturbed in the wake, is marched to T (problems/common/flow_march: the
+// projection scheme with a pressure outflow and hyperviscosity), forces.csv a row per step and
+// the shedding figures c_d_max, c_l_max, st (problems/common/shedding). Experimental:
 // exact on plane Poiseuille flow (examples/geometry/channel_flow.toml); on the DFG benchmark
 // 2D-1 (Schäfer & Turek 1996, examples/geometry/dfg2d_re20.toml) c_D +0.04 % and +0.26 % on
-// 17,000 generated nodes (two seeds; docs/geometry.md).
+// 17,000 generated nodes (two seeds; docs/geometry.md); the unsteady march stable on the coarse
+// DFG 2D-2 nodes only (docs/geometry.md, The unsteady flow).
 #pragma once
 
 #include <filesystem>
