@@ -251,6 +251,9 @@ endfunction()
 meshfree_restart_test(heat "--scheme rk4" --n 61 --method rbf-fd --times 0.02,0.05,0.1 --checkpoint-interval 0.01)
 meshfree_restart_test(cavity "--safety 0.5" --re 400 --n 41 --solver march --vtk-interval 5 --checkpoint-interval 3)
 meshfree_restart_test(burgers1d-adaptive "--threshold 10" --times 0.2,0.5 --checkpoint-interval 0.1)
+meshfree_restart_test(flow "--hyperviscosity 0.1" --geometry ${PROJECT_SOURCE_DIR}/examples/geometry/dfg2d_re100.toml
+  --force-part cylinder --reference-speed 1 --reference-length 0.1 --probes 0.15,0.2,0.25,0.2
+  --t-end 0.12 --frames 4 --checkpoint-interval 0.03)
 meshfree_restart_test(burgers2d-adaptive "--threshold 10" --n0 17 --max-levels 3 --times 0.2,0.4 --checkpoint-interval 0.1)
 meshfree_restart_test(burgers3d-adaptive "--threshold 10" --n0 9 --max-levels 2 --times 0.05,0.1 --checkpoint-interval 0.025)
 meshfree_restart_test(burgers3d "--nu 0.1" --n 21 --method rbf-fd --times 0.1,0.2 --checkpoint-interval 0.05)

@@ -15,6 +15,7 @@
 #include "core/nodes/poisson_fill.hpp"
 #include "core/operators/rbf_interpolation.hpp"
 #include "core/solvers/newton_continuation.hpp"
+#include "output/checkpoint.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
 #include "problems/common/case_run.hpp"
@@ -385,6 +386,43 @@ void write_forces(const GeometryFlowParams& params, const FlowMarchRecord& r) {
   csv.write(params.out / "forces.csv");
 }
 
+// What the unsteady march computes with: a restart must give the same (its length included:
+// the steps are t_end / ceil(t_end / dt)).
+Json march_parameters(const GeometryFlowParams& params) {
+  return {{"geometry", params.geometry.string()},
+          {"nu", params.nu},
+          {"method", params.method.method},
+          {"seed", params.seed},
+          {"force_part", params.force_part},
+          {"probes", params.probes},
+          {"t_end", params.t_end},
+          {"dt", params.dt},
+          {"safety", params.safety},
+          {"scheme", params.scheme},
+          {"disturbance", params.disturbance},
+          {"hyperviscosity", params.hyperviscosity},
+          {"frames", params.frames}};
+}
+
+// A restart's state and record from its checkpoint, after checking its parameters.
+void restore_march(const Checkpoint& cp, const Json& physical, const FlowDomain& d,
+                   Eigen::VectorXd& x, FlowMarchRecord& r, NewtonReport& steady) {
+  require_same_parameters(cp, physical);
+  const auto state = cp.arrays.find("state");
+  if (state == cp.arrays.end() || state->second.size() != x.size())
+    throw InputError("invalid parameter --restart: its state is not one of these " +
+                     std::to_string(d.nodes.size()) + " nodes");
+  x = Eigen::Map<const Eigen::VectorXd>(state->second.data(), x.size());
+  const Json& h = cp.history;
+  r.t = h.at("t").get<std::vector<double>>();
+  r.drag = h.at("drag").get<std::vector<double>>();
+  r.lift = h.at("lift").get<std::vector<double>>();
+  r.delta_p = h.at("delta_p").get<std::vector<double>>();
+  steady.converged = true;
+  steady.reason = "the restart's start";
+  steady.iterations = h.at("steady_newton_iterations").get<int>();
+}
+
 // The unsteady run: the steady state on the generated nodes (Newton, as a steady run's cycle 0),
 // disturbed in the wake, marched to t_end; summary.json's metrics: the shedding figures of the
 // force coefficients over t >= measure_from (c_d_max, c_l_max, st) and the last step's figures.
@@ -397,14 +435,25 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
   const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
   const Operators ops = build_operators(d.nodes, *engine, wanted);
   record.lap("operator_build");
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
-  const FlowSolve steady = solve_flow(record, params, d, ops, x, true);
   const int part =
       params.force_part.empty() ? -1 : d.geometry.domain->part_index(params.force_part);
-  if (part >= 0 && params.reference_length > 0.0)
-    disturb_wake(d, part, params.reference_length, params.disturbance, x);
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "flow");
+  const Json physical = march_parameters(params);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
+  FlowMarchRecord r;
+  NewtonReport steady;  // the start's Newton solve (a restart's: its step count)
+  if (restart) {
+    restore_march(*restart, physical, d, x, r, steady);
+    print_restart("flow", params.checkpoint, *restart, long(d.nodes.size()));
+  } else {
+    steady = solve_flow(record, params, d, ops, x, true).steps.steps.back().report;
+    if (part >= 0 && params.reference_length > 0.0)
+      disturb_wake(d, part, params.reference_length, params.disturbance, x);
+  }
   record.lap("steady_start");
   FlowMarchParams mp;
+  mp.first_step = restart ? restart->step : 0;
+  mp.checkpoint_interval = params.checkpoint.interval;
   mp.nu = params.nu;
   mp.t_end = params.t_end;
   mp.dt = params.dt;
@@ -418,11 +467,21 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
   mp.frames = params.write_vtk ? params.frames : 0;
   std::optional<VtkSeriesWriter> vtk;
   if (params.write_vtk) {
-    vtk.emplace(params.out, "flow", params.vtk_cells);
+    vtk.emplace(params.out, "flow", params.vtk_cells, restart_time(restart));
     const std::shared_ptr<const Domain> domain = d.geometry.domain;
     vtk->set_domain([domain](const Eigen::Vector3d& p) { return domain->contains(p); });
   }
-  FlowMarchRecord r;
+  auto save_checkpoint = [&](double t, long step, const Eigen::VectorXd& state,
+                             const FlowMarchRecord& now) {
+    Checkpoint cp("flow", t, step, physical);
+    cp.history = {{"t", now.t},
+                  {"drag", now.drag},
+                  {"lift", now.lift},
+                  {"delta_p", now.delta_p},
+                  {"steady_newton_iterations", steady.iterations}};
+    cp.arrays["state"] = state;
+    write_checkpoint(params.out, cp);
+  };
   record.run([&] {
     try {
       march_flow(
@@ -430,7 +489,7 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
           [&](double t, const Eigen::VectorXd& state) {
             if (vtk) write_flow_frame(*vtk, t, d, flow_fields(d, ops, state));
           },
-          r);
+          save_checkpoint, r);
     } catch (const RunError&) {
       write_forces(params, r);  // the steps before a divergence or an interruption
       throw;
@@ -476,7 +535,7 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
                      {"out", params.out.string()}};
   Json& metrics = s["metrics"];
   auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
-  metrics = cycle_json(0, out.nodes, steady.steps.steps.back().report, m);
+  metrics = cycle_json(0, out.nodes, steady, m);
   metrics["c_d_max"] = number(sf.drag_max);
   metrics["c_l_max"] = number(sf.lift_max);
   metrics["c_l_min"] = number(sf.lift_min);
@@ -494,6 +553,7 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
   metrics["timings"] = {{"predictor", r.timings.predictor}, {"projection", r.timings.projection}};
   metrics["walls"] = d.walls.size();
   metrics["outflow"] = d.outflow.size();
+  s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   std::printf("flow: %ld nodes, %ld steps of %.4g to t = %.4g\n", long(out.nodes), r.steps, r.dt,
               params.t_end);
   const char* what =
@@ -580,9 +640,15 @@ void GeometryFlowParams::validate() const {
     refuse_unused(frames != defaults.frames, "--frames", frames, applies);
     refuse_unused(hyperviscosity != defaults.hyperviscosity, "--hyperviscosity", hyperviscosity,
                   applies);
+    refuse_unused(checkpoint.interval != 0.0, "--checkpoint-interval", checkpoint.interval,
+                  applies);
+    if (!checkpoint.restart.empty())
+      throw InputError("--restart = " + checkpoint.restart.string() +
+                       ": applies only with --t-end > 0 (a steady run has no checkpoints)");
     if (scheme != defaults.scheme)
       throw InputError("--scheme = " + scheme + ": applies only with --t-end > 0");
   }
+  checkpoint.validate();
   method.validate();
   newton.validate();
   check_flow_geometry(read(), *this);  // before MPI starts: bad input costs none

@@ -25,6 +25,7 @@
 
 #include "core/solvers/newton_solver.hpp"
 #include "core/weights/engine_registry.hpp"
+#include "output/checkpoint.hpp"
 #include "output/json_summary.hpp"
 #include "problems/common/geometry_option.hpp"
 #include "problems/common/run_output.hpp"
@@ -54,6 +55,7 @@ struct GeometryFlowParams : RunOutput, GeometryOption {
   std::string scheme = "rk3";
   double hyperviscosity = 1.0 / 16.0;  // IncompressibleFlow's c of - c U h^3 L L v
   int frames = 20;                     // VTK frames of the march
+  CheckpointParams checkpoint;         // the unsteady march's --checkpoint-interval and --restart
   MethodParams method;
   NewtonParams newton;
   GeometryFlowParams() : RunOutput("runs/flow") {

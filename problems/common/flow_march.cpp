@@ -9,6 +9,7 @@
 #include "core/common/progress_display.hpp"
 #include "core/operators/rbf_interpolation.hpp"
 #include "core/time/time_loop.hpp"
+#include "output/checkpoint.hpp"
 #include "problems/common/march_agreement.hpp"
 
 namespace meshfree {
@@ -46,7 +47,8 @@ void disturb_wake(const FlowDomain& d, int part, double length, double amplitude
 }
 
 void march_flow(const FlowDomain& d, const Operators& ops, const FlowMarchParams& p,
-                Eigen::VectorXd& x, const FrameWriter& on_frame, FlowMarchRecord& r) {
+                Eigen::VectorXd& x, const FrameWriter& on_frame,
+                const CheckpointWriter& on_checkpoint, FlowMarchRecord& r) {
   const Index n = d.nodes.size();
   FlowParams fp;
   fp.nu = p.nu;
@@ -59,11 +61,15 @@ void march_flow(const FlowDomain& d, const Operators& ops, const FlowMarchParams
   flow.velocity().col(0) = x.segment(0, n);
   flow.velocity().col(1) = x.segment(n, n);
   flow.pressure() = x.segment(2 * n, n);
-  r = FlowMarchRecord{};
   r.limit = flow.stable_dt(1.0, p.speed_bound);
   const double dt0 = p.dt > 0.0 ? p.dt : p.safety * r.limit;
   r.steps = std::max(1L, long(std::ceil(p.t_end / dt0 - 1e-9)));
   r.dt = p.t_end / double(r.steps);
+  if (p.first_step > 0 && (p.first_step >= r.steps || std::size_t(p.first_step) != r.t.size() ||
+                           r.t.back() != double(p.first_step) * r.dt))
+    throw InputError("invalid parameter --restart: its " + std::to_string(p.first_step) +
+                     " steps are not the first steps of this run (" + std::to_string(r.steps) +
+                     " steps of " + std::to_string(r.dt) + ")");
   if (p.dt > 0.0 && r.dt > r.limit)
     std::printf(
         "flow: --dt %.4g is above the explicit step limit %.4g at speed %.3g (estimated "
@@ -84,8 +90,9 @@ void march_flow(const FlowDomain& d, const Operators& ops, const FlowMarchParams
   const std::vector<std::string> names{"u", "v"};
   const double bound = 100.0 * std::max(p.speed_bound, 1e-300);
   const long frame_every = p.frames > 0 ? std::max(1L, r.steps / p.frames) : 0;
-  ProgressDisplay progress("flow", 0.0, p.t_end);
-  for (long k = 1; k <= r.steps; ++k) {
+  CheckpointSchedule checkpoints(p.checkpoint_interval, double(p.first_step) * r.dt, p.t_end);
+  ProgressDisplay progress("flow", double(p.first_step) * r.dt, p.t_end);
+  for (long k = p.first_step + 1; k <= r.steps; ++k) {
     const double t = double(k) * r.dt;
     flow.step(t - r.dt, r.dt);
     const bool interrupted = checked_step(
@@ -112,6 +119,10 @@ void march_flow(const FlowDomain& d, const Operators& ops, const FlowMarchParams
     if (on_frame && ((frame_every > 0 && k % frame_every == 0) || last || interrupted)) {
       to_state(flow, x);
       on_frame(t, x);
+    }
+    if (on_checkpoint && !last && (checkpoints.due(t) || interrupted)) {
+      to_state(flow, x);
+      on_checkpoint(t, k, x, r);
     }
     if (interrupted) throw_interrupted("the flow's time loop", k, t);
   }

@@ -27,10 +27,17 @@ struct FlowMarchParams {
   double hyperviscosity = 1.0 / 16.0;  // FlowParams' c (U: the domain's speed)
   double speed_bound = 0.0;            // the step limit's speed and the divergence check's scale
   int frames = 0;                      // on_frame calls at equal intervals (and at t_end)
+  // A restart: x is the state after this many steps of dt, the record holds them (0: a new run).
+  long first_step = 0;
+  double checkpoint_interval = 0.0;  // on_checkpoint every interval of t (0: none)
 };
 
 // The state as [u; v; p], N each (the steady solver's layout).
 using FrameWriter = std::function<void(double t, const Eigen::VectorXd& x)>;
+struct FlowMarchRecord;
+// A checkpoint of the march after `step` steps: the state and the record so far.
+using CheckpointWriter =
+    std::function<void(double t, long step, const Eigen::VectorXd& x, const FlowMarchRecord& r)>;
 
 struct FlowMarchRecord {
   std::vector<double> t, drag, lift, delta_p;
@@ -49,8 +56,12 @@ void disturb_wake(const FlowDomain& d, int part, double length, double amplitude
 
 // Marches x (in: the initial state, out: the state at t_end). Interrupted (SIGINT/SIGTERM)
 // after the step under way, after a last frame; RunError when the fields diverge.
-// r: the record so far also when the march throws (a diverged or interrupted run keeps it).
+// r: in, the record of a restart's first steps (empty for a new run); out, the record so far,
+// also when the march throws (a diverged or interrupted run keeps it). The steps are equal,
+// t_end / ceil(t_end / dt); on_checkpoint runs at the interval's times and at an interruption,
+// before the throw.
 void march_flow(const FlowDomain& d, const Operators& ops, const FlowMarchParams& p,
-                Eigen::VectorXd& x, const FrameWriter& on_frame, FlowMarchRecord& r);
+                Eigen::VectorXd& x, const FrameWriter& on_frame,
+                const CheckpointWriter& on_checkpoint, FlowMarchRecord& r);
 
 }  // namespace meshfree
