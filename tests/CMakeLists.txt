@@ -262,8 +262,8 @@ meshfree_cli_test(restart_newton 2 "--checkpoint-interval = 1: must be 0 with --
 meshfree_cli_test(checkpoint_interval_negative 2 "--checkpoint-interval = -1" heat --n 11 --times 0.01 --checkpoint-interval -1)
 meshfree_restart_test(poiseuille "--outputs 5" --re 100 --n 21 --checkpoint-interval 0.5)
 meshfree_restart_test(natconv "--safety 0.5" --ra 1e4 --n 41 --kernel W3 --solver march --vtk-interval 0.05 --checkpoint-interval 0.05)
-# 481 bad inputs over every case and option (tests/cli/bad_inputs.txt), one ctest per case.
-foreach(case derivative-study heat burgers3d burgers1d-adaptive burgers2d-adaptive burgers3d-adaptive poiseuille cavity natconv)
+# 511 bad inputs over every case and option (tests/cli/bad_inputs.txt), one ctest per case.
+foreach(case derivative-study heat burgers3d burgers1d-adaptive burgers2d-adaptive burgers3d-adaptive poiseuille cavity natconv flow)
   add_test(NAME cli.bad_inputs_${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_bad_inputs.sh $<TARGET_FILE:meshfree>
       ${CMAKE_CURRENT_BINARY_DIR}/scratch/bad_inputs_${case} ${case})

@@ -15,6 +15,7 @@ case $case in
   poiseuille) base=(--n 9 --re 100) ;;
   cavity) base=(--n 13 --re 100) ;;
   natconv) base=(--n 13) ;;
+  flow) base=(--geometry "$(dirname "$0")/../../examples/geometry/channel_flow.toml" --nu 0.1 --t-end 0.01) ;;
   *) echo "expect_bad_inputs: unknown case $case"; exit 1 ;;
 esac
 rm -rf "$out"
