@@ -32,5 +32,7 @@ add_library(meshfree_problems
   cases/natconv_domain.cpp
   cases/natural_convection.cpp
   cases/node_generation.cpp
-  cases/geometry_flow.cpp)
+  cases/flow_steps.cpp
+  cases/geometry_flow.cpp
+  cases/geometry_flow_unsteady.cpp)
 target_link_libraries(meshfree_problems PUBLIC meshfree_problem_common)

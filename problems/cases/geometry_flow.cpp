@@ -1,7 +1,5 @@
 #include "problems/cases/geometry_flow.hpp"
 
-#include <petscsys.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,18 +8,12 @@
 #include "adapt/domain_nodes.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/common/errors.hpp"
-#include "core/common/memory_estimate.hpp"
-#include "core/flow/steady_flow_system.hpp"
-#include "core/nodes/poisson_fill.hpp"
-#include "core/operators/rbf_interpolation.hpp"
-#include "core/solvers/newton_continuation.hpp"
-#include "output/checkpoint.hpp"
 #include "output/csv_writer.hpp"
 #include "output/vtk_series_writer.hpp"
+#include "problems/cases/flow_steps.hpp"
+#include "problems/cases/geometry_flow_unsteady.hpp"
 #include "problems/common/case_run.hpp"
 #include "problems/common/flow_domain.hpp"
-#include "problems/common/flow_march.hpp"
-#include "problems/common/shedding.hpp"
 
 namespace meshfree {
 
@@ -43,131 +35,6 @@ void check_flow_geometry(const Geometry& g, const GeometryFlowParams& params) {
   if (!params.force_part.empty() && g.domain->part_index(params.force_part) < 0)
     throw InputError("--force-part = " + params.force_part +
                      ": no part of the domain has that name");
-}
-
-// The generated nodes with their conditions; their count bounded by --max-nodes and by the
-// nodes whose Newton solve (the sparse LU of the coupled Jacobian) fits in memory (`bound`).
-FlowDomain generated_flow_domain(const GeometryFlowParams& params, FillParams& fill) {
-  FlowDomain d;
-  d.geometry = params.read();
-  fill.seed = params.seed;
-  const double fitting = max_nodes_fitting(2, MemoryModel::SteadyNewton, true);
-  bound_fill(fill, params.max_nodes,
-             memory_share * machine_memory_bytes() / std::max(fitting, 1.0));
-  d.nodes = fill_domain(*d.geometry.domain, d.geometry.spacing(), fill);
-  apply_flow_conditions(d);
-  return d;
-}
-
-// The velocity (u, v) and pressure of a solve, with the velocity's first derivatives.
-struct FlowFields {
-  Eigen::VectorXd u, v, p, ux, uy, vx, vy;
-  Eigen::VectorXd vorticity() const { return vx - uy; }
-};
-
-// What one solve measured (NaN where not asked for).
-struct FlowMeasures {
-  double drag = NAN, lift = NAN, drag_coefficient = NAN, lift_coefficient = NAN;
-  std::vector<double> probe_pressure;
-  double pressure_difference = NAN, recirculation_length = NAN;
-};
-
-struct FlowSolve {
-  ContinuationResult steps;
-  double nu0 = 0.0;  // the continuation's first viscosity
-};
-
-// Newton on d's nodes from x (the unknowns u, v, p, node-major per field). From rest (first)
-// a continuation in the viscosity from nu0 = U L (a Reynolds number of one) down to nu, each
-// solve from the last: the parameter is nu0 / nu_current, from 1 to nu0 / nu; from a state
-// transferred onto refined nodes one solve at nu, and from rest again if that one fails.
-FlowSolve solve_flow(RunRecord& record, const GeometryFlowParams& params, const FlowDomain& d,
-                     const Operators& ops, Eigen::VectorXd& x, bool first) {
-  FlowParams fp;
-  fp.nu = params.nu;
-  SteadyFlowSystem system(
-      d.nodes, ops, d.walls, [&d](Index i) { return d.wall_velocity[static_cast<std::size_t>(i)]; },
-      fp, nullptr, nullptr, {}, d.outflow);
-  const Eigen::Vector3d extent = d.geometry.domain->hi() - d.geometry.domain->lo();
-  const double speed = d.speed > 0.0 ? d.speed : 1.0, length = extent.head(2).minCoeff();
-  system.set_residual_scales(speed, speed * speed / length, 1.0);
-  if (params.pressure_stabilisation > 0.0)
-    system.set_pressure_stabilisation(params.pressure_stabilisation, speed,
-                                      params.wall_pressure_smoothing);
-  NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
-  FlowSolve s;
-  s.nu0 = std::max(params.nu, speed * length);
-  const double target = s.nu0 / params.nu, start = first ? 1.0 : target;
-  s.steps = record.run([&] {
-    return solve_with_continuation(
-        newton, x, [&](double q) { system.set_viscosity(s.nu0 / q); }, start, target, 4.0,
-        params.newton.max_solves, "flow");
-  });
-  if (!first && !s.steps.at_target()) {
-    std::printf("flow: Newton from the transferred state did not converge (%s); again from rest\n",
-                s.steps.steps.empty() ? "no solve" : s.steps.steps.back().report.reason.c_str());
-    x.setZero();
-    return solve_flow(record, params, d, ops, x, true);
-  }
-  if (!s.steps.at_target()) throw RunError(continuation_failure("flow", target, s.steps));
-  return s;
-}
-
-FlowFields flow_fields(const FlowDomain& d, const Operators& ops, const Eigen::VectorXd& x) {
-  const Index n = d.nodes.size();
-  FlowFields f;
-  f.u = x.segment(0, n);
-  f.v = x.segment(n, n);
-  f.p = x.segment(2 * n, n);
-  const SparseMatrix &dx = ops.get(Op::Dx), &dy = ops.get(Op::Dy);
-  f.ux = dx * f.u;
-  f.uy = dy * f.u;
-  f.vx = dx * f.v;
-  f.vy = dy * f.v;
-  return f;
-}
-
-FlowMeasures measure_flow(const GeometryFlowParams& params, const FlowDomain& d,
-                          const Operators& ops, const FlowFields& f) {
-  FlowMeasures m;
-  if (!params.force_part.empty()) {
-    const int part = d.geometry.domain->part_index(params.force_part);
-    const Eigen::Vector2d force = PartTraction(d, part, ops).force(f.u, f.v, f.p, params.nu);
-    m.drag = force.x();
-    m.lift = force.y();
-    if (params.reference_speed > 0.0) {
-      const double scale =
-          2.0 / (params.reference_speed * params.reference_speed * params.reference_length);
-      m.drag_coefficient = scale * m.drag;
-      m.lift_coefficient = scale * m.lift;
-    }
-  }
-  if (!params.probes.empty()) {
-    const Eigen::Map<const Eigen::MatrixXd> points(params.probes.data(), 2,
-                                                   Index(params.probes.size() / 2));
-    const Eigen::VectorXd at = rbf_interpolation_matrix(d.nodes, points, 3) * f.p;
-    m.probe_pressure.assign(at.data(), at.data() + at.size());
-    if (m.probe_pressure.size() >= 2)
-      m.pressure_difference = m.probe_pressure[0] - m.probe_pressure[1];
-  }
-  if (!params.wake_axis.empty())
-    m.recirculation_length = recirculation_length(d.nodes, f.u, f.v, params.wake_axis);
-  return m;
-}
-
-// A frame of flow.pvd at `time` (the cycle of a steady run, t of an unsteady one).
-void write_flow_frame(VtkSeriesWriter& vtk, double time, const FlowDomain& d, const FlowFields& f) {
-  PointFields fields;
-  Eigen::MatrixXd velocity(2, d.nodes.size());
-  velocity.row(0) = f.u.transpose();
-  velocity.row(1) = f.v.transpose();
-  Eigen::VectorXi part(d.nodes.size());
-  for (Index i = 0; i < d.nodes.size(); ++i) part[i] = d.nodes.tag(i).part;
-  fields.vectors.emplace_back("velocity", velocity);
-  fields.scalars.emplace_back("p", f.p);
-  fields.scalars.emplace_back("vorticity", f.vorticity());
-  fields.integers.emplace_back("part", part);
-  vtk.write(time, d.nodes, fields);
 }
 
 // The refinement indicator: eta_i = h_i |grad omega|_i, the change of the vorticity (the
@@ -220,19 +87,6 @@ CsvTable cycles_table() {
       {"cycle", "nodes", "newton_iterations", "drag", "lift", "c_d", "c_l", "delta_p", "l_a"},
       {"meshfree flow: one row per solve (cycle 0 on the generated nodes, then one "
        "per refinement); nan where not measured"});
-}
-
-Json cycle_json(int cycle, Index nodes, const NewtonReport& report, const FlowMeasures& m) {
-  auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
-  return {{"cycle", cycle},
-          {"nodes", nodes},
-          {"newton_iterations", report.iterations},
-          {"drag", number(m.drag)},
-          {"lift", number(m.lift)},
-          {"c_d", number(m.drag_coefficient)},
-          {"c_l", number(m.lift_coefficient)},
-          {"delta_p", number(m.pressure_difference)},
-          {"l_a", number(m.recirculation_length)}};
 }
 
 void print_cycle(const GeometryFlowParams& params, int cycle, Index nodes,
@@ -299,27 +153,13 @@ GeometryFlowResult flow_summary(RunRecord& record, const GeometryFlowParams& par
                                 const FlowDomain& d, const FlowSolve& solve, const FlowMeasures& m,
                                 const Json& cycle_rows, int newton_iterations) {
   const NewtonReport& report = solve.steps.steps.back().report;
-  GeometryFlowResult r;
-  r.nodes = d.nodes.size();
+  GeometryFlowResult r = flow_result(d, m);
   r.converged = report.converged;
   r.newton_iterations = newton_iterations;
-  r.drag = m.drag;
-  r.lift = m.lift;
-  r.drag_coefficient = m.drag_coefficient;
-  r.lift_coefficient = m.lift_coefficient;
-  r.probe_pressure = m.probe_pressure;
-  if (std::isfinite(m.recirculation_length)) r.recirculation_length = m.recirculation_length;
   Json& s = record.summary();
-  s["parameters"] = {{"geometry", params.geometry.string()},
-                     {"nu", params.nu},
-                     {"method", params.method.method},
-                     {"force_part", params.force_part},
-                     {"reference_speed", params.reference_speed},
-                     {"reference_length", params.reference_length},
-                     {"seed", params.seed},
-                     {"adapt_cycles", params.adapt_cycles},
-                     {"refine_fraction", params.refine_fraction},
-                     {"out", params.out.string()}};
+  s["parameters"] = flow_parameters(params);
+  s["parameters"]["adapt_cycles"] = params.adapt_cycles;
+  s["parameters"]["refine_fraction"] = params.refine_fraction;
   Json& metrics = s["metrics"];
   metrics = cycle_json(params.adapt_cycles, r.nodes, report, m);
   metrics["walls"] = d.walls.size();
@@ -370,203 +210,6 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
     record.lap("refinement");
   }
   return flow_summary(record, params, d, solve, m, output.rows, newton_iterations);
-}
-
-// forces.csv: the march's record, a row per step.
-void write_forces(const GeometryFlowParams& params, const FlowMarchRecord& r) {
-  CsvTable csv({"t", "drag", "lift", "c_d", "c_l", "delta_p"},
-               {"meshfree flow: the force on --force-part and the probes' pressure difference "
-                "after every step; nan where not measured"});
-  const double scale =
-      params.reference_speed > 0.0
-          ? 2.0 / (params.reference_speed * params.reference_speed * params.reference_length)
-          : NAN;
-  for (std::size_t k = 0; k < r.t.size(); ++k)
-    csv.add_row({r.t[k], r.drag[k], r.lift[k], scale * r.drag[k], scale * r.lift[k], r.delta_p[k]});
-  csv.write(params.out / "forces.csv");
-}
-
-// What the unsteady march computes with: a restart must give the same (its length included:
-// the steps are t_end / ceil(t_end / dt)).
-Json march_parameters(const GeometryFlowParams& params) {
-  return {{"geometry", params.geometry.string()},
-          {"nu", params.nu},
-          {"method", params.method.method},
-          {"seed", params.seed},
-          {"force_part", params.force_part},
-          {"probes", params.probes},
-          {"t_end", params.t_end},
-          {"dt", params.dt},
-          {"safety", params.safety},
-          {"scheme", params.scheme},
-          {"disturbance", params.disturbance},
-          {"hyperviscosity", params.hyperviscosity},
-          {"frames", params.frames}};
-}
-
-// A restart's state and record from its checkpoint, after checking its parameters.
-void restore_march(const Checkpoint& cp, const Json& physical, const FlowDomain& d,
-                   Eigen::VectorXd& x, FlowMarchRecord& r, NewtonReport& steady) {
-  require_same_parameters(cp, physical);
-  const auto state = cp.arrays.find("state");
-  if (state == cp.arrays.end() || state->second.size() != x.size())
-    throw InputError("invalid parameter --restart: its state is not one of these " +
-                     std::to_string(d.nodes.size()) + " nodes");
-  x = Eigen::Map<const Eigen::VectorXd>(state->second.data(), x.size());
-  const Json& h = cp.history;
-  r.t = h.at("t").get<std::vector<double>>();
-  r.drag = h.at("drag").get<std::vector<double>>();
-  r.lift = h.at("lift").get<std::vector<double>>();
-  r.delta_p = h.at("delta_p").get<std::vector<double>>();
-  steady.converged = true;
-  steady.reason = "the restart's start";
-  steady.iterations = h.at("steady_newton_iterations").get<int>();
-}
-
-// The unsteady run: the steady state on the generated nodes (Newton, as a steady run's cycle 0),
-// disturbed in the wake, marched to t_end; summary.json's metrics: the shedding figures of the
-// force coefficients over t >= measure_from (c_d_max, c_l_max, st) and the last step's figures.
-GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& params) {
-  RunRecord& record = run.record();
-  FillParams fill;
-  FlowDomain d = generated_flow_domain(params, fill);
-  record.lap("setup");
-  auto engine = make_engine(params.method, 2);
-  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  const Operators ops = build_operators(d.nodes, *engine, wanted);
-  record.lap("operator_build");
-  const int part =
-      params.force_part.empty() ? -1 : d.geometry.domain->part_index(params.force_part);
-  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "flow");
-  const Json physical = march_parameters(params);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
-  FlowMarchRecord r;
-  NewtonReport steady;  // the start's Newton solve (a restart's: its step count)
-  if (restart) {
-    restore_march(*restart, physical, d, x, r, steady);
-    print_restart("flow", params.checkpoint, *restart, long(d.nodes.size()));
-  } else {
-    steady = solve_flow(record, params, d, ops, x, true).steps.steps.back().report;
-    if (part >= 0 && params.reference_length > 0.0)
-      disturb_wake(d, part, params.reference_length, params.disturbance, x);
-  }
-  record.lap("steady_start");
-  FlowMarchParams mp;
-  mp.first_step = restart ? restart->step : 0;
-  mp.checkpoint_interval = params.checkpoint.interval;
-  mp.nu = params.nu;
-  mp.t_end = params.t_end;
-  mp.dt = params.dt;
-  mp.safety = params.safety;
-  mp.scheme = time_scheme_from_name(params.scheme);
-  mp.force_part = part;
-  if (params.probes.size() >= 4)
-    mp.probes = Eigen::Map<const Eigen::Matrix2Xd>(params.probes.data(), 2, 2);
-  mp.hyperviscosity = params.hyperviscosity;
-  mp.speed_bound = 1.5 * d.speed;  // the wake's peak speed stays below (measured on DFG 2D-2)
-  mp.frames = params.write_vtk ? params.frames : 0;
-  std::optional<VtkSeriesWriter> vtk;
-  if (params.write_vtk) {
-    vtk.emplace(params.out, "flow", params.vtk_cells, restart_time(restart));
-    const std::shared_ptr<const Domain> domain = d.geometry.domain;
-    vtk->set_domain([domain](const Eigen::Vector3d& p) { return domain->contains(p); });
-  }
-  auto save_checkpoint = [&](double t, long step, const Eigen::VectorXd& state,
-                             const FlowMarchRecord& now) {
-    Checkpoint cp("flow", t, step, physical);
-    cp.history = {{"t", now.t},
-                  {"drag", now.drag},
-                  {"lift", now.lift},
-                  {"delta_p", now.delta_p},
-                  {"steady_newton_iterations", steady.iterations}};
-    cp.arrays["state"] = state;
-    write_checkpoint(params.out, cp);
-  };
-  record.run([&] {
-    try {
-      march_flow(
-          d, ops, mp, x,
-          [&](double t, const Eigen::VectorXd& state) {
-            if (vtk) write_flow_frame(*vtk, t, d, flow_fields(d, ops, state));
-          },
-          save_checkpoint, r);
-    } catch (const RunError&) {
-      write_forces(params, r);  // the steps before a divergence or an interruption
-      throw;
-    }
-    return 0;
-  });
-  record.lap("march");
-  write_forces(params, r);
-  const FlowFields f = flow_fields(d, ops, x);
-  const FlowMeasures m = measure_flow(params, d, ops, f);
-  const double scale =
-      params.reference_speed > 0.0
-          ? 2.0 / (params.reference_speed * params.reference_speed * params.reference_length)
-          : 1.0;
-  std::vector<double> cd(r.drag), cl(r.lift);
-  for (double& c : cd) c *= scale;
-  for (double& c : cl) c *= scale;
-  const double from = params.measure_from > 0.0 ? params.measure_from : 0.5 * params.t_end;
-  const SheddingFigures sf =
-      shedding_figures(r.t, cd, cl, from, params.reference_speed, params.reference_length);
-  GeometryFlowResult out;
-  out.nodes = d.nodes.size();
-  out.converged = true;
-  out.drag = m.drag;
-  out.lift = m.lift;
-  out.drag_coefficient = m.drag_coefficient;
-  out.lift_coefficient = m.lift_coefficient;
-  out.probe_pressure = m.probe_pressure;
-  Json& s = record.summary();
-  s["parameters"] = {{"geometry", params.geometry.string()},
-                     {"nu", params.nu},
-                     {"method", params.method.method},
-                     {"force_part", params.force_part},
-                     {"reference_speed", params.reference_speed},
-                     {"reference_length", params.reference_length},
-                     {"seed", params.seed},
-                     {"t_end", params.t_end},
-                     {"dt", r.dt},
-                     {"scheme", params.scheme},
-                     {"disturbance", params.disturbance},
-                     {"hyperviscosity", params.hyperviscosity},
-                     {"measure_from", from},
-                     {"out", params.out.string()}};
-  Json& metrics = s["metrics"];
-  auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
-  metrics = cycle_json(0, out.nodes, steady, m);
-  metrics["c_d_max"] = number(sf.drag_max);
-  metrics["c_l_max"] = number(sf.lift_max);
-  metrics["c_l_min"] = number(sf.lift_min);
-  metrics["c_d_mean"] = number(sf.drag_mean);
-  metrics["st"] =
-      sf.periods >= 2 && params.reference_speed > 0.0 ? number(sf.strouhal) : Json(nullptr);
-  metrics["lift_periods"] = sf.periods;
-  metrics["lift_period"] = sf.periods >= 2 ? number(sf.period) : Json(nullptr);
-  metrics["amplitude_drift"] = number(sf.amplitude_drift);
-  metrics["settled"] = sf.settled;
-  metrics["steps"] = r.steps;
-  metrics["dt"] = r.dt;
-  metrics["explicit_limit"] = r.limit;
-  metrics["max_divergence"] = r.max_divergence;
-  metrics["timings"] = {{"predictor", r.timings.predictor}, {"projection", r.timings.projection}};
-  metrics["walls"] = d.walls.size();
-  metrics["outflow"] = d.outflow.size();
-  s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
-  std::printf("flow: %ld nodes, %ld steps of %.4g to t = %.4g\n", long(out.nodes), r.steps, r.dt,
-              params.t_end);
-  const char* what =
-      params.reference_speed > 0.0 ? "c_D max %.5f c_L max %.5f" : "drag max %.5g lift max %.5g";
-  std::printf("over t >= %.4g: ", from);
-  std::printf(what, sf.drag_max, sf.lift_max);
-  if (sf.periods >= 2)
-    std::printf(" St %.5f (%d lift periods, amplitude drift %.2g: %s)\n", sf.strouhal, sf.periods,
-                sf.amplitude_drift, sf.settled ? "settled" : "not settled");
-  else
-    std::printf(" (the lift has %s)\n", sf.periods == 1 ? "one period" : "no periods");
-  std::fflush(stdout);
-  return out;
 }
 
 }  // namespace

@@ -1,0 +1,65 @@
+// The flow case's steps that its steady cycles (problems/cases/geometry_flow) and its unsteady
+// march (geometry_flow_unsteady) share: the generated nodes with their conditions, Newton from
+// rest or from a transferred state, the fields of a state and what the case measures on them
+// (the force on a part from the traction, the probes' pressure, the recirculation length), a
+// frame of flow.pvd, and summary.json's common parameters and result.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/nodes/poisson_fill.hpp"
+#include "core/solvers/newton_continuation.hpp"
+#include "output/json_summary.hpp"
+#include "output/vtk_series_writer.hpp"
+#include "problems/cases/geometry_flow.hpp"
+#include "problems/common/case_run.hpp"
+#include "problems/common/flow_domain.hpp"
+
+namespace meshfree {
+
+// The velocity (u, v) and pressure of a solve, with the velocity's first derivatives.
+struct FlowFields {
+  Eigen::VectorXd u, v, p, ux, uy, vx, vy;
+  Eigen::VectorXd vorticity() const { return vx - uy; }
+};
+
+// What one solve measured (NaN where not asked for).
+struct FlowMeasures {
+  double drag = NAN, lift = NAN, drag_coefficient = NAN, lift_coefficient = NAN;
+  std::vector<double> probe_pressure;
+  double pressure_difference = NAN, recirculation_length = NAN;
+};
+
+struct FlowSolve {
+  ContinuationResult steps;
+  double nu0 = 0.0;  // the continuation's first viscosity
+};
+
+// The generated nodes with their conditions; their count bounded by --max-nodes and by the
+// nodes whose Newton solve (the sparse LU of the coupled Jacobian) fits in memory (`bound`).
+FlowDomain generated_flow_domain(const GeometryFlowParams& params, FillParams& fill);
+
+// Newton on d's nodes from x (the unknowns u, v, p, node-major per field). From rest (first)
+// a continuation in the viscosity from nu0 = U L (a Reynolds number of one) down to nu, each
+// solve from the last: the parameter is nu0 / nu_current, from 1 to nu0 / nu; from a state
+// transferred onto refined nodes one solve at nu, and from rest again if that one fails.
+FlowSolve solve_flow(RunRecord& record, const GeometryFlowParams& params, const FlowDomain& d,
+                     const Operators& ops, Eigen::VectorXd& x, bool first);
+
+FlowFields flow_fields(const FlowDomain& d, const Operators& ops, const Eigen::VectorXd& x);
+FlowMeasures measure_flow(const GeometryFlowParams& params, const FlowDomain& d,
+                          const Operators& ops, const FlowFields& f);
+// A frame of flow.pvd at `time` (the cycle of a steady run, t of an unsteady one).
+void write_flow_frame(VtkSeriesWriter& vtk, double time, const FlowDomain& d, const FlowFields& f);
+// A solve's record in summary.json (null where not measured).
+Json cycle_json(int cycle, Index nodes, const NewtonReport& report, const FlowMeasures& m);
+
+// 2 / (U^2 L) of the coefficients, NaN without a reference speed and length.
+double coefficient_scale(const GeometryFlowParams& params);
+// summary.json's parameters that every flow run has.
+Json flow_parameters(const GeometryFlowParams& params);
+// The run's result from its last measures on d.
+GeometryFlowResult flow_result(const FlowDomain& d, const FlowMeasures& m);
+
+}  // namespace meshfree
