@@ -32,6 +32,17 @@ def _spacing_copy(out, h, h_cylinder):
     return path
 
 
+def _vorticity(vtu):
+    """The points and the vorticity of a flow frame."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(vtu)
+    r.Update()
+    return (vtk_to_numpy(r.GetOutput().GetPoints().GetData()),
+            vtk_to_numpy(r.GetOutput().GetPointData().GetArray("vorticity")))
+
+
 def _errors(m):
     return {k: m[k] / v - 1.0 for k, v in REFERENCE.items()}
 
@@ -39,8 +50,6 @@ def _errors(m):
 def _flow_figure(adaptive_dir, last_cycle, uniform, cycles, figdir):
     """Left: |c_D error| against nodes, generated and refined; right: the refined nodes around
     the cylinder, coloured by the vorticity."""
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     ax = axes[0]
     if uniform:
@@ -51,11 +60,7 @@ def _flow_figure(adaptive_dir, last_cycle, uniform, cycles, figdir):
     ax.set_ylabel("|c_D / c_D,ref - 1|")
     ax.set_title("DFG 2D-1: drag coefficient")
     ax.legend(fontsize=7)
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(os.path.join(adaptive_dir, f"flow_{last_cycle:04d}.vtu"))
-    r.Update()
-    x = vtk_to_numpy(r.GetOutput().GetPoints().GetData())
-    w = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("vorticity"))
+    x, w = _vorticity(os.path.join(adaptive_dir, f"flow_{last_cycle:04d}.vtu"))
     near = (x[:, 0] < 0.7)
     ax = axes[1]
     sc = ax.scatter(x[near, 0], x[near, 1], c=np.clip(w[near], -30, 30), s=1.5, cmap="RdBu_r")
@@ -130,8 +135,6 @@ GEOMETRY_2D2 = os.path.join(ROOT, "examples", "geometry", "dfg2d_re100.toml")
 
 def _shedding_figure(run_dir, figdir):
     """Left: c_D and c_L against time (forces.csv); right: the last frame's vorticity."""
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
     f = read_csv(os.path.join(run_dir, "forces.csv"))
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     ax = axes[0]
@@ -144,11 +147,7 @@ def _shedding_figure(run_dir, figdir):
     ax.set_title("DFG 2D-2: forces on the cylinder")
     ax.legend(fontsize=7)
     frames = sorted(p for p in os.listdir(run_dir) if p.startswith("flow_") and p.endswith(".vtu"))
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(os.path.join(run_dir, frames[-1]))
-    r.Update()
-    x = vtk_to_numpy(r.GetOutput().GetPoints().GetData())
-    w = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("vorticity"))
+    x, w = _vorticity(os.path.join(run_dir, frames[-1]))
     ax = axes[1]
     sc = ax.scatter(x[:, 0], x[:, 1], c=np.clip(w, -60, 60), s=1.0, cmap="RdBu_r")
     ax.set_aspect("equal")

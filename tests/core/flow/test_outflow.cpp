@@ -48,20 +48,28 @@ Channel channel(double h) {
 const double kU = 1.5, kNu = 0.1;
 double exact_u(double y) { return 4.0 * kU * y * (1.0 - y); }
 
+// RBF-FD's Dx, Dy and Laplacian on the channel's nodes.
+Operators channel_operators(const Channel& c) {
+  MethodParams method;
+  method.method = "rbf-fd";
+  auto engine = make_engine(method, 2);
+  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  return build_operators(c.nodes, *engine, wanted);
+}
+
+// The parabolic inflow at the inlet, no slip elsewhere.
+Eigen::Vector2d inflow_velocity(const Channel& c, Index i) {
+  return Eigen::Vector2d(c.nodes.coord(i, 0) < 1e-12 ? exact_u(c.nodes.coord(i, 1)) : 0.0, 0.0);
+}
+
 }  // namespace
 
 TEST_CASE("do-nothing outflow: exact Jacobian, and Newton gives Poiseuille flow to rounding",
           "[core][newton][quick]") {
   const Channel c = channel(0.1);
   REQUIRE(c.outflow.size() > 5);
-  MethodParams method;
-  method.method = "rbf-fd";
-  auto engine = make_engine(method, 2);
-  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  const Operators ops = build_operators(c.nodes, *engine, wanted);
-  auto inflow = [&](Index i) {
-    return Eigen::Vector2d(c.nodes.coord(i, 0) < 1e-12 ? exact_u(c.nodes.coord(i, 1)) : 0.0, 0.0);
-  };
+  const Operators ops = channel_operators(c);
+  auto inflow = [&](Index i) { return inflow_velocity(c, i); };
   FlowParams fp;
   fp.nu = kNu;
   SteadyFlowSystem system(c.nodes, ops, c.walls, inflow, fp, nullptr, nullptr, {}, c.outflow);
@@ -111,14 +119,8 @@ TEST_CASE("pressure outflow: the projection march keeps Poiseuille flow, hypervi
   // its momentum rows (one-sided at the outlet), the projection and the hyperviscosity
   // - c U h^3 L L v (L L v = 0 for the quadratic u, which RBF-FD reproduces) leave it unchanged.
   const Channel c = channel(0.1);
-  MethodParams method;
-  method.method = "rbf-fd";
-  auto engine = make_engine(method, 2);
-  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  const Operators ops = build_operators(c.nodes, *engine, wanted);
-  auto inflow = [&](Index i) {
-    return Eigen::Vector2d(c.nodes.coord(i, 0) < 1e-12 ? exact_u(c.nodes.coord(i, 1)) : 0.0, 0.0);
-  };
+  const Operators ops = channel_operators(c);
+  auto inflow = [&](Index i) { return inflow_velocity(c, i); };
   for (double hyper : {0.0, 1.0 / 16.0}) {
     FlowParams fp;
     fp.nu = kNu;
