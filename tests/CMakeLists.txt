@@ -47,6 +47,7 @@ add_executable(meshfree_tests
   problems/test_burgers2d.cpp
   problems/test_restart.cpp
   problems/test_shedding.cpp
+  problems/test_flow_fallback.cpp
   adapt/test_domain_nodes.cpp
   adapt/test_dyadic_line.cpp
   adapt/test_graded_layouts.cpp
