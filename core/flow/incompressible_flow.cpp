@@ -175,8 +175,8 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
     hyper_scale_ = scale;
     hyper_work_.resize(n, v_.cols());
     hyper_lap_.resize(n, v_.cols());
+    projected_radii(lap);
   }
-  if (params_.hyperviscosity > 0.0) projected_radii(lap);
   impose_walls(v_);
   try {
     // Operators built from one set of stencils share a pattern: one pass over it then gives
@@ -403,12 +403,6 @@ void IncompressibleFlow::projected_radii(const SparseMatrix& lap) {
   // nu L - H's radius on the DFG channel (docs/geometry.md, "The unsteady flow").
   const ProcessGroup& group = *partition_.group;
   const DistributedBlock& block = *partition_.block;
-  const SparseMatrix hyper =
-      without_rows(SparseMatrix(hyper_scale_.asDiagonal() *
-                                SparseMatrix(ops_.get(Op::Laplacian) * ops_.get(Op::Laplacian))),
-                   walls_);
-  const SparseMatrix diffusion =
-      is_imex(params_.scheme) ? SparseMatrix(0.0 * lap) : SparseMatrix(params_.nu * lap - hyper);
   const SparseMatrix dx = without_rows(ops_.get(Op::Dx), walls_),
                      dy = without_rows(ops_.get(Op::Dy), walls_);
   auto projected = [&](const SparseMatrix& a) {
@@ -420,7 +414,12 @@ void IncompressibleFlow::projected_radii(const SparseMatrix& lap) {
         },
         80, 2);
   };
-  if (!is_imex(params_.scheme)) rho_projected_diffusion_ = projected(diffusion);
+  if (!is_imex(params_.scheme)) {  // an IMEX scheme's viscous and hyperviscous terms are implicit
+    const SparseMatrix hyper = without_rows(
+        SparseMatrix(hyper_scale_.asDiagonal() * SparseMatrix(lap * ops_.get(Op::Laplacian))),
+        walls_);
+    rho_projected_diffusion_ = projected(SparseMatrix(params_.nu * lap - hyper));
+  }
   rho_dx_ = projected(dx);
   rho_dy_ = projected(dy);
 }
