@@ -43,6 +43,15 @@ def _vorticity(vtu):
             vtk_to_numpy(r.GetOutput().GetPointData().GetArray("vorticity")))
 
 
+def _save(fig, figdir, name):
+    """The figure laid out and written to figdir/name (returns its path)."""
+    fig.tight_layout()
+    path = os.path.join(figdir, name)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def _errors(m):
     return {k: m[k] / v - 1.0 for k, v in REFERENCE.items()}
 
@@ -69,11 +78,7 @@ def _flow_figure(adaptive_dir, last_cycle, uniform, cycles, figdir):
     ax.set_ylim(0.0, 0.41)
     ax.set_title(f"cycle {last_cycle}: {len(x)} nodes (x < 0.7 shown), vorticity")
     fig.colorbar(sc, ax=ax, shrink=0.7)
-    fig.tight_layout()
-    path = os.path.join(figdir, "dfg2d1.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, figdir, "dfg2d1.png")
 
 
 def dfg2d1(r, figdir):
@@ -153,11 +158,7 @@ def _shedding_figure(run_dir, figdir):
     ax.set_aspect("equal")
     ax.set_title(f"t = {t[-1]:.2f}: vorticity on the {len(x)} nodes")
     fig.colorbar(sc, ax=ax, shrink=0.5)
-    fig.tight_layout()
-    path = os.path.join(figdir, "dfg2d2.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, figdir, "dfg2d2.png")
 
 
 def dfg2d2(r, figdir):
