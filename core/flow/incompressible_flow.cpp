@@ -29,6 +29,10 @@ void FlowParams::validate() const {
   require_param(max_iterations >= 1, "--max-iterations", max_iterations, ">= 1");
   require_param(hyperviscosity >= 0.0 && std::isfinite(hyperviscosity), "--hyperviscosity",
                 hyperviscosity, ">= 0");
+  if (hyperviscosity > 0.0 && is_imex(scheme))
+    throw InputError("--hyperviscosity = " + std::to_string(hyperviscosity) +
+                     ": explicit schemes only (measured: an IMEX flow with it diverged within 25 "
+                     "steps on the DFG channel)");
   if (pressure == PressureMode::Iterate) return;
   const FlowParams d;
   const std::string applies = "applies only with --pressure iterate (this run: --pressure direct)";
@@ -161,17 +165,12 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
   if (params_.hyperviscosity > 0.0) {
     if (partition_.has_halo())
       throw InputError("--hyperviscosity: on one process only (L L reaches beyond the halo)");
-    const SparseMatrix& l = ops.get(Op::Laplacian);
     Eigen::VectorXd scale(n);
     for (Index i = 0; i < n; ++i) {
       const double h = nodes.spacing(i);
       scale[i] = params_.hyperviscosity * params_.hyperviscosity_speed * h * h * h;
     }
     for (Index i : walls_) scale[i] = 0.0;
-    // H as a matrix for an IMEX scheme's implicit part; an explicit step applies it as two
-    // products with L (fewer entries than L L's).
-    if (is_imex(params_.scheme))
-      hyper_ = without_rows(SparseMatrix(scale.asDiagonal() * SparseMatrix(l * l)), walls_);
     hyper_scale_ = scale;
     hyper_work_.resize(n, v_.cols());
     hyper_lap_.resize(n, v_.cols());
@@ -201,7 +200,6 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
         ": the IMEX predictor does not carry the active scalar (temperature) yet; use rk3 or rk4");
   ImplicitPart part;
   part.linear = params_.nu * lap;
-  if (hyper_.size() > 0) part.linear -= hyper_;  // implicit with the viscous term
   part.constraint = identity_matrix(n, lap.cols());
   part.group = partition_.group;
   part.block = partition_.block;
@@ -326,8 +324,9 @@ void IncompressibleFlow::rhs(const Fields& v, Fields& dvdt) {
 }
 
 void IncompressibleFlow::add_hyperviscosity(const double* vd, Fields& dvdt) {
-  // The momentum rows add to dvdt: it starts as - c U h^3 L L v (explicit schemes), or zero.
-  if (hyper_scale_.size() == 0 || is_imex(params_.scheme)) {
+  // The momentum rows add to dvdt: it starts as - c U h^3 L L v (two products with L, fewer
+  // entries than L L's), or zero.
+  if (hyper_scale_.size() == 0) {
     dvdt.leftCols(2).setZero();
     return;
   }
@@ -414,19 +413,16 @@ void IncompressibleFlow::projected_radii(const SparseMatrix& lap) {
         },
         80, 2);
   };
-  if (!is_imex(params_.scheme)) {  // an IMEX scheme's viscous and hyperviscous terms are implicit
-    const SparseMatrix hyper = without_rows(
-        SparseMatrix(hyper_scale_.asDiagonal() * SparseMatrix(lap * ops_.get(Op::Laplacian))),
-        walls_);
-    rho_projected_diffusion_ = projected(SparseMatrix(params_.nu * lap - hyper));
-  }
+  const SparseMatrix hyper = without_rows(
+      SparseMatrix(hyper_scale_.asDiagonal() * SparseMatrix(lap * ops_.get(Op::Laplacian))),
+      walls_);
+  rho_projected_diffusion_ = projected(SparseMatrix(params_.nu * lap - hyper));
   rho_dx_ = projected(dx);
   rho_dy_ = projected(dy);
 }
 
 StabilityRadii IncompressibleFlow::step_radii(double vmax) const {
-  // With hyperviscosity, the projected viscous and hyperviscous operator's radius (both
-  // implicit in an IMEX scheme).
+  // With hyperviscosity, the projected viscous and hyperviscous operator's radius.
   const double diffusion =
       std::max(params_.hyperviscosity > 0.0 ? rho_projected_diffusion_ : params_.nu * rho_lap_,
                has_scalar_ ? scalar_.diffusivity * rho_scalar_ : 0.0);

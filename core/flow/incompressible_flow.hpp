@@ -56,7 +56,7 @@ struct FlowParams {
   // Hyperviscosity (off at 0): the momentum gets - c U h_i^3 (L L v)_i at non-wall nodes, a
   // fourth-order damping of the node-scale modes that RBF-FD advection on scattered nodes lets
   // grow (Fornberg & Flyer 2015, "Solving PDEs with radial basis functions"); it vanishes as
-  // h^3 for a smooth flow. U: hyperviscosity_speed.
+  // h^3 for a smooth flow. U: hyperviscosity_speed. Explicit schemes only.
   double hyperviscosity = 0.0, hyperviscosity_speed = 1.0;
   // InputError on a value out of range, or on an iteration option set with --pressure direct.
   void validate() const;
@@ -166,10 +166,8 @@ class IncompressibleFlow {
   Fields wall_gx_, wall_gy_;
   Eigen::VectorXd vort_, wall_vx_, wall_vy_, wall_gn_;
   FlowTimings timings_;
-  // Hyperviscosity: c U h^3 per node (zero at walls; empty: off), the matrix diag(.) L L (IMEX
-  // only) and the explicit products' work.
+  // Hyperviscosity: c U h^3 per node (zero at walls; empty: off) and its products' work.
   Eigen::VectorXd hyper_scale_;
-  SparseMatrix hyper_;
   double rho_projected_diffusion_ = 0.0;
   Fields hyper_lap_, hyper_work_;
   double background_rate_ = 0.0;  // max |grad V| (Frobenius) over non-wall nodes

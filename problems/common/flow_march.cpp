@@ -92,15 +92,19 @@ void march_flow(const FlowDomain& d, const Operators& ops, const FlowMarchParams
   const long frame_every = p.frames > 0 ? std::max(1L, r.steps / p.frames) : 0;
   CheckpointSchedule checkpoints(p.checkpoint_interval, double(p.first_step) * r.dt, p.t_end);
   ProgressDisplay progress("flow", double(p.first_step) * r.dt, p.t_end);
-  for (long k = p.first_step + 1; k <= r.steps; ++k) {
-    const double t = double(k) * r.dt;
+  long k = p.first_step;
+  double t = double(k) * r.dt;
+  // Built once: a std::function made per step would allocate its captures.
+  const std::function<void()> check = [&] {
+    check_fields(flow.velocity(), d.nodes, names, k, t, bound,
+                 "lower --dt (or --safety), or refine the nodes");
+  };
+  const std::function<int(int)> one_process;
+  while (k < r.steps) {
+    ++k;
+    t = double(k) * r.dt;
     flow.step(t - r.dt, r.dt);
-    const bool interrupted = checked_step(
-        [&] {
-          check_fields(flow.velocity(), d.nodes, names, k, t, bound,
-                       "lower --dt (or --safety), or refine the nodes");
-        },
-        {}, k, t);
+    const bool interrupted = checked_step(check, one_process, k, t);
     const Eigen::Vector2d f =
         traction
             ? traction->force(flow.velocity().col(0), flow.velocity().col(1), flow.pressure(), p.nu)

@@ -1,6 +1,6 @@
 // The unsteady flow on a FlowDomain: core/flow/incompressible_flow's projection march (SPEC §5:
-// a Runge-Kutta predictor, explicit or IMEX with the viscous term implicit, then the pressure
-// correction by the factorised D.P.G) with the domain's rows — walls and inflows fix the velocity,
+// an explicit Runge-Kutta predictor with hyperviscosity, then the pressure correction by the
+// factorised D.P.G) with the domain's rows — walls and inflows fix the velocity,
 // an outflow is a pressure outlet (p = 0) — in equal steps of dt from a given state to t_end. After
 // every step: the fields checked (a diverging run stops naming the step), the force on a part
 // (PartTraction) and the pressure difference between two probes recorded. Allocates nothing
