@@ -64,36 +64,9 @@ void restore_march(const Checkpoint& cp, const Json& physical, const FlowDomain&
   steady.iterations = h.at("steady_newton_iterations").get<int>();
 }
 
-}  // namespace
-
-// The unsteady run: the steady state on the generated nodes (Newton, as a steady run's cycle 0),
-// disturbed in the wake, marched to t_end; summary.json's metrics: the shedding figures of the
-// force coefficients over t >= measure_from (c_d_max, c_l_max, st) and the last step's figures.
-GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& params) {
-  RunRecord& record = run.record();
-  FillParams fill;
-  FlowDomain d = generated_flow_domain(params, fill);
-  record.lap("setup");
-  auto engine = make_engine(params.method, 2);
-  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  const Operators ops = build_operators(d.nodes, *engine, wanted);
-  record.lap("operator_build");
-  const int part =
-      params.force_part.empty() ? -1 : d.geometry.domain->part_index(params.force_part);
-  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "flow");
-  const Json physical = march_parameters(params);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
-  FlowMarchRecord r;
-  NewtonReport steady;  // the start's Newton solve (a restart's: its step count)
-  if (restart) {
-    restore_march(*restart, physical, d, x, r, steady);
-    print_restart("flow", params.checkpoint, *restart, long(d.nodes.size()));
-  } else {
-    steady = solve_flow(record, params, d, ops, x, true).steps.steps.back().report;
-    if (part >= 0 && params.reference_length > 0.0)
-      disturb_wake(d, part, params.reference_length, params.disturbance, x);
-  }
-  record.lap("steady_start");
+// The march's parameters from the options (a restart's first step and the checkpoints).
+FlowMarchParams march_params(const GeometryFlowParams& params, const FlowDomain& d, int part,
+                             const std::optional<Checkpoint>& restart) {
   FlowMarchParams mp;
   mp.first_step = restart ? restart->step : 0;
   mp.checkpoint_interval = params.checkpoint.interval;
@@ -108,41 +81,17 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
   mp.hyperviscosity = params.hyperviscosity;
   mp.speed_bound = 1.5 * d.speed;  // the wake's peak speed stays below (measured on DFG 2D-2)
   mp.frames = params.write_vtk ? params.frames : 0;
-  std::optional<VtkSeriesWriter> vtk;
-  if (params.write_vtk) {
-    vtk.emplace(params.out, "flow", params.vtk_cells, restart_time(restart));
-    const std::shared_ptr<const Domain> domain = d.geometry.domain;
-    vtk->set_domain([domain](const Eigen::Vector3d& p) { return domain->contains(p); });
-  }
-  auto save_checkpoint = [&](double t, long step, const Eigen::VectorXd& state,
-                             const FlowMarchRecord& now) {
-    Checkpoint cp("flow", t, step, physical);
-    cp.history = {{"t", now.t},
-                  {"drag", now.drag},
-                  {"lift", now.lift},
-                  {"delta_p", now.delta_p},
-                  {"steady_newton_iterations", steady.iterations}};
-    cp.arrays["state"] = state;
-    write_checkpoint(params.out, cp);
-  };
-  record.run([&] {
-    try {
-      march_flow(
-          d, ops, mp, x,
-          [&](double t, const Eigen::VectorXd& state) {
-            if (vtk) write_flow_frame(*vtk, t, d, flow_fields(d, ops, state));
-          },
-          save_checkpoint, r);
-    } catch (const RunError&) {
-      write_forces(params, r);  // the steps before a divergence or an interruption
-      throw;
-    }
-    return 0;
-  });
-  record.lap("march");
-  write_forces(params, r);
-  const FlowFields f = flow_fields(d, ops, x);
-  const FlowMeasures m = measure_flow(params, d, ops, f);
+  return mp;
+}
+
+// summary.json's parameters and metrics: the shedding figures of the force coefficients (of the
+// forces without a reference speed) over t >= measure_from, the march's record and the last
+// step's measures; printed as well.
+GeometryFlowResult unsteady_summary(RunRecord& record, const GeometryFlowParams& params,
+                                    const FlowDomain& d, const Json& physical,
+                                    const FlowMarchRecord& r, const FlowMeasures& m,
+                                    const NewtonReport& steady,
+                                    const std::optional<Checkpoint>& restart) {
   // The shedding figures of the coefficients (of the forces without a reference speed).
   const double scale = params.reference_speed > 0.0 ? coefficient_scale(params) : 1.0;
   std::vector<double> cd(r.drag), cl(r.lift);
@@ -181,10 +130,9 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
   s["checkpoint"] = checkpoint_json(params.checkpoint, restart);
   std::printf("flow: %ld nodes, %ld steps of %.4g to t = %.4g\n", long(out.nodes), r.steps, r.dt,
               params.t_end);
-  const char* what =
-      params.reference_speed > 0.0 ? "c_D max %.5f c_L max %.5f" : "drag max %.5g lift max %.5g";
-  std::printf("over t >= %.4g: ", from);
-  std::printf(what, sf.drag_max, sf.lift_max);
+  std::printf("over t >= %.4g: %s max %.5g %s max %.5g", from,
+              params.reference_speed > 0.0 ? "c_D" : "drag", sf.drag_max,
+              params.reference_speed > 0.0 ? "c_L" : "lift", sf.lift_max);
   if (sf.periods >= 2)
     std::printf(" St %.5f (%d lift periods, amplitude drift %.2g: %s)\n", sf.strouhal, sf.periods,
                 sf.amplitude_drift, sf.settled ? "settled" : "not settled");
@@ -192,6 +140,74 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
     std::printf(" (the lift has %s)\n", sf.periods == 1 ? "one period" : "no periods");
   std::fflush(stdout);
   return out;
+}
+
+}  // namespace
+
+// The unsteady run: the steady state on the generated nodes (Newton, as a steady run's cycle 0),
+// disturbed in the wake (or a restart's state), marched to t_end, forces.csv and the summary.
+GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& params) {
+  RunRecord& record = run.record();
+  FillParams fill;
+  FlowDomain d = generated_flow_domain(params, fill);
+  record.lap("setup");
+  auto engine = make_engine(params.method, 2);
+  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  const Operators ops = build_operators(d.nodes, *engine, wanted);
+  record.lap("operator_build");
+  const int part =
+      params.force_part.empty() ? -1 : d.geometry.domain->part_index(params.force_part);
+  const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "flow");
+  const Json physical = march_parameters(params);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
+  FlowMarchRecord r;
+  NewtonReport steady;  // the start's Newton solve (a restart's: its step count)
+  if (restart) {
+    restore_march(*restart, physical, d, x, r, steady);
+    print_restart("flow", params.checkpoint, *restart, long(d.nodes.size()));
+  } else {
+    steady = solve_flow(record, params, d, ops, x, true).steps.steps.back().report;
+    if (part >= 0 && params.reference_length > 0.0)
+      disturb_wake(d, part, params.reference_length, params.disturbance, x);
+  }
+  record.lap("steady_start");
+  const FlowMarchParams mp = march_params(params, d, part, restart);
+  std::optional<VtkSeriesWriter> vtk;
+  if (params.write_vtk) {
+    vtk.emplace(params.out, "flow", params.vtk_cells, restart_time(restart));
+    const std::shared_ptr<const Domain> domain = d.geometry.domain;
+    vtk->set_domain([domain](const Eigen::Vector3d& p) { return domain->contains(p); });
+  }
+  auto save_checkpoint = [&](double t, long step, const Eigen::VectorXd& state,
+                             const FlowMarchRecord& now) {
+    Checkpoint cp("flow", t, step, physical);
+    cp.history = {{"t", now.t},
+                  {"drag", now.drag},
+                  {"lift", now.lift},
+                  {"delta_p", now.delta_p},
+                  {"steady_newton_iterations", steady.iterations}};
+    cp.arrays["state"] = state;
+    write_checkpoint(params.out, cp);
+  };
+  record.run([&] {
+    try {
+      march_flow(
+          d, ops, mp, x,
+          [&](double t, const Eigen::VectorXd& state) {
+            if (vtk) write_flow_frame(*vtk, t, d, flow_fields(d, ops, state));
+          },
+          save_checkpoint, r);
+    } catch (const RunError&) {
+      write_forces(params, r);  // the steps before a divergence or an interruption
+      throw;
+    }
+    return 0;
+  });
+  record.lap("march");
+  write_forces(params, r);
+  const FlowFields f = flow_fields(d, ops, x);
+  const FlowMeasures m = measure_flow(params, d, ops, f);
+  return unsteady_summary(record, params, d, physical, r, m, steady, restart);
 }
 
 }  // namespace meshfree

@@ -7,12 +7,12 @@ namespace meshfree {
 
 namespace {
 
-// The largest value of y over [a, b), each interior maximum refined by its parabola.
-double refined_max(const std::vector<double>& y, std::size_t a, std::size_t b) {
+// The largest value of sign * y over [a, b), each interior maximum refined by its parabola.
+double refined_max(const std::vector<double>& y, std::size_t a, std::size_t b, double sign = 1.0) {
   double best = -INFINITY;
-  for (std::size_t k = a; k < b; ++k) best = std::max(best, y[k]);
+  for (std::size_t k = a; k < b; ++k) best = std::max(best, sign * y[k]);
   for (std::size_t k = a + 1; k + 1 < b; ++k) {
-    const double l = y[k - 1], c = y[k], r = y[k + 1];
+    const double l = sign * y[k - 1], c = sign * y[k], r = sign * y[k + 1];
     if (c < l || c < r) continue;
     const double curvature = l - 2.0 * c + r;
     if (curvature >= 0.0) continue;
@@ -41,9 +41,7 @@ SheddingFigures shedding_figures(const std::vector<double>& t, const std::vector
   s.drag_mean /= double(n - a);
   s.drag_max = refined_max(drag, a, n);
   s.lift_max = refined_max(lift, a, n);
-  std::vector<double> neg(lift.size());
-  for (std::size_t k = 0; k < n; ++k) neg[k] = -lift[k];
-  s.lift_min = -refined_max(neg, a, n);
+  s.lift_min = -refined_max(lift, a, n, -1.0);
   // No oscillation: the lift's swing within rounding of the forces (a steady flow).
   const auto [lo, hi] = std::minmax_element(lift.begin() + std::ptrdiff_t(a), lift.end());
   const double size = std::max({std::abs(*lo), std::abs(*hi), std::abs(s.drag_mean)});
@@ -60,8 +58,8 @@ SheddingFigures shedding_figures(const std::vector<double>& t, const std::vector
   s.period = (up.back() - up.front()) / double(s.periods);
   if (speed > 0.0 && length > 0.0) s.strouhal = length / (speed * s.period);
   auto amplitude = [&](std::size_t p) {  // peak to peak over full period p
-    const auto lo = std::ptrdiff_t(at[p] - 1), hi = std::ptrdiff_t(at[p + 1]);
-    const auto [mn, mx] = std::minmax_element(lift.begin() + lo, lift.begin() + hi);
+    const auto [mn, mx] = std::minmax_element(lift.begin() + std::ptrdiff_t(at[p] - 1),
+                                              lift.begin() + std::ptrdiff_t(at[p + 1]));
     return *mx - *mn;
   };
   const double first = amplitude(0), last = amplitude(up.size() - 2);
