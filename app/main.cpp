@@ -53,11 +53,12 @@ std::string not_distributed(CLI::App& app, int processes) {
   const std::string name =
       app.get_subcommands().empty() ? "" : app.get_subcommands()[0]->get_name();
   if (name == "burgers3d" || name == "heat" || name == "cavity" || name == "natconv" ||
-      name == "derivative-study" || name == "poiseuille")
+      name == "derivative-study" || name == "poiseuille" || name == "flow")
     return "";
   return "meshfree " + name + " on " + std::to_string(processes) +
          " processes: this case does not run distributed yet (burgers3d, heat, poiseuille, "
-         "derivative-study, cavity and natconv do); run it as one process, without mpirun" +
+         "derivative-study, cavity, natconv and the steady flow do); run it as one process, "
+         "without mpirun" +
          (name.find("adaptive") != std::string::npos
               ? " (the adaptive cases change their node sets, which the distributed runs do not "
                 "split yet)"

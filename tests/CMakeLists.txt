@@ -283,6 +283,8 @@ add_test(NAME cli.restart_heat_two_threads
 # Every piece of every parallel VTK frame carries the arrays its .pvtu declares (VTK's reader).
 meshfree_script_test(pvtu_pieces expect_pvtu_pieces.sh)
 meshfree_script_test(distributed_steady expect_distributed_steady.sh)
+# The steady flow on a geometry (DFG 2D-1, Poiseuille) on 2 and 3 processes equals the 1-process run.
+meshfree_script_test(distributed_flow expect_distributed_flow.sh)
 # Burgers3d on 2 processes (mpirun) equals the 1-process run; bad input exits 2 on both.
 meshfree_script_test(distributed_burgers3d expect_distributed.sh)
 # The source layers: no include goes upward, the layers below parallel/ use no PETSc or MPI.
@@ -307,7 +309,7 @@ set_tests_properties(mpi.ghosted_fields_1 mpi.ghosted_fields_3 PROPERTIES LABELS
 # that the two cores finish together. The MPI jobs' waiting processes poll, and beside a test
 # that computes they crawl: the two distributed scripts start first, beside each other, and
 # pvtu_pieces runs alone (docs/testing.md has the measurements).
-set_tests_properties(cli.distributed_burgers3d cli.distributed_steady PROPERTIES COST 100)
+set_tests_properties(cli.distributed_burgers3d cli.distributed_steady cli.distributed_flow PROPERTIES COST 100)
 set_tests_properties(cli.pvtu_pieces PROPERTIES COST 110 RUN_SERIAL TRUE)
 set_tests_properties(cli.adaptive_bounds PROPERTIES COST 30)
 set_tests_properties(cli.restart_burgers3d-adaptive cli.restart_heat_two_threads cli.restart_heat

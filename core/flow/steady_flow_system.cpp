@@ -53,10 +53,10 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops,
   n_ = split_ ? partition.block->owned_count() : nodes.size();
   ncol_ = split_ ? partition.block->column_count() : n_;
   jcol_ = ncol_;
-  if (split_ && !outflow.empty())
-    throw InputError("SteadyFlowSystem: outflow nodes run on one process only (yet)");
-  // As IncompressibleFlow's projection; an outflow fixes the pressure's level instead.
-  pin_ = outflow.empty() ? pinned_wall(partition, walls) : -1;
+  // As IncompressibleFlow's projection; an outflow (on any process) fixes the pressure's level
+  // instead.
+  const bool any_outflow = partition.max(outflow.empty() ? 0.0 : 1.0) > 0.0;
+  pin_ = any_outflow ? -1 : pinned_wall(partition, walls);
   kind_.assign(n_, Row::Interior);
   wall_slot_.assign(n_, -1);
   wall_u_ = Eigen::VectorXd::Zero(n_);
@@ -98,10 +98,11 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops,
                      " x " + std::to_string(ncol_) + ")");
   const SparseMatrix& dx = *dx_;
   const SparseMatrix& dy = *dy_;
+  momentum_rows_ = momentum_rows;
   if (split_) {
     wdx_ = select_rows(dx, momentum_rows);
     wdy_ = select_rows(dy, momentum_rows);
-    distributed_wall_products(momentum_rows);
+    distributed_products({});
   } else {
     const SparseMatrix wdx = select_rows(dx, momentum_rows), wdy = select_rows(dy, momentum_rows);
     wxx_ = wdx * dx;
@@ -154,23 +155,35 @@ SteadyFlowSystem::SteadyFlowSystem(const NodeSet& nodes, const Operators& ops,
   build_pattern();
 }
 
-void SteadyFlowSystem::distributed_wall_products(const std::vector<Index>& momentum_rows) {
-  // The products of the distributed Dx and Dy at the wall rows, in Jacobian node columns: the
-  // operators' columns, then the halo's stencil members the products reach.
+void SteadyFlowSystem::distributed_products(const std::vector<Index>& smoothing_rows) {
+  // The products of the distributed Dx and Dy at the wall rows (and D.G at the smoothing's rows),
+  // in Jacobian node columns: the operators' columns, then the halo's stencil members the
+  // products reach.
   GlobalColumns columns(*partition_.group, *partition_.block);
   const PetscMatrix dx = columns.distributed(*dx_), dy = columns.distributed(*dy_);
   const PetscMatrix* factor[2] = {&dx, &dy};
   SparseMatrix* product[2][2] = {{&wxx_, &wxy_}, {&wyx_, &wyy_}};
-  std::vector<Eigen::Triplet<double, int>> entries[2][2];
+  std::vector<Eigen::Triplet<double, int>> entries[2][2], dg;
   for (int a = 0; a < 2; ++a)
     for (int c = 0; c < 2; ++c)
-      product_rows(*factor[a], *factor[c], 1.0, momentum_rows, columns, entries[a][c]);
+      product_rows(*factor[a], *factor[c], 1.0, momentum_rows_, columns, entries[a][c]);
+  product_rows(dx, dx, 1.0, smoothing_rows, columns, dg);
+  product_rows(dy, dy, 1.0, smoothing_rows, columns, dg);
   jcol_ = columns.size();
   for (int a = 0; a < 2; ++a)
     for (int c = 0; c < 2; ++c) {
-      product[a][c]->resize(Index(momentum_rows.size()), jcol_);
+      product[a][c]->resize(Index(momentum_rows_.size()), jcol_);
       product[a][c]->setFromTriplets(entries[a][c].begin(), entries[a][c].end());
     }
+  if (!smoothing_rows.empty()) {  // D.G - L at the smoothing's rows (rows of the node order)
+    for (auto& t : dg)
+      t = Eigen::Triplet<double, int>(int(smoothing_rows[t.row()]), t.col(), t.value());
+    for (Index i : smoothing_rows)
+      for (SparseMatrix::InnerIterator it(*lap_, i); it; ++it)
+        dg.emplace_back(int(i), int(it.col()), -it.value());
+    smoothing_.resize(n_, jcol_);
+    smoothing_.setFromTriplets(dg.begin(), dg.end());
+  }
   // The unknowns' global numbering: process r's rows are its nodes' [u; v; p], so field f of
   // global node m (owned by r) is fields * offset[r] + f * count[r] + (m - offset[r]).
   const std::vector<PetscInt>& offset = columns.offsets();
@@ -191,13 +204,21 @@ void SteadyFlowSystem::set_pressure_stabilisation(double alpha, double speed, do
   require_param(beta >= 0.0 && std::isfinite(beta), "--wall-pressure-smoothing", beta, ">= 0");
   require_param(speed > 0.0 && std::isfinite(speed), "the stabilisation's reference speed", speed,
                 "> 0");
-  if (split_ && alpha > 0.0)
-    throw InputError("--pressure-stabilisation runs on one process only (yet)");
   stab_alpha_ = alpha;
   stab_speed_ = speed;
   wall_smoothing_ = alpha > 0.0 ? beta : 0.0;
   smoothing_.resize(0, 0);
-  if (alpha > 0.0) {
+  std::vector<Index> rows;  // the interior and the wall pressure rows
+  for (Index i = 0; i < n_; ++i)
+    if (kind_[i] == Row::Interior || kind_[i] == Row::Wall || kind_[i] == Row::WallMomentum)
+      rows.push_back(i);
+  if (split_) {  // collective: every process takes its products, their columns extended
+    distributed_products(alpha > 0.0 ? rows : std::vector<Index>{});
+    if (alpha > 0.0) {
+      ghosted_gradient_ = std::make_unique<GhostedFields>(*partition_.group, *partition_.block, 2);
+      smoothed_p_ = Eigen::VectorXd::Zero(n_);
+    }
+  } else if (alpha > 0.0) {
     const SparseMatrix& dx = *dx_;
     const SparseMatrix& dy = *dy_;
     const SparseMatrix dxx = dx * dx, dyy = dy * dy;
@@ -277,7 +298,25 @@ void SteadyFlowSystem::gradients(const Eigen::Ref<const Eigen::VectorXd>& x) {
   lv_.noalias() = lap * v;
   px_.noalias() = dx * p;
   py_.noalias() = dy * p;
-  if (tau_.size() > 0) smoothed_p_.noalias() = smoothing_ * p;
+  if (tau_.size() > 0 && split_) {  // D.(G p) - L p: G p's halo fetched (the products' rows)
+    double* g = ghosted_gradient_->data();
+    for (Index i = 0; i < n_; ++i) {
+      g[2 * i] = px_[i];
+      g[2 * i + 1] = py_[i];
+    }
+    ghosted_gradient_->update();
+    g = ghosted_gradient_->data();
+    const Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2>> gx(g, ncol_),
+        gy(g + 1, ncol_);
+    smoothed_p_.noalias() = dx * gx;
+    smoothed_p_.noalias() += dy * gy;
+    smoothed_p_.noalias() -= lap * p;
+    for (Index i = 0; i < n_; ++i)
+      if (kind_[i] != Row::Interior && kind_[i] != Row::Wall && kind_[i] != Row::WallMomentum)
+        smoothed_p_[i] = 0.0;
+  } else if (tau_.size() > 0) {
+    smoothed_p_.noalias() = smoothing_ * p;
+  }
   ut_ = u.head(n_) + background_.velocity.col(0);
   vt_ = v.head(n_) + background_.velocity.col(1);
   if (momentum_walls_ &&

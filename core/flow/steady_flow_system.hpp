@@ -20,7 +20,8 @@
 // Jacobian rows (products of two operators) come from PETSc's MatMatMult of the distributed
 // operators, so they reach the halo's own stencil members, which the Jacobian's columns then
 // include. The scalar's conditions then come from the owned rows' tags, its Neumann rows from the
-// ActiveScalar's neumann_gradient.
+// ActiveScalar's neumann_gradient. The stabilisation's D.(G p) likewise: G p's halo fetched for the
+// residual, the rows of the products Dx Dx + Dy Dy for the Jacobian.
 #pragma once
 
 #include <functional>
@@ -59,7 +60,7 @@ class SteadyFlowSystem : public NonlinearSystem {
   double residual_measure(const Eigen::Ref<const Eigen::VectorXd>& f) const override;
   void set_residual_scales(double velocity, double momentum, double scalar);
 
-  // Pressure stabilisation (off unless set; one process only). The interior continuity rows
+  // Pressure stabilisation (off unless set; collective when split). The interior continuity rows
   //   D.w - tau_i (L p - D.(G p))_i = 0,  tau_i = alpha / (2 U / h_i + 4 nu / h_i^2),
   // and the wall pressure rows  n.G p - n.a + beta h_i (D.(G p) - L p)_i = 0:  the difference
   // of the compact and the wide Laplacian of p (Rhie & Chow's pressure smoothing, on the
@@ -89,7 +90,9 @@ class SteadyFlowSystem : public NonlinearSystem {
   void jacobian_row(Index r, Sink& sink) const;
   void build_pattern();
   void update_stabilisation();  // tau_ for the current viscosity
-  void distributed_wall_products(const std::vector<Index>& momentum_rows);
+  // Split: the wall rows' products and, for the smoothing's rows (none: no smoothing), D.G - L,
+  // in the Jacobian's node columns (jcol_ and global_columns_ set). Collective.
+  void distributed_products(const std::vector<Index>& smoothing_rows);
   const NodeSet& nodes_;
   const Operators& ops_;
   const SparseMatrix *dx_ = nullptr, *dy_ = nullptr, *lap_ = nullptr;
@@ -102,7 +105,8 @@ class SteadyFlowSystem : public NonlinearSystem {
   PetscInt first_row_ = 0;  // this process's first row of the global system
   std::vector<PetscInt>
       global_columns_;  // Jacobian column (field * jcol_ + c) -> global; empty serially
-  std::unique_ptr<GhostedFields> ghosted_state_, ghosted_vorticity_;
+  std::unique_ptr<GhostedFields> ghosted_state_, ghosted_vorticity_, ghosted_gradient_;
+  std::vector<Index> momentum_rows_;          // the WallMomentum rows, in wall-slot order
   SparseMatrix wdx_, wdy_;                    // the wall rows of Dx and Dy (distributed residual)
   Eigen::VectorXd uc_, vc_, pc_, tc_, vort_;  // distributed: owned + halo values
   int fields_ = 3;

@@ -2,6 +2,7 @@
 
 #include <petscsys.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -9,6 +10,7 @@
 #include "core/common/memory_estimate.hpp"
 #include "core/flow/steady_flow_system.hpp"
 #include "core/operators/rbf_interpolation.hpp"
+#include "core/parallel/node_values.hpp"
 
 namespace meshfree {
 
@@ -24,33 +26,94 @@ FlowDomain generated_flow_domain(const GeometryFlowParams& params, FillParams& f
   return d;
 }
 
-FlowSolve solve_flow(RunRecord& record, const GeometryFlowParams& params, const FlowDomain& d,
-                     const Operators& ops, Eigen::VectorXd& x, bool first) {
+FlowRows flow_rows(const ProcessGroup& group, const FlowDomain& d, WeightEngine& engine,
+                   const Operators& whole) {
+  FlowRows r;
+  r.block = make_distributed_block(group, d.nodes, engine);
+  if (!r.block.split) {
+    r.ops = whole;
+    r.walls = d.walls;
+    r.outflow = d.outflow;
+    r.wall_velocity = d.wall_velocity;
+    return r;
+  }
+  const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
+  const std::vector<SparseMatrix> m = owned_row_operators(r.block, d.nodes, engine, wanted);
+  Operators::Matrices mats;
+  for (std::size_t k = 0; k < m.size(); ++k)
+    mats[op_index(wanted[k])] = std::make_shared<const SparseMatrix>(m[k]);
+  r.ops = Operators(r.block.local, mats);
+  std::vector<Index> row(static_cast<std::size_t>(d.nodes.size()), -1);
+  for (Index i = 0; i < r.block.owned_count(); ++i) row[std::size_t(r.block.owned[i])] = i;
+  r.wall_velocity.assign(std::size_t(r.block.owned_count()), Eigen::Vector2d::Zero());
+  for (Index g : d.walls)
+    if (const Index i = row[std::size_t(g)]; i >= 0) {
+      r.walls.push_back(i);
+      r.wall_velocity[std::size_t(i)] = d.wall_velocity[std::size_t(g)];
+    }
+  for (Index g : d.outflow)
+    if (const Index i = row[std::size_t(g)]; i >= 0) r.outflow.push_back(i);
+  std::sort(r.walls.begin(), r.walls.end());
+  std::sort(r.outflow.begin(), r.outflow.end());
+  return r;
+}
+
+namespace {
+
+// The rows' unknowns [u; v; p] of the whole state x, and the whole state from every process's.
+Eigen::VectorXd owned_state(const DistributedBlock& b, const Eigen::VectorXd& x) {
+  const Index n = b.owned_count(), total = x.size() / 3;
+  Eigen::VectorXd out(3 * n);
+  for (int f = 0; f < 3; ++f)
+    for (Index i = 0; i < n; ++i) out[f * n + i] = x[f * total + b.owned[std::size_t(i)]];
+  return out;
+}
+
+void gather_state(const ProcessGroup& group, const DistributedBlock& b,
+                  const Eigen::VectorXd& owned, Eigen::VectorXd& x) {
+  const Index n = b.owned_count(), total = x.size() / 3;
+  Fields mine(n, 3);
+  for (int f = 0; f < 3; ++f) mine.col(f) = owned.segment(f * n, n);
+  std::vector<Index> all(static_cast<std::size_t>(total));
+  for (Index i = 0; i < total; ++i) all[std::size_t(i)] = i;
+  const Fields whole = values_at_nodes(group, b, mine, all);
+  for (int f = 0; f < 3; ++f) x.segment(f * total, total) = whole.col(f);
+}
+
+}  // namespace
+
+FlowSolve solve_flow(RunRecord& record, const ProcessGroup& group, const GeometryFlowParams& params,
+                     const FlowDomain& d, const FlowRows& rows, Eigen::VectorXd& x, bool first) {
   FlowParams fp;
   fp.nu = params.nu;
+  const FlowPartition partition =
+      rows.block.split ? FlowPartition{&group, &rows.block} : FlowPartition{};
   SteadyFlowSystem system(
-      d.nodes, ops, d.walls, [&d](Index i) { return d.wall_velocity[static_cast<std::size_t>(i)]; },
-      fp, nullptr, nullptr, {}, d.outflow);
+      rows.block.split ? rows.block.local : d.nodes, rows.ops, rows.walls,
+      [&rows](Index i) { return rows.wall_velocity[static_cast<std::size_t>(i)]; }, fp, nullptr,
+      nullptr, partition, rows.outflow);
   const Eigen::Vector3d extent = d.geometry.domain->hi() - d.geometry.domain->lo();
   const double speed = d.speed > 0.0 ? d.speed : 1.0, length = extent.head(2).minCoeff();
   system.set_residual_scales(speed, speed * speed / length, 1.0);
   if (params.pressure_stabilisation > 0.0)
     system.set_pressure_stabilisation(params.pressure_stabilisation, speed,
                                       params.wall_pressure_smoothing);
-  NewtonSolver newton(PETSC_COMM_SELF, system, params.newton);
+  NewtonSolver newton(group.comm, system, params.newton);
   FlowSolve s;
   s.nu0 = std::max(params.nu, speed * length);
   const double target = s.nu0 / params.nu, start = first ? 1.0 : target;
+  Eigen::VectorXd mine = owned_state(rows.block, x);
   s.steps = record.run([&] {
     return solve_with_continuation(
-        newton, x, [&](double q) { system.set_viscosity(s.nu0 / q); }, start, target, 4.0,
+        newton, mine, [&](double q) { system.set_viscosity(s.nu0 / q); }, start, target, 4.0,
         params.newton.max_solves, "flow");
   });
+  gather_state(group, rows.block, mine, x);
   if (!first && !s.steps.at_target()) {
     std::printf("flow: Newton from the transferred state did not converge (%s); again from rest\n",
                 s.steps.steps.empty() ? "no solve" : s.steps.steps.back().report.reason.c_str());
     x.setZero();
-    return solve_flow(record, params, d, ops, x, true);
+    return solve_flow(record, group, params, d, rows, x, true);
   }
   if (!s.steps.at_target()) throw RunError(continuation_failure("flow", target, s.steps));
   return s;

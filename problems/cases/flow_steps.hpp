@@ -40,12 +40,28 @@ struct FlowSolve {
 // nodes whose Newton solve (the sparse LU of the coupled Jacobian) fits in memory (`bound`).
 FlowDomain generated_flow_domain(const GeometryFlowParams& params, FillParams& fill);
 
-// Newton on d's nodes from x (the unknowns u, v, p, node-major per field). From rest (first)
-// a continuation in the viscosity from nu0 = U L (a Reynolds number of one) down to nu, each
-// solve from the last: the parameter is nu0 / nu_current, from 1 to nu0 / nu; from a state
-// transferred onto refined nodes one solve at nu, and from rest again if that one fails.
-FlowSolve solve_flow(RunRecord& record, const GeometryFlowParams& params, const FlowDomain& d,
-                     const Operators& ops, Eigen::VectorXd& x, bool first);
+// This process's rows of the Newton solve: its block of the node set's split over the processes
+// (core/parallel/distributed_block: PT-Scotch on the stencil graph), the operators' owned rows,
+// the owned walls and outflow nodes (row indices) and the walls' velocities (per row). On one
+// process every node, the whole set's operators and d's lists themselves.
+struct FlowRows {
+  DistributedBlock block;
+  Operators ops;
+  std::vector<Index> walls, outflow;
+  std::vector<Eigen::Vector2d> wall_velocity;
+};
+// `whole`: the operators (Dx, Dy, Laplacian) of d's whole node set. Collective.
+FlowRows flow_rows(const ProcessGroup& group, const FlowDomain& d, WeightEngine& engine,
+                   const Operators& whole);
+
+// Newton on the rows from x (the unknowns u, v, p of every node, node-major per field, the same
+// on every process; each process solves for its rows, one distributed system, and x is
+// gathered back onto every process). From rest (first) a continuation in the viscosity from
+// nu0 = U L (a Reynolds number of one) down to nu, each solve from the last: the parameter is
+// nu0 / nu_current, from 1 to nu0 / nu; from a state transferred onto refined nodes one solve at
+// nu, and from rest again if that one fails. Collective.
+FlowSolve solve_flow(RunRecord& record, const ProcessGroup& group, const GeometryFlowParams& params,
+                     const FlowDomain& d, const FlowRows& rows, Eigen::VectorXd& x, bool first);
 
 FlowFields flow_fields(const FlowDomain& d, const Operators& ops, const Eigen::VectorXd& x);
 FlowMeasures measure_flow(const GeometryFlowParams& params, const FlowDomain& d,

@@ -124,25 +124,30 @@ FlowDomain refine_flow_domain(DomainNodes& refinement, const FlowDomain& d, cons
 }
 
 // What each solve leaves: a frame of flow.pvd, a row of cycles.csv (rewritten, so that a failed
-// run keeps the cycles before it), an entry of the summary's cycles and the progress lines.
+// run keeps the cycles before it), an entry of the summary's cycles and the progress lines. The
+// files are the first process's (every process holds the whole state).
 struct CycleOutput {
+  const ProcessGroup& group;
   std::optional<VtkSeriesWriter> vtk;
   CsvTable table = cycles_table();
   Json rows = Json::array();
 
-  CycleOutput(const GeometryFlowParams& params, const FlowDomain& d) {
-    if (!params.write_vtk) return;
+  CycleOutput(const ProcessGroup& g, const GeometryFlowParams& params, const FlowDomain& d)
+      : group(g) {
+    if (!params.write_vtk || !group.is_root()) return;
     vtk.emplace(params.out, "flow", params.vtk_cells);
     const std::shared_ptr<const Domain> domain = d.geometry.domain;
     vtk->set_domain([domain](const Eigen::Vector3d& x) { return domain->contains(x); });
   }
   void write(const GeometryFlowParams& params, int cycle, const FlowDomain& d, const FlowFields& f,
              const NewtonReport& report, const FlowMeasures& m) {
-    if (vtk) write_flow_frame(*vtk, double(cycle), d, f);
     table.add_row({double(cycle), double(d.nodes.size()), double(report.iterations), m.drag, m.lift,
                    m.drag_coefficient, m.lift_coefficient, m.pressure_difference,
                    m.recirculation_length});
-    table.write(params.out / "cycles.csv");
+    group.on_root([&] {
+      if (vtk) write_flow_frame(*vtk, double(cycle), d, f);
+      table.write(params.out / "cycles.csv");
+    });
     rows.push_back(cycle_json(cycle, d.nodes.size(), report, m));
     print_cycle(params, cycle, d.nodes.size(), report, m);
   }
@@ -188,15 +193,17 @@ GeometryFlowResult geometry_flow_steps(CaseRun& run, const GeometryFlowParams& p
   record.lap("setup");
   auto engine = make_engine(params.method, 2);
   const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
-  CycleOutput output(params, d);
+  CycleOutput output(run.group(), params, d);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
   FlowMeasures m;
   FlowSolve solve;
   int newton_iterations = 0;
   for (int cycle = 0;; ++cycle) {
     const Operators ops = build_operators(d.nodes, *engine, wanted);
+    const FlowRows rows = flow_rows(run.group(), d, *engine, ops);
+    record.summary()["processes"] = processes_json(run.group(), rows.block);
     record.lap("operator_build");
-    solve = solve_flow(record, params, d, ops, x, cycle == 0);
+    solve = solve_flow(record, run.group(), params, d, rows, x, cycle == 0);
     const NewtonReport& report = solve.steps.steps.back().report;
     newton_iterations += report.iterations;
     const FlowFields f = flow_fields(d, ops, x);

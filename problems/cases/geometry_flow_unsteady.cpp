@@ -147,6 +147,11 @@ GeometryFlowResult unsteady_summary(RunRecord& record, const GeometryFlowParams&
 // The unsteady run: the steady state on the generated nodes (Newton, as a steady run's cycle 0),
 // disturbed in the wake (or a restart's state), marched to t_end, forces.csv and the summary.
 GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& params) {
+  refuse_unused(run.group().size > 1, "--t-end", params.t_end,
+                "the unsteady flow marches on one process (yet), not on " +
+                    std::to_string(run.group().size) +
+                    "; the steady flow (no --t-end) runs "
+                    "distributed");
   RunRecord& record = run.record();
   FillParams fill;
   FlowDomain d = generated_flow_domain(params, fill);
@@ -166,7 +171,8 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
     restore_march(*restart, physical, d, x, r, steady);
     print_restart("flow", params.checkpoint, *restart, long(d.nodes.size()));
   } else {
-    steady = solve_flow(record, params, d, ops, x, true).steps.steps.back().report;
+    const FlowRows rows = flow_rows(run.group(), d, *engine, ops);
+    steady = solve_flow(record, run.group(), params, d, rows, x, true).steps.steps.back().report;
     if (part >= 0 && params.reference_length > 0.0)
       disturb_wake(d, part, params.reference_length, params.disturbance, x);
   }

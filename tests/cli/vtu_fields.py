@@ -128,14 +128,17 @@ def tiling(path, expected_measure, expected_cells):
 
 def largest_difference(a, b, name):
     """Largest |a - b| of field `name` over the points, matched by coordinates, relative to
-    the largest |a|; raises if the point sets differ."""
+    the largest |a| (of a vector field: per component, relative to the largest component);
+    raises if the point sets differ."""
     fa, fb = fields(a), fields(b)
     key = lambda p: tuple(round(c, 9) for c in p)
     at_b = {key(p): v for p, v in zip(fb["Points"], fb[name])}
     if len(at_b) != len(fa["Points"]) or len(fb["Points"]) != len(fa["Points"]):
         raise ValueError(f"{a} has {len(fa['Points'])} points, {b} {len(fb['Points'])}")
-    scale = max(abs(v) for v in fa[name]) or 1.0
-    return max(abs(v - at_b[key(p)]) for p, v in zip(fa["Points"], fa[name])) / scale
+    parts = lambda v: v if isinstance(v, tuple) else (v,)
+    scale = max(abs(c) for v in fa[name] for c in parts(v)) or 1.0
+    return max(abs(x - y) for p, v in zip(fa["Points"], fa[name])
+               for x, y in zip(parts(v), parts(at_b[key(p)]))) / scale
 
 
 if __name__ == "__main__":

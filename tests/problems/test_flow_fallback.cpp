@@ -34,14 +34,16 @@ TEST_CASE("flow: Newton from a bad transferred state falls back to the continuat
   auto engine = make_engine(params.method, 2);
   const Op wanted[] = {Op::Dx, Op::Dy, Op::Laplacian};
   const Operators ops = build_operators(d.nodes, *engine, wanted);
+  const ProcessGroup self(PETSC_COMM_SELF);
+  const FlowRows rows = flow_rows(self, d, *engine, ops);
   RunRecord record("flow", params.out);
   Eigen::VectorXd rest = Eigen::VectorXd::Zero(3 * d.nodes.size());
-  const FlowSolve from_rest = solve_flow(record, params, d, ops, rest, true);
+  const FlowSolve from_rest = solve_flow(record, self, params, d, rows, rest, true);
   REQUIRE(from_rest.steps.at_target());
   // A state far off: the flow plus a node-to-node swing of up to 18 (60 times the inflow's peak).
   Eigen::VectorXd x = rest;
   for (Index i = 0; i < x.size(); ++i) x[i] += 3.0 * ((i * 7919) % 13 - 6);
-  const FlowSolve s = solve_flow(record, params, d, ops, x, false);
+  const FlowSolve s = solve_flow(record, self, params, d, rows, x, false);
   REQUIRE(s.steps.at_target());
   // The fallback's continuation starts at a Reynolds number of one (the parameter 1).
   REQUIRE(s.steps.steps.size() > 1);
