@@ -43,7 +43,9 @@ Runner add_flow(CLI::App& app) {
                        "alpha of the continuity rows' pressure smoothing; 0: off" + smoothing)
             ->capture_default_str();
         sub.add_option("--wall-pressure-smoothing", p.wall_pressure_smoothing,
-                       "beta of the wall pressure rows' smoothing" + smoothing)
+                       "beta of the wall pressure rows' smoothing (with --t-end also the "
+                       "projection's wall rows)" +
+                           smoothing)
             ->capture_default_str();
         sub.add_option("--wake-axis", p.wake_axis,
                        "x0,y0,x1,y1: the recirculation length from (x0, y0) along the segment")

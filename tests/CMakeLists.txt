@@ -48,6 +48,7 @@ add_executable(meshfree_tests
   problems/test_restart.cpp
   problems/test_shedding.cpp
   problems/test_flow_fallback.cpp
+  problems/test_flow_march_stability.cpp
   adapt/test_domain_nodes.cpp
   adapt/test_dyadic_line.cpp
   adapt/test_graded_layouts.cpp

@@ -29,6 +29,11 @@ void FlowParams::validate() const {
   require_param(max_iterations >= 1, "--max-iterations", max_iterations, ">= 1");
   require_param(hyperviscosity >= 0.0 && std::isfinite(hyperviscosity), "--hyperviscosity",
                 hyperviscosity, ">= 0");
+  require_param(projection_wall_smoothing >= 0.0 && std::isfinite(projection_wall_smoothing),
+                "--wall-pressure-smoothing", projection_wall_smoothing, ">= 0");
+  if (projection_wall_smoothing > 0.0 && pressure == PressureMode::Iterate)
+    throw InputError("--wall-pressure-smoothing = " + std::to_string(projection_wall_smoothing) +
+                     ": the projection's smoothed wall rows take --pressure direct");
   if (hyperviscosity > 0.0 && is_imex(scheme))
     throw InputError("--hyperviscosity = " + std::to_string(hyperviscosity) +
                      ": explicit schemes only (measured: an IMEX flow with it diverged within 25 "
@@ -62,7 +67,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       background_(background ? *background : BackgroundFlow{}),
       projection_(nodes, ops, walls,
                   partition_.split() || !walls.empty() ? pinned_wall(partition_, walls) : 0,
-                  partition_, outflow),
+                  partition_, outflow, params.projection_wall_smoothing),
       v_(Fields::Zero(ops.get(Op::Dx).rows(), scalar ? 3 : 2)),
       gx_(v_.rows(), v_.cols()),
       gy_(v_.rows(), v_.cols()),
@@ -160,7 +165,18 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
     wall_vx_.resize(w);
     wall_vy_.resize(w);
     vort_.resize(n);
-    wall_gn_ = Eigen::VectorXd::Zero(n);
+  }
+  wall_gn_ = Eigen::VectorXd::Zero(n);
+  if (params_.projection_wall_smoothing > 0.0) {
+    const SparseMatrix& dx = ops.get(Op::Dx);
+    const SparseMatrix& dy = ops.get(Op::Dy);
+    SparseMatrix s = SparseMatrix(dx * dx) + SparseMatrix(dy * dy);
+    s -= ops.get(Op::Laplacian);
+    wall_smoothing_ = select_rows(s, walls_);
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+      for (SparseMatrix::InnerIterator it(wall_smoothing_, Index(k)); it; ++it)
+        it.valueRef() *= params_.projection_wall_smoothing * nodes.spacing(walls_[k]);
+    wall_sp_.resize(Index(walls_.size()));
   }
   if (params_.hyperviscosity > 0.0) {
     if (partition_.has_halo())
@@ -378,7 +394,7 @@ void IncompressibleFlow::wall_normal_gradient() {
     const Index i = walls_[k];
     const BoundaryTag& tag = nodes_.tag(i);
     if (std::popcount(unsigned(tag.sides)) > 1) {  // a corner: no normal, zero by convention
-      wall_gn_[i] = 0.0;
+      wall_gn_[i] = wall_sp_.size() > 0 ? -wall_sp_[Index(k)] : 0.0;
       continue;
     }
     double u0 = v_(i, 0), u1 = v_(i, 1);
@@ -393,7 +409,16 @@ void IncompressibleFlow::wall_normal_gradient() {
     a += params_.body_force;
     if (has_scalar_) a += scalar_.buoyancy * (v_(i, 2) - scalar_.reference);
     wall_gn_[i] = tag.normal[0] * a[0] + tag.normal[1] * a[1];
+    if (wall_sp_.size() > 0) wall_gn_[i] -= wall_sp_[Index(k)];
   }
+}
+
+void IncompressibleFlow::smoothed_wall_target() {
+  // The smoothed wall rows' target from p_old: -beta h S p_old, the momentum's part added by
+  // wall_normal_gradient.
+  wall_sp_.noalias() = wall_smoothing_ * p_;
+  if (params_.wall_pressure == WallPressure::Momentum) return;
+  for (std::size_t k = 0; k < walls_.size(); ++k) wall_gn_[walls_[k]] = -wall_sp_[Index(k)];
 }
 
 void IncompressibleFlow::projected_radii(const SparseMatrix& lap) {
@@ -458,13 +483,15 @@ int IncompressibleFlow::step(double t, double dt) {
   const double* pd = with_halo(p_.data());
   apply_interleaved(ops_.get(Op::Dx), pd, px_.data(), 1);
   apply_interleaved(ops_.get(Op::Dy), pd, py_.data(), 1);
+  const bool smoothed = wall_sp_.size() > 0;
+  if (smoothed) smoothed_wall_target();
   if (params_.wall_pressure == WallPressure::Momentum) wall_normal_gradient();
   integrator_->step(t, dt, v_);
   const Clock::time_point predicted = Clock::now();
   int iterations = 0;
   if (params_.pressure == PressureMode::Direct) {
     p_ += projection_.project(
-        v_, dt, params_.wall_pressure == WallPressure::Momentum ? &wall_gn_ : nullptr);
+        v_, dt, params_.wall_pressure == WallPressure::Momentum || smoothed ? &wall_gn_ : nullptr);
   } else {
     const double gamma = params_.gamma > 0.0
                              ? params_.gamma

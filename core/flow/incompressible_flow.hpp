@@ -58,6 +58,10 @@ struct FlowParams {
   // grow (Fornberg & Flyer 2015, "Solving PDEs with radial basis functions"); it vanishes as
   // h^3 for a smooth flow. U: hyperviscosity_speed. Explicit schemes only.
   double hyperviscosity = 0.0, hyperviscosity_speed = 1.0;
+  // The projection's wall rows smoothed (off at 0; PressureProjection's wall_smoothing, the
+  // steady rows' --wall-pressure-smoothing): n.G phi + beta h_i (D.G phi - L phi)_i = 0.
+  // Direct projection on one process only.
+  double projection_wall_smoothing = 0.0;
   // InputError on a value out of range, or on an iteration option set with --pressure direct.
   void validate() const;
 };
@@ -137,6 +141,7 @@ class IncompressibleFlow {
   // rho_projected_diffusion_).
   void projected_radii(const SparseMatrix& lap);
   void impose_walls(Fields& v) const;
+  void smoothed_wall_target();  // wall_sp_ = beta h S p_old (and the target without momentum)
   void wall_normal_gradient();  // wall_gn_ from the momentum rows at the wall nodes
   // The values products read: v's (or one field's) owned rows and the halo's (fetched), if any.
   const double* with_halo(const Fields& v) const;
@@ -165,6 +170,11 @@ class IncompressibleFlow {
   SparseMatrix wall_dx_, wall_dy_;  // the gradient's rows at the wall nodes
   Fields wall_gx_, wall_gy_;
   Eigen::VectorXd vort_, wall_vx_, wall_vy_, wall_gn_;
+  // The projection's wall smoothing: beta h_i (D.G - L) at the wall rows (empty: off), and its
+  // product with p_old, which the wall rows' target takes so that the new p meets the smoothed
+  // row (n.G p + beta h S p = n.a), not only its increment.
+  SparseMatrix wall_smoothing_;
+  Eigen::VectorXd wall_sp_;
   FlowTimings timings_;
   // Hyperviscosity: c U h^3 per node (zero at walls; empty: off) and its products' work.
   Eigen::VectorXd hyper_scale_;

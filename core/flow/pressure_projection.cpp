@@ -11,9 +11,15 @@ namespace meshfree {
 
 Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operators& ops,
                                             const std::vector<Index>& walls, Index pin,
-                                            const std::vector<Index>& outflow) {
+                                            const std::vector<Index>& outflow,
+                                            double wall_smoothing) {
   const SparseMatrix& gx = ops.get(Op::Dx);
   const SparseMatrix& gy = ops.get(Op::Dy);
+  SparseMatrix smoothing;  // D.G - L (the wall rows' smoothing)
+  if (wall_smoothing > 0.0) {
+    smoothing = SparseMatrix(gx * gx) + SparseMatrix(gy * gy);
+    smoothing -= ops.get(Op::Laplacian);
+  }
   std::vector<char> wall(nodes.size(), 0), fixed(nodes.size(), 0);
   for (Index w : walls) wall[w] = 1;
   for (Index o : outflow) fixed[o] = 1;
@@ -35,6 +41,9 @@ Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operator
         t.emplace_back(i, it.col(), n[0] * it.value());
       for (SparseMatrix::InnerIterator it(gy, i); it; ++it)
         t.emplace_back(i, it.col(), n[1] * it.value());
+      if (wall_smoothing > 0.0)
+        for (SparseMatrix::InnerIterator it(smoothing, i); it; ++it)
+          t.emplace_back(i, it.col(), wall_smoothing * nodes.spacing(i) * it.value());
     } else {
       for (SparseMatrix::InnerIterator it(a, i); it; ++it) t.emplace_back(i, it.col(), it.value());
     }
@@ -47,7 +56,7 @@ Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operator
 PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& ops,
                                        const std::vector<Index>& walls, Index pin,
                                        const FlowPartition& partition,
-                                       const std::vector<Index>& outflow)
+                                       const std::vector<Index>& outflow, double wall_smoothing)
     : ops_(ops),
       partition_(partition),
       n_(ops.get(Op::Dx).rows()),  // the rows: every node, or the owned ones
@@ -57,6 +66,11 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
       walls_(walls),
       has_outflow_(!outflow.empty()) {
   if (nodes.dim() != 2) throw InputError("PressureProjection: 2D node sets only");
+  require_param(wall_smoothing >= 0.0 && std::isfinite(wall_smoothing),
+                "the projection's wall smoothing", wall_smoothing, ">= 0");
+  if (wall_smoothing > 0.0 && partition.split())
+    throw InputError("PressureProjection: the smoothed wall rows run on one process only (yet)");
+  wall_smoothing_ = wall_smoothing;
   for (Index w : walls) wall_[w] = 1;
   for (Index o : outflow) {
     if (wall_[o]) throw InputError("PressureProjection: an outflow node is also a wall node");
@@ -76,7 +90,7 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
   }
   const SparseMatrix& gx = ops.get(Op::Dx);
   const SparseMatrix& gy = ops.get(Op::Dy);
-  Eigen::SparseMatrix<double> m = pressure_matrix(nodes, ops, walls, pin_, outflow);
+  Eigen::SparseMatrix<double> m = pressure_matrix(nodes, ops, walls, pin_, outflow, wall_smoothing);
   if (!has_outflow_) {
     // The wall rows split into the wall-wall block (pin row: identity), factorised for the
     // iteration's exact elimination of the wall values, and the wall-to-interior part.
@@ -295,6 +309,8 @@ int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double
                                 int max_iterations, const Eigen::VectorXd* wall_normal_gradient) {
   if (has_outflow_)
     throw InputError("the pressure iteration has no outflow rows: use --pressure direct");
+  if (wall_smoothing_ > 0.0)
+    throw InputError("the pressure iteration has no smoothed wall rows: use --pressure direct");
   for (int k = 0; k < max_iterations; ++k) {
     divergence(v);
     double m = 0.0;

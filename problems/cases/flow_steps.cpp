@@ -60,6 +60,14 @@ FlowRows flow_rows(const ProcessGroup& group, const FlowDomain& d, WeightEngine&
 
 namespace {
 
+// The flow's speed and length scales: the largest prescribed speed (1 without one) and the
+// domain's smaller side.
+double flow_speed(const FlowDomain& d) { return d.speed > 0.0 ? d.speed : 1.0; }
+double flow_length(const FlowDomain& d) {
+  const Eigen::Vector3d extent = d.geometry.domain->hi() - d.geometry.domain->lo();
+  return extent.head(2).minCoeff();
+}
+
 // The rows' unknowns [u; v; p] of the whole state x, and the whole state from every process's.
 Eigen::VectorXd owned_state(const DistributedBlock& b, const Eigen::VectorXd& x) {
   const Index n = b.owned_count(), total = x.size() / 3;
@@ -82,22 +90,29 @@ void gather_state(const ProcessGroup& group, const DistributedBlock& b,
 
 }  // namespace
 
-FlowSolve solve_flow(RunRecord& record, const ProcessGroup& group, const GeometryFlowParams& params,
-                     const FlowDomain& d, const FlowRows& rows, Eigen::VectorXd& x, bool first) {
+std::unique_ptr<SteadyFlowSystem> flow_system(const GeometryFlowParams& params, const FlowDomain& d,
+                                              const FlowRows& rows, const ProcessGroup& group) {
   FlowParams fp;
   fp.nu = params.nu;
   const FlowPartition partition =
       rows.block.split ? FlowPartition{&group, &rows.block} : FlowPartition{};
-  SteadyFlowSystem system(
+  auto system = std::make_unique<SteadyFlowSystem>(
       rows.block.split ? rows.block.local : d.nodes, rows.ops, rows.walls,
       [&rows](Index i) { return rows.wall_velocity[static_cast<std::size_t>(i)]; }, fp, nullptr,
       nullptr, partition, rows.outflow);
-  const Eigen::Vector3d extent = d.geometry.domain->hi() - d.geometry.domain->lo();
-  const double speed = d.speed > 0.0 ? d.speed : 1.0, length = extent.head(2).minCoeff();
-  system.set_residual_scales(speed, speed * speed / length, 1.0);
+  const double speed = flow_speed(d), length = flow_length(d);
+  system->set_residual_scales(speed, speed * speed / length, 1.0);
   if (params.pressure_stabilisation > 0.0)
-    system.set_pressure_stabilisation(params.pressure_stabilisation, speed,
-                                      params.wall_pressure_smoothing);
+    system->set_pressure_stabilisation(params.pressure_stabilisation, speed,
+                                       params.wall_pressure_smoothing);
+  return system;
+}
+
+FlowSolve solve_flow(RunRecord& record, const ProcessGroup& group, const GeometryFlowParams& params,
+                     const FlowDomain& d, const FlowRows& rows, Eigen::VectorXd& x, bool first) {
+  const std::unique_ptr<SteadyFlowSystem> owned = flow_system(params, d, rows, group);
+  SteadyFlowSystem& system = *owned;
+  const double speed = flow_speed(d), length = flow_length(d);
   NewtonSolver newton(group.comm, system, params.newton);
   FlowSolve s;
   s.nu0 = std::max(params.nu, speed * length);

@@ -6,8 +6,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
+#include "core/flow/steady_flow_system.hpp"
 #include "core/nodes/poisson_fill.hpp"
 #include "core/solvers/newton_continuation.hpp"
 #include "output/json_summary.hpp"
@@ -53,6 +55,11 @@ struct FlowRows {
 // `whole`: the operators (Dx, Dy, Laplacian) of d's whole node set. Collective.
 FlowRows flow_rows(const ProcessGroup& group, const FlowDomain& d, WeightEngine& engine,
                    const Operators& whole);
+
+// The steady flow's system on the rows: the scales and the pressure smoothing of params.
+// Collective.
+std::unique_ptr<SteadyFlowSystem> flow_system(const GeometryFlowParams& params, const FlowDomain& d,
+                                              const FlowRows& rows, const ProcessGroup& group);
 
 // Newton on the rows from x (the unknowns u, v, p of every node, node-major per field, the same
 // on every process; each process solves for its rows, one distributed system, and x is

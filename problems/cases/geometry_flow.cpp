@@ -231,10 +231,10 @@ void GeometryFlowParams::validate() const {
                 "--pressure-stabilisation", pressure_stabilisation, ">= 0");
   require_param(wall_pressure_smoothing >= 0.0 && std::isfinite(wall_pressure_smoothing),
                 "--wall-pressure-smoothing", wall_pressure_smoothing, ">= 0");
-  refuse_unused(pressure_stabilisation == 0.0 &&
+  refuse_unused(pressure_stabilisation == 0.0 && t_end == 0.0 &&
                     wall_pressure_smoothing != GeometryFlowParams{}.wall_pressure_smoothing,
                 "--wall-pressure-smoothing", wall_pressure_smoothing,
-                "applies only with --pressure-stabilisation > 0");
+                "applies only with --pressure-stabilisation > 0 or --t-end > 0");
   if ((reference_speed > 0.0) != (reference_length > 0.0))
     throw InputError(
         "--reference-speed and --reference-length go together (the coefficients "

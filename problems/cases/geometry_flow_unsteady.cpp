@@ -79,6 +79,7 @@ FlowMarchParams march_params(const GeometryFlowParams& params, const FlowDomain&
   if (params.probes.size() >= 4)
     mp.probes = Eigen::Map<const Eigen::Matrix2Xd>(params.probes.data(), 2, 2);
   mp.hyperviscosity = params.hyperviscosity;
+  mp.wall_smoothing = params.wall_pressure_smoothing;
   mp.speed_bound = 1.5 * d.speed;  // the wake's peak speed stays below (measured on DFG 2D-2)
   mp.frames = params.write_vtk ? params.frames : 0;
   return mp;

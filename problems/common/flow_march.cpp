@@ -55,6 +55,7 @@ void march_flow(const FlowDomain& d, const Operators& ops, const FlowMarchParams
   fp.scheme = p.scheme;
   fp.hyperviscosity = p.hyperviscosity;
   fp.hyperviscosity_speed = d.speed;
+  fp.projection_wall_smoothing = p.wall_smoothing;
   IncompressibleFlow flow(
       d.nodes, ops, d.walls, [&d](Index i) { return d.wall_velocity[static_cast<std::size_t>(i)]; },
       fp, nullptr, nullptr, {}, d.outflow);

@@ -25,6 +25,7 @@ struct FlowMarchParams {
   int force_part = -1;                 // the part whose force is recorded (-1: none)
   Eigen::Matrix2Xd probes;             // the first two columns: delta_p = p(first) - p(second)
   double hyperviscosity = 1.0 / 16.0;  // FlowParams' c (U: the domain's speed)
+  double wall_smoothing = 1.0;         // FlowParams' projection_wall_smoothing
   double speed_bound = 0.0;            // the step limit's speed and the divergence check's scale
   int frames = 0;                      // on_frame calls at equal intervals (and at t_end)
   // A restart: x is the state after this many steps of dt, the record holds them (0: a new run).

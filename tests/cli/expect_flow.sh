@@ -62,7 +62,7 @@ expect_refusal "--reference-speed and --reference-length go together" \
   --geometry "$examples/channel_flow.toml" --reference-speed 1 --out "$out/r4"
 expect_refusal "--pressure-stabilisation = -1" --geometry "$examples/channel_flow.toml" \
   --pressure-stabilisation -1 --out "$out/r5"
-expect_refusal "--wall-pressure-smoothing = 2: applies only with --pressure-stabilisation > 0" \
+expect_refusal "--wall-pressure-smoothing = 2: applies only with --pressure-stabilisation > 0 or --t-end > 0" \
   --geometry "$examples/channel_flow.toml" --pressure-stabilisation 0 --wall-pressure-smoothing 2 \
   --out "$out/r6"
 expect_refusal "--wake-axis takes x0,y0,x1,y1 .4 numbers., not 3" \
