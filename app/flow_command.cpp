@@ -68,7 +68,10 @@ Runner add_flow(CLI::App& app) {
             ->capture_default_str();
         sub.add_option("--safety", p.safety, "The share of the explicit limit, with --t-end")
             ->capture_default_str();
-        sub.add_option("--scheme", p.scheme, "The predictor, with --t-end: rk3 | rk4")
+        sub.add_option(
+               "--scheme", p.scheme,
+               "The predictor, with --t-end: rk3 | rk4 | imex-ars232 | imex-ars343 | imex-ars443 "
+               "(IMEX: nu L and the hyperviscosity implicit)")
             ->capture_default_str();
         sub.add_option("--measure-from", p.measure_from,
                        "The shedding figures (c_d_max, c_l_max, st) over t >= this; 0: --t-end / 2")

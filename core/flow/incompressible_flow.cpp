@@ -34,10 +34,6 @@ void FlowParams::validate() const {
   if (projection_wall_smoothing > 0.0 && pressure == PressureMode::Iterate)
     throw InputError("--wall-pressure-smoothing = " + std::to_string(projection_wall_smoothing) +
                      ": the projection's smoothed wall rows take --pressure direct");
-  if (hyperviscosity > 0.0 && is_imex(scheme))
-    throw InputError("--hyperviscosity = " + std::to_string(hyperviscosity) +
-                     ": explicit schemes only (measured: an IMEX flow with it diverged within 25 "
-                     "steps on the DFG channel)");
   if (pressure == PressureMode::Iterate) return;
   const FlowParams d;
   const std::string applies = "applies only with --pressure iterate (this run: --pressure direct)";
@@ -187,6 +183,12 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
       scale[i] = params_.hyperviscosity * params_.hyperviscosity_speed * h * h * h;
     }
     for (Index i : walls_) scale[i] = 0.0;
+    // H as a matrix for an IMEX scheme's implicit part; an explicit step applies it as two
+    // products with L (fewer entries than L L's).
+    if (is_imex(params_.scheme))
+      hyper_ = without_rows(SparseMatrix(scale.asDiagonal() * SparseMatrix(ops.get(Op::Laplacian) *
+                                                                           ops.get(Op::Laplacian))),
+                            walls_);
     hyper_scale_ = scale;
     hyper_work_.resize(n, v_.cols());
     hyper_lap_.resize(n, v_.cols());
@@ -216,6 +218,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
         ": the IMEX predictor does not carry the active scalar (temperature) yet; use rk3 or rk4");
   ImplicitPart part;
   part.linear = params_.nu * lap;
+  if (hyper_.size() > 0) part.linear -= hyper_;  // implicit with the viscous term
   part.constraint = identity_matrix(n, lap.cols());
   part.group = partition_.group;
   part.block = partition_.block;
@@ -342,7 +345,7 @@ void IncompressibleFlow::rhs(const Fields& v, Fields& dvdt) {
 void IncompressibleFlow::add_hyperviscosity(const double* vd, Fields& dvdt) {
   // The momentum rows add to dvdt: it starts as - c U h^3 L L v (two products with L, fewer
   // entries than L L's), or zero.
-  if (hyper_scale_.size() == 0) {
+  if (hyper_scale_.size() == 0 || is_imex(params_.scheme)) {
     dvdt.leftCols(2).setZero();
     return;
   }
@@ -438,10 +441,12 @@ void IncompressibleFlow::projected_radii(const SparseMatrix& lap) {
         },
         80, 2);
   };
-  const SparseMatrix hyper = without_rows(
-      SparseMatrix(hyper_scale_.asDiagonal() * SparseMatrix(lap * ops_.get(Op::Laplacian))),
-      walls_);
-  rho_projected_diffusion_ = projected(SparseMatrix(params_.nu * lap - hyper));
+  if (!is_imex(params_.scheme)) {  // an IMEX scheme's viscous and hyperviscous terms are implicit
+    const SparseMatrix hyper = without_rows(
+        SparseMatrix(hyper_scale_.asDiagonal() * SparseMatrix(lap * ops_.get(Op::Laplacian))),
+        walls_);
+    rho_projected_diffusion_ = projected(SparseMatrix(params_.nu * lap - hyper));
+  }
   rho_dx_ = projected(dx);
   rho_dy_ = projected(dy);
 }

@@ -178,6 +178,7 @@ class IncompressibleFlow {
   FlowTimings timings_;
   // Hyperviscosity: c U h^3 per node (zero at walls; empty: off) and its products' work.
   Eigen::VectorXd hyper_scale_;
+  SparseMatrix hyper_;  // IMEX: diag(c U h^3) L L off the walls
   double rho_projected_diffusion_ = 0.0;
   Fields hyper_lap_, hyper_work_;
   double background_rate_ = 0.0;  // max |grad V| (Frobenius) over non-wall nodes

@@ -273,11 +273,15 @@ void GeometryFlowParams::validate() const {
     require_param(hyperviscosity >= 0.0 && hyperviscosity <= 1.0, "--hyperviscosity",
                   hyperviscosity, "in [0, 1]");
     const TimeScheme ts = time_scheme_from_name(scheme);
-    if (is_imex(ts) || ts == TimeScheme::Euler)
+    if (ts == TimeScheme::Euler)
       throw InputError("invalid parameter --scheme = " + scheme +
-                       ": the flow marches with rk3 or rk4 (measured on the DFG channel: "
-                       "imex-ars232 diverged within 25 steps at the explicit limit, euler's "
-                       "region misses the advection's imaginary axis)");
+                       ": the flow marches with rk3, rk4, imex-ars232, imex-ars343 or "
+                       "imex-ars443 (euler's region misses the advection's imaginary axis)");
+    if (is_imex(ts) && (checkpoint.interval > 0.0 || !checkpoint.restart.empty()))
+      throw InputError("--scheme = " + scheme +
+                       ": checkpoints of the flow restart bit for bit with rk3 or rk4 only (an "
+                       "IMEX stage's iterative solve starts from the last steps' stages, which a "
+                       "checkpoint does not hold)");
     if (adapt_cycles > 0)
       throw InputError("--adapt-cycles = " + std::to_string(adapt_cycles) +
                        ": the unsteady run (--t-end > 0) does not refine yet");

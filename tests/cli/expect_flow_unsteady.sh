@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # meshfree flow --t-end (the projection march with a pressure outflow and hyperviscosity): plane
-# Poiseuille flow stays exact at every step (the floor's drag 1.2 and lift -2.4, the probes'
+# Poiseuille flow stays exact at every step, with SSP-RK3 and with IMEX ARS(3,4,3) (the floor's drag 1.2 and lift -2.4, the probes'
 # pressure difference 1.2, each to 1e-8, in every row of forces.csv); the DFG channel at Re 100
 # (2D-2) on its coarse nodes marches 0.3 s without diverging, its drag near the benchmark's; SIGTERM
 # stops the march within seconds (exit 143, summary "interrupted", the steps so far in
@@ -14,10 +14,11 @@ rm -rf "$out"
 mkdir -p "$out"
 fail() { echo "expect_flow_unsteady: $*"; exit 1; }
 
-"$exe" flow --geometry "$examples/channel_flow.toml" --nu 0.1 --force-part floor \
-  --probes 0.5,0.5,1.5,0.5 --t-end 0.2 --frames 2 --out "$out/channel" >"$out/channel.log" 2>&1 ||
-  fail "the channel failed: $(tail -3 "$out/channel.log")"
-/usr/bin/python3 - "$out/channel" <<'PYEOF' || fail "the channel's march is off"
+for scheme in rk3 imex-ars343; do
+  "$exe" flow --geometry "$examples/channel_flow.toml" --nu 0.1 --force-part floor \
+    --probes 0.5,0.5,1.5,0.5 --t-end 0.2 --frames 2 --scheme $scheme --out "$out/channel_$scheme" \
+    >"$out/channel.log" 2>&1 || fail "the channel ($scheme) failed: $(tail -3 "$out/channel.log")"
+  /usr/bin/python3 - "$out/channel_$scheme" <<'PYEOF' || fail "the channel's march ($scheme) is off"
 import csv, json, sys
 run = sys.argv[1]
 s = json.load(open(run + "/summary.json"))
@@ -25,14 +26,15 @@ m = s["metrics"]
 assert s["status"] == "ok", s["status"]
 assert m["lift_periods"] == 0 and m["st"] is None, (m["lift_periods"], m["st"])
 rows = list(csv.DictReader(l for l in open(run + "/forces.csv") if not l.startswith("#")))
-assert len(rows) == m["steps"] > 50, (len(rows), m["steps"])
+assert len(rows) == m["steps"] >= 5, (len(rows), m["steps"])  # IMEX: 8 steps (nu L implicit), rk3: 52
 assert abs(float(rows[-1]["t"]) - 0.2) < 1e-12, rows[-1]["t"]
 worst = max(max(abs(float(r["drag"]) - 1.2), abs(float(r["lift"]) + 2.4),
                 abs(float(r["delta_p"]) - 1.2)) for r in rows)
 assert worst < 1e-8, worst
-print("expect_flow_unsteady: channel,", len(rows), "steps, worst force/dp error", worst)
+print("expect_flow_unsteady: channel", run.split("_")[-1], len(rows), "steps, worst force/dp error", worst)
 PYEOF
-[ -s "$out/channel/flow.pvd" ] || fail "no flow.pvd"
+done
+[ -s "$out/channel_rk3/flow.pvd" ] || fail "no flow.pvd"
 
 # DFG 2D-2 on 2,640 nodes: 0.3 s from the disturbed steady state, before the shedding (measured:
 # c_D mean 2.964 over t >= 0.15, the steady Newton state's 3.015 on these nodes; the benchmark's
@@ -74,8 +76,8 @@ g="$examples/dfg2d_re100.toml"
 expect_refusal "--dt = 0.001: applies only with --t-end > 0" --geometry "$g" --dt 0.001 --out "$out/r1"
 expect_refusal "--hyperviscosity = 0.1: applies only with --t-end > 0" --geometry "$g" \
   --hyperviscosity 0.1 --out "$out/r2"
-expect_refusal "--scheme = imex-ars232: the flow marches with rk3 or rk4" --geometry "$g" \
-  --t-end 1 --scheme imex-ars232 --out "$out/r3"
+expect_refusal "--scheme = euler: the flow marches with rk3, rk4, imex-ars232" --geometry "$g" \
+  --t-end 1 --scheme euler --out "$out/r3"
 expect_refusal "--adapt-cycles = 2: the unsteady run (--t-end > 0) does not refine yet" \
   --geometry "$g" --t-end 1 --adapt-cycles 2 --out "$out/r4"
 expect_refusal "--measure-from" --geometry "$g" --t-end 1 --measure-from 2 --out "$out/r5"
