@@ -255,11 +255,11 @@ meshfree_restart_test(cavity "--safety 0.5" --re 400 --n 41 --solver march --vtk
 meshfree_restart_test(burgers1d-adaptive "--threshold 10" --times 0.2,0.5 --checkpoint-interval 0.1)
 meshfree_restart_test(flow "--hyperviscosity 0.1" --geometry ${PROJECT_SOURCE_DIR}/examples/geometry/dfg2d_re100.toml
   --force-part cylinder --reference-speed 1 --reference-length 0.1 --probes 0.15,0.2,0.25,0.2
-  --t-end 0.12 --frames 4 --checkpoint-interval 0.03)
+  --t-end 0.12 --frames 4 --scheme rk3 --checkpoint-interval 0.03)
 meshfree_restart_test(burgers2d-adaptive "--threshold 10" --n0 17 --max-levels 3 --times 0.2,0.4 --checkpoint-interval 0.1)
 meshfree_restart_test(burgers3d-adaptive "--threshold 10" --n0 9 --max-levels 2 --times 0.05,0.1 --checkpoint-interval 0.025)
 meshfree_restart_test(burgers3d "--nu 0.1" --n 21 --method rbf-fd --times 0.1,0.2 --checkpoint-interval 0.05)
-meshfree_cli_test(flow_imex_checkpoint 2 "--scheme = imex-ars343: checkpoints of the flow restart bit for bit with rk3 or rk4 only" flow --geometry ${PROJECT_SOURCE_DIR}/examples/geometry/channel_flow.toml --nu 0.1 --t-end 0.1 --scheme imex-ars343 --checkpoint-interval 0.05)
+meshfree_cli_test(flow_imex_checkpoint 2 "--checkpoint-interval = 0.05 with --scheme = imex-ars343: the flow.s checkpoints restart bit for bit with --scheme rk3 or rk4 only" flow --geometry ${PROJECT_SOURCE_DIR}/examples/geometry/channel_flow.toml --nu 0.1 --t-end 0.1 --checkpoint-interval 0.05)
 meshfree_cli_test(restart_missing 2 "--restart = .*no checkpoint" heat --n 11 --times 0.01 --restart /nonexistent)
 meshfree_cli_test(restart_newton 2 "--checkpoint-interval = 1: must be 0 with --solver newton" cavity --n 17 --checkpoint-interval 1)
 meshfree_cli_test(checkpoint_interval_negative 2 "--checkpoint-interval = -1" heat --n 11 --times 0.01 --checkpoint-interval -1)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <sstream>
 
 #include "adapt/domain_nodes.hpp"
 #include "adapt/solution_transfer.hpp"
@@ -278,10 +279,14 @@ void GeometryFlowParams::validate() const {
                        ": the flow marches with rk3, rk4, imex-ars232, imex-ars343 or "
                        "imex-ars443 (euler's region misses the advection's imaginary axis)");
     if (is_imex(ts) && (checkpoint.interval > 0.0 || !checkpoint.restart.empty()))
-      throw InputError("--scheme = " + scheme +
-                       ": checkpoints of the flow restart bit for bit with rk3 or rk4 only (an "
-                       "IMEX stage's iterative solve starts from the last steps' stages, which a "
-                       "checkpoint does not hold)");
+      throw InputError(
+          (checkpoint.interval > 0.0
+               ? "--checkpoint-interval = " + (std::ostringstream() << checkpoint.interval).str()
+               : "--restart = " + checkpoint.restart.string()) +
+          " with --scheme = " + scheme +
+          ": the flow's checkpoints restart bit for bit with --scheme rk3 or rk4 only (an IMEX "
+          "stage's iterative solve starts from the last steps' stages, which a checkpoint does "
+          "not hold)");
     if (adapt_cycles > 0)
       throw InputError("--adapt-cycles = " + std::to_string(adapt_cycles) +
                        ": the unsteady run (--t-end > 0) does not refine yet");

@@ -52,7 +52,8 @@ struct GeometryFlowParams : RunOutput, GeometryOption {
   // by `disturbance` of the speed) the projection march to t_end (problems/common/flow_march),
   // forces.csv at every step, the shedding figures over t >= measure_from (0: t_end / 2).
   double t_end = 0.0, dt = 0.0, safety = 0.8, measure_from = 0.0, disturbance = 0.05;
-  std::string scheme = "rk3";
+  std::string scheme =
+      "imex-ars343";  // measured faster than rk3 at equal accuracy (docs/geometry.md)
   double hyperviscosity = 1.0 / 16.0;  // IncompressibleFlow's c of - c U h^3 L L v
   int frames = 20;                     // VTK frames of the march
   CheckpointParams checkpoint;         // the unsteady march's --checkpoint-interval and --restart

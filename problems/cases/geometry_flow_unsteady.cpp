@@ -196,6 +196,10 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
     cp.arrays["state"] = state;
     write_checkpoint(params.out, cp);
   };
+  // An IMEX march writes no checkpoints (not even at an interruption): it would not restart bit
+  // for bit (GeometryFlowParams::validate refuses them).
+  const CheckpointWriter checkpoints =
+      is_imex(mp.scheme) ? CheckpointWriter{} : CheckpointWriter(save_checkpoint);
   record.run([&] {
     try {
       march_flow(
@@ -203,7 +207,7 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
           [&](double t, const Eigen::VectorXd& state) {
             if (vtk) write_flow_frame(*vtk, t, d, flow_fields(d, ops, state));
           },
-          save_checkpoint, r);
+          checkpoints, r);
     } catch (const RunError&) {
       write_forces(params, r);  // the steps before a divergence or an interruption
       throw;
