@@ -161,27 +161,50 @@ def _shedding_figure(run_dir, figdir):
     return _save(fig, figdir, "dfg2d2.png")
 
 
+def _spacing_copy_2d2(out, h, h_cylinder):
+    """The 2D-2 geometry file with the spacing h (h_cylinder on the cylinder), beside the runs."""
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, f"dfg2d_re100_h{h}.toml")
+    text = open(GEOMETRY_2D2).read().replace("\nh = 0.02\n", f"\nh = {h}\n").replace("\nh = 0.003\n", f"\nh = {h_cylinder}\n")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
 def dfg2d2(r, figdir):
-    """DFG 2D-2: the shedding figures of the unsteady march on the generated (coarse) nodes."""
+    """DFG 2D-2: the shedding figures of the unsteady march (IMEX ARS(3,4,3), the default) on the
+    generated nodes, and (full runs) on two finer spacings: their convergence in the nodes."""
     t_end = 3 if r.quick else 8
-    d = r.run(f"dfg2d2_coarse_t{t_end}",
-              ["flow", "--geometry", GEOMETRY_2D2, "--force-part", "cylinder", "--reference-speed", "1",
-               "--reference-length", "0.1", "--probes", "0.15,0.2,0.25,0.2", "--t-end", str(t_end),
-               "--measure-from", str(t_end - 3), "--frames", "1"], cost=8 * t_end)
-    if d is None:
-        return [Check("dfg2d2", "coarse run", float("nan"), 0.0)], [], ""
-    s = read_summary(d)
-    m = s["metrics"]
-    checks = [Check("dfg2d2", "the march's last max |D.u| (non-wall, non-outflow nodes)", m["max_divergence"], 1e-8)]
-    for key, (lo, hi) in INTERVALS_2D2.items():
-        v = m[key] if m[key] is not None else float("nan")
-        met = "in it" if lo <= v <= hi else "target, not met"
-        checks.append(Check("dfg2d2", f"{key} on {m['nodes']} nodes (1996 interval {lo}-{hi}: {met})", v, None))
-    text = (f"DFG benchmark 2D-2 (Re 100, the projection march with hyperviscosity 1/16, RBF-FD degree 3) on the "
-            f"generated {m['nodes']} nodes, {m['steps']} steps of {m['dt']:.3g} to t = {t_end}, figures over "
-            f"t >= {t_end - 3}: c_D max {m['c_d_max']:.4f}, c_L max {m['c_l_max']:.4f}, St "
-            f"{m['st'] if m['st'] is None else round(m['st'], 4)} ({m['lift_periods']} lift periods, amplitude "
-            f"drift {m['amplitude_drift']:.2g}, {'settled' if m['settled'] else 'not settled'}); "
-            f"{s['timings']['total']:.0f} s. The 1996 intervals: c_D max 3.22-3.24, c_L max 0.99-1.01, "
-            f"St 0.295-0.305 (docs/geometry.md, The unsteady flow).")
-    return checks, [_shedding_figure(d, figdir)], text
+    spacings = [(0.02, 0.003)] if r.quick else [(0.02, 0.003), (0.01, 0.002), (0.007, 0.0015)]
+    runs = []
+    for h, hc in spacings:
+        g = GEOMETRY_2D2 if h == 0.02 else _spacing_copy_2d2(r.out, h, hc)
+        name = f"dfg2d2_coarse_t{t_end}" if h == 0.02 else f"dfg2d2_h{h}_t{t_end}"
+        runs.append((h, r.run(name, ["flow", "--geometry", g, "--force-part", "cylinder", "--reference-speed", "1",
+                                     "--reference-length", "0.1", "--probes", "0.15,0.2,0.25,0.2", "--t-end", str(t_end),
+                                     "--measure-from", str(t_end - 3), "--frames", "1"],
+                              cost=8 * t_end * (0.02 / h) ** 3)))
+    checks, lines, figure = [], [], []
+    for h, d in runs:
+        if d is None:
+            checks.append(Check("dfg2d2", f"run h {h}", float("nan"), 0.0))
+            continue
+        s = read_summary(d)
+        m = s["metrics"]
+        checks.append(Check("dfg2d2", f"h {h}: the march's last max |D.u| (non-wall, non-outflow nodes)",
+                            m["max_divergence"], 1e-8))
+        for key, (lo, hi) in INTERVALS_2D2.items():
+            v = m[key] if m[key] is not None else float("nan")
+            met = "in it" if lo <= v <= hi else "target, not met"
+            checks.append(Check("dfg2d2", f"{key} on {m['nodes']} nodes (1996 interval {lo}-{hi}: {met})", v, None))
+        lines.append(f"{m['nodes']} nodes (h {h}): {m['steps']} steps of {m['dt']:.3g}, c_D max {m['c_d_max']:.4f}, "
+                     f"c_L max {m['c_l_max']:.4f}, St {m['st'] if m['st'] is None else round(m['st'], 4)} "
+                     f"({m['lift_periods']} lift periods, amplitude drift {m['amplitude_drift']:.2g}, "
+                     f"{'settled' if m['settled'] else 'not settled'}), {s['timings']['total']:.0f} s")
+        if not figure:
+            figure = [_shedding_figure(d, figdir)]
+    text = (f"DFG benchmark 2D-2 (Re 100, the projection march with IMEX ARS(3,4,3) and hyperviscosity 1/16, "
+            f"RBF-FD degree 3) to t = {t_end}, figures over t >= {t_end - 3}: " + "; ".join(lines) +
+            ". The 1996 intervals: c_D max 3.22-3.24, c_L max 0.99-1.01, St 0.295-0.305 "
+            "(docs/geometry.md, The unsteady flow).")
+    return checks, figure, text
