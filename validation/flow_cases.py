@@ -22,11 +22,12 @@ MEASURE = ["--force-part", "cylinder", "--reference-speed", "0.2", "--reference-
            "--probes", "0.15,0.2,0.25,0.2", "--wake-axis", "0.25,0.2,2.2,0.2"]
 
 
-def _spacing_copy(out, h, h_cylinder):
-    """The geometry file with the spacing h (h_cylinder on the cylinder), written beside the runs."""
+def _spacing_copy(out, h, h_cylinder, geometry=GEOMETRY):
+    """The geometry file (spacing 0.02, 0.003 on the cylinder) with the spacing h (h_cylinder on
+    the cylinder), written beside the runs."""
     os.makedirs(out, exist_ok=True)
-    path = os.path.join(out, f"dfg2d_re20_h{h}.toml")
-    text = open(GEOMETRY).read().replace("\nh = 0.02\n", f"\nh = {h}\n").replace("\nh = 0.003\n", f"\nh = {h_cylinder}\n")
+    path = os.path.join(out, os.path.basename(geometry).replace(".toml", f"_h{h}.toml"))
+    text = open(geometry).read().replace("\nh = 0.02\n", f"\nh = {h}\n").replace("\nh = 0.003\n", f"\nh = {h_cylinder}\n")
     with open(path, "w") as f:
         f.write(text)
     return path
@@ -161,16 +162,6 @@ def _shedding_figure(run_dir, figdir):
     return _save(fig, figdir, "dfg2d2.png")
 
 
-def _spacing_copy_2d2(out, h, h_cylinder):
-    """The 2D-2 geometry file with the spacing h (h_cylinder on the cylinder), beside the runs."""
-    os.makedirs(out, exist_ok=True)
-    path = os.path.join(out, f"dfg2d_re100_h{h}.toml")
-    text = open(GEOMETRY_2D2).read().replace("\nh = 0.02\n", f"\nh = {h}\n").replace("\nh = 0.003\n", f"\nh = {h_cylinder}\n")
-    with open(path, "w") as f:
-        f.write(text)
-    return path
-
-
 def dfg2d2(r, figdir):
     """DFG 2D-2: the shedding figures of the unsteady march (IMEX ARS(3,4,3), the default) on the
     generated nodes, and (full runs) on two finer spacings: their convergence in the nodes."""
@@ -178,7 +169,7 @@ def dfg2d2(r, figdir):
     spacings = [(0.02, 0.003)] if r.quick else [(0.02, 0.003), (0.01, 0.002), (0.007, 0.0015)]
     runs = []
     for h, hc in spacings:
-        g = GEOMETRY_2D2 if h == 0.02 else _spacing_copy_2d2(r.out, h, hc)
+        g = GEOMETRY_2D2 if h == 0.02 else _spacing_copy(r.out, h, hc, GEOMETRY_2D2)
         name = f"dfg2d2_coarse_t{t_end}" if h == 0.02 else f"dfg2d2_h{h}_t{t_end}"
         runs.append((h, r.run(name, ["flow", "--geometry", g, "--force-part", "cylinder", "--reference-speed", "1",
                                      "--reference-length", "0.1", "--probes", "0.15,0.2,0.25,0.2", "--t-end", str(t_end),

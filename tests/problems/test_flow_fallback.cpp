@@ -4,10 +4,10 @@
 // flow as a run from rest (to the solver's tolerance).
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 
 #include "core/weights/engine_registry.hpp"
 #include "problems/cases/flow_steps.hpp"
+#include "support/dfg_geometry.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
@@ -17,15 +17,7 @@ TEST_CASE("flow: Newton from a bad transferred state falls back to the continuat
   const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / "flow_fallback";
   fs::create_directories(dir);
   // DFG 2D-1 (Re 20) on coarse nodes.
-  std::ofstream(dir / "dfg.toml")
-      << "dimension = 2\n[spacing]\nh = 0.03\n[[spacing.refine]]\nboundary = \"cylinder\"\n"
-         "h = 0.006\ngrowth = 0.2\n[[shape]]\ntype = \"rectangle\"\nlo = [0.0, 0.0]\n"
-         "hi = [2.2, 0.41]\nname = \"wall\"\nsides = { left = \"inlet\", right = \"outlet\" }\n"
-         "[[shape]]\ntype = \"disc\"\ncombine = \"difference\"\ncenter = [0.2, 0.2]\n"
-         "radius = 0.05\nname = \"cylinder\"\n[boundary]\ninlet = { type = \"inflow\", "
-         "profile = \"parabolic\", from = [0.0, 0.0], to = [0.0, 0.41], max = 0.3 }\n"
-         "wall = { type = \"wall\" }\ncylinder = { type = \"wall\" }\n"
-         "outlet = { type = \"outflow\" }\n";
+  write_dfg_geometry(dir / "dfg.toml", 0.03, 0.006, 0.2, 0.3);
   GeometryFlowParams params;
   params.geometry = dir / "dfg.toml";
   params.out = dir / "run";

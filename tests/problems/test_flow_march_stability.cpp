@@ -7,11 +7,11 @@
 // divergence-free.
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 
 #include "core/common/errors.hpp"
 #include "problems/cases/flow_steps.hpp"
 #include "problems/common/flow_march.hpp"
+#include "support/dfg_geometry.hpp"
 
 using namespace meshfree;
 namespace fs = std::filesystem;
@@ -47,15 +47,7 @@ TEST_CASE("flow march: the smoothed wall rows keep the projection stable on fine
           "[problems][flow]") {
   const fs::path dir = fs::path(MESHFREE_TEST_SCRATCH) / "flow_march_stability";
   fs::create_directories(dir);
-  std::ofstream(dir / "dfg.toml")
-      << "dimension = 2\n[spacing]\nh = 0.02\n[[spacing.refine]]\nboundary = \"cylinder\"\n"
-         "h = 0.002\ngrowth = 0.15\n[[shape]]\ntype = \"rectangle\"\nlo = [0.0, 0.0]\n"
-         "hi = [2.2, 0.41]\nname = \"wall\"\nsides = { left = \"inlet\", right = \"outlet\" }\n"
-         "[[shape]]\ntype = \"disc\"\ncombine = \"difference\"\ncenter = [0.2, 0.2]\n"
-         "radius = 0.05\nname = \"cylinder\"\n[boundary]\ninlet = { type = \"inflow\", "
-         "profile = \"parabolic\", from = [0.0, 0.0], to = [0.0, 0.41], max = 1.5 }\n"
-         "wall = { type = \"wall\" }\ncylinder = { type = \"wall\" }\n"
-         "outlet = { type = \"outflow\" }\n";
+  write_dfg_geometry(dir / "dfg.toml", 0.02, 0.002, 0.15, 1.5);
   GeometryFlowParams params;
   params.geometry = dir / "dfg.toml";
   FillParams fill;
