@@ -49,6 +49,22 @@ assert abs(dp / 0.11752016697 - 1) < 0.025, dp
 assert abs(cl) < 0.08, cl
 P
 
+# GSPH (order 2) on the same nodes: W3 and W5 (measured c_D +0.41 % and +0.45 %, dp +1.2 % and
+# +1.4 %; W4, the default kernel, stops at Newton's first solve on these nodes, docs/geometry.md).
+for kernel in W3 W5; do
+  "$exe" flow --geometry "$examples/dfg2d_re20.toml" --force-part cylinder --reference-speed 0.2 \
+    --reference-length 0.1 --probes 0.15,0.2,0.25,0.2 --method gsph --kernel $kernel --no-vtk \
+    --out "$out/gsph_$kernel" >"$out/gsph.log" 2>&1 || fail "DFG 2D-1 with GSPH $kernel failed: $(tail -3 "$out/gsph.log")"
+  /usr/bin/python3 - "$out/gsph_$kernel/summary.json" $kernel <<'P' || fail "DFG 2D-1 with GSPH $kernel is beyond its bounds"
+import json, sys
+m = json.load(open(sys.argv[1]))["metrics"]
+print(f"expect_flow: DFG 2D-1 with GSPH {sys.argv[2]}: c_D {m['c_d']:.4f} c_L {m['c_l']:.4f} dp {m['delta_p']:.5f}")
+assert abs(m["c_d"] / 5.57953523384 - 1) < 0.01, m["c_d"]
+assert abs(m["delta_p"] / 0.11752016697 - 1) < 0.025, m["delta_p"]
+assert abs(m["c_l"]) < 0.05, m["c_l"]
+P
+done
+
 subcommand=flow
 . "$(dirname "$0")/refusal_helpers.sh"
 expect_refusal "the flow needs a \[boundary\] table" --geometry "$examples/dfg2d.toml" --out "$out/r1"
