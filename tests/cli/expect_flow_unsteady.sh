@@ -37,8 +37,9 @@ done
 [ -s "$out/channel_rk3/flow.pvd" ] || fail "no flow.pvd"
 
 # DFG 2D-2 on 2,640 nodes: 0.3 s from the disturbed steady state, before the shedding (measured:
-# c_D mean 2.964 over t >= 0.15, the steady Newton state's 3.015 on these nodes; the benchmark's
-# shedding c_D swings between 3.16 and 3.23): within 10 % of the benchmark's mean 3.2.
+# c_D mean 2.964 over t >= 0.15 with imex-ars343 and with rk3, the steady Newton state's 3.015 on
+# these nodes; the benchmark's shedding c_D swings between 3.16 and 3.23): within 10 % of the
+# benchmark's mean 3.2.
 "$exe" flow --geometry "$examples/dfg2d_re100.toml" --force-part cylinder --reference-speed 1 \
   --reference-length 0.1 --probes 0.15,0.2,0.25,0.2 --t-end 0.3 --no-vtk --threads 2 \
   --out "$out/dfg" >"$out/dfg.log" 2>&1 || fail "DFG 2D-2 failed: $(tail -3 "$out/dfg.log")"
