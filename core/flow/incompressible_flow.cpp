@@ -163,17 +163,7 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
     vort_.resize(n);
   }
   wall_gn_ = Eigen::VectorXd::Zero(n);
-  if (params_.projection_wall_smoothing > 0.0) {
-    const SparseMatrix& dx = ops.get(Op::Dx);
-    const SparseMatrix& dy = ops.get(Op::Dy);
-    SparseMatrix s = SparseMatrix(dx * dx) + SparseMatrix(dy * dy);
-    s -= ops.get(Op::Laplacian);
-    wall_smoothing_ = select_rows(s, walls_);
-    for (std::size_t k = 0; k < walls_.size(); ++k)
-      for (SparseMatrix::InnerIterator it(wall_smoothing_, Index(k)); it; ++it)
-        it.valueRef() *= params_.projection_wall_smoothing * nodes.spacing(walls_[k]);
-    wall_sp_.resize(Index(walls_.size()));
-  }
+  if (projection_.wall_smoothing().rows() > 0) wall_sp_.resize(Index(walls_.size()));
   if (params_.hyperviscosity > 0.0) {
     if (partition_.has_halo())
       throw InputError("--hyperviscosity: on one process only (L L reaches beyond the halo)");
@@ -186,9 +176,8 @@ IncompressibleFlow::IncompressibleFlow(const NodeSet& nodes, const Operators& op
     // H as a matrix for an IMEX scheme's implicit part; an explicit step applies it as two
     // products with L (fewer entries than L L's).
     if (is_imex(params_.scheme))
-      hyper_ = without_rows(SparseMatrix(scale.asDiagonal() * SparseMatrix(ops.get(Op::Laplacian) *
-                                                                           ops.get(Op::Laplacian))),
-                            walls_);
+      hyper_ = without_rows(
+          SparseMatrix(scale.asDiagonal() * SparseMatrix(lap * ops.get(Op::Laplacian))), walls_);
     hyper_scale_ = scale;
     hyper_work_.resize(n, v_.cols());
     hyper_lap_.resize(n, v_.cols());
@@ -419,7 +408,7 @@ void IncompressibleFlow::wall_normal_gradient() {
 void IncompressibleFlow::smoothed_wall_target() {
   // The smoothed wall rows' target from p_old: -beta h S p_old, the momentum's part added by
   // wall_normal_gradient.
-  wall_sp_.noalias() = wall_smoothing_ * p_;
+  wall_sp_.noalias() = projection_.wall_smoothing() * p_;
   if (params_.wall_pressure == WallPressure::Momentum) return;
   for (std::size_t k = 0; k < walls_.size(); ++k) wall_gn_[walls_[k]] = -wall_sp_[Index(k)];
 }

@@ -56,7 +56,7 @@ struct FlowParams {
   // Hyperviscosity (off at 0): the momentum gets - c U h_i^3 (L L v)_i at non-wall nodes, a
   // fourth-order damping of the node-scale modes that RBF-FD advection on scattered nodes lets
   // grow (Fornberg & Flyer 2015, "Solving PDEs with radial basis functions"); it vanishes as
-  // h^3 for a smooth flow. U: hyperviscosity_speed. Explicit schemes only.
+  // h^3 for a smooth flow. U: hyperviscosity_speed. Implicit with nu L in an IMEX scheme.
   double hyperviscosity = 0.0, hyperviscosity_speed = 1.0;
   // The projection's wall rows smoothed (off at 0; PressureProjection's wall_smoothing, the
   // steady rows' --wall-pressure-smoothing): n.G phi + beta h_i (D.G phi - L phi)_i = 0.
@@ -170,10 +170,9 @@ class IncompressibleFlow {
   SparseMatrix wall_dx_, wall_dy_;  // the gradient's rows at the wall nodes
   Fields wall_gx_, wall_gy_;
   Eigen::VectorXd vort_, wall_vx_, wall_vy_, wall_gn_;
-  // The projection's wall smoothing: beta h_i (D.G - L) at the wall rows (empty: off), and its
-  // product with p_old, which the wall rows' target takes so that the new p meets the smoothed
-  // row (n.G p + beta h S p = n.a), not only its increment.
-  SparseMatrix wall_smoothing_;
+  // The projection's wall smoothing rows times p_old (empty: no smoothing), which the wall rows'
+  // target takes so that the new p meets the smoothed row (n.G p + beta h S p = n.a), not only
+  // its increment.
   Eigen::VectorXd wall_sp_;
   FlowTimings timings_;
   // Hyperviscosity: c U h^3 per node (zero at walls; empty: off) and its products' work.

@@ -9,24 +9,34 @@
 
 namespace meshfree {
 
+SparseMatrix wall_smoothing_rows(const NodeSet& nodes, const Operators& ops,
+                                 const std::vector<Index>& walls, double beta) {
+  if (beta <= 0.0) return {};
+  const SparseMatrix& gx = ops.get(Op::Dx);
+  const SparseMatrix& gy = ops.get(Op::Dy);
+  SparseMatrix s =
+      SparseMatrix(select_rows(gx, walls) * gx) + SparseMatrix(select_rows(gy, walls) * gy);
+  s -= select_rows(ops.get(Op::Laplacian), walls);
+  for (std::size_t k = 0; k < walls.size(); ++k)
+    for (SparseMatrix::InnerIterator it(s, Index(k)); it; ++it)
+      it.valueRef() *= beta * nodes.spacing(walls[k]);
+  return s;
+}
+
 Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operators& ops,
                                             const std::vector<Index>& walls, Index pin,
                                             const std::vector<Index>& outflow,
-                                            double wall_smoothing) {
+                                            const SparseMatrix& wall_smoothing) {
   const SparseMatrix& gx = ops.get(Op::Dx);
   const SparseMatrix& gy = ops.get(Op::Dy);
-  SparseMatrix smoothing;  // D.G - L (the wall rows' smoothing)
-  if (wall_smoothing > 0.0) {
-    smoothing = SparseMatrix(gx * gx) + SparseMatrix(gy * gy);
-    smoothing -= ops.get(Op::Laplacian);
-  }
-  std::vector<char> wall(nodes.size(), 0), fixed(nodes.size(), 0);
-  for (Index w : walls) wall[w] = 1;
+  std::vector<Index> wall_slot(std::size_t(nodes.size()), -1);  // node -> its wall row
+  for (std::size_t k = 0; k < walls.size(); ++k) wall_slot[std::size_t(walls[k])] = Index(k);
+  std::vector<char> fixed(nodes.size(), 0);
   for (Index o : outflow) fixed[o] = 1;
   // P G: gradient rows kept at non-wall nodes only.
   SparseMatrix pgx = gx, pgy = gy;
   for (Index i = 0; i < nodes.size(); ++i)
-    if (wall[i]) {
+    if (wall_slot[std::size_t(i)] >= 0) {
       for (SparseMatrix::InnerIterator it(pgx, i); it; ++it) it.valueRef() = 0.0;
       for (SparseMatrix::InnerIterator it(pgy, i); it; ++it) it.valueRef() = 0.0;
     }
@@ -35,15 +45,15 @@ Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operator
   for (Index i = 0; i < a.rows(); ++i) {
     if (i == pin || fixed[i]) {
       t.emplace_back(i, i, 1.0);
-    } else if (wall[i]) {
+    } else if (wall_slot[std::size_t(i)] >= 0) {
       const Eigen::Vector3d& n = nodes.tag(i).normal;
       for (SparseMatrix::InnerIterator it(gx, i); it; ++it)
         t.emplace_back(i, it.col(), n[0] * it.value());
       for (SparseMatrix::InnerIterator it(gy, i); it; ++it)
         t.emplace_back(i, it.col(), n[1] * it.value());
-      if (wall_smoothing > 0.0)
-        for (SparseMatrix::InnerIterator it(smoothing, i); it; ++it)
-          t.emplace_back(i, it.col(), wall_smoothing * nodes.spacing(i) * it.value());
+      if (wall_smoothing.rows() > 0)
+        for (SparseMatrix::InnerIterator it(wall_smoothing, wall_slot[std::size_t(i)]); it; ++it)
+          t.emplace_back(i, it.col(), it.value());
     } else {
       for (SparseMatrix::InnerIterator it(a, i); it; ++it) t.emplace_back(i, it.col(), it.value());
     }
@@ -70,7 +80,7 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
                 "the projection's wall smoothing", wall_smoothing, ">= 0");
   if (wall_smoothing > 0.0 && partition.split())
     throw InputError("PressureProjection: the smoothed wall rows run on one process only (yet)");
-  wall_smoothing_ = wall_smoothing;
+  wall_smoothing_ = wall_smoothing_rows(nodes, ops, walls, wall_smoothing);
   for (Index w : walls) wall_[w] = 1;
   for (Index o : outflow) {
     if (wall_[o]) throw InputError("PressureProjection: an outflow node is also a wall node");
@@ -90,7 +100,8 @@ PressureProjection::PressureProjection(const NodeSet& nodes, const Operators& op
   }
   const SparseMatrix& gx = ops.get(Op::Dx);
   const SparseMatrix& gy = ops.get(Op::Dy);
-  Eigen::SparseMatrix<double> m = pressure_matrix(nodes, ops, walls, pin_, outflow, wall_smoothing);
+  Eigen::SparseMatrix<double> m =
+      pressure_matrix(nodes, ops, walls, pin_, outflow, wall_smoothing_);
   if (!has_outflow_) {
     // The wall rows split into the wall-wall block (pin row: identity), factorised for the
     // iteration's exact elimination of the wall values, and the wall-to-interior part.
@@ -309,7 +320,7 @@ int PressureProjection::iterate(Fields& v, Eigen::VectorXd& p, double dt, double
                                 int max_iterations, const Eigen::VectorXd* wall_normal_gradient) {
   if (has_outflow_)
     throw InputError("the pressure iteration has no outflow rows: use --pressure direct");
-  if (wall_smoothing_ > 0.0)
+  if (wall_smoothing_.rows() > 0)
     throw InputError("the pressure iteration has no smoothed wall rows: use --pressure direct");
   for (int k = 0; k < max_iterations; ++k) {
     divergence(v);

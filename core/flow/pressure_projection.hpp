@@ -28,19 +28,23 @@
 
 namespace meshfree {
 
-// The serial pressure matrix A (N x N): D.P.G at the non-wall nodes, n.G at the walls (the
-// tag's outward normal), the identity row at pin and at the outflow nodes (phi = 0 there). Its
-// smallest singular values after the pin's measure how well the operators couple pressure to
-// velocity (tests/core/operators/test_stability). With wall_smoothing beta > 0 the wall rows are
-// n.G + beta h_i (D.G - L)_i (the Laplacian must be built): the difference of the wide and the
+// The wall rows' smoothing beta h_i (D.G - L)_i, one row per wall node in walls' order (N
+// columns; the Laplacian must be built); empty for beta = 0. The difference of the wide and the
 // compact Laplacian, zero at the operators' order for a smooth phi, removes the node-to-node
-// sawtooth of phi along a wall that n.G alone leaves nearly free — A's smallest singular value,
+// sawtooth of phi along a wall that n.G alone leaves nearly free: A's smallest singular value,
 // whose left vector is that sawtooth on a body's wall rows, and through it a projection of norm
 // in the thousands, where an orthogonal one has 1 (docs/geometry.md, "The unsteady flow").
+SparseMatrix wall_smoothing_rows(const NodeSet& nodes, const Operators& ops,
+                                 const std::vector<Index>& walls, double beta);
+
+// The serial pressure matrix A (N x N): D.P.G at the non-wall nodes, n.G at the walls (the
+// tag's outward normal; plus their wall_smoothing row, if given), the identity row at pin and at
+// the outflow nodes (phi = 0 there). Its smallest singular values after the pin's measure how
+// well the operators couple pressure to velocity (tests/core/operators/test_stability).
 Eigen::SparseMatrix<double> pressure_matrix(const NodeSet& nodes, const Operators& ops,
                                             const std::vector<Index>& walls, Index pin,
                                             const std::vector<Index>& outflow = {},
-                                            double wall_smoothing = 0.0);
+                                            const SparseMatrix& wall_smoothing = {});
 
 class PressureProjection {
  public:
@@ -49,7 +53,7 @@ class PressureProjection {
   // local set, ops and walls the owned rows', pin an owned row or -1 (pinned elsewhere).
   // outflow: nodes of a pressure outflow, p = 0 there (phi = 0 rows; their velocity is corrected
   // like the interior's); with them no node is pinned and the iteration is refused.
-  // wall_smoothing: pressure_matrix's beta (one process; the iteration is refused with it).
+  // wall_smoothing: wall_smoothing_rows' beta (one process; the iteration is refused with it).
   PressureProjection(const NodeSet& nodes, const Operators& ops, const std::vector<Index>& walls,
                      Index pin, const FlowPartition& partition = {},
                      const std::vector<Index>& outflow = {}, double wall_smoothing = 0.0);
@@ -70,6 +74,8 @@ class PressureProjection {
               int max_iterations, const Eigen::VectorXd* wall_normal_gradient = nullptr);
   // Over the non-wall nodes but the outflow's, whose rows fix phi (all processes).
   double max_divergence(const Fields& velocity) const;
+  // The wall rows' smoothing (wall_smoothing_rows, in walls' order; empty: none).
+  const SparseMatrix& wall_smoothing() const { return wall_smoothing_; }
 
  private:
   void divergence(const Fields& velocity);
@@ -99,8 +105,8 @@ class PressureProjection {
   Index pin_;
   std::vector<Index> walls_;
   bool has_outflow_ = false;
-  double wall_smoothing_ = 0.0;
-  SparseMatrix wall_rows_;  // n.G at the wall nodes, interior columns (walls_.size() x N)
+  SparseMatrix wall_smoothing_;  // wall_smoothing_rows (empty: none)
+  SparseMatrix wall_rows_;       // n.G at the wall nodes, interior columns (walls_.size() x N)
   Eigen::SparseLU<Eigen::SparseMatrix<double>> wall_lu_;  // their wall-wall block
   Eigen::VectorXd wall_rhs_, wall_phi_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;

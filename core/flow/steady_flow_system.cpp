@@ -208,10 +208,9 @@ void SteadyFlowSystem::set_pressure_stabilisation(double alpha, double speed, do
   stab_speed_ = speed;
   wall_smoothing_ = alpha > 0.0 ? beta : 0.0;
   smoothing_.resize(0, 0);
-  std::vector<Index> rows;  // the interior and the wall pressure rows
+  std::vector<Index> rows;
   for (Index i = 0; i < n_; ++i)
-    if (kind_[i] == Row::Interior || kind_[i] == Row::Wall || kind_[i] == Row::WallMomentum)
-      rows.push_back(i);
+    if (smoothed_row(i)) rows.push_back(i);
   if (split_) {  // collective: every process takes its products, their columns extended
     distributed_products(alpha > 0.0 ? rows : std::vector<Index>{});
     if (alpha > 0.0) {
@@ -224,8 +223,8 @@ void SteadyFlowSystem::set_pressure_stabilisation(double alpha, double speed, do
     const SparseMatrix dxx = dx * dx, dyy = dy * dy;
     smoothing_ = dxx + dyy;
     smoothing_ -= *lap_;
-    for (Index i = 0; i < n_; ++i)  // the interior and the wall pressure rows
-      if (kind_[i] != Row::Interior && kind_[i] != Row::Wall && kind_[i] != Row::WallMomentum)
+    for (Index i = 0; i < n_; ++i)
+      if (!smoothed_row(i))
         for (SparseMatrix::InnerIterator it(smoothing_, i); it; ++it) it.valueRef() = 0.0;
     smoothing_.prune(0.0);
     smoothed_p_ = Eigen::VectorXd::Zero(n_);
@@ -298,7 +297,9 @@ void SteadyFlowSystem::gradients(const Eigen::Ref<const Eigen::VectorXd>& x) {
   lv_.noalias() = lap * v;
   px_.noalias() = dx * p;
   py_.noalias() = dy * p;
-  if (tau_.size() > 0 && split_) {  // D.(G p) - L p: G p's halo fetched (the products' rows)
+  // D.(G p) - L p (read at the smoothed rows only). Split: G p's halo fetched (the products'
+  // rows).
+  if (tau_.size() > 0 && split_) {
     double* g = ghosted_gradient_->data();
     for (Index i = 0; i < n_; ++i) {
       g[2 * i] = px_[i];
@@ -311,9 +312,6 @@ void SteadyFlowSystem::gradients(const Eigen::Ref<const Eigen::VectorXd>& x) {
     smoothed_p_.noalias() = dx * gx;
     smoothed_p_.noalias() += dy * gy;
     smoothed_p_.noalias() -= lap * p;
-    for (Index i = 0; i < n_; ++i)
-      if (kind_[i] != Row::Interior && kind_[i] != Row::Wall && kind_[i] != Row::WallMomentum)
-        smoothed_p_[i] = 0.0;
   } else if (tau_.size() > 0) {
     smoothed_p_.noalias() = smoothing_ * p;
   }

@@ -90,6 +90,10 @@ class SteadyFlowSystem : public NonlinearSystem {
   void jacobian_row(Index r, Sink& sink) const;
   void build_pattern();
   void update_stabilisation();  // tau_ for the current viscosity
+  // The rows the pressure smoothing acts on: the interior and the wall pressure rows.
+  bool smoothed_row(Index i) const {
+    return kind_[i] == Row::Interior || kind_[i] == Row::Wall || kind_[i] == Row::WallMomentum;
+  }
   // Split: the wall rows' products and, for the smoothing's rows (none: no smoothing), D.G - L,
   // in the Jacobian's node columns (jcol_ and global_columns_ set). Collective.
   void distributed_products(const std::vector<Index>& smoothing_rows);

@@ -28,11 +28,11 @@ void write_forces(const GeometryFlowParams& params, const FlowMarchRecord& r) {
 }
 
 // What the unsteady march computes with: a restart must give the same (its length included:
-// the steps are t_end / ceil(t_end / dt)).
-Json march_parameters(const GeometryFlowParams& params) {
+// the steps are t_end / ceil(t_end / dt); the method with its options, which make the operators).
+Json march_parameters(const GeometryFlowParams& params, const WeightEngine& engine) {
   return {{"geometry", params.geometry.string()},
           {"nu", params.nu},
-          {"method", params.method.method},
+          {"method", method_json(params.method, engine)},
           {"seed", params.seed},
           {"force_part", params.force_part},
           {"probes", params.probes},
@@ -42,6 +42,7 @@ Json march_parameters(const GeometryFlowParams& params) {
           {"scheme", params.scheme},
           {"disturbance", params.disturbance},
           {"hyperviscosity", params.hyperviscosity},
+          {"wall_pressure_smoothing", params.wall_pressure_smoothing},
           {"frames", params.frames}};
 }
 
@@ -164,7 +165,7 @@ GeometryFlowResult unsteady_flow_steps(CaseRun& run, const GeometryFlowParams& p
   const int part =
       params.force_part.empty() ? -1 : d.geometry.domain->part_index(params.force_part);
   const std::optional<Checkpoint> restart = read_restart(params.checkpoint, "flow");
-  const Json physical = march_parameters(params);
+  const Json physical = march_parameters(params, *engine);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * d.nodes.size());
   FlowMarchRecord r;
   NewtonReport steady;  // the start's Newton solve (a restart's: its step count)

@@ -1,6 +1,7 @@
 // The unsteady flow on a FlowDomain: core/flow/incompressible_flow's projection march (SPEC §5:
-// an explicit Runge-Kutta predictor with hyperviscosity, then the pressure correction by the
-// factorised D.P.G) with the domain's rows — walls and inflows fix the velocity,
+// a Runge-Kutta predictor with hyperviscosity, explicit or IMEX with nu L and the hyperviscosity
+// implicit, then the pressure correction by the factorised D.P.G, its wall rows smoothed) with
+// the domain's rows — walls and inflows fix the velocity,
 // an outflow is a pressure outlet (p = 0) — in equal steps of dt from a given state to t_end. After
 // every step: the fields checked (a diverging run stops naming the step), the force on a part
 // (PartTraction) and the pressure difference between two probes recorded. Allocates nothing
